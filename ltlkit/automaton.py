@@ -1,0 +1,180 @@
+"""Frozen ω-automata with generalized Büchi acceptance.
+
+States are the integers ``0 .. num_states-1``.  Each :class:`Edge` carries a
+:class:`~ltlkit.label.Label` over the automaton's atomic propositions and the
+set of acceptance marks it belongs to.  A run is accepting when it takes an
+edge of every mark ``0 .. num_sets-1`` infinitely often (``Inf(0) & ... &
+Inf(k-1)``; with ``num_sets == 0`` every infinite run is accepting).  A
+*state-based* automaton is one whose marks depend only on the source state,
+which the HOA writer then prints on states.
+
+Examples
+--------
+>>> from ltlkit import translate
+>>> aut = translate("G F a")
+>>> aut.num_sets, aut.state_based
+(1, True)
+>>> aut.aps
+('a',)
+"""
+
+from __future__ import annotations
+
+from typing import Iterable, NamedTuple, Sequence
+
+from .label import Label
+
+__all__ = ["Edge", "Automaton", "letter_mask"]
+
+
+class Edge(NamedTuple):
+    """An edge ``src --label / marks--> dst``."""
+
+    src: int
+    dst: int
+    label: Label
+    marks: frozenset
+
+
+class Automaton:
+    """An immutable, validated ω-automaton.
+
+    Parameters
+    ----------
+    aps : sequence of str
+        Atomic propositions; label bit ``i`` is ``aps[i]``.
+    num_states : int
+        Number of states (at least 1).
+    initial : int
+        The initial state.
+    edges : iterable of Edge or tuple
+        ``(src, dst, label, marks)``; edges with the same source, destination
+        and marks are merged by or-ing their labels, and false edges dropped.
+    num_sets : int
+        Number of acceptance sets of the generalized Büchi condition.
+    state_based : bool, optional
+        Declare that marks depend only on the source state.  Checked.
+    origins : sequence, optional
+        Provenance: what each state stands for (a formula, a pair of states of
+        the automata it was built from, ...).
+    name : str, optional
+        A name, written to HOA.
+
+    Raises
+    ------
+    ValueError
+        If a state, mark or label is out of range.
+    """
+
+    __slots__ = ("aps", "num_states", "initial", "edges", "num_sets", "state_based",
+                 "origins", "name", "_out")
+
+    def __init__(self, *, aps: Sequence[str], num_states: int, initial: int,
+                 edges: Iterable, num_sets: int, state_based: bool = False,
+                 origins: Sequence | None = None, name: str | None = None):
+        aps = tuple(aps)
+        if len(set(aps)) != len(aps):
+            raise ValueError(f"duplicate atomic propositions in {aps}")
+        if num_states < 1:
+            raise ValueError("an automaton needs at least one state")
+        if not 0 <= initial < num_states:
+            raise ValueError(f"initial state {initial} is not in 0..{num_states - 1}")
+        if num_sets < 0:
+            raise ValueError("num_sets must be >= 0")
+        full = (1 << len(aps)) - 1
+        merged: dict[tuple, Label] = {}
+        for e in edges:
+            src, dst, label, marks = e
+            marks = frozenset(marks)
+            if not (0 <= src < num_states and 0 <= dst < num_states):
+                raise ValueError(f"edge {src}->{dst} leaves the states 0..{num_states - 1}")
+            if label.support & ~full:
+                raise ValueError(f"label {label} uses propositions beyond the {len(aps)} declared")
+            if any(not 0 <= m < num_sets for m in marks):
+                raise ValueError(f"edge {src}->{dst} has marks {sorted(marks)} outside 0..{num_sets - 1}")
+            if label.is_false:
+                continue
+            key = (src, dst, marks)
+            merged[key] = merged[key] | label if key in merged else label
+        out: list[list[Edge]] = [[] for _ in range(num_states)]
+        for (src, dst, marks), label in merged.items():
+            out[src].append(Edge(src, dst, label, marks))
+        for lst in out:
+            lst.sort(key=lambda e: (e.dst, sorted(e.marks)))
+        if state_based:
+            for s, lst in enumerate(out):
+                if len({e.marks for e in lst}) > 1:
+                    raise ValueError(f"state {s} has edges with different marks; it is not state-based")
+        if origins is not None:
+            origins = tuple(origins)
+            if len(origins) != num_states:
+                raise ValueError("origins must have one entry per state")
+        s = object.__setattr__
+        s(self, "aps", aps)
+        s(self, "num_states", num_states)
+        s(self, "initial", initial)
+        s(self, "_out", tuple(tuple(lst) for lst in out))
+        s(self, "edges", tuple(e for lst in self._out for e in lst))
+        s(self, "num_sets", num_sets)
+        s(self, "state_based", bool(state_based))
+        s(self, "origins", origins)
+        s(self, "name", name)
+
+    def __setattr__(self, attr, value):
+        raise AttributeError("automata are frozen; build a new one")
+
+    def __reduce__(self):
+        return _rebuild, (self.aps, self.num_states, self.initial, self.edges, self.num_sets,
+                          self.state_based, self.origins, self.name)
+
+    def out(self, state: int) -> tuple:
+        """The edges leaving ``state``."""
+        return self._out[state]
+
+    @property
+    def num_edges(self) -> int:
+        """Number of edges (after merging edges with equal ends and marks)."""
+        return len(self.edges)
+
+    def state_marks(self, state: int) -> frozenset:
+        """For a state-based automaton, the marks of ``state``."""
+        if not self.state_based:
+            raise ValueError("the automaton is not state-based")
+        out = self._out[state]
+        return out[0].marks if out else frozenset()
+
+    def is_deterministic(self) -> bool:
+        """Whether no two edges of a state can be taken on the same letter."""
+        for lst in self._out:
+            for i, e in enumerate(lst):
+                for f in lst[i + 1:]:
+                    if not (e.label & f.label).is_false:
+                        return False
+        return True
+
+    def __repr__(self) -> str:
+        acc = "state-based" if self.state_based else "transition-based"
+        return (f"<Automaton {self.num_states} states, {self.num_edges} edges, "
+                f"{self.num_sets} acceptance sets ({acc}), aps={list(self.aps)}>")
+
+
+def _rebuild(aps, num_states, initial, edges, num_sets, state_based, origins, name):
+    return Automaton(aps=aps, num_states=num_states, initial=initial, edges=edges,
+                     num_sets=num_sets, state_based=state_based, origins=origins, name=name)
+
+
+def letter_mask(aps: Sequence[str], letter: Iterable[str]) -> int:
+    """The bit mask of ``letter`` (a set of true propositions) over ``aps``.
+
+    Propositions of the letter that are not in ``aps`` are ignored.
+
+    >>> letter_mask(("a", "b", "c"), {"a", "c", "zzz"})
+    5
+    """
+    index = {a: i for i, a in enumerate(aps)}
+    m = 0
+    for ap in letter:
+        i = index.get(ap)
+        if i is not None:
+            m |= 1 << i
+    return m

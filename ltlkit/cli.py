@@ -1,0 +1,167 @@
+"""The ``ltlkit`` command line.
+
+Every failure caused by input prints one line, ``ltlkit: error: ...``, and
+exits with status 2; ``ltlkit check`` exits 0 when the formula is satisfied
+and 1 when it is violated.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from typing import Sequence
+
+from .errors import LtlkitError, ParseError
+
+__all__ = ["main"]
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # one line, exit 2, no usage dump
+        raise _UsageError(f"{self.prog}: {message}")
+
+
+class _UsageError(Exception):
+    pass
+
+
+def _read_formulas(args) -> list[tuple[str, str]]:
+    """(where, text) pairs: where is 'argument N' or 'FILE:LINE'."""
+    items = [(f"argument {i + 1}", f) for i, f in enumerate(args.formulas)]
+    for path in args.file or ():
+        if path == "-":
+            lines = sys.stdin.read().splitlines()
+        else:
+            with open(path, encoding="utf-8") as fh:
+                lines = fh.read().splitlines()
+        found = [(f"{path}:{n}", line) for n, line in enumerate(lines, 1)
+                 if line.strip() and not line.lstrip().startswith("#")]
+        if not found:
+            raise LtlkitError(f"{path}: no formula in the file")
+        items += found
+    if not items:
+        raise LtlkitError("no formula given: pass formulas as arguments or -F FILE")
+    return items
+
+
+def _text_format(aut) -> str:
+    acc = {0: "all runs accepting", 1: "Büchi"}.get(aut.num_sets, f"generalized Büchi ({aut.num_sets} sets)")
+    where = "state-based" if aut.state_based else "transition-based"
+    lines = [f"{aut.name}: {aut.num_states} states, {aut.num_edges} edges, {acc}, {where}",
+             f"  propositions: {' '.join(aut.aps) or '(none)'}"]
+    for s in range(aut.num_states):
+        tags = []
+        if s == aut.initial:
+            tags.append("initial")
+        if aut.state_based and aut.state_marks(s):
+            tags.append("accepting")
+        lines.append(f"  state {s}" + (f" ({', '.join(tags)})" if tags else ""))
+        for e in aut.out(s):
+            marks = "" if aut.state_based or not e.marks else "  {" + ",".join(map(str, sorted(e.marks))) + "}"
+            lines.append(f"    --[{e.label.to_text(aut.aps)}]--> {e.dst}{marks}")
+    return "\n".join(lines) + "\n"
+
+
+def _cmd_translate(args) -> int:
+    from . import dot, hoa
+    from .translate import translate
+
+    out = sys.stdout
+    for where, text in _read_formulas(args):
+        t0 = time.perf_counter()
+        try:
+            aut = translate(text, backend=args.backend, acceptance=args.acceptance)
+        except ParseError as e:
+            raise LtlkitError(f"{where}: {e.one_line()}") from None
+        seconds = time.perf_counter() - t0
+        if args.stats:
+            out.write(json.dumps({"formula": aut.name, "states": aut.num_states, "edges": aut.num_edges,
+                                  "acceptance_sets": aut.num_sets, "seconds": round(seconds, 6)}) + "\n")
+        elif args.format == "hoa":
+            hoa.dump(aut, out)
+        elif args.format == "dot":
+            dot.dump(aut, out)
+        else:
+            out.write(_text_format(aut))
+    return 0
+
+
+def _cmd_check(args) -> int:
+    from .parser import parse
+    from .semantics import holds
+    from .traces import load_trace
+
+    try:
+        f = parse(args.formula)
+    except ParseError as e:
+        raise LtlkitError(f"formula: {e.one_line()}") from None
+    word = load_trace(args.trace)
+    ok = holds(f, word)
+    print("satisfied" if ok else "violated")
+    return 0 if ok else 1
+
+
+def _cmd_demo(args) -> int:
+    from .emptiness import accepting_word
+    from .translate import translate
+
+    mission = "G((A -> A U B) & (B -> B U C) & (C -> C U D) & (D -> D U A)) & GF A & A"
+    aut = translate(mission)
+    print(f"mission: {mission}")
+    print(f"Büchi automaton: {aut.num_states} states, {aut.num_edges} edges")
+    word = accepting_word(aut)
+    fmt = lambda letters: " ".join("{" + ",".join(sorted(x)) + "}" for x in letters)  # noqa: E731
+    print(f"an accepting word: {fmt(word.prefix)} ({fmt(word.cycle)})^ω")
+    return 0
+
+
+def _build_parser() -> _Parser:
+    p = _Parser(prog="ltlkit", description="LTL missions: translate, check, plan.")
+    sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    t = sub.add_parser("translate", help="translate LTL formulas into Büchi automata")
+    t.add_argument("formulas", nargs="*", metavar="FORMULA")
+    t.add_argument("-F", "--file", action="append", metavar="FILE",
+                   help="read one formula per line ('-' for standard input); blank lines and # comments are skipped")
+    t.add_argument("--backend", choices=["native", "spot"], default="native")
+    t.add_argument("--acceptance", choices=["buchi", "generalized"], default="buchi")
+    t.add_argument("--format", choices=["hoa", "dot", "text"], default="hoa")
+    t.add_argument("--stats", action="store_true",
+                   help="print one JSON line per formula (states, edges, seconds) instead of automata")
+    t.set_defaults(run=_cmd_translate)
+
+    c = sub.add_parser("check", help="decide whether a trace satisfies a formula")
+    c.add_argument("formula", metavar="FORMULA")
+    c.add_argument("--trace", required=True, metavar="FILE",
+                   help='JSON {"prefix": [[ap, ...], ...], "cycle": [[ap, ...], ...]}')
+    c.set_defaults(run=_cmd_check)
+
+    d = sub.add_parser("demo", help="run the showcase mission")
+    d.set_defaults(run=_cmd_demo)
+    return p
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the command line; returns the exit status."""
+    parser = _build_parser()
+    try:
+        args = parser.parse_args(argv)
+        return args.run(args)
+    except _UsageError as e:
+        print(f"ltlkit: error: {e}".replace("ltlkit: error: ltlkit: ", "ltlkit: error: "), file=sys.stderr)
+        return 2
+    except LtlkitError as e:
+        msg = e.one_line() if isinstance(e, ParseError) else str(e).splitlines()[0]
+        print(f"ltlkit: error: {msg}", file=sys.stderr)
+        return 2
+    except OSError as e:
+        print(f"ltlkit: error: {e.filename or ''}: {e.strerror}".replace(": :", ":"), file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:  # pragma: no cover
+        return 130
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,88 @@
+"""Emptiness checks and acceptance of lasso words.
+
+Examples
+--------
+>>> from ltlkit import translate, accepts, accepting_word, Lasso
+>>> aut = translate("a U b")
+>>> accepts(aut, Lasso([{"a"}, {"a"}], [{"b"}]))
+True
+>>> accepts(aut, Lasso([], [{"a"}]))
+False
+>>> w = accepting_word(translate("F(a & X !a)"))
+>>> from ltlkit import holds, parse
+>>> holds(parse("F(a & X !a)"), w)
+True
+>>> accepting_word(translate("G a & F !a")) is None
+True
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+from .automaton import Automaton, letter_mask
+from .graph import accepting_lasso
+from .lasso import Lasso
+
+__all__ = ["RunStep", "accepting_run", "accepting_word", "is_empty", "accepts"]
+
+
+class RunStep(NamedTuple):
+    """One step of a run: from ``state``, read ``letter``, go to ``dst``."""
+
+    state: int
+    letter: frozenset
+    dst: int
+
+
+def _letter(aut: Automaton, label) -> frozenset:
+    m = label.pick()
+    return frozenset(a for i, a in enumerate(aut.aps) if (m >> i) & 1)
+
+
+def accepting_run(aut: Automaton) -> Lasso | None:
+    """An accepting run as a lasso of :class:`RunStep`, or None if the language is empty."""
+    found = accepting_lasso([aut.initial], lambda s: ((e.dst, e.marks, e) for e in aut.out(s)),
+                            aut.num_sets)
+    if found is None:
+        return None
+    prefix, cycle = found
+    return Lasso((RunStep(e.src, _letter(aut, e.label), e.dst) for _, _, e in prefix),
+                 (RunStep(e.src, _letter(aut, e.label), e.dst) for _, _, e in cycle))
+
+
+def accepting_word(aut: Automaton) -> Lasso | None:
+    """A word the automaton accepts, as a lasso of frozensets, or None."""
+    run = accepting_run(aut)
+    return None if run is None else run.map(lambda step: step.letter)
+
+
+def is_empty(aut: Automaton) -> bool:
+    """Whether the automaton accepts no word."""
+    return accepting_run(aut) is None
+
+
+def accepts(aut: Automaton, word: Lasso) -> bool:
+    """Whether ``aut`` accepts the infinite word ``word``.
+
+    Parameters
+    ----------
+    aut : Automaton
+    word : Lasso
+        Letters are sets of proposition names.
+
+    Notes
+    -----
+    Exact for nondeterministic automata: the product of the automaton with
+    the lasso's positions is searched for an accepting cycle.
+    """
+    masks = [letter_mask(aut.aps, letter) for letter in word.positions()]
+
+    def successors(node):
+        q, i = node
+        j = word.successor(i)
+        for e in aut.out(q):
+            if e.label.evaluate(masks[i]):
+                yield (e.dst, j), e.marks, None
+
+    return accepting_lasso([(aut.initial, 0)], successors, aut.num_sets) is not None

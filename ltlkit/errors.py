@@ -1,0 +1,89 @@
+"""The exception hierarchy of ltlkit.
+
+Every error that bad input can cause derives from :class:`LtlkitError`, so a
+caller (or the command line) can catch one class.  Errors about text carry a
+position.
+"""
+
+from __future__ import annotations
+
+__all__ = [
+    "LtlkitError",
+    "ParseError",
+    "HOAError",
+    "TraceError",
+    "ScenarioError",
+    "NoAcceptingRun",
+    "BackendUnavailable",
+    "OptionError",
+]
+
+
+class LtlkitError(Exception):
+    """Base class of every ltlkit error."""
+
+
+class ParseError(LtlkitError, ValueError):
+    """A formula could not be parsed.
+
+    Attributes
+    ----------
+    message : str
+        What is wrong, without the position.
+    text : str
+        The text that was parsed.
+    line, column : int
+        1-based position of the problem.
+    """
+
+    def __init__(self, message: str, text: str, line: int, column: int):
+        self.message = message
+        self.text = text
+        self.line = line
+        self.column = column
+        super().__init__(f"{self.one_line()}\n{self.snippet()}")
+
+    def one_line(self) -> str:
+        """The error on a single line: ``line L, column C: message``."""
+        return f"line {self.line}, column {self.column}: {self.message}"
+
+    def snippet(self) -> str:
+        """The offending line with a caret under the problem."""
+        lines = self.text.splitlines() or [""]
+        src = lines[min(self.line, len(lines)) - 1]
+        return f"  {src}\n  {' ' * (self.column - 1)}^"
+
+
+class HOAError(LtlkitError, ValueError):
+    """A HOA text is malformed or uses a feature ltlkit does not support.
+
+    Attributes
+    ----------
+    line : int
+        1-based line of the problem in the HOA text.
+    """
+
+    def __init__(self, message: str, line: int):
+        self.message = message
+        self.line = line
+        super().__init__(f"HOA line {line}: {message}")
+
+
+class TraceError(LtlkitError, ValueError):
+    """A trace, trajectory or lasso is malformed."""
+
+
+class ScenarioError(LtlkitError, ValueError):
+    """A scenario file is malformed; the message names the offending key."""
+
+
+class NoAcceptingRun(LtlkitError):
+    """No run of the system satisfies the mission; the message says why."""
+
+
+class BackendUnavailable(LtlkitError, ImportError):
+    """An optional dependency is missing; the message says what to install."""
+
+
+class OptionError(LtlkitError, ValueError):
+    """An option has an unknown or invalid value."""

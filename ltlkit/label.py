@@ -1,0 +1,230 @@
+"""Boolean edge labels as sets of cubes over atomic-proposition indices.
+
+A label is a disjunction of cubes; a cube is a pair of bit masks
+``(pos, neg)``: the propositions that must be true and those that must be
+false.  Satisfiability of a conjunction is a mask test, so no operation ever
+enumerates the ``2**|AP|`` letters.  Cubes are kept irredundant: subsumed cubes
+are dropped and cubes that differ in one literal are merged.
+
+Examples
+--------
+>>> from ltlkit.label import Label
+>>> a, b = Label.literal(0), Label.literal(1)
+>>> (a & ~b).to_hoa()
+'0&!1'
+>>> (a & ~b | a & b).to_hoa()
+'0'
+>>> (~(a | b)).evaluate(0b00), (~(a | b)).evaluate(0b01)
+(True, False)
+"""
+
+from __future__ import annotations
+
+from typing import Iterable, Sequence
+
+__all__ = ["Label", "Cube"]
+
+Cube = tuple  # (pos_mask, neg_mask)
+
+
+def _popcount(c: Cube) -> int:
+    return bin(c[0] | c[1]).count("1")
+
+
+def _normalize(cubes: Iterable[Cube]) -> frozenset:
+    work = set(cubes)
+    while True:
+        merged = False
+        for cube in list(work):  # x&c | !x&c  ->  c
+            if cube not in work:
+                continue
+            p, n = cube
+            bits = p | n
+            while bits:
+                low = bits & -bits
+                bits ^= low
+                flipped = (p ^ low, n ^ low)
+                if flipped in work:
+                    work.discard(cube)
+                    work.discard(flipped)
+                    work.add((p & ~low, n & ~low))
+                    merged = True
+                    break
+        keep: list[Cube] = []  # drop cubes implied by a weaker cube
+        for p, n in sorted(work, key=_popcount):
+            if not any((kp & p) == kp and (kn & n) == kn for kp, kn in keep):
+                keep.append((p, n))
+        if not merged:
+            return frozenset(keep)
+        work = set(keep)
+
+
+class Label:
+    """A Boolean function over proposition indices, as irredundant cubes.
+
+    Build labels with :meth:`true`, :meth:`false`, :meth:`literal`,
+    :meth:`cube` and the operators ``&``, ``|`` and ``~``.  Labels are
+    immutable and hashable; two labels with the same cubes are equal.
+    """
+
+    __slots__ = ("cubes", "_hash")
+
+    def __init__(self, cubes: Iterable[Cube] = (), *, _normalized: bool = False):
+        cubes = frozenset(cubes) if _normalized else _normalize(c for c in cubes if not (c[0] & c[1]))
+        object.__setattr__(self, "cubes", cubes)
+        object.__setattr__(self, "_hash", hash(cubes))
+
+    def __setattr__(self, attr, value):
+        raise AttributeError("labels are immutable")
+
+    def __reduce__(self):
+        return Label, (tuple(self.cubes), )
+
+    @staticmethod
+    def true() -> "Label":
+        """The label satisfied by every letter."""
+        return _TRUE
+
+    @staticmethod
+    def false() -> "Label":
+        """The label satisfied by no letter."""
+        return _FALSE
+
+    @staticmethod
+    def literal(index: int, positive: bool = True) -> "Label":
+        """Proposition ``index`` (or its negation)."""
+        bit = 1 << index
+        return Label([(bit, 0) if positive else (0, bit)], _normalized=True)
+
+    @staticmethod
+    def cube(pos: int, neg: int) -> "Label":
+        """The conjunction of the literals in ``pos`` and the negations in ``neg``."""
+        return Label([(pos, neg)])
+
+    def __eq__(self, other) -> bool:
+        return isinstance(other, Label) and self.cubes == other.cubes
+
+    def __hash__(self) -> int:
+        return self._hash
+
+    def __and__(self, other: "Label") -> "Label":
+        if not self.cubes or not other.cubes:
+            return _FALSE
+        return Label((p1 | p2, n1 | n2) for p1, n1 in self.cubes for p2, n2 in other.cubes
+                     if not ((p1 | p2) & (n1 | n2)))
+
+    def __or__(self, other: "Label") -> "Label":
+        if not self.cubes:
+            return other
+        if not other.cubes:
+            return self
+        return Label(self.cubes | other.cubes)
+
+    def __invert__(self) -> "Label":
+        result = _TRUE
+        for p, n in self.cubes:
+            negated = []
+            bit = p | n
+            while bit:
+                low = bit & -bit
+                bit ^= low
+                negated.append((0, low) if p & low else (low, 0))
+            result = result & Label(negated, _normalized=True)
+            if not result.cubes:
+                break
+        return result
+
+    def __bool__(self) -> bool:
+        raise TypeError("use is_false / is_true; a label's truth depends on the letter")
+
+    @property
+    def is_false(self) -> bool:
+        """Whether no letter satisfies the label."""
+        return not self.cubes
+
+    @property
+    def is_true(self) -> bool:
+        """Whether every letter satisfies the label."""
+        return (~self).is_false
+
+    @property
+    def support(self) -> int:
+        """Bit mask of the propositions the label mentions."""
+        m = 0
+        for p, n in self.cubes:
+            m |= p | n
+        return m
+
+    def implies(self, other: "Label") -> bool:
+        """Whether every letter satisfying ``self`` satisfies ``other``."""
+        return (self & ~other).is_false
+
+    def equivalent(self, other: "Label") -> bool:
+        """Semantic equality (cube sets of equivalent labels may differ)."""
+        return self == other or (self.implies(other) and other.implies(self))
+
+    def evaluate(self, letter: int) -> bool:
+        """Whether the letter (bit mask of true propositions) satisfies the label."""
+        for p, n in self.cubes:
+            if (letter & p) == p and not (letter & n):
+                return True
+        return False
+
+    def pick(self) -> int:
+        """A satisfying letter with as few true propositions as possible."""
+        if not self.cubes:
+            raise ValueError("the false label has no satisfying letter")
+        return min((p for p, _ in self.cubes), key=lambda p: (bin(p).count("1"), p))
+
+    def remap(self, mapping: Sequence[int]) -> "Label":
+        """Rename proposition ``i`` to ``mapping[i]``."""
+        def move(mask: int) -> int:
+            out, i = 0, 0
+            while mask:
+                if mask & 1:
+                    out |= 1 << mapping[i]
+                mask >>= 1
+                i += 1
+            return out
+        return Label((move(p), move(n)) for p, n in self.cubes)
+
+    def _sorted_cubes(self) -> list[Cube]:
+        return sorted(self.cubes, key=lambda c: [((c[0] >> i) & 1, (c[1] >> i) & 1)
+                                                 for i in range(max(c[0] | c[1], 1).bit_length())])
+
+    def _render(self, lit, and_, or_, true, false) -> str:
+        if not self.cubes:
+            return false
+        parts = []
+        for p, n in self._sorted_cubes():
+            lits = []
+            i, m = 0, p | n
+            while m >> i:
+                if (p >> i) & 1:
+                    lits.append(lit(i, True))
+                elif (n >> i) & 1:
+                    lits.append(lit(i, False))
+                i += 1
+            parts.append(and_.join(lits) if lits else true)
+        return or_.join(parts)
+
+    def to_hoa(self) -> str:
+        """HOA label syntax, such as ``0&!1 | 2``."""
+        return self._render(lambda i, pos: str(i) if pos else f"!{i}", "&", " | ", "t", "f")
+
+    def to_text(self, aps: Sequence[str]) -> str:
+        """Spot-syntax Boolean formula over the names in ``aps``."""
+        from .formula import quote_ap
+
+        text = self._render(lambda i, pos: quote_ap(aps[i]) if pos else "!" + quote_ap(aps[i]),
+                            " & ", " | ", "1", "0")
+        if len(self.cubes) > 1:
+            text = " | ".join(f"({p})" if " & " in p else p for p in text.split(" | "))
+        return text
+
+    def __repr__(self) -> str:
+        return f"Label({self.to_hoa()!r})"
+
+
+_TRUE = Label([(0, 0)], _normalized=True)
+_FALSE = Label([], _normalized=True)

@@ -1,0 +1,89 @@
+"""Language-preserving clean-ups of automata.
+
+Examples
+--------
+>>> from ltlkit import parse
+>>> from ltlkit.ltl2tgba import ltl_to_tgba
+>>> from ltlkit.postprocess import trim
+>>> raw = ltl_to_tgba(parse("a U (b & G F c) | X G !d & F false"))
+>>> trim(raw).num_states <= raw.num_states
+True
+"""
+
+from __future__ import annotations
+
+from collections import deque
+
+import numpy as np
+
+from .automaton import Automaton
+from .graph import strongly_connected
+
+__all__ = ["trim", "useful_states"]
+
+
+def useful_states(aut: Automaton) -> np.ndarray:
+    """Boolean mask of the states that are reachable and lie on or before an accepting cycle."""
+    n = aut.num_states
+    src = [e.src for e in aut.edges]
+    dst = [e.dst for e in aut.edges]
+    comp = strongly_connected(n, src, dst)
+    full = (1 << aut.num_sets) - 1
+    marks: dict[int, int] = {}
+    for e in aut.edges:
+        if comp[e.src] == comp[e.dst]:
+            m = 0
+            for k in e.marks:
+                m |= 1 << k
+            marks[comp[e.src]] = marks.get(comp[e.src], 0) | m
+    good = np.zeros(n, dtype=bool)
+    accepting_comps = [c for c, m in marks.items() if m & full == full]
+    good[np.isin(comp, accepting_comps)] = True
+    # backward closure: states that can reach an accepting component
+    preds: list[list[int]] = [[] for _ in range(n)]
+    for e in aut.edges:
+        preds[e.dst].append(e.src)
+    queue = deque(np.flatnonzero(good).tolist())
+    while queue:
+        v = queue.popleft()
+        for u in preds[v]:
+            if not good[u]:
+                good[u] = True
+                queue.append(u)
+    reach = np.zeros(n, dtype=bool)
+    reach[aut.initial] = True
+    queue = deque([aut.initial])
+    while queue:
+        u = queue.popleft()
+        for e in aut.out(u):
+            if not reach[e.dst]:
+                reach[e.dst] = True
+                queue.append(e.dst)
+    return good & reach
+
+
+def trim(aut: Automaton) -> Automaton:
+    """Remove states that are unreachable or cannot reach an accepting cycle.
+
+    States are renumbered in breadth-first order from the initial state;
+    ``origins`` follow.  An automaton with an empty language becomes a single
+    state without edges.
+    """
+    keep = useful_states(aut)
+    order = [aut.initial]
+    index = {aut.initial: 0}
+    queue = deque([aut.initial])
+    while queue:
+        u = queue.popleft()
+        for e in aut.out(u):
+            if keep[e.dst] and e.dst not in index:
+                index[e.dst] = len(order)
+                order.append(e.dst)
+                queue.append(e.dst)
+    if not keep[aut.initial]:
+        order, index = [aut.initial], {aut.initial: 0}
+    edges = [(index[e.src], index[e.dst], e.label, e.marks) for e in aut.edges
+             if e.src in index and e.dst in index and keep[e.src] and keep[e.dst]]
+    origins = None if aut.origins is None else [aut.origins[q] for q in order]
+    return Automaton(aps=aut.aps, num_states=len(order), initial=0, edges=edges,
+                     num_sets=aut.num_sets, state_based=aut.state_based, origins=origins, name=aut.name)

@@ -1,0 +1,129 @@
+"""Direct LTL semantics: the oracle every automaton is checked against.
+
+Examples
+--------
+>>> from ltlkit import parse, holds, Lasso
+>>> holds(parse("G F a"), Lasso([], [{"a"}, set()]))
+True
+>>> holds(parse("F G a"), Lasso([], [{"a"}, set()]))
+False
+"""
+
+from __future__ import annotations
+
+from typing import Iterable
+
+from . import formula as fm
+from .formula import Formula
+from .lasso import Lasso
+
+__all__ = ["holds", "letters"]
+
+
+def letters(word: Lasso) -> Lasso:
+    """Normalise a word's letters to frozensets of proposition names."""
+    return word.map(lambda letter: frozenset(letter))
+
+
+def holds(formula: Formula | str, word: Lasso, position: int = 0) -> bool:
+    """Whether ``formula`` holds on the infinite word ``word`` at ``position``.
+
+    Parameters
+    ----------
+    formula : Formula or str
+        The formula (text is parsed).
+    word : Lasso
+        An ultimately periodic word whose letters are sets of proposition
+        names; propositions absent from a letter are false.
+    position : int
+        A position below ``word.length``.
+
+    Returns
+    -------
+    bool
+
+    Notes
+    -----
+    Each subformula is evaluated at every position of the lasso, bottom up.
+    Until is a least fixpoint on the cycle: two backward passes around it
+    suffice, so the cost is linear in ``|formula| * word.length``.
+    ``X`` and ``X[!]`` coincide on infinite words.
+    """
+    from .parser import parse
+
+    f = parse(formula)
+    if not 0 <= position < word.length:
+        raise IndexError(f"position {position} is outside the lasso's {word.length} positions")
+    table = _evaluate(f, letters(word))
+    return table[f][position]
+
+
+def _evaluate(root: Formula, word: Lasso) -> dict[Formula, list[bool]]:
+    n, start = word.length, word.loop_start
+    pos = word.positions()
+    succ = [i + 1 for i in range(n - 1)] + [start]
+    memo: dict[Formula, list[bool]] = {}
+
+    def until(a: list[bool], b: list[bool]) -> list[bool]:
+        r = [False] * n
+        for _ in range(2):  # second pass closes the cycle's fixpoint
+            for i in range(n - 1, start - 1, -1):
+                r[i] = b[i] or (a[i] and r[succ[i]])
+        for i in range(start - 1, -1, -1):
+            r[i] = b[i] or (a[i] and r[i + 1])
+        return r
+
+    def neg(v: list[bool]) -> list[bool]:
+        return [not x for x in v]
+
+    order: list[Formula] = []
+    stack, seen = [root], set()
+    while stack:  # post-order without recursion
+        g = stack[-1]
+        pending = [c for c in g.children if c not in seen]
+        if pending:
+            stack.extend(pending)
+            continue
+        stack.pop()
+        if g not in seen:
+            seen.add(g)
+            order.append(g)
+
+    for g in order:
+        k, c = g.kind, [memo[x] for x in g.children]
+        if k == fm.TT:
+            v = [True] * n
+        elif k == fm.FF:
+            v = [False] * n
+        elif k == fm.AP:
+            v = [g.name in letter for letter in pos]
+        elif k == fm.NOT:
+            v = neg(c[0])
+        elif k in (fm.NEXT, fm.STRONG_NEXT):
+            v = [c[0][succ[i]] for i in range(n)]
+        elif k == fm.AND:
+            v = [all(col[i] for col in c) for i in range(n)]
+        elif k == fm.OR:
+            v = [any(col[i] for col in c) for i in range(n)]
+        elif k == fm.XOR:
+            v = [x != y for x, y in zip(*c)]
+        elif k == fm.EQUIV:
+            v = [x == y for x, y in zip(*c)]
+        elif k == fm.IMPLIES:
+            v = [(not x) or y for x, y in zip(*c)]
+        elif k == fm.EVENTUALLY:
+            v = until([True] * n, c[0])
+        elif k == fm.ALWAYS:
+            v = neg(until([True] * n, neg(c[0])))
+        elif k == fm.UNTIL:
+            v = until(c[0], c[1])
+        elif k == fm.RELEASE:  # a R b = !(!a U !b)
+            v = neg(until(neg(c[0]), neg(c[1])))
+        elif k == fm.WEAK_UNTIL:  # a W b = !(!b U (!a & !b))
+            v = neg(until(neg(c[1]), [not x and not y for x, y in zip(*c)]))
+        elif k == fm.STRONG_RELEASE:  # a M b = b U (a & b)
+            v = until(c[1], [x and y for x, y in zip(*c)])
+        else:  # pragma: no cover
+            raise AssertionError(k)
+        memo[g] = v
+    return memo

@@ -1,0 +1,92 @@
+import copy
+import pickle
+
+import pytest
+from hypothesis import given
+
+from ltlkit import Lasso, holds, nnf, parse, to_spin
+from ltlkit import formula as fm
+from ltlkit.strategies import formulas, lasso_words
+
+a, b, c = fm.Ap("a"), fm.Ap("b"), fm.Ap("c")
+
+
+def test_hash_consing_makes_equal_formulas_identical():
+    assert fm.And(a, b) is fm.And(b, a)
+    assert fm.Or(a, fm.Or(b, c)) is fm.Or(fm.Or(c, a), b)
+    assert fm.U(a, b) is parse("a U b")
+    assert fm.U(a, b) is not fm.U(b, a)
+
+
+def test_formulas_are_immutable_and_copy_to_themselves():
+    f = fm.G(a)
+    with pytest.raises(AttributeError):
+        f.kind = "F"
+    with pytest.raises(TypeError):
+        fm.Formula()
+    assert copy.deepcopy(f) is f
+    assert pickle.loads(pickle.dumps(fm.U(a, fm.X(b)))) is fm.U(a, fm.X(b))
+
+
+@pytest.mark.parametrize("built, expected", [
+    (fm.And(a, fm.TRUE), a), (fm.And(a, fm.FALSE), fm.FALSE), (fm.And(), fm.TRUE),
+    (fm.Or(a, fm.FALSE), a), (fm.Or(a, fm.TRUE), fm.TRUE), (fm.Or(), fm.FALSE),
+    (fm.And(a, a), a), (fm.And(a, fm.Not(a)), fm.FALSE), (fm.Or(a, fm.Not(a)), fm.TRUE),
+    (fm.Not(fm.Not(a)), a), (fm.Not(fm.TRUE), fm.FALSE),
+    (fm.F(fm.F(a)), fm.F(a)), (fm.G(fm.G(a)), fm.G(a)), (fm.X(fm.TRUE), fm.TRUE),
+    (fm.StrongX(fm.FALSE), fm.FALSE),
+    (fm.U(a, fm.TRUE), fm.TRUE), (fm.U(fm.FALSE, b), b), (fm.U(a, a), a),
+    (fm.R(fm.TRUE, b), b), (fm.R(a, fm.FALSE), fm.FALSE), (fm.W(fm.TRUE, b), fm.TRUE),
+    (fm.W(fm.FALSE, b), b), (fm.M(fm.FALSE, b), fm.FALSE), (fm.M(fm.TRUE, b), b),
+    (fm.Implies(a, fm.FALSE), fm.Not(a)), (fm.Implies(fm.TRUE, b), b), (fm.Equiv(a, a), fm.TRUE),
+    (fm.Xor(a, fm.TRUE), fm.Not(a)), (fm.Xor(a, a), fm.FALSE),
+])
+def test_trivial_identities(built, expected):
+    assert built is expected
+
+
+def test_size_aps_and_boolean():
+    f = parse("a U (b & X c)")
+    assert f.size == 6  # a, U, b, &, X, c
+    assert f.aps == {"a", "b", "c"}
+    assert not f.is_boolean and parse("a & !b | c").is_boolean
+
+
+def test_operands_sort_naturally():
+    assert str(parse("p10 & p2 & p1")) == "p1 & p2 & p10"
+
+
+def test_ap_names_are_quoted_when_needed():
+    for name in ["Foo", "a b", "X0", "true", "U", 'q"uote', "back\\slash", "xor"]:
+        f = fm.Ap(name)
+        assert parse(str(f)) is f, name
+
+
+@given(formulas(max_leaves=10, strong_next=True), lasso_words())
+def test_nnf_preserves_meaning_and_has_only_literal_negations(f, w):
+    g = nnf(f)
+    assert holds(g, w) == holds(f, w)
+    stack = [g]
+    while stack:
+        h = stack.pop()
+        assert h.kind not in (fm.IMPLIES, fm.EQUIV, fm.XOR)
+        if h.kind == fm.NOT:
+            assert h.children[0].kind == fm.AP
+        stack.extend(h.children)
+
+
+@given(formulas(aps=("a", "b", "p0"), max_leaves=10), lasso_words(aps=("a", "b", "p0")))
+def test_spin_printout_reads_back_equivalent(f, w):
+    assert holds(parse(to_spin(f)), w) == holds(f, w)
+
+
+def test_spin_syntax():
+    assert to_spin(parse("a M b")) == "b U (a && b)"
+    assert to_spin(parse("a xor b")) == "!(a <-> b)"
+    assert to_spin(parse("X[!] a R b")) == "Xa V b"
+    assert to_spin(parse('"Foo" | true')) == "true"
+    assert to_spin(parse('G "Foo"')) == "[](Foo)"
+
+
+def test_python_operators():
+    assert (a & b) is fm.And(a, b) and (a | b) is fm.Or(a, b) and ~a is fm.Not(a)

@@ -1,0 +1,37 @@
+"""Native automata are language-equivalent to Spot's (skipped without spot)."""
+
+import pytest
+from hypothesis import given, settings
+
+from conftest import bench_formulas
+from ltlkit import Lasso, accepts, holds, parse, translate
+from ltlkit.strategies import formulas
+from spot_oracle import spot, spot_word_to_lasso, to_spot
+
+
+@settings(max_examples=300)
+@given(formulas(max_leaves=12))
+def test_native_is_equivalent_to_spot_on_random_formulas(f):
+    sf = spot.formula(str(f))
+    assert spot.are_equivalent(to_spot(translate(f)), sf)
+    assert spot.are_equivalent(to_spot(translate(f, acceptance="generalized")), sf)
+
+
+@pytest.mark.parametrize("family, text", bench_formulas())
+def test_native_is_equivalent_to_spot_on_bench_families(family, text):
+    assert spot.are_equivalent(to_spot(translate(text)), spot.formula(text))
+
+
+@settings(max_examples=150)
+@given(formulas(max_leaves=10))
+def test_spot_counterexamples_are_classified_correctly(f):
+    # Words that Spot finds for f and for !f: the lassos that tell U from W.
+    aut = translate(f)
+    aps = sorted(f.aps) or ["a"]
+    for g, expected in ((str(f), True), (f"!({f})", False)):
+        word = spot.translate(g).accepting_word()
+        if word is None:
+            continue
+        w = spot_word_to_lasso(word, aps)
+        assert holds(f, w) == expected
+        assert accepts(aut, w) == expected
