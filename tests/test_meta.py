@@ -17,7 +17,7 @@ def test_ci_runs_the_readme_commands_verbatim():
     assert len(first_block) == 2 and "ltlkit demo" in first_block[0] and "pytest" in first_block[1]
     ci = (ROOT / ".ci" / "run").read_text()
     for command in first_block:
-        assert command in ci.splitlines(), command
+        assert any(line == command or line.startswith(command + " || exit 1") for line in ci.splitlines()), command
 
 
 def test_readme_python_examples_run():

@@ -1,0 +1,1 @@
+"""Control: the unicycle model and receding-horizon control."""

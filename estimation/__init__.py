@@ -1,0 +1,1 @@
+"""Signal-source estimation: the received-signal-strength model and particle filters."""

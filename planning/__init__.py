@@ -1,0 +1,1 @@
+"""Planning on product automata: transition systems, workspaces, plans and energy."""
