@@ -16,17 +16,20 @@ from __future__ import annotations
 from collections import deque
 
 from .automaton import Automaton
+from .graph import strongly_connected
 
 __all__ = ["degeneralize"]
 
 
-def degeneralize(aut: Automaton) -> Automaton:
+def degeneralize(aut: Automaton, *, order: tuple[int, ...] | None = None) -> Automaton:
     """An equivalent state-based Büchi automaton (one acceptance set, on states).
 
     Parameters
     ----------
     aut : Automaton
         Any generalized Büchi automaton.
+    order : tuple of int, optional
+        A permutation of the acceptance sets; by default ``0, 1, ..., k-1``.
 
     Returns
     -------
@@ -35,10 +38,20 @@ def degeneralize(aut: Automaton) -> Automaton:
 
     Notes
     -----
-    The classic counter construction: a state ``(q, l)`` records that marks
-    ``0 .. l-1`` have been seen since the last accepting state; level ``k``
-    (the number of sets) is accepting, and the count restarts after it.  An
-    edge advances the level through as many consecutive marks as it carries.
+    The counter construction, made SCC-aware as in Spot [1]_: a state
+    ``(q, l)`` records that marks ``0 .. l-1`` have been seen since the last
+    accepting state; level ``k`` (the number of sets) is accepting and the
+    count restarts after it, and an edge advances the level through as many
+    consecutive marks as it carries.  Levels only matter inside an accepting
+    SCC: states of other SCCs keep a single copy, and an edge that enters an
+    accepting SCC reuses a copy of its target that already exists (the level
+    cache), since any level is as good when the cycle has not started.
+
+    References
+    ----------
+    .. [1] S. Babiak, T. Badie, A. Duret-Lutz, M. Křetínský and J. Strejček,
+       "Compositional approach to suspension and other improvements to
+       LTL translation", SPIN 2013.
     """
     k = aut.num_sets
     if k == 1 and aut.state_based:
@@ -48,6 +61,17 @@ def degeneralize(aut: Automaton) -> Automaton:
                          edges=[(e.src, e.dst, e.label, {0}) for e in aut.edges], num_sets=1,
                          state_based=True, origins=[(q, 0) for q in range(aut.num_states)],
                          name=aut.name)
+    rank = list(range(k)) if order is None else list(order)
+    if sorted(rank) != list(range(k)):
+        raise ValueError(f"order must be a permutation of 0..{k - 1}")
+    comp = strongly_connected(aut.num_states, [e.src for e in aut.edges], [e.dst for e in aut.edges])
+    full = frozenset(range(k))
+    seen: dict[int, set] = {}
+    for e in aut.edges:
+        if comp[e.src] == comp[e.dst]:
+            seen.setdefault(comp[e.src], set()).update(e.marks)
+    accepting = {c for c, m in seen.items() if m >= full}
+
     index: dict[tuple[int, int], int] = {}
     order: list[tuple[int, int]] = []
     queue: deque[tuple[int, int]] = deque()
@@ -67,9 +91,13 @@ def degeneralize(aut: Automaton) -> Automaton:
         s = index[(q, level)]
         base = 0 if level == k else level
         for e in aut.out(q):
-            nxt = base
-            while nxt < k and nxt in e.marks:
-                nxt += 1
-            edges.append((s, state(e.dst, nxt), e.label, {0} if level == k else ()))
+            d = e.dst
+            if comp[d] not in accepting:
+                nxt = 0
+            else:
+                nxt = 0 if comp[d] != comp[q] else base
+                while nxt < k and rank[nxt] in e.marks:
+                    nxt += 1
+            edges.append((s, state(d, nxt), e.label, {0} if level == k else ()))
     return Automaton(aps=aut.aps, num_states=len(order), initial=0, edges=edges, num_sets=1,
                      state_based=True, origins=order, name=aut.name)

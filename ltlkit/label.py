@@ -59,6 +59,24 @@ def _normalize(cubes: Iterable[Cube]) -> frozenset:
         work = set(keep)
 
 
+def _covered(cube: Cube, cubes: tuple) -> bool:
+    """Whether the cube implies the disjunction ``cubes`` (Shannon expansion)."""
+    p, n = cube
+    relevant = []
+    for q, m in cubes:
+        if (q & p) == q and (m & n) == m:
+            return True  # a weaker cube contains it
+        if not (q & n or m & p):
+            relevant.append((q, m))
+    if not relevant:
+        return False
+    q, m = relevant[0]
+    free = (q | m) & ~(p | n)
+    low = free & -free
+    rel = tuple(relevant)
+    return _covered((p | low, n), rel) and _covered((p, n | low), rel)
+
+
 class Label:
     """A Boolean function over proposition indices, as irredundant cubes.
 
@@ -157,7 +175,7 @@ class Label:
 
     def implies(self, other: "Label") -> bool:
         """Whether every letter satisfying ``self`` satisfies ``other``."""
-        return (self & ~other).is_false
+        return all(_covered(c, tuple(other.cubes)) for c in self.cubes)
 
     def equivalent(self, other: "Label") -> bool:
         """Semantic equality (cube sets of equivalent labels may differ)."""

@@ -19,7 +19,7 @@ import numpy as np
 from .automaton import Automaton
 from .graph import strongly_connected
 
-__all__ = ["trim", "useful_states"]
+__all__ = ["trim", "useful_states", "simplify_acceptance"]
 
 
 def useful_states(aut: Automaton) -> np.ndarray:
@@ -87,3 +87,43 @@ def trim(aut: Automaton) -> Automaton:
     origins = None if aut.origins is None else [aut.origins[q] for q in order]
     return Automaton(aps=aut.aps, num_states=len(order), initial=0, edges=edges,
                      num_sets=aut.num_sets, state_based=aut.state_based, origins=origins, name=aut.name)
+
+
+def simplify_acceptance(aut: Automaton) -> Automaton:
+    """Drop acceptance sets implied by others; clear marks that cannot matter.
+
+    Only edges inside an SCC are repeated by a run, so marks on the other
+    edges are irrelevant and are set to every set (which helps simulation).
+    Set ``j`` is dropped when every SCC-internal edge that carries some other
+    set ``i`` carries ``j`` as well: then ``Inf(i)`` implies ``Inf(j)``.
+
+    >>> from ltlkit import parse
+    >>> from ltlkit.ltl2tgba import ltl_to_tgba
+    >>> raw = ltl_to_tgba(parse("G F a & G F (a & b)"))
+    >>> raw.num_sets, simplify_acceptance(raw).num_sets
+    (2, 1)
+    """
+    k = aut.num_sets
+    if k == 0 or aut.state_based:
+        return aut
+    comp = strongly_connected(aut.num_states, [e.src for e in aut.edges], [e.dst for e in aut.edges])
+    inner = [e for e in aut.edges if comp[e.src] == comp[e.dst]]
+    alive = set(range(k))
+    changed = True
+    while changed:
+        changed = False
+        for j in sorted(alive):
+            for i in sorted(alive - {j}):
+                if all(j in e.marks for e in inner if i in e.marks):
+                    alive.discard(j)
+                    changed = True
+                    break
+            if changed:
+                break
+    rank = {s: n for n, s in enumerate(sorted(alive))}
+    full = frozenset(range(len(rank)))
+    edges = [(e.src, e.dst, e.label,
+              frozenset(rank[m] for m in e.marks if m in rank) if comp[e.src] == comp[e.dst] else full)
+             for e in aut.edges]
+    return Automaton(aps=aut.aps, num_states=aut.num_states, initial=aut.initial, edges=edges,
+                     num_sets=len(rank), origins=aut.origins, name=aut.name)

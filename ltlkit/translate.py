@@ -16,6 +16,7 @@ ltlkit.errors.OptionError: unknown backend 'dreams'; choose one of 'native', 'sp
 
 from __future__ import annotations
 
+import itertools
 from typing import Literal, get_args
 
 from . import hoa
@@ -26,11 +27,17 @@ from .formula import Formula
 from .ltl2tgba import ltl_to_tgba
 from .parser import parse
 from .postprocess import trim
+from .simplify import simplify
+from .simulation import reduce_by_simulation
+from .wdba import minimize_wdba
+from .postprocess import simplify_acceptance
+from . import formula as fm
 
-__all__ = ["translate", "Backend", "AcceptanceKind"]
+__all__ = ["translate", "Backend", "AcceptanceKind", "Level"]
 
 Backend = Literal["native", "spot"]
 AcceptanceKind = Literal["buchi", "generalized"]
+Level = Literal["low", "medium", "high"]
 
 
 def check_choice(name: str, value, options) -> None:
@@ -41,7 +48,7 @@ def check_choice(name: str, value, options) -> None:
 
 
 def translate(formula: Formula | str, *, backend: Backend = "native",
-              acceptance: AcceptanceKind = "buchi") -> Automaton:
+              acceptance: AcceptanceKind = "buchi", level: Level = "high") -> Automaton:
     """Translate an LTL formula into an ω-automaton with the same language.
 
     Parameters
@@ -55,13 +62,24 @@ def translate(formula: Formula | str, *, backend: Backend = "native",
     acceptance : {"buchi", "generalized"}
         ``"buchi"``: state-based Büchi (one acceptance set, on states).
         ``"generalized"``: transition-based generalized Büchi.
+    level : {"low", "medium", "high"}
+        Effort of the native translator.  ``"low"``: the plain tableau,
+        trimmed.  ``"medium"``: formula simplification (:mod:`ltlkit.simplify`)
+        before translation and on every state.  ``"high"``: also
+        simulation-based reduction (:mod:`ltlkit.simulation`) before and
+        after degeneralization with several acceptance-set orders, a minimal
+        weak deterministic automaton when the property is an obligation
+        (:mod:`ltlkit.wdba`) and smaller, and for generalized acceptance the
+        smallest of these automata.
 
     Returns
     -------
     Automaton
         Named after the formula.  Native automata keep provenance in
-        ``origins`` (the formula each state stands for, with the
-        degeneralization level for Büchi automata).
+        ``origins``: the formula each state stands for; for Büchi automata
+        the pair (formula, degeneralization level), or, when the result is a
+        minimized weak deterministic automaton, the frozenset of formulas of
+        the powerset state.
 
     Raises
     ------
@@ -74,16 +92,45 @@ def translate(formula: Formula | str, *, backend: Backend = "native",
     """
     check_choice("backend", backend, get_args(Backend))
     check_choice("acceptance", acceptance, get_args(AcceptanceKind))
+    check_choice("level", level, get_args(Level))
     f = parse(formula)
     if backend == "spot":
         return _spot_translate(f, acceptance)
-    aut = trim(ltl_to_tgba(f))
-    if acceptance == "buchi":
-        ba = degeneralize(aut)
-        origins = [(aut.origins[q], level) for q, level in ba.origins] if ba.origins else None
-        aut = trim(Automaton(aps=ba.aps, num_states=ba.num_states, initial=ba.initial, edges=ba.edges,
-                             num_sets=ba.num_sets, state_based=True, origins=origins, name=ba.name))
-    return aut
+    tgba = trim(ltl_to_tgba(f, simplify=None if level == "low" else simplify))
+    if level != "low":
+        tgba = simplify_acceptance(tgba)
+    if level == "high":
+        tgba = reduce_by_simulation(tgba)
+    if acceptance == "generalized" and level != "high":
+        return tgba
+    ba = _buchi(tgba, tries=6 if level == "high" else 1)
+    if level == "high":
+        wdba = minimize_wdba(tgba, negation=translate(fm.Not(f), acceptance="generalized", level="medium"))
+        if wdba is not None and wdba.num_states <= ba.num_states:
+            ba = wdba
+    if acceptance == "generalized" and tgba.num_states <= ba.num_states:
+        return tgba
+    return ba
+
+
+def _buchi(tgba: Automaton, *, tries: int) -> Automaton:
+    """The smallest degeneralization over up to ``tries`` acceptance-set orders."""
+    k = tgba.num_sets
+    orders = list(itertools.islice(itertools.permutations(range(k)), tries)) if k <= 3 else \
+        [tuple(range(k)), tuple(reversed(range(k)))][:tries]
+    candidates = []
+    for order in orders:
+        ba = degeneralize(tgba, order=order)
+        if ba is not tgba:  # provenance: (formula, level) of every state
+            ba = Automaton(aps=ba.aps, num_states=ba.num_states, initial=ba.initial, edges=ba.edges,
+                           num_sets=1, state_based=True, name=ba.name,
+                           origins=[(tgba.origins[q], lvl) for q, lvl in ba.origins])
+        candidates.append(trim(ba))
+    candidates.sort(key=lambda a: (a.num_states, a.num_edges))
+    if tries == 1:
+        return candidates[0]
+    # simulation is the costly step: reduce the two smallest only
+    return min((reduce_by_simulation(a) for a in candidates[:2]), key=lambda a: a.num_states)
 
 
 def _spot_translate(f: Formula, acceptance: str) -> Automaton:

@@ -39,8 +39,10 @@ def test_raw_tableau_and_its_degeneralization_agree_with_semantics(f, w):
 def test_native_states_keep_their_formulas():
     aut = translate("a U G b", acceptance="generalized")
     assert str(aut.origins[aut.initial]) == "a U Gb"
-    ba = translate("a U G b")
+    ba = translate("a U G b")  # not an obligation: a degeneralized automaton
     assert all(isinstance(level, int) for _, level in ba.origins)
+    wdba = translate("G(a -> X b)")  # safety: a minimal deterministic automaton
+    assert wdba.is_deterministic() and all(isinstance(o, frozenset) for o in wdba.origins)
 
 
 @pytest.mark.parametrize("text, states", [("1", 1), ("0", 1), ("a", 2), ("G a", 1), ("F a", 2),

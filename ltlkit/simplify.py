@@ -1,0 +1,410 @@
+"""Meaning-preserving LTL rewriting, applied before and during translation.
+
+The rules are those of Somenzi and Bloem [1]_ and Etessami and Holzmann [2]_
+that pay off for translation, and Spot's "basic" and "synthetic implication"
+rewritings [3]_:
+
+* **Syntactic classes.**  A *pure eventuality* ``e`` satisfies ``F e = e``
+  (``F f``, ``f U e``, and Boolean/X/G combinations of eventualities); a
+  *purely universal* ``u`` satisfies ``G u = u``; a *suspendable* formula is
+  both (``GF a``, ``FG a``).  Then ``F e = e``, ``G u = u``, ``X s = s``,
+  ``f U e = e``, ``f R u = u``, ``G(f | s) = G f | s``,
+  ``X(f & s) = X f & s`` and ``X(f | s) = X f | s``.
+* **GF context.**  ``GF(X f) = GF f``, ``GF(f & F g) = GF f & GF g``,
+  ``G X F f = GF f``,
+  ``GF(f | g) = GF f | GF g`` for suspendable results, and G/F distribute
+  where a part becomes suspendable.
+* **Merging.**  ``F a | F b = F(a | b)``, ``G a & G b = G(a & b)``,
+  ``X a & X b = X(a & b)``, ``GF a | GF b = GF(a | b)``, ``(a U b) | G a = a W b``,
+  ``(a R b) & F a = a M b``, ``a U (a & b) = b M a``, ``a R (a | b) = b W a``,
+  ``X a U X b = X(a U b)`` (and R, W, M), ``(a U b) & (c U b) = (a & c) U b``,
+  ``(a U b) | (a U c) = a U (b | c)``, ``(a R b) & (a R c) = a R (b & c)``,
+  ``(a R b) | (c R b) = (a | c) R b``.  (``X a | X b`` is
+  kept apart: the tableau branches on it, and a merged ``X(a | b)`` state is
+  a union the tableau would not split.)
+* **Syntactic implication** ``f ⊢ g`` (a sound, incomplete test): an
+  operand of ``&`` implied by another is dropped, as is an operand of ``|``
+  implying another; ``f & g = 0`` when ``f ⊢ !g``; ``f | g = 1`` when
+  ``!f ⊢ g``; ``f U g = g`` and ``f W g = g`` when ``f ⊢ g``;
+  ``f R g = g`` and ``f M g = g`` when ``g ⊢ f``.
+
+Every rule is checked against the direct semantics on lasso words by the
+property tests.
+
+References
+----------
+.. [1] F. Somenzi and R. Bloem, "Efficient Büchi automata from LTL formulae", CAV 2000.
+.. [2] K. Etessami and G. J. Holzmann, "Optimizing Büchi automata", CONCUR 2000.
+.. [3] A. Duret-Lutz, "Manipulating LTL formulas using Spot 1.0", ATVA 2013.
+
+Examples
+--------
+>>> from ltlkit import parse
+>>> from ltlkit.simplify import simplify
+>>> str(simplify(parse("G(p0 & XF(p1 & XF(p2 & XF p3)))")))
+'GFp1 & GFp2 & GFp3 & Gp0'
+>>> str(simplify(parse("F a & G F a")))
+'GFa'
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+from . import formula as fm
+from .formula import Formula, nnf
+
+__all__ = ["simplify", "implies", "is_eventual", "is_universal", "is_suspendable"]
+
+
+@lru_cache(maxsize=None)
+def is_eventual(f: Formula) -> bool:
+    """Syntactic pure eventuality: ``F f`` is equivalent to ``f``."""
+    k, c = f.kind, f.children
+    if k in (fm.TT, fm.FF, fm.EVENTUALLY):
+        return True
+    if k == fm.UNTIL:
+        return is_eventual(c[1]) or c[0] is fm.TRUE
+    if k == fm.STRONG_RELEASE:  # a M b = b U (a & b)
+        return is_eventual(c[0]) and is_eventual(c[1])
+    if k in (fm.AND, fm.OR, fm.NEXT, fm.STRONG_NEXT, fm.ALWAYS):
+        return all(is_eventual(x) for x in c)
+    if k == fm.RELEASE:
+        return is_eventual(c[0]) and is_eventual(c[1])
+    return False
+
+
+@lru_cache(maxsize=None)
+def is_universal(f: Formula) -> bool:
+    """Syntactic purely universal formula: ``G f`` is equivalent to ``f``."""
+    k, c = f.kind, f.children
+    if k in (fm.TT, fm.FF, fm.ALWAYS):
+        return True
+    if k == fm.RELEASE:
+        return is_universal(c[1]) or c[0] is fm.FALSE
+    if k == fm.WEAK_UNTIL:  # a W b = b R (a | b)
+        return is_universal(c[0]) and is_universal(c[1])
+    if k in (fm.AND, fm.OR, fm.NEXT, fm.STRONG_NEXT, fm.EVENTUALLY):
+        return all(is_universal(x) for x in c)
+    if k == fm.UNTIL:
+        return is_universal(c[0]) and is_universal(c[1])
+    return False
+
+
+def is_suspendable(f: Formula) -> bool:
+    """Both eventual and universal, so ``X f = F f = G f = f``."""
+    return is_eventual(f) and is_universal(f)
+
+
+@lru_cache(maxsize=200_000)
+def implies(f: Formula, g: Formula) -> bool:
+    """Sound syntactic test of ``f → g`` (formulas in negation normal form)."""
+    if f is g or g is fm.TRUE or f is fm.FALSE:
+        return True
+    kf, kg = f.kind, g.kind
+    cf, cg = f.children, g.children
+    # Decompose the easy sides first.
+    if kf == fm.OR:
+        return all(implies(x, g) for x in cf)
+    if kg == fm.AND:
+        return all(implies(f, x) for x in cg)
+    if kg == fm.OR and any(implies(f, x) for x in cg):
+        return True
+    if kf == fm.AND and any(implies(x, g) for x in cf):
+        return True
+    if kf == fm.AND and kg == fm.OR:
+        return False
+    if kg == fm.EVENTUALLY:
+        if implies(f, cg[0]):
+            return True
+        if kf in (fm.EVENTUALLY, fm.UNTIL, fm.STRONG_RELEASE):
+            target = cf[0] if kf == fm.EVENTUALLY else (cf[1] if kf == fm.UNTIL else fm.And(*cf))
+            return implies(target, cg[0])
+    if kf == fm.ALWAYS:
+        if implies(cf[0], g):
+            return True
+        if kg in (fm.ALWAYS, fm.RELEASE, fm.WEAK_UNTIL):
+            target = cg[0] if kg == fm.ALWAYS else (cg[1] if kg == fm.RELEASE else fm.Or(*cg))
+            return implies(cf[0], target)
+    if kf in (fm.NEXT, fm.STRONG_NEXT) and kg in (fm.NEXT, fm.STRONG_NEXT):
+        return implies(cf[0], cg[0])
+    if kf == fm.ALWAYS and kg in (fm.NEXT, fm.STRONG_NEXT):  # G f -> X G f
+        return implies(f, cg[0])
+    if kg in (fm.UNTIL, fm.WEAK_UNTIL):  # b -> a U b
+        if implies(f, cg[1]):
+            return True
+        if kf == kg or (kf == fm.UNTIL and kg == fm.WEAK_UNTIL):
+            return implies(cf[0], cg[0]) and implies(cf[1], cg[1])
+        if kg == fm.WEAK_UNTIL and kf == fm.ALWAYS:
+            return implies(cf[0], cg[0])
+    if kf in (fm.UNTIL, fm.WEAK_UNTIL):  # a U b -> a | b
+        if implies(cf[0], g) and implies(cf[1], g):
+            return True
+    if kf in (fm.RELEASE, fm.STRONG_RELEASE):  # a R b -> b
+        if implies(cf[1], g):
+            return True
+        if kg == kf or (kf == fm.STRONG_RELEASE and kg == fm.RELEASE):
+            return implies(cf[0], cg[0]) and implies(cf[1], cg[1])
+    if kg in (fm.RELEASE, fm.STRONG_RELEASE):  # a & b -> a R b
+        if implies(f, cg[0]) and implies(f, cg[1]):
+            return True
+        if kg == fm.RELEASE and implies(f, fm.G(cg[1])) and kf == fm.ALWAYS:
+            return True
+    return False
+
+
+def _neg(f: Formula) -> Formula:
+    return nnf(fm.Not(f))
+
+
+def _merge_binary(kids: list[Formula], kind: str, shared: int, join) -> list[Formula]:
+    """Merge operands ``a K b`` that share side ``shared`` (0 left, 1 right) by joining the other side."""
+    groups: dict[Formula, list[Formula]] = {}
+    for k in kids:
+        if k.kind == kind:
+            groups.setdefault(k.children[shared], []).append(k)
+    for side, members in groups.items():
+        if len(members) > 1:
+            other = join([m.children[1 - shared] for m in members])
+            merged = fm.rebuild(kind, (side, other) if shared == 0 else (other, side))
+            kids = [k for k in kids if k not in members] + [merged]
+    return kids
+
+
+def _and(children) -> Formula:
+    f = fm.And(*children)
+    if f.kind != fm.AND:
+        return f
+    kids = list(f.children)
+    # (a R b) & F a = a M b
+    present = set(kids)
+    for k in list(kids):
+        if k.kind == fm.RELEASE and fm.F(k.children[0]) in present:
+            kids = [x for x in kids if x is not k and x is not fm.F(k.children[0])] + [fm.M(*k.children)]
+            present = set(kids)
+    kids = _merge_binary(kids, fm.UNTIL, 1, _and)    # (a U b) & (c U b) = (a & c) U b
+    kids = _merge_binary(kids, fm.RELEASE, 0, _and)  # (a R b) & (a R c) = a R (b & c)
+    # G a & G b = G(a & b); X a & X b = X(a & b); FG a & FG b = FG(a & b)
+    gs = [k for k in kids if k.kind == fm.ALWAYS and not is_suspendable(k)]
+    xs = [k for k in kids if k.kind == fm.NEXT]
+    fgs = [k for k in kids if k.kind == fm.EVENTUALLY and k.children[0].kind == fm.ALWAYS]
+    if len(gs) > 1:
+        kids = [k for k in kids if k not in gs] + [fm.G(_and([g.children[0] for g in gs]))]
+    if len(xs) > 1:
+        kids = [k for k in kids if k not in xs] + [fm.X(_and([x.children[0] for x in xs]))]
+    if len(fgs) > 1:
+        kids = [k for k in kids if k not in fgs] + [fm.F(fm.G(_and([x.children[0].children[0] for x in fgs])))]
+    # drop operands implied by others; detect contradictions
+    kept: list[Formula] = []
+    for i, k in enumerate(kids):
+        if any(j != i and implies(o, k) and not (implies(k, o) and j > i) for j, o in enumerate(kids)):
+            continue
+        kept.append(k)
+    for i, k in enumerate(kept):
+        nk = _neg(k)
+        if any(j != i and implies(o, nk) for j, o in enumerate(kept)):
+            return fm.FALSE
+    return fm.And(*kept)
+
+
+def _or(children) -> Formula:
+    f = fm.Or(*children)
+    if f.kind != fm.OR:
+        return f
+    kids = list(f.children)
+    # (a U b) | G a = a W b
+    present = set(kids)
+    for k in list(kids):
+        if k.kind == fm.UNTIL and fm.G(k.children[0]) in present:
+            kids = [x for x in kids if x is not k and x is not fm.G(k.children[0])] + [fm.W(*k.children)]
+            present = set(kids)
+    kids = _merge_binary(kids, fm.UNTIL, 0, _or)     # (a U b) | (a U c) = a U (b | c)
+    kids = _merge_binary(kids, fm.RELEASE, 1, _or)   # (a R b) | (c R b) = (a | c) R b
+    fs = [k for k in kids if k.kind == fm.EVENTUALLY and not is_suspendable(k)]
+    gfs = [k for k in kids if k.kind == fm.ALWAYS and k.children[0].kind == fm.EVENTUALLY]
+    if len(fs) > 1:
+        kids = [k for k in kids if k not in fs] + [fm.F(_or([x.children[0] for x in fs]))]
+    if len(gfs) > 1:
+        kids = [k for k in kids if k not in gfs] + [fm.G(fm.F(_or([x.children[0].children[0] for x in gfs])))]
+    kept: list[Formula] = []
+    for i, k in enumerate(kids):
+        if any(j != i and implies(k, o) and not (implies(o, k) and j > i) for j, o in enumerate(kids)):
+            continue
+        kept.append(k)
+    for i, k in enumerate(kept):
+        nk = _neg(k)
+        if any(j != i and implies(nk, o) for j, o in enumerate(kept)):
+            return fm.TRUE
+    return fm.Or(*kept)
+
+
+def _split(f: Formula, kind: str, keep) -> tuple[list[Formula], list[Formula]]:
+    parts = list(f.children) if f.kind == kind else [f]
+    return [p for p in parts if not keep(p)], [p for p in parts if keep(p)]
+
+
+def _gf(body: Formula) -> Formula:
+    """Simplified ``G F body``."""
+    while body.kind in (fm.NEXT, fm.STRONG_NEXT, fm.EVENTUALLY):  # GF X f = GF f
+        body = body.children[0]
+    if body.kind == fm.OR:  # GF(a | b) = GF a | GF b: merge back into one GF
+        return fm.G(fm.F(body))
+    rest, pulled = _split(body, fm.AND, lambda p: p.kind == fm.EVENTUALLY or (
+        p.kind in (fm.NEXT, fm.STRONG_NEXT) and p.children[0].kind == fm.EVENTUALLY) or is_suspendable(p))
+    if pulled:  # GF(f & F g) = GF f & GF g ; GF(f & s) = GF f & s
+        parts = [p if is_suspendable(p) else _gf(p.children[0] if p.kind == fm.EVENTUALLY
+                                                   else p.children[0].children[0]) for p in pulled]
+        return _and(parts + ([_gf(fm.And(*rest))] if rest else []))
+    if is_suspendable(body):
+        return body
+    return fm.G(fm.F(body))
+
+
+def _rewrite(f: Formula, memo: dict) -> Formula:
+    hit = memo.get(f)
+    if hit is not None:
+        return hit
+    k = f.kind
+    c = [_rewrite(x, memo) for x in f.children]
+    if k in (fm.TT, fm.FF, fm.AP, fm.NOT):
+        r = f
+    elif k == fm.AND:
+        r = _and(c)
+    elif k == fm.OR:
+        r = _or(c)
+    elif k in (fm.NEXT, fm.STRONG_NEXT):
+        x = c[0]
+        if is_suspendable(x):
+            r = x
+        elif x.kind in (fm.AND, fm.OR):
+            rest, susp = _split(x, x.kind, is_suspendable)
+            if susp and rest:
+                join = _and if x.kind == fm.AND else _or
+                r = join([fm.rebuild(k, (join(rest),))] + susp)
+            else:
+                r = fm.rebuild(k, (x,))
+        else:
+            r = fm.rebuild(k, (x,))
+    elif k == fm.EVENTUALLY:
+        x = c[0]
+        if is_eventual(x):
+            r = x
+        elif x.kind == fm.ALWAYS and x.children[0].kind == fm.EVENTUALLY:
+            r = x
+        else:
+            if True:
+                rest, pulled = _split(x, fm.OR, lambda p: is_suspendable(_rewrite(fm.F(p), memo))) \
+                    if x.kind == fm.OR else ([x], [])
+                if pulled and rest:
+                    r = _or([fm.F(_or(rest))] + [_rewrite(fm.F(p), memo) for p in pulled])
+                elif x.kind == fm.OR and _or([fm.F(p) for p in x.children]) is fm.TRUE:
+                    r = fm.TRUE  # e.g. F(a | X !a)
+                elif x.kind == fm.UNTIL:  # F(a U b) = F b
+                    r = _rewrite(fm.F(x.children[1]), memo)
+                elif x.kind == fm.STRONG_RELEASE:  # F(a M b) = F(a & b)
+                    r = _rewrite(fm.F(_and(x.children)), memo)
+                else:
+                    r = fm.F(x)
+    elif k == fm.ALWAYS:
+        x = c[0]
+        if is_universal(x):
+            r = x
+        elif x.kind == fm.EVENTUALLY:
+            r = _gf(x.children[0])
+        elif x.kind in (fm.NEXT, fm.STRONG_NEXT) and x.children[0].kind == fm.EVENTUALLY:
+            r = _gf(x.children[0].children[0])  # G X F f = GF f
+        else:
+            rest, susp = _split(x, fm.OR, is_suspendable)  # G(f | s) = G f | s
+            if susp:
+                r = _or([fm.G(_or(rest)) if rest else fm.FALSE] + susp)
+            else:
+                rest, pulled = _split(x, fm.AND, lambda p: is_suspendable(_rewrite(fm.G(p), memo))) \
+                    if x.kind == fm.AND else ([x], [])
+                if pulled and rest:
+                    r = _and([fm.G(_and(rest))] + [_rewrite(fm.G(p), memo) for p in pulled])
+                elif x.kind == fm.RELEASE:  # G(a R b) = G b
+                    r = _rewrite(fm.G(x.children[1]), memo)
+                elif x.kind == fm.WEAK_UNTIL:  # G(a W b) = G(a | b)
+                    r = _rewrite(fm.G(_or(x.children)), memo)
+                else:
+                    r = fm.G(x)
+    elif k in (fm.UNTIL, fm.RELEASE, fm.WEAK_UNTIL, fm.STRONG_RELEASE) and all(
+            x.kind == fm.NEXT for x in c):
+        r = fm.X(_rewrite(fm.rebuild(k, (c[0].children[0], c[1].children[0])), memo))  # Xa U Xb = X(a U b)
+    elif k == fm.UNTIL:
+        a, b = c
+        if is_eventual(b) or implies(a, b):
+            r = b
+        elif a is fm.TRUE:
+            r = _rewrite(fm.F(b), memo)
+        elif b.kind == fm.AND and a in b.children:  # a U (a & b) = b M a
+            r = fm.M(_and([x for x in b.children if x is not a]), a)
+        elif b.kind == fm.UNTIL and b.children[1] is a:  # a U (b U a) = b U a
+            r = b
+        else:
+            r = fm.U(a, b)
+    elif k == fm.RELEASE:
+        a, b = c
+        if is_universal(b) or implies(b, a):
+            r = b
+        elif a is fm.FALSE:
+            r = _rewrite(fm.G(b), memo)
+        elif b.kind == fm.OR and a in b.children:  # a R (a | b) = b W a
+            r = fm.W(_or([x for x in b.children if x is not a]), a)
+        elif b.kind == fm.RELEASE and b.children[1] is a:  # a R (b R a) = b R a
+            r = b
+        else:
+            r = fm.R(a, b)
+    elif k == fm.WEAK_UNTIL:
+        a, b = c
+        if implies(a, b):
+            r = b
+        elif b is fm.FALSE:
+            r = _rewrite(fm.G(a), memo)
+        else:
+            r = fm.W(a, b)
+    elif k == fm.STRONG_RELEASE:
+        a, b = c
+        if implies(b, a):
+            r = b
+        elif a is fm.TRUE:
+            r = b
+        elif b is fm.TRUE:
+            r = _rewrite(fm.F(a), memo)
+        else:
+            r = fm.M(a, b)
+    else:  # pragma: no cover
+        raise AssertionError(k)
+    memo[f] = r
+    return r
+
+
+_cache: dict[Formula, Formula] = {}
+
+
+def simplify(f: Formula) -> Formula:
+    """An equivalent formula in negation normal form, usually smaller.
+
+    Parameters
+    ----------
+    f : Formula
+
+    Returns
+    -------
+    Formula
+        Equivalent to ``f`` on every infinite word.
+    """
+    hit = _cache.get(f)
+    if hit is not None:
+        return hit
+    g = nnf(f)
+    memo: dict[Formula, Formula] = {}
+    for _ in range(4):  # rules enable one another; a few rounds reach a fixpoint in practice
+        h = _rewrite(g, memo)
+        if h is g:
+            break
+        g = h
+    if len(_cache) > 100_000:
+        _cache.clear()
+    _cache[f] = g
+    return g

@@ -1,0 +1,171 @@
+"""Simulation-based reduction of generalized Büchi automata.
+
+State ``p`` *directly simulates* ``q`` when every edge ``q --l/M--> q'`` is
+matched, letter by letter, by edges ``p --l'/M'--> p'`` with ``M ⊆ M'`` and
+``p'`` simulating ``q'``.  Simulation-equivalent states accept the same
+language and are merged; an edge whose letters are also covered by an edge
+to a simulating state with at least its marks (a "little brother") is
+redundant and loses those letters [1]_ [2]_.
+
+*Reverse simulation* (cosimulation) is the same relation on incoming edges,
+where an initial state may only be simulated by an initial state; merging
+reverse-simulation-equivalent states also preserves the language [1]_.
+:func:`reduce_by_simulation` alternates both until nothing changes, as
+Spot's ``iterated_simulations`` does.
+
+References
+----------
+.. [1] F. Somenzi and R. Bloem, "Efficient Büchi automata from LTL formulae",
+   CAV 2000, LNCS 1855, pp. 248-263.
+.. [2] K. Etessami and G. J. Holzmann, "Optimizing Büchi automata",
+   CONCUR 2000, LNCS 1877, pp. 153-167.
+
+Examples
+--------
+>>> from ltlkit import parse
+>>> from ltlkit.ltl2tgba import ltl_to_tgba
+>>> from ltlkit.simulation import reduce_by_simulation
+>>> raw = ltl_to_tgba(parse("G F a"))
+>>> raw.num_states, reduce_by_simulation(raw).num_states
+(2, 1)
+"""
+
+from __future__ import annotations
+
+from collections import defaultdict
+
+from .automaton import Automaton
+from .label import Label, _covered
+from .postprocess import trim
+
+__all__ = ["direct_simulation", "reverse_simulation", "reduce_by_simulation"]
+
+# A move: (label, marks, other state) -- an out-edge for direct simulation,
+# an in-edge (other = source) for reverse simulation.
+
+
+def _preorder(n: int, moves: list[list[tuple]], allowed) -> set[tuple[int, int]]:
+    enabled = [tuple(c for lab, _, _ in ms for c in lab.cubes) for ms in moves]
+    rel = {(q, p) for q in range(n) for p in range(n)
+           if q == p or (allowed(q, p) and all(_covered(c, enabled[p]) for lab, _, _ in moves[q]
+                                                for c in lab.cubes))}
+    # Worklist: when (q, p) dies, pairs whose moves lead to q and p must be re-checked.
+    back: list[set[int]] = [set() for _ in range(n)]
+    for s in range(n):
+        for _, _, t in moves[s]:
+            back[t].add(s)
+    work = sorted(pair for pair in rel if pair[0] != pair[1])
+    queued = set(work)
+    while work:
+        q, p = work.pop()
+        queued.discard((q, p))
+        if (q, p) not in rel:
+            continue
+        for lab, marks, t in moves[q]:
+            cover = tuple(c for lab2, marks2, t2 in moves[p] if marks <= marks2 and (t, t2) in rel
+                          for c in lab2.cubes)
+            if not all(_covered(c, cover) for c in lab.cubes):
+                rel.discard((q, p))
+                for q0 in back[q]:
+                    for p0 in back[p]:
+                        if q0 != p0 and (q0, p0) in rel and (q0, p0) not in queued:
+                            queued.add((q0, p0))
+                            work.append((q0, p0))
+                break
+    return rel
+
+
+def direct_simulation(aut: Automaton) -> set[tuple[int, int]]:
+    """The direct simulation preorder: the pairs ``(q, p)`` where ``p`` simulates ``q``."""
+    moves = [[(e.label, e.marks, e.dst) for e in aut.out(s)] for s in range(aut.num_states)]
+    return _preorder(aut.num_states, moves, lambda q, p: True)
+
+
+def reverse_simulation(aut: Automaton) -> set[tuple[int, int]]:
+    """The reverse simulation preorder, on incoming edges, respecting the initial state."""
+    moves: list[list[tuple]] = [[] for _ in range(aut.num_states)]
+    for e in aut.edges:
+        moves[e.dst].append((e.label, e.marks, e.src))
+    init = aut.initial
+    return _preorder(aut.num_states, moves, lambda q, p: q != init or p == init)
+
+
+def _classes(n: int, rel: set, initial: int) -> list[int]:
+    rep = list(range(n))
+    for q in range(n):
+        for p in range(q):
+            if rep[p] == p and (q, p) in rel and (p, q) in rel:
+                rep[q] = p
+                break
+    root = rep[initial]
+    if root != initial:  # the initial state represents its class
+        rep = [initial if r == root else r for r in rep]
+    return rep
+
+
+def _build(aut: Automaton, edges) -> Automaton:
+    return trim(Automaton(aps=aut.aps, num_states=aut.num_states, initial=aut.initial, edges=edges,
+                          num_sets=aut.num_sets, state_based=aut.state_based, origins=aut.origins,
+                          name=aut.name))
+
+
+def _direct_step(aut: Automaton) -> Automaton:
+    rel = direct_simulation(aut)
+    rep = _classes(aut.num_states, rel, aut.initial)
+    merged: dict[tuple, Label] = {}
+    for e in aut.edges:
+        if rep[e.src] == e.src:  # a merged state's edges are those of its representative
+            key = (e.src, rep[e.dst], e.marks)
+            merged[key] = merged[key] | e.label if key in merged else e.label
+    by_src: dict[int, list] = defaultdict(list)
+    for (s, d, m), lab in merged.items():
+        by_src[s].append([s, d, lab, m])
+    edges = []
+    for lst in by_src.values():
+        for e1 in lst:  # little brothers lose the letters their big brothers cover
+            for e2 in lst:
+                if e1 is not e2 and e1[3] <= e2[3] and (e1[1], e2[1]) in rel:
+                    e1[2] = e1[2] & ~e2[2]
+        edges += [tuple(e) for e in lst if not e[2].is_false]
+    return _build(aut, edges)
+
+
+def _reverse_step(aut: Automaton) -> Automaton:
+    rep = _classes(aut.num_states, reverse_simulation(aut), aut.initial)
+    return _build(aut, [(rep[e.src], rep[e.dst], e.label, e.marks) for e in aut.edges])
+
+
+def reduce_by_simulation(aut: Automaton, *, reverse: bool = True, max_rounds: int = 6,
+                         budget: int = 250_000) -> Automaton:
+    """Merge simulation-equivalent states and prune little-brother edges.
+
+    Parameters
+    ----------
+    aut : Automaton
+    reverse : bool
+        Also merge reverse-simulation-equivalent states, alternating with
+        direct simulation until the automaton stops shrinking.
+    max_rounds : int
+        Bound on the alternations.
+    budget : int
+        Skip the reduction when ``num_edges ** 2`` exceeds this: a round of
+        the relation matches every edge against every edge.
+
+    Returns
+    -------
+    Automaton
+        Same language and kind of acceptance; ``origins`` keep the origin of
+        each class representative.
+    """
+    size = (aut.num_states, aut.num_edges)
+    if size[1] ** 2 > budget:
+        return aut
+    for _ in range(max_rounds):
+        aut = _direct_step(aut)
+        if reverse:
+            aut = _reverse_step(aut)
+        new = (aut.num_states, aut.num_edges)
+        if new == size:
+            break
+        size = new
+    return aut

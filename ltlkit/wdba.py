@@ -1,0 +1,230 @@
+"""Minimal weak deterministic Büchi automata for obligation properties.
+
+Safety, guarantee and obligation properties (reach-avoid missions, bounded
+response, ...) have weak deterministic Büchi automata (WDBA), which are often
+much smaller than a nondeterministic translation and make smaller products.
+:func:`minimize_wdba` builds one by the powerset construction, decides the
+acceptance of each of its SCCs from the original automaton [1]_, checks that
+the result is equivalent to the original (so it is exact for every formula:
+when the property is not an obligation, the check fails and ``None`` is
+returned), and merges states that no finite word can tell apart.
+
+References
+----------
+.. [1] C. Dax, J. Eisinger and F. Klaedtke, "Mechanizing the powerset
+   construction for restricted classes of ω-automata", ATVA 2007.
+
+Examples
+--------
+>>> from ltlkit import parse, translate
+>>> from ltlkit.wdba import minimize_wdba
+>>> f = parse("G(request -> X grant) & F done")
+>>> w = minimize_wdba(translate(f, acceptance="generalized"), negation=translate(f"!({f})"))
+>>> w is not None and w.is_deterministic()
+True
+"""
+
+from __future__ import annotations
+
+from collections import deque
+
+from .automaton import Automaton
+from .emptiness import accepts
+from .graph import accepting_lasso, strongly_connected
+from .label import Label
+from .lasso import Lasso
+from .product import product
+
+__all__ = ["powerset", "minimize_wdba"]
+
+
+def _split(edges) -> list[tuple[Label, frozenset]]:
+    """Partition the letters by the set of destinations they lead to."""
+    regions: list[tuple[Label, frozenset]] = [(Label.true(), frozenset())]
+    for lab, dst in edges:
+        nxt = []
+        for r, dests in regions:
+            inside = r & lab
+            if not inside.is_false:
+                nxt.append((inside, dests | {dst}))
+            outside = r & ~lab
+            if not outside.is_false:
+                nxt.append((outside, dests))
+        regions = nxt
+    merged: dict[frozenset, Label] = {}
+    for r, dests in regions:
+        if dests:
+            merged[dests] = merged[dests] | r if dests in merged else r
+    return [(lab, dests) for dests, lab in merged.items()]
+
+
+def powerset(aut: Automaton, *, max_states: int) -> tuple[list[frozenset], list[tuple]] | None:
+    """Subset construction (acceptance ignored); None beyond ``max_states`` subsets."""
+    start = frozenset([aut.initial])
+    index = {start: 0}
+    subsets = [start]
+    queue = deque([start])
+    edges = []
+    while queue:
+        s = queue.popleft()
+        for lab, dests in _split([(e.label, e.dst) for q in s for e in aut.out(q)]):
+            if dests not in index:
+                if len(subsets) >= max_states:
+                    return None
+                index[dests] = len(subsets)
+                subsets.append(dests)
+                queue.append(dests)
+            edges.append((index[s], index[dests], lab))
+    return subsets, edges
+
+
+def _letter(aps, label: Label) -> frozenset:
+    m = label.pick()
+    return frozenset(a for i, a in enumerate(aps) if (m >> i) & 1)
+
+
+def _scc_acceptance(aut: Automaton, n: int, edges) -> list[bool]:
+    """Accepting status of each powerset state: that of a sample cycle of its SCC."""
+    comp = strongly_connected(n, [e[0] for e in edges], [e[1] for e in edges])
+    out: list[list[tuple]] = [[] for _ in range(n)]
+    for s, d, lab in edges:
+        out[s].append((d, lab))
+    parent: dict[int, tuple] = {0: None}
+    queue = deque([0])
+    while queue:  # shortest letter paths from the initial subset
+        u = queue.popleft()
+        for v, lab in out[u]:
+            if v not in parent:
+                parent[v] = (u, lab)
+                queue.append(v)
+    status: dict[int, bool] = {}
+    for s in range(n):
+        c = comp[s]
+        if c in status:
+            continue
+        # a cycle through s inside its SCC, by BFS back to s
+        back = {s: None}
+        queue = deque([s])
+        cycle = None
+        while queue and cycle is None:
+            u = queue.popleft()
+            for v, lab in out[u]:
+                if comp[v] != c:
+                    continue
+                if v == s:
+                    cycle = [lab]
+                    w = u
+                    while back[w] is not None:
+                        w, l2 = back[w]
+                        cycle.append(l2)
+                    cycle.reverse()
+                    break
+                if v not in back:
+                    back[v] = (u, lab)
+                    queue.append(v)
+        if cycle is None:
+            continue  # trivial SCC: no run stays there
+        prefix, w = [], s
+        while parent[w] is not None:
+            w, lab = parent[w]
+            prefix.append(lab)
+        prefix.reverse()
+        word = Lasso([_letter(aut.aps, x) for x in prefix], [_letter(aut.aps, x) for x in cycle])
+        status[c] = accepts(aut, word)
+    return [status.get(comp[s], False) for s in range(n)]
+
+
+def _complete(aps, n: int, edges, accepting: list[bool]):
+    """Add a rejecting sink so that every letter has a successor."""
+    out_label = [Label.false() for _ in range(n + 1)]
+    for s, _, lab in edges:
+        out_label[s] = out_label[s] | lab
+    sink = n
+    extra = [(s, sink, ~out_label[s]) for s in range(n) if not out_label[s].is_true]
+    extra.append((sink, sink, Label.true()))
+    return edges + extra, accepting + [False]
+
+
+def _as_automaton(aps, n, edges, accepting, name, complement=False) -> Automaton:
+    return Automaton(aps=aps, num_states=n, initial=0, num_sets=1, state_based=True, name=name,
+                     edges=[(s, d, lab, {0} if accepting[s] != complement else ()) for s, d, lab in edges])
+
+
+def _moore(n: int, edges, accepting: list[bool]) -> list[int]:
+    """Classes of states that reach the same acceptance statuses on every finite word."""
+    out: list[list[tuple]] = [[] for _ in range(n)]
+    for s, d, lab in edges:
+        out[s].append((d, lab))
+    cls = [int(a) for a in accepting]
+    while True:
+        sig = []
+        for s in range(n):
+            # signature: class of each destination on each letter region (canonical by labels)
+            by_class: dict[int, Label] = {}
+            for d, lab in out[s]:
+                by_class[cls[d]] = by_class[cls[d]] | lab if cls[d] in by_class else lab
+            sig.append((cls[s], frozenset(by_class.items())))
+        table: dict = {}
+        new = [table.setdefault(x, len(table)) for x in sig]
+        if len(table) == len(set(cls)):
+            return new
+        cls = new
+
+
+def minimize_wdba(aut: Automaton, *, negation: Automaton, max_states: int | None = None) -> Automaton | None:
+    """An equivalent minimal weak deterministic Büchi automaton, or None.
+
+    Parameters
+    ----------
+    aut : Automaton
+        An automaton for the property.
+    negation : Automaton
+        An automaton for its complement (e.g. the translation of the negated
+        formula); it is used to check that the result is exact.
+    max_states : int, optional
+        Give up when the powerset construction exceeds this many subsets
+        (default ``max(64, 8 * aut.num_states)``).
+
+    Returns
+    -------
+    Automaton or None
+        A deterministic, state-based Büchi automaton with the same language,
+        or None if the property has no WDBA or the construction is too large.
+        ``origins[s]`` is the set of origins of ``aut``'s states in the
+        powerset state that ``s`` represents.
+    """
+    limit = max_states if max_states is not None else max(64, 8 * aut.num_states)
+    built = powerset(aut, max_states=limit)
+    if built is None:
+        return None
+    subsets, edges = built
+    n = len(subsets)
+    accepting = _scc_acceptance(aut, n, edges)
+    full_edges, full_acc = _complete(aut.aps, n, edges, accepting)
+    complement = _as_automaton(aut.aps, n + 1, full_edges, full_acc, aut.name, complement=True)
+    candidate = _as_automaton(aut.aps, n, edges, accepting, aut.name)
+    # Exactness: L(aut) ⊆ L(candidate) and L(candidate) ∩ L(negation) = ∅.
+    for left, right in ((aut, complement), (candidate, negation)):
+        prod = product(left, right)
+        if accepting_lasso([prod.initial], lambda s: ((e.dst, e.marks, None) for e in prod.out(s)),
+                           prod.num_sets) is not None:
+            return None
+    classes = _moore(n, edges, accepting)
+    k = max(classes) + 1
+    rep_edges = {}
+    for s, d, lab in edges:
+        key = (classes[s], classes[d])
+        rep_edges[key] = rep_edges[key] | lab if key in rep_edges else lab
+    acc = [False] * k
+    for s in range(n):
+        acc[classes[s]] = accepting[s]
+    init = classes[0]
+    order = [init] + [c for c in range(k) if c != init]  # initial state first
+    num = {c: i for i, c in enumerate(order)}
+    member = {}
+    for s in range(n):
+        member.setdefault(classes[s], subsets[s])
+    origins = [frozenset(aut.origins[q] for q in member[c]) if aut.origins else member[c] for c in order]
+    return Automaton(aps=aut.aps, num_states=k, initial=0, num_sets=1, state_based=True, name=aut.name,
+                     origins=origins,
+                     edges=[(num[s], num[d], lab, {0} if acc[s] else ()) for (s, d), lab in rep_edges.items()])
