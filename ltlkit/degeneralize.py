@@ -72,6 +72,23 @@ def degeneralize(aut: Automaton, *, order: tuple[int, ...] | None = None) -> Aut
             seen.setdefault(comp[e.src], set()).update(e.marks)
     accepting = {c for c, m in seen.items() if m >= full}
 
+    # Levels 0 and k have the same future (the count restarts), so a fresh
+    # entry -- the initial state, or an edge entering an SCC -- may take
+    # either.  Take k for states that are always re-entered at level k from
+    # inside their SCC (every internal incoming edge carries every mark).
+    always_full = [True] * aut.num_states
+    for e in aut.edges:
+        if comp[e.src] == comp[e.dst] and not e.marks >= full:
+            always_full[e.dst] = False
+
+    def fresh(q: int, marks) -> int:
+        if always_full[q]:
+            return k
+        nxt = 0
+        while nxt < k and rank[nxt] in marks:
+            nxt += 1
+        return nxt
+
     index: dict[tuple[int, int], int] = {}
     order: list[tuple[int, int]] = []
     queue: deque[tuple[int, int]] = deque()
@@ -84,7 +101,7 @@ def degeneralize(aut: Automaton, *, order: tuple[int, ...] | None = None) -> Aut
             queue.append(key)
         return index[key]
 
-    state(aut.initial, 0)
+    state(aut.initial, fresh(aut.initial, ()) if comp[aut.initial] in accepting else 0)
     edges = []
     while queue:
         q, level = queue.popleft()
@@ -94,8 +111,10 @@ def degeneralize(aut: Automaton, *, order: tuple[int, ...] | None = None) -> Aut
             d = e.dst
             if comp[d] not in accepting:
                 nxt = 0
+            elif comp[d] != comp[q]:
+                nxt = fresh(d, e.marks)
             else:
-                nxt = 0 if comp[d] != comp[q] else base
+                nxt = base
                 while nxt < k and rank[nxt] in e.marks:
                     nxt += 1
             edges.append((s, state(d, nxt), e.label, {0} if level == k else ()))

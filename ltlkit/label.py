@@ -207,8 +207,10 @@ class Label:
         return Label((move(p), move(n)) for p, n in self.cubes)
 
     def _sorted_cubes(self) -> list[Cube]:
-        return sorted(self.cubes, key=lambda c: [((c[0] >> i) & 1, (c[1] >> i) & 1)
-                                                 for i in range(max(c[0] | c[1], 1).bit_length())])
+        def key(c: Cube) -> list:
+            return [(i, 0 if (c[0] >> i) & 1 else 1) for i in range((c[0] | c[1]).bit_length())
+                    if ((c[0] | c[1]) >> i) & 1]
+        return sorted(self.cubes, key=key)
 
     def _render(self, lit, and_, or_, true, false) -> str:
         if not self.cubes:

@@ -22,12 +22,13 @@ References
 from __future__ import annotations
 
 from collections import deque
-from typing import Callable
+from typing import Callable, Collection, Sequence
 
 from . import formula as fm
 from .automaton import Automaton
 from .formula import Formula, nnf
 from .label import Label
+from .partition import Partition
 
 __all__ = ["ltl_to_tgba", "natural_aps"]
 
@@ -53,12 +54,12 @@ def _prune(terms: list[Term]) -> list[Term]:
     return keep
 
 
-def _product(a: list[Term], b: list[Term]) -> list[Term]:
+def _product(a: list[Term], b: list[Term], ok=None) -> list[Term]:
     out = []
     for p1, n1, x1, q1 in a:
         for p2, n2, x2, q2 in b:
             p, n = p1 | p2, n1 | n2
-            if not p & n:
+            if not p & n and (ok is None or ok(p, n)):
                 out.append((p, n, x1 | x2, q1 | q2))
     return _prune(out)
 
@@ -67,10 +68,13 @@ _EMPTY: frozenset = frozenset()
 
 
 class _Expander:
-    def __init__(self, bit: dict[str, int], simplify: Callable[[Formula], Formula] | None = None):
+    def __init__(self, bit: dict[str, int], ok=None):
         self.bit = bit
+        self.ok = ok  # cube consistency with a region partition
         self.memo: dict[Formula, list[Term]] = {}
-        self.simplify = simplify
+
+    def product(self, a: list[Term], b: list[Term]) -> list[Term]:
+        return _product(a, b, self.ok)
 
     def __call__(self, f: Formula) -> list[Term]:
         hit = self.memo.get(f)
@@ -81,32 +85,32 @@ class _Expander:
             r = [(0, 0, _EMPTY, _EMPTY)]
         elif k == fm.FF:
             r = []
-        elif k == fm.AP:
-            r = [(1 << self.bit[f.name], 0, _EMPTY, _EMPTY)]
-        elif k == fm.NOT:  # NNF: the operand is a proposition
-            r = [(0, 1 << self.bit[c[0].name], _EMPTY, _EMPTY)]
+        elif k in (fm.AP, fm.NOT):  # NNF: a negation's operand is a proposition
+            b = 1 << self.bit[(f if k == fm.AP else c[0]).name]
+            p, n = (b, 0) if k == fm.AP else (0, b)
+            r = [(p, n, _EMPTY, _EMPTY)] if self.ok is None or self.ok(p, n) else []
         elif k in (fm.NEXT, fm.STRONG_NEXT):
             r = [] if c[0] is fm.FALSE else [(0, 0, frozenset((c[0],)), _EMPTY)]
         elif k == fm.AND:
             r = self(c[0])
             for g in c[1:]:
-                r = _product(r, self(g))
+                r = self.product(r, self(g))
         elif k == fm.OR:
             r = _prune([t for g in c for t in self(g)])
         elif k == fm.UNTIL:  # a U b = b | (a & X(a U b)), promising b
-            r = _prune(self(c[1]) + _product(self(c[0]), [(0, 0, frozenset((f,)), frozenset((f,)))]))
+            r = _prune(self(c[1]) + self.product(self(c[0]), [(0, 0, frozenset((f,)), frozenset((f,)))]))
         elif k == fm.EVENTUALLY:
             r = _prune(self(c[0]) + [(0, 0, frozenset((f,)), frozenset((f,)))])
         elif k == fm.STRONG_RELEASE:  # a M b = (a & b) | (b & X(a M b)), promising a
-            r = _prune(_product(self(c[0]), self(c[1]))
-                       + _product(self(c[1]), [(0, 0, frozenset((f,)), frozenset((f,)))]))
+            r = _prune(self.product(self(c[0]), self(c[1]))
+                       + self.product(self(c[1]), [(0, 0, frozenset((f,)), frozenset((f,)))]))
         elif k == fm.RELEASE:  # a R b = (a & b) | (b & X(a R b))
-            r = _prune(_product(self(c[0]), self(c[1]))
-                       + _product(self(c[1]), [(0, 0, frozenset((f,)), _EMPTY)]))
+            r = _prune(self.product(self(c[0]), self(c[1]))
+                       + self.product(self(c[1]), [(0, 0, frozenset((f,)), _EMPTY)]))
         elif k == fm.WEAK_UNTIL:  # a W b = b | (a & X(a W b))
-            r = _prune(self(c[1]) + _product(self(c[0]), [(0, 0, frozenset((f,)), _EMPTY)]))
+            r = _prune(self(c[1]) + self.product(self(c[0]), [(0, 0, frozenset((f,)), _EMPTY)]))
         elif k == fm.ALWAYS:
-            r = _product(self(c[0]), [(0, 0, frozenset((f,)), _EMPTY)])
+            r = self.product(self(c[0]), [(0, 0, frozenset((f,)), _EMPTY)])
         else:  # pragma: no cover - nnf() removed every other operator
             raise AssertionError(f"not in negation normal form: {f}")
         self.memo[f] = r
@@ -114,7 +118,8 @@ class _Expander:
 
 
 def ltl_to_tgba(formula: Formula, *, simplify: Callable[[Formula], Formula] | None = None,
-                aps: tuple | None = None) -> Automaton:
+                aps: tuple | None = None, exclusive: Sequence[Collection[str]] = (),
+                exhaustive: bool = False) -> Automaton:
     """Translate ``formula`` into a transition-based generalized Büchi automaton.
 
     Parameters
@@ -125,7 +130,11 @@ def ltl_to_tgba(formula: Formula, *, simplify: Callable[[Formula], Formula] | No
         It must preserve meaning.
     aps : tuple of str, optional
         The automaton's propositions (a superset of the formula's); by
-        default the formula's, in natural order.
+        default the formula's and the partition's, in natural order.
+    exclusive, exhaustive
+        A region partition (:class:`~ltlkit.partition.Partition`): terms whose
+        letter condition no allowed letter satisfies are dropped, and labels
+        are made canonical modulo the partition.
 
     Returns
     -------
@@ -134,9 +143,11 @@ def ltl_to_tgba(formula: Formula, *, simplify: Callable[[Formula], Formula] | No
     """
     simp = simplify or (lambda g: g)
     root = simp(nnf(formula))
-    aps = natural_aps(root.aps | formula.aps) if aps is None else tuple(aps)
+    members = {a for g in exclusive for a in g}
+    aps = natural_aps(root.aps | formula.aps | members) if aps is None else tuple(aps)
     bit = {a: i for i, a in enumerate(aps)}
-    expand = _Expander(bit)
+    partition = Partition(aps, exclusive, exhaustive=exhaustive) if exclusive else None
+    expand = _Expander(bit, partition.consistent if partition else None)
     events: dict[Formula, int] = {}
     index: dict[Formula, int] = {root: 0}
     order = [root]
@@ -155,7 +166,8 @@ def ltl_to_tgba(formula: Formula, *, simplify: Callable[[Formula], Formula] | No
                 queue.append(dst)
             for e in promises:
                 events.setdefault(e, len(events))
-            raw.append((s, index[dst], Label.cube(p, n), promises))
+            lab = Label.cube(p, n)
+            raw.append((s, index[dst], partition.canonical(lab) if partition else lab, promises))
     # Edge e is in the set of eventuality v unless it postpones v.
     all_sets = frozenset(range(len(events)))
     edges = [(s, d, lab, all_sets - {events[v] for v in prom}) for s, d, lab, prom in raw]

@@ -54,7 +54,8 @@ from functools import lru_cache
 from . import formula as fm
 from .formula import Formula, nnf
 
-__all__ = ["simplify", "implies", "is_eventual", "is_universal", "is_suspendable"]
+__all__ = ["simplify", "implies", "is_eventual", "is_universal", "is_suspendable",
+           "is_syntactic_safety", "is_syntactic_guarantee", "is_syntactic_obligation"]
 
 
 @lru_cache(maxsize=None)
@@ -89,6 +90,34 @@ def is_universal(f: Formula) -> bool:
     if k == fm.UNTIL:
         return is_universal(c[0]) and is_universal(c[1])
     return False
+
+
+_LITERAL = (fm.TT, fm.FF, fm.AP, fm.NOT)
+
+
+@lru_cache(maxsize=None)
+def is_syntactic_safety(f: Formula) -> bool:
+    """Built from literals with ``& | X G R W`` (in negation normal form)."""
+    return f.kind in _LITERAL or (f.kind in (fm.AND, fm.OR, fm.NEXT, fm.STRONG_NEXT, fm.ALWAYS,
+                                             fm.RELEASE, fm.WEAK_UNTIL)
+                                  and all(is_syntactic_safety(c) for c in f.children))
+
+
+@lru_cache(maxsize=None)
+def is_syntactic_guarantee(f: Formula) -> bool:
+    """Built from literals with ``& | X F U M`` (in negation normal form)."""
+    return f.kind in _LITERAL or (f.kind in (fm.AND, fm.OR, fm.NEXT, fm.STRONG_NEXT, fm.EVENTUALLY,
+                                             fm.UNTIL, fm.STRONG_RELEASE)
+                                  and all(is_syntactic_guarantee(c) for c in f.children))
+
+
+@lru_cache(maxsize=None)
+def is_syntactic_obligation(f: Formula) -> bool:
+    """A positive Boolean (and X) combination of safety and guarantee formulas."""
+    if is_syntactic_safety(f) or is_syntactic_guarantee(f):
+        return True
+    return f.kind in (fm.AND, fm.OR, fm.NEXT, fm.STRONG_NEXT) and all(
+        is_syntactic_obligation(c) for c in f.children)
 
 
 def is_suspendable(f: Formula) -> bool:
@@ -153,6 +182,7 @@ def implies(f: Formula, g: Formula) -> bool:
     return False
 
 
+@lru_cache(maxsize=200_000)
 def _neg(f: Formula) -> Formula:
     return nnf(fm.Not(f))
 
@@ -171,11 +201,18 @@ def _merge_binary(kids: list[Formula], kind: str, shared: int, join) -> list[For
     return kids
 
 
+def _complementary(kids: list[Formula], left_to_right) -> bool:
+    """Whether some operand's negation is implied by (or implies) another operand."""
+    return any(j != i and left_to_right(o, _neg(k)) for i, k in enumerate(kids) for j, o in enumerate(kids))
+
+
 def _and(children) -> Formula:
     f = fm.And(*children)
     if f.kind != fm.AND:
         return f
     kids = list(f.children)
+    if _complementary(kids, implies):  # some o implies !k: o & k = 0
+        return fm.FALSE
     # (a R b) & F a = a M b
     present = set(kids)
     for k in list(kids):
@@ -212,6 +249,8 @@ def _or(children) -> Formula:
     if f.kind != fm.OR:
         return f
     kids = list(f.children)
+    if _complementary(kids, lambda o, nk: implies(nk, o)):  # !k implies o: o | k = 1
+        return fm.TRUE
     # (a U b) | G a = a W b
     present = set(kids)
     for k in list(kids):

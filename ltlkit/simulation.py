@@ -82,11 +82,18 @@ def direct_simulation(aut: Automaton) -> set[tuple[int, int]]:
 
 
 def reverse_simulation(aut: Automaton) -> set[tuple[int, int]]:
-    """The reverse simulation preorder, on incoming edges, respecting the initial state."""
+    """The reverse simulation preorder, on incoming edges, respecting the initial state.
+
+    For a state-based automaton, where a state's own marks sit on its
+    outgoing edges, ``p`` must also carry at least the marks of ``q``.
+    """
     moves: list[list[tuple]] = [[] for _ in range(aut.num_states)]
     for e in aut.edges:
         moves[e.dst].append((e.label, e.marks, e.src))
     init = aut.initial
+    if aut.state_based:
+        own = [aut.state_marks(s) for s in range(aut.num_states)]
+        return _preorder(aut.num_states, moves, lambda q, p: (q != init or p == init) and own[q] <= own[p])
     return _preorder(aut.num_states, moves, lambda q, p: q != init or p == init)
 
 
@@ -109,7 +116,7 @@ def _build(aut: Automaton, edges) -> Automaton:
                           name=aut.name))
 
 
-def _direct_step(aut: Automaton) -> Automaton:
+def _direct_step(aut: Automaton, care) -> Automaton:
     rel = direct_simulation(aut)
     rep = _classes(aut.num_states, rel, aut.initial)
     merged: dict[tuple, Label] = {}
@@ -126,6 +133,8 @@ def _direct_step(aut: Automaton) -> Automaton:
             for e2 in lst:
                 if e1 is not e2 and e1[3] <= e2[3] and (e1[1], e2[1]) in rel:
                     e1[2] = e1[2] & ~e2[2]
+                    if care is not None:
+                        e1[2] = care.canonical(e1[2])
         edges += [tuple(e) for e in lst if not e[2].is_false]
     return _build(aut, edges)
 
@@ -136,7 +145,7 @@ def _reverse_step(aut: Automaton) -> Automaton:
 
 
 def reduce_by_simulation(aut: Automaton, *, reverse: bool = True, max_rounds: int = 6,
-                         budget: int = 250_000) -> Automaton:
+                         budget: int = 250_000, partition=None) -> Automaton:
     """Merge simulation-equivalent states and prune little-brother edges.
 
     Parameters
@@ -150,6 +159,8 @@ def reduce_by_simulation(aut: Automaton, *, reverse: bool = True, max_rounds: in
     budget : int
         Skip the reduction when ``num_edges ** 2`` exceeds this: a round of
         the relation matches every edge against every edge.
+    partition : Partition, optional
+        Keep labels canonical modulo this region partition.
 
     Returns
     -------
@@ -161,7 +172,7 @@ def reduce_by_simulation(aut: Automaton, *, reverse: bool = True, max_rounds: in
     if size[1] ** 2 > budget:
         return aut
     for _ in range(max_rounds):
-        aut = _direct_step(aut)
+        aut = _direct_step(aut, partition)
         if reverse:
             aut = _reverse_step(aut)
         new = (aut.num_states, aut.num_edges)

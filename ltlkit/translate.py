@@ -17,7 +17,7 @@ ltlkit.errors.OptionError: unknown backend 'dreams'; choose one of 'native', 'sp
 from __future__ import annotations
 
 import itertools
-from typing import Literal, get_args
+from typing import Collection, Literal, Sequence, get_args
 
 from . import hoa
 from .automaton import Automaton
@@ -27,10 +27,12 @@ from .formula import Formula
 from .ltl2tgba import ltl_to_tgba
 from .parser import parse
 from .postprocess import trim
-from .simplify import simplify
+from .simplify import is_syntactic_obligation, simplify
+from .formula import nnf
 from .simulation import reduce_by_simulation
 from .wdba import minimize_wdba
 from .postprocess import simplify_acceptance
+from .partition import Partition
 from . import formula as fm
 
 __all__ = ["translate", "Backend", "AcceptanceKind", "Level"]
@@ -48,7 +50,8 @@ def check_choice(name: str, value, options) -> None:
 
 
 def translate(formula: Formula | str, *, backend: Backend = "native",
-              acceptance: AcceptanceKind = "buchi", level: Level = "high") -> Automaton:
+              acceptance: AcceptanceKind = "buchi", level: Level = "high",
+              exclusive: Sequence[Collection[str]] = (), exhaustive: bool = False) -> Automaton:
     """Translate an LTL formula into an ω-automaton with the same language.
 
     Parameters
@@ -69,8 +72,17 @@ def translate(formula: Formula | str, *, backend: Backend = "native",
         simulation-based reduction (:mod:`ltlkit.simulation`) before and
         after degeneralization with several acceptance-set orders, a minimal
         weak deterministic automaton when the property is an obligation
-        (:mod:`ltlkit.wdba`) and smaller, and for generalized acceptance the
-        smallest of these automata.
+        (:mod:`ltlkit.wdba`; tried for syntactic obligations and for small
+        automata) and smaller, and for generalized acceptance the smallest of
+        these automata.
+    exclusive : sequence of sets of str
+        Region partitions: at most one proposition of each group holds at any
+        instant (workspace regions, say).  The translator drops letters that
+        break this, so the automaton is only meaningful on such words; its
+        labels are canonical modulo the partition.  Group members that the
+        formula does not mention are added to the automaton's propositions.
+    exhaustive : bool
+        With ``exclusive``: exactly one proposition of each group holds.
 
     Returns
     -------
@@ -93,19 +105,26 @@ def translate(formula: Formula | str, *, backend: Backend = "native",
     check_choice("backend", backend, get_args(Backend))
     check_choice("acceptance", acceptance, get_args(AcceptanceKind))
     check_choice("level", level, get_args(Level))
+    groups = _check_groups(exclusive, exhaustive)
     f = parse(formula)
     if backend == "spot":
+        if groups:
+            raise OptionError("region partitions (exclusive=) are only supported by the native backend")
         return _spot_translate(f, acceptance)
-    tgba = trim(ltl_to_tgba(f, simplify=None if level == "low" else simplify))
+    tgba = trim(ltl_to_tgba(f, simplify=None if level == "low" else simplify,
+                            exclusive=groups, exhaustive=exhaustive))
+    part = Partition(tgba.aps, groups, exhaustive=exhaustive) if groups else None
     if level != "low":
         tgba = simplify_acceptance(tgba)
     if level == "high":
-        tgba = reduce_by_simulation(tgba)
+        tgba = reduce_by_simulation(tgba, partition=part)
     if acceptance == "generalized" and level != "high":
         return tgba
-    ba = _buchi(tgba, tries=6 if level == "high" else 1)
-    if level == "high":
-        wdba = minimize_wdba(tgba, negation=translate(fm.Not(f), acceptance="generalized", level="medium"))
+    ba = _buchi(tgba, tries=6 if level == "high" else 1, partition=part)
+    if level == "high" and (is_syntactic_obligation(nnf(f)) or tgba.num_edges <= 64):
+        negation = translate(fm.Not(f), acceptance="generalized", level="medium", exclusive=groups,
+                             exhaustive=exhaustive)
+        wdba = minimize_wdba(tgba, negation=negation, partition=part)
         if wdba is not None and wdba.num_states <= ba.num_states:
             ba = wdba
     if acceptance == "generalized" and tgba.num_states <= ba.num_states:
@@ -113,7 +132,27 @@ def translate(formula: Formula | str, *, backend: Backend = "native",
     return ba
 
 
-def _buchi(tgba: Automaton, *, tries: int) -> Automaton:
+def _check_groups(exclusive, exhaustive) -> tuple:
+    if not isinstance(exhaustive, bool):
+        raise OptionError(f"exhaustive must be True or False, not {exhaustive!r}")
+    if isinstance(exclusive, (str, bytes)) or not hasattr(exclusive, "__iter__"):
+        raise OptionError("exclusive must be a sequence of groups of proposition names, "
+                          "such as [{'A', 'B', 'C'}]")
+    groups = []
+    for g in exclusive:
+        if isinstance(g, (str, bytes)) or not hasattr(g, "__iter__"):
+            raise OptionError(f"each exclusive group must be a collection of names, not {g!r}")
+        members = tuple(g)
+        if not members or not all(isinstance(a, str) and a for a in members):
+            raise OptionError(f"exclusive group {g!r} must hold non-empty proposition names")
+        members = tuple(sorted(set(members)))
+        groups.append(members)
+    if exhaustive and not groups:
+        raise OptionError("exhaustive=True needs exclusive groups")
+    return tuple(groups)
+
+
+def _buchi(tgba: Automaton, *, tries: int, partition=None) -> Automaton:
     """The smallest degeneralization over up to ``tries`` acceptance-set orders."""
     k = tgba.num_sets
     orders = list(itertools.islice(itertools.permutations(range(k)), tries)) if k <= 3 else \
@@ -130,7 +169,8 @@ def _buchi(tgba: Automaton, *, tries: int) -> Automaton:
     if tries == 1:
         return candidates[0]
     # simulation is the costly step: reduce the two smallest only
-    return min((reduce_by_simulation(a) for a in candidates[:2]), key=lambda a: a.num_states)
+    return min((reduce_by_simulation(a, partition=partition) for a in candidates[:2]),
+               key=lambda a: a.num_states)
 
 
 def _spot_translate(f: Formula, acceptance: str) -> Automaton:

@@ -38,10 +38,16 @@ from .product import product
 __all__ = ["powerset", "minimize_wdba"]
 
 
-def _split(edges) -> list[tuple[Label, frozenset]]:
-    """Partition the letters by the set of destinations they lead to."""
-    regions: list[tuple[Label, frozenset]] = [(Label.true(), frozenset())]
+class _TooLarge(Exception):
+    pass
+
+
+def _split(edges, care: Label, max_regions: int = 256) -> list[tuple[Label, frozenset]]:
+    """Partition the letters of ``care`` by the set of destinations they lead to."""
+    regions: list[tuple[Label, frozenset]] = [(care, frozenset())]
     for lab, dst in edges:
+        if len(regions) > max_regions:
+            raise _TooLarge
         nxt = []
         for r, dests in regions:
             inside = r & lab
@@ -58,8 +64,20 @@ def _split(edges) -> list[tuple[Label, frozenset]]:
     return [(lab, dests) for dests, lab in merged.items()]
 
 
-def powerset(aut: Automaton, *, max_states: int) -> tuple[list[frozenset], list[tuple]] | None:
-    """Subset construction (acceptance ignored); None beyond ``max_states`` subsets."""
+def powerset(aut: Automaton, *, max_states: int, care: Label | None = None
+             ) -> tuple[list[frozenset], list[tuple]] | None:
+    """Subset construction (acceptance ignored) over the letters of ``care``.
+
+    Returns None beyond ``max_states`` subsets.
+    """
+    care = Label.true() if care is None else care
+    try:
+        return _powerset(aut, max_states, care)
+    except _TooLarge:
+        return None
+
+
+def _powerset(aut, max_states, care):
     start = frozenset([aut.initial])
     index = {start: 0}
     subsets = [start]
@@ -67,7 +85,7 @@ def powerset(aut: Automaton, *, max_states: int) -> tuple[list[frozenset], list[
     edges = []
     while queue:
         s = queue.popleft()
-        for lab, dests in _split([(e.label, e.dst) for q in s for e in aut.out(q)]):
+        for lab, dests in _split([(e.label, e.dst) for q in s for e in aut.out(q)], care):
             if dests not in index:
                 if len(subsets) >= max_states:
                     return None
@@ -134,14 +152,14 @@ def _scc_acceptance(aut: Automaton, n: int, edges) -> list[bool]:
     return [status.get(comp[s], False) for s in range(n)]
 
 
-def _complete(aps, n: int, edges, accepting: list[bool]):
-    """Add a rejecting sink so that every letter has a successor."""
+def _complete(aps, n: int, edges, accepting: list[bool], care: Label):
+    """Add a rejecting sink so that every letter of ``care`` has a successor."""
     out_label = [Label.false() for _ in range(n + 1)]
     for s, _, lab in edges:
         out_label[s] = out_label[s] | lab
     sink = n
-    extra = [(s, sink, ~out_label[s]) for s in range(n) if not out_label[s].is_true]
-    extra.append((sink, sink, Label.true()))
+    extra = [(s, sink, care & ~out_label[s]) for s in range(n) if not care.implies(out_label[s])]
+    extra.append((sink, sink, care))
     return edges + extra, accepting + [False]
 
 
@@ -171,7 +189,8 @@ def _moore(n: int, edges, accepting: list[bool]) -> list[int]:
         cls = new
 
 
-def minimize_wdba(aut: Automaton, *, negation: Automaton, max_states: int | None = None) -> Automaton | None:
+def minimize_wdba(aut: Automaton, *, negation: Automaton, max_states: int | None = None,
+                  partition=None) -> Automaton | None:
     """An equivalent minimal weak deterministic Büchi automaton, or None.
 
     Parameters
@@ -184,6 +203,9 @@ def minimize_wdba(aut: Automaton, *, negation: Automaton, max_states: int | None
     max_states : int, optional
         Give up when the powerset construction exceeds this many subsets
         (default ``max(64, 8 * aut.num_states)``).
+    partition : Partition, optional
+        Only letters allowed by this region partition are considered (and
+        ``negation`` must use the same partition).
 
     Returns
     -------
@@ -194,13 +216,14 @@ def minimize_wdba(aut: Automaton, *, negation: Automaton, max_states: int | None
         powerset state that ``s`` represents.
     """
     limit = max_states if max_states is not None else max(64, 8 * aut.num_states)
-    built = powerset(aut, max_states=limit)
+    care = partition.care() if partition is not None else Label.true()
+    built = powerset(aut, max_states=limit, care=care)
     if built is None:
         return None
     subsets, edges = built
     n = len(subsets)
     accepting = _scc_acceptance(aut, n, edges)
-    full_edges, full_acc = _complete(aut.aps, n, edges, accepting)
+    full_edges, full_acc = _complete(aut.aps, n, edges, accepting, care)
     complement = _as_automaton(aut.aps, n + 1, full_edges, full_acc, aut.name, complement=True)
     candidate = _as_automaton(aut.aps, n, edges, accepting, aut.name)
     # Exactness: L(aut) ⊆ L(candidate) and L(candidate) ∩ L(negation) = ∅.

@@ -1,0 +1,131 @@
+"""Translator benchmark: native vs Spot, state/edge totals and times in one run.
+
+    python benchmarks/translate.py [--random N] [--seed S]
+
+Prints, per formula family of shared/bench (or the vendored copy in
+benchmarks/formulas) and for N random formulas drawn from ltlkit.strategies
+with a fixed seed: total states and edges of the state-based Büchi automata
+of the native translator and of Spot (when installed), the ratio native/Spot,
+and the median and maximum milliseconds per formula of each.  Then the
+`ltlkit translate --stats` figures of the scalable families.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+from ltlkit import parse, translate
+
+HERE = Path(__file__).resolve().parent
+
+
+def families() -> dict[str, list[str]]:
+    for folder in (HERE.parent.parent / "shared" / "bench", HERE / "formulas"):
+        if folder.is_dir() and list(folder.glob("*.ltl")):
+            return {p.stem: [s.strip() for s in p.read_text().splitlines() if s.strip()]
+                    for p in sorted(folder.glob("*.ltl"))}
+    raise SystemExit("no formula families found")
+
+
+def random_formulas(n: int, seed: int) -> list[str]:
+    from hypothesis import HealthCheck, given, seed as hseed, settings
+
+    from ltlkit.strategies import formulas
+
+    out: list[str] = []
+
+    @hseed(seed)
+    @settings(max_examples=n, database=None, derandomize=False, deadline=None,
+              suppress_health_check=list(HealthCheck))
+    @given(formulas(aps=("p0", "p1", "p2", "p3"), max_leaves=12))
+    def collect(f):
+        if len(out) < n:
+            out.append(str(f))
+
+    collect()
+    return out
+
+
+def measure(formulas: list[str], run) -> tuple[int, int, list[float]]:
+    states = edges = 0
+    times = []
+    for f in formulas:
+        t0 = time.perf_counter()
+        s, e = run(f)
+        times.append(1000 * (time.perf_counter() - t0))
+        states += s
+        edges += e
+    return states, edges, times
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--random", type=int, default=200)
+    ap.add_argument("--seed", type=int, default=2022)
+    args = ap.parse_args()
+    try:
+        import spot
+    except ImportError:
+        spot = None
+        print("spot is not installed: native figures only (pip install ltlkit[spot])")
+
+    def native(f):
+        a = translate(f)
+        return a.num_states, a.num_edges
+
+    def with_spot(f):
+        a = spot.translate(spot.formula(f), "BA", "sbacc")
+        return a.num_states(), a.num_edges()
+
+    sets = dict(families())
+    sets[f"random{args.random}"] = random_formulas(args.random, args.seed)
+    head = f"{'family':>10} {'n':>4} | {'native st':>9} {'edges':>6} {'med ms':>7} {'max ms':>8}"
+    if spot:
+        head += f" | {'spot st':>7} {'edges':>6} {'med ms':>7} {'max ms':>7} | {'ratio':>5}"
+    print(head)
+    total = [0, 0]
+    for name, fs in sets.items():
+        for f in fs:
+            parse(f)  # warm the parser and formula tables outside the timings
+        s, e, t = measure(fs, native)
+        line = f"{name:>10} {len(fs):>4} | {s:>9} {e:>6} {statistics.median(t):>7.2f} {max(t):>8.1f}"
+        if spot:
+            s2, e2, t2 = measure(fs, with_spot)
+            line += f" | {s2:>7} {e2:>6} {statistics.median(t2):>7.2f} {max(t2):>7.1f} | {s / s2:>5.3f}"
+            if not name.startswith("random"):
+                total[0] += s
+                total[1] += s2
+        print(line)
+    if spot:
+        print(f"{'5 families':>10}      | {total[0]:>9}{'':>31}| {total[1]:>7}{'':>31}| {total[0] / total[1]:>5.3f}")
+
+    print("\nscalable families (ltlkit translate --stats):")
+    scalable = {
+        "GF a1 & ... & GF a8": " & ".join(f"GF a{i}" for i in range(1, 9)),
+        "F(a1 & F(a2 & ... F a10))": "F(a1 & " + " & ".join(f"F(a{i}" for i in range(2, 10)) + " & F a10" + ")" * 9,
+        "a1 U a2 U ... U a10": " U ".join(f"a{i}" for i in range(1, 11)),
+        "6 responses, 12 APs": " & ".join(f"G(p{i} -> F q{i})" for i in range(6)),
+        "paper (4) with partition": "G((A -> A U B) & (B -> B U C) & (C -> C U D) & (D -> D U A))",
+    }
+    for name, f in scalable.items():
+        cmd = [sys.executable, "-m", "ltlkit.cli", "translate", "--stats", f]
+        out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
+        stats = json.loads(out)
+        if name.startswith("paper"):
+            part = translate(f, exclusive=[{"A", "B", "C", "D"}], exhaustive=True)
+            gen = translate(f, exclusive=[{"A", "B", "C", "D"}], exhaustive=True, acceptance="generalized")
+            extra = f"; with A-D exclusive and exhaustive: {part.num_states} Büchi / {gen.num_states} TGBA states"
+        else:
+            extra = ""
+        print(f"  {name:<28} states={stats['states']:<5} edges={stats['edges']:<6} "
+              f"seconds={stats['seconds']:.3f}{extra}")
+
+
+if __name__ == "__main__":
+    main()
