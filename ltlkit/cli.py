@@ -1,8 +1,8 @@
 """The ``ltlkit`` command line.
 
 Every failure caused by input prints one line, ``ltlkit: error: ...``, and
-exits with status 2; ``ltlkit check`` exits 0 when the formula is satisfied
-and 1 when it is violated.
+exits with status 2; ``ltlkit check`` exits 0 when the formula is satisfied,
+1 when it is violated and 3 when a finite trace is inconclusive.
 """
 
 from __future__ import annotations
@@ -89,18 +89,75 @@ def _cmd_translate(args) -> int:
 
 
 def _cmd_check(args) -> int:
+    from .lasso import Lasso
+    from .monitor import check_finite
     from .parser import parse
-    from .semantics import holds
-    from .traces import load_trace
+    from .semantics import holds, holds_finite
+    from .traces import load_trace, load_trajectory
 
     try:
         f = parse(args.formula)
     except ParseError as e:
         raise LtlkitError(f"formula: {e.one_line()}") from None
-    word = load_trace(args.trace)
-    ok = holds(f, word)
-    print("satisfied" if ok else "violated")
-    return 0 if ok else 1
+    partition = {}
+    if args.trajectory or args.workspace:
+        if not (args.trajectory and args.workspace) or args.trace:
+            raise LtlkitError("--trajectory and --workspace go together, instead of --trace")
+        from planning.scenario import load_scenario
+
+        ws = load_scenario(args.workspace).build_workspace()
+        samples = load_trajectory(args.trajectory)
+        (x0, x1), (y0, y1) = ws.bounds
+        outside = (samples[:, 1] < x0) | (samples[:, 1] > x1) | (samples[:, 2] < y0) | (samples[:, 2] > y1)
+        if outside.any():
+            row = int(outside.argmax()) + 2
+            raise LtlkitError(f"{args.trajectory}: line {row}: the point lies outside the workspace")
+        word = ws.labels_along(samples[:, 1:3])
+        partition = dict(exclusive=ws.groups(), exhaustive=bool(ws.groups()))
+    elif args.trace:
+        word = load_trace(args.trace)
+    else:
+        raise LtlkitError("give --trace FILE, or --workspace SCENARIO with --trajectory CSV")
+    if isinstance(word, Lasso):
+        ok = holds(f, word)
+        print("satisfied" if ok else "violated")
+        return 0 if ok else 1
+    if args.semantics == "ltlf":
+        ok = holds_finite(f, word)
+        print("satisfied" if ok else "violated")
+        return 0 if ok else 1
+    verdict, position = check_finite(f, word, **partition)
+    if verdict == "violated":
+        print(f"violated: the violation is certain at position {position} "
+              f"(a bad prefix of {position + 1} letters)")
+        return 1
+    if verdict == "satisfied":
+        print(f"satisfied: certain at position {position}")
+        return 0
+    print("inconclusive: the finite trace can still be extended either way")
+    return 3
+
+
+def _cmd_plan(args) -> int:
+    from planning.plan import plan
+    from planning.scenario import load_scenario
+
+    sc = load_scenario(args.scenario)
+    ws = sc.build_workspace()
+    beta = sc.mission.beta if args.beta is None else args.beta
+    result = plan(ws, sc.mission.formula, sc.mission.start, beta=beta)
+    if args.json:
+        print(json.dumps(result.to_json()))
+        return 0
+    fmt = (lambda cells, labels: " ".join(f"{c}{'{' + ','.join(sorted(lab)) + '}' if lab else ''}"
+                                          for c, lab in zip(cells, labels)))
+    print(f"mission: {result.formula}")
+    print(f"plan: {len(result.cells.prefix)} prefix cells, {len(result.cells.cycle)} cycle cells; "
+          f"cost {result.cost:.3f} = {result.prefix_cost:.3f} + {beta:g} x {result.cycle_cost:.3f}; "
+          f"{result.product_states} product states; {result.seconds:.3f} s")
+    print(f"prefix: {fmt(result.cells.prefix, result.labels.prefix)}")
+    print(f"cycle:  {fmt(result.cells.cycle, result.labels.cycle)}")
+    return 0
 
 
 def _cmd_demo(args) -> int:
@@ -132,11 +189,22 @@ def _build_parser() -> _Parser:
                    help="print one JSON line per formula (states, edges, seconds) instead of automata")
     t.set_defaults(run=_cmd_translate)
 
-    c = sub.add_parser("check", help="decide whether a trace satisfies a formula")
+    c = sub.add_parser("check", help="decide whether a trace or trajectory satisfies a formula")
     c.add_argument("formula", metavar="FORMULA")
-    c.add_argument("--trace", required=True, metavar="FILE",
-                   help='JSON {"prefix": [[ap, ...], ...], "cycle": [[ap, ...], ...]}')
+    c.add_argument("--trace", metavar="FILE",
+                   help='JSON {"prefix": [[ap, ...], ...], "cycle": [[ap, ...], ...]}; without "cycle", '
+                        'a finite trace')
+    c.add_argument("--workspace", metavar="SCENARIO", help="scenario whose workspace labels a trajectory")
+    c.add_argument("--trajectory", metavar="CSV", help="CSV with columns t,x,y, mapped to region labels")
+    c.add_argument("--semantics", choices=["ltl3", "ltlf"], default="ltl3",
+                   help="for finite traces: three-valued LTL3 (default) or LTLf")
     c.set_defaults(run=_cmd_check)
+
+    pl = sub.add_parser("plan", help="plan an optimal run for a scenario's mission")
+    pl.add_argument("scenario", metavar="SCENARIO.toml")
+    pl.add_argument("--json", action="store_true", help="print one JSON object")
+    pl.add_argument("--beta", type=float, help="weight of the cycle cost (default: the scenario's)")
+    pl.set_defaults(run=_cmd_plan)
 
     d = sub.add_parser("demo", help="run the showcase mission")
     d.set_defaults(run=_cmd_demo)

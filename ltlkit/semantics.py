@@ -17,7 +17,7 @@ from . import formula as fm
 from .formula import Formula
 from .lasso import Lasso
 
-__all__ = ["holds", "letters"]
+__all__ = ["holds", "holds_finite", "letters"]
 
 
 def letters(word: Lasso) -> Lasso:
@@ -127,3 +127,80 @@ def _evaluate(root: Formula, word: Lasso) -> dict[Formula, list[bool]]:
             raise AssertionError(k)
         memo[g] = v
     return memo
+
+
+def holds_finite(formula: Formula | str, trace, position: int = 0) -> bool:
+    """Whether ``formula`` holds on a finite, non-empty trace in LTLf semantics.
+
+    ``X f`` is the weak next (true at the last position), ``X[!] f`` the
+    strong next (false there); ``F``, ``G``, ``U``, ``R``, ``W`` and ``M``
+    range over the positions of the trace.
+
+    >>> from ltlkit import parse
+    >>> holds_finite(parse("G(a -> X b)"), [{"a"}, {"b"}]), holds_finite(parse("X[!] true"), [set()])
+    (True, False)
+    """
+    from .errors import TraceError
+    from .parser import parse
+
+    f = parse(formula)
+    trace = [frozenset(x) for x in trace]
+    n = len(trace)
+    if n == 0:
+        raise TraceError("LTLf needs a non-empty trace")
+    memo: dict[Formula, list[bool]] = {}
+
+    def until(a, b):
+        r = [False] * n
+        nxt = False
+        for i in range(n - 1, -1, -1):
+            nxt = r[i] = b[i] or (a[i] and nxt)
+        return r
+
+    def ev(g: Formula) -> list[bool]:
+        hit = memo.get(g)
+        if hit is not None:
+            return hit
+        k = g.kind
+        c = [ev(x) for x in g.children]
+        neg = (lambda v: [not x for x in v])
+        if k == fm.TT:
+            v = [True] * n
+        elif k == fm.FF:
+            v = [False] * n
+        elif k == fm.AP:
+            v = [g.name in letter for letter in trace]
+        elif k == fm.NOT:
+            v = neg(c[0])
+        elif k == fm.NEXT:
+            v = c[0][1:] + [True]
+        elif k == fm.STRONG_NEXT:
+            v = c[0][1:] + [False]
+        elif k == fm.AND:
+            v = [all(col[i] for col in c) for i in range(n)]
+        elif k == fm.OR:
+            v = [any(col[i] for col in c) for i in range(n)]
+        elif k == fm.XOR:
+            v = [x != y for x, y in zip(*c)]
+        elif k == fm.EQUIV:
+            v = [x == y for x, y in zip(*c)]
+        elif k == fm.IMPLIES:
+            v = [(not x) or y for x, y in zip(*c)]
+        elif k == fm.EVENTUALLY:
+            v = until([True] * n, c[0])
+        elif k == fm.ALWAYS:
+            v = neg(until([True] * n, neg(c[0])))
+        elif k == fm.UNTIL:
+            v = until(c[0], c[1])
+        elif k == fm.RELEASE:
+            v = neg(until(neg(c[0]), neg(c[1])))
+        elif k == fm.WEAK_UNTIL:
+            v = [x or y for x, y in zip(until(c[0], c[1]), neg(until([True] * n, neg(c[0]))))]
+        else:  # M
+            v = until(c[1], [x and y for x, y in zip(*c)])
+        memo[g] = v
+        return v
+
+    if not 0 <= position < n:
+        raise IndexError(f"position {position} is outside the trace's {n} positions")
+    return ev(f)[position]

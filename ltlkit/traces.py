@@ -1,8 +1,9 @@
 """Read traces (words) from JSON.
 
 A trace is a JSON object ``{"prefix": [[ap, ...], ...], "cycle": [[ap, ...], ...]}``
-whose letters list the propositions that are true.  ``cycle`` must not be
-empty.
+whose letters list the propositions that are true: an infinite lasso word.
+Without ``cycle`` it is a finite trace (``{"prefix": [...]}``).  A ``cycle``
+that is present must not be empty.
 
 Examples
 --------
@@ -24,7 +25,7 @@ from pathlib import Path
 from .errors import TraceError
 from .lasso import Lasso
 
-__all__ = ["lasso_from_json", "load_trace"]
+__all__ = ["lasso_from_json", "trace_from_json", "load_trace", "load_trajectory"]
 
 _KEYS = ("prefix", "cycle")
 
@@ -38,6 +39,13 @@ def _letters(value, key: str) -> list[frozenset]:
             raise TraceError(f"{key}[{i}] must be a list of proposition names, got {letter!r}")
         out.append(frozenset(letter))
     return out
+
+
+def trace_from_json(obj) -> Lasso | list[frozenset]:
+    """A lasso word, or a finite trace (a list of letters) when there is no ``cycle``."""
+    if isinstance(obj, dict) and "cycle" not in obj and "prefix" in obj and set(obj) <= set(_KEYS):
+        return _letters(obj["prefix"], "prefix")
+    return lasso_from_json(obj)
 
 
 def lasso_from_json(obj) -> Lasso:
@@ -55,8 +63,8 @@ def lasso_from_json(obj) -> Lasso:
     return Lasso(_letters(obj.get("prefix", []), "prefix"), cycle)
 
 
-def load_trace(path: str | Path) -> Lasso:
-    """Read a JSON trace file."""
+def load_trace(path: str | Path) -> Lasso | list[frozenset]:
+    """Read a JSON trace file: a lasso word, or a finite trace without ``cycle``."""
     text = Path(path).read_text(encoding="utf-8")
     if not text.strip():
         raise TraceError(f"{path}: the file is empty")
@@ -65,6 +73,43 @@ def load_trace(path: str | Path) -> Lasso:
     except json.JSONDecodeError as e:
         raise TraceError(f"{path}: invalid JSON at line {e.lineno}, column {e.colno}: {e.msg}") from None
     try:
-        return lasso_from_json(obj)
+        return trace_from_json(obj)
     except TraceError as e:
         raise TraceError(f"{path}: {e}") from None
+
+
+def load_trajectory(path: str | Path):
+    """Read a CSV trajectory with columns ``t,x,y`` (and optionally ``theta``).
+
+    Returns an ``(n, 3)`` array of ``t, x, y``; time must not decrease.
+    """
+    import csv
+
+    import numpy as np
+
+    rows = []
+    with open(path, newline="", encoding="utf-8") as fh:
+        reader = csv.reader(fh)
+        header = next(reader, None)
+        if header is None:
+            raise TraceError(f"{path}: the file is empty")
+        names = [h.strip() for h in header]
+        missing = [c for c in ("t", "x", "y") if c not in names]
+        if missing:
+            raise TraceError(f"{path}: line 1: the header needs columns t, x, y (missing {', '.join(missing)})")
+        cols = [names.index(c) for c in ("t", "x", "y")]
+        for n, row in enumerate(reader, 2):
+            if not row or not "".join(row).strip():
+                continue
+            try:
+                vals = [float(row[c]) for c in cols]
+            except (IndexError, ValueError):
+                raise TraceError(f"{path}: line {n}: expected numbers in columns t, x, y") from None
+            if not all(np.isfinite(vals)):
+                raise TraceError(f"{path}: line {n}: values must be finite")
+            if rows and vals[0] < rows[-1][0]:
+                raise TraceError(f"{path}: line {n}: time goes backwards")
+            rows.append(vals)
+    if not rows:
+        raise TraceError(f"{path}: no samples after the header")
+    return np.array(rows)

@@ -58,7 +58,6 @@ def test_bad_input_is_one_line_and_exit_2(capsys, argv, fragment):
     ("", "empty"), ("{", "invalid JSON"), ("[]", "JSON object"),
     (json.dumps({"prefix": [], "cycle": [["a"]], "loop": []}), "unknown key 'loop'"),
     (json.dumps({"prefix": [], "cycle": []}), "'cycle' is empty"),
-    (json.dumps({"prefix": [["a"]]}), "no 'cycle'"),
     (json.dumps({"cycle": ["a"]}), "cycle[0]"),
 ])
 def test_bad_traces(tmp_path, capsys, content, fragment):
