@@ -21,7 +21,7 @@ import numpy as np
 from ltlkit.errors import ScenarioError
 from ltlkit.system import IndexedSystem
 
-__all__ = ["Region", "GridWorkspace", "points_in_polygon"]
+__all__ = ["Region", "GridWorkspace", "points_in_polygon", "closest_on_polygon"]
 
 
 def points_in_polygon(points: np.ndarray, polygon: np.ndarray) -> np.ndarray:
@@ -33,6 +33,16 @@ def points_in_polygon(points: np.ndarray, polygon: np.ndarray) -> np.ndarray:
     with np.errstate(divide="ignore", invalid="ignore"):
         xi = x1 + (y - y1) * (x2 - x1) / (y2 - y1)
     return (crosses & (x < xi)).sum(axis=1) % 2 == 1
+
+
+def closest_on_polygon(points: np.ndarray, polygon: np.ndarray) -> np.ndarray:
+    """For each point, the nearest point of the polygon's boundary (vectorised)."""
+    a, b = polygon, np.roll(polygon, -1, axis=0)
+    ab = b - a
+    t = np.clip(((points[:, None, :] - a[None]) * ab[None]).sum(-1) / (ab ** 2).sum(-1)[None], 0, 1)
+    proj = a[None] + t[..., None] * ab[None]
+    k = np.linalg.norm(points[:, None, :] - proj, axis=-1).argmin(axis=1)
+    return proj[np.arange(len(points)), k]
 
 
 @dataclass(frozen=True)
@@ -91,12 +101,7 @@ class Region:
         if self.circle is not None:
             (cx, cy), r = self.circle
             return np.maximum(np.hypot(pts[:, 0] - cx, pts[:, 1] - cy) - r, 0)
-        poly = np.asarray(self.polygon)
-        a, b = poly, np.roll(poly, -1, axis=0)
-        ab = b - a
-        t = np.clip(((pts[:, None, :] - a[None]) * ab[None]).sum(-1) / (ab ** 2).sum(-1)[None], 0, 1)
-        proj = a[None] + t[..., None] * ab[None]
-        d = np.linalg.norm(pts[:, None, :] - proj, axis=-1).min(axis=1)
+        d = np.linalg.norm(pts - closest_on_polygon(pts, np.asarray(self.polygon)), axis=1)
         return np.where(self.contains(pts), 0.0, d)
 
 

@@ -1,0 +1,329 @@
+"""Receding-horizon control of the unicycle with obstacle avoidance, solved with proxsuite.
+
+The controller is a real-time-iteration SQP: at every step the model is
+linearised along the previous solution (shifted by one step, at a small
+minimum speed so that turning still moves the predicted position), the
+states are condensed out, and **one** dense QP in the input corrections
+(and one slack per obstacle) is solved.  The QP is built once, with fixed
+dimensions, and updated each step; unused obstacle rows are padded with
+infinite bounds.
+
+Obstacles (rectangles, circles, polygons) enter as linearised distance
+half-planes with slack: the paper's *virtual robot* -- the point of the
+obstacle nearest the predicted position -- gives the normal ``n``, and the
+constraint is ``n · (p - p̂) >= d - s`` with ``d`` the safety distance.
+The paper's two-sided cost (11), ``α | ||p - p̂|| - d | + β ||v - v̂||``, is
+available as ``obstacle_cost="paper"``; it is documented with its known
+weakness: being two-sided, it pulls the robot *toward* obstacles it passes,
+and with two obstacles it can trap the robot between them.
+
+If a solve fails or hits its iteration cap, the controller applies the
+shifted previous solution, counts the fallback and carries on: a run never
+crashes on a QP failure.
+
+Examples
+--------
+>>> import numpy as np
+>>> from control import RecedingHorizonController, Unicycle
+>>> from control.obstacles import Circle
+>>> rhc = RecedingHorizonController(Unicycle(), obstacles=[Circle(1.0, 0.0, 0.3)])
+>>> res = rhc.step(np.array([0.0, 0.0, 0.0]), target=np.array([2.0, 0.0]))
+>>> res.status, res.inputs.shape, bool(res.u[0] > 0)
+('solved', (6, 2), True)
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, fields
+from typing import Literal, Sequence
+
+import numpy as np
+
+from ltlkit.errors import BackendUnavailable, OptionError
+
+from .unicycle import Unicycle
+
+__all__ = ["RHCSettings", "StepResult", "RecedingHorizonController"]
+
+_INF = 1e20
+
+
+def _import_proxsuite():
+    try:
+        import proxsuite
+    except ImportError:
+        raise BackendUnavailable("receding-horizon control needs proxsuite: pip install ltlkit[control]") from None
+    return proxsuite
+
+
+@dataclass(frozen=True)
+class RHCSettings:
+    """Weights and options of the receding-horizon controller (all keyword-only)."""
+
+    horizon: int = 6
+    track_weight: float = 1.0
+    terminal_weight: float = 8.0
+    speed_weight: float = 0.02
+    turn_weight: float = 0.02
+    rate_weight: float = 0.1
+    heading_weight: float = 0.3
+    safety_distance: float = 0.3
+    slack_weight: float = 2e3
+    max_obstacles: int = 8
+    influence: float = 2.0
+    linearization_speed: float = 0.05
+    obstacle_cost: Literal["halfplane", "paper"] = "halfplane"
+    paper_alpha: float = 2.0
+    paper_beta: float = 1.0
+    max_iter: int = 200
+    eps_abs: float = 1e-6
+
+    def __post_init__(self):
+        if not (isinstance(self.horizon, int) and self.horizon >= 1):
+            raise OptionError("horizon must be an integer >= 1")
+        if self.obstacle_cost not in ("halfplane", "paper"):
+            raise OptionError(f"unknown obstacle_cost {self.obstacle_cost!r}; choose 'halfplane' or 'paper'")
+        if self.max_obstacles < 0 or self.safety_distance < 0 or self.max_iter < 1:
+            raise OptionError("max_obstacles and safety_distance must be >= 0, max_iter >= 1")
+
+
+@dataclass(frozen=True)
+class StepResult:
+    """What one controller step did.
+
+    Attributes
+    ----------
+    u : numpy.ndarray
+        The input to apply now, ``[μ, ω]``.
+    inputs : numpy.ndarray
+        The planned inputs over the horizon, ``(N, 2)``.
+    predicted : numpy.ndarray
+        The predicted states ``(N + 1, 3)`` (with the nonlinear model).
+    status : str
+        ``"solved"``, or the QP's failure (then ``fallback`` is True).
+    iterations : int
+        QP iterations.
+    solve_seconds : float
+        Wall time of the QP update and solve.
+    fallback : bool
+        Whether the shifted previous solution was applied instead.
+    """
+
+    u: np.ndarray
+    inputs: np.ndarray
+    predicted: np.ndarray
+    status: str
+    iterations: int
+    solve_seconds: float
+    fallback: bool
+
+
+class RecedingHorizonController:
+    """RTI-SQP receding-horizon controller; see the module docstring.
+
+    Parameters
+    ----------
+    model : Unicycle
+    obstacles : sequence of shapes
+        Objects with ``closest(p)``, ``contains(p)`` and ``center()``
+        (:mod:`control.obstacles`).  The ``max_obstacles`` nearest to the
+        robot and within ``influence`` of it enter each QP.
+    **settings
+        Fields of :class:`RHCSettings`; unknown names are an error.
+    """
+
+    def __init__(self, model: Unicycle, *, obstacles: Sequence = (), **settings):
+        names = {f.name for f in fields(RHCSettings)}
+        unknown = sorted(set(settings) - names)
+        if unknown:
+            raise OptionError(f"unknown controller settings {unknown}; known: {sorted(names)}")
+        self.settings = RHCSettings(**settings)
+        self.model = model
+        self.obstacles = list(obstacles)
+        self.fallbacks = 0
+        self._prev: np.ndarray | None = None  # last planned inputs (N, 2)
+        self._last_u = np.zeros(2)
+        self._qp = None
+        self._proxsuite = _import_proxsuite()
+        s = self.settings
+        N, M = s.horizon, s.max_obstacles
+        self.n = 2 * N + M
+        self.n_in = N * M + 2 * N  # obstacle rows, then position-box rows (x, y per step)
+
+    def reset(self) -> None:
+        """Forget the previous solution (the next step starts cold)."""
+        self._prev = None
+        self._last_u = np.zeros(2)
+
+    # -- the QP -----------------------------------------------------------------------------
+    def _nominal(self, state: np.ndarray):
+        s, m, N = self.settings, self.model, self.settings.horizon
+        if self._prev is None:
+            ubar = np.zeros((N, 2))
+        else:
+            ubar = np.vstack([self._prev[1:], self._prev[-1:]])
+        ubar[:, 0] = np.maximum(ubar[:, 0], max(s.linearization_speed, m.min_speed))
+        ubar = np.clip(ubar, m.lower, m.upper)
+        xbar = np.empty((N + 1, 3))
+        xbar[0] = state
+        S = np.zeros((N + 1, 3, 2 * N))  # δx_k = S_k δU
+        for k in range(N):
+            xbar[k + 1] = m.step(xbar[k], ubar[k])
+            A, B = m.jacobians(xbar[k], ubar[k])
+            S[k + 1] = A @ S[k]
+            S[k + 1][:, 2 * k:2 * k + 2] += B
+        return ubar, xbar, S
+
+    def _active_obstacles(self, state) -> list:
+        s = self.settings
+        near = [(o.distance(state[:2]), i) for i, o in enumerate(self.obstacles)]
+        near = sorted((d, i) for d, i in near if d <= s.influence + self.model.max_speed * self.model.dt * s.horizon)
+        return [self.obstacles[i] for _, i in near[: s.max_obstacles]]
+
+    def _build(self, state, targets, boxes):
+        s, N, M = self.settings, self.settings.horizon, self.settings.max_obstacles
+        ubar, xbar, S = self._nominal(state)
+        n = self.n
+        H = np.zeros((n, n))
+        g = np.zeros(n)
+        U = slice(0, 2 * N)
+        for k in range(1, N + 1):
+            w = s.terminal_weight if k == N else s.track_weight
+            P = S[k, :2]
+            err = xbar[k, :2] - targets[k - 1]
+            H[U, U] += 2 * w * P.T @ P
+            g[U] += 2 * w * P.T @ err
+            dist = float(np.hypot(*err))
+            if s.heading_weight and dist > 1e-3:
+                want = math.atan2(-err[1], -err[0])
+                e = (xbar[k, 2] - want + math.pi) % (2 * math.pi) - math.pi
+                wh = s.heading_weight * min(1.0, dist / 0.3)
+                T = S[k, 2]
+                H[U, U] += 2 * wh * np.outer(T, T)
+                g[U] += 2 * wh * e * T
+        wu = np.tile([s.speed_weight, s.turn_weight], N)
+        H[U, U] += 2 * np.diag(wu)
+        g[U] += 2 * wu * ubar.ravel()
+        if s.rate_weight:  # (u_0 - u_applied)² + Σ (u_k - u_{k-1})²
+            D = np.eye(2 * N) - np.eye(2 * N, k=-2)
+            base = D @ ubar.ravel()
+            base[:2] -= self._last_u
+            H[U, U] += 2 * s.rate_weight * D.T @ D
+            g[U] += 2 * s.rate_weight * D.T @ base
+        for j in range(M):  # slacks: quadratic plus linear (exact) penalty
+            H[2 * N + j, 2 * N + j] += 2 * s.slack_weight
+            g[2 * N + j] += s.slack_weight
+        C = np.zeros((self.n_in, n))
+        lo = np.full(self.n_in, -_INF)
+        hi = np.full(self.n_in, _INF)
+        for j, ob in enumerate(self._active_obstacles(state)):
+            for k in range(1, N + 1):
+                p = xbar[k, :2]
+                c = np.asarray(ob.closest(p))
+                diff = p - c
+                dist = float(np.hypot(*diff))
+                if dist < 1e-9:  # predicted inside: push out from the centre
+                    diff = p - np.asarray(ob.center())
+                    dist = 0.0
+                nrm = diff / max(float(np.hypot(*diff)), 1e-9)
+                P = S[k, :2]
+                if s.obstacle_cost == "halfplane":
+                    row = (k - 1) * M + j
+                    C[row, U] = nrm @ P
+                    C[row, 2 * N + j] = 1.0
+                    lo[row] = s.safety_distance - dist
+                else:  # the paper's (11), as a quadratic: α (n·(p - p̂) - d)² + β |v - Z v|²
+                    a = nrm @ P
+                    H[U, U] += 2 * s.paper_alpha * np.outer(a, a)
+                    g[U] += 2 * s.paper_alpha * (dist - s.safety_distance) * a
+                    th, mu = xbar[k - 1, 2], ubar[k - 1, 0]
+                    v = mu * np.array([math.cos(th), math.sin(th)])
+                    dv = np.zeros((2, 2 * N))
+                    dv[:, 2 * (k - 1)] = [math.cos(th), math.sin(th)]
+                    dv += np.outer(mu * np.array([-math.sin(th), math.cos(th)]), S[k - 1, 2])
+                    normal_part = np.outer(nrm, nrm)  # v - Z v = n nᵀ v
+                    Q = normal_part @ dv
+                    H[U, U] += 2 * s.paper_beta * Q.T @ Q
+                    g[U] += 2 * s.paper_beta * Q.T @ (normal_part @ v)
+        if boxes is not None:
+            for k, box in boxes.items():
+                if not 1 <= k <= N:
+                    raise OptionError(f"box constraints are for steps 1..{N}, not {k}")
+                (x0, x1), (y0, y1) = box
+                for axis, (b0, b1) in enumerate(((x0, x1), (y0, y1))):
+                    row = N * M + 2 * (k - 1) + axis
+                    C[row, U] = S[k, axis]
+                    lo[row] = b0 - xbar[k, axis]
+                    hi[row] = b1 - xbar[k, axis]
+        lbox = np.concatenate([(self.model.lower - ubar).ravel(), np.zeros(M)])
+        ubox = np.concatenate([(self.model.upper - ubar).ravel(), np.full(M, _INF)])
+        return ubar, xbar, H, g, C, lo, hi, lbox, ubox
+
+    def _solve(self, H, g, C, lo, hi, lbox, ubox):
+        px = self._proxsuite.proxqp
+        if self._qp is None:
+            qp = px.dense.QP(self.n, 0, self.n_in, True)
+            qp.settings.initial_guess = px.InitialGuess.WARM_START
+            qp.settings.eps_abs = self.settings.eps_abs
+            qp.settings.max_iter = self.settings.max_iter
+            qp.settings.verbose = False
+            qp.init(H, g, None, None, C, lo, hi, l_box=lbox, u_box=ubox)
+            self._qp = qp
+        else:
+            self._qp.update(H=H, g=g, C=C, l=lo, u=hi, l_box=lbox, u_box=ubox)
+        self._qp.solve(np.zeros(self.n), None, None)  # warm start at "no correction"
+        info = self._qp.results.info
+        ok = info.status == px.QPSolverOutput.PROXQP_SOLVED
+        status = "solved" if ok else str(info.status).split(".")[-1].lower()
+        return ok, status, int(info.iter), self._qp.results.x.copy()
+
+    # -- one step ----------------------------------------------------------------------------
+    def step(self, state, target=None, *, targets=None, boxes: dict | None = None) -> StepResult:
+        """Plan over the horizon from ``state`` and return the input to apply.
+
+        Parameters
+        ----------
+        state : array_like
+            ``[x, y, θ]``.
+        target : array_like, optional
+            A waypoint ``[x, y]`` to reach (the same for every predicted step).
+        targets : array_like, optional
+            One waypoint per predicted step, ``(N, 2)`` (a sequence from the planner).
+        boxes : dict, optional
+            ``{step: ((xmin, xmax), (ymin, ymax))}``: the predicted position
+            at ``step`` (1..N) must lie in the box -- "stay inside these cells"
+            or "reach the target cell by step i".
+        """
+        state = np.asarray(state, dtype=float)
+        N = self.settings.horizon
+        if (target is None) == (targets is None):
+            raise OptionError("give exactly one of target= or targets=")
+        tg = np.tile(np.asarray(target, float), (N, 1)) if target is not None else np.asarray(targets, float)
+        if tg.shape != (N, 2) or not np.isfinite(tg).all():
+            raise OptionError(f"targets must be finite, with shape ({N}, 2)")
+        ubar, xbar, H, g, C, lo, hi, lbox, ubox = self._build(state, tg, boxes)
+        t0 = time.perf_counter()
+        try:
+            ok, status, iters, z = self._solve(H, g, C, lo, hi, lbox, ubox)
+        except (RuntimeError, ValueError) as e:  # proxsuite raises on numerically broken problems
+            ok, status, iters, z = False, f"error: {e}", 0, None
+        seconds = time.perf_counter() - t0
+        if ok and np.isfinite(z).all():
+            inputs = self.model.clip((ubar.ravel() + z[:2 * N]).reshape(N, 2))
+            fallback = False
+        else:
+            self.fallbacks += 1
+            fallback = True
+            if self._prev is None:
+                inputs = np.zeros((N, 2))
+            else:
+                inputs = np.vstack([self._prev[1:], [0.0, 0.0]])  # shifted, then stop
+        predicted = np.empty((N + 1, 3))
+        predicted[0] = state
+        for k in range(N):
+            predicted[k + 1] = self.model.step(predicted[k], inputs[k])
+        self._prev = inputs
+        self._last_u = inputs[0].copy()
+        return StepResult(inputs[0].copy(), inputs, predicted, status, iters, seconds, fallback)

@@ -1,0 +1,93 @@
+"""Closed-loop simulation: controller + model + optional sensor callback.
+
+Examples
+--------
+>>> import numpy as np
+>>> from control import RecedingHorizonController, Unicycle, simulate
+>>> model = Unicycle()
+>>> rhc = RecedingHorizonController(model)
+>>> run = simulate(rhc, [0, 0, 0], target=lambda t, x: np.array([1.0, 1.0]), steps=80,
+...                stop=lambda t, x: np.hypot(x[0] - 1, x[1] - 1) < 0.1)
+>>> run.events[-1][1], bool(np.hypot(*(run.states[-1, :2] - 1)) < 0.1)
+('stopped', True)
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Callable
+
+import numpy as np
+
+from .rhc import RecedingHorizonController, StepResult
+
+__all__ = ["Trajectory", "simulate"]
+
+
+@dataclass
+class Trajectory:
+    """A simulated run: times, states ``(T+1, 3)``, inputs ``(T, 2)``, events and step results."""
+
+    times: np.ndarray
+    states: np.ndarray
+    inputs: np.ndarray
+    events: list = field(default_factory=list)
+    results: list = field(default_factory=list)
+    readings: list = field(default_factory=list)
+
+    @property
+    def path_length(self) -> float:
+        return float(np.hypot(*np.diff(self.states[:, :2], axis=0).T).sum())
+
+    def to_csv(self, path) -> None:
+        """Write ``t,x,y,theta`` rows (readable by ``ltlkit check --trajectory``)."""
+        data = np.column_stack([self.times, self.states])
+        np.savetxt(path, data, delimiter=",", header="t,x,y,theta", comments="", fmt="%.6f")
+
+
+def simulate(controller: RecedingHorizonController, x0, *, target: Callable, steps: int,
+             sensor: Callable | None = None, stop: Callable | None = None,
+             boxes: Callable | None = None) -> Trajectory:
+    """Run the closed loop for at most ``steps`` steps.
+
+    Parameters
+    ----------
+    controller : RecedingHorizonController
+    x0 : array_like
+        Initial state ``[x, y, θ]``.
+    target : callable
+        ``target(t, state)`` gives a waypoint ``(2,)`` or waypoints ``(N, 2)``.
+    steps : int
+    sensor : callable, optional
+        ``sensor(t, state)`` is called after each move; its return value is
+        recorded in ``readings``.
+    stop : callable, optional
+        ``stop(t, state)`` ends the run early when true.
+    boxes : callable, optional
+        ``boxes(t, state)`` gives the controller's box constraints.
+    """
+    model = controller.model
+    x = np.asarray(x0, dtype=float)
+    times, states, inputs, events, results, readings = [0.0], [x.copy()], [], [], [], []
+    for k in range(steps):
+        t = k * model.dt
+        if stop is not None and stop(t, x):
+            events.append((t, "stopped"))
+            break
+        goal = np.asarray(target(t, x), dtype=float)
+        kw = {"target": goal} if goal.ndim == 1 else {"targets": goal}
+        res: StepResult = controller.step(x, boxes=boxes(t, x) if boxes else None, **kw)
+        if res.fallback:
+            events.append((t, f"fallback ({res.status})"))
+        x = model.step(x, res.u)
+        inputs.append(res.u)
+        results.append(res)
+        times.append(t + model.dt)
+        states.append(x.copy())
+        if sensor is not None:
+            readings.append(sensor(t + model.dt, x))
+    else:
+        if stop is not None and stop(steps * model.dt, x):
+            events.append((steps * model.dt, "stopped"))
+    return Trajectory(np.array(times), np.array(states), np.array(inputs).reshape(-1, 2), events, results,
+                      readings)
