@@ -11,18 +11,15 @@ collision-free path (visibility graph), the minimum clearance and fallbacks.
 
 from __future__ import annotations
 
+import _paths  # noqa: F401  (first: this folder must not shadow the packages)
+
 import argparse
-import sys
 import time
-from pathlib import Path
 
 import numpy as np
 
-# This script shares its name with the package: import the package, not the script.
-sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != Path(__file__).resolve().parent]
-
-from control import Box, Circle, PathTracker, RecedingHorizonController, Unicycle  # noqa: E402
-from control.reach_avoid import clearance, route, shortest_path_length  # noqa: E402
+from control import Box, Circle, PathTracker, RecedingHorizonController, Unicycle
+from control.reach_avoid import clearance, route, shortest_path_length
 
 
 def layout(seed: int):

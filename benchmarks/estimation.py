@@ -12,17 +12,14 @@ filter update.
 
 from __future__ import annotations
 
+import _paths  # noqa: F401  (first: this folder must not shadow the packages)
+
 import argparse
-import sys
 import time
-from pathlib import Path
 
 import numpy as np
 
-# This script shares its name with the package: import the package, not the script.
-sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != Path(__file__).resolve().parent]
-
-from estimation import ParticleFilter, RSSModel, rmse  # noqa: E402
+from estimation import ParticleFilter, RSSModel, rmse
 
 SOURCE = np.array([1.0, 2.0])
 

@@ -11,6 +11,8 @@ accepting state) where that finishes (up to --naive-max).
 
 from __future__ import annotations
 
+import _paths  # noqa: F401  (first: this folder must not shadow the packages)
+
 import argparse
 import time
 

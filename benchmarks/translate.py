@@ -12,6 +12,8 @@ and the median and maximum milliseconds per formula of each.  Then the
 
 from __future__ import annotations
 
+import _paths  # noqa: F401  (first: this folder must not shadow the packages)
+
 import argparse
 import json
 import statistics

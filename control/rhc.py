@@ -149,8 +149,8 @@ class RecedingHorizonController:
         self._proxsuite = _import_proxsuite()
         s = self.settings
         N, M = s.horizon, s.max_obstacles
-        self.n = 2 * N + M
-        self.n_in = N * M + 2 * N  # obstacle rows, then position-box rows (x, y per step)
+        self.n = 2 * N + M + 1  # input corrections, one slack per obstacle, one slack for the boxes
+        self.n_in = N * M + 4 * N  # obstacle rows, then position-box rows (x, y lower and upper per step)
 
     def reset(self) -> None:
         """Forget the previous solution (the next step starts cold)."""
@@ -212,7 +212,7 @@ class RecedingHorizonController:
             base[:2] -= self._last_u
             H[U, U] += 2 * s.rate_weight * D.T @ D
             g[U] += 2 * s.rate_weight * D.T @ base
-        for j in range(M):  # slacks: quadratic plus linear (exact) penalty
+        for j in range(M + 1):  # slacks: quadratic plus linear (exact) penalty
             H[2 * N + j, 2 * N + j] += 2 * s.slack_weight
             g[2 * N + j] += s.slack_weight
         C = np.zeros((self.n_in, n))
@@ -253,12 +253,15 @@ class RecedingHorizonController:
                     raise OptionError(f"box constraints are for steps 1..{N}, not {k}")
                 (x0, x1), (y0, y1) = box
                 for axis, (b0, b1) in enumerate(((x0, x1), (y0, y1))):
-                    row = N * M + 2 * (k - 1) + axis
+                    row = N * M + 4 * (k - 1) + 2 * axis  # p + s >= b0 and p - s <= b1 (soft)
                     C[row, U] = S[k, axis]
+                    C[row, 2 * N + M] = 1.0
                     lo[row] = b0 - xbar[k, axis]
-                    hi[row] = b1 - xbar[k, axis]
-        lbox = np.concatenate([(self.model.lower - ubar).ravel(), np.zeros(M)])
-        ubox = np.concatenate([(self.model.upper - ubar).ravel(), np.full(M, _INF)])
+                    C[row + 1, U] = S[k, axis]
+                    C[row + 1, 2 * N + M] = -1.0
+                    hi[row + 1] = b1 - xbar[k, axis]
+        lbox = np.concatenate([(self.model.lower - ubar).ravel(), np.zeros(M + 1)])
+        ubox = np.concatenate([(self.model.upper - ubar).ravel(), np.full(M + 1, _INF)])
         return ubar, xbar, H, g, C, lo, hi, lbox, ubox
 
     def _solve(self, H, g, C, lo, hi, lbox, ubox):
@@ -294,7 +297,8 @@ class RecedingHorizonController:
         boxes : dict, optional
             ``{step: ((xmin, xmax), (ymin, ymax))}``: the predicted position
             at ``step`` (1..N) must lie in the box -- "stay inside these cells"
-            or "reach the target cell by step i".
+            or "reach the target cell by step i".  The boxes share one slack,
+            penalised like the obstacles', so the QP stays feasible.
         """
         state = np.asarray(state, dtype=float)
         N = self.settings.horizon

@@ -160,17 +160,130 @@ def _cmd_plan(args) -> int:
     return 0
 
 
-def _cmd_demo(args) -> int:
-    from .emptiness import accepting_word
-    from .translate import translate
+def _scenario_file(name: str) -> str:
+    from importlib import resources
 
-    mission = "G((A -> A U B) & (B -> B U C) & (C -> C U D) & (D -> D U A)) & GF A & A"
-    aut = translate(mission)
-    print(f"mission: {mission}")
-    print(f"Büchi automaton: {aut.num_states} states, {aut.num_edges} edges")
-    word = accepting_word(aut)
-    fmt = lambda letters: " ".join("{" + ",".join(sorted(x)) + "}" for x in letters)  # noqa: E731
-    print(f"an accepting word: {fmt(word.prefix)} ({fmt(word.cycle)})^ω")
+    return str(resources.files("planning") / "scenarios" / name)
+
+
+def _cmd_simulate(args) -> int:
+    from planning.experiment import experiment, format_table
+    from planning.scenario import load_scenario
+
+    sc = load_scenario(args.scenario)
+    executor, close = _executor(args)
+    methods = ("rhc-tlp", "rhc") if args.baseline else ("rhc-tlp",)
+    runs = args.runs if args.runs is not None else sc.experiment.runs
+    bar = _progress(runs * len(methods))
+    try:
+        results, summaries, bound = experiment(sc, runs=runs, seed=args.seed, executor=executor,
+                                               methods=methods, progress=bar)
+    finally:
+        bar.close()
+        close()
+    print(format_table(sc, summaries, bound=bound))
+    if args.out:
+        _write_outputs(sc, args.out, results, summaries, bound)
+        print(f"wrote {args.out}/summary.json, runs.jsonl, trajectories and plots")
+    return 0
+
+
+def _executor(args):
+    if args.executor and args.workers:
+        raise LtlkitError("--workers and --executor are alternatives; give one")
+    if args.executor:
+        if not args.executor.startswith("dask://"):
+            raise LtlkitError(f"--executor must look like dask://HOST:PORT, not {args.executor!r}")
+        try:
+            from distributed import Client
+        except ImportError:
+            raise LtlkitError("--executor needs dask.distributed: pip install ltlkit[dask]") from None
+        client = Client("tcp://" + args.executor[len("dask://"):], timeout=10)
+        return client.get_executor(), client.close
+    if args.workers and args.workers > 1:
+        from concurrent.futures import ProcessPoolExecutor
+
+        pool = ProcessPoolExecutor(args.workers)
+        return pool, pool.shutdown
+    return None, (lambda: None)
+
+
+def _progress(total: int):
+    from tqdm import tqdm
+
+    bar = tqdm(total=total, desc="runs", unit="run", file=sys.stderr, leave=False)
+
+    class _Bar:
+        def __call__(self, done, _total):
+            bar.update(done - bar.n)
+
+        def close(self):
+            bar.close()
+
+    return _Bar()
+
+
+def _write_outputs(sc, out: str, results: dict, summaries: dict, bound) -> None:
+    from pathlib import Path
+
+    from planning.plots import plot_errors, plot_trajectory
+
+    d = Path(out)
+    d.mkdir(parents=True, exist_ok=True)
+    summary = dict(summaries["rhc-tlp"])
+    if "rhc" in summaries:
+        summary["baseline"] = summaries["rhc"]
+    summary["oracle"] = {"path_length_m": bound[0], "time_s": bound[1]}
+    (d / "summary.json").write_text(json.dumps(summary, indent=2, default=_json_default))
+    with open(d / "runs.jsonl", "w") as fh:
+        for method, runs in results.items():
+            for i, r in enumerate(runs):
+                rec = r.summary()
+                rec["run"] = i
+                rec["trajectory"] = f"{method}_{i:03d}.csv"
+                fh.write(json.dumps(rec, default=_json_default) + "\n")
+                np_save(d / rec["trajectory"], r)
+    plot_trajectory(sc, results["rhc-tlp"][0], d / "trajectory.png")
+    plot_errors(results["rhc-tlp"][0], d / "errors.png")
+    if "rhc" in results:
+        plot_trajectory(sc, results["rhc"][0], d / "trajectory_baseline.png")
+
+
+def np_save(path, result) -> None:
+    """A run's trajectory as CSV ``t,x,y,theta`` (readable by ``ltlkit check --trajectory``)."""
+    import numpy as np
+
+    np.savetxt(path, np.column_stack([result.times, result.states]), delimiter=",",
+               header="t,x,y,theta", comments="", fmt="%.6f")
+
+
+def _json_default(v):
+    import math
+
+    if isinstance(v, float) and not math.isfinite(v):
+        return None
+    try:
+        return float(v)
+    except (TypeError, ValueError):
+        return str(v)
+
+
+def _cmd_demo(args) -> int:
+    import time as _time
+
+    from planning.experiment import format_table, summarize
+    from planning.mission import oracle_tour, run_mission
+    from planning.plots import plot_trajectory
+    from planning.scenario import load_scenario
+
+    t0 = _time.perf_counter()
+    sc = load_scenario(_scenario_file("paper_case1.toml"))
+    result = run_mission(sc, seed=sc.experiment.seed)
+    summaries = {"rhc-tlp": summarize([result], wall_seconds=_time.perf_counter() - t0)}
+    print(format_table(sc, summaries, bound=oracle_tour(sc)))
+    plot_trajectory(sc, result, args.out)
+    print(f"formula {'satisfied' if result.spec_satisfied else 'VIOLATED'}; trajectory written to {args.out} "
+          f"({_time.perf_counter() - t0:.1f} s)")
     return 0
 
 
@@ -206,7 +319,18 @@ def _build_parser() -> _Parser:
     pl.add_argument("--beta", type=float, help="weight of the cycle cost (default: the scenario's)")
     pl.set_defaults(run=_cmd_plan)
 
-    d = sub.add_parser("demo", help="run the showcase mission")
+    sm = sub.add_parser("simulate", help="Monte Carlo runs of a scenario (RHC-TLP, optionally the baseline)")
+    sm.add_argument("scenario", metavar="SCENARIO.toml")
+    sm.add_argument("--runs", type=int, help="number of runs (default: the scenario's)")
+    sm.add_argument("--seed", type=int, help="root seed (default: the scenario's)")
+    sm.add_argument("--workers", type=int, help="local worker processes")
+    sm.add_argument("--executor", metavar="dask://HOST:PORT", help="a dask.distributed scheduler")
+    sm.add_argument("--baseline", action="store_true", help="also run the RHC baseline on the same seeds")
+    sm.add_argument("--out", metavar="DIR", help="write runs.jsonl, summary.json, trajectories and plots")
+    sm.set_defaults(run=_cmd_simulate)
+
+    d = sub.add_parser("demo", help="one seeded run of the paper's Case 1, with its trajectory figure")
+    d.add_argument("--out", default="ltlkit-demo.png", metavar="PNG", help="where to write the figure")
     d.set_defaults(run=_cmd_demo)
     return p
 

@@ -180,13 +180,102 @@ class MissionSpec:
 
 
 @dataclass(frozen=True)
+class SourceSpec:
+    id: str
+    position: tuple[float, ...]
+
+    def __post_init__(self):
+        if len(self.position) != 2:
+            raise ScenarioError("position: must be [x, y]")
+
+
+@dataclass(frozen=True)
+class RobotSpec:
+    """Start pose ``[x, y, theta]`` (default: the mission's start, heading 0) and limits."""
+
+    start: Optional[tuple[float, ...]] = None
+    max_speed: float = 0.3
+    max_turn_rate: float = 1.0
+    dt: float = 0.5
+
+    def __post_init__(self):
+        if self.start is not None and len(self.start) != 3:
+            raise ScenarioError("start: must be [x, y, theta]")
+        if not (self.max_speed > 0 and self.max_turn_rate > 0 and self.dt > 0):
+            raise ScenarioError("max_speed, max_turn_rate and dt must be positive")
+
+
+@dataclass(frozen=True)
+class SensorSpec:
+    """The RSS model (paper defaults), its sampling period and the particle filters."""
+
+    c: float = 0.001
+    alpha: float = 1.96
+    antenna_length: float = 0.2
+    beam: float = 40.0
+    lam: float = 2.0
+    noise_variance: float = 5.0
+    max_range: Optional[float] = None
+    period: float = 1.0
+    particles: int = 2000
+    likelihood: Literal["quantized", "gaussian"] = "quantized"
+    rejuvenation: Literal["liu-west", "roughening", "none"] = "liu-west"
+
+    def __post_init__(self):
+        if not (self.period > 0 and self.particles >= 10):
+            raise ScenarioError("period must be positive and particles >= 10")
+
+
+@dataclass(frozen=True)
+class ControllerSpec:
+    horizon: int = 6
+    safety_distance: float = 0.3
+    obstacle_cost: Literal["halfplane", "paper"] = "halfplane"
+    terminal_weight: float = 8.0
+    heading_weight: float = 0.3
+
+    def __post_init__(self):
+        if self.horizon < 1 or self.safety_distance < 0:
+            raise ScenarioError("horizon must be >= 1 and safety_distance >= 0")
+
+
+@dataclass(frozen=True)
+class ExperimentSpec:
+    """Monte Carlo settings and the definition of "located" (see :mod:`planning.mission`)."""
+
+    runs: int = 30
+    seed: int = 0
+    max_time: float = 600.0
+    detection_radius: float = 0.5
+    convergence_radius: float = 0.3
+    confident_spread: float = 1.0
+    reference_time: Optional[tuple[float, ...]] = None  # the paper's (mean, standard error), to print beside ours
+    reference_path: Optional[tuple[float, ...]] = None
+
+    def __post_init__(self):
+        if self.runs < 1 or self.max_time <= 0 or self.detection_radius <= 0 or self.convergence_radius <= 0:
+            raise ScenarioError("runs, max_time, detection_radius and convergence_radius must be positive")
+
+
+@dataclass(frozen=True)
 class Scenario:
     workspace: WorkspaceSpec
     mission: MissionSpec
+    sources: tuple[SourceSpec, ...] = ()
+    robot: RobotSpec = RobotSpec()
+    sensor: SensorSpec = SensorSpec()
+    controller: ControllerSpec = ControllerSpec()
+    experiment: ExperimentSpec = ExperimentSpec()
     path: Optional[str] = None
 
-    def build_workspace(self):
-        """The :class:`~planning.workspace.GridWorkspace` of the scenario."""
+    @property
+    def start_pose(self) -> tuple[float, float, float]:
+        if self.robot.start is not None:
+            return tuple(self.robot.start)
+        return (self.mission.start[0], self.mission.start[1], 0.0)
+
+    def build_workspace(self, *, clearance: float = 0.0):
+        """The :class:`~planning.workspace.GridWorkspace` of the scenario (see its ``clearance``)."""
         from .workspace import GridWorkspace
 
         ws = self.workspace
@@ -198,7 +287,8 @@ class Scenario:
         obstacles = [_located(f"workspace.obstacles[{i}]", r.build) for i, r in enumerate(ws.obstacles)]
         return _located("workspace", lambda: GridWorkspace(ws.bounds, ws.cell, regions=regions,
                                                            obstacles=obstacles, connectivity=ws.connectivity,
-                                                           partition=ws.partition or None))
+                                                           partition=ws.partition or None,
+                                                           clearance=clearance))
 
 
 def _located(where: str, build):
@@ -216,6 +306,14 @@ def _check_mission(sc: Scenario) -> None:
         parse(sc.mission.formula)
     except ParseError as e:
         raise ScenarioError(f"mission.formula: {e.one_line()}") from None
+    ids = [src.id for src in sc.sources]
+    if len(set(ids)) != len(ids):
+        raise ScenarioError("sources: two sources share an id")
+    (x0, x1), (y0, y1) = sc.workspace.bounds
+    for i, src in enumerate(sc.sources):
+        x, y = src.position
+        if not (x0 <= x <= x1 and y0 <= y <= y1):
+            raise ScenarioError(f"sources[{i}].position: {src.position} lies outside the workspace")
 
 
 def loads_scenario(text: str, *, path: str | None = None) -> Scenario:

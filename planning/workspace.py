@@ -126,11 +126,15 @@ class GridWorkspace:
     partition : sequence of str, optional
         Region names of which exactly one holds everywhere; passed to the
         translator (:func:`ltlkit.translate`'s ``exclusive``).
+    clearance : float
+        Cells whose centre is closer than this to an obstacle are not
+        traversable either, so that plans keep the distance a controller
+        needs (its safety distance).
     """
 
     def __init__(self, bounds, cell: float, *, regions: Sequence[Region] = (),
                  obstacles: Sequence[Region] = (), connectivity: int = 4,
-                 partition: Sequence[str] | None = None):
+                 partition: Sequence[str] | None = None, clearance: float = 0.0):
         (x0, x1), (y0, y1) = bounds
         if not (x0 < x1 and y0 < y1):
             raise ScenarioError("workspace.bounds must be [[xmin, xmax], [ymin, ymax]] with min < max")
@@ -154,9 +158,12 @@ class GridWorkspace:
         ii, jj = np.meshgrid(np.arange(nx), np.arange(ny), indexing="ij")
         centres = np.stack([x0 + (ii.ravel() + 0.5) * cell, y0 + (jj.ravel() + 0.5) * cell], axis=1)
         self.centres = centres.reshape(nx, ny, 2)
+        if clearance < 0:
+            raise ScenarioError("clearance must be >= 0")
+        self.clearance = float(clearance)
         free = np.ones(nx * ny, dtype=bool)
         for ob in self.obstacles:
-            free &= ~ob.contains(centres)
+            free &= ~ob.contains(centres) if clearance == 0 else ob.distance(centres) >= clearance
         self.free = free.reshape(nx, ny)
         inside = {r.name: r.contains(centres).reshape(nx, ny) for r in self.regions}
         self._labels = [[frozenset(n for n, m in inside.items() if m[i, j]) for j in range(ny)]

@@ -1,0 +1,118 @@
+"""Monte Carlo experiments over seeds, on any ``concurrent.futures.Executor``.
+
+Each run gets its own child of ``numpy.random.SeedSequence(seed)``; tasks are
+top-level functions of picklable arguments, so a ``ProcessPoolExecutor`` or a
+``dask.distributed`` client's ``get_executor()`` can spread them over cores
+and machines.
+
+Examples
+--------
+>>> from planning.experiment import summarize
+>>> summarize([])["runs"]
+0
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from concurrent.futures import Executor, as_completed
+from typing import Callable
+
+import numpy as np
+
+from .mission import RunResult, oracle_tour, run_mission
+from .scenario import Scenario
+
+__all__ = ["run_experiment", "summarize", "format_table"]
+
+
+def _task(sc: Scenario, seq: np.random.SeedSequence, method: str, index: int) -> tuple[int, RunResult]:
+    return index, run_mission(sc, seed=seq, method=method)
+
+
+def run_experiment(sc: Scenario, *, runs: int | None = None, seed: int | None = None,
+                   executor: Executor | None = None, methods=("rhc-tlp",),
+                   progress: Callable[[int, int], None] | None = None) -> dict[str, list[RunResult]]:
+    """Run every method ``runs`` times; the same seeds are used for each method."""
+    runs = sc.experiment.runs if runs is None else runs
+    seed = sc.experiment.seed if seed is None else seed
+    seqs = np.random.SeedSequence(seed).spawn(runs)
+    jobs = [(m, i) for m in methods for i in range(runs)]
+    results: dict[str, list] = {m: [None] * runs for m in methods}
+    done = 0
+    if executor is None:
+        for m, i in jobs:
+            results[m][i] = _task(sc, seqs[i], m, i)[1]
+            done += 1
+            if progress:
+                progress(done, len(jobs))
+    else:
+        futures = {executor.submit(_task, sc, seqs[i], m, i): m for m, i in jobs}
+        for fut in as_completed(futures):
+            i, res = fut.result()
+            results[futures[fut]][i] = res
+            done += 1
+            if progress:
+                progress(done, len(jobs))
+    return results
+
+
+def _stat(values) -> dict:
+    v = np.asarray([x for x in values if np.isfinite(x)], dtype=float)
+    if not len(v):
+        return {"mean": None, "sem": None}
+    sem = float(v.std(ddof=1) / math.sqrt(len(v))) if len(v) > 1 else 0.0
+    return {"mean": float(v.mean()), "sem": sem}
+
+
+def summarize(results: list[RunResult], *, wall_seconds: float | None = None) -> dict:
+    """Mean and standard error of the run metrics, and the counts (time/path over runs that located all)."""
+    located = [r for r in results if r.all_located]
+    return {
+        "runs": len(results),
+        "localization_time_s": _stat([r.localization_time for r in located]),
+        "path_length_m": _stat([r.path_length for r in located]),
+        "localization_error_m": _stat([r.localization_error for r in results]),
+        "spec_satisfied": sum(r.spec_satisfied for r in results),
+        "collisions": sum(r.collisions > 0 for r in results),
+        "qp_fallbacks": sum(r.qp_fallbacks for r in results),
+        "all_located": len(located),
+        "wall_seconds": wall_seconds if wall_seconds is not None else float(sum(r.wall_seconds for r in results)),
+    }
+
+
+def _cell(stat: dict, digits: int = 2) -> str:
+    if stat["mean"] is None:
+        return "-"
+    return f"{stat['mean']:.{digits}f} ({stat['sem']:.{digits}f})"
+
+
+def format_table(sc: Scenario, summaries: dict[str, dict], *, bound: tuple[float, float] | None = None) -> str:
+    """A table shaped like the paper's Tables 2-4: mean (standard error) per method."""
+    n = next(iter(summaries.values()))["runs"] if summaries else 0
+    lines = [f"Average (standard error) over {n} runs: {sc.path or 'scenario'}",
+             f"{'Algorithm':<14} {'Localization time (s)':>22} {'Path length (m)':>17} {'Error (m)':>12} "
+             f"{'spec ok':>8} {'collisions':>10} {'fallbacks':>9} {'located':>8}"]
+    names = {"rhc-tlp": "RHC-TLP", "rhc": "RHC (baseline)"}
+    for m, s in summaries.items():
+        lines.append(f"{names.get(m, m):<14} {_cell(s['localization_time_s']):>22} {_cell(s['path_length_m']):>17} "
+                     f"{_cell(s['localization_error_m'], 3):>12} {s['spec_satisfied']:>4}/{s['runs']:<3} "
+                     f"{s['collisions']:>10} {s['qp_fallbacks']:>9} {s['all_located']:>4}/{s['runs']:<3}")
+    ex = sc.experiment
+    if ex.reference_time or ex.reference_path:
+        fmt = (lambda ref: f"{ref[0]:.2f} ({ref[1]:.2f})" if ref else "-")
+        lines.append(f"{'paper RHC-TLP':<14} {fmt(ex.reference_time):>22} {fmt(ex.reference_path):>17}")
+    if bound is not None and np.isfinite(bound[0]):
+        lines.append(f"{'oracle bound':<14} {bound[1]:>22.2f} {bound[0]:>17.2f}   "
+                     "(shortest formula-respecting tour of the true sources, at top speed)")
+    return "\n".join(lines)
+
+
+def experiment(sc: Scenario, **kw) -> tuple[dict, dict, tuple]:
+    """Run, summarise, and compute the oracle bound: (results, summaries, bound)."""
+    t0 = time.perf_counter()
+    results = run_experiment(sc, **kw)
+    wall = time.perf_counter() - t0
+    summaries = {m: summarize(rs, wall_seconds=wall) for m, rs in results.items()}
+    return results, summaries, oracle_tour(sc)

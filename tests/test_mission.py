@@ -1,0 +1,113 @@
+import dataclasses
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from conftest import ROOT
+from ltlkit import ScenarioError
+from ltlkit.cli import main
+from planning.experiment import run_experiment, summarize
+from planning.mission import oracle_tour, run_mission
+from planning.scenario import load_scenario, loads_scenario
+
+SCENARIOS = sorted((ROOT / "examples" / "scenarios").glob("*.toml"))
+
+
+def short(sc, particles=400, max_time=None):
+    """The scenario in a short form: fewer particles (and optionally less time)."""
+    sensor = dataclasses.replace(sc.sensor, particles=particles)
+    ex = dataclasses.replace(sc.experiment, max_time=max_time or sc.experiment.max_time)
+    return dataclasses.replace(sc, sensor=sensor, experiment=ex)
+
+
+def test_the_examples_hold_every_required_scenario():
+    names = {p.stem for p in SCENARIOS}
+    assert {"paper_case1", "paper_case2", "paper_experiment_0", "paper_experiment_1",
+            "paper_experiment_2"} <= names
+    assert len(names - {"paper_case1", "paper_case2", "paper_experiment_0", "paper_experiment_1",
+                        "paper_experiment_2", "quadrants"}) >= 3
+
+
+@pytest.mark.parametrize("path", [p for p in SCENARIOS if load_scenario(p).sources], ids=lambda p: p.stem)
+def test_every_scenario_runs_in_short_form(path):
+    sc = short(load_scenario(path))
+    r = run_mission(sc, seed=11)
+    assert r.collisions == 0
+    assert r.verdict != "violated" and r.spec_satisfied
+    assert r.all_located, r.located_at
+    length, _ = oracle_tour(sc)
+    assert length <= r.path_length * 1.0001  # the bound is a bound
+
+
+def test_runs_are_deterministic_and_executors_agree():
+    from concurrent.futures import ProcessPoolExecutor
+
+    sc = short(load_scenario(ROOT / "examples" / "scenarios" / "paper_experiment_1.toml"))
+    a = run_experiment(sc, runs=2, seed=5)["rhc-tlp"]
+    with ProcessPoolExecutor(2) as pool:
+        b = run_experiment(sc, runs=2, seed=5, executor=pool)["rhc-tlp"]
+    assert [r.localization_time for r in a] == [r.localization_time for r in b]
+    assert [r.path_length for r in a] == [r.path_length for r in b]
+    s = summarize(a)
+    assert s["runs"] == 2 and {"mean", "sem"} == set(s["path_length_m"])
+
+
+def test_dask_local_cluster_executor():
+    distributed = pytest.importorskip("distributed")
+    sc = short(load_scenario(ROOT / "examples" / "scenarios" / "paper_experiment_2.toml"))
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=None) as cluster, distributed.Client(cluster) as client:
+        res = run_experiment(sc, runs=2, seed=3, executor=client.get_executor())["rhc-tlp"]
+    assert all(r.all_located for r in res)
+    assert [r.path_length for r in res] == [r.path_length for r in run_experiment(sc, runs=2, seed=3)["rhc-tlp"]]
+
+
+def test_simulate_writes_the_documented_outputs(tmp_path, capsys):
+    src = ROOT / "examples" / "scenarios" / "paper_experiment_0.toml"
+    scenario = tmp_path / "s.toml"
+    scenario.write_text(src.read_text().replace("particles = 2000", "particles = 400"))
+    out = tmp_path / "out"
+    assert main(["simulate", str(scenario), "--runs", "2", "--baseline", "--out", str(out)]) == 0
+    table = capsys.readouterr().out
+    assert "RHC-TLP" in table and "RHC (baseline)" in table and "oracle bound" in table
+    summary = json.loads((out / "summary.json").read_text())
+    keys = {"runs", "localization_time_s", "path_length_m", "localization_error_m", "spec_satisfied",
+            "collisions", "qp_fallbacks", "all_located", "wall_seconds"}
+    assert keys <= set(summary) and keys <= set(summary["baseline"])
+    assert set(summary["path_length_m"]) == {"mean", "sem"}
+    runs = [json.loads(line) for line in (out / "runs.jsonl").read_text().splitlines()]
+    assert len(runs) == 4
+    for name in ("trajectory.png", "errors.png", "trajectory_baseline.png"):
+        assert (out / name).stat().st_size > 1000
+    traj = out / runs[0]["trajectory"]
+    formula = load_scenario(scenario).mission.formula
+    code = main(["check", formula, "--workspace", str(scenario), "--trajectory", str(traj)])
+    assert code in (0, 3)  # never violated
+
+
+def test_demo(tmp_path, capsys):
+    png = tmp_path / "demo.png"
+    assert main(["demo", "--out", str(png)]) == 0
+    out = capsys.readouterr().out
+    assert "RHC-TLP" in out and "satisfied" in out and png.stat().st_size > 10_000
+
+
+def test_bad_simulation_sections_name_the_key():
+    base = (ROOT / "examples" / "scenarios" / "paper_experiment_0.toml").read_text()
+    for patch, fragment in [
+        (base.replace("particles = 2000", "particles = 2000\nmagic = 1"), "sensor.magic: unknown key"),
+        (base.replace("particles = 2000", "particles = 2000\nrejuvenation = 'wishful'"), "sensor.rejuvenation"),
+        (base.replace("position = [0.5, 3.0]", "position = [9.0, 3.0]"), "sources[0].position"),
+        (base.replace("runs = 10", "runs = 0"), "experiment"),
+        (base.replace('id = "s2"', 'id = "s1"'), "share an id"),
+    ]:
+        with pytest.raises(ScenarioError, match=fragment.replace("[", r"\[").replace("]", r"\]")):
+            loads_scenario(patch)
+
+
+def test_simulate_rejects_conflicting_executors(capsys):
+    path = str(ROOT / "examples" / "scenarios" / "paper_experiment_0.toml")
+    assert main(["simulate", path, "--workers", "2", "--executor", "dask://localhost:1"]) == 2
+    assert main(["simulate", path, "--executor", "http://nope"]) == 2
