@@ -28,6 +28,7 @@ def test_readme_python_examples_run():
 def test_readme_console_examples_run(tmp_path):
     (tmp_path / "formulas.ltl").write_text("a U b\nG F a\n")
     (tmp_path / "trace.json").write_text('{"prefix": [["a"], ["a"]], "cycle": [["b"]]}')
+    (tmp_path / "examples").symlink_to(ROOT / "examples")
     for block in re.findall(r"```console\n(.*?)```", _readme(), re.S):
         for line in block.splitlines():
             if not line.startswith("$ ltlkit "):
