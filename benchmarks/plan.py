@@ -60,11 +60,45 @@ def moved_key_cell(ws: GridWorkspace, mission: str) -> dict:
     return {old: ws.label(old) - {name}, new: ws.label(new) | {name}}
 
 
+def roadmap_rows() -> None:
+    """Roadmap backend on the paper's 10 x 10 m workspaces: build + plan time, lengths vs the grid."""
+    from pathlib import Path
+
+    from planning import plan
+    from planning.roadmap import RoadmapWorkspace, refine
+    from planning.scenario import load_scenario
+
+    try:
+        import ompl  # noqa: F401
+    except ImportError:
+        print("\nroadmap rows skipped: pip install ltlkit[ompl]")
+        return
+    here = Path(__file__).resolve().parent.parent / "examples" / "scenarios"
+    print(f"\n{'roadmap (OMPL PRM*)':<22} | {'build+plan s':>12} | {'roadmap':>8} {'grid':>8} {'ratio':>6} | "
+          f"{'grid refined':>12} {'ratio':>6} | {'roadmap refined':>15}")
+    for name in ("paper_case1", "quadrants"):
+        sc = load_scenario(here / f"{name}.toml")
+        t0 = time.perf_counter()
+        rm = RoadmapWorkspace(sc.build_workspace(), seed=1, key_points=[s.position for s in sc.sources])
+        road = plan(rm, sc.mission.formula, sc.mission.start)
+        dt = time.perf_counter() - t0
+        ws = sc.build_workspace(clearance=0.3)
+        grid = plan(ws, sc.mission.formula, sc.mission.start)
+        rg, rr = refine(grid, ws), refine(road, ws)
+        print(f"{name:<22} | {dt:12.2f} | {road.cost:8.3f} {grid.cost:8.3f} {road.cost / grid.cost:6.3f} | "
+              f"{rg.length_after:12.3f} {rg.length_after / rg.length_before:6.3f} | {rr.length_after:15.3f}")
+    print("(the first roadmap of a process is built in it; later ones in a fresh process, ~1 s more, "
+          "because OMPL's RNG can be seeded once per process)")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--sizes", type=int, nargs="+", default=[20, 40, 60, 100])
     ap.add_argument("--naive-max", type=int, default=60)
+    ap.add_argument("--no-roadmap", action="store_true")
     args = ap.parse_args()
+    if not args.no_roadmap:
+        roadmap_rows()
     print(f"{'grid':>7} {'mission':>12} | {'|P|':>7} {'|E_P|':>8} {'|F_P|':>6} | {'product':>7} {'plan':>6} "
           f"{'energy':>6} {'relab+replan':>12} | {'naive':>7} {'speed-up':>8} | cost")
     for n in args.sizes:

@@ -144,6 +144,11 @@ def _cmd_plan(args) -> int:
 
     sc = load_scenario(args.scenario)
     ws = sc.build_workspace()
+    if (args.backend or sc.workspace.backend) == "roadmap":
+        from planning.roadmap import RoadmapWorkspace
+
+        ws = RoadmapWorkspace(ws, safety=sc.controller.safety_distance, seed=args.seed,
+                              key_points=[s.position for s in sc.sources])
     beta = sc.mission.beta if args.beta is None else args.beta
     result = plan(ws, sc.mission.formula, sc.mission.start, beta=beta)
     if args.json:
@@ -317,6 +322,9 @@ def _build_parser() -> _Parser:
     pl.add_argument("scenario", metavar="SCENARIO.toml")
     pl.add_argument("--json", action="store_true", help="print one JSON object")
     pl.add_argument("--beta", type=float, help="weight of the cycle cost (default: the scenario's)")
+    pl.add_argument("--backend", choices=["grid", "roadmap"], help="workspace abstraction (default: the "
+                    "scenario's workspace.backend); roadmap needs OMPL (pip install ltlkit[ompl])")
+    pl.add_argument("--seed", type=int, default=0, help="roadmap seed")
     pl.set_defaults(run=_cmd_plan)
 
     sm = sub.add_parser("simulate", help="Monte Carlo runs of a scenario (RHC-TLP, optionally the baseline)")
