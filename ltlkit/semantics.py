@@ -58,6 +58,30 @@ def holds(formula: Formula | str, word: Lasso, position: int = 0) -> bool:
     return table[f][position]
 
 
+def _propositional(g: Formula, c: list, letters: tuple) -> list[bool] | None:
+    """The truth values of a Boolean connective at every position (None for temporal operators)."""
+    k, n = g.kind, len(letters)
+    if k == fm.TT:
+        return [True] * n
+    if k == fm.FF:
+        return [False] * n
+    if k == fm.AP:
+        return [g.name in letter for letter in letters]
+    if k == fm.NOT:
+        return [not x for x in c[0]]
+    if k == fm.AND:
+        return [all(col[i] for col in c) for i in range(n)]
+    if k == fm.OR:
+        return [any(col[i] for col in c) for i in range(n)]
+    if k == fm.XOR:
+        return [x != y for x, y in zip(*c)]
+    if k == fm.EQUIV:
+        return [x == y for x, y in zip(*c)]
+    if k == fm.IMPLIES:
+        return [(not x) or y for x, y in zip(*c)]
+    return None
+
+
 def _evaluate(root: Formula, word: Lasso) -> dict[Formula, list[bool]]:
     n, start = word.length, word.loop_start
     pos = word.positions()
@@ -91,26 +115,11 @@ def _evaluate(root: Formula, word: Lasso) -> dict[Formula, list[bool]]:
 
     for g in order:
         k, c = g.kind, [memo[x] for x in g.children]
-        if k == fm.TT:
-            v = [True] * n
-        elif k == fm.FF:
-            v = [False] * n
-        elif k == fm.AP:
-            v = [g.name in letter for letter in pos]
-        elif k == fm.NOT:
-            v = neg(c[0])
+        v = _propositional(g, c, pos)
+        if v is not None:
+            pass
         elif k in (fm.NEXT, fm.STRONG_NEXT):
             v = [c[0][succ[i]] for i in range(n)]
-        elif k == fm.AND:
-            v = [all(col[i] for col in c) for i in range(n)]
-        elif k == fm.OR:
-            v = [any(col[i] for col in c) for i in range(n)]
-        elif k == fm.XOR:
-            v = [x != y for x, y in zip(*c)]
-        elif k == fm.EQUIV:
-            v = [x == y for x, y in zip(*c)]
-        elif k == fm.IMPLIES:
-            v = [(not x) or y for x, y in zip(*c)]
         elif k == fm.EVENTUALLY:
             v = until([True] * n, c[0])
         elif k == fm.ALWAYS:
@@ -164,28 +173,13 @@ def holds_finite(formula: Formula | str, trace, position: int = 0) -> bool:
         k = g.kind
         c = [ev(x) for x in g.children]
         neg = (lambda v: [not x for x in v])
-        if k == fm.TT:
-            v = [True] * n
-        elif k == fm.FF:
-            v = [False] * n
-        elif k == fm.AP:
-            v = [g.name in letter for letter in trace]
-        elif k == fm.NOT:
-            v = neg(c[0])
+        v = _propositional(g, c, tuple(trace))
+        if v is not None:
+            pass
         elif k == fm.NEXT:
             v = c[0][1:] + [True]
         elif k == fm.STRONG_NEXT:
             v = c[0][1:] + [False]
-        elif k == fm.AND:
-            v = [all(col[i] for col in c) for i in range(n)]
-        elif k == fm.OR:
-            v = [any(col[i] for col in c) for i in range(n)]
-        elif k == fm.XOR:
-            v = [x != y for x, y in zip(*c)]
-        elif k == fm.EQUIV:
-            v = [x == y for x, y in zip(*c)]
-        elif k == fm.IMPLIES:
-            v = [(not x) or y for x, y in zip(*c)]
         elif k == fm.EVENTUALLY:
             v = until([True] * n, c[0])
         elif k == fm.ALWAYS:

@@ -26,6 +26,7 @@ runs are checked against the formula all the same.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from dataclasses import dataclass, field
@@ -149,15 +150,13 @@ def run_mission(sc: Scenario, *, seed, method: str = "rhc-tlp") -> RunResult:
     seq = seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(seed)
     noise_seq, filter_seq = seq.spawn(2)
     rng = np.random.default_rng(noise_seq)
-    rss = RSSModel(sen.c, sen.alpha, sen.antenna_length, sen.beam, sen.lam, sen.noise_variance, sen.max_range)
+    rss = RSSModel(**{f.name: getattr(sen, f.name) for f in dataclasses.fields(RSSModel)})
     truth = {s.id: np.array(s.position, dtype=float) for s in sc.sources}
     filters = SourceMap(st.ws.bounds, list(truth), seed=filter_seq, model=rss, n=sen.particles,
                         likelihood=sen.likelihood,
                         rejuvenation=None if sen.rejuvenation == "none" else sen.rejuvenation)
     model = Unicycle(dt=rob.dt, max_speed=rob.max_speed, max_turn_rate=rob.max_turn_rate)
-    rhc = RecedingHorizonController(model, obstacles=st.obstacles, horizon=ctl.horizon,
-                                    safety_distance=ctl.safety_distance, obstacle_cost=ctl.obstacle_cost,
-                                    terminal_weight=ctl.terminal_weight, heading_weight=ctl.heading_weight)
+    rhc = RecedingHorizonController(model, obstacles=st.obstacles, **dataclasses.asdict(ctl))
     monitor = Monitor(st.formula, exclusive=st.groups, exhaustive=bool(st.groups))
     x = st.start.copy()
     product = st.product

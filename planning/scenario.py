@@ -34,6 +34,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal, Optional, Union, get_args, get_origin, get_type_hints
 
+from control.rhc import RHCSettings
+from estimation.rss import RSSModel
 from ltlkit.errors import ParseError, ScenarioError
 
 if sys.version_info >= (3, 11):
@@ -90,8 +92,10 @@ def _convert(tp, value, where: str):
                 raise ScenarioError(f"{sub(f.name)}: missing (required)")
         try:
             return tp(**kwargs)
-        except ScenarioError as e:
+        except ScenarioError as e:  # the section's own validation, naming its field
             raise ScenarioError(f"{where}.{e}" if where else str(e)) from None
+        except ValueError as e:  # a reused model's validation (RSSModel, RHCSettings)
+            raise ScenarioError(f"{where}: {e}" if where else str(e)) from None
     if origin in (list, tuple):
         if not isinstance(value, list):
             raise ScenarioError(f"{where}: must be a list, not {type(value).__name__}")
@@ -206,37 +210,19 @@ class RobotSpec:
 
 
 @dataclass(frozen=True)
-class SensorSpec:
-    """The RSS model (paper defaults), its sampling period and the particle filters."""
+class SensorSpec(RSSModel):
+    """The RSS model's parameters (:class:`estimation.RSSModel`, paper defaults), plus the
+    sampling period and the particle filters."""
 
-    c: float = 0.001
-    alpha: float = 1.96
-    antenna_length: float = 0.2
-    beam: float = 40.0
-    lam: float = 2.0
-    noise_variance: float = 5.0
-    max_range: Optional[float] = None
     period: float = 1.0
     particles: int = 2000
     likelihood: Literal["quantized", "gaussian"] = "quantized"
     rejuvenation: Literal["liu-west", "roughening", "none"] = "liu-west"
 
     def __post_init__(self):
+        super().__post_init__()
         if not (self.period > 0 and self.particles >= 10):
             raise ScenarioError("period must be positive and particles >= 10")
-
-
-@dataclass(frozen=True)
-class ControllerSpec:
-    horizon: int = 6
-    safety_distance: float = 0.3
-    obstacle_cost: Literal["halfplane", "paper"] = "halfplane"
-    terminal_weight: float = 8.0
-    heading_weight: float = 0.3
-
-    def __post_init__(self):
-        if self.horizon < 1 or self.safety_distance < 0:
-            raise ScenarioError("horizon must be >= 1 and safety_distance >= 0")
 
 
 @dataclass(frozen=True)
@@ -264,7 +250,7 @@ class Scenario:
     sources: tuple[SourceSpec, ...] = ()
     robot: RobotSpec = RobotSpec()
     sensor: SensorSpec = SensorSpec()
-    controller: ControllerSpec = ControllerSpec()
+    controller: RHCSettings = RHCSettings()
     experiment: ExperimentSpec = ExperimentSpec()
     path: Optional[str] = None
 
