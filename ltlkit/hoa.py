@@ -42,8 +42,7 @@ def _get_parser() -> Lark:
     global _parser
     if _parser is None:
         grammar = Path(__file__).with_name("hoa.lark").read_text(encoding="utf-8")
-        _parser = Lark(grammar, start="automata", parser="lalr", lexer="contextual",
-                       maybe_placeholders=False)
+        _parser = Lark(grammar, start="automata", parser="lalr", lexer="contextual")
     return _parser
 
 

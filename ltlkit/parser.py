@@ -197,8 +197,7 @@ def _get_parser() -> Lark:
     global _parser
     if _parser is None:
         grammar = (Path(__file__).with_name("ltl.lark")).read_text(encoding="utf-8")
-        _parser = Lark(grammar, parser="lalr", lexer="contextual", transformer=_Build(),
-                       propagate_positions=False, maybe_placeholders=False)
+        _parser = Lark(grammar, parser="lalr", lexer="contextual", transformer=_Build())
     return _parser
 
 

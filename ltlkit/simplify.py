@@ -331,19 +331,18 @@ def _rewrite(f: Formula, memo: dict) -> Formula:
         elif x.kind == fm.ALWAYS and x.children[0].kind == fm.EVENTUALLY:
             r = x
         else:
-            if True:
-                rest, pulled = _split(x, fm.OR, lambda p: is_suspendable(_rewrite(fm.F(p), memo))) \
-                    if x.kind == fm.OR else ([x], [])
-                if pulled and rest:
-                    r = _or([fm.F(_or(rest))] + [_rewrite(fm.F(p), memo) for p in pulled])
-                elif x.kind == fm.OR and _or([fm.F(p) for p in x.children]) is fm.TRUE:
-                    r = fm.TRUE  # e.g. F(a | X !a)
-                elif x.kind == fm.UNTIL:  # F(a U b) = F b
-                    r = _rewrite(fm.F(x.children[1]), memo)
-                elif x.kind == fm.STRONG_RELEASE:  # F(a M b) = F(a & b)
-                    r = _rewrite(fm.F(_and(x.children)), memo)
-                else:
-                    r = fm.F(x)
+            rest, pulled = _split(x, fm.OR, lambda p: is_suspendable(_rewrite(fm.F(p), memo))) \
+                if x.kind == fm.OR else ([x], [])
+            if pulled and rest:
+                r = _or([fm.F(_or(rest))] + [_rewrite(fm.F(p), memo) for p in pulled])
+            elif x.kind == fm.OR and _or([fm.F(p) for p in x.children]) is fm.TRUE:
+                r = fm.TRUE  # e.g. F(a | X !a)
+            elif x.kind == fm.UNTIL:  # F(a U b) = F b
+                r = _rewrite(fm.F(x.children[1]), memo)
+            elif x.kind == fm.STRONG_RELEASE:  # F(a M b) = F(a & b)
+                r = _rewrite(fm.F(_and(x.children)), memo)
+            else:
+                r = fm.F(x)
     elif k == fm.ALWAYS:
         x = c[0]
         if is_universal(x):
