@@ -11,7 +11,8 @@ collision-free path (visibility graph), the minimum clearance and fallbacks.
 
 from __future__ import annotations
 
-import _paths  # noqa: F401  (first: this folder must not shadow the packages)
+if __name__ == "__main__":  # first: this folder must not shadow the packages
+    import _paths  # noqa: F401
 
 import argparse
 import time
