@@ -82,20 +82,16 @@ def _propositional(g: Formula, c: list, letters: tuple) -> list[bool] | None:
     return None
 
 
-def _evaluate(root: Formula, word: Lasso) -> dict[Formula, list[bool]]:
-    n, start = word.length, word.loop_start
-    pos = word.positions()
-    succ = [i + 1 for i in range(n - 1)] + [start]
-    memo: dict[Formula, list[bool]] = {}
+def _table(root: Formula, letters: tuple, until, nexts) -> dict[Formula, list[bool]]:
+    """Truth values of every subformula at every position, bottom up.
 
-    def until(a: list[bool], b: list[bool]) -> list[bool]:
-        r = [False] * n
-        for _ in range(2):  # second pass closes the cycle's fixpoint
-            for i in range(n - 1, start - 1, -1):
-                r[i] = b[i] or (a[i] and r[succ[i]])
-        for i in range(start - 1, -1, -1):
-            r[i] = b[i] or (a[i] and r[i + 1])
-        return r
+    ``until(a, b)`` is the least fixpoint of ``b | (a & X(...))`` over the
+    positions; ``nexts(v, strong)`` shifts ``v`` one position.  These two
+    are all that distinguish lasso words from finite traces; the other
+    operators reduce to them (``R``, ``W``, ``M``, ``F``, ``G`` by duality).
+    """
+    n = len(letters)
+    memo: dict[Formula, list[bool]] = {}
 
     def neg(v: list[bool]) -> list[bool]:
         return [not x for x in v]
@@ -115,11 +111,11 @@ def _evaluate(root: Formula, word: Lasso) -> dict[Formula, list[bool]]:
 
     for g in order:
         k, c = g.kind, [memo[x] for x in g.children]
-        v = _propositional(g, c, pos)
+        v = _propositional(g, c, letters)
         if v is not None:
             pass
         elif k in (fm.NEXT, fm.STRONG_NEXT):
-            v = [c[0][succ[i]] for i in range(n)]
+            v = nexts(c[0], k == fm.STRONG_NEXT)
         elif k == fm.EVENTUALLY:
             v = until([True] * n, c[0])
         elif k == fm.ALWAYS:
@@ -136,6 +132,22 @@ def _evaluate(root: Formula, word: Lasso) -> dict[Formula, list[bool]]:
             raise AssertionError(k)
         memo[g] = v
     return memo
+
+
+def _evaluate(root: Formula, word: Lasso) -> dict[Formula, list[bool]]:
+    n, start = word.length, word.loop_start
+    succ = [i + 1 for i in range(n - 1)] + [start]
+
+    def until(a: list[bool], b: list[bool]) -> list[bool]:
+        r = [False] * n
+        for _ in range(2):  # second pass closes the cycle's fixpoint
+            for i in range(n - 1, start - 1, -1):
+                r[i] = b[i] or (a[i] and r[succ[i]])
+        for i in range(start - 1, -1, -1):
+            r[i] = b[i] or (a[i] and r[i + 1])
+        return r
+
+    return _table(root, word.positions(), until, lambda v, strong: [v[succ[i]] for i in range(n)])
 
 
 def holds_finite(formula: Formula | str, trace, position: int = 0) -> bool:
@@ -157,7 +169,6 @@ def holds_finite(formula: Formula | str, trace, position: int = 0) -> bool:
     n = len(trace)
     if n == 0:
         raise TraceError("LTLf needs a non-empty trace")
-    memo: dict[Formula, list[bool]] = {}
 
     def until(a, b):
         r = [False] * n
@@ -166,35 +177,9 @@ def holds_finite(formula: Formula | str, trace, position: int = 0) -> bool:
             nxt = r[i] = b[i] or (a[i] and nxt)
         return r
 
-    def ev(g: Formula) -> list[bool]:
-        hit = memo.get(g)
-        if hit is not None:
-            return hit
-        k = g.kind
-        c = [ev(x) for x in g.children]
-        neg = (lambda v: [not x for x in v])
-        v = _propositional(g, c, tuple(trace))
-        if v is not None:
-            pass
-        elif k == fm.NEXT:
-            v = c[0][1:] + [True]
-        elif k == fm.STRONG_NEXT:
-            v = c[0][1:] + [False]
-        elif k == fm.EVENTUALLY:
-            v = until([True] * n, c[0])
-        elif k == fm.ALWAYS:
-            v = neg(until([True] * n, neg(c[0])))
-        elif k == fm.UNTIL:
-            v = until(c[0], c[1])
-        elif k == fm.RELEASE:
-            v = neg(until(neg(c[0]), neg(c[1])))
-        elif k == fm.WEAK_UNTIL:
-            v = [x or y for x, y in zip(until(c[0], c[1]), neg(until([True] * n, neg(c[0]))))]
-        else:  # M
-            v = until(c[1], [x and y for x, y in zip(*c)])
-        memo[g] = v
-        return v
+    def nexts(v, strong):  # past the last position, weak next holds and strong next fails
+        return v[1:] + [not strong]
 
     if not 0 <= position < n:
         raise IndexError(f"position {position} is outside the trace's {n} positions")
-    return ev(f)[position]
+    return _table(f, tuple(trace), until, nexts)[f][position]
