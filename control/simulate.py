@@ -21,7 +21,13 @@ import numpy as np
 
 from .rhc import RecedingHorizonController, StepResult
 
-__all__ = ["Trajectory", "simulate"]
+__all__ = ["Trajectory", "simulate", "write_trajectory_csv"]
+
+
+def write_trajectory_csv(path, times, states) -> None:
+    """Write ``t,x,y,theta`` rows (readable by ``ltlkit check --trajectory``)."""
+    np.savetxt(path, np.column_stack([times, states]), delimiter=",", header="t,x,y,theta", comments="",
+               fmt="%.6f")
 
 
 @dataclass
@@ -41,8 +47,7 @@ class Trajectory:
 
     def to_csv(self, path) -> None:
         """Write ``t,x,y,theta`` rows (readable by ``ltlkit check --trajectory``)."""
-        data = np.column_stack([self.times, self.states])
-        np.savetxt(path, data, delimiter=",", header="t,x,y,theta", comments="", fmt="%.6f")
+        write_trajectory_csv(path, self.times, self.states)
 
 
 def simulate(controller: RecedingHorizonController, x0, *, target: Callable, steps: int,

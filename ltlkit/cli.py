@@ -20,7 +20,8 @@ __all__ = ["main"]
 
 class _Parser(argparse.ArgumentParser):
     def error(self, message):  # one line, exit 2, no usage dump
-        raise _UsageError(f"{self.prog}: {message}")
+        sub = self.prog[len("ltlkit"):].strip()
+        raise _UsageError(f"{sub}: {message}" if sub else message)
 
 
 class _UsageError(Exception):
@@ -231,6 +232,7 @@ def _progress(total: int):
 def _write_outputs(sc, out: str, results: dict, summaries: dict, bound) -> None:
     from pathlib import Path
 
+    from control.simulate import write_trajectory_csv
     from planning.plots import plot_errors, plot_trajectory
 
     d = Path(out)
@@ -247,19 +249,11 @@ def _write_outputs(sc, out: str, results: dict, summaries: dict, bound) -> None:
                 rec["run"] = i
                 rec["trajectory"] = f"{method}_{i:03d}.csv"
                 fh.write(json.dumps(rec, default=_json_default) + "\n")
-                np_save(d / rec["trajectory"], r)
+                write_trajectory_csv(d / rec["trajectory"], r.times, r.states)
     plot_trajectory(sc, results["rhc-tlp"][0], d / "trajectory.png")
     plot_errors(results["rhc-tlp"][0], d / "errors.png")
     if "rhc" in results:
         plot_trajectory(sc, results["rhc"][0], d / "trajectory_baseline.png")
-
-
-def np_save(path, result) -> None:
-    """A run's trajectory as CSV ``t,x,y,theta`` (readable by ``ltlkit check --trajectory``)."""
-    import numpy as np
-
-    np.savetxt(path, np.column_stack([result.times, result.states]), delimiter=",",
-               header="t,x,y,theta", comments="", fmt="%.6f")
 
 
 def _json_default(v):
@@ -350,7 +344,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         args = parser.parse_args(argv)
         return args.run(args)
     except _UsageError as e:
-        print(f"ltlkit: error: {e}".replace("ltlkit: error: ltlkit: ", "ltlkit: error: "), file=sys.stderr)
+        print(f"ltlkit: error: {e}", file=sys.stderr)
         return 2
     except LtlkitError as e:
         msg = e.one_line() if isinstance(e, ParseError) else str(e).splitlines()[0]

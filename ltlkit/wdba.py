@@ -152,7 +152,7 @@ def _scc_acceptance(aut: Automaton, n: int, edges) -> list[bool]:
     return [status.get(comp[s], False) for s in range(n)]
 
 
-def _complete(aps, n: int, edges, accepting: list[bool], care: Label):
+def _complete(n: int, edges, accepting: list[bool], care: Label):
     """Add a rejecting sink so that every letter of ``care`` has a successor."""
     out_label = [Label.false() for _ in range(n + 1)]
     for s, _, lab in edges:
@@ -223,7 +223,7 @@ def minimize_wdba(aut: Automaton, *, negation: Automaton, max_states: int | None
     subsets, edges = built
     n = len(subsets)
     accepting = _scc_acceptance(aut, n, edges)
-    full_edges, full_acc = _complete(aut.aps, n, edges, accepting, care)
+    full_edges, full_acc = _complete(n, edges, accepting, care)
     complement = _as_automaton(aut.aps, n + 1, full_edges, full_acc, aut.name, complement=True)
     candidate = _as_automaton(aut.aps, n, edges, accepting, aut.name)
     # Exactness: L(aut) ⊆ L(candidate) and L(candidate) ∩ L(negation) = ∅.

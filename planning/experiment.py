@@ -24,7 +24,7 @@ import numpy as np
 from .mission import RunResult, oracle_tour, run_mission
 from .scenario import Scenario
 
-__all__ = ["run_experiment", "summarize", "format_table"]
+__all__ = ["run_experiment", "summarize", "format_table", "experiment"]
 
 
 def _task(sc: Scenario, seq: np.random.SeedSequence, method: str, index: int) -> tuple[int, RunResult]:

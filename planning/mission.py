@@ -29,6 +29,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import time
+from functools import cached_property
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -49,7 +50,7 @@ __all__ = ["RunResult", "run_mission", "oracle_tour"]
 class RunResult:
     """One simulated run (JSON-ready through :meth:`summary`)."""
 
-    seed: int
+    seed: str  # the SeedSequence: root entropy, then its spawn key ("2022/3" for run 3)
     method: str
     all_located: bool
     localization_time: float
@@ -112,6 +113,14 @@ class _Setup:
             if cells:
                 centre = np.mean([self.ws.center(c) for c in cells], axis=0)
                 self.defaults[r.name] = min(cells, key=lambda c: np.hypot(*(np.array(self.ws.center(c)) - centre)))
+
+    @cached_property
+    def plain_graph(self):
+        """The workspace graph without the automaton (the baseline plans on it)."""
+        from scipy.sparse import csr_matrix
+
+        ts = self.system
+        return csr_matrix((ts.cost, (ts.src, ts.dst)), shape=(ts.num_states, ts.num_states))
 
     def _nearest_free(self, c) -> tuple:
         free = np.argwhere(self.ws.free)
@@ -261,7 +270,7 @@ def run_mission(sc: Scenario, *, seed, method: str = "rhc-tlp") -> RunResult:
         loc_path = path_length
     spec = _spec_satisfied(st, monitor, labels_seen, pstate)
     return RunResult(
-        seed=int(seq.entropy) if isinstance(seq.entropy, int) else 0, method=method, all_located=all_located,
+        seed="/".join(map(str, (seq.entropy, *seq.spawn_key))), method=method, all_located=all_located,
         localization_time=loc_time, path_length=loc_path, localization_error=float(np.mean(list(errors.values())))
         if errors else 0.0, source_errors=errors, located_at=located, spec_satisfied=spec,
         verdict=monitor.verdict, collisions=collisions, min_clearance=min_clear, qp_fallbacks=rhc.fallbacks,
@@ -332,11 +341,7 @@ def _route(st: _Setup, method: str, pstate, cell, keys: dict, x):
         # baseline: shortest grid path to the nearest key by straight-line distance, formula ignored
         key, c = min(keys.items(), key=lambda kv: np.hypot(*(np.array(st.ws.center(kv[1])) - x[:2])))
         ts = st.system
-        if not hasattr(st, "_plain"):
-            from scipy.sparse import csr_matrix
-            n = ts.num_states
-            st._plain = csr_matrix((ts.cost, (ts.src, ts.dst)), shape=(n, n))
-        dist, pred = dijkstra(st._plain, indices=st.cell_index[cell], return_predecessors=True)
+        dist, pred = dijkstra(st.plain_graph, indices=st.cell_index[cell], return_predecessors=True)
         j = st.cell_index[c]
         if not np.isfinite(dist[j]):
             return None

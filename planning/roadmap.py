@@ -28,8 +28,14 @@ corresponding curves, sampled for the label and collision checks.
 
 Examples
 --------
->>> from planning import GridWorkspace, Region
->>> from planning.roadmap import RoadmapWorkspace  # doctest: +SKIP
+With OMPL installed (``pip install ltlkit[ompl]``):
+
+>>> from planning import GridWorkspace, Region, plan
+>>> from planning.roadmap import RoadmapWorkspace
+>>> ws = GridWorkspace([[0, 4], [0, 2]], 0.25, regions=[Region("goal", rect=[[3, 4], [0, 2]])])
+>>> p = plan(RoadmapWorkspace(ws, vertices=100, seed=1), "F goal", (0.5, 0.5))  # doctest: +SKIP
+>>> "goal" in p.labels.cycle[0]  # doctest: +SKIP
+True
 """
 
 from __future__ import annotations
