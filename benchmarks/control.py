@@ -11,16 +11,13 @@ collision-free path (visibility graph), the minimum clearance and fallbacks.
 
 from __future__ import annotations
 
-if __name__ == "__main__":  # first: this folder must not shadow the packages
-    import _paths  # noqa: F401
-
 import argparse
 import time
 
 import numpy as np
 
-from control import Box, Circle, PathTracker, RecedingHorizonController, Unicycle
-from control.reach_avoid import clearance, route, shortest_path_length
+from ltlkit.control import Box, Circle, PathTracker, RecedingHorizonController, Unicycle
+from ltlkit.control.reach_avoid import clearance, route, shortest_path_length
 
 
 def layout(seed: int):

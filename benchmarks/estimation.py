@@ -12,15 +12,12 @@ filter update.
 
 from __future__ import annotations
 
-if __name__ == "__main__":  # first: this folder must not shadow the packages
-    import _paths  # noqa: F401
-
 import argparse
 import time
 
 import numpy as np
 
-from estimation import ParticleFilter, RSSModel, rmse
+from ltlkit.estimation import ParticleFilter, RSSModel, rmse
 
 SOURCE = np.array([1.0, 2.0])
 

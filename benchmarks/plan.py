@@ -11,9 +11,6 @@ accepting state) where that finishes (up to --naive-max).
 
 from __future__ import annotations
 
-if __name__ == "__main__":  # first: this folder must not shadow the packages
-    import _paths  # noqa: F401
-
 import argparse
 import time
 
@@ -22,7 +19,7 @@ import numpy as np
 from ltlkit import translate
 from ltlkit.optimal import naive_optimal_lasso, optimal_lasso
 from ltlkit.product import SystemProduct
-from planning import GridWorkspace, Region, energy
+from ltlkit.planning import GridWorkspace, Region, energy
 
 MISSIONS = {
     "sequencing": "F(a1 & F(a2 & F(a3 & F a4))) & G !obstacle",
@@ -65,9 +62,9 @@ def roadmap_rows() -> None:
     """Roadmap backend on the paper's 10 x 10 m workspaces: build + plan time, lengths vs the grid."""
     from pathlib import Path
 
-    from planning import plan
-    from planning.roadmap import RoadmapWorkspace, refine
-    from planning.scenario import load_scenario
+    from ltlkit.planning import plan
+    from ltlkit.planning.roadmap import RoadmapWorkspace, refine
+    from ltlkit.planning.scenario import load_scenario
 
     try:
         import ompl  # noqa: F401

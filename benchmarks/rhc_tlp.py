@@ -11,9 +11,6 @@ control step (filters + key-node relabelling + target search + QP).
 
 from __future__ import annotations
 
-if __name__ == "__main__":  # first: this folder must not shadow the packages
-    import _paths  # noqa: F401
-
 import argparse
 import time
 from concurrent.futures import ProcessPoolExecutor
@@ -21,9 +18,9 @@ from pathlib import Path
 
 import numpy as np
 
-from planning.experiment import format_table, run_experiment, summarize
-from planning.mission import oracle_tour
-from planning.scenario import load_scenario
+from ltlkit.planning.experiment import format_table, run_experiment, summarize
+from ltlkit.planning.mission import oracle_tour
+from ltlkit.planning.scenario import load_scenario
 
 SCENARIOS = Path(__file__).resolve().parent.parent / "examples" / "scenarios"
 

@@ -12,9 +12,6 @@ and the median and maximum milliseconds per formula of each.  Then the
 
 from __future__ import annotations
 
-if __name__ == "__main__":  # first: this folder must not shadow the packages
-    import _paths  # noqa: F401
-
 import argparse
 import json
 import statistics

@@ -2,7 +2,7 @@
 
 Examples
 --------
->>> from control.obstacles import Box, Circle
+>>> from ltlkit.control.obstacles import Box, Circle
 >>> Box(0.0, 1.0, 0.0, 1.0).closest((2.0, 0.5)), Circle(0.0, 0.0, 1.0).distance((3.0, 0.0))
 ((1.0, 0.5), 2.0)
 """
@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from planning.workspace import closest_on_polygon, points_in_polygon
+from ltlkit.planning.workspace import closest_on_polygon, points_in_polygon
 
 __all__ = ["Box", "Circle", "Polygon", "from_region"]
 
@@ -91,7 +91,7 @@ class Polygon:
 
 
 def from_region(region):
-    """The controller shape of a :class:`planning.Region` (rect, circle or polygon)."""
+    """The controller shape of a :class:`ltlkit.planning.Region` (rect, circle or polygon)."""
     if region.rect is not None:
         (x0, x1), (y0, y1) = region.rect
         return Box(x0, x1, y0, y1)

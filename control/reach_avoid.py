@@ -37,7 +37,7 @@ def _visible(obstacles, d: float):
 
 def route(obstacles, start, goal, bounds, *, safety: float = 0.3, cell: float = 0.1) -> np.ndarray:
     """A shortcut grid path from ``start`` to ``goal`` keeping ``safety`` (plus a margin) from obstacles."""
-    from planning import GridWorkspace, Region, plan
+    from ltlkit.planning import GridWorkspace, Region, plan
 
     def inflate(o, d):
         if isinstance(o, Box):

@@ -24,8 +24,8 @@ crashes on a QP failure.
 Examples
 --------
 >>> import numpy as np
->>> from control import RecedingHorizonController, Unicycle
->>> from control.obstacles import Circle
+>>> from ltlkit.control import RecedingHorizonController, Unicycle
+>>> from ltlkit.control.obstacles import Circle
 >>> rhc = RecedingHorizonController(Unicycle(), obstacles=[Circle(1.0, 0.0, 0.3)])
 >>> res = rhc.step(np.array([0.0, 0.0, 0.0]), target=np.array([2.0, 0.0]))
 >>> res.status, res.inputs.shape, bool(res.u[0] > 0)
@@ -128,7 +128,7 @@ class RecedingHorizonController:
     model : Unicycle
     obstacles : sequence of shapes
         Objects with ``closest(p)``, ``contains(p)`` and ``center()``
-        (:mod:`control.obstacles`).  The ``max_obstacles`` nearest to the
+        (:mod:`ltlkit.control.obstacles`).  The ``max_obstacles`` nearest to the
         robot and within ``influence`` of it enter each QP.
     **settings
         Fields of :class:`RHCSettings`; unknown names are an error.

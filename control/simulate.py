@@ -3,7 +3,7 @@
 Examples
 --------
 >>> import numpy as np
->>> from control import RecedingHorizonController, Unicycle, simulate
+>>> from ltlkit.control import RecedingHorizonController, Unicycle, simulate
 >>> model = Unicycle()
 >>> rhc = RecedingHorizonController(model)
 >>> run = simulate(rhc, [0, 0, 0], target=lambda t, x: np.array([1.0, 1.0]), steps=80,

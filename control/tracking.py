@@ -8,7 +8,7 @@ ahead of it at the distances the robot could cover at full speed.
 Examples
 --------
 >>> import numpy as np
->>> from control.tracking import PathTracker
+>>> from ltlkit.control.tracking import PathTracker
 >>> tr = PathTracker([[0, 0], [2, 0], [2, 2]], speed=0.5, dt=1.0, horizon=3)
 >>> tr.targets(np.array([0.0, 0.0, 0.0]))
 array([[0.5, 0. ],

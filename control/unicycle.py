@@ -11,7 +11,7 @@ which is the same map for ω ≠ 0 and its limit (a straight step) at ω = 0.
 Examples
 --------
 >>> import numpy as np
->>> from control import Unicycle
+>>> from ltlkit.control import Unicycle
 >>> m = Unicycle(dt=0.5)
 >>> m.step(np.array([0.0, 0.0, 0.0]), np.array([0.2, 0.0]))
 array([0.1, 0. , 0. ])

@@ -3,7 +3,7 @@
 Examples
 --------
 >>> import numpy as np
->>> from estimation.metrics import ospa, rmse
+>>> from ltlkit.estimation.metrics import ospa, rmse
 >>> round(ospa([[0, 0], [1, 1]], [[0, 0.1], [1, 1]], cutoff=1.0), 4)
 0.0707
 >>> rmse([0.1, 0.2, 0.2])

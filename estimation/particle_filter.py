@@ -3,7 +3,7 @@
 Examples
 --------
 >>> import numpy as np
->>> from estimation import ParticleFilter, RSSModel
+>>> from ltlkit.estimation import ParticleFilter, RSSModel
 >>> rng = np.random.default_rng(0)
 >>> pf = ParticleFilter([[-5, 5], [-5, 5]], n=1000, rng=rng)
 >>> model, source = RSSModel(), (1.0, 2.0)

@@ -19,7 +19,7 @@ gain peak when the robot faces away.)
 Examples
 --------
 >>> import numpy as np
->>> from estimation.rss import RSSModel
+>>> from ltlkit.estimation.rss import RSSModel
 >>> model = RSSModel()
 >>> float(model.expected((1.0, 0.0, np.pi), np.array([[0.0, 0.0]]))[0])  # 1 m away, facing it
 -30.0

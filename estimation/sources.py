@@ -3,7 +3,7 @@
 Examples
 --------
 >>> import numpy as np
->>> from estimation import SourceMap
+>>> from ltlkit.estimation import SourceMap
 >>> sm = SourceMap([[-5, 5], [-5, 5]], ["s1", "s2"], n=500, seed=3)
 >>> sorted(sm.filters)
 ['s1', 's2']

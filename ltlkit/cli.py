@@ -104,7 +104,7 @@ def _cmd_check(args) -> int:
     if args.trajectory or args.workspace:
         if not (args.trajectory and args.workspace) or args.trace:
             raise LtlkitError("--trajectory and --workspace go together, instead of --trace")
-        from planning.scenario import load_scenario
+        from ltlkit.planning.scenario import load_scenario
 
         ws = load_scenario(args.workspace).build_workspace()
         samples = load_trajectory(args.trajectory)
@@ -140,13 +140,13 @@ def _cmd_check(args) -> int:
 
 
 def _cmd_plan(args) -> int:
-    from planning.plan import plan
-    from planning.scenario import load_scenario
+    from ltlkit.planning.plan import plan
+    from ltlkit.planning.scenario import load_scenario
 
     sc = load_scenario(args.scenario)
     ws = sc.build_workspace()
     if (args.backend or sc.workspace.backend) == "roadmap":
-        from planning.roadmap import RoadmapWorkspace
+        from ltlkit.planning.roadmap import RoadmapWorkspace
 
         ws = RoadmapWorkspace(ws, safety=sc.controller.safety_distance, seed=args.seed,
                               key_points=[s.position for s in sc.sources])
@@ -169,12 +169,12 @@ def _cmd_plan(args) -> int:
 def _scenario_file(name: str) -> str:
     from importlib import resources
 
-    return str(resources.files("planning") / "scenarios" / name)
+    return str(resources.files("ltlkit.planning.scenarios") / name)
 
 
 def _cmd_simulate(args) -> int:
-    from planning.experiment import experiment, format_table
-    from planning.scenario import load_scenario
+    from ltlkit.planning.experiment import experiment, format_table
+    from ltlkit.planning.scenario import load_scenario
 
     sc = load_scenario(args.scenario)
     executor, close = _executor(args)
@@ -232,8 +232,8 @@ def _progress(total: int):
 def _write_outputs(sc, out: str, results: dict, summaries: dict, bound) -> None:
     from pathlib import Path
 
-    from control.simulate import write_trajectory_csv
-    from planning.plots import plot_errors, plot_trajectory
+    from ltlkit.control.simulate import write_trajectory_csv
+    from ltlkit.planning.plots import plot_errors, plot_trajectory
 
     d = Path(out)
     d.mkdir(parents=True, exist_ok=True)
@@ -270,10 +270,10 @@ def _json_default(v):
 def _cmd_demo(args) -> int:
     import time as _time
 
-    from planning.experiment import format_table, summarize
-    from planning.mission import oracle_tour, run_mission
-    from planning.plots import plot_trajectory
-    from planning.scenario import load_scenario
+    from ltlkit.planning.experiment import format_table, summarize
+    from ltlkit.planning.mission import oracle_tour, run_mission
+    from ltlkit.planning.plots import plot_trajectory
+    from ltlkit.planning.scenario import load_scenario
 
     t0 = _time.perf_counter()
     sc = load_scenario(_scenario_file("paper_case1.toml"))

@@ -13,6 +13,7 @@ __all__ = [
     "HOAError",
     "TraceError",
     "ScenarioError",
+    "GeometryError",
     "NoAcceptingRun",
     "BackendUnavailable",
     "OptionError",
@@ -75,6 +76,10 @@ class TraceError(LtlkitError, ValueError):
 
 class ScenarioError(LtlkitError, ValueError):
     """A scenario file is malformed; the message names the offending key."""
+
+
+class GeometryError(ScenarioError):
+    """A region, an obstacle or a list of points is invalid (regions usually come from scenarios)."""
 
 
 class NoAcceptingRun(LtlkitError):

@@ -1,6 +1,6 @@
 """Planning on product automata: transition systems, workspaces, plans and energy.
 
->>> from planning import GridWorkspace, Region, plan
+>>> from ltlkit.planning import GridWorkspace, Region, plan
 >>> ws = GridWorkspace([[0, 2], [0, 2]], 1.0, regions=[Region("a", rect=[[0, 1], [0, 1]]),
 ...                                                  Region("b", rect=[[1, 2], [1, 2]])])
 >>> p = plan(ws, "G F a & G F b", start=(0.5, 0.5))

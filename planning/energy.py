@@ -13,7 +13,7 @@ Examples
 >>> from ltlkit import translate
 >>> from ltlkit.system import IndexedSystem
 >>> from ltlkit.product import SystemProduct
->>> from planning.energy import energy
+>>> from ltlkit.planning.energy import energy
 >>> ts = IndexedSystem.from_edges("abc", [("a", "b", 1), ("b", "c", 1), ("c", "b", 1)],
 ...                               {"c": {"goal"}}, initial=["a"])
 >>> product = SystemProduct.build(ts, translate("G F goal"))

@@ -7,7 +7,7 @@ and machines.
 
 Examples
 --------
->>> from planning.experiment import summarize
+>>> from ltlkit.planning.experiment import summarize
 >>> summarize([])["runs"]
 0
 """

@@ -84,7 +84,7 @@ class _Setup:
     """Everything built offline for a scenario (shared by all runs)."""
 
     def __init__(self, sc: Scenario):
-        from control import from_region
+        from ltlkit.control import from_region
 
         self.sc = sc
         self.ws = sc.build_workspace(clearance=sc.controller.safety_distance + 0.05)
@@ -148,8 +148,8 @@ def _setup(sc: Scenario) -> _Setup:
 
 def run_mission(sc: Scenario, *, seed, method: str = "rhc-tlp") -> RunResult:
     """Simulate one run of the scenario with ``method`` ("rhc-tlp" or "rhc")."""
-    from control import PathTracker, RecedingHorizonController, Unicycle
-    from estimation import RSSModel, SourceMap
+    from ltlkit.control import PathTracker, RecedingHorizonController, Unicycle
+    from ltlkit.estimation import RSSModel, SourceMap
 
     if method not in ("rhc-tlp", "rhc"):
         raise ValueError(f"unknown method {method!r}; choose 'rhc-tlp' or 'rhc'")

@@ -10,7 +10,7 @@ Examples
 --------
 >>> from ltlkit import translate
 >>> from ltlkit.system import IndexedSystem
->>> from planning.online import OnlinePlanner
+>>> from ltlkit.planning.online import OnlinePlanner
 >>> ts = IndexedSystem.from_edges("abc", [("a", "b", 1), ("b", "c", 1), ("c", "b", 1), ("b", "a", 1)],
 ...                               {"c": {"src"}}, initial=["a"])
 >>> planner = OnlinePlanner(ts, translate("F src"))

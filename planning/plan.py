@@ -2,7 +2,7 @@
 
 Examples
 --------
->>> from planning import GridWorkspace, Region, plan
+>>> from ltlkit.planning import GridWorkspace, Region, plan
 >>> ws = GridWorkspace([[0, 3], [0, 1]], 1.0, regions=[Region("goal", rect=[[2, 3], [0, 1]])])
 >>> p = plan(ws, "F goal", start=(0.5, 0.5))
 >>> [c for c in p.cells.prefix], p.prefix_cost

@@ -2,8 +2,8 @@
 
 :class:`RoadmapWorkspace` builds a PRM* roadmap (or another OMPL roadmap
 planner) over the free space, with obstacles inflated by the safety
-distance, and exposes the same interface as :class:`~planning.GridWorkspace`
-(``system(start)``, ``center``, ``label``, ``groups``), so :func:`~planning.plan`,
+distance, and exposes the same interface as :class:`~ltlkit.planning.GridWorkspace`
+(``system(start)``, ``center``, ``label``, ``groups``), so :func:`~ltlkit.planning.plan`,
 the energy, relabelling and verification run on it unchanged.  Vertices are
 labelled with the region propositions at their position; the start and the
 key points (sources, region targets) are added as vertices.
@@ -30,8 +30,8 @@ Examples
 --------
 With OMPL installed (``pip install ltlkit[ompl]``):
 
->>> from planning import GridWorkspace, Region, plan
->>> from planning.roadmap import RoadmapWorkspace
+>>> from ltlkit.planning import GridWorkspace, Region, plan
+>>> from ltlkit.planning.roadmap import RoadmapWorkspace
 >>> ws = GridWorkspace([[0, 4], [0, 2]], 0.25, regions=[Region("goal", rect=[[3, 4], [0, 2]])])
 >>> p = plan(RoadmapWorkspace(ws, vertices=100, seed=1), "F goal", (0.5, 0.5))  # doctest: +SKIP
 >>> "goal" in p.labels.cycle[0]  # doctest: +SKIP

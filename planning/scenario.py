@@ -6,7 +6,7 @@ offending key (``workspace.regions[2].rect``) and the reason.
 
 Examples
 --------
->>> from planning.scenario import loads_scenario
+>>> from ltlkit.planning.scenario import loads_scenario
 >>> sc = loads_scenario('''
 ... [workspace]
 ... bounds = [[0.0, 4.0], [0.0, 2.0]]
@@ -34,8 +34,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal, Optional, Union, get_args, get_origin, get_type_hints
 
-from control.rhc import RHCSettings
-from estimation.rss import RSSModel
+from ltlkit.control.rhc import RHCSettings
+from ltlkit.estimation.rss import RSSModel
 from ltlkit.errors import ParseError, ScenarioError
 
 if sys.version_info >= (3, 11):
@@ -211,7 +211,7 @@ class RobotSpec:
 
 @dataclass(frozen=True)
 class SensorSpec(RSSModel):
-    """The RSS model's parameters (:class:`estimation.RSSModel`, paper defaults), plus the
+    """The RSS model's parameters (:class:`ltlkit.estimation.RSSModel`, paper defaults), plus the
     sampling period and the particle filters."""
 
     period: float = 1.0
@@ -227,7 +227,7 @@ class SensorSpec(RSSModel):
 
 @dataclass(frozen=True)
 class ExperimentSpec:
-    """Monte Carlo settings and the definition of "located" (see :mod:`planning.mission`)."""
+    """Monte Carlo settings and the definition of "located" (see :mod:`ltlkit.planning.mission`)."""
 
     runs: int = 30
     seed: int = 0
@@ -261,7 +261,7 @@ class Scenario:
         return (self.mission.start[0], self.mission.start[1], 0.0)
 
     def build_workspace(self, *, clearance: float = 0.0):
-        """The :class:`~planning.workspace.GridWorkspace` of the scenario (see its ``clearance``)."""
+        """The :class:`~ltlkit.planning.workspace.GridWorkspace` of the scenario (see its ``clearance``)."""
         from .workspace import GridWorkspace
 
         ws = self.workspace

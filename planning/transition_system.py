@@ -2,7 +2,7 @@
 
 Examples
 --------
->>> from planning import TransitionSystem
+>>> from ltlkit.planning import TransitionSystem
 >>> ts = TransitionSystem.from_dicts({"home": {"lab": 3.0}, "lab": {"home": 3.0}},
 ...                                  labels={"lab": {"lab"}}, initial="home")
 >>> ts.num_states, ts.successors("home")

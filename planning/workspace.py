@@ -2,7 +2,7 @@
 
 Examples
 --------
->>> from planning import GridWorkspace, Region
+>>> from ltlkit.planning import GridWorkspace, Region
 >>> ws = GridWorkspace([[0, 2], [0, 1]], 0.5, regions=[Region("left", rect=[[0, 1], [0, 1]])])
 >>> ws.shape, ws.cell_of((0.3, 0.9)), sorted(ws.label((0, 1)))
 ((4, 2), (0, 1), ['left'])

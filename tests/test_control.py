@@ -3,8 +3,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from control import Box, Circle, PathTracker, RecedingHorizonController, Unicycle, simulate
-from control.reach_avoid import clearance, route
+from ltlkit.control import Box, Circle, PathTracker, RecedingHorizonController, Unicycle, simulate
+from ltlkit.control.reach_avoid import clearance, route
 from ltlkit import OptionError
 
 

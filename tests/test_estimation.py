@@ -5,7 +5,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from estimation import ParticleFilter, RSSModel, SourceMap, errors, ospa, rmse, time_to_localise
+from ltlkit.estimation import ParticleFilter, RSSModel, SourceMap, errors, ospa, rmse, time_to_localise
 
 BOUNDS = [[-5, 5], [-5, 5]]
 SOURCE = np.array([1.0, 2.0])
@@ -99,7 +99,7 @@ def test_filter_options_are_validated():
 
 
 def test_source_map_labels_regions():
-    from planning import GridWorkspace, Region
+    from ltlkit.planning import GridWorkspace, Region
 
     ws = GridWorkspace(BOUNDS, 0.5, regions=[Region("east", rect=[[0, 5], [-5, 5]]),
                                              Region("west", rect=[[-5, 0], [-5, 5]])])

@@ -8,9 +8,9 @@ import pytest
 from conftest import ROOT
 from ltlkit import ScenarioError
 from ltlkit.cli import main
-from planning.experiment import run_experiment, summarize
-from planning.mission import oracle_tour, run_mission
-from planning.scenario import load_scenario, loads_scenario
+from ltlkit.planning.experiment import run_experiment, summarize
+from ltlkit.planning.mission import oracle_tour, run_mission
+from ltlkit.planning.scenario import load_scenario, loads_scenario
 
 SCENARIOS = sorted((ROOT / "examples" / "scenarios").glob("*.toml"))
 

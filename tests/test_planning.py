@@ -11,8 +11,8 @@ from ltlkit.optimal import naive_optimal_lasso, optimal_lasso
 from ltlkit.product import SystemProduct
 from ltlkit.strategies import formulas
 from ltlkit.system import IndexedSystem
-from planning import GridWorkspace, OnlinePlanner, Region, TransitionSystem, energy, plan
-from planning.scenario import loads_scenario
+from ltlkit.planning import GridWorkspace, OnlinePlanner, Region, TransitionSystem, energy, plan
+from ltlkit.planning.scenario import loads_scenario
 
 APS = ("a", "b")
 

@@ -7,11 +7,11 @@ from hypothesis import strategies as st
 
 from conftest import ROOT
 from ltlkit import Lasso, NoAcceptingRun, holds, parse
-from planning import GridWorkspace, Region, plan
-from planning.scenario import load_scenario
+from ltlkit.planning import GridWorkspace, Region, plan
+from ltlkit.planning.scenario import load_scenario
 
 pytest.importorskip("ompl")
-from planning.roadmap import RoadmapWorkspace, dense_labels, refine  # noqa: E402
+from ltlkit.planning.roadmap import RoadmapWorkspace, dense_labels, refine  # noqa: E402
 
 
 def continuous_word(p, ws):

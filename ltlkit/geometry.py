@@ -1,0 +1,351 @@
+"""Planar geometry: regions and obstacles, containment, distances, signed distance, crossings.
+
+One module serves planning (cell labels, free space), control (obstacle
+distances and the paper's virtual robot), verification (the word of a
+continuous trajectory) and robustness (signed distances).
+
+Regions are *closed* sets: a point on the boundary is inside.  Rectangles
+and polygons go through shapely 2 (vectorised GEOS); circles are handled
+analytically, so they are exact (shapely would approximate them by polygons).
+
+Examples
+--------
+>>> from ltlkit.geometry import Region
+>>> room = Region("room", rect=[[0, 2], [0, 1]])
+>>> room.contains([[1, 0.5], [2, 1], [3, 0]]).tolist()
+[True, True, False]
+>>> room.signed_distance([[1, 0.5], [3, 0]]).tolist()
+[0.5, -1.0]
+>>> seg, t = room.crossings([[-1, 0.5], [1, 0.5], [3, 0.5]])
+>>> seg.tolist(), t.tolist()
+([0, 1], [0.5, 0.5])
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from functools import cached_property
+from typing import Any
+
+import numpy as np
+
+from .errors import GeometryError
+
+__all__ = ["Region", "as_points", "refine_at_crossings"]
+
+
+def as_points(points, *, what: str = "points") -> np.ndarray:
+    """Points as a finite ``(n, 2)`` float array (one point may be given as a pair).
+
+    Raises
+    ------
+    GeometryError
+        If the input is not a list of finite ``(x, y)`` pairs.
+    """
+    try:
+        arr = np.asarray(points, dtype=float)
+    except (TypeError, ValueError) as err:
+        raise GeometryError(f"{what} must be (x, y) pairs of numbers") from err
+    if arr.ndim == 1 and arr.shape == (2,):
+        arr = arr[None, :]
+    if arr.ndim != 2 or arr.shape[1] != 2:
+        raise GeometryError(f"{what} must be (x, y) pairs, got an array of shape {arr.shape}")
+    if not np.isfinite(arr).all():
+        raise GeometryError(f"{what} must be finite, got {arr[~np.isfinite(arr).all(axis=1)][0].tolist()}")
+    return arr
+
+
+def _finite(value, where: str) -> float:
+    try:
+        v = float(value)
+    except (TypeError, ValueError) as err:
+        raise GeometryError(f"{where} must be a number, got {value!r}") from err
+    if not math.isfinite(v):
+        raise GeometryError(f"{where} must be finite, got {v}")
+    return v
+
+
+@dataclass(frozen=True)
+class Region:
+    """A closed named area: a rectangle, a simple polygon or a disc.
+
+    Parameters
+    ----------
+    name : str or None
+        The atomic proposition that holds inside the region (None for an obstacle).
+    rect : ((xmin, xmax), (ymin, ymax)), optional
+    polygon : sequence of (x, y), optional
+        A simple polygon (no self-intersection), at least three vertices.
+    circle : ((cx, cy), radius), optional
+        Exactly one of ``rect``, ``polygon`` and ``circle`` is given.
+
+    Raises
+    ------
+    GeometryError
+        If the shape is missing, doubly given, degenerate, not finite or self-intersecting.
+
+    Examples
+    --------
+    >>> disc = Region("pad", circle=((0, 0), 1))
+    >>> disc.distance([[3, 0]]).tolist(), disc.closest([[3, 0]]).tolist()
+    ([2.0], [[1.0, 0.0]])
+    >>> Region(polygon=[(0, 0), (1, 1), (1, 0), (0, 1)])
+    Traceback (most recent call last):
+    ...
+    ltlkit.errors.GeometryError: region None: the polygon is not simple (Self-intersection[0.5 0.5])
+    """
+
+    name: str | None = None
+    rect: tuple | None = None
+    polygon: tuple | None = None
+    circle: tuple | None = None
+    _grown: Any = field(default=None, repr=False, compare=False)
+
+    def __post_init__(self):
+        given = [k for k in ("rect", "polygon", "circle") if getattr(self, k) is not None]
+        if len(given) != 1 and self._grown is None:
+            raise GeometryError(f"region {self.name!r} needs exactly one of rect, polygon or circle")
+        where = f"region {self.name!r}"
+        if self.rect is not None:
+            try:
+                (x0, x1), (y0, y1) = self.rect
+            except (TypeError, ValueError) as err:
+                raise GeometryError(f"{where}: rect must be [[xmin, xmax], [ymin, ymax]]") from err
+            x0, x1, y0, y1 = (_finite(v, f"{where}: rect") for v in (x0, x1, y0, y1))
+            if not (x0 < x1 and y0 < y1):
+                raise GeometryError(f"{where}: rect must be [[xmin, xmax], [ymin, ymax]] with min < max")
+            object.__setattr__(self, "rect", ((x0, x1), (y0, y1)))
+        if self.polygon is not None:
+            try:
+                pts = tuple((_finite(a, f"{where}: polygon"), _finite(b, f"{where}: polygon"))
+                            for a, b in self.polygon)
+            except (TypeError, ValueError) as err:
+                raise GeometryError(f"{where}: a polygon is a list of [x, y] vertices") from err
+            if len(pts) < 3:
+                raise GeometryError(f"{where}: a polygon needs at least 3 vertices")
+            object.__setattr__(self, "polygon", pts)
+            import shapely
+            if not self.shape.is_valid or self.shape.area <= 0:
+                raise GeometryError(f"{where}: the polygon is not simple ({shapely.is_valid_reason(self.shape)})")
+        if self.circle is not None:
+            try:
+                (cx, cy), r = self.circle
+            except (TypeError, ValueError) as err:
+                raise GeometryError(f"{where}: circle must be [[cx, cy], radius]") from err
+            cx, cy, r = (_finite(v, f"{where}: circle") for v in (cx, cy, r))
+            if not r > 0:
+                raise GeometryError(f"{where}: a circle needs a positive radius")
+            object.__setattr__(self, "circle", ((cx, cy), r))
+
+    # -- shape -------------------------------------------------------------------------------
+
+    @cached_property
+    def shape(self):
+        """The region as a shapely geometry (a disc is approximated by a 64-gon, for drawing only)."""
+        import shapely
+        if self._grown is not None:
+            return self._grown
+        if self.rect is not None:
+            (x0, x1), (y0, y1) = self.rect
+            return shapely.box(x0, y0, x1, y1)
+        if self.polygon is not None:
+            return shapely.Polygon(self.polygon)
+        (cx, cy), r = self.circle
+        return shapely.Point(cx, cy).buffer(r, quad_segs=16)
+
+    @cached_property
+    def _prepared(self):
+        import shapely
+        shape, boundary = self.shape, self.shape.boundary
+        shapely.prepare(shape)
+        shapely.prepare(boundary)
+        return shape, boundary
+
+    @property
+    def bounds(self) -> tuple[float, float, float, float]:
+        """``(xmin, ymin, xmax, ymax)``."""
+        if self.circle is not None:
+            (cx, cy), r = self.circle
+            return (cx - r, cy - r, cx + r, cy + r)
+        return tuple(float(v) for v in self.shape.bounds)
+
+    @property
+    def center(self) -> tuple[float, float]:
+        """A point well inside the region: the centre of a disc or rectangle, else a polygon's
+        representative point (inside even when the polygon is not convex)."""
+        if self.circle is not None:
+            return self.circle[0]
+        if self.rect is not None:
+            (x0, x1), (y0, y1) = self.rect
+            return ((x0 + x1) / 2, (y0 + y1) / 2)
+        c = self.shape.centroid if self.shape.contains(self.shape.centroid) else self.shape.representative_point()
+        return (float(c.x), float(c.y))
+
+    def grown(self, d: float) -> "Region":
+        """The region grown by ``d >= 0`` (its Minkowski sum with a disc of radius ``d``).
+
+        A disc grows exactly; a polygon's rounded corners are approximated by
+        chords with 16 segments a quarter circle (at most 0.2 % of ``d`` inside
+        the exact set).
+        """
+        d = _finite(d, "grow distance")
+        if d < 0:
+            raise GeometryError(f"grow distance must be >= 0, got {d}")
+        if d == 0:
+            return self
+        if self.circle is not None:
+            (cx, cy), r = self.circle
+            return Region(self.name, circle=((cx, cy), r + d))
+        return Region(self.name, _grown=self.shape.buffer(d, quad_segs=16))
+
+    # -- point queries (vectorised) ------------------------------------------------------------
+
+    def contains(self, points) -> np.ndarray:
+        """Which points lie in the closed region (boundary included)."""
+        pts = as_points(points)
+        if self.circle is not None:
+            (cx, cy), r = self.circle
+            return np.hypot(pts[:, 0] - cx, pts[:, 1] - cy) <= r
+        if self.rect is not None:
+            (x0, x1), (y0, y1) = self.rect
+            return (pts[:, 0] >= x0) & (pts[:, 0] <= x1) & (pts[:, 1] >= y0) & (pts[:, 1] <= y1)
+        import shapely
+        return shapely.intersects_xy(self._prepared[0], pts[:, 0], pts[:, 1])
+
+    def boundary_distance(self, points) -> np.ndarray:
+        """The distance from each point to the region's boundary."""
+        pts = as_points(points)
+        if self.circle is not None:
+            (cx, cy), r = self.circle
+            return np.abs(np.hypot(pts[:, 0] - cx, pts[:, 1] - cy) - r)
+        import shapely
+        return shapely.distance(self._prepared[1], shapely.points(pts))
+
+    def signed_distance(self, points) -> np.ndarray:
+        """Distance to the boundary, positive inside, negative outside, 0 on the boundary.
+
+        It is 1-Lipschitz in the point, which bounds its change along a segment.
+        """
+        pts = as_points(points)
+        if self.circle is not None:
+            (cx, cy), r = self.circle
+            return r - np.hypot(pts[:, 0] - cx, pts[:, 1] - cy)
+        d = self.boundary_distance(pts)
+        return np.where(self.contains(pts), d, -d)
+
+    def distance(self, points) -> np.ndarray:
+        """The Euclidean distance from each point to the region (0 inside)."""
+        return np.maximum(-self.signed_distance(points), 0.0)
+
+    def closest(self, points) -> np.ndarray:
+        """The point of the region nearest each point (the point itself when inside)."""
+        pts = as_points(points)
+        if self.circle is not None:
+            (cx, cy), r = self.circle
+            v = pts - (cx, cy)
+            n = np.hypot(v[:, 0], v[:, 1])
+            scale = np.where(n > r, r / np.maximum(n, 1e-300), 1.0)
+            return np.array([cx, cy]) + v * scale[:, None]
+        import shapely
+        out = pts.copy()
+        outside = ~self.contains(pts)
+        if outside.any():
+            lines = shapely.shortest_line(self._prepared[0], shapely.points(pts[outside]))
+            out[outside] = shapely.get_coordinates(lines).reshape(-1, 2, 2)[:, 0]
+        return out
+
+    # -- polylines ---------------------------------------------------------------------------
+
+    def crossings(self, points) -> tuple[np.ndarray, np.ndarray]:
+        """Where the polyline through ``points`` meets the region's boundary between samples.
+
+        Returns
+        -------
+        segment : ndarray of int
+            Index ``i`` of the segment ``points[i] -> points[i + 1]``.
+        t : ndarray of float
+            The position in ``(0, 1)`` along that segment, sorted within each segment.
+            A segment that runs along the boundary contributes the ends of the overlap.
+        """
+        pts = as_points(points)
+        if len(pts) < 2:
+            return np.zeros(0, dtype=np.int64), np.zeros(0)
+        a, b = pts[:-1], pts[1:]
+        ab = b - a
+        length2 = (ab ** 2).sum(axis=1)
+        if self.circle is not None:
+            (cx, cy), r = self.circle
+            f = a - (cx, cy)
+            qa, qb, qc = length2, 2 * (f * ab).sum(axis=1), (f ** 2).sum(axis=1) - r * r
+            disc = qb * qb - 4 * qa * qc
+            ok = (qa > 0) & (disc >= 0)
+            root = np.sqrt(np.where(ok, disc, 0.0))
+            denom = np.where(ok, 2 * qa, 1.0)
+            seg = np.concatenate([np.flatnonzero(ok)] * 2)
+            t = np.concatenate([((-qb - root) / denom)[ok], ((-qb + root) / denom)[ok]])
+        else:
+            import shapely
+            boundary = self._prepared[1]
+            lines = shapely.linestrings(np.stack([a, b], axis=1))
+            hit = np.flatnonzero(shapely.intersects(boundary, lines) & (length2 > 0))
+            coords, idx = shapely.get_coordinates(shapely.intersection(lines[hit], boundary), return_index=True)
+            seg = hit[idx]
+            t = ((coords - a[seg]) * ab[seg]).sum(axis=1) / length2[seg]
+        keep = (t > 0) & (t < 1)
+        seg, t = seg[keep], t[keep]
+        order = np.lexsort((t, seg))
+        seg, t = seg[order], t[order]
+        if len(t):  # a tangent or a vertex hit twice: one event
+            distinct = np.r_[True, (np.diff(seg) != 0) | (np.diff(t) > 1e-12)]
+            seg, t = seg[distinct], t[distinct]
+        return seg.astype(np.int64), t
+
+
+def refine_at_crossings(points, regions, *, times=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The polyline through ``points`` with a vertex added at every boundary crossing.
+
+    Between two consecutive vertices of the result, no region's membership
+    changes in the open segment; it can change only at a vertex.  This is
+    what makes a trajectory's word (and the sign of its robustness) exact.
+
+    Parameters
+    ----------
+    points : (n, 2) array_like
+        The samples; the trajectory is the piecewise-linear path through them.
+    regions : iterable of Region
+    times : (n,) array_like, optional
+        Sample times; crossing times are interpolated linearly.  Without them,
+        the "time" of a vertex is its position ``i + t`` along the polyline.
+
+    Returns
+    -------
+    points : (m, 2) ndarray
+    times : (m,) ndarray
+    is_sample : (m,) ndarray of bool
+        True at the original samples, False at the added crossings.
+
+    Examples
+    --------
+    >>> pts, ts, sample = refine_at_crossings([[0, 0], [4, 0]], [Region("a", rect=[[1, 2], [-1, 1]])])
+    >>> pts.tolist(), ts.tolist(), sample.tolist()
+    ([[0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [4.0, 0.0]], [0.0, 0.25, 0.5, 1.0], [True, False, False, True])
+    """
+    pts = as_points(points)
+    n = len(pts)
+    ts = np.arange(n, dtype=float) if times is None else np.asarray(times, dtype=float)
+    if ts.shape != (n,):
+        raise GeometryError(f"times must have one entry per point ({n}), got shape {ts.shape}")
+    segs, params = [np.arange(n, dtype=np.int64)], [np.zeros(n)]
+    for region in regions:
+        seg, t = region.crossings(pts)
+        segs.append(seg)
+        params.append(t)
+    seg, t = np.concatenate(segs), np.concatenate(params)
+    order = np.lexsort((t, seg))
+    seg, t = seg[order], t[order]
+    keep = np.r_[True, (np.diff(seg) != 0) | (np.diff(t) > 1e-12)]  # two regions crossing at one point
+    seg, t = seg[keep], t[keep]
+    nxt = np.minimum(seg + 1, n - 1)
+    out = pts[seg] + t[:, None] * (pts[nxt] - pts[seg])
+    return out, ts[seg] + t * (ts[nxt] - ts[seg]), t == 0
