@@ -8,12 +8,12 @@ exits with status 2; ``ltlkit check`` exits 0 when the formula is satisfied,
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import time
 from typing import Sequence
 
 from .errors import LtlkitError, ParseError
+from .jsonio import dumps
 
 __all__ = ["main"]
 
@@ -78,7 +78,7 @@ def _cmd_translate(args) -> int:
             raise LtlkitError(f"{where}: {e.one_line()}") from None
         seconds = time.perf_counter() - t0
         if args.stats:
-            out.write(json.dumps({"formula": aut.name, "states": aut.num_states, "edges": aut.num_edges,
+            out.write(dumps({"formula": aut.name, "states": aut.num_states, "edges": aut.num_edges,
                                   "acceptance_sets": aut.num_sets, "seconds": round(seconds, 6)}) + "\n")
         elif args.format == "hoa":
             hoa.dump(aut, out)
@@ -140,20 +140,13 @@ def _cmd_check(args) -> int:
 
 
 def _cmd_plan(args) -> int:
-    from ltlkit.planning.plan import plan
     from ltlkit.planning.scenario import load_scenario
 
     sc = load_scenario(args.scenario)
-    ws = sc.build_workspace()
-    if (args.backend or sc.workspace.backend) == "roadmap":
-        from ltlkit.planning.roadmap import RoadmapWorkspace
-
-        ws = RoadmapWorkspace(ws, safety=sc.controller.safety_distance, seed=args.seed,
-                              key_points=[s.position for s in sc.sources])
     beta = sc.mission.beta if args.beta is None else args.beta
-    result = plan(ws, sc.mission.formula, sc.mission.start, beta=beta)
+    result = sc.plan(backend=args.backend, beta=beta, seed=args.seed)
     if args.json:
-        print(json.dumps(result.to_json()))
+        print(dumps(result.to_json()))
         return 0
     fmt = (lambda cells, labels: " ".join(f"{c}{'{' + ','.join(sorted(lab)) + '}' if lab else ''}"
                                           for c, lab in zip(cells, labels)))
@@ -173,98 +166,93 @@ def _scenario_file(name: str) -> str:
 
 
 def _cmd_simulate(args) -> int:
-    from ltlkit.planning.experiment import experiment, format_table
+    from ltlkit.planning.experiment import executor, experiment, format_table
     from ltlkit.planning.scenario import load_scenario
 
-    sc = load_scenario(args.scenario)
-    executor, close = _executor(args)
-    methods = ("rhc-tlp", "rhc") if args.baseline else ("rhc-tlp",)
-    runs = args.runs if args.runs is not None else sc.experiment.runs
-    bar = _progress(runs * len(methods))
+    out = args.resume or args.out
+    if args.resume and args.out and args.out != args.resume:
+        raise LtlkitError("--resume DIR writes into DIR; drop --out")
+    if args.scenario is None and not args.resume:
+        raise _UsageError("simulate: the following arguments are required: SCENARIO.toml")
+    sc = load_scenario(args.scenario) if args.scenario is not None else None
+    methods = ("rhc-tlp", "rhc") if args.baseline else (None if args.resume else ("rhc-tlp",))
+    bar = _progress(_planned_runs(sc, args))
     try:
-        results, summaries, bound = experiment(sc, runs=runs, seed=args.seed, executor=executor,
-                                               methods=methods, progress=bar)
+        with executor(workers=args.workers, address=args.executor) as ex:  # Ctrl-C stops it without waiting
+            if out:
+                from ltlkit.planning.records import run_into
+
+                outcome = run_into(out, sc, runs=args.runs, seed=args.seed, methods=methods, executor=ex,
+                                   progress=bar, force=args.force, resume=bool(args.resume))
+                sc, summaries, bound = outcome.scenario, outcome.summaries, outcome.bound
+            else:
+                _, summaries, bound = experiment(sc, runs=args.runs, seed=args.seed, executor=ex,
+                                                 methods=methods, progress=bar)
+    except KeyboardInterrupt:
+        bar.close()
+        where = (f"; the completed runs are in {out}/runs.jsonl (summary.json is partial): complete them "
+                 f"with ltlkit simulate --resume {out}") if out else ""
+        print(f"ltlkit: interrupted{where}", file=sys.stderr)
+        return 130
     finally:
         bar.close()
-        close()
     print(format_table(sc, summaries, bound=bound))
-    if args.out:
-        _write_outputs(sc, args.out, results, summaries, bound)
-        print(f"wrote {args.out}/summary.json, runs.jsonl, trajectories and plots")
+    if out:
+        print(f"wrote {out}/summary.json, runs.jsonl, trajectories and plots")
     return 0
 
 
-def _executor(args):
-    if args.executor and args.workers:
-        raise LtlkitError("--workers and --executor are alternatives; give one")
-    if args.executor:
-        if not args.executor.startswith("dask://"):
-            raise LtlkitError(f"--executor must look like dask://HOST:PORT, not {args.executor!r}")
-        try:
-            from distributed import Client
-        except ImportError:
-            raise LtlkitError("--executor needs dask.distributed: pip install ltlkit[dask]") from None
-        client = Client("tcp://" + args.executor[len("dask://"):], timeout=10)
-        return client.get_executor(), client.close
-    if args.workers and args.workers > 1:
-        from concurrent.futures import ProcessPoolExecutor
+def _planned_runs(sc, args) -> int:
+    """The runs the progress bar counts (0 when resuming: the experiment's count is set on the first run)."""
+    if sc is None or args.resume:
+        return 0
+    return (args.runs if args.runs is not None else sc.experiment.runs) * (2 if args.baseline else 1)
 
-        pool = ProcessPoolExecutor(args.workers)
-        return pool, pool.shutdown
-    return None, (lambda: None)
+
+def _at_least(least: int):
+    def convert(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"must be an integer >= {least}, not {text!r}") from None
+        if value < least:
+            raise argparse.ArgumentTypeError(f"must be an integer >= {least}, not {value}")
+        return value
+    return convert
+
+
+def _nonnegative_float(text: str) -> float:
+    import math
+
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a number, not {text!r}") from None
+    if not (math.isfinite(value) and value >= 0):
+        raise argparse.ArgumentTypeError(f"must be a finite number >= 0, not {text}")
+    return value
 
 
 def _progress(total: int):
-    from tqdm import tqdm
-
-    bar = tqdm(total=total, desc="runs", unit="run", file=sys.stderr, leave=False)
-
+    """A progress bar on standard error, drawn from the first completed run on (so that an error
+    before any run prints only its one line)."""
     class _Bar:
-        def __call__(self, done, _total):
-            bar.update(done - bar.n)
+        bar = None
+
+        def __call__(self, done, total_now):
+            if self.bar is None:
+                from tqdm import tqdm
+
+                self.bar = tqdm(total=total_now or total or None, desc="runs", unit="run", file=sys.stderr,
+                                leave=False)
+            self.bar.update(done - self.bar.n)
 
         def close(self):
-            bar.close()
+            if self.bar is not None:
+                self.bar.close()
+                self.bar = None
 
     return _Bar()
-
-
-def _write_outputs(sc, out: str, results: dict, summaries: dict, bound) -> None:
-    from pathlib import Path
-
-    from ltlkit.control.simulate import write_trajectory_csv
-    from ltlkit.planning.plots import plot_errors, plot_trajectory
-
-    d = Path(out)
-    d.mkdir(parents=True, exist_ok=True)
-    summary = dict(summaries["rhc-tlp"])
-    if "rhc" in summaries:
-        summary["baseline"] = summaries["rhc"]
-    summary["oracle"] = {"path_length_m": bound[0], "time_s": bound[1]}
-    (d / "summary.json").write_text(json.dumps(summary, indent=2, default=_json_default))
-    with open(d / "runs.jsonl", "w") as fh:
-        for method, runs in results.items():
-            for i, r in enumerate(runs):
-                rec = r.summary()
-                rec["run"] = i
-                rec["trajectory"] = f"{method}_{i:03d}.csv"
-                fh.write(json.dumps(rec, default=_json_default) + "\n")
-                write_trajectory_csv(d / rec["trajectory"], r.times, r.states)
-    plot_trajectory(sc, results["rhc-tlp"][0], d / "trajectory.png")
-    plot_errors(results["rhc-tlp"][0], d / "errors.png")
-    if "rhc" in results:
-        plot_trajectory(sc, results["rhc"][0], d / "trajectory_baseline.png")
-
-
-def _json_default(v):
-    import math
-
-    if isinstance(v, float) and not math.isfinite(v):
-        return None
-    try:
-        return float(v)
-    except (TypeError, ValueError):
-        return str(v)
 
 
 def _cmd_demo(args) -> int:
@@ -315,20 +303,25 @@ def _build_parser() -> _Parser:
     pl = sub.add_parser("plan", help="plan an optimal run for a scenario's mission")
     pl.add_argument("scenario", metavar="SCENARIO.toml")
     pl.add_argument("--json", action="store_true", help="print one JSON object")
-    pl.add_argument("--beta", type=float, help="weight of the cycle cost (default: the scenario's)")
+    pl.add_argument("--beta", type=_nonnegative_float, help="weight of the cycle cost (default: the scenario's)")
     pl.add_argument("--backend", choices=["grid", "roadmap"], help="workspace abstraction (default: the "
                     "scenario's workspace.backend); roadmap needs OMPL (pip install ltlkit[ompl])")
     pl.add_argument("--seed", type=int, default=0, help="roadmap seed")
     pl.set_defaults(run=_cmd_plan)
 
     sm = sub.add_parser("simulate", help="Monte Carlo runs of a scenario (RHC-TLP, optionally the baseline)")
-    sm.add_argument("scenario", metavar="SCENARIO.toml")
-    sm.add_argument("--runs", type=int, help="number of runs (default: the scenario's)")
-    sm.add_argument("--seed", type=int, help="root seed (default: the scenario's)")
-    sm.add_argument("--workers", type=int, help="local worker processes")
+    sm.add_argument("scenario", metavar="SCENARIO.toml", nargs="?",
+                    help="the scenario (optional with --resume: the experiment keeps a copy)")
+    sm.add_argument("--runs", type=_at_least(1), help="number of runs (default: the scenario's)")
+    sm.add_argument("--seed", type=_at_least(0), help="root seed (default: the scenario's)")
+    sm.add_argument("--workers", type=_at_least(1), help="local worker processes")
     sm.add_argument("--executor", metavar="dask://HOST:PORT", help="a dask.distributed scheduler")
     sm.add_argument("--baseline", action="store_true", help="also run the RHC baseline on the same seeds")
-    sm.add_argument("--out", metavar="DIR", help="write runs.jsonl, summary.json, trajectories and plots")
+    sm.add_argument("--out", metavar="DIR", help="write runs.jsonl (each run as it completes), summary.json, "
+                    "trajectories and plots")
+    sm.add_argument("--force", action="store_true", help="let --out replace an experiment the directory holds")
+    sm.add_argument("--resume", metavar="DIR", help="complete the interrupted experiment in DIR (only the "
+                    "missing runs are run)")
     sm.set_defaults(run=_cmd_simulate)
 
     d = sub.add_parser("demo", help="one seeded run of the paper's Case 1, with its trajectory figure")
@@ -351,7 +344,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"ltlkit: error: {msg}", file=sys.stderr)
         return 2
     except OSError as e:
-        print(f"ltlkit: error: {e.filename or ''}: {e.strerror}".replace(": :", ":"), file=sys.stderr)
+        msg = f"{e.filename}: {e.strerror}" if e.filename and e.strerror else (e.strerror or str(e) or
+                                                                                 type(e).__name__)
+        print(f"ltlkit: error: {msg.splitlines()[0] if msg else type(e).__name__}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:  # pragma: no cover
         return 130

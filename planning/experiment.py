@@ -1,9 +1,19 @@
 """Monte Carlo experiments over seeds, on any ``concurrent.futures.Executor``.
 
-Each run gets its own child of ``numpy.random.SeedSequence(seed)``; tasks are
-top-level functions of picklable arguments, so a ``ProcessPoolExecutor`` or a
-``dask.distributed`` client's ``get_executor()`` can spread them over cores
-and machines.
+Run ``i`` gets the seed ``numpy.random.SeedSequence(seed, spawn_key=(i,))``
+(the ``i``-th child of ``SeedSequence(seed)``) whatever the executor, and
+every method of the run draws its random streams from that seed alone
+(:func:`~ltlkit.planning.mission.run_streams`), so ``--workers 1``, a process
+pool and dask give the same runs.  Tasks are top-level functions of picklable
+arguments, so a ``ProcessPoolExecutor`` or a ``dask.distributed`` client's
+``get_executor()`` can spread them over cores and machines.
+
+Before any run, the mission is checked exactly as ``ltlkit plan`` checks it
+(:meth:`Scenario.plan <ltlkit.planning.scenario.Scenario.plan>`): an
+unsatisfiable mission, an unreachable goal or a start in an obstacle raises
+instead of simulating.  A scenario without sources is a plan-only mission:
+the runs drive the plan (visiting the regions the formula asks for) and have
+nothing to locate.
 
 Examples
 --------
@@ -14,17 +24,40 @@ Examples
 
 from __future__ import annotations
 
+import contextlib
 import math
 import time
 from concurrent.futures import Executor, as_completed
-from typing import Callable
+from typing import Callable, Iterable, Iterator
 
 import numpy as np
+
+from ltlkit.errors import OptionError
 
 from .mission import RunResult, oracle_tour, run_mission
 from .scenario import Scenario
 
-__all__ = ["run_experiment", "summarize", "format_table", "experiment"]
+__all__ = ["run_experiment", "summarize", "format_table", "experiment", "run_seed", "executor",
+           "check_runs"]
+
+
+def run_seed(seed: int, index: int) -> np.random.SeedSequence:
+    """The seed of run ``index`` of an experiment with root ``seed`` (``SeedSequence(seed).spawn(n)[index]``).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> run_seed(7, 2).spawn_key == np.random.SeedSequence(7).spawn(3)[2].spawn_key
+    True
+    """
+    return np.random.SeedSequence(seed, spawn_key=(index,))
+
+
+def check_runs(runs, seed) -> None:
+    """Raise :class:`~ltlkit.errors.OptionError` unless ``runs`` is an integer >= 1 and ``seed`` one >= 0."""
+    for name, value, least in (("runs", runs, 1), ("seed", seed, 0)):
+        if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < least:
+            raise OptionError(f"{name} must be an integer >= {least}, not {value!r}")
 
 
 def _task(sc: Scenario, seq: np.random.SeedSequence, method: str, index: int) -> tuple[int, RunResult]:
@@ -33,29 +66,172 @@ def _task(sc: Scenario, seq: np.random.SeedSequence, method: str, index: int) ->
 
 def run_experiment(sc: Scenario, *, runs: int | None = None, seed: int | None = None,
                    executor: Executor | None = None, methods=("rhc-tlp",),
-                   progress: Callable[[int, int], None] | None = None) -> dict[str, list[RunResult]]:
-    """Run every method ``runs`` times; the same seeds are used for each method."""
+                   progress: Callable[[int, int], None] | None = None,
+                   done: Iterable[tuple[str, int]] = (),
+                   on_result: Callable[[str, int, RunResult], None] | None = None
+                   ) -> dict[str, list[RunResult | None]]:
+    """Run every method ``runs`` times; the same seeds are used for each method.
+
+    Parameters
+    ----------
+    sc : Scenario
+    runs, seed : int, optional
+        Default: the scenario's ``experiment.runs`` and ``experiment.seed``.
+    executor : concurrent.futures.Executor, optional
+        Where runs execute (None: one after the other, here).
+    methods : sequence of {"rhc-tlp", "rhc"}
+    progress : callable(done, total), optional
+    done : iterable of (method, index)
+        Runs that are already complete (:func:`ltlkit.planning.records.run_into` resumes with it);
+        their entries in the result are None.
+    on_result : callable(method, index, RunResult), optional
+        Called in this process as each run completes, in completion order.
+
+    Returns
+    -------
+    dict
+        ``{method: [RunResult or None] * runs}``.
+
+    Raises
+    ------
+    OptionError
+        If ``runs`` or ``seed`` is invalid.
+    ScenarioError, NoAcceptingRun
+        If the mission fails the check of ``ltlkit plan`` (before any run).
+    KeyboardInterrupt
+        After cancelling every pending run (the completed ones have reached ``on_result``).
+    """
     runs = sc.experiment.runs if runs is None else runs
     seed = sc.experiment.seed if seed is None else seed
-    seqs = np.random.SeedSequence(seed).spawn(runs)
-    jobs = [(m, i) for m in methods for i in range(runs)]
+    check_runs(runs, seed)
+    unknown = [m for m in methods if m not in ("rhc-tlp", "rhc")]
+    if unknown:
+        raise OptionError(f"unknown method {unknown[0]!r}; choose 'rhc-tlp' or 'rhc'")
+    sc.plan()  # the validation of `ltlkit plan`, before any run
+    skip = set(done)
+    jobs = [(m, i) for m in methods for i in range(runs) if (m, i) not in skip]
     results: dict[str, list] = {m: [None] * runs for m in methods}
-    done = 0
+    count = 0
+
+    def record(m: str, i: int, res: RunResult) -> None:
+        nonlocal count
+        results[m][i] = res
+        count += 1
+        if on_result:
+            on_result(m, i, res)
+        if progress:
+            progress(count, len(jobs))
+
     if executor is None:
         for m, i in jobs:
-            results[m][i] = _task(sc, seqs[i], m, i)[1]
-            done += 1
-            if progress:
-                progress(done, len(jobs))
-    else:
-        futures = {executor.submit(_task, sc, seqs[i], m, i): m for m, i in jobs}
+            record(m, i, _task(sc, run_seed(seed, i), m, i)[1])
+        return results
+    futures = {executor.submit(_task, sc, run_seed(seed, i), m, i): m for m, i in jobs}
+    try:
         for fut in as_completed(futures):
             i, res = fut.result()
-            results[futures[fut]][i] = res
-            done += 1
-            if progress:
-                progress(done, len(jobs))
+            record(futures[fut], i, res)
+    except BaseException:
+        for fut in futures:
+            fut.cancel()
+        raise
     return results
+
+
+def _ignore_sigint() -> None:  # workers leave Ctrl-C to the parent, which cancels them
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+@contextlib.contextmanager
+def executor(*, workers: int | None = None, address: str | None = None,
+             connect_timeout: float = 5.0) -> Iterator[Executor | None]:
+    """A context giving the executor of ``workers`` local processes, of a dask scheduler, or None.
+
+    On leaving normally, the executor finishes; on an exception (Ctrl-C), it
+    stops without waiting: pending runs are cancelled and the local workers
+    are terminated, so the process exits within moments.
+
+    Parameters
+    ----------
+    workers : int, optional
+        Local worker processes (>= 1; 1 or None: run here).
+    address : str, optional
+        A dask.distributed scheduler, ``dask://HOST:PORT`` or ``tcp://HOST:PORT``.
+    connect_timeout : float
+        Seconds to wait for the scheduler.
+
+    Raises
+    ------
+    OptionError
+        If both or invalid values are given, or the scheduler cannot be reached.
+    BackendUnavailable
+        If dask.distributed is not installed.
+
+    Examples
+    --------
+    >>> with executor(workers=1) as ex:
+    ...     ex is None
+    True
+    """
+    if workers is not None and address is not None:
+        raise OptionError("workers and a dask scheduler are alternatives; give one")
+    if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int) or workers < 1):
+        raise OptionError(f"workers must be an integer >= 1, not {workers!r}")
+    if address is not None:
+        with _dask_executor(address, connect_timeout) as ex:
+            yield ex
+        return
+    if not workers or workers == 1:
+        yield None
+        return
+    from concurrent.futures import ProcessPoolExecutor
+
+    pool = ProcessPoolExecutor(workers, initializer=_ignore_sigint)
+    try:
+        yield pool
+    except BaseException:
+        import multiprocessing
+
+        pool.shutdown(wait=False, cancel_futures=True)
+        for proc in multiprocessing.active_children():  # the pool's workers: stop the runs in progress
+            proc.terminate()
+        raise
+    pool.shutdown()
+
+
+@contextlib.contextmanager
+def _dask_executor(address: str, connect_timeout: float):
+    import socket
+
+    from ltlkit.errors import BackendUnavailable
+
+    scheme, sep, rest = address.partition("://")
+    host, _, port = rest.rpartition(":")
+    if not sep or scheme not in ("dask", "tcp") or not host or not port.isdigit():
+        raise OptionError(f"a dask scheduler address looks like dask://HOST:PORT, not {address!r}")
+    url = "tcp://" + rest
+    try:  # a plain TCP probe first: it fails at once on a refused port, where dask would retry until timeout
+        socket.create_connection((host.strip("[]"), int(port)), timeout=connect_timeout).close()
+    except OSError as e:
+        why = e.strerror or str(e) or type(e).__name__
+        raise OptionError(f"cannot reach the dask scheduler at {url} (within {connect_timeout:g} s): {why}") from None
+    try:
+        from distributed import Client
+    except ImportError:
+        raise BackendUnavailable("a dask scheduler needs dask.distributed: pip install ltlkit[dask]") from None
+    try:
+        client = Client(url, timeout=connect_timeout)
+    except Exception as e:  # something listens there, but it does not speak dask's protocol
+        why = str(e).splitlines()[0] if str(e) else type(e).__name__
+        raise OptionError(f"no dask scheduler answers at {url}: {why}") from None
+    try:
+        yield client.get_executor()
+    except BaseException:
+        client.close(timeout=1)
+        raise
+    client.close()
 
 
 def _stat(values) -> dict:
@@ -66,19 +242,25 @@ def _stat(values) -> dict:
     return {"mean": float(v.mean()), "sem": sem}
 
 
-def summarize(results: list[RunResult], *, wall_seconds: float | None = None) -> dict:
-    """Mean and standard error of the run metrics, and the counts (time/path over runs that located all)."""
-    located = [r for r in results if r.all_located]
+def summarize(results: list, *, wall_seconds: float | None = None) -> dict:
+    """Mean and standard error of the run metrics, and the counts (time/path over runs that located all).
+
+    ``results`` are :class:`RunResult` objects or their :meth:`~RunResult.summary` records (as read back
+    from ``runs.jsonl``, where a non-finite number is null).
+    """
+    recs = [r.summary() if isinstance(r, RunResult) else r for r in results]
+    num = (lambda v: math.nan if v is None else float(v))
+    located = [r for r in recs if r["all_located"]]
     return {
-        "runs": len(results),
-        "localization_time_s": _stat([r.localization_time for r in located]),
-        "path_length_m": _stat([r.path_length for r in located]),
-        "localization_error_m": _stat([r.localization_error for r in results]),
-        "spec_satisfied": sum(r.spec_satisfied for r in results),
-        "collisions": sum(r.collisions > 0 for r in results),
-        "qp_fallbacks": sum(r.qp_fallbacks for r in results),
+        "runs": len(recs),
+        "localization_time_s": _stat([num(r["localization_time"]) for r in located]),
+        "path_length_m": _stat([num(r["path_length"]) for r in located]),
+        "localization_error_m": _stat([num(r["localization_error"]) for r in recs]),
+        "spec_satisfied": sum(bool(r["spec_satisfied"]) for r in recs),
+        "collisions": sum(r["collisions"] > 0 for r in recs),
+        "qp_fallbacks": sum(r["qp_fallbacks"] for r in recs),
         "all_located": len(located),
-        "wall_seconds": wall_seconds if wall_seconds is not None else float(sum(r.wall_seconds for r in results)),
+        "wall_seconds": wall_seconds if wall_seconds is not None else float(sum(r["wall_seconds"] for r in recs)),
     }
 
 
@@ -103,7 +285,7 @@ def format_table(sc: Scenario, summaries: dict[str, dict], *, bound: tuple[float
     if ex.reference_time or ex.reference_path:
         fmt = (lambda ref: f"{ref[0]:.2f} ({ref[1]:.2f})" if ref else "-")
         lines.append(f"{'paper RHC-TLP':<14} {fmt(ex.reference_time):>22} {fmt(ex.reference_path):>17}")
-    if bound is not None and np.isfinite(bound[0]):
+    if bound is not None and sc.sources and np.isfinite(bound[0]):  # a tour of no sources says nothing
         lines.append(f"{'oracle bound':<14} {bound[1]:>22.2f} {bound[0]:>17.2f}   "
                      "(shortest formula-respecting tour of the true sources, at top speed)")
     return "\n".join(lines)
@@ -114,5 +296,5 @@ def experiment(sc: Scenario, **kw) -> tuple[dict, dict, tuple]:
     t0 = time.perf_counter()
     results = run_experiment(sc, **kw)
     wall = time.perf_counter() - t0
-    summaries = {m: summarize(rs, wall_seconds=wall) for m, rs in results.items()}
+    summaries = {m: summarize([r for r in rs if r is not None], wall_seconds=wall) for m, rs in results.items()}
     return results, summaries, oracle_tour(sc)

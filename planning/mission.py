@@ -11,6 +11,13 @@ Case 2 constraint of the paper (a target reachable within the horizon must
 be reached by the step the previous plan reached it) as a box constraint;
 and the online monitor reads the label of the robot's cell.
 
+**No sources.**  A scenario without sources is a plan-only mission: the
+run drives to the default node of every region the formula asks for, in the
+order it allows, and ends there; its localisation time and error are NaN
+(``null`` in ``runs.jsonl``, "-" in tables), and its path length is the
+whole distance driven.  The baseline, which only seeks sources, does not
+move.
+
 **"Located".**  A source counts as located when the robot has come within
 the detection radius ``r`` (0.5 m) of its estimate while that estimate has
 converged (the filter's RMS spread is at most ``convergence_radius``).  The
@@ -43,7 +50,7 @@ from ltlkit.product import SystemProduct
 from .energy import energy
 from .scenario import Scenario
 
-__all__ = ["RunResult", "run_mission", "oracle_tour"]
+__all__ = ["RunResult", "run_mission", "run_streams", "oracle_tour"]
 
 
 @dataclass
@@ -157,7 +164,7 @@ def run_mission(sc: Scenario, *, seed, method: str = "rhc-tlp") -> RunResult:
     st = _setup(sc)
     ex, sen, ctl, rob = sc.experiment, sc.sensor, sc.controller, sc.robot
     seq = seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(seed)
-    noise_seq, filter_seq = seq.spawn(2)
+    noise_seq, filter_seq = run_streams(seq)
     rng = np.random.default_rng(noise_seq)
     rss = RSSModel(**{f.name: getattr(sen, f.name) for f in dataclasses.fields(RSSModel)})
     truth = {s.id: np.array(s.position, dtype=float) for s in sc.sources}
@@ -260,9 +267,9 @@ def run_mission(sc: Scenario, *, seed, method: str = "rhc-tlp") -> RunResult:
             if pstate is not None:
                 pstate = _advance(st, pstate, cell)
     errors = {k: float(np.hypot(*(f.estimate().mean - truth[k]))) for k, f in filters.filters.items()}
-    all_located = len(located) == len(truth)
-    loc_time = max(located.values()) if all_located else math.inf
-    if all_located:  # the distance driven until the last source was located
+    all_located = len(located) == len(truth)  # vacuously true without sources: a plan-only mission
+    loc_time = max(located.values()) if all_located and located else math.inf if truth else math.nan
+    if all_located and located:  # the distance driven until the last source was located
         idx = int(np.searchsorted(np.array(times), loc_time, side="right"))
         seg = np.diff(np.array(states)[:idx, :2], axis=0)
         loc_path = float(np.hypot(*seg.T).sum()) if len(seg) else 0.0
@@ -272,12 +279,32 @@ def run_mission(sc: Scenario, *, seed, method: str = "rhc-tlp") -> RunResult:
     return RunResult(
         seed="/".join(map(str, (seq.entropy, *seq.spawn_key))), method=method, all_located=all_located,
         localization_time=loc_time, path_length=loc_path, localization_error=float(np.mean(list(errors.values())))
-        if errors else 0.0, source_errors=errors, located_at=located, spec_satisfied=spec,
+        if errors else math.nan, source_errors=errors, located_at=located, spec_satisfied=spec,
         verdict=monitor.verdict, collisions=collisions, min_clearance=min_clear, qp_fallbacks=rhc.fallbacks,
         steps=steps, wall_seconds=time.perf_counter() - t_wall,
         step_seconds_median=float(np.median(step_times)) if step_times else 0.0,
         times=np.array(times), states=np.array(states),
         estimates={k: f.estimate().mean for k, f in filters.filters.items()}, error_history=err_hist)
+
+
+def run_streams(seq: np.random.SeedSequence, n: int = 2) -> list[np.random.SeedSequence]:
+    """The ``n`` independent streams of a run, derived from the run's own seed alone.
+
+    Unlike ``seq.spawn(n)``, this does not advance ``seq``'s spawn counter, so
+    the same run seed gives the same streams for every method and whether the
+    run executes in this process (sharing ``seq`` with other methods' runs) or
+    in a worker (a pickled copy).  The streams equal a fresh sequence's first
+    ``spawn(n)``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> seq = np.random.SeedSequence(7, spawn_key=(3,))
+    >>> [s.spawn_key for s in run_streams(seq)] == [s.spawn_key for s in run_streams(seq)] == [(3, 0), (3, 1)]
+    True
+    """
+    return [np.random.SeedSequence(seq.entropy, spawn_key=(*seq.spawn_key, k), pool_size=seq.pool_size)
+            for k in range(n)]
 
 
 def _always_avoided(f) -> set:

@@ -29,7 +29,11 @@ ltlkit.errors.ScenarioError: workspace.cel: unknown key; expected one of bounds,
 from __future__ import annotations
 
 import dataclasses
+import difflib
+import math
+import re
 import sys
+import types
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal, Optional, Union, get_args, get_origin, get_type_hints
@@ -44,7 +48,7 @@ else:  # pragma: no cover
     import tomli as tomllib
 
 __all__ = ["RegionSpec", "WorkspaceSpec", "MissionSpec", "Scenario", "load_scenario", "loads_scenario",
-           "from_mapping"]
+           "from_mapping", "check_propositions"]
 
 
 def from_mapping(cls, data: Any, where: str):
@@ -65,7 +69,7 @@ def _describe(tp) -> str:
 
 def _convert(tp, value, where: str):
     origin = get_origin(tp)
-    if origin is Union:
+    if origin is Union or origin is types.UnionType:  # Optional[X] and X | None alike
         args = [a for a in get_args(tp) if a is not type(None)]
         if value is None:
             return None
@@ -92,8 +96,10 @@ def _convert(tp, value, where: str):
                 raise ScenarioError(f"{sub(f.name)}: missing (required)")
         try:
             return tp(**kwargs)
-        except ScenarioError as e:  # the section's own validation, naming its field
-            raise ScenarioError(f"{where}.{e}" if where else str(e)) from None
+        except ScenarioError as e:  # the section's own validation, naming its field (or not)
+            msg = str(e)
+            sep = "." if re.match(r"[A-Za-z_]\w*[:\[.]", msg) else ": "
+            raise ScenarioError(f"{where}{sep}{msg}" if where else msg) from None
         except ValueError as e:  # a reused model's validation (RSSModel, RHCSettings)
             raise ScenarioError(f"{where}: {e}" if where else str(e)) from None
     if origin in (list, tuple):
@@ -104,7 +110,13 @@ def _convert(tp, value, where: str):
     if tp is float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise ScenarioError(f"{where}: must be a number, not {value!r}")
-        return float(value)
+        try:
+            number = float(value)
+        except OverflowError:
+            number = math.inf
+        if not math.isfinite(number):  # TOML has inf and nan; no scenario number may be either
+            raise ScenarioError(f"{where}: must be a finite number, not {value}")
+        return number
     if tp is int:
         if isinstance(value, bool) or not isinstance(value, int):
             raise ScenarioError(f"{where}: must be an integer, not {value!r}")
@@ -147,6 +159,14 @@ class RegionSpec:
             raise ScenarioError("a circle needs both center and radius")
         if self.center is not None and len(self.center) != 2:
             raise ScenarioError("center: must be [x, y]")
+        self.geometry()  # the shared geometry validates the shape (degenerate, self-intersecting, ...)
+
+    def geometry(self):
+        """The shape as a :class:`ltlkit.geometry.Region` (raises :class:`~ltlkit.errors.GeometryError`)."""
+        from ltlkit.geometry import Region
+
+        circle = (tuple(self.center), self.radius) if self.center is not None else None
+        return Region(self.name, rect=self.rect, polygon=self.polygon, circle=circle)
 
     def build(self):
         from .workspace import Region
@@ -166,8 +186,18 @@ class WorkspaceSpec:
     backend: Literal["grid", "roadmap"] = "grid"
 
     def __post_init__(self):
+        from .workspace import grid_shape
+
         if len(self.bounds) != 2 or any(len(b) != 2 for b in self.bounds):
             raise ScenarioError("bounds: must be [[xmin, xmax], [ymin, ymax]]")
+        grid_shape(self.bounds, self.cell, where="")
+        for axis, (lo, hi) in zip("xy", self.bounds):
+            n = (hi - lo) / self.cell
+            if abs(n - round(n)) > 1e-6 * max(1.0, n):
+                raise ScenarioError(f"cell: {self.cell:g} m does not divide the {axis} extent of the bounds "
+                                    f"({hi - lo:g} m, {n:.6g} cells); choose a cell that divides both extents")
+        if self.connectivity not in (4, 8):
+            raise ScenarioError(f"connectivity: must be 4 or 8, not {self.connectivity}")
 
 
 @dataclass(frozen=True)
@@ -255,6 +285,11 @@ class Scenario:
     path: Optional[str] = None
 
     @property
+    def region_names(self) -> tuple[str, ...]:
+        """The names of the workspace's regions, in the order of the file, each once."""
+        return tuple(dict.fromkeys(r.name for r in self.workspace.regions if r.name is not None))
+
+    @property
     def start_pose(self) -> tuple[float, float, float]:
         if self.robot.start is not None:
             return tuple(self.robot.start)
@@ -277,6 +312,57 @@ class Scenario:
                                                            clearance=clearance))
 
 
+    def plan(self, *, backend: Literal["grid", "roadmap"] | None = None, beta: float | None = None,
+             seed: int = 0):
+        """The optimal plan of the mission from ``mission.start``: the one check that ``ltlkit plan`` and
+        ``ltlkit simulate`` (before any run) share.
+
+        Parameters
+        ----------
+        backend : {"grid", "roadmap"}, optional
+            The workspace abstraction (default: ``workspace.backend``); roadmap needs OMPL.
+        beta : float, optional
+            The weight of the cycle cost (default: ``mission.beta``); finite and >= 0.
+        seed : int
+            The roadmap's seed.
+
+        Returns
+        -------
+        ltlkit.planning.Plan
+
+        Raises
+        ------
+        ScenarioError
+            If the workspace cannot be built or the start lies in an obstacle.
+        NoAcceptingRun
+            If the mission is unsatisfiable or its goals are unreachable (the message says why).
+        OptionError
+            If ``beta`` is not a finite number >= 0.
+
+        Examples
+        --------
+        >>> sc = loads_scenario('[workspace]\\nbounds = [[0, 2], [0, 1]]\\ncell = 1\\n[[workspace.regions]]\\n'
+        ...                     'name = "goal"\\nrect = [[1, 2], [0, 1]]\\n[mission]\\nformula = "F goal"\\n'
+        ...                     'start = [0.5, 0.5]')
+        >>> sc.plan().prefix_cost
+        1.0
+        """
+        from ltlkit.errors import OptionError
+
+        from .plan import plan
+
+        beta = self.mission.beta if beta is None else beta
+        if isinstance(beta, bool) or not isinstance(beta, (int, float)) or not (math.isfinite(beta) and beta >= 0):
+            raise OptionError(f"beta: must be a finite number >= 0, not {beta}")
+        ws = self.build_workspace()
+        if (backend or self.workspace.backend) == "roadmap":
+            from .roadmap import RoadmapWorkspace
+
+            ws = RoadmapWorkspace(ws, safety=self.controller.safety_distance, seed=seed,
+                                  key_points=[s.position for s in self.sources])
+        return plan(ws, self.mission.formula, self.mission.start, beta=beta)
+
+
 def _located(where: str, build):
     try:
         return build()
@@ -289,25 +375,132 @@ def _check_mission(sc: Scenario) -> None:
     from ltlkit.parser import parse
 
     try:
-        parse(sc.mission.formula)
+        formula = parse(sc.mission.formula)
     except ParseError as e:
-        raise ScenarioError(f"mission.formula: {e.one_line()}") from None
+        hint = _misread(sc.region_names, sc.mission.formula)
+        raise ScenarioError(f"mission.formula: {hint or e.one_line()}") from None
+    check_propositions(formula, sc.region_names, text=sc.mission.formula, where="mission.formula")
     ids = [src.id for src in sc.sources]
     if len(set(ids)) != len(ids):
         raise ScenarioError("sources: two sources share an id")
-    (x0, x1), (y0, y1) = sc.workspace.bounds
+    _inside(sc, sc.mission.start, "mission.start")
+    if sc.robot.start is not None:
+        _inside(sc, sc.robot.start[:2], "robot.start")
     for i, src in enumerate(sc.sources):
-        x, y = src.position
-        if not (x0 <= x <= x1 and y0 <= y <= y1):
-            raise ScenarioError(f"sources[{i}].position: {src.position} lies outside the workspace")
+        _inside(sc, src.position, f"sources[{i}].position")
+
+
+def _inside(sc: Scenario, point, where: str) -> None:
+    (x0, x1), (y0, y1) = sc.workspace.bounds
+    x, y = point
+    if not (x0 <= x <= x1 and y0 <= y <= y1):
+        raise ScenarioError(f"{where}: ({x:g}, {y:g}) lies outside the workspace bounds "
+                            f"[[{x0:g}, {x1:g}], [{y0:g}, {y1:g}]]")
+
+
+def _misread(names, text: str, unknown=None) -> str | None:
+    """A message for the first region name that ``text`` uses unquoted although the parser reads it
+    otherwise (``Gate`` is ``G(ate)``; ``M`` is an operator), or None.  With ``unknown`` (the formula's
+    propositions that name no region), only a name whose reading yields one of them counts."""
+    from ltlkit.formula import quote_ap
+    from ltlkit.parser import parse
+
+    bare = re.sub(r'"(?:[^"\\]|\\.)*"', " ", text)  # quoted propositions are fine
+    for name in names:
+        if quote_ap(name) == name or not re.search(rf"(?<![\w.]){re.escape(name)}(?![\w.])", bare):
+            continue
+        if unknown is not None:
+            try:
+                if not parse(name).aps & set(unknown):
+                    continue
+            except ParseError:
+                continue
+        return f"region {name} is read as {_reading(name)} in the formula; quote it: {quote_ap(name)}"
+    return None
+
+
+def _reading(name: str) -> str:
+    """How the parser reads a region name written unquoted: ``G(ate)``, or "an operator"."""
+    from ltlkit import formula as fm
+    from ltlkit.parser import parse
+
+    try:
+        f = parse(name)
+    except ParseError:
+        return "an operator"
+    ops = []
+    while f.kind in fm.UNARY:
+        ops.append(f.kind)
+        f = f.children[0]
+    return "".join(f"{op}(" for op in ops) + str(f) + ")" * len(ops)
+
+
+def check_propositions(formula, names, *, text: str | None = None, where: str = "formula") -> None:
+    """Check that every proposition of ``formula`` is one of ``names`` (the regions).
+
+    Parameters
+    ----------
+    formula : Formula
+        The parsed mission.
+    names : sequence of str
+        The region names, in the order they are listed in messages.
+    text : str, optional
+        The formula's text, to recognise region names the parser reads as operators.
+    where : str
+        What the message names first.
+
+    Raises
+    ------
+    ScenarioError
+        Naming the first unknown proposition, the regions and the closest name; or a region the
+        formula uses unquoted although it reads as an operator, with the fix.
+
+    Examples
+    --------
+    >>> from ltlkit import parse
+    >>> check_propositions(parse("F gaol"), ["goal", "dock"])
+    Traceback (most recent call last):
+    ...
+    ltlkit.errors.ScenarioError: formula: unknown proposition gaol; regions: goal, dock; did you mean goal?
+    """
+    names = list(dict.fromkeys(names))
+    unknown = sorted(set(formula.aps) - set(names))
+    if not unknown:
+        return
+    hint = _misread(names, text, unknown) if text is not None else None
+    if hint:
+        raise ScenarioError(f"{where}: {hint}")
+    ap = unknown[0]
+    close = difflib.get_close_matches(ap, names, n=1)
+    listed = ", ".join(names) if names else "(none)"
+    raise ScenarioError(f"{where}: unknown proposition {ap}; regions: {listed}"
+                        + (f"; did you mean {close[0]}?" if close else ""))
+
+
+def _decode(data: bytes, where: str) -> str:
+    if b"\x00" in data:
+        raise ScenarioError(f"{where}: a binary file, not a TOML scenario")
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as e:
+        raise ScenarioError(f"{where}: not UTF-8 text (byte {e.start}: {data[e.start:e.start + 1]!r}); "
+                            "a scenario is a UTF-8 TOML file") from None
 
 
 def loads_scenario(text: str, *, path: str | None = None) -> Scenario:
-    """Read and validate a scenario from TOML text."""
+    """Read and validate a scenario from TOML text.
+
+    Raises
+    ------
+    ScenarioError
+        Naming the key and the problem (the path is not repeated: :func:`load_scenario` adds it).
+    """
+    if not isinstance(text, str):
+        raise ScenarioError(f"a scenario is TOML text (str), not {type(text).__name__}")
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:
-        raise ScenarioError(f"{path or 'scenario'}: invalid TOML: {e}") from None
+        raise ScenarioError(f"invalid TOML: {e}") from None
     sc = _convert(Scenario, data, "")
     if "path" in data:
         raise ScenarioError("path: unknown key")
@@ -317,9 +510,19 @@ def loads_scenario(text: str, *, path: str | None = None) -> Scenario:
 
 
 def load_scenario(path: str | Path) -> Scenario:
-    """Read and validate a scenario file."""
+    """Read and validate a scenario file (UTF-8 TOML).
+
+    Raises
+    ------
+    ScenarioError
+        ``PATH: key: problem``; also for a file that is missing, unreadable, binary or not UTF-8.
+    """
     p = Path(path)
-    text = p.read_text(encoding="utf-8")
+    try:
+        data = p.read_bytes()
+    except OSError as e:
+        raise ScenarioError(f"{p}: cannot read the scenario: {e.strerror or e}") from None
+    text = _decode(data, str(p))
     if not text.strip():
         raise ScenarioError(f"{p}: the file is empty")
     try:

@@ -21,7 +21,75 @@ import numpy as np
 from ltlkit.errors import ScenarioError
 from ltlkit.system import IndexedSystem
 
-__all__ = ["Region", "GridWorkspace", "points_in_polygon", "closest_on_polygon"]
+__all__ = ["Region", "GridWorkspace", "points_in_polygon", "closest_on_polygon", "grid_shape", "MAX_GRID_CELLS"]
+
+#: The most cells a grid workspace may have (1000 x 1000): a finer grid is refused before anything
+#: is allocated (labels, the transition system and the product all grow with it).
+MAX_GRID_CELLS = 1_000_000
+
+
+def grid_shape(bounds, cell, *, where: str = "workspace") -> tuple[int, int]:
+    """The number of cells ``(nx, ny)`` of a grid over ``bounds`` with square cells of ``cell`` metres.
+
+    The last cell of a row or column may stick out of the bounds when ``cell``
+    does not divide the extent.
+
+    Parameters
+    ----------
+    bounds : [[xmin, xmax], [ymin, ymax]]
+        Finite, with min < max.
+    cell : float
+        Positive and finite.
+    where : str
+        The key errors name (``workspace`` gives ``workspace.bounds`` and ``workspace.cell``).
+
+    Returns
+    -------
+    tuple of int
+
+    Raises
+    ------
+    ScenarioError
+        If the bounds or the cell are invalid, or the grid would have more than
+        :data:`MAX_GRID_CELLS` cells.
+
+    Examples
+    --------
+    >>> grid_shape([[0, 4], [0, 2]], 0.5)
+    (8, 4)
+    >>> grid_shape([[0, 10], [0, 10]], 0.001)
+    Traceback (most recent call last):
+    ...
+    ltlkit.errors.ScenarioError: workspace.cell: 0.001 m cuts the workspace into 10000 x 10000 cells, more than the limit of 1000000 (MAX_GRID_CELLS); use a larger cell
+    """
+    key = (lambda k: f"{where}.{k}" if where else k)
+    try:
+        (x0, x1), (y0, y1) = bounds
+        x0, x1, y0, y1 = (float(v) for v in (x0, x1, y0, y1))
+    except (TypeError, ValueError):
+        raise ScenarioError(f"{key('bounds')}: must be [[xmin, xmax], [ymin, ymax]]") from None
+    if not all(math.isfinite(v) for v in (x0, x1, y0, y1)):
+        raise ScenarioError(f"{key('bounds')}: must be finite, not {[[x0, x1], [y0, y1]]}")
+    if not (x0 < x1 and y0 < y1):
+        raise ScenarioError(f"{key('bounds')}: must be [[xmin, xmax], [ymin, ymax]] with min < max, "
+                            f"not {[[x0, x1], [y0, y1]]}")
+    try:
+        cell = float(cell)
+    except (TypeError, ValueError):
+        raise ScenarioError(f"{key('cell')}: must be a positive number") from None
+    if not (math.isfinite(cell) and cell > 0):
+        raise ScenarioError(f"{key('cell')}: must be a positive number, not {cell}")
+    fx, fy = (x1 - x0) / cell, (y1 - y0) / cell
+    if not fx * fy <= MAX_GRID_CELLS * (1 + 1e-9):  # before any rounding, so that 1e300 cells cannot overflow
+        nx, ny = (f"{math.ceil(v - 1e-9)}" if v < 1e12 else f"{v:.3g}" for v in (fx, fy))
+        raise ScenarioError(f"{key('cell')}: {cell:g} m cuts the workspace into {nx} x {ny} cells, more than "
+                            f"the limit of {MAX_GRID_CELLS} (MAX_GRID_CELLS); use a larger cell")
+    nx = max(1, int(math.ceil(fx - 1e-9)))
+    ny = max(1, int(math.ceil(fy - 1e-9)))
+    if nx * ny > MAX_GRID_CELLS:
+        raise ScenarioError(f"{key('cell')}: {cell:g} m cuts the workspace into {nx} x {ny} cells, more than "
+                            f"the limit of {MAX_GRID_CELLS} (MAX_GRID_CELLS); use a larger cell")
+    return nx, ny
 
 
 def points_in_polygon(points: np.ndarray, polygon: np.ndarray) -> np.ndarray:
@@ -113,7 +181,7 @@ class GridWorkspace:
     bounds : [[xmin, xmax], [ymin, ymax]]
         The workspace, in metres.
     cell : float
-        Cell size in metres.
+        Cell size in metres; the grid may have at most :data:`MAX_GRID_CELLS` cells.
     regions : sequence of Region
         Labelled regions; a cell carries a region's proposition when its
         centre lies in the region.
@@ -135,11 +203,8 @@ class GridWorkspace:
     def __init__(self, bounds, cell: float, *, regions: Sequence[Region] = (),
                  obstacles: Sequence[Region] = (), connectivity: int = 4,
                  partition: Sequence[str] | None = None, clearance: float = 0.0):
+        nx, ny = grid_shape(bounds, cell)
         (x0, x1), (y0, y1) = bounds
-        if not (x0 < x1 and y0 < y1):
-            raise ScenarioError("workspace.bounds must be [[xmin, xmax], [ymin, ymax]] with min < max")
-        if not cell > 0:
-            raise ScenarioError("workspace.cell must be positive")
         if connectivity not in (4, 8):
             raise ScenarioError("workspace.connectivity must be 4 or 8")
         self.bounds = ((float(x0), float(x1)), (float(y0), float(y1)))
@@ -152,8 +217,6 @@ class GridWorkspace:
         unknown = [p for p in self.partition if p not in names]
         if unknown:
             raise ScenarioError(f"workspace.partition names unknown regions {unknown}")
-        nx = max(1, int(math.ceil((x1 - x0) / cell - 1e-9)))
-        ny = max(1, int(math.ceil((y1 - y0) / cell - 1e-9)))
         self.shape = (nx, ny)
         ii, jj = np.meshgrid(np.arange(nx), np.arange(ny), indexing="ij")
         centres = np.stack([x0 + (ii.ravel() + 0.5) * cell, y0 + (jj.ravel() + 0.5) * cell], axis=1)
@@ -174,7 +237,7 @@ class GridWorkspace:
                     k = sum(1 for p in self.partition if p in self._labels[i][j])
                     if k != 1 and self.free[i, j]:
                         raise ScenarioError(
-                            f"workspace.partition: the cell centred at {tuple(self.centres[i, j])} lies in "
+                            f"workspace.partition: the cell centred at {tuple(self.centres[i, j].tolist())} lies in "
                             f"{k} of the regions {list(self.partition)}; exactly one is required")
 
     def cell_of(self, point) -> tuple[int, int]:
@@ -218,7 +281,7 @@ class GridWorkspace:
         """The transition system of the free cells, starting at the cell of ``start`` (metres)."""
         c = self.cell_of(start)
         if not self.is_free(c):
-            raise ScenarioError(f"the start {tuple(start)} lies in an obstacle")
+            raise ScenarioError(f"the start {tuple(float(v) for v in start)} lies in an obstacle")
         return self.system_from_cell(c)
 
     def system_from_cell(self, start_cell) -> IndexedSystem:

@@ -84,8 +84,9 @@ def test_cli_plan(tmp_path, capsys):
     assert holds(parse(out["formula"]), word)
     assert main(["plan", str(scenario)]) == 0
     bad = tmp_path / "bad.toml"
-    bad.write_text("[workspace]\nbounds = [[0, 1], [0, 1]]\ncell = 0.5\n[mission]\nformula = 'F nowhere'\n"
-                   "start = [0.2, 0.2]\n")
+    bad.write_text("[workspace]\nbounds = [[0, 1], [0, 1]]\ncell = 0.5\n[[workspace.regions]]\nname = 'nowhere'\n"
+                   "rect = [[0.5, 1], [0.5, 1]]\n[[workspace.obstacles]]\nrect = [[0.5, 1], [0.5, 1]]\n"
+                   "[mission]\nformula = 'F nowhere'\nstart = [0.2, 0.2]\n")  # a region no free cell lies in
     capsys.readouterr()
     assert main(["plan", str(bad)]) == 2
     err = capsys.readouterr().err
