@@ -68,8 +68,8 @@ def run_experiment(sc: Scenario, *, runs: int | None = None, seed: int | None = 
                    executor: Executor | None = None, methods=("rhc-tlp",),
                    progress: Callable[[int, int], None] | None = None,
                    done: Iterable[tuple[str, int]] = (),
-                   on_result: Callable[[str, int, RunResult], None] | None = None
-                   ) -> dict[str, list[RunResult | None]]:
+                   on_result: Callable[[str, int, RunResult], None] | None = None,
+                   check: bool = True) -> dict[str, list[RunResult | None]]:
     """Run every method ``runs`` times; the same seeds are used for each method.
 
     Parameters
@@ -86,6 +86,8 @@ def run_experiment(sc: Scenario, *, runs: int | None = None, seed: int | None = 
         their entries in the result are None.
     on_result : callable(method, index, RunResult), optional
         Called in this process as each run completes, in completion order.
+    check : bool
+        Check the mission as ``ltlkit plan`` does before any run (False: the caller has).
 
     Returns
     -------
@@ -107,7 +109,8 @@ def run_experiment(sc: Scenario, *, runs: int | None = None, seed: int | None = 
     unknown = [m for m in methods if m not in ("rhc-tlp", "rhc")]
     if unknown:
         raise OptionError(f"unknown method {unknown[0]!r}; choose 'rhc-tlp' or 'rhc'")
-    sc.plan()  # the validation of `ltlkit plan`, before any run
+    if check:
+        sc.plan()  # the validation of `ltlkit plan`, before any run
     skip = set(done)
     jobs = [(m, i) for m in methods for i in range(runs) if (m, i) not in skip]
     results: dict[str, list] = {m: [None] * runs for m in methods}

@@ -213,6 +213,9 @@ def run_into(directory, sc: Scenario | None, *, runs: int | None = None, seed: i
         After writing the completed runs and a summary with ``"partial": true``.
     """
     d = Path(directory)
+    if sc is not None and not resume:
+        check_runs(sc.experiment.runs if runs is None else runs, sc.experiment.seed if seed is None else seed)
+        sc.plan()  # the validation of `ltlkit plan`, before the directory is touched
     sc, runs, seed, methods, done = _prepare(d, sc, runs, seed, methods if methods is not None else
                                              (None if resume else ("rhc-tlp",)), force=force, resume=resume)
     records: dict[str, list] = {m: [None] * runs for m in methods}
@@ -239,7 +242,8 @@ def run_into(directory, sc: Scenario | None, *, runs: int | None = None, seed: i
         bound = oracle_tour(sc)  # before the runs, so that an interrupted experiment's summary is quick
         try:
             run_experiment(sc, runs=runs, seed=seed, executor=executor, methods=methods, progress=progress,
-                           done=[(r["method"], r["run"]) for r in done], on_result=on_result)
+                           done=[(r["method"], r["run"]) for r in done], on_result=on_result,
+                           check=resume)
         except BaseException:  # Ctrl-C, or a run that failed: keep what is complete
             _summary(d, sc, records, bound, time.perf_counter() - t0, partial=True)
             raise
@@ -259,12 +263,16 @@ def _figures(d: Path, sc: Scenario, method: str, res) -> None:
 
     if method == "rhc-tlp":
         _atomic(d / "trajectory.png", lambda tmp: plot_trajectory(sc, res, tmp))
-        _atomic(d / "errors.png", lambda tmp: plot_errors(res, tmp))
+        if sc.sources:  # a plan-only mission has no estimation errors to draw
+            _atomic(d / "errors.png", lambda tmp: plot_errors(res, tmp))
     else:
         _atomic(d / "trajectory_baseline.png", lambda tmp: plot_trajectory(sc, res, tmp))
 
 
 def _summary(d: Path, sc: Scenario, records: dict, bound: tuple, wall: float, *, partial: bool) -> Outcome:
+    for rec in read_runs(d):  # the file is the truth: Ctrl-C may fall between a record's write and its keeping
+        if rec["method"] in records and 0 <= rec["run"] < len(records[rec["method"]]):
+            records[rec["method"]][rec["run"]] = rec
     summaries = {m: summarize([r for r in recs if r is not None], wall_seconds=wall)
                  for m, recs in records.items()}
     partial = partial or any(r is None for recs in records.values() for r in recs)
