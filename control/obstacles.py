@@ -1,101 +1,109 @@
-"""Obstacle shapes for the controller: closest points and distances.
+"""Obstacle shapes for the controller: :class:`ltlkit.geometry.Region` values.
+
+The controller asks an obstacle for its distance, its nearest point (the
+paper's *virtual robot*) and its centre; :class:`ltlkit.geometry.Region`
+answers all three, vectorised.  ``Box``, ``Circle`` and ``Polygon`` are the
+controller's historical constructors, kept as functions that return a
+region (unnamed: an obstacle carries no proposition).
 
 Examples
 --------
 >>> from ltlkit.control.obstacles import Box, Circle
->>> Box(0.0, 1.0, 0.0, 1.0).closest((2.0, 0.5)), Circle(0.0, 0.0, 1.0).distance((3.0, 0.0))
-((1.0, 0.5), 2.0)
+>>> Box(0.0, 1.0, 0.0, 1.0).closest([[2.0, 0.5]]).tolist(), Circle(0.0, 0.0, 1.0).distance([[3.0, 0.0]]).tolist()
+([[1.0, 0.5]], [2.0])
 """
 
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass
+import warnings
 
-import numpy as np
-
-from ltlkit.planning.workspace import closest_on_polygon, points_in_polygon
+from ltlkit.geometry import Region
 
 __all__ = ["Box", "Circle", "Polygon", "from_region"]
 
 
-@dataclass(frozen=True)
-class Box:
-    """An axis-aligned rectangle."""
+def Box(xmin: float, xmax: float, ymin: float, ymax: float) -> Region:  # noqa: N802 (a constructor)
+    """An axis-aligned rectangle obstacle.
 
-    xmin: float
-    xmax: float
-    ymin: float
-    ymax: float
+    Parameters
+    ----------
+    xmin, xmax, ymin, ymax : float
 
-    def closest(self, p) -> tuple[float, float]:
-        """The point of the box nearest ``p`` (the paper's virtual robot); ``p`` itself if inside."""
-        return (min(max(p[0], self.xmin), self.xmax), min(max(p[1], self.ymin), self.ymax))
+    Returns
+    -------
+    Region
+        ``Region(rect=((xmin, xmax), (ymin, ymax)))``.
 
-    def contains(self, p) -> bool:
-        return self.xmin <= p[0] <= self.xmax and self.ymin <= p[1] <= self.ymax
-
-    def center(self) -> tuple[float, float]:
-        return ((self.xmin + self.xmax) / 2, (self.ymin + self.ymax) / 2)
-
-    def distance(self, p) -> float:
-        c = self.closest(p)
-        return math.hypot(p[0] - c[0], p[1] - c[1])
+    Examples
+    --------
+    >>> Box(0, 2, 0, 1).rect
+    ((0.0, 2.0), (0.0, 1.0))
+    """
+    return Region(rect=((xmin, xmax), (ymin, ymax)))
 
 
-@dataclass(frozen=True)
-class Circle:
-    cx: float
-    cy: float
-    r: float
+def Circle(cx: float, cy: float, r: float) -> Region:  # noqa: N802
+    """A disc obstacle.
 
-    def closest(self, p) -> tuple[float, float]:
-        dx, dy = p[0] - self.cx, p[1] - self.cy
-        d = math.hypot(dx, dy)
-        if d <= self.r:
-            return (float(p[0]), float(p[1]))
-        return (self.cx + self.r * dx / d, self.cy + self.r * dy / d)
+    Parameters
+    ----------
+    cx, cy : float
+        The centre.
+    r : float
+        The radius (positive).
 
-    def contains(self, p) -> bool:
-        return math.hypot(p[0] - self.cx, p[1] - self.cy) <= self.r
+    Returns
+    -------
+    Region
 
-    def center(self) -> tuple[float, float]:
-        return (self.cx, self.cy)
-
-    def distance(self, p) -> float:
-        return max(math.hypot(p[0] - self.cx, p[1] - self.cy) - self.r, 0.0)
-
-
-@dataclass(frozen=True)
-class Polygon:
-    """A simple polygon, as a tuple of ``(x, y)`` vertices."""
-
-    vertices: tuple
-
-    def closest(self, p) -> tuple[float, float]:
-        if self.contains(p):
-            return (float(p[0]), float(p[1]))
-        c = closest_on_polygon(np.array([p], dtype=float), np.asarray(self.vertices, dtype=float))[0]
-        return (float(c[0]), float(c[1]))
-
-    def contains(self, p) -> bool:
-        return bool(points_in_polygon(np.array([p], dtype=float), np.asarray(self.vertices, dtype=float))[0])
-
-    def center(self) -> tuple[float, float]:
-        v = np.asarray(self.vertices, dtype=float)
-        return (float(v[:, 0].mean()), float(v[:, 1].mean()))
-
-    def distance(self, p) -> float:
-        c = self.closest(p)
-        return math.hypot(p[0] - c[0], p[1] - c[1])
+    Examples
+    --------
+    >>> Circle(1, 0, 0.5).center
+    (1.0, 0.0)
+    """
+    return Region(circle=((cx, cy), r))
 
 
-def from_region(region):
-    """The controller shape of a :class:`ltlkit.planning.Region` (rect, circle or polygon)."""
-    if region.rect is not None:
-        (x0, x1), (y0, y1) = region.rect
-        return Box(x0, x1, y0, y1)
-    if region.circle is not None:
-        (cx, cy), r = region.circle
-        return Circle(cx, cy, r)
-    return Polygon(tuple(region.polygon))
+def Polygon(vertices) -> Region:  # noqa: N802
+    """A simple-polygon obstacle.
+
+    Parameters
+    ----------
+    vertices : sequence of (x, y)
+
+    Returns
+    -------
+    Region
+
+    Examples
+    --------
+    >>> Polygon([(0, 0), (2, 0), (0, 2)]).contains([[0.5, 0.5]]).tolist()
+    [True]
+    """
+    return Region(polygon=tuple(vertices))
+
+
+def from_region(region: Region) -> Region:
+    """Deprecated: regions are the controller's obstacles already; returns ``region``.
+
+    Parameters
+    ----------
+    region : Region
+
+    Returns
+    -------
+    Region
+        The same object.
+
+    Examples
+    --------
+    >>> import warnings
+    >>> r = Box(0, 1, 0, 1)
+    >>> with warnings.catch_warnings():
+    ...     warnings.simplefilter("ignore")
+    ...     from_region(r) is r
+    True
+    """
+    warnings.warn("ltlkit.control.from_region is not needed: pass the Region itself", DeprecationWarning,
+                  stacklevel=2)
+    return region

@@ -17,40 +17,33 @@ import numpy as np
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
-from .obstacles import Box, Circle, Polygon
+from ltlkit.geometry import Region, as_points
+
 from .tracking import shortcut
 
 __all__ = ["route", "shortest_path_length", "clearance"]
 
 
 def clearance(obstacles, points) -> float:
-    """The smallest distance from the points to any obstacle."""
-    return min((min(o.distance(p) for o in obstacles) for p in np.atleast_2d(points)), default=math.inf)
+    """The smallest distance from the points to any obstacle (regions)."""
+    pts = as_points(points)
+    return min((float(o.distance(pts).min()) for o in obstacles), default=math.inf)
 
 
 def _visible(obstacles, d: float):
     def test(a, b) -> bool:
         n = int(math.ceil(math.hypot(*(b - a)) / 0.01)) + 1
-        return all(clearance(obstacles, [a + t * (b - a)]) >= d for t in np.linspace(0, 1, n))
+        return clearance(obstacles, a + np.linspace(0, 1, n)[:, None] * (b - a)) >= d
     return test
 
 
 def route(obstacles, start, goal, bounds, *, safety: float = 0.3, cell: float = 0.1) -> np.ndarray:
     """A shortcut grid path from ``start`` to ``goal`` keeping ``safety`` (plus a margin) from obstacles."""
-    from ltlkit.planning import GridWorkspace, Region, plan
-
-    def inflate(o, d):
-        if isinstance(o, Box):
-            return Region(rect=[[o.xmin - d, o.xmax + d], [o.ymin - d, o.ymax + d]])
-        if isinstance(o, Circle):
-            return Region(circle=((o.cx, o.cy), o.r + d))
-        c = np.asarray(o.center())
-        v = np.asarray(o.vertices)
-        return Region(polygon=c + (v - c) * (1 + d / max(np.linalg.norm(v - c, axis=1).min(), 1e-9)))
+    from ltlkit.planning import GridWorkspace, plan  # the grid planner, for this helper only
 
     margin = safety + 0.02
     ws = GridWorkspace(bounds, cell, regions=[Region("goal", circle=(tuple(goal), cell * 0.8))],
-                       obstacles=[inflate(o, margin) for o in obstacles], connectivity=8)
+                       obstacles=[o.grown(margin) for o in obstacles], connectivity=8)
     p = plan(ws, "F goal", start)
     pts = np.array([start] + list(p.waypoints.prefix[1:]) + [p.waypoints.cycle[0], goal], dtype=float)
     return shortcut(pts, _visible(obstacles, safety))
@@ -61,22 +54,24 @@ def shortest_path_length(obstacles, start, goal, *, safety: float = 0.3) -> floa
     eps = 0.02
     nodes = [np.asarray(start, float), np.asarray(goal, float)]
     for o in obstacles:
-        if isinstance(o, Box):
+        if o.rect is not None:
             r = safety + eps
-            corners = [(o.xmin, o.ymin), (o.xmax, o.ymin), (o.xmax, o.ymax), (o.xmin, o.ymax)]
+            (x0, x1), (y0, y1) = o.rect
+            corners = [(x0, y0), (x1, y0), (x1, y1), (x0, y1)]
             for cx, cy in corners:  # the rounded corner of the inflated box, as a few points
                 for ang in np.linspace(0, 2 * math.pi, 16, endpoint=False):
                     q = np.array([cx + r * math.cos(ang), cy + r * math.sin(ang)])
                     if clearance([o], [q]) >= safety:
                         nodes.append(q)
-        elif isinstance(o, Circle):
+        elif o.circle is not None:
             k = 24
-            r = (o.r + safety) / math.cos(math.pi / k) + eps
-            nodes += [np.array([o.cx + r * math.cos(a), o.cy + r * math.sin(a)])
+            (cx, cy), radius = o.circle
+            r = (radius + safety) / math.cos(math.pi / k) + eps
+            nodes += [np.array([cx + r * math.cos(a), cy + r * math.sin(a)])
                       for a in np.linspace(0, 2 * math.pi, k, endpoint=False)]
-        elif isinstance(o, Polygon):
-            c = np.asarray(o.center())
-            for v in np.asarray(o.vertices, dtype=float):
+        elif o.polygon is not None:
+            c = np.asarray(o.center)
+            for v in np.asarray(o.polygon, dtype=float):
                 u = (v - c) / np.linalg.norm(v - c)
                 nodes.append(v + u * (safety * 1.5 + eps))
     nodes = [q for q in nodes if clearance(obstacles, [q]) >= safety]

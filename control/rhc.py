@@ -126,9 +126,9 @@ class RecedingHorizonController:
     Parameters
     ----------
     model : Unicycle
-    obstacles : sequence of shapes
-        Objects with ``closest(p)``, ``contains(p)`` and ``center()``
-        (:mod:`ltlkit.control.obstacles`).  The ``max_obstacles`` nearest to the
+    obstacles : sequence of Region
+        :class:`ltlkit.geometry.Region` values (:mod:`ltlkit.control.obstacles`
+        has the ``Box``, ``Circle`` and ``Polygon`` constructors).  The ``max_obstacles`` nearest to the
         robot and within ``influence`` of it enter each QP.
     **settings
         Fields of :class:`RHCSettings`; unknown names are an error.
@@ -178,7 +178,8 @@ class RecedingHorizonController:
 
     def _active_obstacles(self, state) -> list:
         s = self.settings
-        near = [(o.distance(state[:2]), i) for i, o in enumerate(self.obstacles)]
+        p = np.asarray(state[:2], dtype=float)[None, :]
+        near = [(float(o.distance(p)[0]), i) for i, o in enumerate(self.obstacles)]
         near = sorted((d, i) for d, i in near if d <= s.influence + self.model.max_speed * self.model.dt * s.horizon)
         return [self.obstacles[i] for _, i in near[: s.max_obstacles]]
 
@@ -219,13 +220,13 @@ class RecedingHorizonController:
         lo = np.full(self.n_in, -_INF)
         hi = np.full(self.n_in, _INF)
         for j, ob in enumerate(self._active_obstacles(state)):
+            nearest = ob.closest(xbar[1:, :2])  # the virtual robots along the prediction, vectorised
             for k in range(1, N + 1):
                 p = xbar[k, :2]
-                c = np.asarray(ob.closest(p))
-                diff = p - c
+                diff = p - nearest[k - 1]
                 dist = float(np.hypot(*diff))
                 if dist < 1e-9:  # predicted inside: push out from the centre
-                    diff = p - np.asarray(ob.center())
+                    diff = p - np.asarray(ob.center)
                     dist = 0.0
                 nrm = diff / max(float(np.hypot(*diff)), 1e-9)
                 P = S[k, :2]

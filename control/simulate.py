@@ -21,7 +21,7 @@ import numpy as np
 
 from .rhc import RecedingHorizonController, StepResult
 
-__all__ = ["Trajectory", "simulate", "write_trajectory_csv"]
+__all__ = ["Trajectory", "simulate", "advance", "write_trajectory_csv"]
 
 
 def write_trajectory_csv(path, times, states) -> None:
@@ -48,6 +48,40 @@ class Trajectory:
     def to_csv(self, path) -> None:
         """Write ``t,x,y,theta`` rows (readable by ``ltlkit check --trajectory``)."""
         write_trajectory_csv(path, self.times, self.states)
+
+
+def advance(controller: RecedingHorizonController, state, *, targets, boxes: dict | None = None
+            ) -> tuple[np.ndarray, StepResult]:
+    """One closed-loop step: solve the controller's QP at ``state`` and apply its first input.
+
+    Parameters
+    ----------
+    controller : RecedingHorizonController
+    state : array_like
+        ``[x, y, θ]``.
+    targets : array_like
+        A waypoint ``(2,)`` or one waypoint per predicted step ``(N, 2)``.
+    boxes : dict, optional
+        The controller's box constraints (see :meth:`RecedingHorizonController.step`).
+
+    Returns
+    -------
+    next_state : numpy.ndarray
+        The model's state after one step.
+    result : StepResult
+
+    Examples
+    --------
+    >>> from ltlkit.control import RecedingHorizonController, Unicycle
+    >>> x, res = advance(RecedingHorizonController(Unicycle()), [0, 0, 0], targets=[1.0, 0.0])
+    >>> bool(x[0] > 0), res.status
+    (True, 'solved')
+    """
+    x = np.asarray(state, dtype=float)
+    goal = np.asarray(targets, dtype=float)
+    kw = {"target": goal} if goal.ndim == 1 else {"targets": goal}
+    res: StepResult = controller.step(x, boxes=boxes, **kw)
+    return controller.model.step(x, res.u), res
 
 
 def simulate(controller: RecedingHorizonController, x0, *, target: Callable, steps: int,
@@ -79,12 +113,10 @@ def simulate(controller: RecedingHorizonController, x0, *, target: Callable, ste
         if stop is not None and stop(t, x):
             events.append((t, "stopped"))
             break
-        goal = np.asarray(target(t, x), dtype=float)
-        kw = {"target": goal} if goal.ndim == 1 else {"targets": goal}
-        res: StepResult = controller.step(x, boxes=boxes(t, x) if boxes else None, **kw)
+        x_next, res = advance(controller, x, targets=target(t, x), boxes=boxes(t, x) if boxes else None)
         if res.fallback:
             events.append((t, f"fallback ({res.status})"))
-        x = model.step(x, res.u)
+        x = x_next
         inputs.append(res.u)
         results.append(res)
         times.append(t + model.dt)

@@ -219,8 +219,18 @@ class Region:
         if self.circle is not None:
             (cx, cy), r = self.circle
             return np.abs(np.hypot(pts[:, 0] - cx, pts[:, 1] - cy) - r)
+        if self.rect is not None:
+            return np.abs(self._rect_signed(pts))
         import shapely
         return shapely.distance(self._prepared[1], shapely.points(pts))
+
+    def _rect_signed(self, pts: np.ndarray) -> np.ndarray:
+        """Exact signed distance to a rectangle (analytic: no GEOS call for the commonest shape)."""
+        (x0, x1), (y0, y1) = self.rect
+        dx = np.maximum(x0 - pts[:, 0], pts[:, 0] - x1)
+        dy = np.maximum(y0 - pts[:, 1], pts[:, 1] - y1)
+        outside = np.hypot(np.maximum(dx, 0.0), np.maximum(dy, 0.0))
+        return np.where((dx <= 0) & (dy <= 0), -np.maximum(dx, dy), -outside)
 
     def signed_distance(self, points) -> np.ndarray:
         """Distance to the boundary, positive inside, negative outside, 0 on the boundary.
@@ -231,6 +241,8 @@ class Region:
         if self.circle is not None:
             (cx, cy), r = self.circle
             return r - np.hypot(pts[:, 0] - cx, pts[:, 1] - cy)
+        if self.rect is not None:
+            return self._rect_signed(pts)
         d = self.boundary_distance(pts)
         return np.where(self.contains(pts), d, -d)
 
@@ -247,6 +259,9 @@ class Region:
             n = np.hypot(v[:, 0], v[:, 1])
             scale = np.where(n > r, r / np.maximum(n, 1e-300), 1.0)
             return np.array([cx, cy]) + v * scale[:, None]
+        if self.rect is not None:
+            (x0, x1), (y0, y1) = self.rect
+            return np.column_stack([np.clip(pts[:, 0], x0, x1), np.clip(pts[:, 1], y0, y1)])
         import shapely
         out = pts.copy()
         outside = ~self.contains(pts)

@@ -150,6 +150,86 @@ class SystemProduct:
         """``(system state, automaton state)`` of product state ``p``."""
         return self.system_states[self.system_index[p]], int(self.automaton_state[p])
 
+    def system_position(self, system_state) -> int:
+        """The index of a system state in ``system_states`` (and in the system's own numbering)."""
+        return self._state_index[system_state]
+
+    def states_at(self, system_state) -> np.ndarray:
+        """The product states over ``system_state`` (one per automaton state in a full product).
+
+        Examples
+        --------
+        >>> from ltlkit import translate
+        >>> from ltlkit.system import IndexedSystem
+        >>> ts = IndexedSystem.from_edges("ab", [("a", "b", 1), ("b", "a", 1)], {"b": {"g"}}, initial=["a"])
+        >>> p = SystemProduct.build(ts, translate("G F g"))
+        >>> [p.pair(int(s))[0] for s in p.states_at("b")]
+        ['b', 'b']
+        """
+        i = self._state_index[system_state]
+        if self.full:
+            m = self.automaton.num_states
+            return np.arange(i * m, (i + 1) * m)
+        return np.flatnonzero(self.system_index == i)
+
+    def state(self, system_state, automaton_state: int) -> int | None:
+        """The product state ``(system_state, automaton_state)``, or None if the product lacks it."""
+        i = self._state_index.get(system_state)
+        if i is None:
+            return None
+        if self.full:
+            return i * self.automaton.num_states + int(automaton_state)
+        return self._pair_index.get((i, int(automaton_state)))
+
+    def enter(self, p: int, system_state) -> np.ndarray:
+        """The product states reached from ``p`` by entering ``system_state``, whatever the system's edges.
+
+        The automaton reads the label of the state entered (the guard
+        convention).  Stepping the automaton rather than following a product
+        edge lets a caller track a robot whose nearest system state jumped by
+        more than one edge.  Empty when the automaton cannot move.
+        """
+        aut = self.automaton
+        mask = letter_mask(aut.aps, self.labels[self._state_index[system_state]])
+        out = [self.state(system_state, e.dst) for e in aut.out(int(self.automaton_state[p]))
+               if e.label.evaluate(mask)]
+        return np.array([s for s in out if s is not None], dtype=np.int64)
+
+    def initial_at(self, system_state) -> np.ndarray:
+        """The initial product states over ``system_state``."""
+        i = self._state_index[system_state]
+        return self.initial[self.system_index[self.initial] == i]
+
+    def path(self, start: int, goals) -> tuple[float, list[int]] | None:
+        """The cheapest product path from ``start`` to any of ``goals``: ``(cost, states)``, or None.
+
+        Examples
+        --------
+        >>> from ltlkit import translate
+        >>> from ltlkit.system import IndexedSystem
+        >>> ts = IndexedSystem.from_edges("abc", [("a", "b", 1), ("b", "c", 2)], {}, initial=["a"])
+        >>> p = SystemProduct.build(ts, translate("G 1"))
+        >>> cost, states = p.path(int(p.initial[0]), p.states_at("c"))
+        >>> cost, [p.pair(s)[0] for s in states]
+        (3.0, ['a', 'b', 'c'])
+        """
+        from scipy.sparse.csgraph import dijkstra
+
+        goals = np.asarray(goals, dtype=np.int64)
+        dist, pred = dijkstra(self.graph, indices=int(start), return_predecessors=True)
+        ok = goals[np.isfinite(dist[goals])]
+        if not len(ok):
+            return None
+        n = int(ok[np.argmin(dist[ok])])
+        states = [n]
+        while states[-1] != start and pred[states[-1]] >= 0:
+            states.append(int(pred[states[-1]]))
+        return float(dist[n]), states[::-1]
+
+    @cached_property
+    def _pair_index(self) -> dict:
+        return {(int(i), int(q)): p for p, (i, q) in enumerate(zip(self.system_index, self.automaton_state))}
+
     @cached_property
     def graph(self) -> csr_matrix:
         """The weighted adjacency matrix (explicit zeros are zero-cost edges)."""

@@ -21,20 +21,49 @@ from typing import Callable
 
 import numpy as np
 
-from .mission import RunResult, oracle_tour, run_mission
+from .mission import ALGORITHMS, Mission, RunResult, oracle_tour, prepare
 from .scenario import Scenario
 
 __all__ = ["run_experiment", "summarize", "format_table", "experiment"]
 
 
-def _task(sc: Scenario, seq: np.random.SeedSequence, method: str, index: int) -> tuple[int, RunResult]:
-    return index, run_mission(sc, seed=seq, method=method)
+def _task(mission: Mission, seq: np.random.SeedSequence, method: str, index: int) -> tuple[int, RunResult]:
+    return index, ALGORITHMS[method](mission, seed=seq)
 
 
-def run_experiment(sc: Scenario, *, runs: int | None = None, seed: int | None = None,
+def run_experiment(sc: Scenario | Mission, *, runs: int | None = None, seed: int | None = None,
                    executor: Executor | None = None, methods=("rhc-tlp",),
-                   progress: Callable[[int, int], None] | None = None) -> dict[str, list[RunResult]]:
-    """Run every method ``runs`` times; the same seeds are used for each method."""
+                   progress: Callable[[int, int], None] | None = None,
+                   backend: str | None = None) -> dict[str, list[RunResult]]:
+    """Run every method ``runs`` times; the same seeds are used for each method.
+
+    Parameters
+    ----------
+    sc : Scenario or Mission
+        A scenario (prepared once here, see :func:`~ltlkit.planning.mission.prepare`) or a prepared mission.
+    runs, seed : int, optional
+        Default: the scenario's ``experiment.runs`` and ``experiment.seed``.
+    executor : concurrent.futures.Executor, optional
+        Where the runs go (a process pool, a dask client's executor); in this process without one.
+    methods : sequence of str
+        Keys of :data:`~ltlkit.planning.mission.ALGORITHMS` ("rhc-tlp", "rhc").
+    progress : callable, optional
+        ``progress(done, total)`` after each run.
+    backend : {"grid", "roadmap"}, optional
+        The workspace abstraction, when ``sc`` is a scenario (default: its ``workspace.backend``).
+
+    Returns
+    -------
+    dict
+        ``{method: [RunResult, ...]}`` in run order.
+    """
+    mission = sc if isinstance(sc, Mission) else prepare(sc, backend=backend)
+    sc = mission.scenario
+    unknown = [m for m in methods if m not in ALGORITHMS]
+    if unknown:
+        from ltlkit.errors import OptionError
+
+        raise OptionError(f"unknown methods {unknown}; choose from {', '.join(ALGORITHMS)}")
     runs = sc.experiment.runs if runs is None else runs
     seed = sc.experiment.seed if seed is None else seed
     seqs = np.random.SeedSequence(seed).spawn(runs)
@@ -43,12 +72,12 @@ def run_experiment(sc: Scenario, *, runs: int | None = None, seed: int | None = 
     done = 0
     if executor is None:
         for m, i in jobs:
-            results[m][i] = _task(sc, seqs[i], m, i)[1]
+            results[m][i] = _task(mission, seqs[i], m, i)[1]
             done += 1
             if progress:
                 progress(done, len(jobs))
     else:
-        futures = {executor.submit(_task, sc, seqs[i], m, i): m for m, i in jobs}
+        futures = {executor.submit(_task, mission, seqs[i], m, i): m for m, i in jobs}
         for fut in as_completed(futures):
             i, res = fut.result()
             results[futures[fut]][i] = res
@@ -109,10 +138,11 @@ def format_table(sc: Scenario, summaries: dict[str, dict], *, bound: tuple[float
     return "\n".join(lines)
 
 
-def experiment(sc: Scenario, **kw) -> tuple[dict, dict, tuple]:
+def experiment(sc: Scenario, *, backend: str | None = None, **kw) -> tuple[dict, dict, tuple]:
     """Run, summarise, and compute the oracle bound: (results, summaries, bound)."""
     t0 = time.perf_counter()
-    results = run_experiment(sc, **kw)
+    mission = prepare(sc, backend=backend)
+    results = run_experiment(mission, **kw)
     wall = time.perf_counter() - t0
     summaries = {m: summarize(rs, wall_seconds=wall) for m, rs in results.items()}
-    return results, summaries, oracle_tour(sc)
+    return results, summaries, oracle_tour(mission)

@@ -1,15 +1,19 @@
 """RHC-TLP (Algorithm 1 of Chen et al. 2022) and its RHC baseline, composed from ltlkit's parts.
 
-Offline: the grid workspace and its region partition, the translation of
-the formula with the partition, the product with the workspace, the energy.
-Online, at every step: the particle filters take the readings due; the key
-nodes are relabelled (each region's confidently estimated, unlocated sources,
-or its default node -- the free cell nearest its centre -- when it has none);
-the target is the key node nearest in the product, so the path to it obeys
-the formula; the receding-horizon controller tracks that path, with the
-Case 2 constraint of the paper (a target reachable within the horizon must
-be reached by the step the previous plan reached it) as a box constraint;
-and the online monitor reads the label of the robot's cell.
+Offline (:func:`prepare`): the workspace (any :class:`~ltlkit.planning.workspace.Workspace`:
+the grid, or the OMPL roadmap) and its region partition, the translation of
+the formula with the partition, the product with the workspace and its
+energy (an :class:`~ltlkit.planning.online.OnlinePlanner`).  Online
+(:func:`rhc_tlp`), at every step: *sense* (the particle filters take the
+readings due); *update the key nodes* (each region's confidently
+estimated, unlocated sources, or its default node -- the node nearest its
+centre -- when it has none); *route in the product* (the key node nearest in
+the product, so the path to it obeys the formula); the *control step* of the
+receding-horizon controller along that path, with the Case 2 constraint of
+the paper (a target reachable within the horizon must be reached by the
+step the previous plan reached it) as a box constraint, Case 1 otherwise;
+and *monitor* (the online monitor reads the labels the robot enters, and the
+product state follows the robot's node).
 
 **"Located".**  A source counts as located when the robot has come within
 the detection radius ``r`` (0.5 m) of its estimate while that estimate has
@@ -19,9 +23,10 @@ path length is the distance driven until then.  The mission ends when every
 source is located and every region without a source has had its default node
 visited, in the order the formula allows; or at ``max_time``.
 
-The baseline ("RHC", reference [9] of the paper) drives the same controller
-and filters toward the nearest unlocated estimate, with no automaton; its
-runs are checked against the formula all the same.
+The baseline (:func:`rhc_baseline`, "RHC", reference [9] of the paper)
+shares every step but the key nodes and the route: it drives toward the
+nearest unlocated estimate on the plain workspace graph, with no automaton;
+its runs are checked against the formula all the same.
 """
 
 from __future__ import annotations
@@ -29,21 +34,148 @@ from __future__ import annotations
 import dataclasses
 import math
 import time
-from functools import cached_property
 from dataclasses import dataclass, field
+from typing import Callable, Hashable
 
 import numpy as np
-from scipy.sparse.csgraph import dijkstra
 
-from ltlkit import Lasso, holds, parse, translate
+from ltlkit.errors import LtlkitError, OptionError
+from ltlkit.formula import Formula
+from ltlkit.lasso import Lasso
 from ltlkit.monitor import Monitor
-from ltlkit.optimal import optimal_lasso
-from ltlkit.product import SystemProduct
+from ltlkit.parser import parse
+from ltlkit.semantics import holds
+from ltlkit.translate import translate
 
-from .energy import energy
+from .online import OnlinePlanner
 from .scenario import Scenario
+from .workspace import Workspace
 
-__all__ = ["RunResult", "run_mission", "oracle_tour"]
+__all__ = ["Mission", "prepare", "RunResult", "Route", "rhc_tlp", "rhc_baseline", "ALGORITHMS", "run_mission",
+           "oracle_tour"]
+
+
+@dataclass(frozen=True)
+class Mission:
+    """Everything built offline for a scenario, shared by all its runs (picklable, for workers).
+
+    Attributes
+    ----------
+    scenario : Scenario
+    workspace : Workspace
+    backend : {"grid", "roadmap"}
+    formula : Formula
+    planner : OnlinePlanner
+        The product of the workspace's system with the automaton, and its energy.
+    obstacles : tuple of Region
+        What the controller keeps its distance from: the obstacles, and the
+        regions the formula forbids outright (``G !p``), so that tracking
+        errors cannot cut through them.
+    defaults : dict
+        Each region's default key node (the node nearest its centre).
+    region_names : tuple of str
+        The regions the key nodes are kept for, in the partition's order.
+    """
+
+    scenario: Scenario
+    workspace: Workspace
+    backend: str
+    formula: Formula
+    planner: OnlinePlanner
+    obstacles: tuple
+    defaults: dict
+    region_names: tuple
+    plain_graph: object = field(repr=False)
+
+    @property
+    def groups(self) -> list:
+        return self.workspace.groups()
+
+
+def prepare(sc: Scenario, *, backend: str | None = None, seed: int | None = None) -> Mission:
+    """Build a scenario's :class:`Mission` (the offline part of Algorithm 1).
+
+    Parameters
+    ----------
+    sc : Scenario
+    backend : {"grid", "roadmap"}, optional
+        The workspace abstraction (default: the scenario's ``workspace.backend``).
+    seed : int, optional
+        The roadmap's seed (default: the experiment's seed).
+
+    Returns
+    -------
+    Mission
+
+    Examples
+    --------
+    >>> from importlib import resources
+    >>> from ltlkit.planning.scenario import load_scenario
+    >>> sc = load_scenario(resources.files("ltlkit.planning.scenarios") / "paper_experiment_0.toml")
+    >>> m = prepare(sc)
+    >>> m.backend, m.region_names
+    ('grid', ('A', 'B', 'C', 'D'))
+    """
+    backend = backend or sc.workspace.backend
+    ws = _workspace(sc, backend, sc.experiment.seed if seed is None else seed)
+    groups = ws.groups()
+    formula = parse(sc.mission.formula)
+    automaton = translate(formula, exclusive=groups, exhaustive=bool(groups))
+    planner = OnlinePlanner(ws.system(sc.start_pose[:2]), automaton)
+    avoid = _always_avoided(formula)
+    names = tuple(dict.fromkeys(ws.partition or [r.name for r in ws.regions]))
+    system = planner.product.system
+    return Mission(sc, ws, backend, formula, planner, tuple(ws.obstacles) + tuple(
+        r for r in ws.regions if r.name in avoid), _default_nodes(ws, system, names), names, _graph(system))
+
+
+def _workspace(sc: Scenario, backend: str, seed: int) -> Workspace:
+    clearance = sc.controller.safety_distance + 0.05
+    if backend == "grid":
+        return sc.build_workspace(clearance=clearance)
+    if backend == "roadmap":
+        from .roadmap import RoadmapWorkspace
+
+        return RoadmapWorkspace(sc.build_workspace(clearance=clearance), safety=clearance, seed=seed)
+    raise OptionError(f"unknown workspace backend {backend!r}; choose 'grid' or 'roadmap'")
+
+
+def _default_nodes(ws: Workspace, system, names) -> dict:
+    """Each region's node nearest the mean position of its nodes."""
+    out = {}
+    for r in ws.regions:
+        if r.name not in names or r.name in out:
+            continue
+        nodes = [c for c in system.states if r.name in ws.label(c)]
+        if nodes:
+            centre = np.mean([ws.center(c) for c in nodes], axis=0)
+            out[r.name] = min(nodes, key=lambda c: np.hypot(*(np.array(ws.center(c)) - centre)))
+    return out
+
+
+def _graph(system):
+    from scipy.sparse import csr_matrix
+
+    return csr_matrix((system.cost, (system.src, system.dst)), shape=(system.num_states, system.num_states))
+
+
+def _always_avoided(f) -> set:
+    """Propositions p with a top-level conjunct ``G !p`` (or ``G(!p & ...)``)."""
+    from ltlkit import formula as fm
+    from ltlkit.formula import nnf
+
+    out = set()
+    g = nnf(f)
+    for c in (g.children if g.kind == fm.AND else (g,)):
+        if c.kind == fm.ALWAYS:
+            body = c.children[0]
+            for lit in (body.children if body.kind == fm.AND else (body,)):
+                if lit.kind == fm.NOT and lit.children[0].kind == fm.AP:
+                    out.add(lit.children[0].name)
+    return out
+
+
+# -- one run -------------------------------------------------------------------------------------
 
 
 @dataclass
@@ -52,6 +184,7 @@ class RunResult:
 
     seed: str  # the SeedSequence: root entropy, then its spawn key ("2022/3" for run 3)
     method: str
+    backend: str
     all_located: bool
     localization_time: float
     path_length: float
@@ -72,344 +205,363 @@ class RunResult:
     error_history: dict = field(repr=False)
 
     def summary(self) -> dict:
-        keys = ["seed", "method", "all_located", "localization_time", "path_length", "localization_error",
-                "source_errors", "located_at", "spec_satisfied", "verdict", "collisions", "min_clearance",
-                "qp_fallbacks", "steps", "wall_seconds", "step_seconds_median"]
+        """The run's figures as a JSON-ready dict (one line of ``runs.jsonl``)."""
+        keys = ["seed", "method", "backend", "all_located", "localization_time", "path_length",
+                "localization_error", "source_errors", "located_at", "spec_satisfied", "verdict", "collisions",
+                "min_clearance", "qp_fallbacks", "steps", "wall_seconds", "step_seconds_median"]
         out = {k: getattr(self, k) for k in keys}
         out["estimates"] = {k: [float(v[0]), float(v[1])] for k, v in self.estimates.items()}
         return out
 
 
-class _Setup:
-    """Everything built offline for a scenario (shared by all runs)."""
+@dataclass(frozen=True)
+class Route:
+    """Where the controller goes: the key chosen, the waypoints to it, and the steps it needs."""
 
-    def __init__(self, sc: Scenario):
-        from ltlkit.control import from_region
-
-        self.sc = sc
-        self.ws = sc.build_workspace(clearance=sc.controller.safety_distance + 0.05)
-        self.groups = self.ws.groups()
-        self.formula = parse(sc.mission.formula)
-        self.automaton = translate(self.formula, exclusive=self.groups, exhaustive=bool(self.groups))
-        self.start = np.array(sc.start_pose, dtype=float)
-        self.system = self.ws.system_from_cell(self._nearest_free(self.ws.cell_of(self.start[:2])))
-        self.product = SystemProduct.build(self.system, self.automaton)
-        self.energy = energy(self.product)
-        # regions the formula forbids outright (G !p) are obstacles for the controller too,
-        # so that tracking errors cannot cut through them
-        avoid = _always_avoided(self.formula)
-        self.forbidden = [r for r in self.ws.regions if r.name in avoid]
-        self.obstacles = [from_region(o) for o in list(self.ws.obstacles) + self.forbidden]
-        self.cell_index = {c: i for i, c in enumerate(self.system.states)}
-        m = self.automaton.num_states
-        self.m = m
-        names = [r.name for r in self.ws.regions]
-        self.region_names = list(dict.fromkeys(self.ws.partition or names))
-        self.defaults = {}
-        for r in self.ws.regions:
-            if r.name not in self.region_names or r.name in self.defaults:
-                continue
-            cells = [c for c in self.system.states if r.name in self.ws.label(c)]
-            if cells:
-                centre = np.mean([self.ws.center(c) for c in cells], axis=0)
-                self.defaults[r.name] = min(cells, key=lambda c: np.hypot(*(np.array(self.ws.center(c)) - centre)))
-
-    @cached_property
-    def plain_graph(self):
-        """The workspace graph without the automaton (the baseline plans on it)."""
-        from scipy.sparse import csr_matrix
-
-        ts = self.system
-        return csr_matrix((ts.cost, (ts.src, ts.dst)), shape=(ts.num_states, ts.num_states))
-
-    def _nearest_free(self, c) -> tuple:
-        free = np.argwhere(self.ws.free)
-        k = int(np.argmin(((free - np.array(c)) ** 2).sum(1)))
-        return tuple(int(v) for v in free[k])
-
-    def free_cell(self, point) -> tuple:
-        """The free cell of a point, or the nearest free cell."""
-        c = self.ws.cell_of(np.clip(point, *np.array(self.ws.bounds).T))
-        if c in self.cell_index:
-            return c
-        return min(self.system.states, key=lambda d: (d[0] - c[0]) ** 2 + (d[1] - c[1]) ** 2)
+    key: tuple
+    points: np.ndarray
+    deadline: int
 
 
-_SETUPS: dict = {}
+@dataclass
+class _Run:
+    """The state of one run: what the loop of Algorithm 1 reads and updates."""
+
+    seq: np.random.SeedSequence
+    x: np.ndarray
+    node: Hashable
+    pstate: int | None
+    filters: object
+    truth: dict
+    rss: object
+    rng: np.random.Generator
+    controller: object
+    monitor: Monitor
+    t: float = 0.0
+    next_reading: float = 0.0
+    wall: float = field(default_factory=time.perf_counter)
+    step_started: float = 0.0
+    located: dict = field(default_factory=dict)
+    visited: set = field(default_factory=set)
+    tracker: object = None
+    route: Route | None = None
+    times: list = field(default_factory=list)
+    states: list = field(default_factory=list)
+    labels: list = field(default_factory=list)
+    errors: dict = field(default_factory=dict)
+    step_seconds: list = field(default_factory=list)
+    collisions: int = 0
+    min_clearance: float = math.inf
+    steps: int = 0
 
 
-def _setup(sc: Scenario) -> _Setup:
-    key = id(sc)
-    hit = _SETUPS.get(key)
-    if hit is None or hit.sc is not sc:
-        hit = _SETUPS[key] = _Setup(sc)
-    return hit
+def rhc_tlp(mission: Mission, *, seed) -> RunResult:
+    """One run of Algorithm 1 (RHC-TLP): each line is a call into estimation, planning or control.
+
+    Parameters
+    ----------
+    mission : Mission
+        From :func:`prepare`.
+    seed : int or numpy.random.SeedSequence
+        The run's seed (sensor noise, then the particle filters).
+
+    Returns
+    -------
+    RunResult
+    """
+    run = start(mission, seed)
+    while run.t < mission.scenario.experiment.max_time:
+        estimates = sense(mission, run)  # receive the signal strengths, update the particle filters
+        keys = key_nodes(mission, run, estimates)  # update the key nodes of the regions
+        if not keys:  # every source located, every region's default node visited
+            break
+        route = route_in_product(mission, run, keys)  # the nearest key node in the product
+        if route is None:  # nothing reachable satisfies the formula any more
+            break
+        before = run.x
+        control_step(mission, run, route, case2=True)  # solve (12) (Case 1) or (13) (Case 2)
+        monitor(mission, run, before)  # the labels entered, and the product state they lead to
+    return finish(mission, run, method="rhc-tlp")
 
 
-def run_mission(sc: Scenario, *, seed, method: str = "rhc-tlp") -> RunResult:
-    """Simulate one run of the scenario with ``method`` ("rhc-tlp" or "rhc")."""
-    from ltlkit.control import PathTracker, RecedingHorizonController, Unicycle
+def rhc_baseline(mission: Mission, *, seed) -> RunResult:
+    """One run of the RHC baseline: the same steps, routed to the nearest estimate without the automaton.
+
+    Parameters
+    ----------
+    mission : Mission
+    seed : int or numpy.random.SeedSequence
+
+    Returns
+    -------
+    RunResult
+    """
+    run = start(mission, seed)
+    while run.t < mission.scenario.experiment.max_time:
+        estimates = sense(mission, run)
+        keys = unlocated_estimates(mission, run, estimates)  # every unlocated source, confident or not
+        if not keys:
+            break
+        route = route_plain(mission, run, keys)  # shortest path on the workspace graph, formula ignored
+        if route is None:
+            break
+        before = run.x
+        control_step(mission, run, route, case2=False)
+        monitor(mission, run, before)
+    return finish(mission, run, method="rhc")
+
+
+ALGORITHMS: dict[str, Callable[..., RunResult]] = {"rhc-tlp": rhc_tlp, "rhc": rhc_baseline}
+
+
+def run_mission(sc: Scenario | Mission, *, seed, method: str = "rhc-tlp") -> RunResult:
+    """One run of ``method`` ("rhc-tlp" or "rhc") on a scenario (prepared here) or a prepared mission."""
+    if method not in ALGORITHMS:
+        raise OptionError(f"unknown method {method!r}; choose one of {', '.join(ALGORITHMS)}")
+    return ALGORITHMS[method](sc if isinstance(sc, Mission) else prepare(sc), seed=seed)
+
+
+# -- the steps -----------------------------------------------------------------------------------
+
+
+def start(mission: Mission, seed) -> _Run:
+    """A run at the robot's start: the filters, the controller, the monitor and the product state."""
+    from ltlkit.control import RecedingHorizonController, Unicycle
     from ltlkit.estimation import RSSModel, SourceMap
 
-    if method not in ("rhc-tlp", "rhc"):
-        raise ValueError(f"unknown method {method!r}; choose 'rhc-tlp' or 'rhc'")
-    t_wall = time.perf_counter()
-    st = _setup(sc)
-    ex, sen, ctl, rob = sc.experiment, sc.sensor, sc.controller, sc.robot
+    sc, ws = mission.scenario, mission.workspace
+    sen, rob = sc.sensor, sc.robot
     seq = seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(seed)
     noise_seq, filter_seq = seq.spawn(2)
-    rng = np.random.default_rng(noise_seq)
     rss = RSSModel(**{f.name: getattr(sen, f.name) for f in dataclasses.fields(RSSModel)})
     truth = {s.id: np.array(s.position, dtype=float) for s in sc.sources}
-    filters = SourceMap(st.ws.bounds, list(truth), seed=filter_seq, model=rss, n=sen.particles,
+    filters = SourceMap(ws.bounds, list(truth), seed=filter_seq, model=rss, n=sen.particles,
                         likelihood=sen.likelihood,
                         rejuvenation=None if sen.rejuvenation == "none" else sen.rejuvenation)
     model = Unicycle(dt=rob.dt, max_speed=rob.max_speed, max_turn_rate=rob.max_turn_rate)
-    rhc = RecedingHorizonController(model, obstacles=st.obstacles, **dataclasses.asdict(ctl))
-    monitor = Monitor(st.formula, exclusive=st.groups, exhaustive=bool(st.groups))
-    x = st.start.copy()
-    product = st.product
-    cell = st.free_cell(x[:2])
-    pstate = next((int(p) for p in product.initial if st.system.states[product.system_index[p]] == cell), None)
-    true_cell = st.ws.cell_of(x[:2])
-    monitor.step(st.ws.label(true_cell))
-    labels_seen = [st.ws.label(true_cell)]
-    located: dict = {}
-    visited_defaults: set = set()
-    times, states = [0.0], [x.copy()]
-    err_hist: dict = {k: [] for k in truth}
-    collisions = 0
-    min_clear = math.inf
-    path_length = 0.0
-    tracker = None
-    goal_key = None
-    next_reading = 0.0
-    t = 0.0
-    steps = 0
-    step_times: list[float] = []
-    while t < ex.max_time:
-        t_step = time.perf_counter()
-        if t + 1e-9 >= next_reading:  # the sensor's period
-            filters.update(x, {k: rss.sample(x, p, rng) for k, p in truth.items()})
-            next_reading += sen.period
-            for k, f in filters.filters.items():
-                err_hist[k].append((t, float(np.hypot(*(f.estimate().mean - truth[k])))))
-        est = {k: f.estimate() for k, f in filters.filters.items()}
-        for k, e in est.items():
-            if k not in located and e.spread <= ex.convergence_radius and \
-                    np.hypot(*(e.mean[:2] - x[:2])) <= ex.detection_radius:
-                located[k] = t
-        regions_with = {}
-        for k, e in est.items():
-            if k not in located and e.spread <= ex.confident_spread:
-                for r in st.ws.label(st.free_cell(e.mean)):
-                    regions_with.setdefault(r, []).append(k)
-        if method == "rhc-tlp":
-            for r, c in st.defaults.items():
-                if cell == c:
-                    visited_defaults.add(r)
-        pending_defaults = [r for r in st.region_names if r in st.defaults and r not in visited_defaults
-                            and not regions_with.get(r)]
-        if len(located) == len(truth) and (method == "rhc" or not pending_defaults):
-            break
-        # key nodes and the target
-        keys = {}
-        for k, e in est.items():
-            if k not in located and (method == "rhc" or e.spread <= ex.confident_spread):
-                keys[("src", k)] = st.free_cell(e.mean)
-        if method == "rhc-tlp":
-            for r in pending_defaults:
-                keys[("default", r)] = st.defaults[r]
-        if not keys:  # only unconfident estimates: go to their mean anyway
-            keys = {("src", k): st.free_cell(e.mean) for k, e in est.items() if k not in located}
-        waypoints = _route(st, method, pstate, cell, keys, x)
-        if waypoints is None:
-            break  # nothing reachable satisfies the formula any more
-        key, pts, deadline = waypoints
-        if tracker is None or key != goal_key or tracker.points.shape != pts.shape or \
-                not np.allclose(tracker.points, pts):
-            tracker = PathTracker(np.vstack([x[:2], pts]), speed=model.max_speed, dt=model.dt, horizon=ctl.horizon)
-            goal_key = key
-        targets = tracker.targets(x)
-        boxes = None
-        if deadline is not None and deadline <= ctl.horizon and method == "rhc-tlp":  # Case 2
-            cx, cy = pts[-1]
-            h = st.ws.cell
-            boxes = {deadline: ((cx - h, cx + h), (cy - h, cy + h))}
-        res = rhc.step(x, targets=targets, boxes=boxes)
-        step_times.append(time.perf_counter() - t_step)
-        nxt = model.step(x, res.u)
-        path_length += float(np.hypot(*(nxt[:2] - x[:2])))
-        x = nxt
-        t += model.dt
-        steps += 1
-        times.append(t)
-        states.append(x.copy())
-        clear = min((o.distance(x[:2]) for o in st.obstacles), default=math.inf)
-        min_clear = min(min_clear, clear)
-        if clear <= 0.0:
-            collisions += 1
-        here = st.ws.cell_of(x[:2])  # the true cell: its label is what the robot did
-        if here != true_cell:
-            true_cell = here
-            labels_seen.append(st.ws.label(here))
-            monitor.step(st.ws.label(here))
-        new_cell = st.free_cell(x[:2])  # the plan's view: the nearest traversable cell
-        if new_cell != cell:
-            cell = new_cell
-            if pstate is not None:
-                pstate = _advance(st, pstate, cell)
-    errors = {k: float(np.hypot(*(f.estimate().mean - truth[k]))) for k, f in filters.filters.items()}
-    all_located = len(located) == len(truth)
-    loc_time = max(located.values()) if all_located else math.inf
-    if all_located:  # the distance driven until the last source was located
-        idx = int(np.searchsorted(np.array(times), loc_time, side="right"))
-        seg = np.diff(np.array(states)[:idx, :2], axis=0)
-        loc_path = float(np.hypot(*seg.T).sum()) if len(seg) else 0.0
-    else:
-        loc_path = path_length
-    spec = _spec_satisfied(st, monitor, labels_seen, pstate)
-    return RunResult(
-        seed="/".join(map(str, (seq.entropy, *seq.spawn_key))), method=method, all_located=all_located,
-        localization_time=loc_time, path_length=loc_path, localization_error=float(np.mean(list(errors.values())))
-        if errors else 0.0, source_errors=errors, located_at=located, spec_satisfied=spec,
-        verdict=monitor.verdict, collisions=collisions, min_clearance=min_clear, qp_fallbacks=rhc.fallbacks,
-        steps=steps, wall_seconds=time.perf_counter() - t_wall,
-        step_seconds_median=float(np.median(step_times)) if step_times else 0.0,
-        times=np.array(times), states=np.array(states),
-        estimates={k: f.estimate().mean for k, f in filters.filters.items()}, error_history=err_hist)
+    controller = RecedingHorizonController(model, obstacles=mission.obstacles, **dataclasses.asdict(sc.controller))
+    x = np.array(sc.start_pose, dtype=float)
+    node = ws.node(x[:2])
+    initial = mission.planner.product.initial_at(node)
+    run = _Run(seq, x, node, int(initial[0]) if len(initial) else None, filters, truth, rss,
+               np.random.default_rng(noise_seq), controller,
+               Monitor(mission.formula, exclusive=mission.groups, exhaustive=bool(mission.groups)),
+               times=[0.0], states=[x.copy()], errors={k: [] for k in truth})
+    first = ws.label_of_point(x[:2])
+    run.monitor.step(first)
+    run.labels.append(first)
+    return run
 
 
-def _always_avoided(f) -> set:
-    """Propositions p with a top-level conjunct ``G !p`` (or ``G(!p & ...)``)."""
-    from ltlkit import formula as fm
-    from ltlkit.formula import nnf
+def sense(mission: Mission, run: _Run) -> dict:
+    """Take the readings due (the sensor's period), update the filters, mark the sources located."""
+    ex, x = mission.scenario.experiment, run.x
+    run.step_started = time.perf_counter()
+    if run.t + 1e-9 >= run.next_reading:
+        run.filters.update(x, {k: run.rss.sample(x, p, run.rng) for k, p in run.truth.items()})
+        run.next_reading += mission.scenario.sensor.period
+        for k, f in run.filters.filters.items():
+            run.errors[k].append((run.t, float(np.hypot(*(f.estimate().mean - run.truth[k])))))
+    estimates = {k: f.estimate() for k, f in run.filters.filters.items()}
+    for k, e in estimates.items():
+        if k not in run.located and e.spread <= ex.convergence_radius and \
+                np.hypot(*(e.mean[:2] - x[:2])) <= ex.detection_radius:
+            run.located[k] = run.t
+    return estimates
 
-    out = set()
-    g = nnf(f)
-    for c in (g.children if g.kind == fm.AND else (g,)):
-        if c.kind == fm.ALWAYS:
-            body = c.children[0]
-            for lit in (body.children if body.kind == fm.AND else (body,)):
-                if lit.kind == fm.NOT and lit.children[0].kind == fm.AP:
-                    out.add(lit.children[0].name)
-    return out
+
+class _NodeLabels:
+    """The planner's view of a point for :meth:`SourceMap.regions`: the labels of its node."""
+
+    def __init__(self, ws: Workspace):
+        self.ws, self.bounds = ws, ws.bounds
+
+    def label_of_point(self, point) -> frozenset:
+        return self.ws.label(self.ws.node(point))
 
 
-def _advance(st: _Setup, pstate: int, cell) -> int | None:
-    """The product state after entering ``cell``: the automaton reads the cell's label.
+def key_nodes(mission: Mission, run: _Run, estimates: dict) -> dict:
+    """The key nodes: confident unlocated estimates, and the default node of each region without one.
+
+    Returns ``{("src", id) or ("default", region): node}``; empty when the mission is over.
+    """
+    ws, spread = mission.workspace, mission.scenario.experiment.confident_spread
+    confident = {k for k, e in estimates.items() if k not in run.located and e.spread <= spread}
+    regions = run.filters.regions(_NodeLabels(ws))
+    claimed = {r for k in confident for r in regions[k]}
+    run.visited |= {r for r, c in mission.defaults.items() if run.node == c}
+    pending = [r for r in mission.region_names if r in mission.defaults and r not in run.visited
+               and r not in claimed]
+    if len(run.located) == len(run.truth) and not pending:
+        return {}
+    keys = {("src", k): ws.node(estimates[k].mean) for k in estimates if k in confident}
+    keys.update({("default", r): mission.defaults[r] for r in pending})
+    return keys or unlocated_estimates(mission, run, estimates)  # only unconfident ones: go anyway
+
+
+def unlocated_estimates(mission: Mission, run: _Run, estimates: dict) -> dict:
+    """The node of every unlocated source's estimate (the baseline's key nodes)."""
+    return {("src", k): mission.workspace.node(e.mean) for k, e in estimates.items() if k not in run.located}
+
+
+def route_in_product(mission: Mission, run: _Run, keys: dict) -> Route | None:
+    """The path to the key node nearest in the product, among states from which acceptance remains
+    possible (finite energy); on the plain graph once the automaton is stuck."""
+    if run.pstate is None:
+        return route_plain(mission, run, keys)
+    product, energy = mission.planner.product, mission.planner.energy.values
+    owners, goals = [], []
+    for key, node in keys.items():
+        states = product.states_at(node)
+        states = states[np.isfinite(energy[states])]
+        owners += [key] * len(states)
+        goals.append(states)
+    found = product.path(run.pstate, np.concatenate(goals))
+    if found is None:
+        return None
+    _, path = found
+    key = owners[int(np.flatnonzero(np.concatenate(goals) == path[-1])[0])]
+    return _route(mission, run, key, [product.pair(s)[0] for s in path])
+
+
+def route_plain(mission: Mission, run: _Run, keys: dict) -> Route | None:
+    """The shortest workspace path to the key node nearest in a straight line (no automaton)."""
+    from scipy.sparse.csgraph import dijkstra
+
+    ws, system = mission.workspace, mission.planner.product.system
+    key, node = min(keys.items(), key=lambda kv: np.hypot(*(np.array(ws.center(kv[1])) - run.x[:2])))
+    index = mission.planner.product.system_position
+    dist, pred = dijkstra(mission.plain_graph, indices=index(run.node), return_predecessors=True)
+    j = index(node)
+    if not np.isfinite(dist[j]):
+        return None
+    path = [j]
+    while pred[path[-1]] >= 0:
+        path.append(int(pred[path[-1]]))
+    return _route(mission, run, key, [system.states[q] for q in reversed(path)])
+
+
+def _route(mission: Mission, run: _Run, key, nodes: list) -> Route:
+    ws, robot = mission.workspace, mission.scenario.robot
+    pts = np.array([ws.center(c) for c in nodes[1:]] or [ws.center(nodes[0])])
+    length = float(np.hypot(*np.diff(np.vstack([run.x[:2], pts]), axis=0).T).sum())
+    return Route(key, pts, max(1, int(math.ceil(length / (robot.max_speed * robot.dt)))) + 2)  # + turning
+
+
+def control_step(mission: Mission, run: _Run, route: Route, *, case2: bool) -> None:
+    """Track the route for one step; with ``case2``, a target within the horizon is a box constraint."""
+    from ltlkit.control import PathTracker, advance
+
+    horizon, model = mission.scenario.controller.horizon, run.controller.model
+    if run.tracker is None or route.key != run.route.key or run.tracker.points.shape != route.points.shape \
+            or not np.allclose(run.tracker.points, route.points):  # (the tracker's points start at the robot)
+        run.tracker = PathTracker(np.vstack([run.x[:2], route.points]), speed=model.max_speed, dt=model.dt,
+                                  horizon=horizon)
+        run.route = route
+    boxes = None
+    if case2 and route.deadline <= horizon:  # Case 2: reach the target's node by the deadline
+        (cx, cy), h = route.points[-1], mission.workspace.resolution
+        boxes = {route.deadline: ((cx - h, cx + h), (cy - h, cy + h))}
+    x, _ = advance(run.controller, run.x, targets=run.tracker.targets(run.x), boxes=boxes)
+    run.step_seconds.append(time.perf_counter() - run.step_started)
+    run.x, run.t, run.steps = x, run.t + model.dt, run.steps + 1
+    run.times.append(run.t)
+    run.states.append(x.copy())
+    clear = min((float(o.distance(x[None, :2])[0]) for o in mission.obstacles), default=math.inf)
+    run.min_clearance = min(run.min_clearance, clear)
+    run.collisions += clear <= 0.0
+
+
+def monitor(mission: Mission, run: _Run, before: np.ndarray) -> None:
+    """Feed the monitor the labels entered since ``before``; step the product state into the new node.
 
     Stepping the automaton (not a product edge) keeps the tracking right when
-    the robot's nearest traversable cell jumps by more than one cell.  Among
-    nondeterministic successors the one with the least energy is kept; None
-    means the automaton cannot move (the formula is violated).
+    the robot's node jumps by more than one edge; among nondeterministic
+    successors the one with the least energy is kept, and None means the
+    automaton cannot move (the formula is violated).
     """
-    from ltlkit.automaton import letter_mask
-
-    p, aut = st.product, st.automaton
-    q = int(p.automaton_state[pstate])
-    mask = letter_mask(aut.aps, st.ws.label(cell))
-    i = st.cell_index[cell]
-    options = [i * st.m + e.dst for e in aut.out(q) if e.label.evaluate(mask)]
-    if not options:
-        return None
-    return int(min(options, key=lambda s: st.energy.values[s]))
-
-
-def _route(st: _Setup, method: str, pstate, cell, keys: dict, x):
-    """(key, waypoints, deadline-in-steps) toward the nearest key node."""
-    if method == "rhc-tlp" and pstate is not None:
-        p = st.product
-        dist, pred = dijkstra(p.graph, indices=pstate, return_predecessors=True)
-        best = None
-        for key, c in keys.items():
-            i = st.cell_index[c]
-            nodes = np.arange(i * st.m, (i + 1) * st.m)
-            ok = nodes[np.isfinite(dist[nodes]) & np.isfinite(st.energy.values[nodes])]
-            if len(ok):
-                n = int(ok[np.argmin(dist[ok])])
-                if best is None or dist[n] < best[0]:
-                    best = (float(dist[n]), key, n)
-        if best is None:
-            return None
-        _, key, n = best
-        path = [n]
-        while path[-1] != pstate and pred[path[-1]] >= 0:
-            path.append(int(pred[path[-1]]))
-        cells = [st.system.states[p.system_index[q]] for q in reversed(path)]
-    else:
-        # baseline: shortest grid path to the nearest key by straight-line distance, formula ignored
-        key, c = min(keys.items(), key=lambda kv: np.hypot(*(np.array(st.ws.center(kv[1])) - x[:2])))
-        ts = st.system
-        dist, pred = dijkstra(st.plain_graph, indices=st.cell_index[cell], return_predecessors=True)
-        j = st.cell_index[c]
-        if not np.isfinite(dist[j]):
-            return None
-        path = [j]
-        while pred[path[-1]] >= 0:
-            path.append(int(pred[path[-1]]))
-        cells = [ts.states[q] for q in reversed(path)]
-    pts = np.array([st.ws.center(c) for c in cells[1:]] or [st.ws.center(cells[0])])
-    step = st.sc.robot.max_speed * st.sc.robot.dt
-    length = float(np.hypot(*np.diff(np.vstack([x[:2], pts]), axis=0).T).sum())
-    deadline = max(1, int(math.ceil(length / step))) + 2 if len(pts) else None  # + turning time
-    return key, pts, deadline
+    ws = mission.workspace
+    for label in ws.segment_labels(before[:2], run.x[:2]):
+        run.labels.append(label)
+        run.monitor.step(label)
+    node = ws.node(run.x[:2])
+    if node != run.node:
+        run.node = node
+        if run.pstate is not None:
+            options = mission.planner.product.enter(run.pstate, node)
+            energy = mission.planner.energy.values
+            run.pstate = int(options[np.argmin(energy[options])]) if len(options) else None
 
 
-def _spec_satisfied(st: _Setup, monitor: Monitor, labels: list, pstate) -> bool:
+def finish(mission: Mission, run: _Run, *, method: str) -> RunResult:
+    """The run's figures: localisation time and path, errors, the formula's verdict, clearance."""
+    errors = {k: float(np.hypot(*(f.estimate().mean - run.truth[k]))) for k, f in run.filters.filters.items()}
+    all_located = len(run.located) == len(run.truth)
+    loc_time = max(run.located.values()) if all_located else math.inf
+    states = np.array(run.states)
+    idx = int(np.searchsorted(np.array(run.times), loc_time, side="right")) if all_located else len(states)
+    seg = np.diff(states[:idx, :2], axis=0)  # the distance driven until the last source was located
+    seq = run.seq
+    return RunResult(
+        seed="/".join(map(str, (seq.entropy, *seq.spawn_key))), method=method, backend=mission.backend,
+        all_located=all_located, localization_time=loc_time,
+        path_length=float(np.hypot(*seg.T).sum()) if len(seg) else 0.0,
+        localization_error=float(np.mean(list(errors.values()))) if errors else 0.0, source_errors=errors,
+        located_at=run.located, spec_satisfied=_spec_satisfied(mission, run), verdict=run.monitor.verdict,
+        collisions=run.collisions, min_clearance=run.min_clearance, qp_fallbacks=run.controller.fallbacks,
+        steps=run.steps, wall_seconds=time.perf_counter() - run.wall,
+        step_seconds_median=float(np.median(run.step_seconds)) if run.step_seconds else 0.0,
+        times=np.array(run.times), states=states,
+        estimates={k: f.estimate().mean for k, f in run.filters.filters.items()}, error_history=run.errors)
+
+
+def _spec_satisfied(mission: Mission, run: _Run) -> bool:
     """The run's labels, continued by the optimal cycle from where it ended, satisfy the formula."""
-    if monitor.verdict == "violated" or pstate is None:
+    if run.monitor.verdict == "violated" or run.pstate is None:
         return False
     try:
-        cont = optimal_lasso(st.product, start=pstate)
-    except Exception:
+        cont = mission.planner.plan(start=run.pstate)
+    except LtlkitError:  # no accepting continuation
         return False
-    cycle = [st.ws.label(c) for c in cont.lasso.cycle]
-    prefix = labels + [st.ws.label(c) for c in cont.lasso.prefix[1:]]
-    return holds(st.formula, Lasso(prefix, cycle))
+    label = mission.workspace.label
+    prefix = run.labels + [label(c) for c in cont.lasso.prefix[1:]]
+    return holds(mission.formula, Lasso(prefix, [label(c) for c in cont.lasso.cycle]))
 
 
-def oracle_tour(sc: Scenario) -> tuple[float, float]:
-    """The shortest grid tour visiting the true sources in an order the formula allows, and its time.
+def oracle_tour(sc: Scenario | Mission) -> tuple[float, float]:
+    """The shortest tour visiting the true sources in an order the formula allows, and its time.
 
     A Dijkstra over (product state, set of sources visited), where a source
-    is visited on entering a cell within the detection radius of it (what
+    is visited on entering a node within the detection radius of it (what
     "located" needs at best): the tour ends when every source is visited at a
     product state with finite energy (so the run can still satisfy the
     formula).  The time is the tour driven at top speed.  Distances are on
-    the planning grid, so this is a bound up to the grid's resolution.
+    the workspace graph, so this is a bound up to the graph's resolution.
     """
     import heapq
 
-    st = _setup(sc)
-    p = st.product
-    centres = np.array([st.ws.center(c) for c in st.system.states])
+    mission = sc if isinstance(sc, Mission) else prepare(sc)
+    sc, ws, p = mission.scenario, mission.workspace, mission.planner.product
+    energy = mission.planner.energy.values
+    centres = np.array([ws.center(c) for c in p.system_states])
     bit: dict[int, int] = {}
     for i, s in enumerate(sc.sources):
         near = np.flatnonzero(np.hypot(*(centres - np.array(s.position)).T) <= sc.experiment.detection_radius)
-        if not len(near):
-            near = [st.cell_index[st.free_cell(s.position)]]
-        for j in near:
+        for j in (near if len(near) else [p.system_position(ws.node(s.position))]):
             bit[int(j)] = bit.get(int(j), 0) | (1 << i)
-    full = (1 << len(sc.sources)) - 1
-    g = p.graph
-    heap = []
-    best = {}
-    for s in p.initial.tolist():
-        m = bit.get(int(p.system_index[s]), 0)
-        heap.append((0.0, s, m))
-        best[(s, m)] = 0.0
+    full, g = (1 << len(sc.sources)) - 1, p.graph
+    heap = [(0.0, s, bit.get(int(p.system_index[s]), 0)) for s in p.initial.tolist()]
+    best = {(s, m): 0.0 for _, s, m in heap}
     heapq.heapify(heap)
     while heap:
         d, s, m = heapq.heappop(heap)
-        if m == full and np.isfinite(st.energy.values[s]):
+        if m == full and np.isfinite(energy[s]):
             return d, d / sc.robot.max_speed
         if best.get((s, m), math.inf) < d:
             continue
         for k in range(g.indptr[s], g.indptr[s + 1]):
             t = int(g.indices[k])
-            m2 = m | bit.get(int(p.system_index[t]), 0)
-            nd = d + float(g.data[k])
+            m2, nd = m | bit.get(int(p.system_index[t]), 0), d + float(g.data[k])
             if nd < best.get((t, m2), math.inf):
                 best[(t, m2)] = nd
                 heapq.heappush(heap, (nd, t, m2))

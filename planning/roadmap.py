@@ -92,21 +92,10 @@ def _checker(obstacles, safety: float, motion: str):
               o.rect) for o in obstacles if o.rect is not None]
     circles = [(o.circle[0][0], o.circle[0][1], (o.circle[1] + safety) ** 2) for o in obstacles
                if o.circle is not None]
-    polygons = [(min(x for x, _ in o.polygon) - safety, max(x for x, _ in o.polygon) + safety,
-                 min(y for _, y in o.polygon) - safety, max(y for _, y in o.polygon) + safety, o.polygon)
-                for o in obstacles if o.polygon is not None]
+    # other shapes (polygons, grown regions) through the shared geometry, behind a bounding-box test
+    others = [(o.bounds[0] - safety, o.bounds[2] + safety, o.bounds[1] - safety, o.bounds[3] + safety, o)
+              for o in obstacles if o.rect is None and o.circle is None]
     s2 = safety * safety
-
-    def near_polygon(x: float, y: float, poly) -> bool:
-        inside = False
-        best = math.inf
-        for (x1, y1), (x2, y2) in zip(poly, poly[1:] + poly[:1]):
-            if (y1 > y) != (y2 > y) and x < x1 + (y - y1) * (x2 - x1) / (y2 - y1):
-                inside = not inside
-            ex, ey = x2 - x1, y2 - y1
-            t = max(0.0, min(1.0, ((x - x1) * ex + (y - y1) * ey) / (ex * ex + ey * ey)))
-            best = min(best, (x1 + t * ex - x) ** 2 + (y1 + t * ey - y) ** 2)
-        return inside or best < s2
 
     def valid(s) -> bool:
         x, y, _ = _xy(s, motion)
@@ -119,8 +108,8 @@ def _checker(obstacles, safety: float, motion: str):
         for cx, cy, r2 in circles:
             if (x - cx) ** 2 + (y - cy) ** 2 < r2:
                 return False
-        return not any(a0 <= x <= a1 and b0 <= y <= b1 and near_polygon(x, y, poly)
-                       for a0, a1, b0, b1, poly in polygons)
+        return not any(a0 <= x <= a1 and b0 <= y <= b1 and float(o.distance(np.array([[x, y]]))[0]) < safety
+                       for a0, a1, b0, b1, o in others)
 
     return valid
 
@@ -309,6 +298,7 @@ class RoadmapWorkspace:
         states = tuple(tuple(v) for v in verts)
         sys_ = IndexedSystem(states, keep_src, keep_dst, cost, tuple(labels), (0,))
         self._vertex = {s: v for s, v in zip(states, verts)}
+        self._states, self._xy = states, verts[:, :2]
         self._labels = dict(zip(states, labels))
         self._cache[key] = sys_
         return sys_
@@ -330,10 +320,37 @@ class RoadmapWorkspace:
         return changes <= 1
 
     def center(self, state) -> tuple[float, float]:
+        """The position of a vertex."""
         return float(state[0]), float(state[1])
 
     def label(self, state) -> frozenset:
+        """The region propositions at a vertex."""
         return self._labels[state]
+
+    @property
+    def resolution(self) -> float:
+        """The base grid's cell size: how near a vertex counts as reaching it."""
+        return float(self.base.cell)
+
+    def node(self, point) -> tuple:
+        """The vertex nearest a point, among those of the last system built (build one first)."""
+        if not self._cache:
+            raise OptionError("the roadmap has no vertices yet: call system(start) first")
+        states = self._states
+        xy = self._xy
+        d = np.hypot(xy[:, 0] - float(point[0]), xy[:, 1] - float(point[1]))
+        return states[int(np.argmin(d))]
+
+    def segment_labels(self, a, b) -> list[frozenset]:
+        """The labels entered moving straight from ``a`` to ``b`` (sampled every centimetre, repeats collapsed)."""
+        a, b = np.asarray(a[:2], dtype=float), np.asarray(b[:2], dtype=float)
+        n = max(1, int(math.ceil(float(np.hypot(*(b - a))) / 0.01)))
+        return _changes(self._labels_at(a + np.linspace(0, 1, n + 1)[:, None] * (b - a)))[1:] \
+            if n else []
+
+    def in_free_space(self, points) -> np.ndarray:
+        """Which points lie outside every obstacle."""
+        return self.base.in_free_space(points)
 
 
 class Refinement:

@@ -13,96 +13,82 @@ Examples
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-from typing import Iterable, Sequence
+import warnings
+from typing import Hashable, Iterable, Protocol, Sequence, runtime_checkable
 
 import numpy as np
 
 from ltlkit.errors import ScenarioError
+from ltlkit.geometry import Region
 from ltlkit.system import IndexedSystem
 
-__all__ = ["Region", "GridWorkspace", "points_in_polygon", "closest_on_polygon"]
+__all__ = ["Workspace", "Region", "GridWorkspace", "points_in_polygon", "closest_on_polygon"]
+
+
+@runtime_checkable
+class Workspace(Protocol):
+    """What plans, energy, relabelling, verification and the mission loop need from a workspace.
+
+    A workspace abstracts the plane into *nodes* (grid cells, roadmap
+    vertices) with region labels.  :class:`GridWorkspace` and
+    :class:`~ltlkit.planning.roadmap.RoadmapWorkspace` implement it.
+
+    Attributes
+    ----------
+    bounds : ((xmin, xmax), (ymin, ymax))
+    regions, obstacles : tuple of Region
+    resolution : float
+        How far a point may be from its node (a grid's cell size): the
+        tolerance of "the robot has reached this node".
+    """
+
+    bounds: tuple
+    regions: tuple
+    obstacles: tuple
+    resolution: float
+
+    def system(self, start) -> IndexedSystem:
+        """The labelled transition system of the nodes, starting at the node of ``start`` (metres)."""
+
+    def node(self, point) -> Hashable:
+        """The traversable node of a point (the nearest one when the point's own is not)."""
+
+    def center(self, node) -> tuple[float, float]:
+        """The position of a node, in metres."""
+
+    def label(self, node) -> frozenset:
+        """The region propositions of a node."""
+
+    def label_of_point(self, point) -> frozenset:
+        """The region propositions at a point."""
+
+    def segment_labels(self, a, b) -> list[frozenset]:
+        """The labels entered, in order, moving straight from ``a`` to ``b`` (repeats collapsed;
+        empty when the label never changes)."""
+
+    def in_free_space(self, points) -> np.ndarray:
+        """Which points (an ``(n, 2)`` array) lie outside every obstacle."""
+
+    def groups(self) -> list[set]:
+        """The region partition for the translator (empty if none)."""
 
 
 def points_in_polygon(points: np.ndarray, polygon: np.ndarray) -> np.ndarray:
-    """Even-odd rule test of many points against one simple polygon (vectorised)."""
-    x, y = points[:, 0][:, None], points[:, 1][:, None]
-    x1, y1 = polygon[:, 0][None, :], polygon[:, 1][None, :]
-    x2, y2 = np.roll(polygon[:, 0], -1)[None, :], np.roll(polygon[:, 1], -1)[None, :]
-    crosses = (y1 > y) != (y2 > y)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        xi = x1 + (y - y1) * (x2 - x1) / (y2 - y1)
-    return (crosses & (x < xi)).sum(axis=1) % 2 == 1
+    """Deprecated: ``Region(polygon=polygon).contains(points)`` (closed polygon, vectorised GEOS)."""
+    warnings.warn("points_in_polygon is deprecated: use ltlkit.geometry.Region(polygon=...).contains",
+                  DeprecationWarning, stacklevel=2)
+    return Region(polygon=tuple(map(tuple, np.asarray(polygon, dtype=float)))).contains(points)
 
 
 def closest_on_polygon(points: np.ndarray, polygon: np.ndarray) -> np.ndarray:
-    """For each point, the nearest point of the polygon's boundary (vectorised)."""
-    a, b = polygon, np.roll(polygon, -1, axis=0)
-    ab = b - a
-    t = np.clip(((points[:, None, :] - a[None]) * ab[None]).sum(-1) / (ab ** 2).sum(-1)[None], 0, 1)
-    proj = a[None] + t[..., None] * ab[None]
-    k = np.linalg.norm(points[:, None, :] - proj, axis=-1).argmin(axis=1)
-    return proj[np.arange(len(points)), k]
+    """Deprecated: the nearest boundary point of a polygon; use ``ltlkit.geometry.Region``."""
+    warnings.warn("closest_on_polygon is deprecated: use ltlkit.geometry.Region(polygon=...)",
+                  DeprecationWarning, stacklevel=2)
+    import shapely
 
-
-@dataclass(frozen=True)
-class Region:
-    """A named area: a rectangle ``[[xmin, xmax], [ymin, ymax]]``, a polygon, or a circle.
-
-    ``name`` is the atomic proposition that holds in the region (None for an
-    obstacle).
-    """
-
-    name: str | None = None
-    rect: tuple | None = None
-    polygon: tuple | None = None
-    circle: tuple | None = None  # ((cx, cy), radius)
-
-    def __post_init__(self):
-        given = [k for k in ("rect", "polygon", "circle") if getattr(self, k) is not None]
-        if len(given) != 1:
-            raise ScenarioError(f"region {self.name!r} needs exactly one of rect, polygon or circle")
-        if self.rect is not None:
-            (x0, x1), (y0, y1) = self.rect
-            if not (x0 < x1 and y0 < y1):
-                raise ScenarioError(f"region {self.name!r}: rect must be [[xmin, xmax], [ymin, ymax]] "
-                                    "with min < max")
-            object.__setattr__(self, "rect", ((float(x0), float(x1)), (float(y0), float(y1))))
-        if self.polygon is not None:
-            pts = tuple((float(a), float(b)) for a, b in self.polygon)
-            if len(pts) < 3:
-                raise ScenarioError(f"region {self.name!r}: a polygon needs at least 3 vertices")
-            object.__setattr__(self, "polygon", pts)
-        if self.circle is not None:
-            (cx, cy), r = self.circle
-            if not r > 0:
-                raise ScenarioError(f"region {self.name!r}: a circle needs a positive radius")
-            object.__setattr__(self, "circle", ((float(cx), float(cy)), float(r)))
-
-    def contains(self, points) -> np.ndarray:
-        """Which of the points (an ``(n, 2)`` array) lie in the region."""
-        pts = np.atleast_2d(np.asarray(points, dtype=float))
-        if self.rect is not None:
-            (x0, x1), (y0, y1) = self.rect
-            return (pts[:, 0] >= x0) & (pts[:, 0] <= x1) & (pts[:, 1] >= y0) & (pts[:, 1] <= y1)
-        if self.circle is not None:
-            (cx, cy), r = self.circle
-            return np.hypot(pts[:, 0] - cx, pts[:, 1] - cy) <= r
-        return points_in_polygon(pts, np.asarray(self.polygon))
-
-    def distance(self, points) -> np.ndarray:
-        """Euclidean distance from each point to the region (0 inside)."""
-        pts = np.atleast_2d(np.asarray(points, dtype=float))
-        if self.rect is not None:
-            (x0, x1), (y0, y1) = self.rect
-            dx = np.maximum(np.maximum(x0 - pts[:, 0], 0), pts[:, 0] - x1)
-            dy = np.maximum(np.maximum(y0 - pts[:, 1], 0), pts[:, 1] - y1)
-            return np.hypot(dx, dy)
-        if self.circle is not None:
-            (cx, cy), r = self.circle
-            return np.maximum(np.hypot(pts[:, 0] - cx, pts[:, 1] - cy) - r, 0)
-        d = np.linalg.norm(pts - closest_on_polygon(pts, np.asarray(self.polygon)), axis=1)
-        return np.where(self.contains(pts), 0.0, d)
+    poly = Region(polygon=tuple(map(tuple, np.asarray(polygon, dtype=float))))
+    lines = shapely.shortest_line(poly.shape.boundary, shapely.points(np.asarray(points, dtype=float)))
+    return shapely.get_coordinates(lines).reshape(-1, 2, 2)[:, 0]
 
 
 class GridWorkspace:
@@ -208,7 +194,45 @@ class GridWorkspace:
         return self.label(self.cell_of(point))
 
     def is_free(self, cell) -> bool:
+        """Whether a cell is traversable (outside the obstacles and their clearance)."""
         return bool(self.free[cell[0], cell[1]])
+
+    @property
+    def resolution(self) -> float:
+        """The cell size (the :class:`Workspace` tolerance)."""
+        return self.cell
+
+    def node(self, point) -> tuple[int, int]:
+        """The free cell of a point (clamped to the bounds), or the free cell nearest it."""
+        c = self.cell_of(np.clip(np.asarray(point[:2], dtype=float), *np.array(self.bounds).T))
+        if self.free[c]:
+            return c
+        free = np.argwhere(self.free)
+        if not len(free):
+            raise ScenarioError("the workspace has no free cell")
+        k = int(np.argmin(((free - np.array(c)) ** 2).sum(1)))
+        return tuple(int(v) for v in free[k])
+
+    def segment_labels(self, a, b) -> list[frozenset]:
+        """The labels of the cells entered moving straight from ``a`` to ``b`` (repeats collapsed)."""
+        a, b = np.asarray(a[:2], dtype=float), np.asarray(b[:2], dtype=float)
+        n = max(1, int(math.ceil(float(np.hypot(*(b - a))) / (self.cell / 8))))
+        cells = self.cells_of(a + np.linspace(0, 1, n + 1)[:, None] * (b - a))
+        out, prev = [], self.label(tuple(cells[0]))
+        for c in cells[1:]:
+            lab = self.label(tuple(c))
+            if lab != prev:
+                out.append(lab)
+                prev = lab
+        return out
+
+    def in_free_space(self, points) -> np.ndarray:
+        """Which points lie outside every obstacle."""
+        pts = np.atleast_2d(np.asarray(points, dtype=float))
+        inside = np.zeros(len(pts), dtype=bool)
+        for ob in self.obstacles:
+            inside |= ob.contains(pts)
+        return ~inside
 
     def groups(self) -> list[set]:
         """The region partition for the translator (empty if none)."""
@@ -216,12 +240,12 @@ class GridWorkspace:
 
     def system(self, start) -> IndexedSystem:
         """The transition system of the free cells, starting at the cell of ``start`` (metres)."""
-        c = self.cell_of(start)
-        if not self.is_free(c):
+        if not self.in_free_space([start[:2]])[0]:
             raise ScenarioError(f"the start {tuple(start)} lies in an obstacle")
-        return self.system_from_cell(c)
+        return self.system_from_cell(self.node(start))  # a start within the clearance: its nearest free cell
 
     def system_from_cell(self, start_cell) -> IndexedSystem:
+        """The transition system of the free cells, starting at ``start_cell``."""
         nx, ny = self.shape
         ids = -np.ones((nx, ny), dtype=np.int64)
         free_cells = [(i, j) for i in range(nx) for j in range(ny) if self.free[i, j]]
