@@ -1,0 +1,92 @@
+"""The layers, checked in a fresh interpreter per import: what each package loads (sys.modules).
+
+core (formulas, automata, algorithms, products, plans on abstract systems) < geometry;
+estimation: numpy/scipy and the errors only; control: the geometry and the errors (proxsuite when a
+controller is built); planning: the core and the geometry; the mission (scenario files, the mission,
+experiments, figures) and the command line sit on top.
+"""
+
+import json
+import pkgutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+import ltlkit
+
+ROOT = Path(__file__).resolve().parent.parent
+CORE = sorted(m.name for m in pkgutil.iter_modules(ltlkit.__path__) if m.name not in ("cli", "geometry"))
+TOP = {"ltlkit.planning.scenario", "ltlkit.planning.mission", "ltlkit.planning.experiment", "ltlkit.planning.plots"}
+PLANNING = sorted(f"ltlkit.planning.{m.name}" for m in pkgutil.iter_modules([str(ROOT / "planning")])
+                  if f"ltlkit.planning.{m.name}" not in TOP)
+
+
+def loaded(*modules: str) -> set[str]:
+    """The modules in sys.modules after importing ``modules`` in a fresh interpreter."""
+    code = ("import json, sys\n" + "".join(f"import {m}\n" for m in modules)
+            + "print(json.dumps(sorted(sys.modules)))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT.parent)
+    return set(json.loads(out.stdout))
+
+
+def ours(mods: set[str]) -> set[str]:
+    return {m for m in mods if m == "ltlkit" or m.startswith("ltlkit.")}
+
+
+def test_the_lists_are_not_empty():  # a layer test over nothing would pass vacuously
+    assert {"formula", "translate", "product", "optimal", "monitor"} <= set(CORE)
+    assert {"ltlkit.planning.workspace", "ltlkit.planning.plan", "ltlkit.planning.roadmap"} <= set(PLANNING)
+
+
+def test_estimation_loads_only_numpy_scipy_and_the_errors():
+    mods = loaded("ltlkit.estimation")
+    assert ours(mods) - {"ltlkit", "ltlkit.errors"} == {m for m in ours(mods) if m.startswith("ltlkit.estimation")}
+    assert "lark" not in mods and "shapely" not in mods and "ltlkit.planning" not in mods
+
+
+def test_control_loads_only_the_geometry_and_the_errors():
+    mods = loaded("ltlkit.control")
+    own = {m for m in ours(mods) if not m.startswith("ltlkit.control")}
+    assert own == {"ltlkit", "ltlkit.errors", "ltlkit.geometry"}, own
+    assert "lark" not in mods and "proxsuite" not in mods  # proxsuite: when a controller is built
+
+
+def test_geometry_stands_alone():
+    mods = loaded("ltlkit.geometry")
+    assert ours(mods) == {"ltlkit", "ltlkit.errors", "ltlkit.geometry"}
+    assert "lark" not in mods
+
+
+@pytest.mark.parametrize("module", ["ltlkit"] + [f"ltlkit.{m}" for m in CORE])
+def test_the_core_imports_no_application_package(module):
+    mods = loaded(module)
+    bad = {m for m in mods if m.split(".")[:2] in (["ltlkit", "planning"], ["ltlkit", "control"],
+                                                   ["ltlkit", "estimation"])}
+    assert not bad, bad
+    if module == "ltlkit":  # the package itself is lazy
+        assert ours(mods) == {"ltlkit"} and "lark" not in mods
+
+
+def test_planning_imports_the_core_and_the_geometry_only():
+    mods = loaded(*PLANNING)
+    assert not {m for m in mods if m.startswith(("ltlkit.control", "ltlkit.estimation"))}
+    assert "ltlkit.geometry" in mods
+
+
+def test_the_public_api_resolves_lazily():
+    code = ("import sys, ltlkit\n"
+            "assert 'lark' not in sys.modules\n"
+            "assert ltlkit.translate('G F a').num_states >= 1\n"
+            "import ltlkit.translate, ltlkit.product\n"
+            "assert callable(ltlkit.translate) and callable(ltlkit.product)\n"
+            "assert 'hypothesis' not in sys.modules\n"
+            "print(sorted(set(ltlkit.__all__) - set(dir(ltlkit))))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"
+    for name in ltlkit.__all__:
+        if name != "strategies" or pytest.importorskip("hypothesis"):
+            assert getattr(ltlkit, name) is not None
+    with pytest.raises(AttributeError):
+        ltlkit.no_such_name  # noqa: B018
