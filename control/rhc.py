@@ -178,8 +178,8 @@ class RecedingHorizonController:
 
     def _active_obstacles(self, state) -> list:
         s = self.settings
-        p = np.asarray(state[:2], dtype=float)[None, :]
-        near = [(float(o.distance(p)[0]), i) for i, o in enumerate(self.obstacles)]
+        x, y = float(state[0]), float(state[1])
+        near = [(o.point_distance(x, y), i) for i, o in enumerate(self.obstacles)]
         near = sorted((d, i) for d, i in near if d <= s.influence + self.model.max_speed * self.model.dt * s.horizon)
         return [self.obstacles[i] for _, i in near[: s.max_obstacles]]
 

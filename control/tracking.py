@@ -21,6 +21,7 @@ from __future__ import annotations
 from typing import Callable, Sequence
 
 import numpy as np
+from ltlkit.errors import OptionError
 
 __all__ = ["PathTracker", "shortcut"]
 
@@ -31,7 +32,7 @@ class PathTracker:
     def __init__(self, points: Sequence, *, speed: float, dt: float, horizon: int):
         pts = np.asarray(points, dtype=float)
         if pts.ndim != 2 or pts.shape[1] != 2 or len(pts) < 1:
-            raise ValueError("a path needs at least one [x, y] point")
+            raise OptionError("a path needs at least one [x, y] point")
         keep = np.ones(len(pts), dtype=bool)
         keep[1:] = np.hypot(*np.diff(pts, axis=0).T) > 1e-12
         self.points = pts[keep]

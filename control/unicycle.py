@@ -22,6 +22,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from ltlkit.errors import OptionError
 
 __all__ = ["Unicycle"]
 
@@ -57,7 +58,7 @@ class Unicycle:
 
     def __post_init__(self):
         if not (self.dt > 0 and self.max_speed > self.min_speed and self.max_turn_rate > 0):
-            raise ValueError("Unicycle needs dt > 0, max_speed > min_speed and max_turn_rate > 0")
+            raise OptionError("Unicycle needs dt > 0, max_speed > min_speed and max_turn_rate > 0")
 
     @property
     def lower(self) -> np.ndarray:

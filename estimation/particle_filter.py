@@ -23,6 +23,7 @@ import numpy as np
 from scipy.special import ndtr
 
 from .rss import RSSModel
+from ltlkit.errors import ArgumentTypeError, OptionError
 
 __all__ = ["ParticleFilter", "Estimate"]
 
@@ -67,15 +68,15 @@ class ParticleFilter:
                  rejuvenation: Literal["liu-west", "roughening"] | None = "liu-west", shrinkage: float = 0.98,
                  roughening: float = 0.2, rng: np.random.Generator):
         if likelihood not in ("quantized", "gaussian"):
-            raise ValueError(f"unknown likelihood {likelihood!r}; choose 'quantized' or 'gaussian'")
+            raise OptionError(f"unknown likelihood {likelihood!r}; choose 'quantized' or 'gaussian'")
         if rejuvenation not in ("liu-west", "roughening", None):
-            raise ValueError(f"unknown rejuvenation {rejuvenation!r}; choose 'liu-west', 'roughening' or None")
+            raise OptionError(f"unknown rejuvenation {rejuvenation!r}; choose 'liu-west', 'roughening' or None")
         if not (isinstance(n, int) and n >= 2):
-            raise ValueError("n must be an integer >= 2")
+            raise OptionError("n must be an integer >= 2")
         if not 0 < ess_threshold <= 1 or not 0 < shrinkage < 1:
-            raise ValueError("ess_threshold must be in (0, 1] and shrinkage in (0, 1)")
+            raise OptionError("ess_threshold must be in (0, 1] and shrinkage in (0, 1)")
         if not isinstance(rng, np.random.Generator):
-            raise TypeError("rng must be a numpy.random.Generator (use numpy.random.default_rng(seed))")
+            raise ArgumentTypeError("rng must be a numpy.random.Generator (use numpy.random.default_rng(seed))")
         (x0, x1), (y0, y1) = bounds
         self.lo, self.hi = np.array([x0, y0], float), np.array([x1, y1], float)
         self.n = n

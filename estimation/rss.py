@@ -30,6 +30,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from ltlkit.errors import OptionError
 
 __all__ = ["RSSModel"]
 
@@ -65,9 +66,9 @@ class RSSModel:
     def __post_init__(self):
         if not (self.c > 0 and self.alpha > 0 and self.antenna_length >= 0 and 0 < self.beam <= 180
                 and self.lam > 0 and self.noise_variance > 0):
-            raise ValueError("RSSModel parameters must be positive (beam in (0, 180] degrees)")
+            raise OptionError("RSSModel parameters must be positive (beam in (0, 180] degrees)")
         if self.max_range is not None and not self.max_range > 0:
-            raise ValueError("max_range must be positive or None")
+            raise OptionError("max_range must be positive or None")
 
     @property
     def sigma(self) -> float:

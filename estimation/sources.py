@@ -17,6 +17,7 @@ import numpy as np
 
 from .particle_filter import ParticleFilter
 from .rss import RSSModel
+from ltlkit.errors import UnknownKey
 
 __all__ = ["SourceMap"]
 
@@ -46,7 +47,7 @@ class SourceMap:
         """Feed each filter the reading of its source (unknown ids are an error)."""
         for sid, z in readings.items():
             if sid not in self.filters:
-                raise KeyError(f"no filter for source {sid!r}")
+                raise UnknownKey(f"no filter for source {sid!r}")
             self.filters[sid].update(pose, z)
 
     def estimates(self) -> dict:

@@ -23,6 +23,7 @@ from __future__ import annotations
 from typing import Iterable, NamedTuple, Sequence
 
 from .label import Label
+from .errors import OptionError
 
 __all__ = ["Edge", "Automaton", "letter_mask"]
 
@@ -74,24 +75,24 @@ class Automaton:
                  origins: Sequence | None = None, name: str | None = None):
         aps = tuple(aps)
         if len(set(aps)) != len(aps):
-            raise ValueError(f"duplicate atomic propositions in {aps}")
+            raise OptionError(f"duplicate atomic propositions in {aps}")
         if num_states < 1:
-            raise ValueError("an automaton needs at least one state")
+            raise OptionError("an automaton needs at least one state")
         if not 0 <= initial < num_states:
-            raise ValueError(f"initial state {initial} is not in 0..{num_states - 1}")
+            raise OptionError(f"initial state {initial} is not in 0..{num_states - 1}")
         if num_sets < 0:
-            raise ValueError("num_sets must be >= 0")
+            raise OptionError("num_sets must be >= 0")
         full = (1 << len(aps)) - 1
         merged: dict[tuple, Label] = {}
         for e in edges:
             src, dst, label, marks = e
             marks = frozenset(marks)
             if not (0 <= src < num_states and 0 <= dst < num_states):
-                raise ValueError(f"edge {src}->{dst} leaves the states 0..{num_states - 1}")
+                raise OptionError(f"edge {src}->{dst} leaves the states 0..{num_states - 1}")
             if label.support & ~full:
-                raise ValueError(f"label {label} uses propositions beyond the {len(aps)} declared")
+                raise OptionError(f"label {label} uses propositions beyond the {len(aps)} declared")
             if any(not 0 <= m < num_sets for m in marks):
-                raise ValueError(f"edge {src}->{dst} has marks {sorted(marks)} outside 0..{num_sets - 1}")
+                raise OptionError(f"edge {src}->{dst} has marks {sorted(marks)} outside 0..{num_sets - 1}")
             if label.is_false:
                 continue
             key = (src, dst, marks)
@@ -104,11 +105,11 @@ class Automaton:
         if state_based:
             for s, lst in enumerate(out):
                 if len({e.marks for e in lst}) > 1:
-                    raise ValueError(f"state {s} has edges with different marks; it is not state-based")
+                    raise OptionError(f"state {s} has edges with different marks; it is not state-based")
         if origins is not None:
             origins = tuple(origins)
             if len(origins) != num_states:
-                raise ValueError("origins must have one entry per state")
+                raise OptionError("origins must have one entry per state")
         s = object.__setattr__
         s(self, "aps", aps)
         s(self, "num_states", num_states)
@@ -139,7 +140,7 @@ class Automaton:
     def state_marks(self, state: int) -> frozenset:
         """For a state-based automaton, the marks of ``state``."""
         if not self.state_based:
-            raise ValueError("the automaton is not state-based")
+            raise OptionError("the automaton is not state-based")
         out = self._out[state]
         return out[0].marks if out else frozenset()
 

@@ -47,26 +47,9 @@ def _read_formulas(args) -> list[tuple[str, str]]:
     return items
 
 
-def _text_format(aut) -> str:
-    acc = {0: "all runs accepting", 1: "Büchi"}.get(aut.num_sets, f"generalized Büchi ({aut.num_sets} sets)")
-    where = "state-based" if aut.state_based else "transition-based"
-    lines = [f"{aut.name}: {aut.num_states} states, {aut.num_edges} edges, {acc}, {where}",
-             f"  propositions: {' '.join(aut.aps) or '(none)'}"]
-    for s in range(aut.num_states):
-        tags = []
-        if s == aut.initial:
-            tags.append("initial")
-        if aut.state_based and aut.state_marks(s):
-            tags.append("accepting")
-        lines.append(f"  state {s}" + (f" ({', '.join(tags)})" if tags else ""))
-        for e in aut.out(s):
-            marks = "" if aut.state_based or not e.marks else "  {" + ",".join(map(str, sorted(e.marks))) + "}"
-            lines.append(f"    --[{e.label.to_text(aut.aps)}]--> {e.dst}{marks}")
-    return "\n".join(lines) + "\n"
-
-
 def _cmd_translate(args) -> int:
     from . import dot, hoa
+    from .text import dump as dump_text
     from .translate import translate
 
     out = sys.stdout
@@ -85,7 +68,7 @@ def _cmd_translate(args) -> int:
         elif args.format == "dot":
             dot.dump(aut, out)
         else:
-            out.write(_text_format(aut))
+            dump_text(aut, out)
     return 0
 
 
@@ -94,7 +77,7 @@ def _cmd_check(args) -> int:
     from .monitor import check_finite
     from .parser import parse
     from .semantics import holds, holds_finite
-    from .traces import load_trace, load_trajectory
+    from .traces import load_trace, load_trajectory, trajectory_word
 
     try:
         f = parse(args.formula)
@@ -107,13 +90,7 @@ def _cmd_check(args) -> int:
         from ltlkit.planning.scenario import load_scenario
 
         ws = load_scenario(args.workspace).build_workspace()
-        samples = load_trajectory(args.trajectory)
-        (x0, x1), (y0, y1) = ws.bounds
-        outside = (samples[:, 1] < x0) | (samples[:, 1] > x1) | (samples[:, 2] < y0) | (samples[:, 2] > y1)
-        if outside.any():
-            row = int(outside.argmax()) + 2
-            raise LtlkitError(f"{args.trajectory}: line {row}: the point lies outside the workspace")
-        word = ws.labels_along(samples[:, 1:3])
+        word = trajectory_word(load_trajectory(args.trajectory), ws, source=args.trajectory)
         partition = dict(exclusive=ws.groups(), exhaustive=bool(ws.groups()))
     elif args.trace:
         word = load_trace(args.trace)
@@ -144,12 +121,7 @@ def _cmd_plan(args) -> int:
     from ltlkit.planning.scenario import load_scenario
 
     sc = load_scenario(args.scenario)
-    ws = sc.build_workspace()
-    if (args.backend or sc.workspace.backend) == "roadmap":
-        from ltlkit.planning.roadmap import RoadmapWorkspace
-
-        ws = RoadmapWorkspace(ws, safety=sc.controller.safety_distance, seed=args.seed,
-                              key_points=[s.position for s in sc.sources])
+    ws = sc.planning_workspace(backend=args.backend, seed=args.seed)
     beta = sc.mission.beta if args.beta is None else args.beta
     result = plan(ws, sc.mission.formula, sc.mission.start, beta=beta)
     if args.json:
@@ -173,45 +145,25 @@ def _scenario_file(name: str) -> str:
 
 
 def _cmd_simulate(args) -> int:
-    from ltlkit.planning.experiment import experiment, format_table
+    from ltlkit.planning.experiment import experiment, format_table, open_executor, write_outputs
     from ltlkit.planning.scenario import load_scenario
 
     sc = load_scenario(args.scenario)
-    executor, close = _executor(args)
+    executor, close = open_executor(workers=args.workers, address=args.executor)
     methods = ("rhc-tlp", "rhc") if args.baseline else ("rhc-tlp",)
     runs = args.runs if args.runs is not None else sc.experiment.runs
     bar = _progress(runs * len(methods))
     try:
         results, summaries, bound = experiment(sc, runs=runs, seed=args.seed, executor=executor,
-                                               methods=methods, progress=bar)
+                                               methods=methods, progress=bar, backend=args.backend)
     finally:
         bar.close()
         close()
     print(format_table(sc, summaries, bound=bound))
     if args.out:
-        _write_outputs(sc, args.out, results, summaries, bound)
+        write_outputs(sc, args.out, results, summaries, bound)
         print(f"wrote {args.out}/summary.json, runs.jsonl, trajectories and plots")
     return 0
-
-
-def _executor(args):
-    if args.executor and args.workers:
-        raise LtlkitError("--workers and --executor are alternatives; give one")
-    if args.executor:
-        if not args.executor.startswith("dask://"):
-            raise LtlkitError(f"--executor must look like dask://HOST:PORT, not {args.executor!r}")
-        try:
-            from distributed import Client
-        except ImportError:
-            raise LtlkitError("--executor needs dask.distributed: pip install ltlkit[dask]") from None
-        client = Client("tcp://" + args.executor[len("dask://"):], timeout=10)
-        return client.get_executor(), client.close
-    if args.workers and args.workers > 1:
-        from concurrent.futures import ProcessPoolExecutor
-
-        pool = ProcessPoolExecutor(args.workers)
-        return pool, pool.shutdown
-    return None, (lambda: None)
 
 
 def _progress(total: int):
@@ -227,44 +179,6 @@ def _progress(total: int):
             bar.close()
 
     return _Bar()
-
-
-def _write_outputs(sc, out: str, results: dict, summaries: dict, bound) -> None:
-    from pathlib import Path
-
-    from ltlkit.control.simulate import write_trajectory_csv
-    from ltlkit.planning.plots import plot_errors, plot_trajectory
-
-    d = Path(out)
-    d.mkdir(parents=True, exist_ok=True)
-    summary = dict(summaries["rhc-tlp"])
-    if "rhc" in summaries:
-        summary["baseline"] = summaries["rhc"]
-    summary["oracle"] = {"path_length_m": bound[0], "time_s": bound[1]}
-    (d / "summary.json").write_text(json.dumps(summary, indent=2, default=_json_default))
-    with open(d / "runs.jsonl", "w") as fh:
-        for method, runs in results.items():
-            for i, r in enumerate(runs):
-                rec = r.summary()
-                rec["run"] = i
-                rec["trajectory"] = f"{method}_{i:03d}.csv"
-                fh.write(json.dumps(rec, default=_json_default) + "\n")
-                write_trajectory_csv(d / rec["trajectory"], r.times, r.states)
-    plot_trajectory(sc, results["rhc-tlp"][0], d / "trajectory.png")
-    plot_errors(results["rhc-tlp"][0], d / "errors.png")
-    if "rhc" in results:
-        plot_trajectory(sc, results["rhc"][0], d / "trajectory_baseline.png")
-
-
-def _json_default(v):
-    import math
-
-    if isinstance(v, float) and not math.isfinite(v):
-        return None
-    try:
-        return float(v)
-    except (TypeError, ValueError):
-        return str(v)
 
 
 def _cmd_demo(args) -> int:
@@ -328,6 +242,8 @@ def _build_parser() -> _Parser:
     sm.add_argument("--workers", type=int, help="local worker processes")
     sm.add_argument("--executor", metavar="dask://HOST:PORT", help="a dask.distributed scheduler")
     sm.add_argument("--baseline", action="store_true", help="also run the RHC baseline on the same seeds")
+    sm.add_argument("--backend", choices=["grid", "roadmap"], help="workspace abstraction (default: the "
+                    "scenario's workspace.backend); roadmap needs OMPL (pip install ltlkit[ompl])")
     sm.add_argument("--out", metavar="DIR", help="write runs.jsonl, summary.json, trajectories and plots")
     sm.set_defaults(run=_cmd_simulate)
 

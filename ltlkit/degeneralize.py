@@ -17,6 +17,7 @@ from collections import deque
 
 from .automaton import Automaton
 from .graph import strongly_connected
+from .errors import OptionError
 
 __all__ = ["degeneralize"]
 
@@ -63,7 +64,7 @@ def degeneralize(aut: Automaton, *, order: tuple[int, ...] | None = None) -> Aut
                          name=aut.name)
     rank = list(range(k)) if order is None else list(order)
     if sorted(rank) != list(range(k)):
-        raise ValueError(f"order must be a permutation of 0..{k - 1}")
+        raise OptionError(f"order must be a permutation of 0..{k - 1}")
     comp = strongly_connected(aut.num_states, [e.src for e in aut.edges], [e.dst for e in aut.edges])
     full = frozenset(range(k))
     seen: dict[int, set] = {}

@@ -22,7 +22,22 @@ def _esc(s: str) -> str:
 
 
 def dumps(aut: Automaton) -> str:
-    """The DOT text of ``aut``: accepting states (state-based) are double circles."""
+    """The DOT text of ``aut``: accepting states (state-based) are double circles (``peripheries=2``).
+
+    Parameters
+    ----------
+    aut : Automaton
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> from ltlkit import translate
+    >>> "peripheries=2" in dumps(translate("G F a"))
+    True
+    """
     lines = [f'digraph "{_esc(aut.name or "automaton")}" {{', "  rankdir=LR", "  node [shape=circle]",
              '  I [label="", style=invis, width=0]', f"  I -> {aut.initial}"]
     for s in range(aut.num_states):
@@ -38,5 +53,22 @@ def dumps(aut: Automaton) -> str:
 
 
 def dump(aut: Automaton, stream: IO[str]) -> None:
-    """Write the DOT text of ``aut`` to ``stream``."""
+    """Write the DOT text of ``aut`` to ``stream``.
+
+    Parameters
+    ----------
+    aut : Automaton
+    stream : text stream
+
+    Returns
+    -------
+    None
+
+    Examples
+    --------
+    >>> import io
+    >>> from ltlkit import translate
+    >>> buf = io.StringIO(); dump(translate("a"), buf); buf.getvalue().rstrip().endswith("}")
+    True
+    """
     stream.write(dumps(aut))

@@ -52,7 +52,24 @@ def accepting_run(aut: Automaton) -> Lasso | None:
 
 
 def accepting_word(aut: Automaton) -> Lasso | None:
-    """A word the automaton accepts, as a lasso of frozensets, or None."""
+    """A word the automaton accepts, as a lasso of frozensets, or None.
+
+    Parameters
+    ----------
+    aut : Automaton
+
+    Returns
+    -------
+    Lasso or None
+        None when the language is empty.
+
+    Examples
+    --------
+    >>> from ltlkit import translate, holds
+    >>> w = accepting_word(translate("F(a & X b)"))
+    >>> holds("F(a & X b)", w), accepting_word(translate("a & !a"))
+    (True, None)
+    """
     run = accepting_run(aut)
     return None if run is None else run.map(lambda step: step.letter)
 

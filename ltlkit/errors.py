@@ -17,6 +17,9 @@ __all__ = [
     "NoAcceptingRun",
     "BackendUnavailable",
     "OptionError",
+    "ArgumentTypeError",
+    "UnknownKey",
+    "PositionError",
 ]
 
 
@@ -92,3 +95,15 @@ class BackendUnavailable(LtlkitError, ImportError):
 
 class OptionError(LtlkitError, ValueError):
     """An option has an unknown or invalid value."""
+
+
+class ArgumentTypeError(LtlkitError, TypeError):
+    """An argument has the wrong type (a formula given as a number, say)."""
+
+
+class UnknownKey(LtlkitError, KeyError):
+    """A key that is not known (a source identifier, say)."""
+
+
+class PositionError(LtlkitError, IndexError):
+    """A position outside a word or a trace."""

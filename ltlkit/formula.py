@@ -26,6 +26,7 @@ from __future__ import annotations
 import re
 import weakref
 from typing import Iterable
+from .errors import ArgumentTypeError, OptionError
 
 __all__ = [
     "Formula",
@@ -110,7 +111,7 @@ class Formula:
     __slots__ = ("kind", "children", "name", "size", "aps", "is_boolean", "_str", "_key", "__weakref__")
 
     def __init__(self, *args, **kwargs):
-        raise TypeError("build formulas with ltlkit.parse() or the constructors of ltlkit.formula")
+        raise ArgumentTypeError("build formulas with ltlkit.parse() or the constructors of ltlkit.formula")
 
     def __setattr__(self, attr, value):
         raise AttributeError("formulas are immutable")
@@ -212,7 +213,7 @@ def Ap(name: str) -> Formula:
     True
     """
     if not isinstance(name, str) or not name:
-        raise ValueError(f"an atomic proposition needs a non-empty string name, not {name!r}")
+        raise OptionError(f"an atomic proposition needs a non-empty string name, not {name!r}")
     return _intern(AP, (), name)
 
 

@@ -250,6 +250,27 @@ class Region:
         """The Euclidean distance from each point to the region (0 inside)."""
         return np.maximum(-self.signed_distance(points), 0.0)
 
+    def point_distance(self, x: float, y: float) -> float:
+        """The distance from one point to the region (0 inside), as a float.
+
+        The scalar form of :meth:`distance` for per-step queries (a controller's
+        obstacles): plain arithmetic for rectangles and discs, one GEOS call
+        for polygons.
+
+        Examples
+        --------
+        >>> Region(rect=[[0, 1], [0, 1]]).point_distance(4.0, 5.0)
+        5.0
+        """
+        if self.rect is not None:
+            (x0, x1), (y0, y1) = self.rect
+            return math.hypot(max(x0 - x, 0.0, x - x1), max(y0 - y, 0.0, y - y1))
+        if self.circle is not None:
+            (cx, cy), r = self.circle
+            return max(math.hypot(x - cx, y - cy) - r, 0.0)
+        import shapely
+        return float(shapely.distance(self._prepared[0], shapely.Point(float(x), float(y))))
+
     def closest(self, points) -> np.ndarray:
         """The point of the region nearest each point (the point itself when inside)."""
         pts = as_points(points)

@@ -51,7 +51,22 @@ def _quote(s: str) -> str:
 
 
 def dumps(aut: Automaton) -> str:
-    """The HOA text of ``aut``."""
+    """The HOA text of ``aut``.
+
+    Parameters
+    ----------
+    aut : Automaton
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> from ltlkit import translate
+    >>> dumps(translate("G a")).splitlines()[:2]
+    ['HOA: v1', 'name: "Ga"']
+    """
     k = aut.num_sets
     lines = ["HOA: v1"]
     if aut.name is not None:
@@ -87,18 +102,49 @@ def dumps(aut: Automaton) -> str:
 
 
 def dump(aut: Automaton, stream: IO[str]) -> None:
-    """Write the HOA text of ``aut`` to ``stream``."""
+    """Write the HOA text of ``aut`` to ``stream``.
+
+    Parameters
+    ----------
+    aut : Automaton
+    stream : text stream
+
+    Returns
+    -------
+    None
+
+    Examples
+    --------
+    >>> import io
+    >>> from ltlkit import translate
+    >>> buf = io.StringIO(); dump(translate("F a"), buf); buf.getvalue().rstrip().endswith("--END--")
+    True
+    """
     stream.write(dumps(aut))
 
 
 def loads(text: str) -> Automaton:
     """Read exactly one automaton from HOA text.
 
+    Parameters
+    ----------
+    text : str
+
+    Returns
+    -------
+    Automaton
+
     Raises
     ------
     HOAError
         If the text is malformed, holds no or several automata, or uses an
         unsupported feature.
+
+    Examples
+    --------
+    >>> from ltlkit import translate
+    >>> loads(dumps(translate("G F a"))).num_states
+    2
     """
     auts = loads_all(text)
     if len(auts) != 1:
@@ -107,17 +153,69 @@ def loads(text: str) -> Automaton:
 
 
 def load(stream: IO[str]) -> Automaton:
-    """Read exactly one automaton from a stream of HOA text."""
+    """Read exactly one automaton from a stream of HOA text.
+
+    Parameters
+    ----------
+    stream : text stream
+
+    Returns
+    -------
+    Automaton
+
+    Examples
+    --------
+    >>> import io
+    >>> from ltlkit import translate
+    >>> load(io.StringIO(dumps(translate("F a")))).num_states
+    2
+    """
     return loads(stream.read())
 
 
 def load_all(stream: IO[str]) -> list[Automaton]:
-    """Read every automaton of a stream of HOA text."""
+    """Read every automaton of a stream of HOA text.
+
+    Parameters
+    ----------
+    stream : text stream
+
+    Returns
+    -------
+    list of Automaton
+
+    Examples
+    --------
+    >>> import io
+    >>> from ltlkit import translate
+    >>> len(load_all(io.StringIO(dumps(translate("a")) + dumps(translate("b")))))
+    2
+    """
     return loads_all(stream.read())
 
 
 def loads_all(text: str) -> list[Automaton]:
-    """Read every automaton of a HOA text (separated by ``--END--``)."""
+    """Read every automaton of a HOA text (separated by ``--END--``).
+
+    Parameters
+    ----------
+    text : str
+
+    Returns
+    -------
+    list of Automaton
+
+    Raises
+    ------
+    HOAError
+        With the line of the problem.
+
+    Examples
+    --------
+    >>> from ltlkit import translate
+    >>> [a.name for a in loads_all(dumps(translate("a")) + dumps(translate("G b")))]
+    ['a', 'Gb']
+    """
     if not text.strip():
         raise HOAError("empty input: no automaton", 1)
     try:
@@ -331,7 +429,24 @@ def _unquote(s: str) -> str:
 
 
 def read(path: str | Path) -> list[Automaton]:
-    """Read every automaton of a HOA file."""
+    """Read every automaton of a HOA file.
+
+    Parameters
+    ----------
+    path : str or Path
+
+    Returns
+    -------
+    list of Automaton
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> from ltlkit import translate
+    >>> p = pathlib.Path(tempfile.mkdtemp()) / "a.hoa"; _ = p.write_text(dumps(translate("F a")))
+    >>> [a.num_states for a in read(p)]
+    [2]
+    """
     return loads_all(Path(path).read_text(encoding="utf-8"))
 
 

@@ -21,6 +21,7 @@ Examples
 from __future__ import annotations
 
 from typing import Iterable, Sequence
+from .errors import ArgumentTypeError, OptionError
 
 __all__ = ["Label", "Cube"]
 
@@ -153,7 +154,7 @@ class Label:
         return result
 
     def __bool__(self) -> bool:
-        raise TypeError("use is_false / is_true; a label's truth depends on the letter")
+        raise ArgumentTypeError("use is_false / is_true; a label's truth depends on the letter")
 
     @property
     def is_false(self) -> bool:
@@ -191,7 +192,7 @@ class Label:
     def pick(self) -> int:
         """A satisfying letter with as few true propositions as possible."""
         if not self.cubes:
-            raise ValueError("the false label has no satisfying letter")
+            raise OptionError("the false label has no satisfying letter")
         return min((p for p, _ in self.cubes), key=lambda p: (bin(p).count("1"), p))
 
     def remap(self, mapping: Sequence[int]) -> "Label":

@@ -19,7 +19,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any, Callable, Generic, Iterable, TypeVar
 
-from .errors import TraceError
+from .errors import PositionError, TraceError
 
 __all__ = ["Lasso"]
 
@@ -69,7 +69,7 @@ class Lasso(Generic[T]):
 
     def __getitem__(self, i: int) -> T:
         if i < 0:
-            raise IndexError("a lasso is infinite; negative indices have no meaning")
+            raise PositionError("a lasso is infinite; negative indices have no meaning")
         n = len(self.prefix)
         return self.prefix[i] if i < n else self.cycle[(i - n) % len(self.cycle)]
 

@@ -56,6 +56,18 @@ class Monitor:
     formula : Formula or str
     exclusive, exhaustive
         A region partition, passed to the translator (letters must respect it).
+
+    Returns
+    -------
+    Monitor
+        Before its first letter; :meth:`step` reads one and returns the
+        verdict so far ("satisfied", "violated" or "inconclusive").
+
+    Examples
+    --------
+    >>> m = Monitor("a U b")
+    >>> m.step({"a"}), m.step({"b"}), m.decided_at
+    ('inconclusive', 'satisfied', 1)
     """
 
     def __init__(self, formula, *, exclusive=(), exhaustive: bool = False):
@@ -63,11 +75,32 @@ class Monitor:
         opts = dict(acceptance="generalized", exclusive=exclusive, exhaustive=exhaustive)
         self._auts = [translate(self.formula, **opts), translate(fm.Not(self.formula), **opts)]
         self._useful = [useful_states(a) for a in self._auts]
+        self._start()
+
+    def _start(self) -> None:
         self._current = [{a.initial} & set(u.nonzero()[0].tolist()) for a, u in zip(self._auts, self._useful)]
         self.position = 0  # letters read
         self.decided_at: int | None = None
         self.verdict: Verdict = "inconclusive"
         self._decide()
+
+    def fresh(self) -> "Monitor":
+        """A monitor of the same formula before its first letter, sharing the automata (no translation).
+
+        Returns
+        -------
+        Monitor
+
+        Examples
+        --------
+        >>> m = Monitor("F a")
+        >>> m.step({"a"}), m.fresh().verdict, m.verdict
+        ('satisfied', 'inconclusive', 'satisfied')
+        """
+        new = object.__new__(Monitor)
+        new.formula, new._auts, new._useful = self.formula, self._auts, self._useful
+        new._start()
+        return new
 
     def _decide(self) -> None:
         if self.decided_at is not None:
@@ -94,7 +127,29 @@ class Monitor:
 
 
 def check_finite(formula, trace: Iterable[Iterable[str]], **partition) -> FiniteVerdict:
-    """The LTL3 verdict of a finite trace, and the position where it became certain."""
+    """The LTL3 verdict of a finite trace, and the position where it became certain.
+
+    Parameters
+    ----------
+    formula : Formula or str
+    trace : iterable of sets of str
+        The letters read so far.
+    **partition
+        ``exclusive=`` and ``exhaustive=``, as for :func:`ltlkit.translate`.
+
+    Returns
+    -------
+    FiniteVerdict
+        ``(verdict, position)``: "satisfied" or "violated" with the position
+        of the letter that made it certain, or ("inconclusive", None).
+
+    Examples
+    --------
+    >>> check_finite("G !hazard", [set(), {"hazard"}, set()])
+    FiniteVerdict(verdict='violated', position=1)
+    >>> check_finite("F goal", [set()]).verdict
+    'inconclusive'
+    """
     m = Monitor(formula, **partition)
     for letter in trace:
         if m.step(letter) != "inconclusive":

@@ -125,6 +125,17 @@ def optimal_lasso(product: SystemProduct, *, beta: float = 1.0, start=None) -> O
     NoAcceptingRun
         With an explanation where one can be found.
 
+    Examples
+    --------
+    >>> from ltlkit import translate
+    >>> from ltlkit.product import SystemProduct
+    >>> from ltlkit.system import IndexedSystem
+    >>> ts = IndexedSystem.from_edges("abc", [("a", "b", 1), ("b", "c", 1), ("c", "b", 1)], {"c": {"g"}},
+    ...                               initial=["a"])
+    >>> best = optimal_lasso(SystemProduct.build(ts, translate("G F g")))
+    >>> best.prefix_cost, best.cycle_cost
+    (2.0, 2.0)
+
     Notes
     -----
     Exact and much faster than one Dijkstra per accepting state: one

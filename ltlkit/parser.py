@@ -40,7 +40,7 @@ from lark import Lark, Transformer, v_args
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
 
 from . import formula as fm
-from .errors import ParseError
+from .errors import ArgumentTypeError, ParseError
 
 __all__ = ["parse", "MAX_BOUND"]
 
@@ -253,7 +253,7 @@ def parse(text: str) -> fm.Formula:
     if isinstance(text, fm.Formula):
         return text
     if not isinstance(text, str):
-        raise TypeError(f"parse() takes a string, not {type(text).__name__}")
+        raise ArgumentTypeError(f"parse() takes a string, not {type(text).__name__}")
     if not text.strip() or not _strip_comments(text).strip():
         raise ParseError("empty formula", text, *_end_position(text.rstrip()) if text.strip() else (1, 1))
     try:

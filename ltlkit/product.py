@@ -40,12 +40,33 @@ from scipy.sparse import csr_matrix
 from .automaton import Automaton, letter_mask
 from .degeneralize import degeneralize
 from .system import IndexedSystem, LabelledSystem
+from .errors import OptionError
 
 __all__ = ["product", "SystemProduct"]
 
 
 def product(left: Automaton, right: Automaton) -> Automaton:
-    """The synchronous product of ``left`` and ``right`` (reachable part only)."""
+    """The synchronous product of ``left`` and ``right`` (reachable part only).
+
+    Parameters
+    ----------
+    left, right : Automaton
+
+    Returns
+    -------
+    Automaton
+        Over the union of the propositions, accepting when both are (the
+        marks of ``right`` shifted by ``left.num_sets``); ``origins[s]`` is
+        the pair of states.
+
+    Examples
+    --------
+    >>> from ltlkit import translate, accepting_word, holds
+    >>> p = product(translate("G F a"), translate("G F b"))
+    >>> w = accepting_word(p)
+    >>> holds("G F a & G F b", w)
+    True
+    """
     aps = tuple(dict.fromkeys(left.aps + right.aps))
     pos = {a: i for i, a in enumerate(aps)}
     lmap = [pos[a] for a in left.aps]
@@ -111,6 +132,15 @@ class SystemProduct:
         Initial product states.
     accepting : numpy.ndarray of bool
         Accepting product states.
+
+    Examples
+    --------
+    >>> from ltlkit import translate, optimal_lasso
+    >>> from ltlkit.system import IndexedSystem
+    >>> ts = IndexedSystem.from_edges("ab", [("a", "b", 1), ("b", "a", 1)], {"b": {"goal"}}, initial=["a"])
+    >>> p = SystemProduct.build(ts, translate("G F goal"))
+    >>> p.num_states, list(optimal_lasso(p).lasso.cycle)
+    (4, ['b', 'a'])
     """
 
     def __init__(self, *, automaton, system_states, system_index, automaton_state, src, dst, cost,
@@ -325,7 +355,7 @@ class SystemProduct:
         initial system state changed.
         """
         if self.labels is None:
-            raise ValueError("this product does not record its system's labels")
+            raise OptionError("this product does not record its system's labels")
         aut, m = self.automaton, self.automaton.num_states
         if not self.full:
             # an explored product: explore again with every label change so far

@@ -14,6 +14,7 @@ from __future__ import annotations
 from typing import Iterable
 
 from . import formula as fm
+from .errors import PositionError
 from .formula import Formula
 from .lasso import Lasso
 
@@ -48,12 +49,18 @@ def holds(formula: Formula | str, word: Lasso, position: int = 0) -> bool:
     Until is a least fixpoint on the cycle: two backward passes around it
     suffice, so the cost is linear in ``|formula| * word.length``.
     ``X`` and ``X[!]`` coincide on infinite words.
+
+    Examples
+    --------
+    >>> from ltlkit import Lasso
+    >>> holds("a U b", Lasso([{"a"}], [{"b"}])), holds("G a", Lasso([{"a"}], [set()]))
+    (True, False)
     """
     from .parser import parse
 
     f = parse(formula)
     if not 0 <= position < word.length:
-        raise IndexError(f"position {position} is outside the lasso's {word.length} positions")
+        raise PositionError(f"position {position} is outside the lasso's {word.length} positions")
     table = _evaluate(f, letters(word))
     return table[f][position]
 
@@ -157,6 +164,25 @@ def holds_finite(formula: Formula | str, trace, position: int = 0) -> bool:
     strong next (false there); ``F``, ``G``, ``U``, ``R``, ``W`` and ``M``
     range over the positions of the trace.
 
+    Parameters
+    ----------
+    formula : Formula or str
+    trace : sequence of sets of str
+        The letters, at least one.
+    position : int
+        A position of the trace.
+
+    Returns
+    -------
+    bool
+
+    Raises
+    ------
+    TraceError
+        If the trace is empty or the position outside it.
+
+    Examples
+    --------
     >>> from ltlkit import parse
     >>> holds_finite(parse("G(a -> X b)"), [{"a"}, {"b"}]), holds_finite(parse("X[!] true"), [set()])
     (True, False)
@@ -181,5 +207,5 @@ def holds_finite(formula: Formula | str, trace, position: int = 0) -> bool:
         return v[1:] + [not strong]
 
     if not 0 <= position < n:
-        raise IndexError(f"position {position} is outside the trace's {n} positions")
+        raise PositionError(f"position {position} is outside the trace's {n} positions")
     return _table(f, tuple(trace), until, nexts)[f][position]

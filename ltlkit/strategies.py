@@ -19,12 +19,15 @@ from typing import Sequence
 try:
     from hypothesis import strategies as st
 except ImportError:  # pragma: no cover
-    raise ImportError("ltlkit.strategies needs hypothesis: pip install ltlkit[test]") from None
+    from .errors import BackendUnavailable
+
+    raise BackendUnavailable("ltlkit.strategies needs hypothesis: pip install ltlkit[test]") from None
 
 from . import formula as fm
 from .automaton import Automaton
 from .label import Label
 from .lasso import Lasso
+from .errors import OptionError
 
 __all__ = ["formulas", "lasso_words", "letters", "automata"]
 
@@ -46,11 +49,22 @@ def formulas(*, aps: Sequence[str] = ("a", "b", "c"), max_leaves: int = 8,
         Whether ``true`` and ``false`` may appear as leaves.
     strong_next : bool
         Whether ``X[!]`` may appear.
+
+    Returns
+    -------
+    hypothesis.strategies.SearchStrategy
+        Of :class:`~ltlkit.Formula`.
+
+    Examples
+    --------
+    >>> from hypothesis import find
+    >>> find(formulas(aps=("p",), max_leaves=3), lambda f: "U" in str(f)).aps
+    frozenset({'p'})
     """
     if not aps:
-        raise ValueError("formulas() needs at least one atomic proposition")
+        raise OptionError("formulas() needs at least one atomic proposition")
     if max_leaves < 1:
-        raise ValueError("max_leaves must be at least 1")
+        raise OptionError("max_leaves must be at least 1")
     leaves = st.sampled_from([fm.Ap(a) for a in aps])
     if constants:
         leaves = st.one_of(leaves, st.sampled_from([fm.TRUE, fm.FALSE]))
@@ -77,9 +91,26 @@ def lasso_words(*, aps: Sequence[str] = ("a", "b", "c"), max_prefix: int = 4,
     Letters are biased toward constant, all-true and all-false words, which
     separate operators (such as ``U`` from ``W``) that uniformly random
     letters rarely do.
+
+    Parameters
+    ----------
+    aps : sequence of str
+    max_prefix, max_cycle : int
+        Bounds on the lengths of the prefix and the cycle (``max_cycle >= 1``).
+
+    Returns
+    -------
+    hypothesis.strategies.SearchStrategy
+        Of :class:`~ltlkit.Lasso`.
+
+    Examples
+    --------
+    >>> from hypothesis import find
+    >>> len(find(lasso_words(aps=("a",)), lambda w: len(w.cycle) == 2).cycle)
+    2
     """
     if max_cycle < 1:
-        raise ValueError("max_cycle must be at least 1")
+        raise OptionError("max_cycle must be at least 1")
     letter = letters(aps)
     general = st.builds(Lasso, st.lists(letter, max_size=max_prefix),
                         st.lists(letter, min_size=1, max_size=max_cycle))
@@ -102,5 +133,23 @@ def _automaton(draw, aps, max_states, max_sets, max_edges):
 
 def automata(*, aps: Sequence[str] = ("a", "b"), max_states: int = 4, max_sets: int = 2,
              max_edges: int = 10) -> st.SearchStrategy:
-    """Small random transition-based generalized Büchi automata."""
+    """Small random transition-based generalized Büchi automata.
+
+    Parameters
+    ----------
+    aps : sequence of str
+    max_states, max_sets, max_edges : int
+        Upper bounds on the automaton's size.
+
+    Returns
+    -------
+    hypothesis.strategies.SearchStrategy
+        Of :class:`~ltlkit.Automaton`.
+
+    Examples
+    --------
+    >>> from hypothesis import find
+    >>> find(automata(max_states=3), lambda a: a.num_states == 3).num_states
+    3
+    """
     return _automaton(tuple(aps), max_states, max_sets, max_edges)

@@ -22,6 +22,7 @@ from dataclasses import dataclass
 from typing import Hashable, Iterable, Mapping, Protocol, Sequence, runtime_checkable
 
 import numpy as np
+from .errors import OptionError
 
 __all__ = ["LabelledSystem", "IndexedSystem"]
 
@@ -72,18 +73,18 @@ class IndexedSystem:
             arr.setflags(write=False)
             object.__setattr__(self, name, arr)
         if not (len(self.src) == len(self.dst) == len(self.cost)):
-            raise ValueError("src, dst and cost must have the same length")
+            raise OptionError("src, dst and cost must have the same length")
         if len(self.src) and (self.src.min() < 0 or self.src.max() >= n or self.dst.min() < 0
                               or self.dst.max() >= n):
-            raise ValueError("edge endpoints must be state indices")
+            raise OptionError("edge endpoints must be state indices")
         if len(self.cost) and (self.cost < 0).any():
-            raise ValueError("edge costs must be non-negative")
+            raise OptionError("edge costs must be non-negative")
         if len(self.labels) != n:
-            raise ValueError("one label per state is needed")
+            raise OptionError("one label per state is needed")
         object.__setattr__(self, "labels", tuple(frozenset(x) for x in self.labels))
         object.__setattr__(self, "initial", tuple(int(i) for i in self.initial))
         if not self.initial:
-            raise ValueError("a system needs at least one initial state")
+            raise OptionError("a system needs at least one initial state")
 
     @property
     def num_states(self) -> int:

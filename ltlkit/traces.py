@@ -25,7 +25,7 @@ from pathlib import Path
 from .errors import TraceError
 from .lasso import Lasso
 
-__all__ = ["lasso_from_json", "trace_from_json", "load_trace", "load_trajectory"]
+__all__ = ["lasso_from_json", "trace_from_json", "load_trace", "load_trajectory", "trajectory_word"]
 
 _KEYS = ("prefix", "cycle")
 
@@ -113,3 +113,42 @@ def load_trajectory(path: str | Path):
     if not rows:
         raise TraceError(f"{path}: no samples after the header")
     return np.array(rows)
+
+
+def trajectory_word(samples, workspace, *, source: str = "trajectory") -> list[frozenset]:
+    """The finite word of a sampled trajectory: the region labels at each sample.
+
+    Parameters
+    ----------
+    samples : (n, 3) array_like
+        Rows ``t, x, y`` (as from :func:`load_trajectory`).
+    workspace : object
+        With ``bounds`` and ``label_of_point(point)`` (a planning workspace).
+    source : str
+        Named in errors (the file the samples came from).
+
+    Returns
+    -------
+    list of frozenset
+        One letter per sample.
+
+    Raises
+    ------
+    TraceError
+        If a sample lies outside the workspace (the line number assumes a one-line header).
+
+    Examples
+    --------
+    >>> from ltlkit.planning import GridWorkspace, Region
+    >>> ws = GridWorkspace([[0, 2], [0, 1]], 0.5, regions=[Region("a", rect=[[1, 2], [0, 1]])])
+    >>> [sorted(x) for x in trajectory_word([[0, 0.2, 0.2], [1, 1.7, 0.2]], ws)]
+    [[], ['a']]
+    """
+    import numpy as np
+
+    pts = np.asarray(samples, dtype=float)
+    (x0, x1), (y0, y1) = workspace.bounds
+    outside = (pts[:, 1] < x0) | (pts[:, 1] > x1) | (pts[:, 2] < y0) | (pts[:, 2] > y1)
+    if outside.any():
+        raise TraceError(f"{source}: line {int(outside.argmax()) + 2}: the point lies outside the workspace")
+    return [workspace.label_of_point(p) for p in pts[:, 1:3]]

@@ -101,6 +101,14 @@ def translate(formula: Formula | str, *, backend: Backend = "native",
         For an unknown backend or acceptance.
     BackendUnavailable
         If the Spot backend is asked for but Spot is not installed.
+
+    Examples
+    --------
+    >>> aut = translate("G F a")
+    >>> aut.num_states, aut.state_based, aut.num_sets
+    (2, True, 1)
+    >>> translate("a U b", acceptance="generalized").state_based
+    False
     """
     check_choice("backend", backend, get_args(Backend))
     check_choice("acceptance", acceptance, get_args(AcceptanceKind))

@@ -24,7 +24,7 @@ import numpy as np
 from .mission import ALGORITHMS, Mission, RunResult, oracle_tour, prepare
 from .scenario import Scenario
 
-__all__ = ["run_experiment", "summarize", "format_table", "experiment"]
+__all__ = ["run_experiment", "summarize", "format_table", "experiment", "write_outputs", "open_executor"]
 
 
 def _task(mission: Mission, seq: np.random.SeedSequence, method: str, index: int) -> tuple[int, RunResult]:
@@ -146,3 +146,114 @@ def experiment(sc: Scenario, *, backend: str | None = None, **kw) -> tuple[dict,
     wall = time.perf_counter() - t0
     summaries = {m: summarize(rs, wall_seconds=wall) for m, rs in results.items()}
     return results, summaries, oracle_tour(mission)
+
+
+def open_executor(*, workers: int | None = None, address: str | None = None):
+    """An executor for :func:`run_experiment` and the function that closes it: ``(executor, close)``.
+
+    Parameters
+    ----------
+    workers : int, optional
+        Local worker processes (a ``ProcessPoolExecutor`` when more than one).
+    address : str, optional
+        ``dask://HOST:PORT``: a ``dask.distributed`` scheduler (``pip install ltlkit[dask]``).
+
+    Returns
+    -------
+    (Executor or None, callable)
+        None runs in this process.
+
+    Raises
+    ------
+    OptionError
+        If both are given, or the address is not ``dask://HOST:PORT``.
+    BackendUnavailable
+        If dask.distributed is missing.
+
+    Examples
+    --------
+    >>> executor, close = open_executor()
+    >>> executor is None
+    True
+    """
+    from ltlkit.errors import BackendUnavailable, OptionError
+
+    if address and workers:
+        raise OptionError("--workers and --executor are alternatives; give one")
+    if address:
+        if not address.startswith("dask://"):
+            raise OptionError(f"--executor must look like dask://HOST:PORT, not {address!r}")
+        try:
+            from distributed import Client
+        except ImportError:
+            raise BackendUnavailable("--executor needs dask.distributed: pip install ltlkit[dask]") from None
+        client = Client("tcp://" + address[len("dask://"):], timeout=10)
+        return client.get_executor(), client.close
+    if workers and workers > 1:
+        from concurrent.futures import ProcessPoolExecutor
+
+        pool = ProcessPoolExecutor(workers)
+        return pool, pool.shutdown
+    return None, (lambda: None)
+
+
+def write_outputs(sc: Scenario, out, results: dict, summaries: dict, bound) -> None:
+    """Write an experiment's ``summary.json``, ``runs.jsonl``, one CSV trajectory per run and the figures.
+
+    Parameters
+    ----------
+    sc : Scenario
+    out : path
+        The directory (created if needed).
+    results, summaries, bound
+        As returned by :func:`experiment`.
+
+    Returns
+    -------
+    None
+
+    Examples
+    --------
+    >>> import json, tempfile
+    >>> from pathlib import Path
+    >>> d = Path(tempfile.mkdtemp())
+    >>> write_outputs(None, d, {}, {"rhc-tlp": summarize([])}, (1.0, 2.0))
+    >>> json.loads((d / "summary.json").read_text())["oracle"]
+    {'path_length_m': 1.0, 'time_s': 2.0}
+    """
+    import json
+    from pathlib import Path
+
+    from ltlkit.control.simulate import write_trajectory_csv
+
+    d = Path(out)
+    d.mkdir(parents=True, exist_ok=True)
+    summary = dict(summaries["rhc-tlp"])
+    if "rhc" in summaries:
+        summary["baseline"] = summaries["rhc"]
+    summary["oracle"] = {"path_length_m": bound[0], "time_s": bound[1]}
+    (d / "summary.json").write_text(json.dumps(summary, indent=2, default=_json_default))
+    with open(d / "runs.jsonl", "w") as fh:
+        for method, runs in results.items():
+            for i, r in enumerate(runs):
+                rec = r.summary()
+                rec["run"] = i
+                rec["trajectory"] = f"{method}_{i:03d}.csv"
+                fh.write(json.dumps(rec, default=_json_default) + "\n")
+                write_trajectory_csv(d / rec["trajectory"], r.times, r.states)
+    if results.get("rhc-tlp"):
+        from .plots import plot_errors, plot_trajectory
+
+        plot_trajectory(sc, results["rhc-tlp"][0], d / "trajectory.png")
+        plot_errors(results["rhc-tlp"][0], d / "errors.png")
+        if results.get("rhc"):
+            plot_trajectory(sc, results["rhc"][0], d / "trajectory_baseline.png")
+
+
+def _json_default(v):
+    if isinstance(v, float) and not math.isfinite(v):
+        return None
+    try:
+        return float(v)
+    except (TypeError, ValueError):
+        return str(v)

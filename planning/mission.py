@@ -75,6 +75,8 @@ class Mission:
         Each region's default key node (the node nearest its centre).
     region_names : tuple of str
         The regions the key nodes are kept for, in the partition's order.
+    monitor : Monitor
+        The formula's online monitor before its first letter (each run steps a fresh copy).
     """
 
     scenario: Scenario
@@ -85,7 +87,8 @@ class Mission:
     obstacles: tuple
     defaults: dict
     region_names: tuple
-    plain_graph: object = field(repr=False)
+    plain_graph: object = field(repr=False)  # the workspace graph without the automaton (the baseline's)
+    monitor: Monitor = field(repr=False)
 
     @property
     def groups(self) -> list:
@@ -126,7 +129,8 @@ def prepare(sc: Scenario, *, backend: str | None = None, seed: int | None = None
     names = tuple(dict.fromkeys(ws.partition or [r.name for r in ws.regions]))
     system = planner.product.system
     return Mission(sc, ws, backend, formula, planner, tuple(ws.obstacles) + tuple(
-        r for r in ws.regions if r.name in avoid), _default_nodes(ws, system, names), names, _graph(system))
+        r for r in ws.regions if r.name in avoid), _default_nodes(ws, system, names), names, _graph(system),
+        Monitor(formula, exclusive=groups, exhaustive=bool(groups)))
 
 
 def _workspace(sc: Scenario, backend: str, seed: int) -> Workspace:
@@ -344,8 +348,7 @@ def start(mission: Mission, seed) -> _Run:
     node = ws.node(x[:2])
     initial = mission.planner.product.initial_at(node)
     run = _Run(seq, x, node, int(initial[0]) if len(initial) else None, filters, truth, rss,
-               np.random.default_rng(noise_seq), controller,
-               Monitor(mission.formula, exclusive=mission.groups, exhaustive=bool(mission.groups)),
+               np.random.default_rng(noise_seq), controller, mission.monitor.fresh(),
                times=[0.0], states=[x.copy()], errors={k: [] for k in truth})
     first = ws.label_of_point(x[:2])
     run.monitor.step(first)
@@ -387,7 +390,7 @@ def key_nodes(mission: Mission, run: _Run, estimates: dict) -> dict:
     """
     ws, spread = mission.workspace, mission.scenario.experiment.confident_spread
     confident = {k for k, e in estimates.items() if k not in run.located and e.spread <= spread}
-    regions = run.filters.regions(_NodeLabels(ws))
+    regions = run.filters.regions(_NodeLabels(ws)) if confident else {}
     claimed = {r for k in confident for r in regions[k]}
     run.visited |= {r for r, c in mission.defaults.items() if run.node == c}
     pending = [r for r in mission.region_names if r in mission.defaults and r not in run.visited
@@ -467,7 +470,7 @@ def control_step(mission: Mission, run: _Run, route: Route, *, case2: bool) -> N
     run.x, run.t, run.steps = x, run.t + model.dt, run.steps + 1
     run.times.append(run.t)
     run.states.append(x.copy())
-    clear = min((float(o.distance(x[None, :2])[0]) for o in mission.obstacles), default=math.inf)
+    clear = min((o.point_distance(x[0], x[1]) for o in mission.obstacles), default=math.inf)
     run.min_clearance = min(run.min_clearance, clear)
     run.collisions += clear <= 0.0
 

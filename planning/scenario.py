@@ -260,6 +260,11 @@ class Scenario:
             return tuple(self.robot.start)
         return (self.mission.start[0], self.mission.start[1], 0.0)
 
+    def planning_workspace(self, *, backend: str | None = None, seed: int = 0):
+        """The workspace ``ltlkit plan`` plans on: the grid, or (``backend="roadmap"``, default: the
+        scenario's ``workspace.backend``) an OMPL roadmap over it, with the sources as key points."""
+        return _planning_workspace(self, backend, seed)
+
     def build_workspace(self, *, clearance: float = 0.0):
         """The :class:`~ltlkit.planning.workspace.GridWorkspace` of the scenario (see its ``clearance``)."""
         from .workspace import GridWorkspace
@@ -275,6 +280,16 @@ class Scenario:
                                                            obstacles=obstacles, connectivity=ws.connectivity,
                                                            partition=ws.partition or None,
                                                            clearance=clearance))
+
+
+def _planning_workspace(sc: "Scenario", backend: str | None, seed: int):
+    ws = sc.build_workspace()
+    if (backend or sc.workspace.backend) == "roadmap":
+        from .roadmap import RoadmapWorkspace
+
+        ws = RoadmapWorkspace(ws, safety=sc.controller.safety_distance, seed=seed,
+                              key_points=[s.position for s in sc.sources])
+    return ws
 
 
 def _located(where: str, build):

@@ -91,3 +91,25 @@ def test_translated_words_satisfy_their_formula(capsys):
     from ltlkit import accepting_word
     aut = hoa.loads(run(capsys, "translate", "G(a -> X b) & F a")[1])
     assert holds(parse("G(a -> X b) & F a"), accepting_word(aut))
+
+
+def test_simulate_runs_a_roadmap_scenario(tmp_path, capsys):
+    pytest.importorskip("ompl")
+    from pathlib import Path
+
+    from ltlkit.planning.scenario import load_scenario
+
+    src = Path(__file__).resolve().parent.parent / "planning" / "scenarios" / "paper_case1_roadmap.toml"
+    scenario = tmp_path / "roadmap.toml"
+    scenario.write_text(src.read_text().replace("particles = 2000", "particles = 400"))
+    assert load_scenario(scenario).workspace.backend == "roadmap"
+    out = tmp_path / "out"
+    code, table, _ = run(capsys, "simulate", str(scenario), "--runs", "1", "--out", str(out))
+    assert code == 0 and "RHC-TLP" in table
+    (rec,) = [json.loads(line) for line in (out / "runs.jsonl").read_text().splitlines()]
+    assert rec["backend"] == "roadmap" and rec["method"] == "rhc-tlp"
+    assert rec["spec_satisfied"] and rec["verdict"] != "violated" and rec["collisions"] == 0 and rec["all_located"]
+    formula = load_scenario(scenario).mission.formula
+    code, verdict, _ = run(capsys, "check", formula, "--workspace", str(scenario),
+                           "--trajectory", str(out / rec["trajectory"]))
+    assert code in (0, 3) and not verdict.startswith("violated")  # the recorded trajectory, checked again

@@ -90,3 +90,67 @@ def test_the_public_api_resolves_lazily():
             assert getattr(ltlkit, name) is not None
     with pytest.raises(AttributeError):
         ltlkit.no_such_name  # noqa: B018
+
+
+def _modules():
+    import importlib
+
+    for pkg in ("ltlkit", "ltlkit.planning", "ltlkit.control", "ltlkit.estimation"):
+        base = importlib.import_module(pkg)
+        for info in pkgutil.iter_modules(base.__path__):
+            if info.name == "strategies" and not _has("hypothesis"):
+                continue
+            yield importlib.import_module(f"{pkg}.{info.name}")
+
+
+def _has(name: str) -> bool:
+    import importlib.util
+
+    return importlib.util.find_spec(name) is not None
+
+
+def test_every_error_raised_is_an_ltlkit_error():
+    """Scan every ``raise X(...)`` of the packages: X is an LtlkitError subclass (AssertionError marks
+    internal invariants, AttributeError frozen objects, private classes errors caught inside)."""
+    import ast
+    import builtins
+    import inspect
+
+    from ltlkit import errors
+
+    bad, seen = [], 0
+    for module in _modules():
+        tree = ast.parse(inspect.getsource(module))
+        for node in ast.walk(tree):
+            if not isinstance(node, ast.Raise) or node.exc is None:
+                continue
+            exc = node.exc.func if isinstance(node.exc, ast.Call) else node.exc
+            name = exc.attr if isinstance(exc, ast.Attribute) else getattr(exc, "id", None)
+            cls = getattr(module, name, None) or getattr(errors, name, None) or getattr(builtins, name, None)
+            if not isinstance(cls, type):
+                continue  # re-raising a caught error object
+            seen += 1
+            if not (issubclass(cls, errors.LtlkitError) or cls in (AssertionError, AttributeError)
+                    or name.startswith("_")):  # invariants, frozen objects, internal control flow
+                bad.append(f"{module.__name__}:{node.lineno}: {name}")
+    assert seen > 100 and not bad, bad
+
+
+@pytest.mark.parametrize("name", ["parse", "translate", "holds", "holds_finite", "check_finite", "Monitor",
+                                  "product", "SystemProduct", "optimal_lasso", "accepting_word"])
+def test_the_public_api_is_documented(name):
+    doc = getattr(ltlkit, name).__doc__ or ""
+    assert ">>>" in doc, name
+    assert ("Parameters" in doc and "Returns" in doc) or "Attributes" in doc, name
+
+
+@pytest.mark.parametrize("module, names", [("hoa", ["dumps", "dump", "loads", "loads_all", "read"]),
+                                           ("dot", ["dumps", "dump"]),
+                                           ("strategies", ["formulas", "lasso_words", "automata"])])
+def test_the_io_and_strategy_modules_are_documented(module, names):
+    if module == "strategies":
+        pytest.importorskip("hypothesis")
+    mod = getattr(ltlkit, module)
+    for n in names:
+        doc = getattr(mod, n).__doc__ or ""
+        assert "Parameters" in doc and "Returns" in doc and ">>>" in doc, f"{module}.{n}"

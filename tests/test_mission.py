@@ -37,8 +37,10 @@ def test_every_scenario_runs_in_short_form(path):
     assert r.collisions == 0
     assert r.verdict != "violated" and r.spec_satisfied
     assert r.all_located, r.located_at
-    length, _ = oracle_tour(sc)
-    assert length <= r.path_length * 1.0001  # the bound is a bound
+    assert r.backend == sc.workspace.backend
+    if sc.workspace.backend == "grid":  # on a roadmap the robot may cut the graph's corners: no bound
+        length, _ = oracle_tour(sc)
+        assert length <= r.path_length * 1.0001  # the bound is a bound
 
 
 def test_runs_are_deterministic_and_executors_agree():
@@ -78,7 +80,7 @@ def test_simulate_writes_the_documented_outputs(tmp_path, capsys):
     assert keys <= set(summary) and keys <= set(summary["baseline"])
     assert set(summary["path_length_m"]) == {"mean", "sem"}
     runs = [json.loads(line) for line in (out / "runs.jsonl").read_text().splitlines()]
-    assert len(runs) == 4
+    assert len(runs) == 4 and {r["backend"] for r in runs} == {"grid"}
     for name in ("trajectory.png", "errors.png", "trajectory_baseline.png"):
         assert (out / name).stat().st_size > 1000
     traj = out / runs[0]["trajectory"]
@@ -111,3 +113,35 @@ def test_simulate_rejects_conflicting_executors(capsys):
     path = str(ROOT / "examples" / "scenarios" / "paper_experiment_0.toml")
     assert main(["simulate", path, "--workers", "2", "--executor", "dask://localhost:1"]) == 2
     assert main(["simulate", path, "--executor", "http://nope"]) == 2
+
+
+def test_algorithm_1_is_one_short_composition_shared_with_the_baseline():
+    import inspect
+
+    from ltlkit.planning import mission
+
+    lines = inspect.getsource(mission.rhc_tlp).splitlines()
+    assert len(lines) <= 40, len(lines)
+    calls = set(mission.rhc_tlp.__code__.co_names)
+    shared = {"start", "sense", "control_step", "monitor", "finish"}
+    assert shared | {"key_nodes", "route_in_product"} <= calls
+    assert shared <= set(mission.rhc_baseline.__code__.co_names)
+    assert mission.ALGORITHMS == {"rhc-tlp": mission.rhc_tlp, "rhc": mission.rhc_baseline}
+    source = inspect.getsource(mission)
+    # no method strings, no caches, no product numbering outside the product module
+    assert "method ==" not in source and "id(" not in source and "automaton.num_states" not in source
+    assert not [k for k, v in vars(mission).items() if isinstance(v, dict) and k != "ALGORITHMS"
+                and not k.startswith("__")]
+
+
+def test_the_composition_runs_other_formulas_and_backends_alike():
+    """A patrol formula through the same steps; the product state follows the automaton run on the labels."""
+    from ltlkit.planning.mission import prepare, rhc_baseline, rhc_tlp
+
+    sc = short(load_scenario(ROOT / "examples" / "scenarios" / "patrol.toml"))
+    m = prepare(sc)
+    a, b = rhc_tlp(m, seed=4), rhc_baseline(m, seed=4)
+    assert a.spec_satisfied and a.verdict != "violated" and a.all_located
+    assert a.method == "rhc-tlp" and b.method == "rhc" and a.backend == b.backend == "grid"
+    # the same seed: the same first reading, so the first estimates agree before the paths diverge
+    assert a.error_history[next(iter(a.error_history))][0] == b.error_history[next(iter(b.error_history))][0]
