@@ -184,11 +184,27 @@ class RecedingHorizonController:
         return [self.obstacles[i] for _, i in near[: s.max_obstacles]]
 
     def _build(self, state, targets, boxes):
-        s, N, M = self.settings, self.settings.horizon, self.settings.max_obstacles
+        """The QP of one step: the cost (H, g), the rows C with bounds, and the input boxes."""
+        M = self.settings.max_obstacles
         ubar, xbar, S = self._nominal(state)
         n = self.n
         H = np.zeros((n, n))
         g = np.zeros(n)
+        self._tracking_cost(H, g, ubar, xbar, S, targets)
+        C = np.zeros((self.n_in, n))
+        lo = np.full(self.n_in, -_INF)
+        hi = np.full(self.n_in, _INF)
+        for j, ob in enumerate(self._active_obstacles(state)):
+            self._obstacle_rows(j, ob, H, g, C, lo, ubar, xbar, S)
+        if boxes is not None:
+            self._box_rows(boxes, C, lo, hi, xbar, S)
+        lbox = np.concatenate([(self.model.lower - ubar).ravel(), np.zeros(M + 1)])
+        ubox = np.concatenate([(self.model.upper - ubar).ravel(), np.full(M + 1, _INF)])
+        return ubar, xbar, H, g, C, lo, hi, lbox, ubox
+
+    def _tracking_cost(self, H, g, ubar, xbar, S, targets) -> None:
+        """Tracking, heading, input, rate and slack terms of the cost (in place)."""
+        s, N, M = self.settings, self.settings.horizon, self.settings.max_obstacles
         U = slice(0, 2 * N)
         for k in range(1, N + 1):
             w = s.terminal_weight if k == N else s.track_weight
@@ -216,54 +232,56 @@ class RecedingHorizonController:
         for j in range(M + 1):  # slacks: quadratic plus linear (exact) penalty
             H[2 * N + j, 2 * N + j] += 2 * s.slack_weight
             g[2 * N + j] += s.slack_weight
-        C = np.zeros((self.n_in, n))
-        lo = np.full(self.n_in, -_INF)
-        hi = np.full(self.n_in, _INF)
-        for j, ob in enumerate(self._active_obstacles(state)):
-            nearest = ob.closest(xbar[1:, :2])  # the virtual robots along the prediction, vectorised
-            for k in range(1, N + 1):
-                p = xbar[k, :2]
-                diff = p - nearest[k - 1]
-                dist = float(np.hypot(*diff))
-                if dist < 1e-9:  # predicted inside: push out from the centre
-                    diff = p - np.asarray(ob.center)
-                    dist = 0.0
-                nrm = diff / max(float(np.hypot(*diff)), 1e-9)
-                P = S[k, :2]
-                if s.obstacle_cost == "halfplane":
-                    row = (k - 1) * M + j
-                    C[row, U] = nrm @ P
-                    C[row, 2 * N + j] = 1.0
-                    lo[row] = s.safety_distance - dist
-                else:  # the paper's (11), as a quadratic: α (n·(p - p̂) - d)² + β |v - Z v|²
-                    a = nrm @ P
-                    H[U, U] += 2 * s.paper_alpha * np.outer(a, a)
-                    g[U] += 2 * s.paper_alpha * (dist - s.safety_distance) * a
-                    th, mu = xbar[k - 1, 2], ubar[k - 1, 0]
-                    v = mu * np.array([math.cos(th), math.sin(th)])
-                    dv = np.zeros((2, 2 * N))
-                    dv[:, 2 * (k - 1)] = [math.cos(th), math.sin(th)]
-                    dv += np.outer(mu * np.array([-math.sin(th), math.cos(th)]), S[k - 1, 2])
-                    normal_part = np.outer(nrm, nrm)  # v - Z v = n nᵀ v
-                    Q = normal_part @ dv
-                    H[U, U] += 2 * s.paper_beta * Q.T @ Q
-                    g[U] += 2 * s.paper_beta * Q.T @ (normal_part @ v)
-        if boxes is not None:
-            for k, box in boxes.items():
-                if not 1 <= k <= N:
-                    raise OptionError(f"box constraints are for steps 1..{N}, not {k}")
-                (x0, x1), (y0, y1) = box
-                for axis, (b0, b1) in enumerate(((x0, x1), (y0, y1))):
-                    row = N * M + 4 * (k - 1) + 2 * axis  # p + s >= b0 and p - s <= b1 (soft)
-                    C[row, U] = S[k, axis]
-                    C[row, 2 * N + M] = 1.0
-                    lo[row] = b0 - xbar[k, axis]
-                    C[row + 1, U] = S[k, axis]
-                    C[row + 1, 2 * N + M] = -1.0
-                    hi[row + 1] = b1 - xbar[k, axis]
-        lbox = np.concatenate([(self.model.lower - ubar).ravel(), np.zeros(M + 1)])
-        ubox = np.concatenate([(self.model.upper - ubar).ravel(), np.full(M + 1, _INF)])
-        return ubar, xbar, H, g, C, lo, hi, lbox, ubox
+
+    def _obstacle_rows(self, j, ob, H, g, C, lo, ubar, xbar, S) -> None:
+        """Obstacle ``j``: half-plane rows with slack, or the paper's cost (11) (in place)."""
+        s, N, M = self.settings, self.settings.horizon, self.settings.max_obstacles
+        U = slice(0, 2 * N)
+        nearest = ob.closest(xbar[1:, :2])  # the virtual robots along the prediction, vectorised
+        for k in range(1, N + 1):
+            p = xbar[k, :2]
+            diff = p - nearest[k - 1]
+            dist = float(np.hypot(*diff))
+            if dist < 1e-9:  # predicted inside: push out from the centre
+                diff = p - np.asarray(ob.center)
+                dist = 0.0
+            nrm = diff / max(float(np.hypot(*diff)), 1e-9)
+            P = S[k, :2]
+            if s.obstacle_cost == "halfplane":
+                row = (k - 1) * M + j
+                C[row, U] = nrm @ P
+                C[row, 2 * N + j] = 1.0
+                lo[row] = s.safety_distance - dist
+            else:  # the paper's (11), as a quadratic: α (n·(p - p̂) - d)² + β |v - Z v|²
+                a = nrm @ P
+                H[U, U] += 2 * s.paper_alpha * np.outer(a, a)
+                g[U] += 2 * s.paper_alpha * (dist - s.safety_distance) * a
+                th, mu = xbar[k - 1, 2], ubar[k - 1, 0]
+                v = mu * np.array([math.cos(th), math.sin(th)])
+                dv = np.zeros((2, 2 * N))
+                dv[:, 2 * (k - 1)] = [math.cos(th), math.sin(th)]
+                dv += np.outer(mu * np.array([-math.sin(th), math.cos(th)]), S[k - 1, 2])
+                normal_part = np.outer(nrm, nrm)  # v - Z v = n nᵀ v
+                Q = normal_part @ dv
+                H[U, U] += 2 * s.paper_beta * Q.T @ Q
+                g[U] += 2 * s.paper_beta * Q.T @ (normal_part @ v)
+
+    def _box_rows(self, boxes, C, lo, hi, xbar, S) -> None:
+        """Soft position boxes ``{step: ((xmin, xmax), (ymin, ymax))}`` sharing one slack (in place)."""
+        N, M = self.settings.horizon, self.settings.max_obstacles
+        U = slice(0, 2 * N)
+        for k, box in boxes.items():
+            if not 1 <= k <= N:
+                raise OptionError(f"box constraints are for steps 1..{N}, not {k}")
+            (x0, x1), (y0, y1) = box
+            for axis, (b0, b1) in enumerate(((x0, x1), (y0, y1))):
+                row = N * M + 4 * (k - 1) + 2 * axis  # p + s >= b0 and p - s <= b1 (soft)
+                C[row, U] = S[k, axis]
+                C[row, 2 * N + M] = 1.0
+                lo[row] = b0 - xbar[k, axis]
+                C[row + 1, U] = S[k, axis]
+                C[row + 1, 2 * N + M] = -1.0
+                hi[row + 1] = b1 - xbar[k, axis]
 
     def _solve(self, H, g, C, lo, hi, lbox, ubox):
         px = self._proxsuite.proxqp
