@@ -47,26 +47,9 @@ def _read_formulas(args) -> list[tuple[str, str]]:
     return items
 
 
-def _text_format(aut) -> str:
-    acc = {0: "all runs accepting", 1: "Büchi"}.get(aut.num_sets, f"generalized Büchi ({aut.num_sets} sets)")
-    where = "state-based" if aut.state_based else "transition-based"
-    lines = [f"{aut.name}: {aut.num_states} states, {aut.num_edges} edges, {acc}, {where}",
-             f"  propositions: {' '.join(aut.aps) or '(none)'}"]
-    for s in range(aut.num_states):
-        tags = []
-        if s == aut.initial:
-            tags.append("initial")
-        if aut.state_based and aut.state_marks(s):
-            tags.append("accepting")
-        lines.append(f"  state {s}" + (f" ({', '.join(tags)})" if tags else ""))
-        for e in aut.out(s):
-            marks = "" if aut.state_based or not e.marks else "  {" + ",".join(map(str, sorted(e.marks))) + "}"
-            lines.append(f"    --[{e.label.to_text(aut.aps)}]--> {e.dst}{marks}")
-    return "\n".join(lines) + "\n"
-
-
 def _cmd_translate(args) -> int:
     from . import dot, hoa
+    from .text import dump as dump_text
     from .translate import translate
 
     out = sys.stdout
@@ -85,7 +68,7 @@ def _cmd_translate(args) -> int:
         elif args.format == "dot":
             dot.dump(aut, out)
         else:
-            out.write(_text_format(aut))
+            dump_text(aut, out)
     return 0
 
 
@@ -94,7 +77,7 @@ def _cmd_check(args) -> int:
     from .monitor import check_finite
     from .parser import parse
     from .semantics import holds, holds_finite
-    from .traces import load_trace, load_trajectory
+    from .traces import load_trace, load_trajectory, trajectory_word
 
     try:
         f = parse(args.formula)
@@ -107,13 +90,7 @@ def _cmd_check(args) -> int:
         from ltlkit.planning.scenario import load_scenario
 
         ws = load_scenario(args.workspace).build_workspace()
-        samples = load_trajectory(args.trajectory)
-        (x0, x1), (y0, y1) = ws.bounds
-        outside = (samples[:, 1] < x0) | (samples[:, 1] > x1) | (samples[:, 2] < y0) | (samples[:, 2] > y1)
-        if outside.any():
-            row = int(outside.argmax()) + 2
-            raise LtlkitError(f"{args.trajectory}: line {row}: the point lies outside the workspace")
-        word = ws.labels_along(samples[:, 1:3])
+        word = trajectory_word(load_trajectory(args.trajectory), ws, source=args.trajectory)
         partition = dict(exclusive=ws.groups(), exhaustive=bool(ws.groups()))
     elif args.trace:
         word = load_trace(args.trace)
@@ -183,11 +160,12 @@ def _cmd_simulate(args) -> int:
                 from ltlkit.planning.records import run_into
 
                 outcome = run_into(out, sc, runs=args.runs, seed=args.seed, methods=methods, executor=ex,
-                                   progress=bar, force=args.force, resume=bool(args.resume))
+                                   progress=bar, force=args.force, resume=bool(args.resume),
+                                   backend=args.backend)
                 sc, summaries, bound = outcome.scenario, outcome.summaries, outcome.bound
             else:
                 _, summaries, bound = experiment(sc, runs=args.runs, seed=args.seed, executor=ex,
-                                                 methods=methods, progress=bar)
+                                                 methods=methods, progress=bar, backend=args.backend)
     except KeyboardInterrupt:
         bar.close()
         where = (f"; the completed runs are in {out}/runs.jsonl (summary.json is partial): complete them "
@@ -306,7 +284,7 @@ def _build_parser() -> _Parser:
     pl.add_argument("--beta", type=_nonnegative_float, help="weight of the cycle cost (default: the scenario's)")
     pl.add_argument("--backend", choices=["grid", "roadmap"], help="workspace abstraction (default: the "
                     "scenario's workspace.backend); roadmap needs OMPL (pip install ltlkit[ompl])")
-    pl.add_argument("--seed", type=int, default=0, help="roadmap seed")
+    pl.add_argument("--seed", type=_at_least(0), default=0, help="roadmap seed")
     pl.set_defaults(run=_cmd_plan)
 
     sm = sub.add_parser("simulate", help="Monte Carlo runs of a scenario (RHC-TLP, optionally the baseline)")
@@ -317,6 +295,8 @@ def _build_parser() -> _Parser:
     sm.add_argument("--workers", type=_at_least(1), help="local worker processes")
     sm.add_argument("--executor", metavar="dask://HOST:PORT", help="a dask.distributed scheduler")
     sm.add_argument("--baseline", action="store_true", help="also run the RHC baseline on the same seeds")
+    sm.add_argument("--backend", choices=["grid", "roadmap"], help="workspace abstraction (default: the "
+                    "scenario's workspace.backend); roadmap needs OMPL (pip install ltlkit[ompl])")
     sm.add_argument("--out", metavar="DIR", help="write runs.jsonl (each run as it completes), summary.json, "
                     "trajectories and plots")
     sm.add_argument("--force", action="store_true", help="let --out replace an experiment the directory holds")

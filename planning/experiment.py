@@ -34,7 +34,7 @@ import numpy as np
 
 from ltlkit.errors import OptionError
 
-from .mission import RunResult, oracle_tour, run_mission
+from .mission import ALGORITHMS, Mission, RunResult, oracle_tour, prepare
 from .scenario import Scenario
 
 __all__ = ["run_experiment", "summarize", "format_table", "experiment", "run_seed", "executor",
@@ -60,26 +60,28 @@ def check_runs(runs, seed) -> None:
             raise OptionError(f"{name} must be an integer >= {least}, not {value!r}")
 
 
-def _task(sc: Scenario, seq: np.random.SeedSequence, method: str, index: int) -> tuple[int, RunResult]:
-    return index, run_mission(sc, seed=seq, method=method)
+def _task(mission: Mission, seq: np.random.SeedSequence, method: str, index: int) -> tuple[int, RunResult]:
+    return index, ALGORITHMS[method](mission, seed=seq)
 
 
-def run_experiment(sc: Scenario, *, runs: int | None = None, seed: int | None = None,
+def run_experiment(sc: Scenario | Mission, *, runs: int | None = None, seed: int | None = None,
                    executor: Executor | None = None, methods=("rhc-tlp",),
                    progress: Callable[[int, int], None] | None = None,
                    done: Iterable[tuple[str, int]] = (),
                    on_result: Callable[[str, int, RunResult], None] | None = None,
-                   check: bool = True) -> dict[str, list[RunResult | None]]:
+                   check: bool = True, backend: str | None = None) -> dict[str, list[RunResult | None]]:
     """Run every method ``runs`` times; the same seeds are used for each method.
 
     Parameters
     ----------
-    sc : Scenario
+    sc : Scenario or Mission
+        A scenario (prepared once here, see :func:`~ltlkit.planning.mission.prepare`) or a prepared mission.
     runs, seed : int, optional
         Default: the scenario's ``experiment.runs`` and ``experiment.seed``.
     executor : concurrent.futures.Executor, optional
-        Where runs execute (None: one after the other, here).
-    methods : sequence of {"rhc-tlp", "rhc"}
+        Where runs execute (a process pool, a dask client's executor; None: one after the other, here).
+    methods : sequence of str
+        Keys of :data:`~ltlkit.planning.mission.ALGORITHMS` ("rhc-tlp", "rhc").
     progress : callable(done, total), optional
     done : iterable of (method, index)
         Runs that are already complete (:func:`ltlkit.planning.records.run_into` resumes with it);
@@ -88,6 +90,8 @@ def run_experiment(sc: Scenario, *, runs: int | None = None, seed: int | None = 
         Called in this process as each run completes, in completion order.
     check : bool
         Check the mission as ``ltlkit plan`` does before any run (False: the caller has).
+    backend : {"grid", "roadmap"}, optional
+        The workspace abstraction, when ``sc`` is a scenario (default: its ``workspace.backend``).
 
     Returns
     -------
@@ -103,14 +107,16 @@ def run_experiment(sc: Scenario, *, runs: int | None = None, seed: int | None = 
     KeyboardInterrupt
         After cancelling every pending run (the completed ones have reached ``on_result``).
     """
-    runs = sc.experiment.runs if runs is None else runs
-    seed = sc.experiment.seed if seed is None else seed
+    scenario = sc.scenario if isinstance(sc, Mission) else sc
+    runs = scenario.experiment.runs if runs is None else runs
+    seed = scenario.experiment.seed if seed is None else seed
     check_runs(runs, seed)
-    unknown = [m for m in methods if m not in ("rhc-tlp", "rhc")]
+    unknown = [m for m in methods if m not in ALGORITHMS]
     if unknown:
-        raise OptionError(f"unknown method {unknown[0]!r}; choose 'rhc-tlp' or 'rhc'")
+        raise OptionError(f"unknown methods {unknown}; choose from {', '.join(ALGORITHMS)}")
     if check:
-        sc.plan()  # the validation of `ltlkit plan`, before any run
+        scenario.plan(backend=backend)  # the validation of `ltlkit plan`, before any run
+    mission = sc if isinstance(sc, Mission) else prepare(sc, backend=backend)
     skip = set(done)
     jobs = [(m, i) for m in methods for i in range(runs) if (m, i) not in skip]
     results: dict[str, list] = {m: [None] * runs for m in methods}
@@ -127,9 +133,9 @@ def run_experiment(sc: Scenario, *, runs: int | None = None, seed: int | None = 
 
     if executor is None:
         for m, i in jobs:
-            record(m, i, _task(sc, run_seed(seed, i), m, i)[1])
+            record(m, i, _task(mission, run_seed(seed, i), m, i)[1])
         return results
-    futures = {executor.submit(_task, sc, run_seed(seed, i), m, i): m for m, i in jobs}
+    futures = {executor.submit(_task, mission, run_seed(seed, i), m, i): m for m, i in jobs}
     try:
         for fut in as_completed(futures):
             i, res = fut.result()
@@ -294,10 +300,12 @@ def format_table(sc: Scenario, summaries: dict[str, dict], *, bound: tuple[float
     return "\n".join(lines)
 
 
-def experiment(sc: Scenario, **kw) -> tuple[dict, dict, tuple]:
-    """Run, summarise, and compute the oracle bound: (results, summaries, bound)."""
+def experiment(sc: Scenario, *, backend: str | None = None, **kw) -> tuple[dict, dict, tuple]:
+    """Check, run, summarise, and compute the oracle bound: (results, summaries, bound)."""
     t0 = time.perf_counter()
-    results = run_experiment(sc, **kw)
+    sc.plan(backend=backend)  # the validation of `ltlkit plan`, before the mission is prepared
+    mission = prepare(sc, backend=backend)
+    results = run_experiment(mission, check=False, **kw)
     wall = time.perf_counter() - t0
     summaries = {m: summarize([r for r in rs if r is not None], wall_seconds=wall) for m, rs in results.items()}
-    return results, summaries, oracle_tour(sc)
+    return results, summaries, oracle_tour(mission)

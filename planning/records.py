@@ -3,7 +3,7 @@
 :func:`run_into` runs an experiment (:func:`~ltlkit.planning.experiment.run_experiment`)
 into a directory that survives faults:
 
-- ``experiment.json`` (the manifest: runs, seed, methods, the scenario's
+- ``experiment.json`` (the manifest: runs, seed, methods, backend, the scenario's
   fingerprint) and ``scenario.toml`` (a copy of the scenario file) are
   written first;
 - as each run completes, its trajectory ``METHOD_NNN.csv`` (and, for run 0
@@ -42,7 +42,7 @@ from ltlkit.errors import OptionError
 from ltlkit.jsonio import dumps
 
 from .experiment import check_runs, run_experiment, summarize
-from .mission import oracle_tour
+from .mission import oracle_tour, prepare
 from .scenario import Scenario, loads_scenario
 
 __all__ = ["Outcome", "run_into", "read_runs", "WALL_CLOCK_FIELDS"]
@@ -138,8 +138,8 @@ def _clear(d: Path) -> None:
             f.unlink()
 
 
-def _prepare(d: Path, sc: Scenario | None, runs, seed, methods, *, force: bool, resume: bool):
-    """(scenario, runs, seed, methods, done records) after checking the directory."""
+def _prepare(d: Path, sc: Scenario | None, runs, seed, methods, backend, *, force: bool, resume: bool):
+    """(scenario, runs, seed, methods, backend, done records) after checking the directory."""
     if resume:
         if not (d / MANIFEST).exists():
             raise OptionError(f"{d}: no experiment to resume (no {MANIFEST})")
@@ -153,17 +153,19 @@ def _prepare(d: Path, sc: Scenario | None, runs, seed, methods, *, force: bool, 
         if sc is not None and fingerprint(sc) != man["fingerprint"] or fingerprint(stored) != man["fingerprint"]:
             raise OptionError(f"{d}: holds an experiment of another scenario; resume it without a scenario, "
                               "or with the same one")
-        given = {"runs": runs, "seed": seed, "methods": None if methods is None else list(methods)}
+        given = {"runs": runs, "seed": seed, "methods": None if methods is None else list(methods),
+                 "backend": backend}
         for name, value in given.items():
             if value is not None and value != man[name]:
                 raise OptionError(f"{d}: the experiment has {name} {man[name]}, not {value}")
         done = [r for r in read_runs(d) if r["method"] in man["methods"] and 0 <= r["run"] < man["runs"]]
-        return stored, man["runs"], man["seed"], tuple(man["methods"]), done
+        return stored, man["runs"], man["seed"], tuple(man["methods"]), man["backend"], done
     if sc is None:
         raise OptionError("a scenario is needed (or resume an experiment)")
     runs = sc.experiment.runs if runs is None else runs
     seed = sc.experiment.seed if seed is None else seed
     check_runs(runs, seed)
+    backend = backend or sc.workspace.backend
     if d.exists() and not d.is_dir():
         raise OptionError(f"{d}: exists and is not a directory")
     if d.is_dir() and _holds_experiment(d):
@@ -176,13 +178,14 @@ def _prepare(d: Path, sc: Scenario | None, runs, seed, methods, *, force: bool, 
     if text is not None and fingerprint(loads_scenario(text, path=sc.path)) == fingerprint(sc):
         _write_text(d / SCENARIO, text)  # so that --resume needs only the directory
     _write_text(d / MANIFEST, dumps({"scenario_path": sc.path, "fingerprint": fingerprint(sc), "runs": runs,
-                                     "seed": seed, "methods": list(methods)}, indent=2) + "\n")
-    return sc, runs, seed, tuple(methods), []
+                                     "seed": seed, "methods": list(methods), "backend": backend},
+                                    indent=2) + "\n")
+    return sc, runs, seed, tuple(methods), backend, []
 
 
 def run_into(directory, sc: Scenario | None, *, runs: int | None = None, seed: int | None = None,
-             methods=None, executor=None, progress=None, force: bool = False,
-             resume: bool = False) -> Outcome:
+             methods=None, executor=None, progress=None, force: bool = False, resume: bool = False,
+             backend: str | None = None) -> Outcome:
     """Run an experiment into ``directory`` (see the module's description of the files).
 
     Parameters
@@ -200,6 +203,9 @@ def run_into(directory, sc: Scenario | None, *, runs: int | None = None, seed: i
         Replace an experiment the directory holds.
     resume : bool
         Complete the experiment the directory holds.
+    backend : {"grid", "roadmap"}, optional
+        The workspace abstraction (default: the scenario's ``workspace.backend``; when resuming: the
+        experiment's).
 
     Returns
     -------
@@ -215,9 +221,10 @@ def run_into(directory, sc: Scenario | None, *, runs: int | None = None, seed: i
     d = Path(directory)
     if sc is not None and not resume:
         check_runs(sc.experiment.runs if runs is None else runs, sc.experiment.seed if seed is None else seed)
-        sc.plan()  # the validation of `ltlkit plan`, before the directory is touched
-    sc, runs, seed, methods, done = _prepare(d, sc, runs, seed, methods if methods is not None else
-                                             (None if resume else ("rhc-tlp",)), force=force, resume=resume)
+        sc.plan(backend=backend)  # the validation of `ltlkit plan`, before the directory is touched
+    sc, runs, seed, methods, backend, done = _prepare(d, sc, runs, seed, methods if methods is not None else
+                                                      (None if resume else ("rhc-tlp",)), backend,
+                                                      force=force, resume=resume)
     records: dict[str, list] = {m: [None] * runs for m in methods}
     for rec in done:
         records[rec["method"]][rec["run"]] = rec
@@ -239,9 +246,10 @@ def run_into(directory, sc: Scenario | None, *, runs: int | None = None, seed: i
             records[method][i] = rec
 
         t0 = time.perf_counter()
-        bound = oracle_tour(sc)  # before the runs, so that an interrupted experiment's summary is quick
+        mission = prepare(sc, backend=backend)
+        bound = oracle_tour(mission)  # before the runs, so that an interrupted experiment's summary is quick
         try:
-            run_experiment(sc, runs=runs, seed=seed, executor=executor, methods=methods, progress=progress,
+            run_experiment(mission, runs=runs, seed=seed, executor=executor, methods=methods, progress=progress,
                            done=[(r["method"], r["run"]) for r in done], on_result=on_result,
                            check=resume)
         except BaseException:  # Ctrl-C, or a run that failed: keep what is complete

@@ -169,10 +169,8 @@ class RegionSpec:
         return Region(self.name, rect=self.rect, polygon=self.polygon, circle=circle)
 
     def build(self):
-        from .workspace import Region
-
-        circle = (tuple(self.center), self.radius) if self.center is not None else None
-        return Region(self.name, rect=self.rect, polygon=self.polygon, circle=circle)
+        """The region (:class:`ltlkit.planning.Region` is :class:`ltlkit.geometry.Region`)."""
+        return self.geometry()
 
 
 @dataclass(frozen=True)
@@ -295,6 +293,11 @@ class Scenario:
             return tuple(self.robot.start)
         return (self.mission.start[0], self.mission.start[1], 0.0)
 
+    def planning_workspace(self, *, backend: str | None = None, seed: int = 0):
+        """The workspace ``ltlkit plan`` plans on: the grid, or (``backend="roadmap"``, default: the
+        scenario's ``workspace.backend``) an OMPL roadmap over it, with the sources as key points."""
+        return _planning_workspace(self, backend, seed)
+
     def build_workspace(self, *, clearance: float = 0.0):
         """The :class:`~ltlkit.planning.workspace.GridWorkspace` of the scenario (see its ``clearance``)."""
         from .workspace import GridWorkspace
@@ -310,7 +313,6 @@ class Scenario:
                                                            obstacles=obstacles, connectivity=ws.connectivity,
                                                            partition=ws.partition or None,
                                                            clearance=clearance))
-
 
     def plan(self, *, backend: Literal["grid", "roadmap"] | None = None, beta: float | None = None,
              seed: int = 0):
@@ -354,13 +356,18 @@ class Scenario:
         beta = self.mission.beta if beta is None else beta
         if isinstance(beta, bool) or not isinstance(beta, (int, float)) or not (math.isfinite(beta) and beta >= 0):
             raise OptionError(f"beta: must be a finite number >= 0, not {beta}")
-        ws = self.build_workspace()
-        if (backend or self.workspace.backend) == "roadmap":
-            from .roadmap import RoadmapWorkspace
-
-            ws = RoadmapWorkspace(ws, safety=self.controller.safety_distance, seed=seed,
-                                  key_points=[s.position for s in self.sources])
+        ws = self.planning_workspace(backend=backend, seed=seed)
         return plan(ws, self.mission.formula, self.mission.start, beta=beta)
+
+
+def _planning_workspace(sc: "Scenario", backend: str | None, seed: int):
+    ws = sc.build_workspace()
+    if (backend or sc.workspace.backend) == "roadmap":
+        from .roadmap import RoadmapWorkspace
+
+        ws = RoadmapWorkspace(ws, safety=sc.controller.safety_distance, seed=seed,
+                              key_points=[s.position for s in sc.sources])
+    return ws
 
 
 def _located(where: str, build):
