@@ -22,7 +22,7 @@ from ltlkit.optimal import optimal_lasso
 from ltlkit.parser import parse
 from ltlkit.product import SystemProduct
 
-from .workspace import GridWorkspace
+from .workspace import Workspace
 
 __all__ = ["Plan", "plan"]
 
@@ -75,7 +75,7 @@ class Plan:
         }
 
 
-def plan(workspace: GridWorkspace, formula: Formula | str, start, *, beta: float = 1.0,
+def plan(workspace: Workspace, formula: Formula | str, start, *, beta: float = 1.0,
          automaton: Automaton | None = None) -> Plan:
     """The optimal plan satisfying ``formula`` from ``start`` (metres).
 

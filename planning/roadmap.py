@@ -342,11 +342,19 @@ class RoadmapWorkspace:
         return states[int(np.argmin(d))]
 
     def segment_labels(self, a, b) -> list[frozenset]:
-        """The labels entered moving straight from ``a`` to ``b`` (sampled every centimetre, repeats collapsed)."""
+        """The labels entered moving straight from ``a`` to ``b`` (sampled every centimetre, repeats collapsed).
+
+        A sample on the common boundary of two partition regions (in both,
+        as regions are closed) is an instant of the crossing, not a letter
+        of its own: it is skipped.
+        """
         a, b = np.asarray(a[:2], dtype=float), np.asarray(b[:2], dtype=float)
         n = max(1, int(math.ceil(float(np.hypot(*(b - a))) / 0.01)))
-        return _changes(self._labels_at(a + np.linspace(0, 1, n + 1)[:, None] * (b - a)))[1:] \
-            if n else []
+        labels = self._labels_at(a + np.linspace(0, 1, n + 1)[:, None] * (b - a))
+        part = set(self.partition)
+        if part:
+            labels = [lab for lab in labels if len(lab & part) <= 1] or labels[-1:]
+        return _changes(labels)[1:]
 
     def in_free_space(self, points) -> np.ndarray:
         """Which points lie outside every obstacle."""

@@ -145,3 +145,28 @@ def test_the_composition_runs_other_formulas_and_backends_alike():
     assert a.method == "rhc-tlp" and b.method == "rhc" and a.backend == b.backend == "grid"
     # the same seed: the same first reading, so the first estimates agree before the paths diverge
     assert a.error_history[next(iter(a.error_history))][0] == b.error_history[next(iter(b.error_history))][0]
+
+
+def test_grid_and_roadmap_implement_the_workspace_protocol():
+    from ltlkit.planning import GridWorkspace, Region, Workspace
+
+    ws = GridWorkspace([[0, 4], [0, 2]], 0.5, regions=[Region("a", rect=[[0, 2], [0, 2]]),
+                                                      Region("b", rect=[[2, 4], [0, 2]])],
+                       obstacles=[Region(rect=[[1.6, 2.4], [0.0, 0.9]])], partition=["a", "b"])
+    assert isinstance(ws, Workspace) and ws.resolution == 0.5
+    # a straight move from a to b through the gap above the obstacle enters b once
+    assert ws.segment_labels((0.5, 1.5), (3.5, 1.5)) == [frozenset({"b"})]
+    assert ws.segment_labels((0.5, 1.5), (0.9, 1.5)) == []
+    assert ws.in_free_space([[2.0, 0.5], [2.0, 1.5]]).tolist() == [False, True]
+    node = ws.node((2.0, 0.5))  # inside the obstacle: the nearest free cell
+    assert ws.is_free(node) and abs(ws.center(node)[0] - 2.0) <= 0.75
+    pytest.importorskip("ompl")
+    from ltlkit.planning.roadmap import RoadmapWorkspace
+
+    rm = RoadmapWorkspace(ws, vertices=60, seed=2, safety=0.1)
+    system = rm.system((0.5, 1.5))
+    assert isinstance(rm, Workspace)
+    v = rm.node((3.4, 1.6))
+    assert v in system.states and rm.label(v) == rm.label_of_point(rm.center(v))
+    # exactly through x = 2, on both closed regions: an instant of the crossing, not a letter
+    assert rm.segment_labels((0.5, 1.5), (3.5, 1.5)) == [frozenset({"b"})]
