@@ -204,3 +204,37 @@ def test_sigint_with_two_workers_stops_quickly_keeps_runs_and_resumes_to_the_sam
         s.pop("wall_seconds")
         s["baseline"].pop("wall_seconds")
     assert final == ref and final["partial"] is False and math.isfinite(final["oracle"]["time_s"])
+
+
+def test_ctrl_c_on_dask_cancels_the_pending_runs_at_once(tmp_path):
+    import os
+    import threading
+
+    distributed = pytest.importorskip("distributed")
+    from ltlkit.planning.experiment import executor
+
+    scenario = tmp_path / "long.toml"
+    scenario.write_text(LONG)
+    out = tmp_path / "out"
+    sent = {}
+
+    def interrupt_after_two_runs():
+        while not (out / "runs.jsonl").exists() or len(read_runs(out)) < 2:
+            time.sleep(0.05)
+        sent["at"] = time.monotonic()
+        os.kill(os.getpid(), signal.SIGINT)  # Ctrl-C: Python raises KeyboardInterrupt in the main thread
+
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=None) as cluster:
+        threading.Thread(target=interrupt_after_two_runs, daemon=True).start()
+        with pytest.raises(KeyboardInterrupt):
+            with executor(address=cluster.scheduler_address) as ex:
+                run_into(out, load_scenario(scenario), methods=("rhc-tlp", "rhc"), executor=ex)
+        seconds = time.monotonic() - sent["at"]
+        deadline = time.monotonic() + 5
+        while cluster.scheduler.tasks and time.monotonic() < deadline:  # the scheduler forgets them
+            time.sleep(0.05)
+        left = len(cluster.scheduler.tasks)
+    assert seconds < 2.0 and left == 0
+    summary = strict((out / "summary.json").read_text())
+    assert summary["partial"] is True and 2 <= summary["runs"] + summary["baseline"]["runs"] < 12
