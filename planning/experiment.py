@@ -35,7 +35,7 @@ import numpy as np
 from ltlkit.errors import OptionError
 
 from .mission import ALGORITHMS, Mission, RunResult, oracle_tour, prepare
-from .scenario import Scenario
+from .scenario import MAX_RUNS, Scenario
 
 __all__ = ["run_experiment", "summarize", "format_table", "experiment", "run_seed", "executor",
            "check_runs"]
@@ -54,10 +54,14 @@ def run_seed(seed: int, index: int) -> np.random.SeedSequence:
 
 
 def check_runs(runs, seed) -> None:
-    """Raise :class:`~ltlkit.errors.OptionError` unless ``runs`` is an integer >= 1 and ``seed`` one >= 0."""
+    """Raise :class:`~ltlkit.errors.OptionError` unless ``runs`` is an integer from 1 to
+    :data:`~ltlkit.planning.scenario.MAX_RUNS` and ``seed`` one >= 0."""
+    if isinstance(runs, (int, np.integer)) and not isinstance(runs, bool) and runs > MAX_RUNS:
+        raise OptionError(f"runs must be at most {MAX_RUNS} (MAX_RUNS), not {int(runs)}")
     for name, value, least in (("runs", runs, 1), ("seed", seed, 0)):
         if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < least:
-            raise OptionError(f"{name} must be an integer >= {least}, not {value!r}")
+            shown = int(value) if isinstance(value, np.integer) else repr(value)
+            raise OptionError(f"{name} must be an integer >= {least}, not {shown}")
 
 
 def _task(mission: Mission, seq: np.random.SeedSequence, method: str, index: int) -> tuple[int, RunResult]:

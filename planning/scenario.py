@@ -51,6 +51,12 @@ __all__ = ["RegionSpec", "WorkspaceSpec", "MissionSpec", "Scenario", "load_scena
            "from_mapping", "check_propositions"]
 
 
+#: The most runs an experiment may have, and the most particles a filter may have: larger values are
+#: refused when the scenario is read, before anything is allocated.
+MAX_RUNS = 100_000
+MAX_PARTICLES = 1_000_000
+
+
 def from_mapping(cls, data: Any, where: str):
     """Convert decoded TOML ``data`` to the dataclass ``cls``, naming ``where`` in errors."""
     return _convert(cls, data, where)
@@ -249,8 +255,8 @@ class SensorSpec(RSSModel):
 
     def __post_init__(self):
         super().__post_init__()
-        if not (self.period > 0 and self.particles >= 10):
-            raise ScenarioError("period must be positive and particles >= 10")
+        if not (self.period > 0 and 10 <= self.particles <= MAX_PARTICLES):
+            raise ScenarioError(f"period must be positive and particles between 10 and {MAX_PARTICLES}")
 
 
 @dataclass(frozen=True)
@@ -269,6 +275,8 @@ class ExperimentSpec:
     def __post_init__(self):
         if self.runs < 1 or self.max_time <= 0 or self.detection_radius <= 0 or self.convergence_radius <= 0:
             raise ScenarioError("runs, max_time, detection_radius and convergence_radius must be positive")
+        if self.runs > MAX_RUNS or self.seed < 0:
+            raise ScenarioError(f"runs must be at most {MAX_RUNS} (MAX_RUNS) and seed >= 0")
 
 
 @dataclass(frozen=True)

@@ -117,6 +117,9 @@ LOAD_ERRORS = [
      'region M is read as an operator in the formula; quote it: "M"'),
     ("parse error", patched(FORMULA, 'formula = "goal U"'), "mission.formula: line 1, column 7"),
     ("invalid TOML", GOOD + "\n[oops\n", "invalid TOML"),
+    ("too many particles", patched("particles = 200", "particles = 1000000000000"), "particles between 10 and"),
+    ("too many runs", patched("runs = 2", "runs = 1000000000"), "runs must be at most 100000 (MAX_RUNS)"),
+    ("negative seed", patched("seed = 3", "seed = -1"), "seed >= 0"),
 ]
 
 
@@ -237,6 +240,7 @@ def test_the_cli_reports_bad_scenarios_on_one_line(tmp_path, capsys, name, text,
     (["simulate", "S", "--runs", "0", "--out", "OUT"], "argument --runs: must be an integer >= 1, not 0"),
     (["simulate", "S", "--runs", "two"], "argument --runs: must be an integer >= 1, not 'two'"),
     (["simulate", "S", "--seed", "-1"], "simulate: argument --seed: must be an integer >= 0, not -1"),
+    (["simulate", "S", "--runs", "1000000000"], "runs must be at most 100000 (MAX_RUNS), not 1000000000"),
     (["simulate", "S", "--workers", "0"], "simulate: argument --workers: must be an integer >= 1, not 0"),
     (["simulate", "S", "--workers", "2", "--executor", "dask://localhost:1"], "alternatives"),
     (["simulate", "S", "--executor", "http://nope"], "looks like dask://HOST:PORT"),
