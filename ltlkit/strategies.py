@@ -97,10 +97,11 @@ def _automaton(draw, aps, max_states, max_sets, max_edges):
     edge = st.tuples(st.integers(0, n - 1), st.integers(0, n - 1), label,
                      st.frozensets(st.integers(0, k - 1)) if k else st.just(frozenset()))
     edges = draw(st.lists(edge, max_size=max_edges))
-    return Automaton(aps=tuple(aps), num_states=n, initial=0, edges=edges, num_sets=k)
+    initial = draw(st.integers(0, n - 1))  # not always 0: code that assumes it must fail its tests
+    return Automaton(aps=tuple(aps), num_states=n, initial=initial, edges=edges, num_sets=k)
 
 
 def automata(*, aps: Sequence[str] = ("a", "b"), max_states: int = 4, max_sets: int = 2,
              max_edges: int = 10) -> st.SearchStrategy:
-    """Small random transition-based generalized Büchi automata."""
+    """Small random transition-based generalized Büchi automata (any state may be initial)."""
     return _automaton(tuple(aps), max_states, max_sets, max_edges)

@@ -5,6 +5,7 @@ Hypothesis profiles: ``ci`` (default, bounded), ``dev`` (quick) and
 """
 
 import os
+import sys
 from pathlib import Path
 
 import pytest
@@ -19,6 +20,9 @@ _profile = os.environ.get("LTLKIT_PROFILE") or ("thorough" if os.environ.get("LT
 settings.load_profile(_profile)
 
 ROOT = Path(__file__).resolve().parent.parent
+
+if os.environ.get("LTLKIT_NO_SPOT"):  # run as if Spot were not installed: `import spot` raises ImportError
+    sys.modules["spot"] = None
 
 
 def find_shared() -> Path | None:

@@ -47,7 +47,15 @@ MODULES = {
 
 # Survivors that are equivalent to the original (no test can kill them), by a substring of their diff
 # and the module, with the reason.  Keep each reason checkable by reading the code.
-EQUIVALENT: list[tuple[str, str, str]] = []
+EQUIVALENT: list[tuple[str, str, str]] = [
+    ("ltlkit/monitor.py", '+        if m.step(letter) < "inconclusive":',
+     "both decided verdicts sort after 'inconclusive', so the loop never breaks early; a decided monitor's "
+     "step() changes nothing, so only the running time differs"),
+    ("ltlkit/monitor.py", '+        if m.step(letter) is not "inconclusive":',
+     "step() returns the interned literal, so `is not` and `!=` agree in CPython"),
+    ("ltlkit/monitor.py", "u.nonzero()[ -1]", "nonzero() of a 1-D array is a 1-tuple: [-1] is [0]"),
+    ("ltlkit/monitor.py", "max(self.position - 1, -1)", "position >= 1 on that branch, so position - 1 >= 0"),
+]
 
 
 def _config(module: str, tests: list[str], timeout: float) -> str:

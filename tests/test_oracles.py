@@ -16,7 +16,6 @@ from hypothesis import strategies as st
 import ltlkit
 from ltlkit import formula as fm
 from ltlkit import hoa
-from ltlkit.automaton import Automaton
 from ltlkit.emptiness import accepting_word, accepts
 from ltlkit.errors import HOAError
 from ltlkit.label import Label
@@ -196,6 +195,11 @@ def test_monitor_verdict_on_the_empty_trace(text, verdict):
     assert Monitor(text).verdict == verdict
 
 
+def test_monitor_options_are_keyword_only():
+    with pytest.raises(TypeError):
+        Monitor("a", ("a",))
+
+
 @given(formulas(max_leaves=7, aps=AB), st.lists(letters(AB), max_size=4), lasso_words(aps=AB))
 def test_ltl3_verdicts_are_sound_and_decided_early(f, trace, extension):
     verdict, position = check_finite(f, trace)
@@ -211,15 +215,7 @@ def test_ltl3_verdicts_are_sound_and_decided_early(f, trace, extension):
 
 # -- HOA ---------------------------------------------------------------------------------------
 
-@st.composite
-def automata_any_initial(draw):
-    aut = draw(automata(aps=AB, max_states=4))
-    initial = draw(st.integers(0, aut.num_states - 1))
-    return Automaton(aps=aut.aps, num_states=aut.num_states, initial=initial,
-                     edges=[(e.src, e.dst, e.label, e.marks) for e in aut.edges], num_sets=aut.num_sets)
-
-
-@given(automata_any_initial(), lasso_words(aps=AB))
+@given(automata(aps=AB, max_states=4), lasso_words(aps=AB))
 def test_hoa_round_trip_keeps_the_initial_state_and_language(aut, w):
     back = hoa.loads(hoa.dumps(aut))
     assert back.initial == aut.initial
