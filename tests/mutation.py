@@ -40,8 +40,9 @@ MODULES = {
     "planning/online.py": ["tests/test_planning.py"],
     "ltlkit/monitor.py": ["tests/test_monitor.py", "tests/test_oracles.py"],
     "ltlkit/hoa.py": ["tests/test_automata.py", "tests/test_oracles.py"],
-    "estimation/particle_filter.py": ["tests/test_estimation.py"],
-    "estimation/rss.py": ["tests/test_estimation.py"],
+    "estimation/particle_filter.py": ["tests/test_estimation.py", "tests/test_estimation_exact.py",
+                                      "tests/test_oracles.py"],
+    "estimation/rss.py": ["tests/test_estimation.py", "tests/test_estimation_exact.py", "tests/test_oracles.py"],
     "control/rhc.py": ["tests/test_control.py"],
 }
 
@@ -55,6 +56,8 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "step() returns the interned literal, so `is not` and `!=` agree in CPython"),
     ("ltlkit/monitor.py", "u.nonzero()[ -1]", "nonzero() of a 1-D array is a 1-tuple: [-1] is [0]"),
     ("ltlkit/monitor.py", "max(self.position - 1, -1)", "position >= 1 on that branch, so position - 1 >= 0"),
+    ("estimation/rss.py", "np.floor(m - self.sigma * rng.standard_normal())",
+     "the noise is a centred normal, so m - v and m + v have the same distribution"),
 ]
 
 
