@@ -94,27 +94,22 @@ def _cmd_check(args) -> int:
     from .monitor import check_finite
     from .parser import parse
     from .semantics import holds, holds_finite
-    from .traces import load_trace, load_trajectory
+    from .traces import load_trace
 
     try:
         f = parse(args.formula)
     except ParseError as e:
         raise LtlkitError(f"formula: {e.one_line()}") from None
-    partition = {}
     if args.trajectory or args.workspace:
         if not (args.trajectory and args.workspace) or args.trace:
             raise LtlkitError("--trajectory and --workspace go together, instead of --trace")
         from ltlkit.planning.scenario import load_scenario
 
+        from .traces import load_trajectory_word
+
         ws = load_scenario(args.workspace).build_workspace()
-        samples = load_trajectory(args.trajectory)
-        (x0, x1), (y0, y1) = ws.bounds
-        outside = (samples[:, 1] < x0) | (samples[:, 1] > x1) | (samples[:, 2] < y0) | (samples[:, 2] > y1)
-        if outside.any():
-            row = int(outside.argmax()) + 2
-            raise LtlkitError(f"{args.trajectory}: line {row}: the point lies outside the workspace")
-        word = ws.labels_along(samples[:, 1:3])
-        partition = dict(exclusive=ws.groups(), exhaustive=bool(ws.groups()))
+        # the exact word of the path; regions are closed, so it is judged without a partition assumption
+        word = load_trajectory_word(args.trajectory, ws.regions, bounds=ws.bounds)
     elif args.trace:
         word = load_trace(args.trace)
     else:
@@ -124,16 +119,20 @@ def _cmd_check(args) -> int:
         print("satisfied" if ok else "violated")
         return 0 if ok else 1
     if args.semantics == "ltlf":
-        ok = holds_finite(f, word)
+        ok = holds_finite(f, list(word))
         print("satisfied" if ok else "violated")
         return 0 if ok else 1
-    verdict, position = check_finite(f, word, **partition)
+    verdict, position = check_finite(f, word)
+    where = ""
+    if position is not None and hasattr(word, "where"):
+        t, x, y = word.where(position)
+        where = f", at t = {t:.3f} s, (x, y) = ({x:.3f}, {y:.3f})"
     if verdict == "violated":
         print(f"violated: the violation is certain at position {position} "
-              f"(a bad prefix of {position + 1} letters)")
+              f"(a bad prefix of {position + 1} letters){where}")
         return 1
     if verdict == "satisfied":
-        print(f"satisfied: certain at position {position}")
+        print(f"satisfied: certain at position {position}{where}")
         return 0
     print("inconclusive: the finite trace can still be extended either way")
     return 3

@@ -25,7 +25,7 @@ from pathlib import Path
 from .errors import TraceError
 from .lasso import Lasso
 
-__all__ = ["lasso_from_json", "trace_from_json", "load_trace", "load_trajectory"]
+__all__ = ["lasso_from_json", "trace_from_json", "load_trace", "load_trajectory", "load_trajectory_word"]
 
 _KEYS = ("prefix", "cycle")
 
@@ -113,3 +113,37 @@ def load_trajectory(path: str | Path):
     if not rows:
         raise TraceError(f"{path}: no samples after the header")
     return np.array(rows)
+
+
+def load_trajectory_word(path: str | Path, regions, *, bounds=None):
+    """The word of a CSV trajectory over ``regions`` (:func:`ltlkit.trajectory.trajectory_word`).
+
+    Parameters
+    ----------
+    path : str or Path
+        A CSV file with columns ``t,x,y`` (see :func:`load_trajectory`).
+    regions : iterable of Region
+    bounds : ((xmin, xmax), (ymin, ymax)), optional
+        When given, every sample must lie inside (within 1e-9).
+
+    Returns
+    -------
+    TrajectoryWord
+
+    Raises
+    ------
+    TraceError
+        If the file is malformed, or a sample lies outside ``bounds`` (naming its line).
+    """
+    import numpy as np
+
+    from .trajectory import trajectory_word
+
+    samples = load_trajectory(path)
+    if bounds is not None:
+        (x0, x1), (y0, y1) = bounds
+        x, y, eps = samples[:, 1], samples[:, 2], 1e-9
+        outside = (x < x0 - eps) | (x > x1 + eps) | (y < y0 - eps) | (y > y1 + eps)
+        if outside.any():
+            raise TraceError(f"{path}: line {int(np.argmax(outside)) + 2}: the point lies outside the workspace")
+    return trajectory_word(samples[:, 1:3], regions, times=samples[:, 0])

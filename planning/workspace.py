@@ -13,12 +13,12 @@ Examples
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from typing import Iterable, Sequence
 
 import numpy as np
 
 from ltlkit.errors import ScenarioError
+from ltlkit.geometry import Region
 from ltlkit.system import IndexedSystem
 
 __all__ = ["Region", "GridWorkspace", "points_in_polygon", "closest_on_polygon"]
@@ -43,66 +43,6 @@ def closest_on_polygon(points: np.ndarray, polygon: np.ndarray) -> np.ndarray:
     proj = a[None] + t[..., None] * ab[None]
     k = np.linalg.norm(points[:, None, :] - proj, axis=-1).argmin(axis=1)
     return proj[np.arange(len(points)), k]
-
-
-@dataclass(frozen=True)
-class Region:
-    """A named area: a rectangle ``[[xmin, xmax], [ymin, ymax]]``, a polygon, or a circle.
-
-    ``name`` is the atomic proposition that holds in the region (None for an
-    obstacle).
-    """
-
-    name: str | None = None
-    rect: tuple | None = None
-    polygon: tuple | None = None
-    circle: tuple | None = None  # ((cx, cy), radius)
-
-    def __post_init__(self):
-        given = [k for k in ("rect", "polygon", "circle") if getattr(self, k) is not None]
-        if len(given) != 1:
-            raise ScenarioError(f"region {self.name!r} needs exactly one of rect, polygon or circle")
-        if self.rect is not None:
-            (x0, x1), (y0, y1) = self.rect
-            if not (x0 < x1 and y0 < y1):
-                raise ScenarioError(f"region {self.name!r}: rect must be [[xmin, xmax], [ymin, ymax]] "
-                                    "with min < max")
-            object.__setattr__(self, "rect", ((float(x0), float(x1)), (float(y0), float(y1))))
-        if self.polygon is not None:
-            pts = tuple((float(a), float(b)) for a, b in self.polygon)
-            if len(pts) < 3:
-                raise ScenarioError(f"region {self.name!r}: a polygon needs at least 3 vertices")
-            object.__setattr__(self, "polygon", pts)
-        if self.circle is not None:
-            (cx, cy), r = self.circle
-            if not r > 0:
-                raise ScenarioError(f"region {self.name!r}: a circle needs a positive radius")
-            object.__setattr__(self, "circle", ((float(cx), float(cy)), float(r)))
-
-    def contains(self, points) -> np.ndarray:
-        """Which of the points (an ``(n, 2)`` array) lie in the region."""
-        pts = np.atleast_2d(np.asarray(points, dtype=float))
-        if self.rect is not None:
-            (x0, x1), (y0, y1) = self.rect
-            return (pts[:, 0] >= x0) & (pts[:, 0] <= x1) & (pts[:, 1] >= y0) & (pts[:, 1] <= y1)
-        if self.circle is not None:
-            (cx, cy), r = self.circle
-            return np.hypot(pts[:, 0] - cx, pts[:, 1] - cy) <= r
-        return points_in_polygon(pts, np.asarray(self.polygon))
-
-    def distance(self, points) -> np.ndarray:
-        """Euclidean distance from each point to the region (0 inside)."""
-        pts = np.atleast_2d(np.asarray(points, dtype=float))
-        if self.rect is not None:
-            (x0, x1), (y0, y1) = self.rect
-            dx = np.maximum(np.maximum(x0 - pts[:, 0], 0), pts[:, 0] - x1)
-            dy = np.maximum(np.maximum(y0 - pts[:, 1], 0), pts[:, 1] - y1)
-            return np.hypot(dx, dy)
-        if self.circle is not None:
-            (cx, cy), r = self.circle
-            return np.maximum(np.hypot(pts[:, 0] - cx, pts[:, 1] - cy) - r, 0)
-        d = np.linalg.norm(pts - closest_on_polygon(pts, np.asarray(self.polygon)), axis=1)
-        return np.where(self.contains(pts), 0.0, d)
 
 
 class GridWorkspace:
