@@ -1,5 +1,55 @@
 """Grid workspaces: bounds, cells, labelled regions and obstacles.
 
+Sound labels for a tracking controller
+--------------------------------------
+A robot driven along a plan does not sit on cell centres: it follows the
+polyline through the centres, within a *tracking tolerance* ``tau`` of it.
+While the plan is at node ``n`` (from halfway along the segment into ``n``
+to halfway along the segment out of it) the robot is therefore inside the
+closed disc ``N(n)`` of radius ``rho = tau + reach`` around the centre of
+``n``, where ``reach`` is how far the half-segments go: ``cell / 2`` with
+4-connectivity, ``cell / sqrt(2)`` with 8.  For every proposition ``p`` a
+node is
+
+- **definitely in p** when ``N(n)`` lies inside ``p`` (signed distance of the
+  centre ``>= rho``): :meth:`GridWorkspace.definite`;
+- **definitely out of p** when ``N(n)`` misses ``p`` (distance ``> rho``);
+  :meth:`GridWorkspace.possible` is what is not definitely out;
+- **ambiguous** otherwise.
+
+:meth:`GridWorkspace.sound_labels` labels the planning system for a formula
+so that the plan never relies on an ambiguous label in the direction that
+could fail.  In the negation normal form of the formula, a proposition that
+occurs only positively (a region to enter: ``F goal``, ``G F a``) is put on
+a node only when the node is definitely in it; one that occurs only
+negatively (a region to avoid: ``G !hazard``) is put on a node whenever the
+node is possibly in it, so the product forbids the whole band.
+
+*Why this is sound.*  Let the plan visit ``n0 n1 ...`` with word
+``v = L(n0) L(n1) ...`` satisfying ``phi``.  While the plan is at ``n_i`` the
+robot's letters (its exact word, :func:`ltlkit.trajectory.trajectory_word`)
+each contain every positive-only proposition of ``L(n_i)`` (definite in) and
+no negative-only proposition missing from ``L(n_i)`` (definite out).  So the
+robot's word, before stuttering is removed, is ``w' = s_0 s_1 ...`` where each
+block ``s_i`` is a nonempty sequence of letters that *dominate* ``L(n_i)``:
+true at least where ``L(n_i)`` is on positive atoms, false at least where it
+is on negative ones.  An NNF formula is monotone in that order, so the
+stuttering ``L(n0)^k0 L(n1)^k1 ...`` of ``v`` satisfying ``phi`` implies that
+``w'`` does; and if ``phi`` has no ``X`` it is stutter-invariant, so ``v``
+satisfying it implies the stuttering does, and ``w'`` satisfying it implies
+that the stutter-free word of the robot does.  Hence: for an X-free formula
+whose every proposition has one polarity, a plan's word satisfying ``phi``
+implies the robot's word satisfies ``phi``, provided the robot stays within
+``tau`` of the plan's polyline (the runs record their tracking error to
+check it, see :mod:`ltlkit.planning.mission`).
+
+A proposition of both polarities (``A -> A U B``) or a formula with ``X``
+has no such monotone reading: an ambiguous node could make a letter that
+the plan did not consider, and a boundary crossing can chatter.  Such
+propositions keep the label of the cell centre, and the guarantee does not
+cover them; every run is then judged on its exact word instead (its
+``verdict``), which is what the reports count.
+
 Examples
 --------
 >>> from ltlkit.planning import GridWorkspace, Region
@@ -8,12 +58,19 @@ Examples
 ((4, 2), (0, 1), ['left'])
 >>> ws.center((3, 0))
 (1.75, 0.25)
+
+With a tolerance, the cells along the border of ``left`` are ambiguous:
+
+>>> ws = GridWorkspace([[0, 2], [0, 1]], 0.5, regions=[Region("left", rect=[[0, 1], [0, 1]])],
+...                    tolerance=0.1)
+>>> [sorted(ws.definite((i, 0))) for i in range(4)], [sorted(ws.possible((i, 0))) for i in range(4)]
+([[], [], [], []], [['left'], ['left'], ['left'], []])
 """
 
 from __future__ import annotations
 
 import math
-from typing import Iterable, Sequence
+from typing import Callable, Iterable, Sequence
 
 import numpy as np
 
@@ -21,7 +78,36 @@ from ltlkit.errors import ScenarioError
 from ltlkit.geometry import Region
 from ltlkit.system import IndexedSystem
 
-__all__ = ["Region", "GridWorkspace", "points_in_polygon", "closest_on_polygon"]
+__all__ = ["Region", "GridWorkspace", "polarities", "points_in_polygon", "closest_on_polygon"]
+
+
+def polarities(formula) -> tuple[frozenset, frozenset]:
+    """The propositions occurring positively, and negatively, in the negation normal form of ``formula``.
+
+    Examples
+    --------
+    >>> pos, neg = polarities("G !hazard & F goal & G(a -> F b)")
+    >>> sorted(pos), sorted(neg)
+    (['b', 'goal'], ['a', 'hazard'])
+    """
+    from ltlkit import formula as fm
+    from ltlkit.parser import parse
+
+    pos, neg = set(), set()
+    seen = set()
+    stack = [fm.nnf(parse(formula))]
+    while stack:
+        g = stack.pop()
+        if g in seen:
+            continue
+        seen.add(g)
+        if g.kind == fm.AP:
+            pos.add(g.name)
+        elif g.kind == fm.NOT and g.children[0].kind == fm.AP:
+            neg.add(g.children[0].name)
+        else:
+            stack.extend(g.children)
+    return frozenset(pos), frozenset(neg)
 
 
 def points_in_polygon(points: np.ndarray, polygon: np.ndarray) -> np.ndarray:
@@ -70,11 +156,16 @@ class GridWorkspace:
         Cells whose centre is closer than this to an obstacle are not
         traversable either, so that plans keep the distance a controller
         needs (its safety distance).
+    tolerance : float
+        The tracking tolerance ``tau`` (metres) of the three-valued labels
+        (:meth:`definite`, :meth:`possible`, :meth:`sound_labels`; see the
+        module docstring).  :meth:`label` stays the label of the cell centre.
     """
 
     def __init__(self, bounds, cell: float, *, regions: Sequence[Region] = (),
                  obstacles: Sequence[Region] = (), connectivity: int = 4,
-                 partition: Sequence[str] | None = None, clearance: float = 0.0):
+                 partition: Sequence[str] | None = None, clearance: float = 0.0,
+                 tolerance: float = 0.0):
         (x0, x1), (y0, y1) = bounds
         if not (x0 < x1 and y0 < y1):
             raise ScenarioError("workspace.bounds must be [[xmin, xmax], [ymin, ymax]] with min < max")
@@ -105,7 +196,14 @@ class GridWorkspace:
         for ob in self.obstacles:
             free &= ~ob.contains(centres) if clearance == 0 else ob.distance(centres) >= clearance
         self.free = free.reshape(nx, ny)
-        inside = {r.name: r.contains(centres).reshape(nx, ny) for r in self.regions}
+        if not tolerance >= 0:
+            raise ScenarioError("tolerance must be >= 0")
+        self.tolerance = float(tolerance)
+        self.reach = self.cell / (2 if connectivity == 4 else math.sqrt(2))
+        self._definite, self._possible = self._three_valued(centres, self.tolerance + self.reach)
+        inside: dict = {}
+        for r in self.regions:  # regions sharing a name act as their union
+            inside[r.name] = inside.get(r.name, False) | r.contains(centres).reshape(nx, ny)
         self._labels = [[frozenset(n for n, m in inside.items() if m[i, j]) for j in range(ny)]
                         for i in range(nx)]
         if self.partition:
@@ -116,6 +214,42 @@ class GridWorkspace:
                         raise ScenarioError(
                             f"workspace.partition: the cell centred at {tuple(self.centres[i, j])} lies in "
                             f"{k} of the regions {list(self.partition)}; exactly one is required")
+
+    def _three_valued(self, centres: np.ndarray, rho: float):
+        """Per cell: the names whose region surely holds on the disc of radius rho, and those it may."""
+        nx, ny = self.shape
+        sure: dict = {}
+        maybe: dict = {}
+        for r in self.regions:
+            sd = r.signed_distance(centres)
+            sure[r.name] = sure.get(r.name, False) | (sd >= rho)
+            maybe[r.name] = maybe.get(r.name, False) | (sd >= -rho)
+        pick = (lambda m, k: frozenset(n for n, v in m.items() if v[k]))
+        return ([pick(sure, k) for k in range(nx * ny)], [pick(maybe, k) for k in range(nx * ny)])
+
+    def definite(self, cell) -> frozenset:
+        """The names whose region holds everywhere within ``tolerance + reach`` of the cell's centre."""
+        return self._definite[cell[0] * self.shape[1] + cell[1]]
+
+    def possible(self, cell) -> frozenset:
+        """The names whose region comes within ``tolerance + reach`` of the cell's centre."""
+        return self._possible[cell[0] * self.shape[1] + cell[1]]
+
+    def sound_labels(self, formula) -> Callable:
+        """The labelling of the module docstring for ``formula``: a function from a cell to its label.
+
+        Positive-only propositions: :meth:`definite`; negative-only ones:
+        :meth:`possible`; the others, and names the formula does not use:
+        the centre's :meth:`label`.
+        """
+        pos, neg = polarities(formula)
+        up, down = pos - neg, neg - pos
+
+        def label(cell) -> frozenset:
+            centre = self.label(cell)
+            return frozenset((centre - up - down) | (self.definite(cell) & up) | (self.possible(cell) & down))
+
+        return label
 
     def cell_of(self, point) -> tuple[int, int]:
         """The cell containing a point (the paper's o(p)); points on the border are clamped."""
@@ -161,7 +295,10 @@ class GridWorkspace:
             raise ScenarioError(f"the start {tuple(start)} lies in an obstacle")
         return self.system_from_cell(c)
 
-    def system_from_cell(self, start_cell) -> IndexedSystem:
+    def system_from_cell(self, start_cell, *, labels: Callable | None = None) -> IndexedSystem:
+        """The transition system of the free cells from ``start_cell``; ``labels`` maps a cell to its
+        label (default :meth:`label`; e.g. :meth:`sound_labels`)."""
+        label = self.label if labels is None else labels
         nx, ny = self.shape
         ids = -np.ones((nx, ny), dtype=np.int64)
         free_cells = [(i, j) for i in range(nx) for j in range(ny) if self.free[i, j]]
@@ -183,7 +320,7 @@ class GridWorkspace:
             dst.append(ids[ti[ok], tj[ok]])
             cost.append(np.full(ok.sum(), self.cell * math.hypot(di, dj)))
         return IndexedSystem(tuple(free_cells), np.concatenate(src), np.concatenate(dst), np.concatenate(cost),
-                             tuple(self.label(c) for c in free_cells), (int(ids[start_cell]),))
+                             tuple(label(c) for c in free_cells), (int(ids[start_cell]),))
 
     def labels_along(self, points: Iterable) -> list[frozenset]:
         """The labels of the cells a sequence of points lies in."""
