@@ -70,7 +70,8 @@ With a tolerance, the cells along the border of ``left`` are ambiguous:
 from __future__ import annotations
 
 import math
-from typing import Callable, Iterable, Sequence
+import warnings
+from typing import Callable, Hashable, Iterable, Protocol, Sequence, runtime_checkable
 
 import numpy as np
 
@@ -78,8 +79,55 @@ from ltlkit.errors import ScenarioError
 from ltlkit.geometry import Region
 from ltlkit.system import IndexedSystem
 
-__all__ = ["Region", "GridWorkspace", "polarities", "points_in_polygon", "closest_on_polygon"]
+__all__ = ["Workspace", "Region", "GridWorkspace", "polarities", "points_in_polygon", "closest_on_polygon"]
 
+
+@runtime_checkable
+class Workspace(Protocol):
+    """What plans, energy, relabelling, verification and the mission loop need from a workspace.
+
+    A workspace abstracts the plane into *nodes* (grid cells, roadmap
+    vertices) with region labels.  :class:`GridWorkspace` and
+    :class:`~ltlkit.planning.roadmap.RoadmapWorkspace` implement it.
+
+    Attributes
+    ----------
+    bounds : ((xmin, xmax), (ymin, ymax))
+    regions, obstacles : tuple of Region
+    resolution : float
+        How far a point may be from its node (a grid's cell size): the
+        tolerance of "the robot has reached this node".
+    """
+
+    bounds: tuple
+    regions: tuple
+    obstacles: tuple
+    resolution: float
+
+    def system(self, start) -> IndexedSystem:
+        """The labelled transition system of the nodes, starting at the node of ``start`` (metres)."""
+
+    def node(self, point) -> Hashable:
+        """The traversable node of a point (the nearest one when the point's own is not)."""
+
+    def center(self, node) -> tuple[float, float]:
+        """The position of a node, in metres."""
+
+    def label(self, node) -> frozenset:
+        """The region propositions of a node."""
+
+    def label_of_point(self, point) -> frozenset:
+        """The region propositions at a point."""
+
+    def segment_labels(self, a, b) -> list[frozenset]:
+        """The labels entered, in order, moving straight from ``a`` to ``b`` (repeats collapsed;
+        empty when the label never changes)."""
+
+    def in_free_space(self, points) -> np.ndarray:
+        """Which points (an ``(n, 2)`` array) lie outside every obstacle."""
+
+    def groups(self) -> list[set]:
+        """The region partition for the translator (empty if none)."""
 
 def polarities(formula) -> tuple[frozenset, frozenset]:
     """The propositions occurring positively, and negatively, in the negation normal form of ``formula``.
@@ -111,24 +159,21 @@ def polarities(formula) -> tuple[frozenset, frozenset]:
 
 
 def points_in_polygon(points: np.ndarray, polygon: np.ndarray) -> np.ndarray:
-    """Even-odd rule test of many points against one simple polygon (vectorised)."""
-    x, y = points[:, 0][:, None], points[:, 1][:, None]
-    x1, y1 = polygon[:, 0][None, :], polygon[:, 1][None, :]
-    x2, y2 = np.roll(polygon[:, 0], -1)[None, :], np.roll(polygon[:, 1], -1)[None, :]
-    crosses = (y1 > y) != (y2 > y)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        xi = x1 + (y - y1) * (x2 - x1) / (y2 - y1)
-    return (crosses & (x < xi)).sum(axis=1) % 2 == 1
+    """Deprecated: ``Region(polygon=polygon).contains(points)`` (closed polygon, vectorised GEOS)."""
+    warnings.warn("points_in_polygon is deprecated: use ltlkit.geometry.Region(polygon=...).contains",
+                  DeprecationWarning, stacklevel=2)
+    return Region(polygon=tuple(map(tuple, np.asarray(polygon, dtype=float)))).contains(points)
 
 
 def closest_on_polygon(points: np.ndarray, polygon: np.ndarray) -> np.ndarray:
-    """For each point, the nearest point of the polygon's boundary (vectorised)."""
-    a, b = polygon, np.roll(polygon, -1, axis=0)
-    ab = b - a
-    t = np.clip(((points[:, None, :] - a[None]) * ab[None]).sum(-1) / (ab ** 2).sum(-1)[None], 0, 1)
-    proj = a[None] + t[..., None] * ab[None]
-    k = np.linalg.norm(points[:, None, :] - proj, axis=-1).argmin(axis=1)
-    return proj[np.arange(len(points)), k]
+    """Deprecated: the nearest boundary point of a polygon; use ``ltlkit.geometry.Region``."""
+    warnings.warn("closest_on_polygon is deprecated: use ltlkit.geometry.Region(polygon=...)",
+                  DeprecationWarning, stacklevel=2)
+    import shapely
+
+    poly = Region(polygon=tuple(map(tuple, np.asarray(polygon, dtype=float))))
+    lines = shapely.shortest_line(poly.shape.boundary, shapely.points(np.asarray(points, dtype=float)))
+    return shapely.get_coordinates(lines).reshape(-1, 2, 2)[:, 0]
 
 
 class GridWorkspace:
@@ -282,7 +327,45 @@ class GridWorkspace:
         return self.label(self.cell_of(point))
 
     def is_free(self, cell) -> bool:
+        """Whether a cell is traversable (outside the obstacles and their clearance)."""
         return bool(self.free[cell[0], cell[1]])
+
+    @property
+    def resolution(self) -> float:
+        """The cell size (the :class:`Workspace` tolerance)."""
+        return self.cell
+
+    def node(self, point) -> tuple[int, int]:
+        """The free cell of a point (clamped to the bounds), or the free cell nearest it."""
+        c = self.cell_of(np.clip(np.asarray(point[:2], dtype=float), *np.array(self.bounds).T))
+        if self.free[c]:
+            return c
+        free = np.argwhere(self.free)
+        if not len(free):
+            raise ScenarioError("the workspace has no free cell")
+        k = int(np.argmin(((free - np.array(c)) ** 2).sum(1)))
+        return tuple(int(v) for v in free[k])
+
+    def segment_labels(self, a, b) -> list[frozenset]:
+        """The labels of the cells entered moving straight from ``a`` to ``b`` (repeats collapsed)."""
+        a, b = np.asarray(a[:2], dtype=float), np.asarray(b[:2], dtype=float)
+        n = max(1, int(math.ceil(float(np.hypot(*(b - a))) / (self.cell / 8))))
+        cells = self.cells_of(a + np.linspace(0, 1, n + 1)[:, None] * (b - a))
+        out, prev = [], self.label(tuple(cells[0]))
+        for c in cells[1:]:
+            lab = self.label(tuple(c))
+            if lab != prev:
+                out.append(lab)
+                prev = lab
+        return out
+
+    def in_free_space(self, points) -> np.ndarray:
+        """Which points lie outside every obstacle."""
+        pts = np.atleast_2d(np.asarray(points, dtype=float))
+        inside = np.zeros(len(pts), dtype=bool)
+        for ob in self.obstacles:
+            inside |= ob.contains(pts)
+        return ~inside
 
     def groups(self) -> list[set]:
         """The region partition for the translator (empty if none)."""
@@ -290,10 +373,9 @@ class GridWorkspace:
 
     def system(self, start) -> IndexedSystem:
         """The transition system of the free cells, starting at the cell of ``start`` (metres)."""
-        c = self.cell_of(start)
-        if not self.is_free(c):
+        if not self.in_free_space([start[:2]])[0]:
             raise ScenarioError(f"the start {tuple(start)} lies in an obstacle")
-        return self.system_from_cell(c)
+        return self.system_from_cell(self.node(start))  # a start within the clearance: its nearest free cell
 
     def system_from_cell(self, start_cell, *, labels: Callable | None = None) -> IndexedSystem:
         """The transition system of the free cells from ``start_cell``; ``labels`` maps a cell to its
