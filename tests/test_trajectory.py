@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from hypothesis import assume, given, settings
+from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from ltlkit.cli import main
@@ -156,7 +156,7 @@ def test_a_single_sample_and_a_standing_robot():
 
 # -- properties ---------------------------------------------------------------------------------
 
-@settings(max_examples=40)
+@settings(max_examples=40, suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 @given(regions(), paths)
 def test_the_exact_word_equals_a_centimetre_sampler(rs, pts):
     w = trajectory_word(pts, rs)
@@ -166,7 +166,8 @@ def test_the_exact_word_equals_a_centimetre_sampler(rs, pts):
     assert all(x != y for x, y in zip(w.letters, w.letters[1:]))
 
 
-@settings(max_examples=15)
+@settings(max_examples=15, suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much,
+                                            HealthCheck.function_scoped_fixture])
 @given(regions(), paths, formulas(aps=NAMES, max_leaves=5))
 def test_the_verdict_of_the_word_equals_the_sampler_and_the_cli(tmp_path_factory, rs, pts, f):
     w = trajectory_word(pts, rs, times=np.arange(len(pts), dtype=float))
