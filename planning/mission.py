@@ -19,9 +19,37 @@ product state follows the robot's node).
 the detection radius ``r`` (0.5 m) of its estimate while that estimate has
 converged (the filter's RMS spread is at most ``convergence_radius``).  The
 localisation time is the time at which the last source is located, and the
-path length is the distance driven until then.  The mission ends when every
-source is located and every region without a source has had its default node
-visited, in the order the formula allows; or at ``max_time``.
+path length is the distance driven until then.  Localisation is over when
+every source is located and every region without a source has had its
+default node visited, in the order the formula allows.
+
+**Missions carried to their end.**  The robot then drives the optimal plan
+from its product state (:meth:`OnlinePlanner.plan`): the plan's prefix, then
+its accepting cycle ``experiment.cycles`` times.  The run ends as soon as the
+trajectory's word is an LTL3 good prefix (``verdict`` "satisfied") or a bad
+one ("violated"); otherwise once the robot has physically completed the
+cycle ``cycles`` times (its progress along the plan's polyline, projected
+as the tracker does, has passed the cycle's end); or at ``max_time``.  The
+time then is ``mission_time``.
+
+**Judging a run.**  The word is the exact word of the trajectory
+(:func:`ltlkit.trajectory.trajectory_word`, closed regions, so it is judged
+without the partition assumption), fed to the online monitor step by step.
+``verdict`` is its LTL3 verdict.  ``lasso_satisfied`` says whether the
+ω-word "the trajectory up to the end of its last completed cycle, then that
+cycle's letters forever" satisfies the formula (:func:`ltlkit.holds`); it is
+True for a good prefix and False when no cycle was completed.
+``spec_satisfied`` is ``verdict == "satisfied"``, or, for a formula that no
+finite prefix can satisfy (``G F``, ``G !p``, the paper's formula (4)),
+``lasso_satisfied``: never a merely pending obligation.
+
+**Sound labels.**  On the grid the planning system is labelled by
+:meth:`GridWorkspace.sound_labels` for the scenario's tracking tolerance
+(:attr:`Scenario.tracking_tolerance`), so a plan enters the regions it must
+enter and keeps out of those it must avoid, whatever the tracking error up
+to that tolerance (the argument is in :mod:`ltlkit.planning.workspace`).
+Each run records its ``tracking_error``, the largest distance of the robot
+from the polyline it was tracking.
 
 The baseline (:func:`rhc_baseline`, "RHC", reference [9] of the paper)
 shares every step but the key nodes and the route: it drives toward the
@@ -45,6 +73,7 @@ from ltlkit.lasso import Lasso
 from ltlkit.monitor import Monitor
 from ltlkit.parser import parse
 from ltlkit.semantics import holds
+from ltlkit.trajectory import trajectory_word
 from ltlkit.translate import translate
 
 from .online import OnlinePlanner
@@ -74,7 +103,7 @@ class Mission:
     defaults : dict
         Each region's default key node (the node nearest its centre).
     region_names : tuple of str
-        The regions the key nodes are kept for, in the partition's order.
+        The regions the key nodes are kept for, in the partition's order (not those it forbids).
     """
 
     scenario: Scenario
@@ -86,10 +115,12 @@ class Mission:
     defaults: dict
     region_names: tuple
     plain_graph: object = field(repr=False)
+    has_good_prefix: bool = True
 
     @property
     def groups(self) -> list:
-        return self.workspace.groups()
+        """The partition the planning automaton was translated with (empty when the sound labels break it)."""
+        return _partition(self.workspace, self.planner.product.system)
 
 
 def prepare(sc: Scenario, *, backend: str | None = None, seed: int | None = None) -> Mission:
@@ -118,15 +149,70 @@ def prepare(sc: Scenario, *, backend: str | None = None, seed: int | None = None
     """
     backend = backend or sc.workspace.backend
     ws = _workspace(sc, backend, sc.experiment.seed if seed is None else seed)
-    groups = ws.groups()
     formula = parse(sc.mission.formula)
+    system = _system(ws, sc, formula)
+    groups = _partition(ws, system)
     automaton = translate(formula, exclusive=groups, exhaustive=bool(groups))
-    planner = OnlinePlanner(ws.system(sc.start_pose[:2]), automaton)
+    planner = OnlinePlanner(system, automaton)
     avoid = _always_avoided(formula)
-    names = tuple(dict.fromkeys(ws.partition or [r.name for r in ws.regions]))
-    system = planner.product.system
+    names = tuple(n for n in dict.fromkeys(ws.partition or [r.name for r in ws.regions]) if n not in avoid)
     return Mission(sc, ws, backend, formula, planner, tuple(ws.obstacles) + tuple(
-        r for r in ws.regions if r.name in avoid), _default_nodes(ws, system, names), names, _graph(system))
+        r for r in ws.regions if r.name in avoid), _default_nodes(ws, system, names), names, _graph(system),
+        has_good_prefix(formula))
+
+
+def _partition(ws: Workspace, system) -> list:
+    """The workspace's partition, or none when some node's label is not exactly one of its regions
+    (sound labels leave the border bands in none)."""
+    groups = ws.groups()
+    return groups if groups and all(len(lab & groups[0]) == 1 for lab in system.labels) else []
+
+
+def _system(ws: Workspace, sc: Scenario, formula):
+    """The planning system: on the grid, labelled soundly for the tracking tolerance."""
+    if hasattr(ws, "sound_labels"):
+        start = sc.start_pose[:2]
+        if not ws.in_free_space([start])[0]:
+            raise LtlkitError(f"the start {tuple(start)} lies in an obstacle")
+        return ws.system_from_cell(ws.node(start), labels=ws.sound_labels(formula))
+    return ws.system(sc.start_pose[:2])
+
+
+def has_good_prefix(formula) -> bool:
+    """Whether some finite word is an LTL3 good prefix of ``formula`` (every extension satisfies it).
+
+    A subset construction over the useful states of the automaton of the
+    negation, over all letters: a good prefix exists when the empty set is
+    reachable.  ``G F a`` and ``G !p`` have none; ``F a`` has one.
+
+    Examples
+    --------
+    >>> has_good_prefix("F a & G F b"), has_good_prefix("F(a & F b)")
+    (False, True)
+    """
+    from itertools import combinations
+
+    from ltlkit import formula as fm
+    from ltlkit.automaton import letter_mask
+    from ltlkit.postprocess import useful_states
+
+    f = parse(formula)
+    aut = translate(fm.Not(f), acceptance="generalized")
+    useful = useful_states(aut)
+    aps = list(aut.aps)
+    masks = [letter_mask(aut.aps, set(c)) for k in range(len(aps) + 1) for c in combinations(aps, k)]
+    first = frozenset({aut.initial} if useful[aut.initial] else ())
+    seen, todo = {first}, [first]
+    while todo:
+        cur = todo.pop()
+        if not cur:
+            return True
+        for m in masks:
+            nxt = frozenset(e.dst for q in cur for e in aut.out(q) if useful[e.dst] and e.label.evaluate(m))
+            if nxt not in seen:
+                seen.add(nxt)
+                todo.append(nxt)
+    return False
 
 
 def _workspace(sc: Scenario, backend: str, seed: int) -> Workspace:
@@ -141,12 +227,12 @@ def _workspace(sc: Scenario, backend: str, seed: int) -> Workspace:
 
 
 def _default_nodes(ws: Workspace, system, names) -> dict:
-    """Each region's node nearest the mean position of its nodes."""
+    """Each region's node nearest the mean position of its nodes (as the planning system labels them)."""
     out = {}
     for r in ws.regions:
         if r.name not in names or r.name in out:
             continue
-        nodes = [c for c in system.states if r.name in ws.label(c)]
+        nodes = [c for c, lab in zip(system.states, system.labels) if r.name in lab]
         if nodes:
             centre = np.mean([ws.center(c) for c in nodes], axis=0)
             out[r.name] = min(nodes, key=lambda c: np.hypot(*(np.array(ws.center(c)) - centre)))
@@ -193,6 +279,10 @@ class RunResult:
     located_at: dict
     spec_satisfied: bool
     verdict: str
+    lasso_satisfied: bool
+    mission_time: float
+    cycles_completed: int
+    tracking_error: float
     collisions: int
     min_clearance: float
     qp_fallbacks: int
@@ -207,7 +297,8 @@ class RunResult:
     def summary(self) -> dict:
         """The run's figures as a JSON-ready dict (one line of ``runs.jsonl``)."""
         keys = ["seed", "method", "backend", "all_located", "localization_time", "path_length",
-                "localization_error", "source_errors", "located_at", "spec_satisfied", "verdict", "collisions",
+                "localization_error", "source_errors", "located_at", "spec_satisfied", "verdict", "lasso_satisfied",
+                "mission_time", "cycles_completed", "tracking_error", "collisions",
                 "min_clearance", "qp_fallbacks", "steps", "wall_seconds", "step_seconds_median"]
         out = {k: getattr(self, k) for k in keys}
         out["estimates"] = {k: [float(v[0]), float(v[1])] for k, v in self.estimates.items()}
@@ -248,6 +339,10 @@ class _Run:
     times: list = field(default_factory=list)
     states: list = field(default_factory=list)
     labels: list = field(default_factory=list)
+    label_times: list = field(default_factory=list)
+    label_points: list = field(default_factory=list)
+    tracking_error: float = 0.0
+    finale: object = None
     errors: dict = field(default_factory=dict)
     step_seconds: list = field(default_factory=list)
     collisions: int = 0
@@ -273,10 +368,11 @@ def rhc_tlp(mission: Mission, *, seed) -> RunResult:
     while run.t < mission.scenario.experiment.max_time:
         estimates = sense(mission, run)  # receive the signal strengths, update the particle filters
         keys = key_nodes(mission, run, estimates)  # update the key nodes of the regions
-        if not keys:  # every source located, every region's default node visited
-            break
-        route = route_in_product(mission, run, keys)  # the nearest key node in the product
-        if route is None:  # nothing reachable satisfies the formula any more
+        if keys:  # localising: the nearest key node in the product
+            route = route_in_product(mission, run, keys)
+        else:  # every source located, every default node visited: carry the mission to its end
+            route = finale_route(mission, run)
+        if route is None:  # the mission is over, or nothing reachable satisfies the formula any more
             break
         before = run.x
         control_step(mission, run, route, case2=True)  # solve (12) (Case 1) or (13) (Case 2)
@@ -345,11 +441,13 @@ def start(mission: Mission, seed) -> _Run:
     initial = mission.planner.product.initial_at(node)
     run = _Run(seq, x, node, int(initial[0]) if len(initial) else None, filters, truth, rss,
                np.random.default_rng(noise_seq), controller,
-               Monitor(mission.formula, exclusive=mission.groups, exhaustive=bool(mission.groups)),
+               Monitor(mission.formula),  # the exact word need not respect a partition (closed regions)
                times=[0.0], states=[x.copy()], errors={k: [] for k in truth})
-    first = ws.label_of_point(x[:2])
-    run.monitor.step(first)
-    run.labels.append(first)
+    first = trajectory_word(x[None, :2], ws.regions)
+    run.monitor.step(first.letters[0])
+    run.labels.append(first.letters[0])
+    run.label_times.append(0.0)
+    run.label_points.append(first.points[0])
     return run
 
 
@@ -463,6 +561,7 @@ def control_step(mission: Mission, run: _Run, route: Route, *, case2: bool) -> N
         (cx, cy), h = route.points[-1], mission.workspace.resolution
         boxes = {route.deadline: ((cx - h, cx + h), (cy - h, cy + h))}
     x, _ = advance(run.controller, run.x, targets=run.tracker.targets(run.x), boxes=boxes)
+    run.tracking_error = max(run.tracking_error, _distance_to_polyline(x[:2], run.tracker.points))
     run.step_seconds.append(time.perf_counter() - run.step_started)
     run.x, run.t, run.steps = x, run.t + model.dt, run.steps + 1
     run.times.append(run.t)
@@ -473,24 +572,32 @@ def control_step(mission: Mission, run: _Run, route: Route, *, case2: bool) -> N
 
 
 def monitor(mission: Mission, run: _Run, before: np.ndarray) -> None:
-    """Feed the monitor the labels entered since ``before``; step the product state into the new node.
+    """Feed the monitor the letters of the exact word since ``before``; step the product state into the new node.
 
     Stepping the automaton (not a product edge) keeps the tracking right when
     the robot's node jumps by more than one edge; among nondeterministic
-    successors the one with the least energy is kept, and None means the
-    automaton cannot move (the formula is violated).
+    successors the one with the least energy is kept.  When the automaton
+    cannot move into the robot's own cell (a cell the sound labels keep the
+    plan out of, which the robot may still touch within its tolerance), the
+    product state stays: it is the plan's state, not the verdict, which the
+    monitor gives on the exact word.
     """
     ws = mission.workspace
-    for label in ws.segment_labels(before[:2], run.x[:2]):
-        run.labels.append(label)
-        run.monitor.step(label)
+    dt = run.controller.model.dt
+    word = trajectory_word(np.array([before[:2], run.x[:2]]), ws.regions, times=[run.t - dt, run.t])
+    for k in range(1, len(word)):  # letter 0 is the one at ``before``, already read
+        run.labels.append(word.letters[k])
+        run.label_times.append(float(word.times[k]))
+        run.label_points.append(word.points[k])
+        run.monitor.step(word.letters[k])
     node = ws.node(run.x[:2])
     if node != run.node:
         run.node = node
         if run.pstate is not None:
             options = mission.planner.product.enter(run.pstate, node)
             energy = mission.planner.energy.values
-            run.pstate = int(options[np.argmin(energy[options])]) if len(options) else None
+            if len(options):  # else the robot's cell is one the plan would not enter (a band within the
+                run.pstate = int(options[np.argmin(energy[options])])  # tolerance): keep the plan's state
 
 
 def finish(mission: Mission, run: _Run, *, method: str) -> RunResult:
@@ -502,12 +609,15 @@ def finish(mission: Mission, run: _Run, *, method: str) -> RunResult:
     idx = int(np.searchsorted(np.array(run.times), loc_time, side="right")) if all_located else len(states)
     seg = np.diff(states[:idx, :2], axis=0)  # the distance driven until the last source was located
     seq = run.seq
+    verdict, lasso = run.monitor.verdict, _lasso_satisfied(mission, run)
     return RunResult(
         seed="/".join(map(str, (seq.entropy, *seq.spawn_key))), method=method, backend=mission.backend,
         all_located=all_located, localization_time=loc_time,
         path_length=float(np.hypot(*seg.T).sum()) if len(seg) else 0.0,
         localization_error=float(np.mean(list(errors.values()))) if errors else 0.0, source_errors=errors,
-        located_at=run.located, spec_satisfied=_spec_satisfied(mission, run), verdict=run.monitor.verdict,
+        located_at=run.located, spec_satisfied=verdict == "satisfied" or (not mission.has_good_prefix and lasso),
+        verdict=verdict, lasso_satisfied=lasso, mission_time=run.t,
+        cycles_completed=run.finale.cycles_done if run.finale is not None else 0, tracking_error=run.tracking_error,
         collisions=run.collisions, min_clearance=run.min_clearance, qp_fallbacks=run.controller.fallbacks,
         steps=run.steps, wall_seconds=time.perf_counter() - run.wall,
         step_seconds_median=float(np.median(run.step_seconds)) if run.step_seconds else 0.0,
@@ -515,17 +625,78 @@ def finish(mission: Mission, run: _Run, *, method: str) -> RunResult:
         estimates={k: f.estimate().mean for k, f in run.filters.filters.items()}, error_history=run.errors)
 
 
-def _spec_satisfied(mission: Mission, run: _Run) -> bool:
-    """The run's labels, continued by the optimal cycle from where it ended, satisfy the formula."""
-    if run.monitor.verdict == "violated" or run.pstate is None:
+def _lasso_satisfied(mission: Mission, run: _Run) -> bool:
+    """The trajectory's word up to the end of its last completed cycle, then that cycle forever, satisfies
+    the formula (True for a good prefix, False for a bad one or when no cycle was completed)."""
+    if run.monitor.verdict != "inconclusive":
+        return run.monitor.verdict == "satisfied"
+    if run.finale is None or run.finale.cycles_done < 1:
         return False
-    try:
-        cont = mission.planner.plan(start=run.pstate)
-    except LtlkitError:  # no accepting continuation
-        return False
-    label = mission.workspace.label
-    prefix = run.labels + [label(c) for c in cont.lasso.prefix[1:]]
-    return holds(mission.formula, Lasso(prefix, [label(c) for c in cont.lasso.cycle]))
+    start_t, end_t = run.finale.passed[-2], run.finale.passed[-1]
+    times = np.array(run.label_times)
+    i = int(np.searchsorted(times, start_t, side="right")) - 1
+    j = int(np.searchsorted(times, end_t, side="right")) - 1
+    return holds(mission.formula, Lasso(run.labels[:i], run.labels[i:j] or [run.labels[i]]))
+
+
+@dataclass
+class _Finale:
+    """The plan driven after localisation: its nodes, where its accepting cycle begins and ends
+    (``marks``, indices into ``nodes``), the last node the robot has been in, and when it passed the marks."""
+
+    nodes: list
+    marks: list
+    reached: int = 0
+    passed: list = field(default_factory=list)
+
+    @property
+    def cycles_done(self) -> int:
+        return max(0, len(self.passed) - 1)
+
+
+def finale_route(mission: Mission, run: _Run) -> Route | None:
+    """After localisation, the rest of the plan from the robot's product state: its prefix, then its
+    accepting cycle ``experiment.cycles`` times, node by node.  None once the verdict is final or the
+    cycles are done (or when no accepting plan is left).
+
+    A node counts as reached when the robot is in it (its own cell), in order, one node may be skipped
+    (a diagonal move can clip a corner); the route looks two nodes ahead, so that the controller's
+    horizon never ends where the robot already is (a short cycle comes back to its start).
+    """
+    cycles = mission.scenario.experiment.cycles
+    if run.monitor.verdict != "inconclusive":
+        return None
+    if run.finale is None:
+        if run.pstate is None:
+            return None
+        try:
+            lasso = mission.planner.plan(start=run.pstate).lasso
+        except LtlkitError:  # no accepting continuation
+            return None
+        prefix, cycle = list(lasso.prefix), list(lasso.cycle)
+        nodes = prefix + cycle * cycles + cycle[:1]
+        if nodes[0] != run.node:
+            nodes = [run.node] + nodes
+        run.finale = _Finale(nodes, [len(nodes) - 1 - k * len(cycle) for k in range(cycles, -1, -1)])
+    fin = run.finale
+    for j in range(fin.reached + 1, min(fin.reached + 3, len(fin.nodes))):
+        if fin.nodes[j] == run.node:
+            fin.reached = j
+            break
+    while len(fin.passed) < len(fin.marks) and fin.marks[len(fin.passed)] <= fin.reached:
+        fin.passed.append(run.t)
+    if fin.cycles_done >= cycles:
+        return None
+    return _route(mission, run, ("finish",), [run.node] + fin.nodes[fin.reached + 1:fin.reached + 3])
+
+
+def _distance_to_polyline(p: np.ndarray, pts: np.ndarray) -> float:
+    """The distance from a point to the polyline through ``pts``."""
+    if len(pts) == 1:
+        return float(np.hypot(*(p - pts[0])))
+    a, ab = pts[:-1], np.diff(pts, axis=0)
+    t = np.clip(((p - a) * ab).sum(1) / np.maximum((ab ** 2).sum(1), 1e-12), 0, 1)
+    return float(np.hypot(*(a + t[:, None] * ab - p).T).min())
 
 
 def oracle_tour(sc: Scenario | Mission) -> tuple[float, float]:

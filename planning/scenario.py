@@ -23,7 +23,7 @@ Examples
 >>> loads_scenario('[workspace]\\nbounds = [[0, 1], [0, 1]]\\ncel = 0.1\\n[mission]\\nformula = "1"\\nstart = [0, 0]')
 Traceback (most recent call last):
 ...
-ltlkit.errors.ScenarioError: workspace.cel: unknown key; expected one of bounds, cell, connectivity, partition, regions, obstacles, backend
+ltlkit.errors.ScenarioError: workspace.cel: unknown key; expected one of bounds, cell, connectivity, partition, regions, obstacles, backend, tolerance
 """
 
 from __future__ import annotations
@@ -164,10 +164,13 @@ class WorkspaceSpec:
     regions: tuple[RegionSpec, ...] = ()
     obstacles: tuple[RegionSpec, ...] = ()
     backend: Literal["grid", "roadmap"] = "grid"
+    tolerance: Optional[float] = None  # the tracking tolerance (m); default: Scenario.tracking_tolerance
 
     def __post_init__(self):
         if len(self.bounds) != 2 or any(len(b) != 2 for b in self.bounds):
             raise ScenarioError("bounds: must be [[xmin, xmax], [ymin, ymax]]")
+        if self.tolerance is not None and not self.tolerance >= 0:
+            raise ScenarioError("tolerance: must be >= 0")
 
 
 @dataclass(frozen=True)
@@ -237,10 +240,13 @@ class ExperimentSpec:
     confident_spread: float = 1.0
     reference_time: Optional[tuple[float, ...]] = None  # the paper's (mean, standard error), to print beside ours
     reference_path: Optional[tuple[float, ...]] = None
+    cycles: int = 1  # for a formula without a good prefix: the plan's accepting cycles driven after localisation
 
     def __post_init__(self):
         if self.runs < 1 or self.max_time <= 0 or self.detection_radius <= 0 or self.convergence_radius <= 0:
             raise ScenarioError("runs, max_time, detection_radius and convergence_radius must be positive")
+        if self.cycles < 1:
+            raise ScenarioError("cycles: must be >= 1")
 
 
 @dataclass(frozen=True)
@@ -260,8 +266,18 @@ class Scenario:
             return tuple(self.robot.start)
         return (self.mission.start[0], self.mission.start[1], 0.0)
 
-    def build_workspace(self, *, clearance: float = 0.0):
-        """The :class:`~ltlkit.planning.workspace.GridWorkspace` of the scenario (see its ``clearance``)."""
+    @property
+    def tracking_tolerance(self) -> float:
+        """How far the robot may stray from the plan's polyline: ``workspace.tolerance`` if given, else
+        the distance of one control step at top speed (``robot.max_speed * robot.dt``), which bounds
+        the tracking error measured on the shipped scenarios (runs record theirs as ``tracking_error``)."""
+        if self.workspace.tolerance is not None:
+            return self.workspace.tolerance
+        return self.robot.max_speed * self.robot.dt
+
+    def build_workspace(self, *, clearance: float = 0.0, tolerance: float = 0.0):
+        """The :class:`~ltlkit.planning.workspace.GridWorkspace` of the scenario (see its ``clearance``
+        and ``tolerance``)."""
         from .workspace import GridWorkspace
 
         ws = self.workspace
@@ -274,7 +290,7 @@ class Scenario:
         return _located("workspace", lambda: GridWorkspace(ws.bounds, ws.cell, regions=regions,
                                                            obstacles=obstacles, connectivity=ws.connectivity,
                                                            partition=ws.partition or None,
-                                                           clearance=clearance))
+                                                           clearance=clearance, tolerance=tolerance))
 
 
 def _located(where: str, build):

@@ -47,7 +47,11 @@ A proposition of both polarities (``A -> A U B``) or a formula with ``X``
 has no such monotone reading: an ambiguous node could make a letter that
 the plan did not consider, and a boundary crossing can chatter.  Such
 propositions keep the label of the cell centre, and the guarantee does not
-cover them; every run is then judged on its exact word instead (its
+cover them.  Nor does it cover the regions of a declared partition: on the
+band along a shared boundary the truth is "left or middle", which no single
+label says, and the definite reading (neither) would cut every crossing,
+while a crossing that chatters can indeed violate an ordering such as
+``left U middle``; the plan relies on the crossing, and the run is judged; every run is then judged on its exact word instead (its
 ``verdict``), which is what the reports count.
 
 Examples
@@ -284,11 +288,23 @@ class GridWorkspace:
         """The labelling of the module docstring for ``formula``: a function from a cell to its label.
 
         Positive-only propositions: :meth:`definite`; negative-only ones:
-        :meth:`possible`; the others, and names the formula does not use:
-        the centre's :meth:`label`.
+        :meth:`possible`; the others, the regions of a declared partition and
+        names the formula does not use: the centre's :meth:`label`.
+
+        Examples
+        --------
+        >>> from ltlkit.planning import GridWorkspace, Region
+        >>> ws = GridWorkspace([[0, 3], [0, 1]], 0.5, tolerance=0.1,
+        ...                    regions=[Region("goal", rect=[[0, 1], [0, 1]]), Region("hazard", rect=[[2, 3], [0, 1]])])
+        >>> label = ws.sound_labels("F goal & G !hazard")
+        >>> [sorted(label((i, 0))) for i in range(6)]
+        [[], [], [], ['hazard'], ['hazard'], ['hazard']]
+        >>> [sorted(ws.label((i, 0))) for i in range(6)]
+        [['goal'], ['goal'], [], [], ['hazard'], ['hazard']]
         """
         pos, neg = polarities(formula)
-        up, down = pos - neg, neg - pos
+        shared = set(self.partition)
+        up, down = pos - neg - shared, neg - pos - shared
 
         def label(cell) -> frozenset:
             centre = self.label(cell)
