@@ -96,14 +96,29 @@ def _stat(values) -> dict:
 
 
 def summarize(results: list[RunResult], *, wall_seconds: float | None = None) -> dict:
-    """Mean and standard error of the run metrics, and the counts (time/path over runs that located all)."""
+    """Mean and standard error of the run metrics, and the counts (time/path over runs that located all).
+
+    ``spec_satisfied`` counts the runs whose trajectory satisfies the formula:
+    an LTL3 good prefix, or for a formula without one, a lasso-satisfied run
+    (see :mod:`ltlkit.planning.mission`); never a run with an obligation
+    still pending.  ``verdicts`` counts each LTL3 verdict, ``violated`` the
+    bad prefixes, ``lasso_satisfied`` the lasso-satisfied runs.
+    ``mission_time_s`` is the time each run ended (localisation, then the
+    rest of the mission).
+    """
     located = [r for r in results if r.all_located]
+    verdicts = {v: sum(r.verdict == v for r in results) for v in ("satisfied", "violated", "inconclusive")}
     return {
         "runs": len(results),
         "localization_time_s": _stat([r.localization_time for r in located]),
         "path_length_m": _stat([r.path_length for r in located]),
+        "mission_time_s": _stat([r.mission_time for r in results]),
         "localization_error_m": _stat([r.localization_error for r in results]),
         "spec_satisfied": sum(r.spec_satisfied for r in results),
+        "lasso_satisfied": sum(r.lasso_satisfied for r in results),
+        "violated": verdicts["violated"],
+        "verdicts": verdicts,
+        "tracking_error_max_m": max((r.tracking_error for r in results), default=0.0),
         "collisions": sum(r.collisions > 0 for r in results),
         "qp_fallbacks": sum(r.qp_fallbacks for r in results),
         "all_located": len(located),
@@ -122,11 +137,13 @@ def format_table(sc: Scenario, summaries: dict[str, dict], *, bound: tuple[float
     n = next(iter(summaries.values()))["runs"] if summaries else 0
     lines = [f"Average (standard error) over {n} runs: {sc.path or 'scenario'}",
              f"{'Algorithm':<14} {'Localization time (s)':>22} {'Path length (m)':>17} {'Error (m)':>12} "
-             f"{'spec ok':>8} {'collisions':>10} {'fallbacks':>9} {'located':>8}"]
+             f"{'Mission time (s)':>17} {'spec ok':>8} {'violated':>8} {'collisions':>10} {'fallbacks':>9} "
+             f"{'located':>8}"]
     names = {"rhc-tlp": "RHC-TLP", "rhc": "RHC (baseline)"}
     for m, s in summaries.items():
         lines.append(f"{names.get(m, m):<14} {_cell(s['localization_time_s']):>22} {_cell(s['path_length_m']):>17} "
-                     f"{_cell(s['localization_error_m'], 3):>12} {s['spec_satisfied']:>4}/{s['runs']:<3} "
+                     f"{_cell(s['localization_error_m'], 3):>12} {_cell(s['mission_time_s']):>17} "
+                     f"{s['spec_satisfied']:>4}/{s['runs']:<3} {s['violated']:>8} "
                      f"{s['collisions']:>10} {s['qp_fallbacks']:>9} {s['all_located']:>4}/{s['runs']:<3}")
     ex = sc.experiment
     if ex.reference_time or ex.reference_path:
@@ -135,6 +152,8 @@ def format_table(sc: Scenario, summaries: dict[str, dict], *, bound: tuple[float
     if bound is not None and np.isfinite(bound[0]):
         lines.append(f"{'oracle bound':<14} {bound[1]:>22.2f} {bound[0]:>17.2f}   "
                      "(shortest formula-respecting tour of the true sources, at top speed)")
+    lines.append("spec ok: runs whose trajectory satisfies the formula (an LTL3 good prefix, or for a formula "
+                 "without one, the trajectory with its last completed cycle repeated); violated: bad prefixes")
     return "\n".join(lines)
 
 
