@@ -27,7 +27,7 @@ __all__ = ["Trajectory", "simulate", "advance", "write_trajectory_csv"]
 def write_trajectory_csv(path, times, states) -> None:
     """Write ``t,x,y,theta`` rows (readable by ``ltlkit check --trajectory``)."""
     np.savetxt(path, np.column_stack([times, states]), delimiter=",", header="t,x,y,theta", comments="",
-               fmt="%.6f")
+               fmt="%.17g")  # exact round trip: `ltlkit check` reads the very path the run judged
 
 
 @dataclass

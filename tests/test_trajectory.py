@@ -207,3 +207,41 @@ def test_check_rejects_a_sample_outside_the_workspace(tmp_path, capsys):
     assert main(["check", "1", "--workspace", str(tmp_path / "s.toml"),
                  "--trajectory", str(tmp_path / "run.csv")]) == 2
     assert "line 3: the point lies outside the workspace" in capsys.readouterr().err
+
+
+# -- simulated runs: the recorded verdict is the verdict of the run's own CSV ------------------------
+
+def _scenario_toml(rs, source, formula) -> str:
+    lines = ["[workspace]", "bounds = [[0.0, 4.0], [0.0, 4.0]]", "cell = 0.25", "connectivity = 8"]
+    for r in rs:
+        shape = f"rect = {[list(v) for v in r.rect]}" if r.rect is not None else \
+            f"polygon = {[list(v) for v in r.polygon]}"
+        lines += ["[[workspace.regions]]", f'name = "{r.name}"', shape]
+    lines += ["[mission]", f"formula = '{formula}'", "start = [0.4, 0.4]",  # (a TOML literal string)
+              "[sensor]", "particles = 100", "[experiment]", "runs = 1", "max_time = 30.0",
+              "[[sources]]", 'id = "s"', f"position = [{source[0]}, {source[1]}]"]
+    return "\n".join(lines) + "\n"
+
+
+@settings(max_examples=6, suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much,
+                                                 HealthCheck.function_scoped_fixture])
+@given(regions(), st.tuples(st.floats(0.5, 3.5), st.floats(0.5, 3.5)), formulas(aps=NAMES, max_leaves=4),
+       st.integers(0, 2 ** 16))
+def test_a_simulated_runs_verdict_is_its_csvs_and_the_samplers(tmp_path_factory, rs, source, f, seed):
+    from ltlkit.control.simulate import write_trajectory_csv
+    from ltlkit.planning.mission import run_mission
+    from ltlkit.planning.scenario import load_scenario
+
+    d = tmp_path_factory.mktemp("run")
+    (d / "s.toml").write_text(_scenario_toml(rs, source, f))
+    sc = load_scenario(d / "s.toml")
+    r = run_mission(sc, seed=seed)
+    write_trajectory_csv(d / "run.csv", r.times, r.states)
+    code = main(["check", str(f), "--workspace", str(d / "s.toml"), "--trajectory", str(d / "run.csv")])
+    assert code == {"satisfied": 0, "violated": 1, "inconclusive": 3}[r.verdict]
+    pts = r.states[:, :2]
+    w = trajectory_word(pts, rs, times=r.times)
+    lengths = piece_lengths(w, pts)
+    if len(lengths) == 0 or lengths.min() > 0.03:  # the sampler resolves 1 cm
+        assert check_finite(f, sampled_word(pts, rs)).verdict == r.verdict
+    assert r.mission_time >= (r.localization_time if r.all_located else 0.0)
