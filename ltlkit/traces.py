@@ -25,7 +25,7 @@ from pathlib import Path
 from .errors import TraceError
 from .lasso import Lasso
 
-__all__ = ["lasso_from_json", "trace_from_json", "load_trace", "load_trajectory", "load_trajectory_word"]
+__all__ = ["lasso_from_json", "trace_from_json", "load_trace", "load_trajectory", "trajectory_word"]
 
 _KEYS = ("prefix", "cycle")
 
@@ -115,35 +115,48 @@ def load_trajectory(path: str | Path):
     return np.array(rows)
 
 
-def load_trajectory_word(path: str | Path, regions, *, bounds=None):
-    """The word of a CSV trajectory over ``regions`` (:func:`ltlkit.trajectory.trajectory_word`).
+def trajectory_word(samples, workspace, *, source: str = "trajectory"):
+    """The exact word of a sampled trajectory over a workspace's regions.
+
+    The samples' piecewise-linear path, labelled by
+    :func:`ltlkit.trajectory.trajectory_word` (every boundary crossing
+    between samples, stutter-free, each letter with its time and place);
+    this wrapper checks the samples against the workspace's bounds first.
 
     Parameters
     ----------
-    path : str or Path
-        A CSV file with columns ``t,x,y`` (see :func:`load_trajectory`).
-    regions : iterable of Region
-    bounds : ((xmin, xmax), (ymin, ymax)), optional
-        When given, every sample must lie inside (within 1e-9).
+    samples : (n, 3) array_like
+        Rows ``t, x, y`` (as from :func:`load_trajectory`).
+    workspace : object
+        With ``bounds`` and ``regions`` (a planning workspace).
+    source : str
+        Named in errors (the file the samples came from).
 
     Returns
     -------
-    TrajectoryWord
+    ltlkit.trajectory.TrajectoryWord
 
     Raises
     ------
     TraceError
-        If the file is malformed, or a sample lies outside ``bounds`` (naming its line).
+        If a sample lies outside the workspace (the line number assumes a one-line header).
+
+    Examples
+    --------
+    >>> from ltlkit.planning import GridWorkspace, Region
+    >>> ws = GridWorkspace([[0, 2], [0, 1]], 0.5, regions=[Region("a", rect=[[1, 2], [0, 1]])])
+    >>> w = trajectory_word([[0, 0.5, 0.2], [1, 1.5, 0.2]], ws)
+    >>> [sorted(x) for x in w], w.times.tolist()
+    ([[], ['a']], [0.0, 0.5])
     """
     import numpy as np
 
-    from .trajectory import trajectory_word
+    from .trajectory import trajectory_word as exact_word
 
-    samples = load_trajectory(path)
-    if bounds is not None:
-        (x0, x1), (y0, y1) = bounds
-        x, y, eps = samples[:, 1], samples[:, 2], 1e-9
-        outside = (x < x0 - eps) | (x > x1 + eps) | (y < y0 - eps) | (y > y1 + eps)
-        if outside.any():
-            raise TraceError(f"{path}: line {int(np.argmax(outside)) + 2}: the point lies outside the workspace")
-    return trajectory_word(samples[:, 1:3], regions, times=samples[:, 0])
+    pts = np.asarray(samples, dtype=float)
+    (x0, x1), (y0, y1) = workspace.bounds
+    eps = 1e-9
+    outside = (pts[:, 1] < x0 - eps) | (pts[:, 1] > x1 + eps) | (pts[:, 2] < y0 - eps) | (pts[:, 2] > y1 + eps)
+    if outside.any():
+        raise TraceError(f"{source}: line {int(outside.argmax()) + 2}: the point lies outside the workspace")
+    return exact_word(pts[:, 1:3], workspace.regions, times=pts[:, 0])
