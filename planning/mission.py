@@ -81,6 +81,7 @@ from .scenario import Scenario
 from .workspace import Workspace
 
 __all__ = ["Mission", "prepare", "RunResult", "Route", "rhc_tlp", "rhc_baseline", "ALGORITHMS", "run_mission",
+           "finale_route", "has_good_prefix",
            "oracle_tour"]
 
 

@@ -245,3 +245,26 @@ def test_a_simulated_runs_verdict_is_its_csvs_and_the_samplers(tmp_path_factory,
     if len(lengths) == 0 or lengths.min() > 0.03:  # the sampler resolves 1 cm
         assert check_finite(f, sampled_word(pts, rs)).verdict == r.verdict
     assert r.mission_time >= (r.localization_time if r.all_located else 0.0)
+
+
+@settings(max_examples=40)
+@given(formulas(aps=("a", "b"), max_leaves=4))
+def test_has_good_prefix_agrees_with_a_brute_force_over_short_words(f):
+    from itertools import product
+
+    from ltlkit.planning.mission import has_good_prefix
+
+    letters = [frozenset(), frozenset("a"), frozenset("b"), frozenset("ab")]
+    found = any(check_finite(f, list(w)).verdict == "satisfied"
+                for n in range(4) for w in product(letters, repeat=n))
+    if found:  # (the converse needs words of unbounded length)
+        assert has_good_prefix(f)
+
+
+@pytest.mark.parametrize("formula, expected", [("F a", True), ("a U b", True), ("G F a", False), ("G !a", False),
+                                               ("F a | G F b", True), ("F a & G !b", False),
+                                               ("G((A -> A U B) & (B -> B U A))", False), ("X X X a", True)])
+def test_has_good_prefix_on_known_formulas(formula, expected):
+    from ltlkit.planning.mission import has_good_prefix
+
+    assert has_good_prefix(formula) is expected
