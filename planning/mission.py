@@ -52,7 +52,8 @@ from .scenario import Scenario
 from .workspace import Workspace
 
 __all__ = ["Mission", "prepare", "RunResult", "Route", "rhc_tlp", "rhc_baseline", "ALGORITHMS", "run_mission",
-           "oracle_tour"]
+           "oracle_tour", "start", "sense", "key_nodes", "unlocated_estimates", "route_in_product", "route_plain",
+           "control_step", "monitor", "finish"]
 
 
 @dataclass(frozen=True)
@@ -247,8 +248,6 @@ class _Run:
     step_started: float = 0.0
     located: dict = field(default_factory=dict)
     visited: set = field(default_factory=set)
-    tracker: object = None
-    route: Route | None = None
     times: list = field(default_factory=list)
     states: list = field(default_factory=list)
     labels: list = field(default_factory=list)
@@ -456,16 +455,15 @@ def control_step(mission: Mission, run: _Run, route: Route, *, case2: bool) -> N
     from ltlkit.control import PathTracker, advance
 
     horizon, model = mission.scenario.controller.horizon, run.controller.model
-    if run.tracker is None or route.key != run.route.key or run.tracker.points.shape != route.points.shape \
-            or not np.allclose(run.tracker.points, route.points):  # (the tracker's points start at the robot)
-        run.tracker = PathTracker(np.vstack([run.x[:2], route.points]), speed=model.max_speed, dt=model.dt,
-                                  horizon=horizon)
-        run.route = route
+    # a tracker along the route from where the robot is, every step (keeping one between node changes,
+    # with its progress, measured worse: Case 1, 6 runs, 88.5 s / 22.43 m against 84.8 s / 22.02 m)
+    tracker = PathTracker(np.vstack([run.x[:2], route.points]), speed=model.max_speed, dt=model.dt,
+                          horizon=horizon)
     boxes = None
     if case2 and route.deadline <= horizon:  # Case 2: reach the target's node by the deadline
         (cx, cy), h = route.points[-1], mission.workspace.resolution
         boxes = {route.deadline: ((cx - h, cx + h), (cy - h, cy + h))}
-    x, _ = advance(run.controller, run.x, targets=run.tracker.targets(run.x), boxes=boxes)
+    x, _ = advance(run.controller, run.x, targets=tracker.targets(run.x), boxes=boxes)
     run.step_seconds.append(time.perf_counter() - run.step_started)
     run.x, run.t, run.steps = x, run.t + model.dt, run.steps + 1
     run.times.append(run.t)
