@@ -286,7 +286,7 @@ def test_a_real_process_prints_one_line_and_no_traceback(tmp_path):
 
 def test_a_scenario_without_sources_is_a_plan_only_mission(tmp_path, capsys):
     path = tmp_path / "s.toml"
-    path.write_text(GOOD.split("[[sources]]")[0])
+    path.write_text(GOOD.split("[[sources]]")[0].replace("max_time = 6.0", "max_time = 60.0"))  # a full cycle
     out = tmp_path / "out"
     assert main(["simulate", str(path), "--runs", "1", "--baseline", "--out", str(out)]) == 0
     table = capsys.readouterr().out
@@ -295,6 +295,7 @@ def test_a_scenario_without_sources_is_a_plan_only_mission(tmp_path, capsys):
     tlp, base = runs
     assert tlp["localization_time"] is None and tlp["localization_error"] is None and tlp["all_located"]
     assert tlp["steps"] > 0 and tlp["path_length"] > 0 and tlp["spec_satisfied"]  # it drove the plan
+    assert tlp["cycles_completed"] >= 1 and tlp["mission_time"] < 60.0  # and ended with its cycle
     assert base["steps"] == 0  # the baseline only seeks sources
 
 
