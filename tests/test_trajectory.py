@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import HealthCheck, Phase, assume, given, settings
 from hypothesis import strategies as st
 
 from ltlkit.cli import main
@@ -212,7 +212,9 @@ def test_check_rejects_a_sample_outside_the_workspace(tmp_path, capsys):
 # -- simulated runs: the recorded verdict is the verdict of the run's own CSV ------------------------
 
 def _scenario_toml(rs, source, formula) -> str:
-    lines = ["[workspace]", "bounds = [[0.0, 4.0], [0.0, 4.0]]", "cell = 0.25", "connectivity = 8"]
+    # a margin around the regions: the controller has no bounds constraint, and a robot that overshoots
+    # the workspace makes `ltlkit check` reject its CSV (as it should)
+    lines = ["[workspace]", "bounds = [[-2.0, 6.0], [-2.0, 6.0]]", "cell = 0.25", "connectivity = 8"]
     for r in rs:
         shape = f"rect = {[list(v) for v in r.rect]}" if r.rect is not None else \
             f"polygon = {[list(v) for v in r.polygon]}"
@@ -223,8 +225,9 @@ def _scenario_toml(rs, source, formula) -> str:
     return "\n".join(lines) + "\n"
 
 
-@settings(max_examples=6, suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much,
-                                                 HealthCheck.function_scoped_fixture])
+@settings(max_examples=6, phases=[Phase.explicit, Phase.reuse, Phase.generate],  # no slow shrinking of runs
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much,
+                                 HealthCheck.function_scoped_fixture])
 @given(regions(), st.tuples(st.floats(0.5, 3.5), st.floats(0.5, 3.5)), formulas(aps=NAMES, max_leaves=4),
        st.integers(0, 2 ** 16))
 def test_a_simulated_runs_verdict_is_its_csvs_and_the_samplers(tmp_path_factory, rs, source, f, seed):
