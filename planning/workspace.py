@@ -37,6 +37,8 @@ class Workspace(Protocol):
     ----------
     bounds : ((xmin, xmax), (ymin, ymax))
     regions, obstacles : tuple of Region
+    partition : tuple of str
+        Region names of which exactly one holds everywhere (empty if none).
     resolution : float
         How far a point may be from its node (a grid's cell size): the
         tolerance of "the robot has reached this node".
@@ -45,6 +47,7 @@ class Workspace(Protocol):
     bounds: tuple
     regions: tuple
     obstacles: tuple
+    partition: tuple
     resolution: float
 
     def system(self, start) -> IndexedSystem:
