@@ -115,22 +115,26 @@ def load_trajectory(path: str | Path):
     return np.array(rows)
 
 
-def trajectory_word(samples, workspace, *, source: str = "trajectory") -> list[frozenset]:
-    """The finite word of a sampled trajectory: the region labels at each sample.
+def trajectory_word(samples, workspace, *, source: str = "trajectory"):
+    """The exact word of a sampled trajectory over a workspace's regions.
+
+    The samples' piecewise-linear path, labelled by
+    :func:`ltlkit.trajectory.trajectory_word` (every boundary crossing
+    between samples, stutter-free, each letter with its time and place);
+    this wrapper checks the samples against the workspace's bounds first.
 
     Parameters
     ----------
     samples : (n, 3) array_like
         Rows ``t, x, y`` (as from :func:`load_trajectory`).
     workspace : object
-        With ``bounds`` and ``label_of_point(point)`` (a planning workspace).
+        With ``bounds`` and ``regions`` (a planning workspace).
     source : str
         Named in errors (the file the samples came from).
 
     Returns
     -------
-    list of frozenset
-        One letter per sample.
+    ltlkit.trajectory.TrajectoryWord
 
     Raises
     ------
@@ -141,14 +145,18 @@ def trajectory_word(samples, workspace, *, source: str = "trajectory") -> list[f
     --------
     >>> from ltlkit.planning import GridWorkspace, Region
     >>> ws = GridWorkspace([[0, 2], [0, 1]], 0.5, regions=[Region("a", rect=[[1, 2], [0, 1]])])
-    >>> [sorted(x) for x in trajectory_word([[0, 0.2, 0.2], [1, 1.7, 0.2]], ws)]
-    [[], ['a']]
+    >>> w = trajectory_word([[0, 0.5, 0.2], [1, 1.5, 0.2]], ws)
+    >>> [sorted(x) for x in w], w.times.tolist()
+    ([[], ['a']], [0.0, 0.5])
     """
     import numpy as np
 
+    from .trajectory import trajectory_word as exact_word
+
     pts = np.asarray(samples, dtype=float)
     (x0, x1), (y0, y1) = workspace.bounds
-    outside = (pts[:, 1] < x0) | (pts[:, 1] > x1) | (pts[:, 2] < y0) | (pts[:, 2] > y1)
+    eps = 1e-9
+    outside = (pts[:, 1] < x0 - eps) | (pts[:, 1] > x1 + eps) | (pts[:, 2] < y0 - eps) | (pts[:, 2] > y1 + eps)
     if outside.any():
         raise TraceError(f"{source}: line {int(outside.argmax()) + 2}: the point lies outside the workspace")
-    return [workspace.label_of_point(p) for p in pts[:, 1:3]]
+    return exact_word(pts[:, 1:3], workspace.regions, times=pts[:, 0])
