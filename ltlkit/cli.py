@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 import time
 from typing import Sequence
@@ -113,8 +114,12 @@ def _cmd_check(args) -> int:
         if outside.any():
             row = int(outside.argmax()) + 2
             raise LtlkitError(f"{args.trajectory}: line {row}: the point lies outside the workspace")
+        if args.robustness:
+            return _print_robustness(f, samples, ws, as_json=args.json)
         word = ws.labels_along(samples[:, 1:3])
         partition = dict(exclusive=ws.groups(), exhaustive=bool(ws.groups()))
+    elif args.robustness or args.json:
+        raise LtlkitError("--robustness needs --workspace SCENARIO and --trajectory CSV")
     elif args.trace:
         word = load_trace(args.trace)
     else:
@@ -137,6 +142,24 @@ def _cmd_check(args) -> int:
         return 0
     print("inconclusive: the finite trace can still be extended either way")
     return 3
+
+
+def _print_robustness(f, samples, ws, *, as_json: bool) -> int:
+    """``check --robustness``: the LTLf verdict on the samples and crossings, and the margin in metres."""
+    from .robustness import diagnose
+
+    r = diagnose(f, samples, ws)
+    ok = r.holds()
+    c = r.critical
+    if as_json:
+        value = r.value if math.isfinite(r.value) else ("inf" if r.value > 0 else "-inf")
+        print(json.dumps({"verdict": "satisfied" if ok else "violated", "robustness": value,
+                          "critical": {"t": c.t, "x": c.point and c.point[0], "y": c.point and c.point[1],
+                                       "subformula": c.subformula}}))
+    else:
+        where = f"{c.subformula} at t={c.t:g} ({c.point[0]:g}, {c.point[1]:g})" if c.point else c.subformula
+        print(f"{'satisfied' if ok else 'violated'} (LTLf); robustness {r.value:g} m, attained by {where}")
+    return 0 if ok else 1
 
 
 def _cmd_plan(args) -> int:
@@ -310,6 +333,10 @@ def _build_parser() -> _Parser:
     c.add_argument("--trajectory", metavar="CSV", help="CSV with columns t,x,y, mapped to region labels")
     c.add_argument("--semantics", choices=["ltl3", "ltlf"], default="ltl3",
                    help="for finite traces: three-valued LTL3 (default) or LTLf")
+    c.add_argument("--robustness", action="store_true",
+                   help="with --trajectory: the LTLf verdict on the path (samples and boundary crossings) and "
+                        "its spatial robustness in metres, with the critical point")
+    c.add_argument("--json", action="store_true", help="with --robustness: print one JSON object")
     c.set_defaults(run=_cmd_check)
 
     pl = sub.add_parser("plan", help="plan an optimal run for a scenario's mission")

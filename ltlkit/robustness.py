@@ -295,6 +295,22 @@ class Robustness:
         """``"satisfied"`` for a positive value, ``"violated"`` for a negative one, ``"undecided"`` at 0."""
         return "satisfied" if self.value > 0 else "violated" if self.value < 0 else "undecided"
 
+    def letters(self) -> list[frozenset]:
+        """The Boolean word at the positions: ``p`` holds where its value is ``>= 0`` (closed regions)."""
+        aps = sorted(self.formula.aps)
+        inside = [self.traces[fm.Ap(p)] >= 0 for p in aps]
+        return [frozenset(p for p, m in zip(aps, inside) if m[i]) for i in range(len(self.times))]
+
+    def holds(self) -> bool:
+        """The Boolean verdict of the same semantics on the same positions (:func:`ltlkit.holds` or
+        :func:`ltlkit.semantics.holds_finite` on :meth:`letters`); it agrees with the sign of a nonzero value."""
+        from .semantics import holds, holds_finite
+
+        word = self.letters()
+        if self.loop_start is None:
+            return holds_finite(self.formula, word)
+        return holds(self.formula, Lasso(word[: self.loop_start], word[self.loop_start:]))
+
     def trace(self, subformula: Formula | str) -> np.ndarray:
         """The values of one subformula at every position (text is parsed)."""
         from .parser import parse
@@ -350,9 +366,21 @@ def _critical(root: Formula, traces, n: int, loop_start: int | None, times, poin
                     if not len(hits):
                         return Critical(None, None, None, str(g), tuple(path))
                     g, i = a, int(seq[hits[0]])
-        else:  # Boolean: the value is some child's value up to sign
-            hits = [c for c in g.children if abs(traces[c][i]) == abs(v)]
-            g = hits[0]
+        else:  # Boolean: the child whose value (or its negation) the node takes
+            c = g.children
+            val = [traces[x][i] for x in c]
+            if k == fm.NOT:
+                g = c[0]
+            elif k in (fm.AND, fm.OR):
+                g = c[val.index(v)]
+            elif k == fm.IMPLIES:  # max(-a, b)
+                g = c[1] if val[1] == v else c[0]
+            else:  # xor: max(min(a, -b), min(-a, b)); <-> is its negation
+                x = v if k == fm.XOR else -v
+                if min(val[0], -val[1]) == x:
+                    g = c[0] if val[0] == x else c[1]
+                else:
+                    g = c[0] if -val[0] == x else c[1]
         path.append(str(g))
     if g.kind != fm.AP:
         return Critical(None, None, None, str(g), tuple(path))
@@ -408,10 +436,11 @@ def evaluate(formula: Formula | str, signals: Mapping[str, object], *, loop_star
     from .parser import parse
 
     f = parse(formula)
-    arrays = {}
     for ap in sorted(f.aps):
         if ap not in signals:
             raise TraceError(f"no signal for proposition {ap!r}")
+    arrays = {}
+    for ap in signals:  # every signal counts for the length, also for a formula without propositions
         try:
             arr = np.array(signals[ap], dtype=float).reshape(-1)
         except (TypeError, ValueError) as err:
