@@ -53,7 +53,9 @@ nearer one by at most half the segment's length; ``Robustness.resolution``
 is the longest segment ``h``, and for ``F``/``G`` of a Boolean combination
 of propositions (``G !hazard``, ``F goal``) the reported value is within
 ``h/2`` of the robustness of the continuous path (Boolean combinations of
-1-Lipschitz functions are 1-Lipschitz).  ``densify=s`` adds positions so that
+1-Lipschitz functions are 1-Lipschitz).  Crossings are computed in floating
+point, so a distance within ``1e-9`` (relative to the coordinates) of 0 is
+taken as 0: on the boundary, which decides nothing.  ``densify=s`` adds positions so that
 no segment is longer than ``s`` metres, for a tighter value.
 
 References
@@ -481,6 +483,14 @@ def _regions_of(workspace_or_regions) -> tuple[list[Region], float | None]:
 
 
 def _signals(aps, regions: list[Region], points: np.ndarray) -> dict[str, np.ndarray]:
+    """Each proposition's signed distance at the points, with values within rounding of 0 made 0.
+
+    A crossing computed in floating point lies up to an ulp off the boundary
+    (and a crossing within an ulp of a sample is dropped), so a value within
+    ``1e-9`` (relative to the coordinates' size) of 0 counts as on the
+    boundary: 0 claims nothing, which keeps the sign exact.
+    """
+    tol = 1e-9 * max(1.0, float(np.abs(points).max(initial=0.0)))
     by_name: dict[str, list[Region]] = {}
     for r in regions:
         by_name.setdefault(r.name, []).append(r)
@@ -488,7 +498,9 @@ def _signals(aps, regions: list[Region], points: np.ndarray) -> dict[str, np.nda
     for ap in sorted(aps):
         if ap not in by_name:
             raise GeometryError(f"proposition {ap!r} names no region (regions: {', '.join(sorted(by_name)) or 'none'})")
-        out[ap] = np.maximum.reduce([r.signed_distance(points) for r in by_name[ap]])
+        d = np.maximum.reduce([r.signed_distance(points) for r in by_name[ap]])
+        d[np.abs(d) <= tol] = 0.0
+        out[ap] = d
     return out
 
 

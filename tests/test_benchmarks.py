@@ -13,6 +13,7 @@ from conftest import ROOT
     ["control.py", "--layouts", "1"],
     ["plan.py", "--sizes", "20", "--naive-max", "0"],
     ["rhc_tlp.py", "--runs", "1", "--workers", "1"],
+    ["robustness.py", "--samples", "2000", "--repeat", "1"],
 ])
 def test_benchmark_script_runs(argv):
     proc = subprocess.run([sys.executable, str(ROOT / "benchmarks" / argv[0]), *argv[1:]],
