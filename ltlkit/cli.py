@@ -256,7 +256,7 @@ def _write_outputs(sc, out: str, results: dict, summaries: dict, bound) -> None:
     from pathlib import Path
 
     from ltlkit.control.simulate import write_trajectory_csv
-    from ltlkit.planning.plots import plot_errors, plot_trajectory
+    from ltlkit.planning.plots import plot_errors, plot_robustness, plot_trajectory
 
     d = Path(out)
     d.mkdir(parents=True, exist_ok=True)
@@ -275,6 +275,7 @@ def _write_outputs(sc, out: str, results: dict, summaries: dict, bound) -> None:
                 write_trajectory_csv(d / rec["trajectory"], r.times, r.states)
     plot_trajectory(sc, results["rhc-tlp"][0], d / "trajectory.png")
     plot_errors(results["rhc-tlp"][0], d / "errors.png")
+    plot_robustness(sc, results["rhc-tlp"][0], d / "robustness.png")
     if "rhc" in results:
         plot_trajectory(sc, results["rhc"][0], d / "trajectory_baseline.png")
 

@@ -95,6 +95,11 @@ def _stat(values) -> dict:
     return {"mean": float(v.mean()), "sem": sem}
 
 
+def _mean_min(values) -> dict:
+    v = np.asarray([x for x in values if np.isfinite(x)], dtype=float)
+    return {"mean": float(v.mean()), "min": float(v.min())} if len(v) else {"mean": None, "min": None}
+
+
 def summarize(results: list[RunResult], *, wall_seconds: float | None = None) -> dict:
     """Mean and standard error of the run metrics, and the counts (time/path over runs that located all)."""
     located = [r for r in results if r.all_located]
@@ -107,6 +112,7 @@ def summarize(results: list[RunResult], *, wall_seconds: float | None = None) ->
         "collisions": sum(r.collisions > 0 for r in results),
         "qp_fallbacks": sum(r.qp_fallbacks for r in results),
         "all_located": len(located),
+        "robustness_m": _mean_min([r.robustness for r in results]),
         "wall_seconds": wall_seconds if wall_seconds is not None else float(sum(r.wall_seconds for r in results)),
     }
 
@@ -117,17 +123,24 @@ def _cell(stat: dict, digits: int = 2) -> str:
     return f"{stat['mean']:.{digits}f} ({stat['sem']:.{digits}f})"
 
 
+def _robust_cell(stat) -> str:
+    if not stat or stat["mean"] is None:
+        return "-"
+    return f"{stat['mean']:.3f} / {stat['min']:.3f}"
+
+
 def format_table(sc: Scenario, summaries: dict[str, dict], *, bound: tuple[float, float] | None = None) -> str:
     """A table shaped like the paper's Tables 2-4: mean (standard error) per method."""
     n = next(iter(summaries.values()))["runs"] if summaries else 0
     lines = [f"Average (standard error) over {n} runs: {sc.path or 'scenario'}",
              f"{'Algorithm':<14} {'Localization time (s)':>22} {'Path length (m)':>17} {'Error (m)':>12} "
-             f"{'spec ok':>8} {'collisions':>10} {'fallbacks':>9} {'located':>8}"]
+             f"{'spec ok':>8} {'collisions':>10} {'fallbacks':>9} {'located':>8} {'robustness (m) mean/min':>24}"]
     names = {"rhc-tlp": "RHC-TLP", "rhc": "RHC (baseline)"}
     for m, s in summaries.items():
         lines.append(f"{names.get(m, m):<14} {_cell(s['localization_time_s']):>22} {_cell(s['path_length_m']):>17} "
                      f"{_cell(s['localization_error_m'], 3):>12} {s['spec_satisfied']:>4}/{s['runs']:<3} "
-                     f"{s['collisions']:>10} {s['qp_fallbacks']:>9} {s['all_located']:>4}/{s['runs']:<3}")
+                     f"{s['collisions']:>10} {s['qp_fallbacks']:>9} {s['all_located']:>4}/{s['runs']:<3} "
+                     f"{_robust_cell(s.get('robustness_m')):>24}")
     ex = sc.experiment
     if ex.reference_time or ex.reference_path:
         fmt = (lambda ref: f"{ref[0]:.2f} ({ref[1]:.2f})" if ref else "-")

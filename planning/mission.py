@@ -203,12 +203,15 @@ class RunResult:
     states: np.ndarray = field(repr=False)
     estimates: dict = field(repr=False)
     error_history: dict = field(repr=False)
+    robustness: float = math.nan  # spatial robustness of the formula on the trajectory (LTLf), in metres
+    critical: dict = field(default_factory=dict)  # where it is attained: t, x, y, subformula
 
     def summary(self) -> dict:
         """The run's figures as a JSON-ready dict (one line of ``runs.jsonl``)."""
         keys = ["seed", "method", "backend", "all_located", "localization_time", "path_length",
                 "localization_error", "source_errors", "located_at", "spec_satisfied", "verdict", "collisions",
-                "min_clearance", "qp_fallbacks", "steps", "wall_seconds", "step_seconds_median"]
+                "min_clearance", "qp_fallbacks", "steps", "wall_seconds", "step_seconds_median",
+                "robustness", "critical"]
         out = {k: getattr(self, k) for k in keys}
         out["estimates"] = {k: [float(v[0]), float(v[1])] for k, v in self.estimates.items()}
         return out
@@ -512,7 +515,22 @@ def finish(mission: Mission, run: _Run, *, method: str) -> RunResult:
         steps=run.steps, wall_seconds=time.perf_counter() - run.wall,
         step_seconds_median=float(np.median(run.step_seconds)) if run.step_seconds else 0.0,
         times=np.array(run.times), states=states,
-        estimates={k: f.estimate().mean for k, f in run.filters.filters.items()}, error_history=run.errors)
+        estimates={k: f.estimate().mean for k, f in run.filters.filters.items()}, error_history=run.errors,
+        **_robustness(mission, np.array(run.times), states))
+
+
+def _robustness(mission: Mission, times: np.ndarray, states: np.ndarray) -> dict:
+    """The formula's spatial robustness on the driven path (samples and crossings), and its critical point."""
+    from ltlkit.errors import GeometryError
+    from ltlkit.robustness import diagnose
+
+    try:
+        r = diagnose(mission.formula, np.column_stack([times, states[:, :2]]), mission.workspace)
+    except GeometryError:  # a proposition that is no region has no distance
+        return {}
+    c = r.critical
+    return {"robustness": r.value, "critical": {"t": c.t, "x": c.point and c.point[0],
+                                                "y": c.point and c.point[1], "subformula": c.subformula}}
 
 
 def _spec_satisfied(mission: Mission, run: _Run) -> bool:

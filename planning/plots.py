@@ -9,7 +9,7 @@ import numpy as np
 
 from ltlkit.errors import BackendUnavailable
 
-__all__ = ["plot_trajectory", "plot_errors"]
+__all__ = ["plot_trajectory", "plot_errors", "plot_robustness"]
 
 
 def _plt():
@@ -54,6 +54,10 @@ def plot_trajectory(sc, result, path) -> None:
     ax.plot(est[:, 0], est[:, 1], "o", color="red", ms=5, zorder=5, label="estimates")
     ax.plot(*xy[0], "o", mfc="none", mec="red", ms=10, mew=2, zorder=5, label="start")
     ax.plot(*xy[-1], "*", color="red", ms=12, zorder=5, label="end")
+    crit = getattr(result, "critical", None) or {}
+    if crit.get("x") is not None:  # where the formula's robustness is attained
+        ax.plot(crit["x"], crit["y"], "X", color="magenta", ms=11, zorder=6,
+                label=f"critical: {crit['subformula']}, {result.robustness:+.2f} m")
     (x0, x1), (y0, y1) = ws.bounds
     ax.set_xlim(x0, x1)
     ax.set_ylim(y0, y1)
@@ -78,6 +82,30 @@ def plot_errors(result, path) -> None:
     ax.set_xlabel("time (s)")
     ax.set_ylabel("estimation error (m)")
     ax.set_yscale("log")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def plot_robustness(sc, result, path) -> None:
+    """Robustness over time: each region's signed distance, the formula's value from each time on, the critical point."""
+    plt = _plt()
+    from ltlkit.parser import parse
+    from ltlkit.robustness import diagnose
+
+    f = parse(sc.mission.formula)
+    r = diagnose(f, np.column_stack([result.times, result.states[:, :2]]), sc.build_workspace())
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    for ap in sorted(f.aps):
+        ax.plot(r.times, r.trace(ap), lw=0.8, label=f"{ap}: signed distance")
+    ax.plot(r.times, np.clip(r.trace(f), -1e3, 1e3), "k-", lw=1.6, label="formula, from t on")
+    ax.axhline(0, color="grey", lw=0.5)
+    c = r.critical
+    if c.t is not None:
+        ax.plot(c.t, r.value, "X", color="magenta", ms=10, label=f"critical: {c.subformula}, {r.value:+.2f} m")
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("robustness (m)")
     ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
