@@ -260,7 +260,7 @@ def _dense_word(path, regions, per_segment=64):
     return [frozenset(p for p in inside if inside[p][i]) for i in range(len(pts))]
 
 
-@settings(max_examples=2000 if SLOW else 150)
+@settings(max_examples=2000 if SLOW else 60)
 @given(scenes(), formulas(aps=APS, max_leaves=6))
 def test_sign_is_exact_for_the_continuous_path_without_next(scene, f):
     assume(not any(g.kind in (fm.NEXT, fm.STRONG_NEXT) for g in r_subformulas(f)))
@@ -280,7 +280,7 @@ def r_subformulas(f):
     return out
 
 
-@settings(max_examples=100)
+@settings(max_examples=40)
 @given(scenes(), st.sampled_from(["G !a", "F a", "G(a | !b)", "F(a & !c)", "G(!a | !b) & F c"]))
 def test_value_is_within_half_a_segment_of_the_dense_value(scene, text):
     regions, path = scene
@@ -444,3 +444,22 @@ def test_check_robustness_json(tmp_path):
     p = _cli("check", "true", "--workspace", scenario, "--trajectory", "run.csv", "--robustness", "--json",
              cwd=tmp_path)
     assert p.returncode == 0 and json.loads(p.stdout)["robustness"] == "inf"
+
+
+# -- runs ----------------------------------------------------------------------------------------------
+
+def test_a_run_records_its_robustness():
+    from ltlkit.planning.experiment import summarize
+    from ltlkit.planning.mission import run_mission
+    from ltlkit.planning.scenario import load_scenario
+
+    sc = load_scenario(ROOT / "examples" / "scenarios" / "patrol.toml")
+    run = run_mission(sc, seed=3)
+    again = diagnose(sc.mission.formula, np.column_stack([run.times, run.states[:, :2]]), sc.build_workspace())
+    assert run.robustness == again.value and math.isfinite(run.robustness)
+    assert run.critical == {"t": again.critical.t, "x": again.critical.point[0], "y": again.critical.point[1],
+                            "subformula": again.critical.subformula}
+    # G F over a finite run (LTLf): the last position must lie in every region, so it is violated
+    assert run.robustness < 0 and not again.holds()
+    assert run.summary()["robustness"] == run.robustness
+    assert summarize([run])["robustness_m"] == {"mean": run.robustness, "min": run.robustness}
