@@ -114,6 +114,8 @@ def _cmd_check(args) -> int:
         if outside.any():
             row = int(outside.argmax()) + 2
             raise LtlkitError(f"{args.trajectory}: line {row}: the point lies outside the workspace")
+        if args.json and not args.robustness:
+            raise LtlkitError("--json goes with --robustness")
         if args.robustness:
             return _print_robustness(f, samples, ws, as_json=args.json)
         word = ws.labels_along(samples[:, 1:3])

@@ -444,6 +444,8 @@ def test_check_robustness_json(tmp_path):
     p = _cli("check", "true", "--workspace", scenario, "--trajectory", "run.csv", "--robustness", "--json",
              cwd=tmp_path)
     assert p.returncode == 0 and json.loads(p.stdout)["robustness"] == "inf"
+    p = _cli("check", "F B", "--workspace", scenario, "--trajectory", "run.csv", "--json", cwd=tmp_path)
+    assert p.returncode == 2 and "--json goes with --robustness" in p.stderr
 
 
 # -- runs ----------------------------------------------------------------------------------------------
