@@ -52,7 +52,8 @@ from .scenario import Scenario
 from .workspace import Workspace
 
 __all__ = ["Mission", "prepare", "RunResult", "Route", "rhc_tlp", "rhc_baseline", "ALGORITHMS", "run_mission",
-           "oracle_tour"]
+           "oracle_tour", "start", "sense", "key_nodes", "unlocated_estimates", "route_in_product", "route_plain",
+           "control_step", "monitor", "finish"]
 
 
 @dataclass(frozen=True)
@@ -75,6 +76,8 @@ class Mission:
         Each region's default key node (the node nearest its centre).
     region_names : tuple of str
         The regions the key nodes are kept for, in the partition's order.
+    monitor : Monitor
+        The formula's online monitor before its first letter (each run steps a fresh copy).
     """
 
     scenario: Scenario
@@ -85,7 +88,8 @@ class Mission:
     obstacles: tuple
     defaults: dict
     region_names: tuple
-    plain_graph: object = field(repr=False)
+    plain_graph: object = field(repr=False)  # the workspace graph without the automaton (the baseline's)
+    monitor: Monitor = field(repr=False)
 
     @property
     def groups(self) -> list:
@@ -126,7 +130,8 @@ def prepare(sc: Scenario, *, backend: str | None = None, seed: int | None = None
     names = tuple(dict.fromkeys(ws.partition or [r.name for r in ws.regions]))
     system = planner.product.system
     return Mission(sc, ws, backend, formula, planner, tuple(ws.obstacles) + tuple(
-        r for r in ws.regions if r.name in avoid), _default_nodes(ws, system, names), names, _graph(system))
+        r for r in ws.regions if r.name in avoid), _default_nodes(ws, system, names), names, _graph(system),
+        Monitor(formula, exclusive=groups, exhaustive=bool(groups)))
 
 
 def _workspace(sc: Scenario, backend: str, seed: int) -> Workspace:
@@ -246,8 +251,6 @@ class _Run:
     step_started: float = 0.0
     located: dict = field(default_factory=dict)
     visited: set = field(default_factory=set)
-    tracker: object = None
-    route: Route | None = None
     times: list = field(default_factory=list)
     states: list = field(default_factory=list)
     labels: list = field(default_factory=list)
@@ -347,8 +350,7 @@ def start(mission: Mission, seed) -> _Run:
     node = ws.node(x[:2])
     initial = mission.planner.product.initial_at(node)
     run = _Run(seq, x, node, int(initial[0]) if len(initial) else None, filters, truth, rss,
-               np.random.default_rng(noise_seq), controller,
-               Monitor(mission.formula, exclusive=mission.groups, exhaustive=bool(mission.groups)),
+               np.random.default_rng(noise_seq), controller, mission.monitor.fresh(),
                times=[0.0], states=[x.copy()], errors={k: [] for k in truth})
     first = ws.label_of_point(x[:2])
     run.monitor.step(first)
@@ -390,7 +392,7 @@ def key_nodes(mission: Mission, run: _Run, estimates: dict) -> dict:
     """
     ws, spread = mission.workspace, mission.scenario.experiment.confident_spread
     confident = {k for k, e in estimates.items() if k not in run.located and e.spread <= spread}
-    regions = run.filters.regions(_NodeLabels(ws))
+    regions = run.filters.regions(_NodeLabels(ws)) if confident else {}
     claimed = {r for k in confident for r in regions[k]}
     run.visited |= {r for r, c in mission.defaults.items() if run.node == c}
     pending = [r for r in mission.region_names if r in mission.defaults and r not in run.visited
@@ -456,21 +458,20 @@ def control_step(mission: Mission, run: _Run, route: Route, *, case2: bool) -> N
     from ltlkit.control import PathTracker, advance
 
     horizon, model = mission.scenario.controller.horizon, run.controller.model
-    if run.tracker is None or route.key != run.route.key or run.tracker.points.shape != route.points.shape \
-            or not np.allclose(run.tracker.points, route.points):  # (the tracker's points start at the robot)
-        run.tracker = PathTracker(np.vstack([run.x[:2], route.points]), speed=model.max_speed, dt=model.dt,
-                                  horizon=horizon)
-        run.route = route
+    # a tracker along the route from where the robot is, every step (keeping one between node changes,
+    # with its progress, measured worse: Case 1, 6 runs, 88.5 s / 22.43 m against 84.8 s / 22.02 m)
+    tracker = PathTracker(np.vstack([run.x[:2], route.points]), speed=model.max_speed, dt=model.dt,
+                          horizon=horizon)
     boxes = None
     if case2 and route.deadline <= horizon:  # Case 2: reach the target's node by the deadline
         (cx, cy), h = route.points[-1], mission.workspace.resolution
         boxes = {route.deadline: ((cx - h, cx + h), (cy - h, cy + h))}
-    x, _ = advance(run.controller, run.x, targets=run.tracker.targets(run.x), boxes=boxes)
+    x, _ = advance(run.controller, run.x, targets=tracker.targets(run.x), boxes=boxes)
     run.step_seconds.append(time.perf_counter() - run.step_started)
     run.x, run.t, run.steps = x, run.t + model.dt, run.steps + 1
     run.times.append(run.t)
     run.states.append(x.copy())
-    clear = min((float(o.distance(x[None, :2])[0]) for o in mission.obstacles), default=math.inf)
+    clear = min((o.point_distance(x[0], x[1]) for o in mission.obstacles), default=math.inf)
     run.min_clearance = min(run.min_clearance, clear)
     run.collisions += clear <= 0.0
 

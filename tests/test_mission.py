@@ -37,8 +37,10 @@ def test_every_scenario_runs_in_short_form(path):
     assert r.collisions == 0
     assert r.verdict != "violated" and r.spec_satisfied
     assert r.all_located, r.located_at
-    length, _ = oracle_tour(sc)
-    assert length <= r.path_length * 1.0001  # the bound is a bound
+    assert r.backend == sc.workspace.backend
+    if sc.workspace.backend == "grid":  # on a roadmap the robot may cut the graph's corners: no bound
+        length, _ = oracle_tour(sc)
+        assert length <= r.path_length * 1.0001  # the bound is a bound
 
 
 def test_runs_are_deterministic_and_executors_agree():
@@ -78,7 +80,7 @@ def test_simulate_writes_the_documented_outputs(tmp_path, capsys):
     assert keys <= set(summary) and keys <= set(summary["baseline"])
     assert set(summary["path_length_m"]) == {"mean", "sem"}
     runs = [json.loads(line) for line in (out / "runs.jsonl").read_text().splitlines()]
-    assert len(runs) == 4
+    assert len(runs) == 4 and {r["backend"] for r in runs} == {"grid"}
     for name in ("trajectory.png", "errors.png", "trajectory_baseline.png"):
         assert (out / name).stat().st_size > 1000
     traj = out / runs[0]["trajectory"]
@@ -111,3 +113,60 @@ def test_simulate_rejects_conflicting_executors(capsys):
     path = str(ROOT / "examples" / "scenarios" / "paper_experiment_0.toml")
     assert main(["simulate", path, "--workers", "2", "--executor", "dask://localhost:1"]) == 2
     assert main(["simulate", path, "--executor", "http://nope"]) == 2
+
+
+def test_algorithm_1_is_one_short_composition_shared_with_the_baseline():
+    import inspect
+
+    from ltlkit.planning import mission
+
+    lines = inspect.getsource(mission.rhc_tlp).splitlines()
+    assert len(lines) <= 40, len(lines)
+    calls = set(mission.rhc_tlp.__code__.co_names)
+    shared = {"start", "sense", "control_step", "monitor", "finish"}
+    assert shared | {"key_nodes", "route_in_product"} <= calls
+    assert shared <= set(mission.rhc_baseline.__code__.co_names)
+    assert mission.ALGORITHMS == {"rhc-tlp": mission.rhc_tlp, "rhc": mission.rhc_baseline}
+    source = inspect.getsource(mission)
+    # no method strings, no caches, no product numbering outside the product module
+    assert "method ==" not in source and "id(" not in source and "automaton.num_states" not in source
+    assert not [k for k, v in vars(mission).items() if isinstance(v, dict) and k != "ALGORITHMS"
+                and not k.startswith("__")]
+
+
+def test_the_composition_runs_other_formulas_and_backends_alike():
+    """A patrol formula through the same steps; the product state follows the automaton run on the labels."""
+    from ltlkit.planning.mission import prepare, rhc_baseline, rhc_tlp
+
+    sc = short(load_scenario(ROOT / "examples" / "scenarios" / "patrol.toml"))
+    m = prepare(sc)
+    a, b = rhc_tlp(m, seed=4), rhc_baseline(m, seed=4)
+    assert a.spec_satisfied and a.verdict != "violated" and a.all_located
+    assert a.method == "rhc-tlp" and b.method == "rhc" and a.backend == b.backend == "grid"
+    # the same seed: the same first reading, so the first estimates agree before the paths diverge
+    assert a.error_history[next(iter(a.error_history))][0] == b.error_history[next(iter(b.error_history))][0]
+
+
+def test_grid_and_roadmap_implement_the_workspace_protocol():
+    from ltlkit.planning import GridWorkspace, Region, Workspace
+
+    ws = GridWorkspace([[0, 4], [0, 2]], 0.5, regions=[Region("a", rect=[[0, 2], [0, 2]]),
+                                                      Region("b", rect=[[2, 4], [0, 2]])],
+                       obstacles=[Region(rect=[[1.6, 2.4], [0.0, 0.9]])], partition=["a", "b"])
+    assert isinstance(ws, Workspace) and ws.resolution == 0.5
+    # a straight move from a to b through the gap above the obstacle enters b once
+    assert ws.segment_labels((0.5, 1.5), (3.5, 1.5)) == [frozenset({"b"})]
+    assert ws.segment_labels((0.5, 1.5), (0.9, 1.5)) == []
+    assert ws.in_free_space([[2.0, 0.5], [2.0, 1.5]]).tolist() == [False, True]
+    node = ws.node((2.0, 0.5))  # inside the obstacle: the nearest free cell
+    assert ws.is_free(node) and abs(ws.center(node)[0] - 2.0) <= 0.75
+    pytest.importorskip("ompl")
+    from ltlkit.planning.roadmap import RoadmapWorkspace
+
+    rm = RoadmapWorkspace(ws, vertices=60, seed=2, safety=0.1)
+    system = rm.system((0.5, 1.5))
+    assert isinstance(rm, Workspace)
+    v = rm.node((3.4, 1.6))
+    assert v in system.states and rm.label(v) == rm.label_of_point(rm.center(v))
+    # exactly through x = 2, on both closed regions: an instant of the crossing, not a letter
+    assert rm.segment_labels((0.5, 1.5), (3.5, 1.5)) == [frozenset({"b"})]
