@@ -1,10 +1,12 @@
 """Translator benchmark: native vs Spot, state/edge totals and times in one run.
 
-    python benchmarks/translate.py [--random N] [--seed S]
+    python benchmarks/translate.py [--random N] [--seed S] [--size40 N]
 
 Prints, per formula family of shared/bench (or the vendored copy in
-benchmarks/formulas) and for N random formulas drawn from ltlkit.strategies
-with a fixed seed: total states and edges of the state-based Büchi automata
+benchmarks/formulas), for N random formulas drawn from ltlkit.strategies
+with a fixed seed, and for a seeded set of random formulas of tree size 40
+(``spot.randltl(4, N, seed=40, tree_size=40)``; without Spot, formulas of 20
+leaves from ltlkit.strategies): total states and edges of the state-based Büchi automata
 of the native translator and of Spot (when installed), the ratio native/Spot,
 and the median and maximum milliseconds per formula of each.  Then the
 `ltlkit translate --stats` figures of the scalable families.
@@ -25,6 +27,9 @@ from ltlkit import parse, translate
 HERE = Path(__file__).resolve().parent
 
 
+FAMILIES = ("dac", "eh", "hkrss", "p", "sb")
+
+
 def families() -> dict[str, list[str]]:
     for folder in (HERE.parent.parent / "shared" / "bench", HERE / "formulas"):
         if folder.is_dir() and list(folder.glob("*.ltl")):
@@ -33,7 +38,7 @@ def families() -> dict[str, list[str]]:
     raise SystemExit("no formula families found")
 
 
-def random_formulas(n: int, seed: int) -> list[str]:
+def random_formulas(n: int, seed: int, max_leaves: int = 12) -> list[str]:
     from hypothesis import HealthCheck, given, seed as hseed, settings
 
     from ltlkit.strategies import formulas
@@ -43,13 +48,22 @@ def random_formulas(n: int, seed: int) -> list[str]:
     @hseed(seed)
     @settings(max_examples=n, database=None, derandomize=False, deadline=None,
               suppress_health_check=list(HealthCheck))
-    @given(formulas(aps=("p0", "p1", "p2", "p3"), max_leaves=12))
+    @given(formulas(aps=("p0", "p1", "p2", "p3"), max_leaves=max_leaves))
     def collect(f):
         if len(out) < n:
             out.append(str(f))
 
     collect()
     return out
+
+
+def random_size40(n: int, seed: int) -> list[str]:
+    """``n`` random formulas of tree size 40 over p0..p3 (Spot's generator when installed)."""
+    try:
+        import spot
+    except ImportError:
+        return random_formulas(n, seed, max_leaves=20)
+    return [str(f) for f in spot.randltl(4, n, seed=seed, tree_size=40)]
 
 
 def measure(formulas: list[str], run) -> tuple[int, int, list[float]]:
@@ -68,6 +82,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--random", type=int, default=200)
     ap.add_argument("--seed", type=int, default=2022)
+    ap.add_argument("--size40", type=int, default=40)
     args = ap.parse_args()
     try:
         import spot
@@ -85,6 +100,7 @@ def main() -> None:
 
     sets = dict(families())
     sets[f"random{args.random}"] = random_formulas(args.random, args.seed)
+    sets["size40"] = random_size40(args.size40, 40)
     head = f"{'family':>10} {'n':>4} | {'native st':>9} {'edges':>6} {'med ms':>7} {'max ms':>8}"
     if spot:
         head += f" | {'spot st':>7} {'edges':>6} {'med ms':>7} {'max ms':>7} | {'ratio':>5}"
@@ -98,7 +114,7 @@ def main() -> None:
         if spot:
             s2, e2, t2 = measure(fs, with_spot)
             line += f" | {s2:>7} {e2:>6} {statistics.median(t2):>7.2f} {max(t2):>7.1f} | {s / s2:>5.3f}"
-            if not name.startswith("random"):
+            if name in FAMILIES:
                 total[0] += s
                 total[1] += s2
         print(line)

@@ -18,7 +18,7 @@ from collections import deque
 from .automaton import Automaton
 from .graph import strongly_connected
 
-__all__ = ["degeneralize"]
+__all__ = ["degeneralize", "single_mark"]
 
 
 def degeneralize(aut: Automaton, *, order: tuple[int, ...] | None = None) -> Automaton:
@@ -120,3 +120,98 @@ def degeneralize(aut: Automaton, *, order: tuple[int, ...] | None = None) -> Aut
             edges.append((s, state(d, nxt), e.label, {0} if level == k else ()))
     return Automaton(aps=aut.aps, num_states=len(order), initial=0, edges=edges, num_sets=1,
                      state_based=True, origins=order, name=aut.name)
+
+
+def _accepting_cycle(n: int, edges: list, k: int) -> bool:
+    """Whether the graph of ``edges`` (src, dst, marks) has a cycle through every mark ``0..k-1``."""
+    if not edges:
+        return False
+    comp = strongly_connected(n, [e[0] for e in edges], [e[1] for e in edges])
+    seen: dict[int, set] = {}
+    for s, d, marks in edges:
+        if comp[s] == comp[d]:
+            seen.setdefault(comp[s], set()).update(marks)
+    return any(len(m) == k for m in seen.values())
+
+
+def single_mark(aut: Automaton, *, max_work: int = 40_000) -> Automaton | None:
+    """An equivalent transition-based Büchi automaton on the same states, or None.
+
+    In each SCC, look for a set ``E`` of edges such that a run that stays in
+    the SCC takes ``E`` infinitely often exactly when it takes every
+    acceptance set infinitely often; marking ``E`` alone then keeps the
+    language, and degeneralizing one set costs at most one copy of the
+    states that ``E`` enters, instead of a counter over all sets.
+
+    Parameters
+    ----------
+    aut : Automaton
+        A transition-based generalized Büchi automaton.
+    max_work : int
+        Shrink ``E`` edge by edge only when ``|E|`` times the number of edges
+        of the SCC is at most this (each step is one SCC decomposition).
+
+    Returns
+    -------
+    Automaton or None
+        One acceptance set, or None when some accepting SCC has no such set.
+
+    Notes
+    -----
+    An edge may be in ``E`` only if it lies on no cycle of the SCC that
+    misses some set ``j`` (a cycle in the SCC without the ``j`` edges):
+    otherwise repeating that cycle takes ``E`` but not ``j``.  Conversely
+    every accepting cycle must take ``E``: the SCC without ``E`` must have no
+    cycle through every set.  Both are checked exactly, on the SCC graphs,
+    and then edges are dropped from ``E`` greedily while the second holds.
+
+    Examples
+    --------
+    >>> from ltlkit import translate
+    >>> from ltlkit.degeneralize import single_mark
+    >>> phi = "G((A -> A U B) & (B -> B U C) & (C -> C U D) & (D -> D U A))"
+    >>> part = dict(exclusive=[{"A", "B", "C", "D"}], exhaustive=True)
+    >>> tgba = translate(phi, acceptance="generalized", **part)
+    >>> tgba.num_sets, single_mark(tgba).num_sets
+    (4, 1)
+    >>> degeneralize(single_mark(tgba)).num_states
+    6
+    """
+    k = aut.num_sets
+    n = aut.num_states
+    if k < 2:
+        return None
+    edges = aut.edges
+    comp = strongly_connected(n, [e.src for e in edges], [e.dst for e in edges])
+    by_comp: dict[int, list[int]] = {}
+    for i, e in enumerate(edges):
+        if comp[e.src] == comp[e.dst]:
+            by_comp.setdefault(comp[e.src], []).append(i)
+    chosen: set[int] = set()  # marks outside SCCs never repeat: leave them off
+    for members in by_comp.values():
+        inner = [(edges[i].src, edges[i].dst, edges[i].marks) for i in members]
+        if not _accepting_cycle(n, inner, k):
+            continue  # no accepting cycle here: mark nothing
+        bad: set[int] = set()
+        for j in range(k):
+            rest = [i for i in members if j not in edges[i].marks]
+            if not rest:
+                continue
+            sub = strongly_connected(n, [edges[i].src for i in rest], [edges[i].dst for i in rest])
+            bad.update(i for i in rest if sub[edges[i].src] == sub[edges[i].dst])
+        good = [i for i in members if i not in bad]
+        if _accepting_cycle(n, [(edges[i].src, edges[i].dst, edges[i].marks)
+                                for i in members if i in bad], k):
+            return None
+        if len(good) * len(members) <= max_work:
+            kept = set(good)
+            for i in good:
+                kept.discard(i)
+                if _accepting_cycle(n, [(edges[m].src, edges[m].dst, edges[m].marks)
+                                        for m in members if m not in kept], k):
+                    kept.add(i)
+            good = sorted(kept)
+        chosen.update(good)
+    return Automaton(aps=aut.aps, num_states=n, initial=aut.initial, num_sets=1, origins=aut.origins,
+                     name=aut.name,
+                     edges=[(e.src, e.dst, e.label, {0} if i in chosen else ()) for i, e in enumerate(edges)])

@@ -28,7 +28,7 @@ Cube = tuple  # (pos_mask, neg_mask)
 
 
 def _popcount(c: Cube) -> int:
-    return bin(c[0] | c[1]).count("1")
+    return (c[0] | c[1]).bit_count()
 
 
 def _normalize(cubes: Iterable[Cube]) -> frozenset:

@@ -22,6 +22,8 @@ References
 from __future__ import annotations
 
 from collections import deque
+
+import numpy as np
 from typing import Callable, Collection, Sequence
 
 from . import formula as fm
@@ -32,7 +34,8 @@ from .partition import Partition
 
 __all__ = ["ltl_to_tgba", "natural_aps"]
 
-# A term: (positive literal mask, negative literal mask, next obligations, promises).
+# A term: (positive literal mask, negative literal mask, next-obligation mask,
+# promise mask); the last two are bit sets over the expander's formula index.
 Term = tuple
 
 
@@ -41,17 +44,58 @@ def natural_aps(names) -> tuple:
     return tuple(sorted(names, key=fm._natural))
 
 
+def _weight(t: Term) -> int:
+    return (t[0] | t[1]).bit_count() + t[2].bit_count() + t[3].bit_count()
+
+
 def _prune(terms: list[Term]) -> list[Term]:
+    """Drop duplicate terms and terms dominated by another (weaker cube, fewer obligations and promises)."""
     terms = list(dict.fromkeys(terms))
     if len(terms) < 2:
         return terms
-    terms.sort(key=lambda t: (bin(t[0] | t[1]).count("1") + len(t[2]) + len(t[3])))
+    if len(terms) > 48:
+        fast = _prune_numpy(terms)
+        if fast is not None:
+            return fast
+    terms.sort(key=_weight)
     keep: list[Term] = []
     for t in terms:
         p, n, x, q = t
-        if not any((kp & p) == kp and (kn & n) == kn and kx <= x and kq <= q for kp, kn, kx, kq in keep):
+        for kp, kn, kx, kq in keep:
+            if not (kp & ~p or kn & ~n or kx & ~x or kq & ~q):
+                break
+        else:
             keep.append(t)
     return keep
+
+
+def _prune_numpy(terms: list[Term]) -> list[Term] | None:
+    """:func:`_prune` on distinct terms as one vectorised domination test (masks below 2**63)."""
+    cols = list(zip(*terms))
+    if any(max(col) >> 63 for col in cols):
+        return None
+    masks = [np.array(col, dtype=np.int64) for col in cols]
+    n = len(terms)
+    dominated = np.zeros(n, dtype=bool)
+    step = max(1, 2_000_000 // n)
+    for lo in range(0, n, step):
+        hi = min(n, lo + step)
+        # bad[i, j]: term i has something term j lacks, so i does not dominate j
+        bad = np.zeros((n, hi - lo), dtype=bool)
+        for m in masks:
+            bad |= (m[:, None] & ~m[None, lo:hi]) != 0
+        bad[np.arange(lo, hi), np.arange(hi - lo)] = True  # a term does not dominate itself
+        dominated[lo:hi] = ~bad.all(axis=0)
+    return [t for t, d in zip(terms, dominated) if not d]
+
+
+def _support(terms: list[Term]) -> tuple[int, int, int]:
+    lits = xs = qs = 0
+    for p, n, x, q in terms:
+        lits |= p | n
+        xs |= x
+        qs |= q
+    return lits, xs, qs
 
 
 def _product(a: list[Term], b: list[Term], ok=None) -> list[Term]:
@@ -61,60 +105,159 @@ def _product(a: list[Term], b: list[Term], ok=None) -> list[Term]:
             p, n = p1 | p2, n1 | n2
             if not p & n and (ok is None or ok(p, n)):
                 out.append((p, n, x1 | x2, q1 | q2))
+    la, xa, qa = _support(a)
+    lb, xb, qb = _support(b)
+    if not (la & lb or xa & xb or qa & qb):
+        # Independent irredundant operands: a product term can only be
+        # dominated by the product of two dominating terms, so none is.
+        return out
     return _prune(out)
 
 
-_EMPTY: frozenset = frozenset()
+def _postorder(root: Formula, done, skip=lambda f: False) -> list[Formula]:
+    """The subformulas of ``root`` not in ``done``, children before parents, without recursion.
+
+    The children of a formula for which ``skip`` holds are not visited.
+    """
+    order: list[Formula] = []
+    seen: set = set()
+    stack = [(root, False)]
+    while stack:
+        f, ready = stack.pop()
+        if ready:
+            order.append(f)
+            continue
+        if f in done or f in seen:
+            continue
+        seen.add(f)
+        stack.append((f, True))
+        if not skip(f):
+            stack.extend((c, False) for c in reversed(f.children))
+    return order
+
+
+_NEXTS = (fm.NEXT, fm.STRONG_NEXT)
+
+
+def _independent(a: tuple, b: tuple) -> bool:
+    return not (a[0] & b[0] or a[1] & b[1] or a[2] & b[2])
 
 
 class _Expander:
+    """Terms of NNF formulas, memoised and computed bottom-up without recursion.
+
+    A formula's expansion is kept as a list of *factors*: term lists over
+    pairwise disjoint propositions, obligations and promises, whose product
+    is the expansion.  Conjunctions multiply (and prune) only the factors
+    that share something, so independent conjuncts such as ``G(p -> F q)``
+    for different ``p, q`` never meet in a quadratic pruning step.
+    """
+
     def __init__(self, bit: dict[str, int], ok=None):
         self.bit = bit
         self.ok = ok  # cube consistency with a region partition
-        self.memo: dict[Formula, list[Term]] = {}
+        self.memo: dict[Formula, list[list[Term]]] = {}
+        self.index: dict[Formula, int] = {}  # formula -> bit of next/promise masks
+        self.formulas: list[Formula] = []
+
+    def fbit(self, f: Formula) -> int:
+        i = self.index.get(f)
+        if i is None:
+            i = self.index[f] = len(self.formulas)
+            self.formulas.append(f)
+        return 1 << i
 
     def product(self, a: list[Term], b: list[Term]) -> list[Term]:
         return _product(a, b, self.ok)
 
     def __call__(self, f: Formula) -> list[Term]:
-        hit = self.memo.get(f)
+        """The terms of ``f``: a list of ``(pos, neg, next mask, promise mask)``."""
+        return self.flat(self.factors(f))
+
+    def factors(self, f: Formula) -> list[list[Term]]:
+        memo = self.memo
+        hit = memo.get(f)
         if hit is not None:
             return hit
-        k, c = f.kind, f.children
+        for g in _postorder(f, memo, lambda g: g.kind in _NEXTS):
+            memo[g] = self._expand(g)
+        return memo[f]
+
+    def flat(self, factors: list[list[Term]]) -> list[Term]:
+        r = [(0, 0, 0, 0)]
+        for t in sorted(factors, key=len):
+            r = [(p1 | p2, n1 | n2, x1 | x2, q1 | q2) for p1, n1, x1, q1 in r for p2, n2, x2, q2 in t
+                 if self.ok is None or self.ok(p1 | p2, n1 | n2)]
+        return r
+
+    def _conjoin(self, factors: list[list[Term]]) -> list[list[Term]]:
+        groups: list[tuple[tuple, list]] = []  # (support, factors sharing it)
+        for t in factors:
+            if not t:
+                return [[]]
+            sup, members = _support(t), [t]
+            rest = []
+            for gs, gm in groups:
+                if _independent(sup, gs):
+                    rest.append((gs, gm))
+                else:
+                    sup = (sup[0] | gs[0], sup[1] | gs[1], sup[2] | gs[2])
+                    members += gm
+            groups = rest + [(sup, members)]
+        out = []
+        for _, members in groups:
+            members.sort(key=len)
+            r = members[0]
+            for t in members[1:]:
+                r = self.product(r, t)
+            if not r:
+                return [[]]
+            out.append(r)
+        return out
+
+    def _expand(self, f: Formula) -> list[list[Term]]:
+        """Factors of ``f`` from those of its children (already in the memo)."""
+        k, c, e = f.kind, f.children, self.memo
         if k == fm.TT:
-            r = [(0, 0, _EMPTY, _EMPTY)]
-        elif k == fm.FF:
-            r = []
-        elif k in (fm.AP, fm.NOT):  # NNF: a negation's operand is a proposition
+            return []
+        if k == fm.FF:
+            return [[]]
+        if k in (fm.AP, fm.NOT):  # NNF: a negation's operand is a proposition
             b = 1 << self.bit[(f if k == fm.AP else c[0]).name]
             p, n = (b, 0) if k == fm.AP else (0, b)
-            r = [(p, n, _EMPTY, _EMPTY)] if self.ok is None or self.ok(p, n) else []
-        elif k in (fm.NEXT, fm.STRONG_NEXT):
-            r = [] if c[0] is fm.FALSE else [(0, 0, frozenset((c[0],)), _EMPTY)]
-        elif k == fm.AND:
-            r = self(c[0])
-            for g in c[1:]:
-                r = self.product(r, self(g))
-        elif k == fm.OR:
-            r = _prune([t for g in c for t in self(g)])
+            return [[(p, n, 0, 0)] if self.ok is None or self.ok(p, n) else []]
+        if k in _NEXTS:
+            return [[] if c[0] is fm.FALSE else [(0, 0, self.fbit(c[0]), 0)]]
+        if k == fm.AND:
+            return self._conjoin([t for g in c for t in e[g]])
+        me = self.fbit(f)
+        if k == fm.ALWAYS:
+            return self._conjoin(e[c[0]] + [[(0, 0, me, 0)]])
+        x = [self.flat(e[g]) for g in c]
+        if k == fm.OR:
+            r = _prune([t for ts in x for t in ts])
         elif k == fm.UNTIL:  # a U b = b | (a & X(a U b)), promising b
-            r = _prune(self(c[1]) + self.product(self(c[0]), [(0, 0, frozenset((f,)), frozenset((f,)))]))
+            r = _prune(x[1] + self.product(x[0], [(0, 0, me, me)]))
         elif k == fm.EVENTUALLY:
-            r = _prune(self(c[0]) + [(0, 0, frozenset((f,)), frozenset((f,)))])
+            r = _prune(x[0] + [(0, 0, me, me)])
         elif k == fm.STRONG_RELEASE:  # a M b = (a & b) | (b & X(a M b)), promising a
-            r = _prune(self.product(self(c[0]), self(c[1]))
-                       + self.product(self(c[1]), [(0, 0, frozenset((f,)), frozenset((f,)))]))
+            r = _prune(self.product(x[0], x[1]) + self.product(x[1], [(0, 0, me, me)]))
         elif k == fm.RELEASE:  # a R b = (a & b) | (b & X(a R b))
-            r = _prune(self.product(self(c[0]), self(c[1]))
-                       + self.product(self(c[1]), [(0, 0, frozenset((f,)), _EMPTY)]))
+            r = _prune(self.product(x[0], x[1]) + self.product(x[1], [(0, 0, me, 0)]))
         elif k == fm.WEAK_UNTIL:  # a W b = b | (a & X(a W b))
-            r = _prune(self(c[1]) + self.product(self(c[0]), [(0, 0, frozenset((f,)), _EMPTY)]))
-        elif k == fm.ALWAYS:
-            r = self.product(self(c[0]), [(0, 0, frozenset((f,)), _EMPTY)])
+            r = _prune(x[1] + self.product(x[0], [(0, 0, me, 0)]))
         else:  # pragma: no cover - nnf() removed every other operator
             raise AssertionError(f"not in negation normal form: {f}")
-        self.memo[f] = r
-        return r
+        return [r]
+
+    def members(self, mask: int) -> list[Formula]:
+        """The formulas of a next/promise mask."""
+        out = []
+        while mask:
+            low = mask & -mask
+            out.append(self.formulas[low.bit_length() - 1])
+            mask ^= low
+        return out
 
 
 def ltl_to_tgba(formula: Formula, *, simplify: Callable[[Formula], Formula] | None = None,
@@ -148,28 +291,34 @@ def ltl_to_tgba(formula: Formula, *, simplify: Callable[[Formula], Formula] | No
     bit = {a: i for i, a in enumerate(aps)}
     partition = Partition(aps, exclusive, exhaustive=exhaustive) if exclusive else None
     expand = _Expander(bit, partition.consistent if partition else None)
-    events: dict[Formula, int] = {}
+    events: dict[int, int] = {}  # promise bit -> acceptance set
     index: dict[Formula, int] = {root: 0}
     order = [root]
     queue = deque([root])
+    targets: dict[int, Formula] = {}  # next mask -> simplified state formula
     raw: list[tuple] = []
     while queue:
         f = queue.popleft()
         s = index[f]
         for p, n, nxt, promises in expand(f):
-            dst = simp(fm.And(*nxt)) if nxt else fm.TRUE
+            dst = targets.get(nxt)
+            if dst is None:
+                dst = targets[nxt] = simp(fm.And(*expand.members(nxt))) if nxt else fm.TRUE
             if dst is fm.FALSE:
                 continue
             if dst not in index:
                 index[dst] = len(order)
                 order.append(dst)
                 queue.append(dst)
-            for e in promises:
-                events.setdefault(e, len(events))
+            prom = set()
+            while promises:
+                low = promises & -promises
+                promises ^= low
+                prom.add(events.setdefault(low, len(events)))
             lab = Label.cube(p, n)
-            raw.append((s, index[dst], partition.canonical(lab) if partition else lab, promises))
+            raw.append((s, index[dst], partition.canonical(lab) if partition else lab, prom))
     # Edge e is in the set of eventuality v unless it postpones v.
     all_sets = frozenset(range(len(events)))
-    edges = [(s, d, lab, all_sets - {events[v] for v in prom}) for s, d, lab, prom in raw]
+    edges = [(s, d, lab, all_sets - prom) for s, d, lab, prom in raw]
     return Automaton(aps=aps, num_states=len(order), initial=0, edges=edges,
                      num_sets=len(events), origins=order, name=str(formula))

@@ -418,6 +418,9 @@ def _rewrite(f: Formula, memo: dict) -> Formula:
 
 
 _cache: dict[Formula, Formula] = {}
+# One rewrite memo for every call: _rewrite(f) depends on f alone, and the
+# translator simplifies thousands of state formulas that share subformulas.
+_memo: dict[Formula, Formula] = {}
 
 
 def simplify(f: Formula) -> Formula:
@@ -436,7 +439,9 @@ def simplify(f: Formula) -> Formula:
     if hit is not None:
         return hit
     g = nnf(f)
-    memo: dict[Formula, Formula] = {}
+    if len(_memo) > 200_000:
+        _memo.clear()
+    memo = _memo
     for _ in range(4):  # rules enable one another; a few rounds reach a fixpoint in practice
         h = _rewrite(g, memo)
         if h is g:

@@ -116,6 +116,11 @@ def _build(aut: Automaton, edges) -> Automaton:
                           name=aut.name))
 
 
+def _intersect(a: Label, b: Label) -> bool:
+    """Whether some letter satisfies both labels."""
+    return any(not ((p1 | p2) & (n1 | n2)) for p1, n1 in a.cubes for p2, n2 in b.cubes)
+
+
 def _direct_step(aut: Automaton, care) -> Automaton:
     rel = direct_simulation(aut)
     rep = _classes(aut.num_states, rel, aut.initial)
@@ -129,10 +134,14 @@ def _direct_step(aut: Automaton, care) -> Automaton:
         by_src[s].append([s, d, lab, m])
     edges = []
     for lst in by_src.values():
+        negated: dict[int, Label] = {}
         for e1 in lst:  # little brothers lose the letters their big brothers cover
-            for e2 in lst:
-                if e1 is not e2 and e1[3] <= e2[3] and (e1[1], e2[1]) in rel:
-                    e1[2] = e1[2] & ~e2[2]
+            for i, e2 in enumerate(lst):
+                if e1 is not e2 and e1[3] <= e2[3] and (e1[1], e2[1]) in rel \
+                        and _intersect(e1[2], e2[2]):
+                    if i not in negated:
+                        negated[i] = ~e2[2]
+                    e1[2] = e1[2] & negated[i]
                     if care is not None:
                         e1[2] = care.canonical(e1[2])
         edges += [tuple(e) for e in lst if not e[2].is_false]

@@ -21,7 +21,7 @@ from typing import Collection, Literal, Sequence, get_args
 
 from . import hoa
 from .automaton import Automaton
-from .degeneralize import degeneralize
+from .degeneralize import degeneralize, single_mark
 from .errors import BackendUnavailable, OptionError
 from .formula import Formula
 from .ltl2tgba import ltl_to_tgba
@@ -30,7 +30,7 @@ from .postprocess import trim
 from .simplify import is_syntactic_obligation, simplify
 from .formula import nnf
 from .simulation import reduce_by_simulation
-from .wdba import minimize_wdba
+from .wdba import minimize_wdba, minimize_weak_deterministic
 from .postprocess import simplify_acceptance
 from .partition import Partition
 from . import formula as fm
@@ -121,7 +121,11 @@ def translate(formula: Formula | str, *, backend: Backend = "native",
     if acceptance == "generalized" and level != "high":
         return tgba
     ba = _buchi(tgba, tries=6 if level == "high" else 1, partition=part)
-    if level == "high" and (is_syntactic_obligation(nnf(f)) or tgba.num_edges <= 64):
+    weak = minimize_weak_deterministic(ba) if level == "high" else None
+    if weak is not None:  # already a weak deterministic automaton: minimize it directly
+        if weak.num_states <= ba.num_states:
+            ba = weak
+    elif level == "high" and (is_syntactic_obligation(nnf(f)) or tgba.num_edges <= 64):
         negation = translate(fm.Not(f), acceptance="generalized", level="medium", exclusive=groups,
                              exhaustive=exhaustive)
         wdba = minimize_wdba(tgba, negation=negation, partition=part)
@@ -152,19 +156,26 @@ def _check_groups(exclusive, exhaustive) -> tuple:
     return tuple(groups)
 
 
+def _with_levels(tgba: Automaton, ba: Automaton) -> Automaton:
+    """Trimmed ``ba``, a degeneralization of ``tgba``, with origins (formula, level)."""
+    if ba is not tgba:
+        ba = Automaton(aps=ba.aps, num_states=ba.num_states, initial=ba.initial, edges=ba.edges,
+                       num_sets=1, state_based=True, name=ba.name,
+                       origins=[(tgba.origins[q], lvl) for q, lvl in ba.origins])
+    return trim(ba)
+
+
 def _buchi(tgba: Automaton, *, tries: int, partition=None) -> Automaton:
     """The smallest degeneralization over up to ``tries`` acceptance-set orders."""
     k = tgba.num_sets
     orders = list(itertools.islice(itertools.permutations(range(k)), tries)) if k <= 3 else \
         [tuple(range(k)), tuple(reversed(range(k)))][:tries]
     candidates = []
+    one = single_mark(tgba) if k > 1 else None
+    if one is not None:
+        candidates.append(_with_levels(tgba, degeneralize(one)))
     for order in orders:
-        ba = degeneralize(tgba, order=order)
-        if ba is not tgba:  # provenance: (formula, level) of every state
-            ba = Automaton(aps=ba.aps, num_states=ba.num_states, initial=ba.initial, edges=ba.edges,
-                           num_sets=1, state_based=True, name=ba.name,
-                           origins=[(tgba.origins[q], lvl) for q, lvl in ba.origins])
-        candidates.append(trim(ba))
+        candidates.append(_with_levels(tgba, degeneralize(tgba, order=order)))
     candidates.sort(key=lambda a: (a.num_states, a.num_edges))
     if tries == 1:
         return candidates[0]

@@ -35,7 +35,7 @@ from .label import Label
 from .lasso import Lasso
 from .product import product
 
-__all__ = ["powerset", "minimize_wdba"]
+__all__ = ["powerset", "minimize_wdba", "minimize_weak_deterministic"]
 
 
 class _TooLarge(Exception):
@@ -232,6 +232,11 @@ def minimize_wdba(aut: Automaton, *, negation: Automaton, max_states: int | None
         if accepting_lasso([prod.initial], lambda s: ((e.dst, e.marks, None) for e in prod.out(s)),
                            prod.num_sets) is not None:
             return None
+    return _quotient(aut, n, edges, accepting, subsets)
+
+
+def _quotient(aut: Automaton, n: int, edges, accepting: list[bool], subsets: list[frozenset]) -> Automaton:
+    """Merge the states of a deterministic automaton that no finite word tells apart."""
     classes = _moore(n, edges, accepting)
     k = max(classes) + 1
     rep_edges = {}
@@ -251,3 +256,51 @@ def minimize_wdba(aut: Automaton, *, negation: Automaton, max_states: int | None
     return Automaton(aps=aut.aps, num_states=k, initial=0, num_sets=1, state_based=True, name=aut.name,
                      origins=origins,
                      edges=[(num[s], num[d], lab, {0} if acc[s] else ()) for (s, d), lab in rep_edges.items()])
+
+
+def minimize_weak_deterministic(aut: Automaton) -> Automaton | None:
+    """Minimize a weak deterministic state-based Büchi automaton, or return None.
+
+    When ``aut`` is deterministic, state-based, with one acceptance set, and
+    weak (in every SCC with a cycle, all states are accepting or none is), it
+    is its own powerset automaton with the acceptance the powerset
+    construction would give each SCC, so merging the states that no finite
+    word tells apart yields the minimal weak deterministic automaton of
+    :func:`minimize_wdba` without the complement that proves it exact.
+
+    Parameters
+    ----------
+    aut : Automaton
+
+    Returns
+    -------
+    Automaton or None
+        As :func:`minimize_wdba` returns (``origins[s]`` is a frozenset of
+        origins), or None when ``aut`` is not a weak deterministic automaton.
+
+    Examples
+    --------
+    >>> from ltlkit import translate
+    >>> from ltlkit.wdba import minimize_weak_deterministic
+    >>> minimize_weak_deterministic(translate("F(a & F b)")).num_states
+    3
+    >>> minimize_weak_deterministic(translate("G F a")) is None  # not weak
+    True
+    """
+    if not (aut.state_based and aut.num_sets == 1 and aut.is_deterministic()):
+        return None
+    n = aut.num_states
+    accepting = [bool(aut.state_marks(s)) for s in range(n)]
+    comp = strongly_connected(n, [e.src for e in aut.edges], [e.dst for e in aut.edges])
+    status: dict[int, bool] = {}
+    for e in aut.edges:
+        if comp[e.src] == comp[e.dst]:
+            c = comp[e.src]
+            if status.setdefault(c, accepting[e.src]) != accepting[e.src] or accepting[e.dst] != status[c]:
+                return None
+    # states on no cycle: their acceptance does not matter; take that of the powerset construction
+    accepting = [status.get(comp[s], False) for s in range(n)]
+    edges = [(e.src, e.dst, e.label) for e in aut.edges]
+    if aut.initial != 0:
+        return None  # pragma: no cover - translate() numbers the initial state 0
+    return _quotient(aut, n, edges, accepting, [frozenset([s]) for s in range(n)])
