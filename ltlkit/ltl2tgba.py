@@ -31,6 +31,7 @@ from .automaton import Automaton
 from .formula import Formula, nnf
 from .label import Label
 from .partition import Partition
+from .simplify import in_nnf, postorder
 
 __all__ = ["ltl_to_tgba", "natural_aps"]
 
@@ -114,28 +115,6 @@ def _product(a: list[Term], b: list[Term], ok=None) -> list[Term]:
     return _prune(out)
 
 
-def _postorder(root: Formula, done, skip=lambda f: False) -> list[Formula]:
-    """The subformulas of ``root`` not in ``done``, children before parents, without recursion.
-
-    The children of a formula for which ``skip`` holds are not visited.
-    """
-    order: list[Formula] = []
-    seen: set = set()
-    stack = [(root, False)]
-    while stack:
-        f, ready = stack.pop()
-        if ready:
-            order.append(f)
-            continue
-        if f in done or f in seen:
-            continue
-        seen.add(f)
-        stack.append((f, True))
-        if not skip(f):
-            stack.extend((c, False) for c in reversed(f.children))
-    return order
-
-
 _NEXTS = (fm.NEXT, fm.STRONG_NEXT)
 
 
@@ -179,7 +158,7 @@ class _Expander:
         hit = memo.get(f)
         if hit is not None:
             return hit
-        for g in _postorder(f, memo, lambda g: g.kind in _NEXTS):
+        for g in postorder(f, memo, lambda g: g.kind in _NEXTS):
             memo[g] = self._expand(g)
         return memo[f]
 
@@ -192,10 +171,16 @@ class _Expander:
 
     def _conjoin(self, factors: list[list[Term]]) -> list[list[Term]]:
         groups: list[tuple[tuple, list]] = []  # (support, factors sharing it)
+        union = (0, 0, 0)
         for t in factors:
             if not t:
                 return [[]]
             sup, members = _support(t), [t]
+            if _independent(sup, union):  # the common case: nothing to merge with
+                groups.append((sup, members))
+                union = (union[0] | sup[0], union[1] | sup[1], union[2] | sup[2])
+                continue
+            union = (union[0] | sup[0], union[1] | sup[1], union[2] | sup[2])
             rest = []
             for gs, gm in groups:
                 if _independent(sup, gs):
@@ -285,7 +270,7 @@ def ltl_to_tgba(formula: Formula, *, simplify: Callable[[Formula], Formula] | No
         ``origins[s]`` is the formula state ``s`` stands for.
     """
     simp = simplify or (lambda g: g)
-    root = simp(nnf(formula))
+    root = simp(formula if in_nnf(formula) else nnf(formula))
     members = {a for g in exclusive for a in g}
     aps = natural_aps(root.aps | formula.aps | members) if aps is None else tuple(aps)
     bit = {a: i for i, a in enumerate(aps)}

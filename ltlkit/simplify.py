@@ -54,70 +54,125 @@ from functools import lru_cache
 from . import formula as fm
 from .formula import Formula, nnf
 
-__all__ = ["simplify", "implies", "is_eventual", "is_universal", "is_suspendable",
+__all__ = ["simplify", "implies", "is_eventual", "is_universal", "is_suspendable", "in_nnf", "postorder",
            "is_syntactic_safety", "is_syntactic_guarantee", "is_syntactic_obligation"]
 
 
-@lru_cache(maxsize=None)
-def is_eventual(f: Formula) -> bool:
+def postorder(root: Formula, done=(), skip=None) -> list[Formula]:
+    """The subformulas of ``root`` not in ``done``, children first, each once; no recursion.
+
+    The children of a formula for which ``skip(formula)`` holds are not visited.
+
+    >>> from ltlkit import parse
+    >>> [str(g) for g in postorder(parse("a U X b"))]
+    ['a', 'b', 'Xb', 'a U Xb']
+    """
+    order: list[Formula] = []
+    seen: set = set()
+    stack = [(root, False)]
+    while stack:
+        f, ready = stack.pop()
+        if ready:
+            order.append(f)
+            continue
+        if f in done or f in seen:
+            continue
+        seen.add(f)
+        stack.append((f, True))
+        if skip is None or not skip(f):
+            stack.extend((c, False) for c in reversed(f.children))
+    return order
+
+
+def _classifier(rule):
+    """A cached predicate computed bottom-up: ``rule(f, value)``, with ``value(child)`` known."""
+    cache: dict[Formula, bool] = {}
+
+    def classify(f: Formula) -> bool:
+        hit = cache.get(f)
+        if hit is not None:
+            return hit
+        for g in postorder(f, cache):
+            cache[g] = rule(g, cache.__getitem__)
+        if len(cache) > 500_000:
+            value = cache[f]
+            cache.clear()
+            return value
+        return cache[f]
+
+    classify.__doc__ = rule.__doc__
+    classify.__name__ = rule.__name__
+    return classify
+
+
+@_classifier
+def is_eventual(f: Formula, value=None) -> bool:
     """Syntactic pure eventuality: ``F f`` is equivalent to ``f``."""
     k, c = f.kind, f.children
     if k in (fm.TT, fm.FF, fm.EVENTUALLY):
         return True
     if k == fm.UNTIL:
-        return is_eventual(c[1]) or c[0] is fm.TRUE
+        return value(c[1]) or c[0] is fm.TRUE
     if k == fm.STRONG_RELEASE:  # a M b = b U (a & b)
-        return is_eventual(c[0]) and is_eventual(c[1])
+        return value(c[0]) and value(c[1])
     if k in (fm.AND, fm.OR, fm.NEXT, fm.STRONG_NEXT, fm.ALWAYS):
-        return all(is_eventual(x) for x in c)
+        return all(value(x) for x in c)
     if k == fm.RELEASE:
-        return is_eventual(c[0]) and is_eventual(c[1])
+        return value(c[0]) and value(c[1])
     return False
 
 
-@lru_cache(maxsize=None)
-def is_universal(f: Formula) -> bool:
+@_classifier
+def is_universal(f: Formula, value=None) -> bool:
     """Syntactic purely universal formula: ``G f`` is equivalent to ``f``."""
     k, c = f.kind, f.children
     if k in (fm.TT, fm.FF, fm.ALWAYS):
         return True
     if k == fm.RELEASE:
-        return is_universal(c[1]) or c[0] is fm.FALSE
+        return value(c[1]) or c[0] is fm.FALSE
     if k == fm.WEAK_UNTIL:  # a W b = b R (a | b)
-        return is_universal(c[0]) and is_universal(c[1])
+        return value(c[0]) and value(c[1])
     if k in (fm.AND, fm.OR, fm.NEXT, fm.STRONG_NEXT, fm.EVENTUALLY):
-        return all(is_universal(x) for x in c)
+        return all(value(x) for x in c)
     if k == fm.UNTIL:
-        return is_universal(c[0]) and is_universal(c[1])
+        return value(c[0]) and value(c[1])
     return False
 
 
 _LITERAL = (fm.TT, fm.FF, fm.AP, fm.NOT)
 
 
-@lru_cache(maxsize=None)
-def is_syntactic_safety(f: Formula) -> bool:
+@_classifier
+def is_syntactic_safety(f: Formula, value=None) -> bool:
     """Built from literals with ``& | X G R W`` (in negation normal form)."""
     return f.kind in _LITERAL or (f.kind in (fm.AND, fm.OR, fm.NEXT, fm.STRONG_NEXT, fm.ALWAYS,
                                              fm.RELEASE, fm.WEAK_UNTIL)
-                                  and all(is_syntactic_safety(c) for c in f.children))
+                                  and all(value(c) for c in f.children))
 
 
-@lru_cache(maxsize=None)
-def is_syntactic_guarantee(f: Formula) -> bool:
+@_classifier
+def is_syntactic_guarantee(f: Formula, value=None) -> bool:
     """Built from literals with ``& | X F U M`` (in negation normal form)."""
     return f.kind in _LITERAL or (f.kind in (fm.AND, fm.OR, fm.NEXT, fm.STRONG_NEXT, fm.EVENTUALLY,
                                              fm.UNTIL, fm.STRONG_RELEASE)
-                                  and all(is_syntactic_guarantee(c) for c in f.children))
+                                  and all(value(c) for c in f.children))
 
 
-@lru_cache(maxsize=None)
-def is_syntactic_obligation(f: Formula) -> bool:
+@_classifier
+def is_syntactic_obligation(f: Formula, value=None) -> bool:
     """A positive Boolean (and X) combination of safety and guarantee formulas."""
     if is_syntactic_safety(f) or is_syntactic_guarantee(f):
         return True
-    return f.kind in (fm.AND, fm.OR, fm.NEXT, fm.STRONG_NEXT) and all(
-        is_syntactic_obligation(c) for c in f.children)
+    return f.kind in (fm.AND, fm.OR, fm.NEXT, fm.STRONG_NEXT) and all(value(c) for c in f.children)
+
+
+@_classifier
+def in_nnf(f: Formula, value=None) -> bool:
+    """Whether ``f`` is in negation normal form (negations on propositions only, no ``-> <-> xor``)."""
+    k = f.kind
+    if k == fm.NOT:
+        return f.children[0].kind == fm.AP
+    return k not in (fm.XOR, fm.IMPLIES, fm.EQUIV) and all(value(c) for c in f.children)
 
 
 def is_suspendable(f: Formula) -> bool:
@@ -125,11 +180,42 @@ def is_suspendable(f: Formula) -> bool:
     return is_eventual(f) and is_universal(f)
 
 
+# The rewriting rules call one another on ever smaller pieces; a formula nested
+# deeper than this is left as it is below that depth (which keeps the meaning),
+# so that no input can exhaust Python's stack.
+_MAX_NESTING = 80
+_nesting = [0]
+
+
+def _bounded(fallback):
+    def wrap(fn):
+        def run(*args):
+            if _nesting[0] >= _MAX_NESTING:
+                return fallback(*args)
+            _nesting[0] += 1
+            try:
+                return fn(*args)
+            finally:
+                _nesting[0] -= 1
+        run.__name__, run.__doc__, run.__wrapped__ = fn.__name__, fn.__doc__, fn
+        return run
+    return wrap
+
+
 @lru_cache(maxsize=200_000)
 def implies(f: Formula, g: Formula) -> bool:
-    """Sound syntactic test of ``f → g`` (formulas in negation normal form)."""
+    """Sound syntactic test of ``f → g`` (formulas in negation normal form).
+
+    Incomplete by design; beyond a bounded nesting of the two formulas it
+    answers False.
+    """
     if f is g or g is fm.TRUE or f is fm.FALSE:
         return True
+    return _implies(f, g)
+
+
+@_bounded(lambda f, g: False)
+def _implies(f: Formula, g: Formula) -> bool:
     kf, kg = f.kind, g.kind
     cf, cg = f.children, g.children
     # Decompose the easy sides first.
@@ -155,6 +241,8 @@ def implies(f: Formula, g: Formula) -> bool:
         if kg in (fm.ALWAYS, fm.RELEASE, fm.WEAK_UNTIL):
             target = cg[0] if kg == fm.ALWAYS else (cg[1] if kg == fm.RELEASE else fm.Or(*cg))
             return implies(cf[0], target)
+    if kg == fm.ALWAYS and is_universal(f) and implies(f, cg[0]):  # f = G f implies G g
+        return True
     if kf in (fm.NEXT, fm.STRONG_NEXT) and kg in (fm.NEXT, fm.STRONG_NEXT):
         return implies(cf[0], cg[0])
     if kf == fm.ALWAYS and kg in (fm.NEXT, fm.STRONG_NEXT):  # G f -> X G f
@@ -182,9 +270,31 @@ def implies(f: Formula, g: Formula) -> bool:
     return False
 
 
-@lru_cache(maxsize=200_000)
+_DUAL = {fm.AND: fm.Or, fm.OR: fm.And, fm.UNTIL: fm.R, fm.RELEASE: fm.U, fm.WEAK_UNTIL: fm.M,
+         fm.STRONG_RELEASE: fm.W, fm.EVENTUALLY: fm.G, fm.ALWAYS: fm.F, fm.NEXT: fm.X,
+         fm.STRONG_NEXT: fm.StrongX}
+_negations: dict[Formula, Formula] = {}
+
+
 def _neg(f: Formula) -> Formula:
-    return nnf(fm.Not(f))
+    """The negation of ``f``, in negation normal form (the dual, for NNF input), without recursion."""
+    hit = _negations.get(f)
+    if hit is not None:
+        return hit
+    if not in_nnf(f):
+        return nnf(fm.Not(f))
+    if len(_negations) > 200_000:
+        _negations.clear()
+    for g in postorder(f, _negations):
+        k = g.kind
+        if k in (fm.TT, fm.FF, fm.AP):
+            r = fm.Not(g)
+        elif k == fm.NOT:
+            r = g.children[0]
+        else:
+            r = _DUAL[k](*(_negations[c] for c in g.children))
+        _negations[g] = r
+    return _negations[f]
 
 
 def _merge_binary(kids: list[Formula], kind: str, shared: int, join) -> list[Formula]:
@@ -206,6 +316,7 @@ def _complementary(kids: list[Formula], left_to_right) -> bool:
     return any(j != i and left_to_right(o, _neg(k)) for i, k in enumerate(kids) for j, o in enumerate(kids))
 
 
+@_bounded(lambda children: fm.And(*children))
 def _and(children) -> Formula:
     f = fm.And(*children)
     if f.kind != fm.AND:
@@ -244,6 +355,7 @@ def _and(children) -> Formula:
     return fm.And(*kept)
 
 
+@_bounded(lambda children: fm.Or(*children))
 def _or(children) -> Formula:
     f = fm.Or(*children)
     if f.kind != fm.OR:
@@ -282,6 +394,7 @@ def _split(f: Formula, kind: str, keep) -> tuple[list[Formula], list[Formula]]:
     return [p for p in parts if not keep(p)], [p for p in parts if keep(p)]
 
 
+@_bounded(lambda body: fm.G(fm.F(body)))
 def _gf(body: Formula) -> Formula:
     """Simplified ``G F body``."""
     while body.kind in (fm.NEXT, fm.STRONG_NEXT, fm.EVENTUALLY):  # GF X f = GF f
@@ -300,11 +413,22 @@ def _gf(body: Formula) -> Formula:
 
 
 def _rewrite(f: Formula, memo: dict) -> Formula:
+    """One bottom-up rewriting pass (memoised in ``memo``), without recursion on the formula."""
     hit = memo.get(f)
     if hit is not None:
         return hit
+    for g in postorder(f, memo):
+        memo[g] = _rule(g, [memo[x] for x in g.children], memo)
+    return memo[f]
+
+
+# Rules rewrite the new formulas they build; bounded, as the rules are.
+_nested = _bounded(lambda f, memo: f)(_rewrite)
+
+
+def _rule(f: Formula, c: list, memo: dict) -> Formula:
+    """The rewriting of ``f`` whose children rewrite to ``c``."""
     k = f.kind
-    c = [_rewrite(x, memo) for x in f.children]
     if k in (fm.TT, fm.FF, fm.AP, fm.NOT):
         r = f
     elif k == fm.AND:
@@ -331,16 +455,18 @@ def _rewrite(f: Formula, memo: dict) -> Formula:
         elif x.kind == fm.ALWAYS and x.children[0].kind == fm.EVENTUALLY:
             r = x
         else:
-            rest, pulled = _split(x, fm.OR, lambda p: is_suspendable(_rewrite(fm.F(p), memo))) \
+            rest, pulled = _split(x, fm.OR, lambda p: is_suspendable(_nested(fm.F(p), memo))) \
                 if x.kind == fm.OR else ([x], [])
             if pulled and rest:
-                r = _or([fm.F(_or(rest))] + [_rewrite(fm.F(p), memo) for p in pulled])
+                r = _or([fm.F(_or(rest))] + [_nested(fm.F(p), memo) for p in pulled])
             elif x.kind == fm.OR and _or([fm.F(p) for p in x.children]) is fm.TRUE:
                 r = fm.TRUE  # e.g. F(a | X !a)
             elif x.kind == fm.UNTIL:  # F(a U b) = F b
-                r = _rewrite(fm.F(x.children[1]), memo)
+                while x.kind == fm.UNTIL:
+                    x = x.children[1]
+                r = _nested(fm.F(x), memo)
             elif x.kind == fm.STRONG_RELEASE:  # F(a M b) = F(a & b)
-                r = _rewrite(fm.F(_and(x.children)), memo)
+                r = _nested(fm.F(_and(x.children)), memo)
             else:
                 r = fm.F(x)
     elif k == fm.ALWAYS:
@@ -356,25 +482,27 @@ def _rewrite(f: Formula, memo: dict) -> Formula:
             if susp:
                 r = _or([fm.G(_or(rest)) if rest else fm.FALSE] + susp)
             else:
-                rest, pulled = _split(x, fm.AND, lambda p: is_suspendable(_rewrite(fm.G(p), memo))) \
+                rest, pulled = _split(x, fm.AND, lambda p: is_suspendable(_nested(fm.G(p), memo))) \
                     if x.kind == fm.AND else ([x], [])
                 if pulled and rest:
-                    r = _and([fm.G(_and(rest))] + [_rewrite(fm.G(p), memo) for p in pulled])
+                    r = _and([fm.G(_and(rest))] + [_nested(fm.G(p), memo) for p in pulled])
                 elif x.kind == fm.RELEASE:  # G(a R b) = G b
-                    r = _rewrite(fm.G(x.children[1]), memo)
+                    while x.kind == fm.RELEASE:
+                        x = x.children[1]
+                    r = _nested(fm.G(x), memo)
                 elif x.kind == fm.WEAK_UNTIL:  # G(a W b) = G(a | b)
-                    r = _rewrite(fm.G(_or(x.children)), memo)
+                    r = _nested(fm.G(_or(x.children)), memo)
                 else:
                     r = fm.G(x)
     elif k in (fm.UNTIL, fm.RELEASE, fm.WEAK_UNTIL, fm.STRONG_RELEASE) and all(
             x.kind == fm.NEXT for x in c):
-        r = fm.X(_rewrite(fm.rebuild(k, (c[0].children[0], c[1].children[0])), memo))  # Xa U Xb = X(a U b)
+        r = fm.X(_nested(fm.rebuild(k, (c[0].children[0], c[1].children[0])), memo))  # Xa U Xb = X(a U b)
     elif k == fm.UNTIL:
         a, b = c
         if is_eventual(b) or implies(a, b):
             r = b
         elif a is fm.TRUE:
-            r = _rewrite(fm.F(b), memo)
+            r = _nested(fm.F(b), memo)
         elif b.kind == fm.AND and a in b.children:  # a U (a & b) = b M a
             r = fm.M(_and([x for x in b.children if x is not a]), a)
         elif b.kind == fm.UNTIL and b.children[1] is a:  # a U (b U a) = b U a
@@ -386,7 +514,7 @@ def _rewrite(f: Formula, memo: dict) -> Formula:
         if is_universal(b) or implies(b, a):
             r = b
         elif a is fm.FALSE:
-            r = _rewrite(fm.G(b), memo)
+            r = _nested(fm.G(b), memo)
         elif b.kind == fm.OR and a in b.children:  # a R (a | b) = b W a
             r = fm.W(_or([x for x in b.children if x is not a]), a)
         elif b.kind == fm.RELEASE and b.children[1] is a:  # a R (b R a) = b R a
@@ -398,7 +526,7 @@ def _rewrite(f: Formula, memo: dict) -> Formula:
         if implies(a, b):
             r = b
         elif b is fm.FALSE:
-            r = _rewrite(fm.G(a), memo)
+            r = _nested(fm.G(a), memo)
         else:
             r = fm.W(a, b)
     elif k == fm.STRONG_RELEASE:
@@ -408,12 +536,11 @@ def _rewrite(f: Formula, memo: dict) -> Formula:
         elif a is fm.TRUE:
             r = b
         elif b is fm.TRUE:
-            r = _rewrite(fm.F(a), memo)
+            r = _nested(fm.F(a), memo)
         else:
             r = fm.M(a, b)
     else:  # pragma: no cover
         raise AssertionError(k)
-    memo[f] = r
     return r
 
 
@@ -438,7 +565,7 @@ def simplify(f: Formula) -> Formula:
     hit = _cache.get(f)
     if hit is not None:
         return hit
-    g = nnf(f)
+    g = f if in_nnf(f) else nnf(f)
     if len(_memo) > 200_000:
         _memo.clear()
     memo = _memo

@@ -168,25 +168,68 @@ def _as_automaton(aps, n, edges, accepting, name, complement=False) -> Automaton
                      edges=[(s, d, lab, {0} if accepting[s] != complement else ()) for s, d, lab in edges])
 
 
+def _signature(out_s, cls, acc) -> tuple:
+    # class of each destination on each letter region (canonical by labels)
+    by_class: dict[int, Label] = {}
+    for d, lab in out_s:
+        by_class[cls[d]] = by_class[cls[d]] | lab if cls[d] in by_class else lab
+    return acc, frozenset(by_class.items())
+
+
 def _moore(n: int, edges, accepting: list[bool]) -> list[int]:
-    """Classes of states that reach the same acceptance statuses on every finite word."""
+    """Classes of states that reach the same acceptance statuses on every finite word.
+
+    Signature refinement on the states that can reach a cycle is followed by
+    one pass over the other states, successors first: their futures are
+    finite trees over already-final classes, so a chain of ``n`` such states
+    costs ``n`` signatures rather than ``n`` refinement rounds.
+    """
     out: list[list[tuple]] = [[] for _ in range(n)]
+    preds: list[list[int]] = [[] for _ in range(n)]
     for s, d, lab in edges:
         out[s].append((d, lab))
-    cls = [int(a) for a in accepting]
-    while True:
-        sig = []
-        for s in range(n):
-            # signature: class of each destination on each letter region (canonical by labels)
-            by_class: dict[int, Label] = {}
-            for d, lab in out[s]:
-                by_class[cls[d]] = by_class[cls[d]] | lab if cls[d] in by_class else lab
-            sig.append((cls[s], frozenset(by_class.items())))
-        table: dict = {}
-        new = [table.setdefault(x, len(table)) for x in sig]
-        if len(table) == len(set(cls)):
-            return new
-        cls = new
+        preds[d].append(s)
+    comp = strongly_connected(n, [e[0] for e in edges], [e[1] for e in edges])
+    closed = [False] * n  # reachable from a cycle, so closed under successors
+    queue = deque(s for s, d, _ in edges if comp[s] == comp[d])
+    for s in queue:
+        closed[s] = True
+    while queue:
+        u = queue.popleft()
+        for d, _ in out[u]:
+            if not closed[d]:
+                closed[d] = True
+                queue.append(d)
+    inside = [s for s in range(n) if closed[s]]
+    cls = [-1] * n
+    for s in inside:
+        cls[s] = int(accepting[s])
+    table: dict = {}
+    while inside:
+        table = {}
+        new = {s: table.setdefault(_signature(out[s], cls, accepting[s]), len(table)) for s in inside}
+        stable = len(table) == len({cls[s] for s in inside})
+        for s, c in new.items():
+            cls[s] = c
+        if stable:
+            break
+    table = {_signature(out[s], cls, accepting[s]): cls[s] for s in inside}  # in the final ids
+    fresh = len(set(table.values()))
+    pending = [sum(1 for d, _ in out[s] if not closed[d]) for s in range(n)]
+    ready = deque(s for s in range(n) if not closed[s] and pending[s] == 0)
+    while ready:
+        t = ready.popleft()
+        sig = _signature(out[t], cls, accepting[t])
+        if sig not in table:
+            table[sig] = fresh
+            fresh += 1
+        cls[t] = table[sig]
+        for p in preds[t]:
+            if not closed[p]:
+                pending[p] -= 1
+                if pending[p] == 0:
+                    ready.append(p)
+    return cls
 
 
 def minimize_wdba(aut: Automaton, *, negation: Automaton, max_states: int | None = None,

@@ -184,3 +184,101 @@ def test_scalable_families_translate_correctly():
     assert accepts(translate(chain), Lasso([{"a1"}, {"a2"}], [{"a8"}]))
     big = translate(many, acceptance="generalized")
     assert big.num_states == 64 and len(big.aps) == 12
+
+
+def test_paper_formula_4_reaches_six_buchi_states():
+    # The only accepting state needed is "just entered A from D" (issue 17).
+    phi = "G((A -> A U B) & (B -> B U C) & (C -> C U D) & (D -> D U A))"
+    part = dict(exclusive=[{"A", "B", "C", "D"}], exhaustive=True)
+    aut = translate(phi, **part)
+    assert aut.num_states <= 6
+    # a word that visits A, B, C, D in turn forever is accepted; one that stops in D is not
+    assert accepts(aut, Lasso([{"A"}], [{"B"}, {"C"}, {"D"}, {"A"}]))
+    assert not accepts(aut, Lasso([{"A"}, {"B"}, {"C"}], [{"D"}]))
+    assert not accepts(aut, Lasso([], [{"A"}, {"C"}]))
+
+
+@given(automata(aps=AB, max_states=5, max_edges=14, max_sets=3), lasso_words(aps=AB))
+def test_single_mark_keeps_the_language(aut, w):
+    from ltlkit.degeneralize import single_mark
+    one = single_mark(aut)
+    if one is not None:
+        assert one.num_sets == 1
+        assert accepts(one, w) == accepts(aut, w)
+        assert accepts(degeneralize(one), w) == accepts(aut, w)
+
+
+def test_single_mark_refuses_when_no_edge_set_works():
+    from ltlkit.degeneralize import single_mark
+    from ltlkit.label import Label
+    a = Label.literal(0)
+    # one state, two self-loops with marks {0} and {1}: every accepting cycle takes both,
+    # but each loop alone lies on a cycle that misses the other set
+    aut = Automaton(aps=("a",), num_states=1, initial=0, num_sets=2,
+                    edges=[(0, 0, a, {0}), (0, 0, ~a, {1})])
+    assert single_mark(aut) is None
+    assert accepts(aut, Lasso([], [{"a"}, set()])) and not accepts(aut, Lasso([], [{"a"}]))
+
+
+@given(formulas(max_leaves=9), lasso_words())
+def test_weak_deterministic_minimization_agrees_with_semantics(f, w):
+    from ltlkit.wdba import minimize_weak_deterministic
+    ba = translate(f, level="medium")
+    small = minimize_weak_deterministic(ba)
+    if small is not None:
+        assert small.is_deterministic() and small.num_states <= ba.num_states
+        assert accepts(small, w) == holds(f, w)
+
+
+def test_weak_deterministic_minimization_of_a_long_chain_is_linear():
+    from ltlkit.wdba import minimize_weak_deterministic
+    f = fm.Ap("a")
+    for _ in range(3000):
+        f = fm.X(f)
+    aut = translate(f)
+    assert aut.num_states == 3002 and aut.is_deterministic()
+    assert minimize_weak_deterministic(aut).num_states == 3002  # already minimal
+    word = Lasso([set()] * 3000 + [{"a"}], [set()])
+    assert accepts(aut, word) and not accepts(aut, Lasso([set()] * 3001, [{"a"}]))
+
+
+@given(st.lists(st.tuples(*[st.integers(0, 63)] * 4), min_size=0, max_size=120))
+def test_vectorised_term_pruning_matches_the_plain_one(terms):
+    from ltlkit import ltl2tgba
+    distinct = list(dict.fromkeys(terms))
+    fast = ltl2tgba._prune_numpy(distinct) if distinct else []
+    # reference: a term survives when no other term dominates it
+    def dominates(k, t):
+        return all(a & ~b == 0 for a, b in zip(k, t))
+    slow = [t for t in distinct if not any(k != t and dominates(k, t) for k in distinct)]
+    assert set(fast) == set(slow) == set(ltl2tgba._prune(terms))
+
+
+def _x(n, f):
+    for _ in range(n):
+        f = fm.X(f)
+    return f
+
+
+def test_translator_internals_do_not_recurse_on_depth():
+    a, b = fm.Ap("a"), fm.Ap("b")
+    deep_x = _x(5000, a)
+    chain = fm.Ap("p300")
+    for i in range(299, -1, -1):
+        chain = fm.U(fm.Ap(f"p{i}"), chain)
+    nested_f = fm.Ap("c300")
+    for i in range(299, -1, -1):
+        nested_f = fm.F(fm.And(fm.Ap(f"c{i}"), nested_f))
+    wide = fm.And(*[fm.Ap(f"q{i}") for i in range(1000)])  # (label code is parser/formula side)
+    for f in (deep_x, chain, nested_f, wide, fm.U(_x(3000, a), _x(3000, b)), fm.And(_x(3000, a), _x(3000, b)),
+              fm.G(fm.F(nested_f))):
+        g = simplify(f)
+        for h in (f, g):
+            is_eventual(h), is_universal(h), is_syntactic_obligation(h), implies(h, g)
+    from ltlkit.ltl2tgba import ltl_to_tgba
+    assert ltl_to_tgba(chain, simplify=simplify).num_states == 301
+    assert ltl_to_tgba(wide, simplify=simplify).num_states == 2
+    aut = translate(deep_x)
+    assert aut.num_states == 5002
+    assert accepts(aut, Lasso([set()] * 5000 + [{"a"}], [set()]))
+    assert ltl_to_tgba(nested_f, simplify=simplify).num_states == 301

@@ -35,3 +35,29 @@ def test_spot_counterexamples_are_classified_correctly(f):
         w = spot_word_to_lasso(word, aps)
         assert holds(f, w) == expected
         assert accepts(aut, w) == expected
+
+
+def _random_spot_formulas(count, seed):
+    return [str(f) for f in spot.randltl(4, count, seed=seed, tree_size=25)]
+
+
+@pytest.mark.parametrize("text", _random_spot_formulas(60, 17))
+def test_native_is_equivalent_to_spot_on_randltl_formulas(text):
+    # size <= 25 (Spot's generator); the thorough run below takes 2,000 of them
+    assert spot.are_equivalent(to_spot(translate(text)), spot.formula(text))
+
+
+@pytest.mark.slow
+def test_native_is_equivalent_to_spot_on_2000_randltl_formulas():
+    wrong = [t for t in _random_spot_formulas(2000, 25)
+             if not spot.are_equivalent(to_spot(translate(t)), spot.formula(t))]
+    assert wrong == []
+
+
+def test_paper_formula_4_is_equivalent_to_spot_under_the_partition():
+    phi = "G((A -> A U B) & (B -> B U C) & (C -> C U D) & (D -> D U A))"
+    part = "G((A & !B & !C & !D) | (!A & B & !C & !D) | (!A & !B & C & !D) | (!A & !B & !C & D))"
+    ours = translate(phi, exclusive=[{"A", "B", "C", "D"}], exhaustive=True)
+    assert ours.num_states <= 6
+    constrained = spot.product(to_spot(ours), spot.translate(part))
+    assert spot.are_equivalent(constrained, spot.formula(f"({phi}) & {part}"))
