@@ -260,25 +260,28 @@ def _x(n, f):
     return f
 
 
-def test_translator_internals_do_not_recurse_on_depth():
+@pytest.mark.parametrize("xs, depth", [(1500, 120), pytest.param(5000, 300, marks=pytest.mark.slow)])
+def test_translator_internals_do_not_recurse_on_depth(xs, depth):
+    # beyond Python's default recursion limit of 1000 frames; the slow case is the parser's limits
     a, b = fm.Ap("a"), fm.Ap("b")
-    deep_x = _x(5000, a)
-    chain = fm.Ap("p300")
-    for i in range(299, -1, -1):
+    deep_x = _x(xs, a)
+    chain = fm.Ap(f"p{depth}")
+    for i in range(depth - 1, -1, -1):
         chain = fm.U(fm.Ap(f"p{i}"), chain)
-    nested_f = fm.Ap("c300")
-    for i in range(299, -1, -1):
+    nested_f = fm.Ap(f"c{depth}")
+    for i in range(depth - 1, -1, -1):
         nested_f = fm.F(fm.And(fm.Ap(f"c{i}"), nested_f))
     wide = fm.And(*[fm.Ap(f"q{i}") for i in range(1000)])  # (label code is parser/formula side)
-    for f in (deep_x, chain, nested_f, wide, fm.U(_x(3000, a), _x(3000, b)), fm.And(_x(3000, a), _x(3000, b)),
+    for f in (deep_x, chain, nested_f, wide, fm.U(_x(xs, a), _x(xs, b)), fm.And(_x(xs, a), _x(xs, b)),
               fm.G(fm.F(nested_f))):
         g = simplify(f)
         for h in (f, g):
             is_eventual(h), is_universal(h), is_syntactic_obligation(h), implies(h, g)
     from ltlkit.ltl2tgba import ltl_to_tgba
-    assert ltl_to_tgba(chain, simplify=simplify).num_states == 301
+    assert ltl_to_tgba(chain, simplify=simplify).num_states == depth + 1
     assert ltl_to_tgba(wide, simplify=simplify).num_states == 2
     aut = translate(deep_x)
-    assert aut.num_states == 5002
-    assert accepts(aut, Lasso([set()] * 5000 + [{"a"}], [set()]))
-    assert ltl_to_tgba(nested_f, simplify=simplify).num_states == 301
+    assert aut.num_states == xs + 2
+    assert accepts(aut, Lasso([set()] * xs + [{"a"}], [set()]))
+    assert not accepts(aut, Lasso([set()] * (xs + 1), [{"a"}]))
+    assert ltl_to_tgba(nested_f, simplify=simplify).num_states == depth + 1
