@@ -1,5 +1,59 @@
 """Grid workspaces: bounds, cells, labelled regions and obstacles.
 
+Sound labels for a tracking controller
+--------------------------------------
+A robot driven along a plan does not sit on cell centres: it follows the
+polyline through the centres, within a *tracking tolerance* ``tau`` of it.
+While the plan is at node ``n`` (from halfway along the segment into ``n``
+to halfway along the segment out of it) the robot is therefore inside the
+closed disc ``N(n)`` of radius ``rho = tau + reach`` around the centre of
+``n``, where ``reach`` is how far the half-segments go: ``cell / 2`` with
+4-connectivity, ``cell / sqrt(2)`` with 8.  For every proposition ``p`` a
+node is
+
+- **definitely in p** when ``N(n)`` lies inside ``p`` (signed distance of the
+  centre ``>= rho``): :meth:`GridWorkspace.definite`;
+- **definitely out of p** when ``N(n)`` misses ``p`` (distance ``> rho``);
+  :meth:`GridWorkspace.possible` is what is not definitely out;
+- **ambiguous** otherwise.
+
+:meth:`GridWorkspace.sound_labels` labels the planning system for a formula
+so that the plan never relies on an ambiguous label in the direction that
+could fail.  In the negation normal form of the formula, a proposition that
+occurs only positively (a region to enter: ``F goal``, ``G F a``) is put on
+a node only when the node is definitely in it; one that occurs only
+negatively (a region to avoid: ``G !hazard``) is put on a node whenever the
+node is possibly in it, so the product forbids the whole band.
+
+*Why this is sound.*  Let the plan visit ``n0 n1 ...`` with word
+``v = L(n0) L(n1) ...`` satisfying ``phi``.  While the plan is at ``n_i`` the
+robot's letters (its exact word, :func:`ltlkit.trajectory.trajectory_word`)
+each contain every positive-only proposition of ``L(n_i)`` (definite in) and
+no negative-only proposition missing from ``L(n_i)`` (definite out).  So the
+robot's word, before stuttering is removed, is ``w' = s_0 s_1 ...`` where each
+block ``s_i`` is a nonempty sequence of letters that *dominate* ``L(n_i)``:
+true at least where ``L(n_i)`` is on positive atoms, false at least where it
+is on negative ones.  An NNF formula is monotone in that order, so the
+stuttering ``L(n0)^k0 L(n1)^k1 ...`` of ``v`` satisfying ``phi`` implies that
+``w'`` does; and if ``phi`` has no ``X`` it is stutter-invariant, so ``v``
+satisfying it implies the stuttering does, and ``w'`` satisfying it implies
+that the stutter-free word of the robot does.  Hence: for an X-free formula
+whose every proposition has one polarity, a plan's word satisfying ``phi``
+implies the robot's word satisfies ``phi``, provided the robot stays within
+``tau`` of the plan's polyline (the runs record their tracking error to
+check it, see :mod:`ltlkit.planning.mission`).
+
+A proposition of both polarities (``A -> A U B``) or a formula with ``X``
+has no such monotone reading: an ambiguous node could make a letter that
+the plan did not consider, and a boundary crossing can chatter.  Such
+propositions keep the label of the cell centre, and the guarantee does not
+cover them.  Nor does it cover the regions of a declared partition: on the
+band along a shared boundary the truth is "left or middle", which no single
+label says, and the definite reading (neither) would cut every crossing,
+while a crossing that chatters can indeed violate an ordering such as
+``left U middle``; the plan relies on the crossing, and the run is judged; every run is then judged on its exact word instead (its
+``verdict``), which is what the reports count.
+
 Examples
 --------
 >>> from ltlkit.planning import GridWorkspace, Region
@@ -8,101 +62,122 @@ Examples
 ((4, 2), (0, 1), ['left'])
 >>> ws.center((3, 0))
 (1.75, 0.25)
+
+With a tolerance, the cells along the border of ``left`` are ambiguous:
+
+>>> ws = GridWorkspace([[0, 2], [0, 1]], 0.5, regions=[Region("left", rect=[[0, 1], [0, 1]])],
+...                    tolerance=0.1)
+>>> [sorted(ws.definite((i, 0))) for i in range(4)], [sorted(ws.possible((i, 0))) for i in range(4)]
+([[], [], [], []], [['left'], ['left'], ['left'], []])
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-from typing import Iterable, Sequence
+import warnings
+from typing import Callable, Hashable, Iterable, Protocol, Sequence, runtime_checkable
 
 import numpy as np
 
 from ltlkit.errors import ScenarioError
+from ltlkit.geometry import Region
 from ltlkit.system import IndexedSystem
 
-__all__ = ["Region", "GridWorkspace", "points_in_polygon", "closest_on_polygon"]
+__all__ = ["Workspace", "Region", "GridWorkspace", "polarities", "points_in_polygon", "closest_on_polygon"]
+
+
+@runtime_checkable
+class Workspace(Protocol):
+    """What plans, energy, relabelling, verification and the mission loop need from a workspace.
+
+    A workspace abstracts the plane into *nodes* (grid cells, roadmap
+    vertices) with region labels.  :class:`GridWorkspace` and
+    :class:`~ltlkit.planning.roadmap.RoadmapWorkspace` implement it.
+
+    Attributes
+    ----------
+    bounds : ((xmin, xmax), (ymin, ymax))
+    regions, obstacles : tuple of Region
+    resolution : float
+        How far a point may be from its node (a grid's cell size): the
+        tolerance of "the robot has reached this node".
+    """
+
+    bounds: tuple
+    regions: tuple
+    obstacles: tuple
+    resolution: float
+
+    def system(self, start) -> IndexedSystem:
+        """The labelled transition system of the nodes, starting at the node of ``start`` (metres)."""
+
+    def node(self, point) -> Hashable:
+        """The traversable node of a point (the nearest one when the point's own is not)."""
+
+    def center(self, node) -> tuple[float, float]:
+        """The position of a node, in metres."""
+
+    def label(self, node) -> frozenset:
+        """The region propositions of a node."""
+
+    def label_of_point(self, point) -> frozenset:
+        """The region propositions at a point."""
+
+    def segment_labels(self, a, b) -> list[frozenset]:
+        """The labels entered, in order, moving straight from ``a`` to ``b`` (repeats collapsed;
+        empty when the label never changes)."""
+
+    def in_free_space(self, points) -> np.ndarray:
+        """Which points (an ``(n, 2)`` array) lie outside every obstacle."""
+
+    def groups(self) -> list[set]:
+        """The region partition for the translator (empty if none)."""
+
+def polarities(formula) -> tuple[frozenset, frozenset]:
+    """The propositions occurring positively, and negatively, in the negation normal form of ``formula``.
+
+    Examples
+    --------
+    >>> pos, neg = polarities("G !hazard & F goal & G(a -> F b)")
+    >>> sorted(pos), sorted(neg)
+    (['b', 'goal'], ['a', 'hazard'])
+    """
+    from ltlkit import formula as fm
+    from ltlkit.parser import parse
+
+    pos, neg = set(), set()
+    seen = set()
+    stack = [fm.nnf(parse(formula))]
+    while stack:
+        g = stack.pop()
+        if g in seen:
+            continue
+        seen.add(g)
+        if g.kind == fm.AP:
+            pos.add(g.name)
+        elif g.kind == fm.NOT and g.children[0].kind == fm.AP:
+            neg.add(g.children[0].name)
+        else:
+            stack.extend(g.children)
+    return frozenset(pos), frozenset(neg)
 
 
 def points_in_polygon(points: np.ndarray, polygon: np.ndarray) -> np.ndarray:
-    """Even-odd rule test of many points against one simple polygon (vectorised)."""
-    x, y = points[:, 0][:, None], points[:, 1][:, None]
-    x1, y1 = polygon[:, 0][None, :], polygon[:, 1][None, :]
-    x2, y2 = np.roll(polygon[:, 0], -1)[None, :], np.roll(polygon[:, 1], -1)[None, :]
-    crosses = (y1 > y) != (y2 > y)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        xi = x1 + (y - y1) * (x2 - x1) / (y2 - y1)
-    return (crosses & (x < xi)).sum(axis=1) % 2 == 1
+    """Deprecated: ``Region(polygon=polygon).contains(points)`` (closed polygon, vectorised GEOS)."""
+    warnings.warn("points_in_polygon is deprecated: use ltlkit.geometry.Region(polygon=...).contains",
+                  DeprecationWarning, stacklevel=2)
+    return Region(polygon=tuple(map(tuple, np.asarray(polygon, dtype=float)))).contains(points)
 
 
 def closest_on_polygon(points: np.ndarray, polygon: np.ndarray) -> np.ndarray:
-    """For each point, the nearest point of the polygon's boundary (vectorised)."""
-    a, b = polygon, np.roll(polygon, -1, axis=0)
-    ab = b - a
-    t = np.clip(((points[:, None, :] - a[None]) * ab[None]).sum(-1) / (ab ** 2).sum(-1)[None], 0, 1)
-    proj = a[None] + t[..., None] * ab[None]
-    k = np.linalg.norm(points[:, None, :] - proj, axis=-1).argmin(axis=1)
-    return proj[np.arange(len(points)), k]
+    """Deprecated: the nearest boundary point of a polygon; use ``ltlkit.geometry.Region``."""
+    warnings.warn("closest_on_polygon is deprecated: use ltlkit.geometry.Region(polygon=...)",
+                  DeprecationWarning, stacklevel=2)
+    import shapely
 
-
-@dataclass(frozen=True)
-class Region:
-    """A named area: a rectangle ``[[xmin, xmax], [ymin, ymax]]``, a polygon, or a circle.
-
-    ``name`` is the atomic proposition that holds in the region (None for an
-    obstacle).
-    """
-
-    name: str | None = None
-    rect: tuple | None = None
-    polygon: tuple | None = None
-    circle: tuple | None = None  # ((cx, cy), radius)
-
-    def __post_init__(self):
-        given = [k for k in ("rect", "polygon", "circle") if getattr(self, k) is not None]
-        if len(given) != 1:
-            raise ScenarioError(f"region {self.name!r} needs exactly one of rect, polygon or circle")
-        if self.rect is not None:
-            (x0, x1), (y0, y1) = self.rect
-            if not (x0 < x1 and y0 < y1):
-                raise ScenarioError(f"region {self.name!r}: rect must be [[xmin, xmax], [ymin, ymax]] "
-                                    "with min < max")
-            object.__setattr__(self, "rect", ((float(x0), float(x1)), (float(y0), float(y1))))
-        if self.polygon is not None:
-            pts = tuple((float(a), float(b)) for a, b in self.polygon)
-            if len(pts) < 3:
-                raise ScenarioError(f"region {self.name!r}: a polygon needs at least 3 vertices")
-            object.__setattr__(self, "polygon", pts)
-        if self.circle is not None:
-            (cx, cy), r = self.circle
-            if not r > 0:
-                raise ScenarioError(f"region {self.name!r}: a circle needs a positive radius")
-            object.__setattr__(self, "circle", ((float(cx), float(cy)), float(r)))
-
-    def contains(self, points) -> np.ndarray:
-        """Which of the points (an ``(n, 2)`` array) lie in the region."""
-        pts = np.atleast_2d(np.asarray(points, dtype=float))
-        if self.rect is not None:
-            (x0, x1), (y0, y1) = self.rect
-            return (pts[:, 0] >= x0) & (pts[:, 0] <= x1) & (pts[:, 1] >= y0) & (pts[:, 1] <= y1)
-        if self.circle is not None:
-            (cx, cy), r = self.circle
-            return np.hypot(pts[:, 0] - cx, pts[:, 1] - cy) <= r
-        return points_in_polygon(pts, np.asarray(self.polygon))
-
-    def distance(self, points) -> np.ndarray:
-        """Euclidean distance from each point to the region (0 inside)."""
-        pts = np.atleast_2d(np.asarray(points, dtype=float))
-        if self.rect is not None:
-            (x0, x1), (y0, y1) = self.rect
-            dx = np.maximum(np.maximum(x0 - pts[:, 0], 0), pts[:, 0] - x1)
-            dy = np.maximum(np.maximum(y0 - pts[:, 1], 0), pts[:, 1] - y1)
-            return np.hypot(dx, dy)
-        if self.circle is not None:
-            (cx, cy), r = self.circle
-            return np.maximum(np.hypot(pts[:, 0] - cx, pts[:, 1] - cy) - r, 0)
-        d = np.linalg.norm(pts - closest_on_polygon(pts, np.asarray(self.polygon)), axis=1)
-        return np.where(self.contains(pts), 0.0, d)
+    poly = Region(polygon=tuple(map(tuple, np.asarray(polygon, dtype=float))))
+    lines = shapely.shortest_line(poly.shape.boundary, shapely.points(np.asarray(points, dtype=float)))
+    return shapely.get_coordinates(lines).reshape(-1, 2, 2)[:, 0]
 
 
 class GridWorkspace:
@@ -130,11 +205,16 @@ class GridWorkspace:
         Cells whose centre is closer than this to an obstacle are not
         traversable either, so that plans keep the distance a controller
         needs (its safety distance).
+    tolerance : float
+        The tracking tolerance ``tau`` (metres) of the three-valued labels
+        (:meth:`definite`, :meth:`possible`, :meth:`sound_labels`; see the
+        module docstring).  :meth:`label` stays the label of the cell centre.
     """
 
     def __init__(self, bounds, cell: float, *, regions: Sequence[Region] = (),
                  obstacles: Sequence[Region] = (), connectivity: int = 4,
-                 partition: Sequence[str] | None = None, clearance: float = 0.0):
+                 partition: Sequence[str] | None = None, clearance: float = 0.0,
+                 tolerance: float = 0.0):
         (x0, x1), (y0, y1) = bounds
         if not (x0 < x1 and y0 < y1):
             raise ScenarioError("workspace.bounds must be [[xmin, xmax], [ymin, ymax]] with min < max")
@@ -165,7 +245,14 @@ class GridWorkspace:
         for ob in self.obstacles:
             free &= ~ob.contains(centres) if clearance == 0 else ob.distance(centres) >= clearance
         self.free = free.reshape(nx, ny)
-        inside = {r.name: r.contains(centres).reshape(nx, ny) for r in self.regions}
+        if not tolerance >= 0:
+            raise ScenarioError("tolerance must be >= 0")
+        self.tolerance = float(tolerance)
+        self.reach = self.cell / (2 if connectivity == 4 else math.sqrt(2))
+        self._definite, self._possible = self._three_valued(centres, self.tolerance + self.reach)
+        inside: dict = {}
+        for r in self.regions:  # regions sharing a name act as their union
+            inside[r.name] = inside.get(r.name, False) | r.contains(centres).reshape(nx, ny)
         self._labels = [[frozenset(n for n, m in inside.items() if m[i, j]) for j in range(ny)]
                         for i in range(nx)]
         if self.partition:
@@ -176,6 +263,54 @@ class GridWorkspace:
                         raise ScenarioError(
                             f"workspace.partition: the cell centred at {tuple(self.centres[i, j])} lies in "
                             f"{k} of the regions {list(self.partition)}; exactly one is required")
+
+    def _three_valued(self, centres: np.ndarray, rho: float):
+        """Per cell: the names whose region surely holds on the disc of radius rho, and those it may."""
+        nx, ny = self.shape
+        sure: dict = {}
+        maybe: dict = {}
+        for r in self.regions:
+            sd = r.signed_distance(centres)
+            sure[r.name] = sure.get(r.name, False) | (sd >= rho)
+            maybe[r.name] = maybe.get(r.name, False) | (sd >= -rho)
+        pick = (lambda m, k: frozenset(n for n, v in m.items() if v[k]))
+        return ([pick(sure, k) for k in range(nx * ny)], [pick(maybe, k) for k in range(nx * ny)])
+
+    def definite(self, cell) -> frozenset:
+        """The names whose region holds everywhere within ``tolerance + reach`` of the cell's centre."""
+        return self._definite[cell[0] * self.shape[1] + cell[1]]
+
+    def possible(self, cell) -> frozenset:
+        """The names whose region comes within ``tolerance + reach`` of the cell's centre."""
+        return self._possible[cell[0] * self.shape[1] + cell[1]]
+
+    def sound_labels(self, formula) -> Callable:
+        """The labelling of the module docstring for ``formula``: a function from a cell to its label.
+
+        Positive-only propositions: :meth:`definite`; negative-only ones:
+        :meth:`possible`; the others, the regions of a declared partition and
+        names the formula does not use: the centre's :meth:`label`.
+
+        Examples
+        --------
+        >>> from ltlkit.planning import GridWorkspace, Region
+        >>> ws = GridWorkspace([[0, 3], [0, 1]], 0.5, tolerance=0.1,
+        ...                    regions=[Region("goal", rect=[[0, 1], [0, 1]]), Region("hazard", rect=[[2, 3], [0, 1]])])
+        >>> label = ws.sound_labels("F goal & G !hazard")
+        >>> [sorted(label((i, 0))) for i in range(6)]
+        [[], [], [], ['hazard'], ['hazard'], ['hazard']]
+        >>> [sorted(ws.label((i, 0))) for i in range(6)]
+        [['goal'], ['goal'], [], [], ['hazard'], ['hazard']]
+        """
+        pos, neg = polarities(formula)
+        shared = set(self.partition)
+        up, down = pos - neg - shared, neg - pos - shared
+
+        def label(cell) -> frozenset:
+            centre = self.label(cell)
+            return frozenset((centre - up - down) | (self.definite(cell) & up) | (self.possible(cell) & down))
+
+        return label
 
     def cell_of(self, point) -> tuple[int, int]:
         """The cell containing a point (the paper's o(p)); points on the border are clamped."""
@@ -208,7 +343,45 @@ class GridWorkspace:
         return self.label(self.cell_of(point))
 
     def is_free(self, cell) -> bool:
+        """Whether a cell is traversable (outside the obstacles and their clearance)."""
         return bool(self.free[cell[0], cell[1]])
+
+    @property
+    def resolution(self) -> float:
+        """The cell size (the :class:`Workspace` tolerance)."""
+        return self.cell
+
+    def node(self, point) -> tuple[int, int]:
+        """The free cell of a point (clamped to the bounds), or the free cell nearest it."""
+        c = self.cell_of(np.clip(np.asarray(point[:2], dtype=float), *np.array(self.bounds).T))
+        if self.free[c]:
+            return c
+        free = np.argwhere(self.free)
+        if not len(free):
+            raise ScenarioError("the workspace has no free cell")
+        k = int(np.argmin(((free - np.array(c)) ** 2).sum(1)))
+        return tuple(int(v) for v in free[k])
+
+    def segment_labels(self, a, b) -> list[frozenset]:
+        """The labels of the cells entered moving straight from ``a`` to ``b`` (repeats collapsed)."""
+        a, b = np.asarray(a[:2], dtype=float), np.asarray(b[:2], dtype=float)
+        n = max(1, int(math.ceil(float(np.hypot(*(b - a))) / (self.cell / 8))))
+        cells = self.cells_of(a + np.linspace(0, 1, n + 1)[:, None] * (b - a))
+        out, prev = [], self.label(tuple(cells[0]))
+        for c in cells[1:]:
+            lab = self.label(tuple(c))
+            if lab != prev:
+                out.append(lab)
+                prev = lab
+        return out
+
+    def in_free_space(self, points) -> np.ndarray:
+        """Which points lie outside every obstacle."""
+        pts = np.atleast_2d(np.asarray(points, dtype=float))
+        inside = np.zeros(len(pts), dtype=bool)
+        for ob in self.obstacles:
+            inside |= ob.contains(pts)
+        return ~inside
 
     def groups(self) -> list[set]:
         """The region partition for the translator (empty if none)."""
@@ -216,12 +389,14 @@ class GridWorkspace:
 
     def system(self, start) -> IndexedSystem:
         """The transition system of the free cells, starting at the cell of ``start`` (metres)."""
-        c = self.cell_of(start)
-        if not self.is_free(c):
+        if not self.in_free_space([start[:2]])[0]:
             raise ScenarioError(f"the start {tuple(start)} lies in an obstacle")
-        return self.system_from_cell(c)
+        return self.system_from_cell(self.node(start))  # a start within the clearance: its nearest free cell
 
-    def system_from_cell(self, start_cell) -> IndexedSystem:
+    def system_from_cell(self, start_cell, *, labels: Callable | None = None) -> IndexedSystem:
+        """The transition system of the free cells from ``start_cell``; ``labels`` maps a cell to its
+        label (default :meth:`label`; e.g. :meth:`sound_labels`)."""
+        label = self.label if labels is None else labels
         nx, ny = self.shape
         ids = -np.ones((nx, ny), dtype=np.int64)
         free_cells = [(i, j) for i in range(nx) for j in range(ny) if self.free[i, j]]
@@ -243,7 +418,7 @@ class GridWorkspace:
             dst.append(ids[ti[ok], tj[ok]])
             cost.append(np.full(ok.sum(), self.cell * math.hypot(di, dj)))
         return IndexedSystem(tuple(free_cells), np.concatenate(src), np.concatenate(dst), np.concatenate(cost),
-                             tuple(self.label(c) for c in free_cells), (int(ids[start_cell]),))
+                             tuple(label(c) for c in free_cells), (int(ids[start_cell]),))
 
     def labels_along(self, points: Iterable) -> list[frozenset]:
         """The labels of the cells a sequence of points lies in."""
