@@ -54,7 +54,7 @@ SCENARIO = "scenario.toml"
 #: Fields of a run record that measure wall-clock time (they differ between two identical runs).
 WALL_CLOCK_FIELDS = ("wall_seconds", "step_seconds_median")
 _CSV = re.compile(r"(rhc-tlp|rhc)_\d{3,}\.csv")
-_FIGURES = ("trajectory.png", "errors.png", "trajectory_baseline.png")
+_FIGURES = ("trajectory.png", "errors.png", "robustness.png", "trajectory_baseline.png")
 
 
 @dataclass(frozen=True)
@@ -267,10 +267,11 @@ def _complete_length(path: Path) -> int:
 
 
 def _figures(d: Path, sc: Scenario, method: str, res) -> None:
-    from .plots import plot_errors, plot_trajectory
+    from .plots import plot_errors, plot_robustness, plot_trajectory
 
     if method == "rhc-tlp":
         _atomic(d / "trajectory.png", lambda tmp: plot_trajectory(sc, res, tmp))
+        _atomic(d / "robustness.png", lambda tmp: plot_robustness(sc, res, tmp))
         if sc.sources:  # a plan-only mission has no estimation errors to draw
             _atomic(d / "errors.png", lambda tmp: plot_errors(res, tmp))
     else:
