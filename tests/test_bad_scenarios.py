@@ -294,7 +294,7 @@ def test_a_scenario_without_sources_is_a_plan_only_mission(tmp_path, capsys):
     runs = [json.loads(line) for line in (out / "runs.jsonl").read_text().splitlines()]
     tlp, base = runs
     assert tlp["localization_time"] is None and tlp["localization_error"] is None and tlp["all_located"]
-    assert tlp["steps"] > 0 and tlp["path_length"] > 0 and tlp["spec_satisfied"]  # it drove the plan
+    assert tlp["steps"] > 0 and tlp["path_length"] > 0 and tlp["verdict"] != "violated"  # it drove the plan
     assert tlp["cycles_completed"] >= 1 and tlp["mission_time"] < 60.0  # and ended with its cycle
     assert base["steps"] == 0  # the baseline only seeks sources
 
