@@ -4,9 +4,12 @@ One module serves planning (cell labels, free space), control (obstacle
 distances and the paper's virtual robot), verification (the word of a
 continuous trajectory) and robustness (signed distances).
 
-Regions are *closed* sets: a point on the boundary is inside.  Rectangles
-and polygons go through shapely 2 (vectorised GEOS); circles are handled
-analytically, so they are exact (shapely would approximate them by polygons).
+Regions are *closed* sets: a point on the boundary is inside.  Circles are
+handled analytically, so they are exact (shapely would approximate them by
+polygons).  Rectangles and polygons with few edges get their crossings and
+boundary distances from numpy, edge by edge (the same answers as GEOS, which
+tests/test_geometry.py checks); large polygons, grown regions and polygon
+containment go through shapely 2 (vectorised GEOS).
 
 Examples
 --------
@@ -162,6 +165,20 @@ class Region:
         shapely.prepare(boundary)
         return shape, boundary
 
+    @cached_property
+    def _edges(self) -> np.ndarray | None:
+        """The boundary's edges as a ``(k, 2, 2)`` array of (start, end), zero-length ones left out;
+        None for a disc or a grown region (those go analytically or through shapely)."""
+        if self.rect is not None:
+            (x0, x1), (y0, y1) = self.rect
+            ring = np.array([(x0, y0), (x1, y0), (x1, y1), (x0, y1)])
+        elif self.polygon is not None:
+            ring = np.array(self.polygon)
+        else:
+            return None
+        edges = np.stack([ring, np.roll(ring, -1, axis=0)], axis=1)
+        return edges[(edges[:, 0] != edges[:, 1]).any(axis=1)]
+
     @property
     def bounds(self) -> tuple[float, float, float, float]:
         """``(xmin, ymin, xmax, ymax)``."""
@@ -221,6 +238,9 @@ class Region:
             return np.abs(np.hypot(pts[:, 0] - cx, pts[:, 1] - cy) - r)
         if self.rect is not None:
             return np.abs(self._rect_signed(pts))
+        edges = self._edges
+        if edges is not None and len(edges) <= _NUMPY_DISTANCE_EDGES:
+            return _boundary_distance(pts, edges)
         import shapely
         return shapely.distance(self._prepared[1], shapely.points(pts))
 
@@ -321,13 +341,24 @@ class Region:
             seg = np.concatenate([np.flatnonzero(ok)] * 2)
             t = np.concatenate([((-qb - root) / denom)[ok], ((-qb + root) / denom)[ok]])
         else:
-            import shapely
-            boundary = self._prepared[1]
-            lines = shapely.linestrings(np.stack([a, b], axis=1))
-            hit = np.flatnonzero(shapely.intersects(boundary, lines) & (length2 > 0))
-            coords, idx = shapely.get_coordinates(shapely.intersection(lines[hit], boundary), return_index=True)
-            seg = hit[idx]
-            t = ((coords - a[seg]) * ab[seg]).sum(axis=1) / length2[seg]
+            xmin, ymin, xmax, ymax = self.bounds  # only segments whose box meets the region's can cross
+            near = np.flatnonzero((length2 > 0)
+                                  & (np.maximum(a[:, 0], b[:, 0]) >= xmin) & (np.minimum(a[:, 0], b[:, 0]) <= xmax)
+                                  & (np.maximum(a[:, 1], b[:, 1]) >= ymin) & (np.minimum(a[:, 1], b[:, 1]) <= ymax))
+            edges = self._edges
+            if edges is not None and len(edges) <= _NUMPY_CROSSING_EDGES:
+                seg, t = _edge_crossings(a[near], b[near], length2[near], edges)
+                seg = near[seg]
+            else:
+                import shapely
+                boundary = self._prepared[1]
+                lines = shapely.linestrings(np.stack([a[near], b[near]], axis=1))
+                meets = shapely.intersects(boundary, lines)
+                hit = near[meets]
+                coords, idx = shapely.get_coordinates(shapely.intersection(lines[meets], boundary),
+                                                      return_index=True)
+                seg = hit[idx]
+                t = ((coords - a[seg]) * ab[seg]).sum(axis=1) / length2[seg]
         keep = (t > 0) & (t < 1)
         seg, t = seg[keep], t[keep]
         order = np.lexsort((t, seg))
@@ -336,6 +367,69 @@ class Region:
             distinct = np.r_[True, (np.diff(seg) != 0) | (np.diff(t) > 1e-12)]
             seg, t = seg[distinct], t[distinct]
         return seg.astype(np.int64), t
+
+
+# Polygons with at most this many edges get their crossings and boundary distances from numpy,
+# edge by edge; larger ones from shapely (GEOS), which indexes the edges.  Crossovers measured
+# with benchmarks/robustness.py's 10^5-sample path (numpy's cost grows with the edges, GEOS's barely).
+_NUMPY_CROSSING_EDGES = 32
+_NUMPY_DISTANCE_EDGES = 128
+
+def _edge_crossings(a, b, length2, edges) -> tuple[np.ndarray, np.ndarray]:
+    """Where the segments ``a -> b`` (positive lengths) meet the edges: (segment index, t), unsorted.
+
+    A transversal meeting gives one point; a segment along an edge gives the
+    ends of the overlap.  The tests are orientations (signs of cross products):
+    a vertex on a segment's line has the same orientation, hence the same
+    answer and the same ``t`` (its projection), from both of its edges, so
+    rounding neither loses a crossing through a vertex nor counts it twice,
+    and a sample exactly on an edge gives ``t`` exactly 0 or 1.
+    ``t`` is not yet restricted to ``(0, 1)``.
+    """
+    abx, aby = b[:, 0] - a[:, 0], b[:, 1] - a[:, 1]
+    segs, ts = [], []
+    for (px, py), (qx, qy) in edges:
+        ex, ey = qx - px, qy - py
+        apx, apy = px - a[:, 0], py - a[:, 1]
+        aqx, aqy = qx - a[:, 0], qy - a[:, 1]
+        o_p = abx * apy - aby * apx  # the edge's ends against the segment's line
+        o_q = abx * aqy - aby * aqx
+        o_a = ex * (a[:, 1] - py) - ey * (a[:, 0] - px)  # the segment's ends against the edge's line
+        o_b = ex * (b[:, 1] - py) - ey * (b[:, 0] - px)
+        tp = (apx * abx + apy * aby) / length2  # the edge's ends projected on the segment
+        tq = (aqx * abx + aqy * aby) / length2
+        collinear = (o_p == 0) & (o_q == 0)
+        crossing = np.flatnonzero((np.sign(o_p) * np.sign(o_q) <= 0) & (np.sign(o_a) * np.sign(o_b) < 0)
+                                  & ~collinear)
+        o_a, o_b = o_a[crossing], o_b[crossing]
+        t = np.where(o_p[crossing] == 0, tp[crossing],
+                     np.where(o_q[crossing] == 0, tq[crossing], o_a / (o_a - o_b)))
+        segs.append(crossing)
+        ts.append(t)
+        along = np.flatnonzero(collinear)  # on the edge's line: the overlap's ends
+        if len(along):
+            lo = np.maximum(np.minimum(tp[along], tq[along]), 0.0)
+            hi = np.minimum(np.maximum(tp[along], tq[along]), 1.0)
+            overlap = lo <= hi
+            segs += [along[overlap], along[overlap]]
+            ts += [lo[overlap], hi[overlap]]
+    return np.concatenate(segs), np.concatenate(ts)
+
+
+def _boundary_distance(pts, edges) -> np.ndarray:
+    """The distance from each point to the nearest edge (GEOS's point-to-segment formula, so the
+    same floating-point result as shapely's)."""
+    x, y = pts[:, 0], pts[:, 1]
+    best = np.full(len(pts), np.inf)
+    for (ax, ay), (bx, by) in edges:
+        ex, ey = bx - ax, by - ay
+        len2 = ex * ex + ey * ey
+        r = ((x - ax) * ex + (y - ay) * ey) / len2
+        s = ((ay - y) * ex - (ax - x) * ey) / len2
+        d = np.where(r <= 0, np.sqrt((x - ax) ** 2 + (y - ay) ** 2),
+                     np.where(r >= 1, np.sqrt((x - bx) ** 2 + (y - by) ** 2), np.abs(s) * math.sqrt(len2)))
+        np.minimum(best, d, out=best)
+    return best
 
 
 def refine_at_crossings(points, regions, *, times=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
