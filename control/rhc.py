@@ -42,6 +42,7 @@ from typing import Literal, Sequence
 import numpy as np
 
 from ltlkit.errors import BackendUnavailable, OptionError
+from ltlkit.fields import described
 
 from .unicycle import Unicycle
 
@@ -62,23 +63,39 @@ def _import_proxsuite():
 class RHCSettings:
     """Weights and options of the receding-horizon controller (all keyword-only)."""
 
-    horizon: int = 6
-    track_weight: float = 1.0
-    terminal_weight: float = 8.0
-    speed_weight: float = 0.02
-    turn_weight: float = 0.02
-    rate_weight: float = 0.1
-    heading_weight: float = 0.3
-    safety_distance: float = 0.3
-    slack_weight: float = 2e3
-    max_obstacles: int = 8
-    influence: float = 2.0
-    linearization_speed: float = 0.05
-    obstacle_cost: Literal["halfplane", "paper"] = "halfplane"
-    paper_alpha: float = 2.0
-    paper_beta: float = 1.0
-    max_iter: int = 200
-    eps_abs: float = 1e-6
+    horizon: int = described("Prediction horizon N: the number of steps the QP plans ahead.", default=6,
+                             unit="steps")
+    track_weight: float = described("Weight of the squared distance to the path's targets at steps 1..N-1.",
+                                    default=1.0, unit="1/m²")
+    terminal_weight: float = described("Weight of the squared distance to the target at the last step N.",
+                                       default=8.0, unit="1/m²")
+    speed_weight: float = described("Weight of the squared forward speed (effort).", default=0.02,
+                                    unit="s²/m²")
+    turn_weight: float = described("Weight of the squared turn rate (effort).", default=0.02, unit="s²/rad²")
+    rate_weight: float = described("Weight of the squared change of the inputs between steps (smoothness).",
+                                   default=0.1)
+    heading_weight: float = described("Weight of the squared heading error toward the target (keeps the robot "
+                                      "from stalling while it faces away).", default=0.3, unit="1/rad²")
+    safety_distance: float = described("Distance the robot keeps from every obstacle (a soft constraint with "
+                                       "slack). Planning on the grid ignores it: only the controller keeps it.",
+                                       default=0.3, unit="m")
+    slack_weight: float = described("Penalty on violating the safety distance (quadratic and linear on the "
+                                    "slack).", default=2e3, unit="1/m")
+    max_obstacles: int = described("At most this many obstacles, the nearest ones, enter each QP.", default=8)
+    influence: float = described("Obstacles farther than this (plus the distance one horizon can drive) "
+                                 "are left out of the QP.", default=2.0, unit="m")
+    linearization_speed: float = described("Minimum speed of the linearisation point, so that turning still "
+                                           "moves the predicted position.", default=0.05, unit="m/s")
+    obstacle_cost: Literal["halfplane", "paper"] = described(
+        "Obstacle model: linearised half-planes with slack, or the paper's two-sided cost (11), which pulls the "
+        "robot toward obstacles it passes.", default="halfplane")
+    paper_alpha: float = described("α of the paper's cost (11): weight of the distance term (obstacle_cost = "
+                                   "\"paper\" only).", default=2.0)
+    paper_beta: float = described("β of the paper's cost (11): weight of the velocity term (obstacle_cost = "
+                                  "\"paper\" only).", default=1.0)
+    max_iter: int = described("Iteration cap of each QP solve; a solve that hits it falls back to the shifted "
+                              "previous solution.", default=200)
+    eps_abs: float = described("Absolute tolerance of the QP solver.", default=1e-6)
 
     def __post_init__(self):
         if not (isinstance(self.horizon, int) and self.horizon >= 1):

@@ -31,6 +31,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ltlkit.fields import described
+
 __all__ = ["RSSModel"]
 
 
@@ -54,13 +56,14 @@ class RSSModel:
         Beyond this distance no reading arrives (None: no limit, as in the paper).
     """
 
-    c: float = 0.001
-    alpha: float = 1.96
-    antenna_length: float = 0.2
-    beam: float = 40.0
-    lam: float = 2.0
-    noise_variance: float = 5.0
-    max_range: float | None = None
+    c: float = described("Hardware constant c of the path loss, equation (2).", default=0.001)
+    alpha: float = described("Path-loss exponent α of equation (2).", default=1.96)
+    antenna_length: float = described("Antenna length d_a.", default=0.2, unit="m")
+    beam: float = described("Half-width φ of the antenna's beam.", default=40.0, unit="degrees")
+    lam: float = described("Angular scale λ of the antenna gain, equation (3).", default=2.0)
+    noise_variance: float = described("Variance R of the reading noise.", default=5.0, unit="dB²")
+    max_range: float | None = described("Beyond this distance no reading arrives (unset: no limit, as in the "
+                                        "paper).", default=None, unit="m")
 
     def __post_init__(self):
         if not (self.c > 0 and self.alpha > 0 and self.antenna_length >= 0 and 0 < self.beam <= 180

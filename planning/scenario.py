@@ -37,6 +37,7 @@ from typing import Any, Literal, Optional, Union, get_args, get_origin, get_type
 from ltlkit.control.rhc import RHCSettings
 from ltlkit.estimation.rss import RSSModel
 from ltlkit.errors import ParseError, ScenarioError
+from ltlkit.fields import described
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -132,11 +133,15 @@ def _pair(v, where: str) -> tuple[float, float]:
 class RegionSpec:
     """``name`` plus exactly one of ``rect``, ``polygon`` or ``circle`` (``center`` + ``radius``)."""
 
-    name: Optional[str] = None
-    rect: Optional[tuple[tuple[float, ...], ...]] = None
-    polygon: Optional[tuple[tuple[float, ...], ...]] = None
-    center: Optional[tuple[float, ...]] = None
-    radius: Optional[float] = None
+    name: Optional[str] = described("The region's atomic proposition, as the formula names it (required for "
+                                    "regions, unused for obstacles).", default=None)
+    rect: Optional[tuple[tuple[float, ...], ...]] = described("A rectangle ``[[xmin, xmax], [ymin, ymax]]``.",
+                                                              default=None, unit="m")
+    polygon: Optional[tuple[tuple[float, ...], ...]] = described("A simple polygon, its vertices ``[[x, y], ...]`` "
+                                                                 "in order.", default=None, unit="m")
+    center: Optional[tuple[float, ...]] = described("The centre ``[x, y]`` of a circle (with ``radius``).",
+                                                    default=None, unit="m")
+    radius: Optional[float] = described("The radius of a circle (with ``center``).", default=None, unit="m")
 
     def __post_init__(self):
         if self.rect is not None and (len(self.rect) != 2 or any(len(r) != 2 for r in self.rect)):
@@ -157,13 +162,22 @@ class RegionSpec:
 
 @dataclass(frozen=True)
 class WorkspaceSpec:
-    bounds: tuple[tuple[float, ...], ...]
-    cell: float = 0.25
-    connectivity: int = 4
-    partition: tuple[str, ...] = ()
-    regions: tuple[RegionSpec, ...] = ()
-    obstacles: tuple[RegionSpec, ...] = ()
-    backend: Literal["grid", "roadmap"] = "grid"
+    """The planar workspace: its bounds, the grid, the labelled regions and the obstacles."""
+
+    bounds: tuple[tuple[float, ...], ...] = described("The workspace rectangle ``[[xmin, xmax], [ymin, ymax]]``.",
+                                                      unit="m")
+    cell: float = described("Side of the square grid cells. A cell carries a region's proposition when its "
+                            "centre lies in the region, and is blocked when its centre lies in an obstacle.",
+                            default=0.25, unit="m")
+    connectivity: int = described("4: moves between side neighbours; 8: diagonal moves too (only when both side "
+                                  "cells are free). Moves cost their length.", default=4)
+    partition: tuple[str, ...] = described("Region names of which exactly one holds in every free cell; the "
+                                           "translator then drops impossible letters.", default=())
+    regions: tuple[RegionSpec, ...] = described("Labelled regions, ``[[workspace.regions]]`` tables.", default=())
+    obstacles: tuple[RegionSpec, ...] = described("Obstacles, ``[[workspace.obstacles]]`` tables (no name).",
+                                                  default=())
+    backend: Literal["grid", "roadmap"] = described("Abstraction ``ltlkit plan`` uses: the grid, or an OMPL "
+                                                    "roadmap (``pip install ltlkit[ompl]``).", default="grid")
 
     def __post_init__(self):
         if len(self.bounds) != 2 or any(len(b) != 2 for b in self.bounds):
@@ -172,9 +186,12 @@ class WorkspaceSpec:
 
 @dataclass(frozen=True)
 class MissionSpec:
-    formula: str
-    start: tuple[float, ...]
-    beta: float = 1.0
+    """The mission: an LTL formula over the region names, and where the robot starts."""
+
+    formula: str = described("The LTL mission in Spot's syntax, over the region names.")
+    start: tuple[float, ...] = described("The start position ``[x, y]``; the plan starts at its cell.", unit="m")
+    beta: float = described("Weight of the cycle's cost against the prefix's: a plan minimises prefix + β · "
+                            "cycle.", default=1.0)
 
     def __post_init__(self):
         if len(self.start) != 2:
@@ -185,8 +202,10 @@ class MissionSpec:
 
 @dataclass(frozen=True)
 class SourceSpec:
-    id: str
-    position: tuple[float, ...]
+    """A signal source to localise (its true position, unknown to the robot)."""
+
+    id: str = described("A unique name for the source.")
+    position: tuple[float, ...] = described("The source's true position ``[x, y]``, inside the workspace.", unit="m")
 
     def __post_init__(self):
         if len(self.position) != 2:
@@ -197,10 +216,11 @@ class SourceSpec:
 class RobotSpec:
     """Start pose ``[x, y, theta]`` (default: the mission's start, heading 0) and limits."""
 
-    start: Optional[tuple[float, ...]] = None
-    max_speed: float = 0.3
-    max_turn_rate: float = 1.0
-    dt: float = 0.5
+    start: Optional[tuple[float, ...]] = described("The start pose ``[x, y, theta]`` (default: the mission's "
+                                                   "start, heading 0).", default=None, unit="m, m, rad")
+    max_speed: float = described("Top forward speed of the unicycle.", default=0.3, unit="m/s")
+    max_turn_rate: float = described("Top turn rate of the unicycle.", default=1.0, unit="rad/s")
+    dt: float = described("Control period: the controller steps once every dt.", default=0.5, unit="s")
 
     def __post_init__(self):
         if self.start is not None and len(self.start) != 3:
@@ -214,10 +234,13 @@ class SensorSpec(RSSModel):
     """The RSS model's parameters (:class:`ltlkit.estimation.RSSModel`, paper defaults), plus the
     sampling period and the particle filters."""
 
-    period: float = 1.0
-    particles: int = 2000
-    likelihood: Literal["quantized", "gaussian"] = "quantized"
-    rejuvenation: Literal["liu-west", "roughening", "none"] = "liu-west"
+    period: float = described("Time between two readings of the sensor.", default=1.0, unit="s")
+    particles: int = described("Particles per source in each particle filter (at least 10).", default=2000)
+    likelihood: Literal["quantized", "gaussian"] = described(
+        "The filters' likelihood: the exact probability of the integer reading, or the paper's Gaussian "
+        "density around the quantised prediction (equation 6).", default="quantized")
+    rejuvenation: Literal["liu-west", "roughening", "none"] = described(
+        "How the particle cloud is kept from collapsing after resampling.", default="liu-west")
 
     def __post_init__(self):
         super().__post_init__()
@@ -229,14 +252,21 @@ class SensorSpec(RSSModel):
 class ExperimentSpec:
     """Monte Carlo settings and the definition of "located" (see :mod:`ltlkit.planning.mission`)."""
 
-    runs: int = 30
-    seed: int = 0
-    max_time: float = 600.0
-    detection_radius: float = 0.5
-    convergence_radius: float = 0.3
-    confident_spread: float = 1.0
-    reference_time: Optional[tuple[float, ...]] = None  # the paper's (mean, standard error), to print beside ours
-    reference_path: Optional[tuple[float, ...]] = None
+    runs: int = described("Number of Monte Carlo runs (``ltlkit simulate --runs`` overrides it).", default=30)
+    seed: int = described("Root seed; run i uses the i-th child of ``numpy.random.SeedSequence(seed)``.",
+                          default=0)
+    max_time: float = described("A run stops at this simulated time if the mission is not done.",
+                                default=600.0, unit="s")
+    detection_radius: float = described("A source is located when the robot comes this close to its converged "
+                                        "estimate.", default=0.5, unit="m")
+    convergence_radius: float = described("An estimate has converged when the particles' RMS spread is at most "
+                                          "this.", default=0.3, unit="m")
+    confident_spread: float = described("An estimate with at most this spread becomes a key node of its region "
+                                        "(RHC-TLP heads for it).", default=1.0, unit="m")
+    reference_time: Optional[tuple[float, ...]] = described(
+        "A published localisation time (mean, standard error) to print beside ours.", default=None, unit="s")
+    reference_path: Optional[tuple[float, ...]] = described(
+        "A published path length (mean, standard error) to print beside ours.", default=None, unit="m")
 
     def __post_init__(self):
         if self.runs < 1 or self.max_time <= 0 or self.detection_radius <= 0 or self.convergence_radius <= 0:
@@ -245,14 +275,20 @@ class ExperimentSpec:
 
 @dataclass(frozen=True)
 class Scenario:
-    workspace: WorkspaceSpec
-    mission: MissionSpec
-    sources: tuple[SourceSpec, ...] = ()
-    robot: RobotSpec = RobotSpec()
-    sensor: SensorSpec = SensorSpec()
-    controller: RHCSettings = RHCSettings()
-    experiment: ExperimentSpec = ExperimentSpec()
-    path: Optional[str] = None
+    """A scenario file: one table per section (``path`` is where it was read from, not a key)."""
+
+    workspace: WorkspaceSpec = described("The workspace, its grid, regions and obstacles.")
+    mission: MissionSpec = described("The LTL mission and the start.")
+    sources: tuple[SourceSpec, ...] = described("Signal sources to localise, ``[[sources]]`` tables (for "
+                                                "``ltlkit simulate``).", default=())
+    robot: RobotSpec = described("The unicycle robot's start pose and limits.", default=RobotSpec())
+    sensor: SensorSpec = described("The RSS sensor model and the particle filters.", default=SensorSpec())
+    controller: RHCSettings = described("The receding-horizon controller's weights and options.",
+                                        default=RHCSettings())
+    experiment: ExperimentSpec = described("Monte Carlo settings and the definition of \"located\".",
+                                           default=ExperimentSpec())
+    path: Optional[str] = described("The file the scenario was read from (set by the loader, not a key).",
+                                    default=None)
 
     @property
     def start_pose(self) -> tuple[float, float, float]:
