@@ -28,7 +28,7 @@ regions = [Region("dock", rect=[[0, 1], [0, 1]]), Region("charger", rect=[[3, 4]
            Region("spill", rect=[[1.5, 2.5], [1, 2]])]
 xs, ys = st.floats(0.05, 3.95), st.floats(0.05, 2.95)
 box = st.tuples(xs, ys, st.floats(0.2, 1.0), st.floats(0.2, 1.0))  # corner, width, height
-tried = {"planned": 0, "no plan": 0}
+tried = {"planned": [], "no plan": []}  # the starts drawn, by outcome
 
 
 @settings(max_examples=25, deadline=None, derandomize=True)
@@ -39,15 +39,31 @@ def test_plans_satisfy_the_mission(start, boxes):
     try:
         p = plan(ws, MISSION, start=start)
     except (ltlkit.NoAcceptingRun, ltlkit.ScenarioError):  # walled off, or the start is blocked
-        tried["no plan"] += 1
+        tried["no plan"].append(start)
         return
-    tried["planned"] += 1
+    tried["planned"].append(start)
     assert ltlkit.holds(MISSION, p.labels)
     assert all(ws.is_free(c) for c in p.cells.prefix + p.cells.cycle)
 
 
 test_plans_satisfy_the_mission()
-print("mission property held:", tried)
+print("mission property held:", {k: len(v) for k, v in tried.items()})
+
+# %%
+# Where hypothesis started the robot (the shrinker's corner cases included):
+import matplotlib.pyplot as plt
+
+fig, ax = plt.subplots(figsize=(5, 3.8))
+for r, c in zip(regions, ["tab:green", "tab:orange", "tab:red"]):
+    (x0, x1), (y0, y1) = r.rect
+    ax.add_patch(plt.Rectangle((x0, y0), x1 - x0, y1 - y0, color=c, alpha=0.3, label=r.name))
+for outcome, marker in (("planned", "o"), ("no plan", "x")):
+    if tried[outcome]:
+        ax.plot(*zip(*tried[outcome]), marker, ls="none", color="black", label=f"start: {outcome}")
+ax.set(xlim=(0, 4), ylim=(0, 3), aspect="equal", xlabel="x (m)", ylabel="y (m)", title=MISSION)
+ax.legend(loc="upper left", fontsize=7)
+fig.tight_layout()
+fig.savefig("property_testing.png", dpi=120)
 
 # %%
 # The property on the translator
