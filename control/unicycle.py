@@ -47,7 +47,7 @@ class Unicycle:
         μ ∈ [min_speed, max_speed] in m/s.
     min_speed : float
     max_turn_rate : float
-        |ω| ≤ max_turn_rate in rad/s.
+        ``|ω| ≤ max_turn_rate``, in rad/s.
     """
 
     dt: float = 0.5
