@@ -21,7 +21,13 @@ __all__ = ["Box", "Circle", "Polygon", "from_region"]
 
 @dataclass(frozen=True)
 class Box:
-    """An axis-aligned rectangle."""
+    """An axis-aligned rectangle.
+
+    Parameters
+    ----------
+    xmin, xmax, ymin, ymax : float
+        Its sides, in metres.
+    """
 
     xmin: float
     xmax: float
@@ -45,6 +51,16 @@ class Box:
 
 @dataclass(frozen=True)
 class Circle:
+    """A disc.
+
+    Parameters
+    ----------
+    cx, cy : float
+        Its centre, in metres.
+    r : float
+        Its radius, in metres.
+    """
+
     cx: float
     cy: float
     r: float
@@ -68,7 +84,13 @@ class Circle:
 
 @dataclass(frozen=True)
 class Polygon:
-    """A simple polygon, as a tuple of ``(x, y)`` vertices."""
+    """A simple polygon.
+
+    Parameters
+    ----------
+    vertices : tuple of (x, y)
+        Its vertices in order, in metres.
+    """
 
     vertices: tuple
 
@@ -91,7 +113,18 @@ class Polygon:
 
 
 def from_region(region):
-    """The controller shape of a :class:`ltlkit.planning.Region` (rect, circle or polygon)."""
+    """The controller shape of a :class:`ltlkit.planning.Region` (rect, circle or polygon).
+
+    Parameters
+    ----------
+    region : ltlkit.planning.Region
+        A rectangle, circle or polygon region.
+
+    Returns
+    -------
+    Box, Circle or Polygon
+        The same shape, for :class:`RecedingHorizonController`'s obstacles.
+    """
     if region.rect is not None:
         (x0, x1), (y0, y1) = region.rect
         return Box(x0, x1, y0, y1)

@@ -42,7 +42,7 @@ from typing import Literal, Sequence
 import numpy as np
 
 from ltlkit.errors import BackendUnavailable, OptionError
-from ltlkit.fields import described
+from ltlkit.fields import described, documented
 
 from .unicycle import Unicycle
 
@@ -59,6 +59,7 @@ def _import_proxsuite():
     return proxsuite
 
 
+@documented
 @dataclass(frozen=True)
 class RHCSettings:
     """Weights and options of the receding-horizon controller (all keyword-only)."""
@@ -110,7 +111,7 @@ class RHCSettings:
 class StepResult:
     """What one controller step did.
 
-    Attributes
+    Parameters
     ----------
     u : numpy.ndarray
         The input to apply now, ``[μ, ω]``.

@@ -32,7 +32,23 @@ def write_trajectory_csv(path, times, states) -> None:
 
 @dataclass
 class Trajectory:
-    """A simulated run: times, states ``(T+1, 3)``, inputs ``(T, 2)``, events and step results."""
+    """A simulated run: times, states ``(T+1, 3)``, inputs ``(T, 2)``, events and step results.
+
+    Parameters
+    ----------
+    times : numpy.ndarray
+        ``(T+1,)`` times in seconds.
+    states : numpy.ndarray
+        ``(T+1, 3)`` states ``[x, y, θ]``.
+    inputs : numpy.ndarray
+        ``(T, 2)`` applied inputs ``[μ, ω]``.
+    events : list of (float, str)
+        Timed notes: fallbacks, stops.
+    results : list of StepResult
+        The controller's result at each step.
+    readings : list
+        What the ``sensor`` callback returned after each move.
+    """
 
     times: np.ndarray
     states: np.ndarray
@@ -58,11 +74,13 @@ def simulate(controller: RecedingHorizonController, x0, *, target: Callable, ste
     Parameters
     ----------
     controller : RecedingHorizonController
+        The controller (it holds the model and the obstacles).
     x0 : array_like
         Initial state ``[x, y, θ]``.
     target : callable
         ``target(t, state)`` gives a waypoint ``(2,)`` or waypoints ``(N, 2)``.
     steps : int
+        The most steps to run.
     sensor : callable, optional
         ``sensor(t, state)`` is called after each move; its return value is
         recorded in ``readings``.
@@ -70,6 +88,11 @@ def simulate(controller: RecedingHorizonController, x0, *, target: Callable, ste
         ``stop(t, state)`` ends the run early when true.
     boxes : callable, optional
         ``boxes(t, state)`` gives the controller's box constraints.
+
+    Returns
+    -------
+    Trajectory
+        The times, states, inputs, events, step results and readings.
     """
     model = controller.model
     x = np.asarray(x0, dtype=float)

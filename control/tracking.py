@@ -26,7 +26,24 @@ __all__ = ["PathTracker", "shortcut"]
 
 
 class PathTracker:
-    """Waypoints along a polyline for a receding horizon of ``horizon`` steps."""
+    """Waypoints along a polyline for a receding horizon of ``horizon`` steps.
+
+    Parameters
+    ----------
+    points : sequence of [x, y]
+        The polyline, in metres (repeated points are dropped).
+    speed : float
+        Speed the waypoints advance at, in m/s.
+    dt : float
+        Control period, in seconds: consecutive waypoints are ``speed * dt`` apart.
+    horizon : int
+        Number of waypoints :meth:`targets` returns.
+
+    Raises
+    ------
+    ValueError
+        If ``points`` is not a non-empty list of ``[x, y]``.
+    """
 
     def __init__(self, points: Sequence, *, speed: float, dt: float, horizon: int):
         pts = np.asarray(points, dtype=float)
@@ -75,7 +92,20 @@ class PathTracker:
 
 
 def shortcut(points: Sequence, visible: Callable[[np.ndarray, np.ndarray], bool]) -> np.ndarray:
-    """Greedy line-of-sight shortcutting: from each kept point, jump to the farthest visible one."""
+    """Greedy line-of-sight shortcutting: from each kept point, jump to the farthest visible one.
+
+    Parameters
+    ----------
+    points : sequence of [x, y]
+        The polyline.
+    visible : callable
+        ``visible(a, b)`` is true when the segment from ``a`` to ``b`` is free.
+
+    Returns
+    -------
+    numpy.ndarray
+        The kept points, ``(k, 2)``, from the first to the last point.
+    """
     pts = np.asarray(points, dtype=float)
     out = [pts[0]]
     i = 0

@@ -19,18 +19,56 @@ __all__ = ["errors", "rmse", "time_to_localise", "ospa"]
 
 
 def errors(estimates, truth) -> np.ndarray:
-    """Euclidean error of each estimate against the matching true position."""
+    """Euclidean error of each estimate against the matching true position.
+
+    Parameters
+    ----------
+    estimates, truth : array_like
+        Positions ``(..., 2)`` of the same shape.
+
+    Returns
+    -------
+    numpy.ndarray
+        The distances, in metres, of shape ``(...)``.
+    """
     return np.linalg.norm(np.asarray(estimates, float) - np.asarray(truth, float), axis=-1)
 
 
 def rmse(errs) -> float:
-    """Root mean square of errors (over runs or sources)."""
+    """Root mean square of errors (over runs or sources).
+
+    Parameters
+    ----------
+    errs : array_like
+        Errors, in metres.
+
+    Returns
+    -------
+    float
+        ``sqrt(mean(errs²))``.
+    """
     e = np.asarray(errs, dtype=float)
     return float(np.sqrt(np.mean(e ** 2)))
 
 
 def time_to_localise(times, errs, radius: float) -> float:
-    """The first time after which the error stays within ``radius`` (inf if never)."""
+    """The first time after which the error stays within ``radius`` (inf if never).
+
+    Parameters
+    ----------
+    times : array_like
+        Sample times, in seconds, increasing.
+    errs : array_like
+        The error at each time, in metres.
+    radius : float
+        The tolerance, in metres.
+
+    Returns
+    -------
+    float
+        The time from which every later error is at most ``radius``, or inf
+        when the last error exceeds it.
+    """
     times, errs = np.asarray(times, float), np.asarray(errs, float)
     ok = errs <= radius
     if not ok.any() or not ok[-1]:
@@ -44,6 +82,21 @@ def ospa(estimates, truth, *, cutoff: float = 1.0, order: int = 2) -> float:
 
     Handles sets of different sizes, so it applies when the number of
     sources is uncertain; ``cutoff`` bounds the cost of a missing point.
+
+    Parameters
+    ----------
+    estimates, truth : array_like
+        Point sets ``(m, 2)`` and ``(n, 2)``; either may be empty.
+    cutoff : float
+        ``c``: distances are capped at it, and it is the cost of each
+        unmatched point.
+    order : int
+        ``p``, the order of the mean.
+
+    Returns
+    -------
+    float
+        The OSPA distance, between 0 and ``cutoff``.
     """
     x, y = np.atleast_2d(np.asarray(estimates, float)), np.atleast_2d(np.asarray(truth, float))
     if x.size == 0 and y.size == 0:

@@ -28,7 +28,17 @@ __all__ = ["ParticleFilter", "Estimate"]
 
 
 class Estimate(NamedTuple):
-    """A filter's estimate: the mean (equation (8)), covariance and spread (RMS radius, metres)."""
+    """A filter's estimate: the mean (equation (8)), covariance and spread (RMS radius, metres).
+
+    Parameters
+    ----------
+    mean : numpy.ndarray
+        The weighted mean position ``(2,)``, in metres.
+    covariance : numpy.ndarray
+        The weighted covariance ``(2, 2)``, in m².
+    spread : float
+        The particles' RMS distance to the mean, in metres.
+    """
 
     mean: np.ndarray
     covariance: np.ndarray
@@ -58,6 +68,10 @@ class ParticleFilter:
         toward the mean with kernel noise (``shrinkage`` ``a``, kernel
         variance ``(1 - a²) Σ``), or roughening (Gaussian jitter scaled to the
         cloud's extent, ``roughening`` factor ``K``).
+    shrinkage : float
+        Liu–West's ``a`` in (0, 1).
+    roughening : float
+        Roughening's factor ``K``.
     rng : numpy.random.Generator
         Source of randomness (required: results are reproducible by seed).
     """

@@ -27,10 +27,13 @@ class SourceMap:
     Parameters
     ----------
     bounds : [[xmin, xmax], [ymin, ymax]]
+        The search area of every filter.
     ids : iterable of hashable
         The sources' identifiers (a CC2530 transmits its own).
     seed : int or numpy.random.SeedSequence
         Each filter gets its own child generator.
+    model : RSSModel, optional
+        The measurement model (default: the paper's).
     **options
         Passed to every :class:`ParticleFilter`.
     """

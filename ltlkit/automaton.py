@@ -28,7 +28,17 @@ __all__ = ["Edge", "Automaton", "letter_mask"]
 
 
 class Edge(NamedTuple):
-    """An edge ``src --label / marks--> dst``."""
+    """An edge ``src --label / marks--> dst``.
+
+    Parameters
+    ----------
+    src, dst : int
+        The source and destination states.
+    label : Label
+        The letters that take the edge.
+    marks : frozenset of int
+        The acceptance sets the edge belongs to (transition-based acceptance).
+    """
 
     src: int
     dst: int
@@ -168,6 +178,20 @@ def letter_mask(aps: Sequence[str], letter: Iterable[str]) -> int:
 
     Propositions of the letter that are not in ``aps`` are ignored.
 
+    Parameters
+    ----------
+    aps : sequence of str
+        The propositions; bit ``i`` stands for ``aps[i]``.
+    letter : iterable of str
+        The propositions that are true.
+
+    Returns
+    -------
+    int
+        The mask, with bit ``i`` set when ``aps[i]`` is in ``letter``.
+
+    Examples
+    --------
     >>> letter_mask(("a", "b", "c"), {"a", "c", "zzz"})
     5
     """

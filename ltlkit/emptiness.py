@@ -28,7 +28,17 @@ __all__ = ["RunStep", "accepting_run", "accepting_word", "is_empty", "accepts"]
 
 
 class RunStep(NamedTuple):
-    """One step of a run: from ``state``, read ``letter``, go to ``dst``."""
+    """One step of a run: from ``state``, read ``letter``, go to ``dst``.
+
+    Parameters
+    ----------
+    state : int
+        The state the step leaves.
+    letter : frozenset of str
+        A letter that takes the edge.
+    dst : int
+        The state the step enters.
+    """
 
     state: int
     letter: frozenset
@@ -41,7 +51,18 @@ def _letter(aut: Automaton, label) -> frozenset:
 
 
 def accepting_run(aut: Automaton) -> Lasso | None:
-    """An accepting run as a lasso of :class:`RunStep`, or None if the language is empty."""
+    """An accepting run as a lasso of :class:`RunStep`, or None if the language is empty.
+
+    Parameters
+    ----------
+    aut : Automaton
+        The automaton.
+
+    Returns
+    -------
+    Lasso of RunStep or None
+        A run from the initial state whose cycle meets every acceptance set.
+    """
     found = accepting_lasso([aut.initial], lambda s: ((e.dst, e.marks, e) for e in aut.out(s)),
                             aut.num_sets)
     if found is None:
@@ -52,13 +73,35 @@ def accepting_run(aut: Automaton) -> Lasso | None:
 
 
 def accepting_word(aut: Automaton) -> Lasso | None:
-    """A word the automaton accepts, as a lasso of frozensets, or None."""
+    """A word the automaton accepts, as a lasso of frozensets, or None.
+
+    Parameters
+    ----------
+    aut : Automaton
+        The automaton.
+
+    Returns
+    -------
+    Lasso of frozenset or None
+        The letters of :func:`accepting_run`, or None if the language is empty.
+    """
     run = accepting_run(aut)
     return None if run is None else run.map(lambda step: step.letter)
 
 
 def is_empty(aut: Automaton) -> bool:
-    """Whether the automaton accepts no word."""
+    """Whether the automaton accepts no word.
+
+    Parameters
+    ----------
+    aut : Automaton
+        The automaton.
+
+    Returns
+    -------
+    bool
+        True when no accepting run exists.
+    """
     return accepting_run(aut) is None
 
 
@@ -68,8 +111,14 @@ def accepts(aut: Automaton, word: Lasso) -> bool:
     Parameters
     ----------
     aut : Automaton
+        The automaton.
     word : Lasso
         Letters are sets of proposition names.
+
+    Returns
+    -------
+    bool
+        Whether some run of ``aut`` on ``word`` is accepting.
 
     Notes
     -----

@@ -27,7 +27,7 @@ class LtlkitError(Exception):
 class ParseError(LtlkitError, ValueError):
     """A formula could not be parsed.
 
-    Attributes
+    Parameters
     ----------
     message : str
         What is wrong, without the position.
@@ -58,8 +58,10 @@ class ParseError(LtlkitError, ValueError):
 class HOAError(LtlkitError, ValueError):
     """A HOA text is malformed or uses a feature ltlkit does not support.
 
-    Attributes
+    Parameters
     ----------
+    message : str
+        What is wrong, without the position.
     line : int
         1-based line of the problem in the HOA text.
     """

@@ -89,6 +89,13 @@ def _natural(text: str) -> tuple:
 class Formula:
     """An LTL formula node.  Build it with the module's constructors.
 
+    Parameters
+    ----------
+    *args, **kwargs
+        Not accepted: formulas come from :func:`ltlkit.parse` or the
+        constructors of :mod:`ltlkit.formula` (``Ap``, ``And``, ``U``, ...),
+        which hash-cons them.
+
     Attributes
     ----------
     kind : str
@@ -383,6 +390,18 @@ def nnf(f: Formula) -> Formula:
     ``->``, ``<->`` and ``xor`` are expanded.  ``!X f`` becomes ``X !f`` and
     ``!X[!] f`` becomes ``X[!] !f``, which is exact on infinite words.
 
+    Parameters
+    ----------
+    f : Formula
+        The formula.
+
+    Returns
+    -------
+    Formula
+        An equivalent formula in negation normal form.
+
+    Examples
+    --------
     >>> from ltlkit import parse
     >>> str(nnf(parse("!(a U G b)")))
     '!a R F!b'
@@ -439,6 +458,18 @@ def to_spin(f: Formula) -> str:
     ``a xor b = !(a <-> b)``.  Atomic propositions that are not lower-case
     identifiers are parenthesised, as Spot does.
 
+    Parameters
+    ----------
+    f : Formula
+        The formula.
+
+    Returns
+    -------
+    str
+        The formula in Spin's syntax.
+
+    Examples
+    --------
     >>> from ltlkit import parse
     >>> to_spin(parse("G F a & (b W c)"))
     '[]<>a && (c V (b || c))'

@@ -83,6 +83,14 @@ class Label:
     Build labels with :meth:`true`, :meth:`false`, :meth:`literal`,
     :meth:`cube` and the operators ``&``, ``|`` and ``~``.  Labels are
     immutable and hashable; two labels with the same cubes are equal.
+
+    Parameters
+    ----------
+    cubes : iterable of (int, int)
+        Cubes ``(positive, negative)``: bit masks of the propositions that
+        must be true and false; the label is their disjunction (normalised).
+    _normalized : bool
+        Internal: the cubes are already irredundant.
     """
 
     __slots__ = ("cubes", "_hash")

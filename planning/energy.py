@@ -35,7 +35,18 @@ __all__ = ["Energy", "energy", "accepting_core"]
 
 
 def accepting_core(product: SystemProduct) -> np.ndarray:
-    """Boolean mask of ``F*``: accepting states that reach an accepting cycle in >= 1 step."""
+    """Boolean mask of ``F*``: accepting states that reach an accepting cycle in >= 1 step.
+
+    Parameters
+    ----------
+    product : SystemProduct
+        The product of a system with a Büchi automaton.
+
+    Returns
+    -------
+    numpy.ndarray of bool
+        ``F*`` as a mask over the product states.
+    """
     from ltlkit.graph import strongly_connected
 
     n = product.num_states
@@ -55,7 +66,18 @@ def accepting_core(product: SystemProduct) -> np.ndarray:
 
 @dataclass(frozen=True)
 class Energy:
-    """The energy ``V`` of every product state, with the product it was computed on."""
+    """The energy ``V`` of every product state, with the product it was computed on.
+
+    Parameters
+    ----------
+    product : SystemProduct
+        The product.
+    values : numpy.ndarray of float
+        ``V(p)``: the distance from ``p`` to ``F*`` (0 on ``F*``, inf when no
+        accepting run starts at ``p``).
+    core : numpy.ndarray of bool
+        ``F*``, from :func:`accepting_core`.
+    """
 
     product: SystemProduct
     values: np.ndarray
@@ -75,7 +97,18 @@ class Energy:
 
 
 def energy(product: SystemProduct) -> Energy:
-    """V(p) for every product state, by one reverse multi-source Dijkstra."""
+    """V(p) for every product state, by one reverse multi-source Dijkstra.
+
+    Parameters
+    ----------
+    product : SystemProduct
+        The product of a system with a Büchi automaton.
+
+    Returns
+    -------
+    Energy
+        The values (read-only) and ``F*``.
+    """
     core = accepting_core(product)
     if core.any():
         values = dijkstra(product.reverse_graph, indices=np.flatnonzero(core), min_only=True)

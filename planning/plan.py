@@ -31,8 +31,10 @@ __all__ = ["Plan", "plan"]
 class Plan:
     """An optimal plan on a workspace.
 
-    Attributes
+    Parameters
     ----------
+    formula : Formula
+        The mission.
     cells : Lasso
         Grid cells ``(i, j)``: ``prefix`` then ``cycle`` forever.
     waypoints : Lasso
@@ -79,8 +81,36 @@ def plan(workspace: GridWorkspace, formula: Formula | str, start, *, beta: float
          automaton: Automaton | None = None) -> Plan:
     """The optimal plan satisfying ``formula`` from ``start`` (metres).
 
-    The workspace's region partition is passed to the translator.  Raises
-    :class:`ltlkit.NoAcceptingRun` with an explanation when no plan exists.
+    The workspace's region partition is passed to the translator.  The plan
+    minimises ``prefix_cost + beta * cycle_cost`` over the accepting lassos of
+    the product of the workspace with the automaton; its labels satisfy the
+    formula (the guard convention reads the label of each state entered).
+
+    Parameters
+    ----------
+    workspace : GridWorkspace or RoadmapWorkspace
+        Anything with ``system(start)``, ``center``, ``label`` and ``groups``.
+    formula : Formula or str
+        The mission (text is parsed).
+    start : (x, y)
+        The start position in metres; the plan starts at its cell (or
+        roadmap vertex).
+    beta : float
+        Weight of the cycle's cost against the prefix's (>= 0).
+    automaton : Automaton, optional
+        A translation of ``formula`` to use instead of translating it.
+
+    Returns
+    -------
+    Plan
+        The cells, waypoints, labels, automaton states and costs.
+
+    Raises
+    ------
+    ltlkit.NoAcceptingRun
+        When no run from ``start`` satisfies the formula, with the reason.
+    ltlkit.ScenarioError
+        When ``start`` lies outside the workspace or in an obstacle.
     """
     t0 = time.perf_counter()
     f = parse(formula)

@@ -37,7 +37,7 @@ from typing import Any, Literal, Optional, Union, get_args, get_origin, get_type
 from ltlkit.control.rhc import RHCSettings
 from ltlkit.estimation.rss import RSSModel
 from ltlkit.errors import ParseError, ScenarioError
-from ltlkit.fields import described
+from ltlkit.fields import described, documented
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -129,6 +129,7 @@ def _pair(v, where: str) -> tuple[float, float]:
     return float(v[0]), float(v[1])
 
 
+@documented
 @dataclass(frozen=True)
 class RegionSpec:
     """``name`` plus exactly one of ``rect``, ``polygon`` or ``circle`` (``center`` + ``radius``)."""
@@ -160,6 +161,7 @@ class RegionSpec:
         return Region(self.name, rect=self.rect, polygon=self.polygon, circle=circle)
 
 
+@documented
 @dataclass(frozen=True)
 class WorkspaceSpec:
     """The planar workspace: its bounds, the grid, the labelled regions and the obstacles."""
@@ -184,6 +186,7 @@ class WorkspaceSpec:
             raise ScenarioError("bounds: must be [[xmin, xmax], [ymin, ymax]]")
 
 
+@documented
 @dataclass(frozen=True)
 class MissionSpec:
     """The mission: an LTL formula over the region names, and where the robot starts."""
@@ -200,6 +203,7 @@ class MissionSpec:
             raise ScenarioError("beta: must be >= 0")
 
 
+@documented
 @dataclass(frozen=True)
 class SourceSpec:
     """A signal source to localise (its true position, unknown to the robot)."""
@@ -212,6 +216,7 @@ class SourceSpec:
             raise ScenarioError("position: must be [x, y]")
 
 
+@documented
 @dataclass(frozen=True)
 class RobotSpec:
     """Start pose ``[x, y, theta]`` (default: the mission's start, heading 0) and limits."""
@@ -248,6 +253,7 @@ class SensorSpec(RSSModel):
             raise ScenarioError("period must be positive and particles >= 10")
 
 
+@documented
 @dataclass(frozen=True)
 class ExperimentSpec:
     """Monte Carlo settings and the definition of "located" (see :mod:`ltlkit.planning.mission`)."""
@@ -273,6 +279,7 @@ class ExperimentSpec:
             raise ScenarioError("runs, max_time, detection_radius and convergence_radius must be positive")
 
 
+@documented
 @dataclass(frozen=True)
 class Scenario:
     """A scenario file: one table per section (``path`` is where it was read from, not a key)."""
@@ -339,7 +346,25 @@ def _check_mission(sc: Scenario) -> None:
 
 
 def loads_scenario(text: str, *, path: str | None = None) -> Scenario:
-    """Read and validate a scenario from TOML text."""
+    """Read and validate a scenario from TOML text.
+
+    Parameters
+    ----------
+    text : str
+        The TOML text (see the scenario format reference).
+    path : str, optional
+        Where the text came from, kept as ``Scenario.path`` and named in errors.
+
+    Returns
+    -------
+    Scenario
+        The validated scenario.
+
+    Raises
+    ------
+    ltlkit.ScenarioError
+        Naming the offending key (``workspace.regions[2].rect``) and the reason.
+    """
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:
@@ -353,7 +378,23 @@ def loads_scenario(text: str, *, path: str | None = None) -> Scenario:
 
 
 def load_scenario(path: str | Path) -> Scenario:
-    """Read and validate a scenario file."""
+    """Read and validate a scenario file.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The TOML file.
+
+    Returns
+    -------
+    Scenario
+        The validated scenario, with ``path`` set.
+
+    Raises
+    ------
+    ltlkit.ScenarioError
+        Naming the file, the offending key and the reason.
+    """
     p = Path(path)
     text = p.read_text(encoding="utf-8")
     if not text.strip():

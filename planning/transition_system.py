@@ -19,7 +19,24 @@ __all__ = ["TransitionSystem"]
 
 
 class TransitionSystem(IndexedSystem):
-    """A finite, weighted, labelled transition system (see :class:`ltlkit.system.IndexedSystem`)."""
+    """A finite, weighted, labelled transition system.
+
+    Build it with :meth:`from_dicts` or :meth:`from_networkx`; the
+    constructor takes the arrays of :class:`ltlkit.system.IndexedSystem`.
+
+    Parameters
+    ----------
+    states : tuple
+        The state objects; index ``i`` stands for ``states[i]``.
+    src, dst : numpy.ndarray of int
+        Edge endpoints, as state indices.
+    cost : numpy.ndarray of float
+        Edge costs (non-negative).
+    labels : tuple of frozenset
+        ``labels[i]`` is the set of propositions true in state ``i``.
+    initial : tuple of int
+        Initial state indices.
+    """
 
     @classmethod
     def from_dicts(cls, edges: Mapping[Hashable, Mapping[Hashable, float]], *,

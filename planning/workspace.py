@@ -49,8 +49,19 @@ def closest_on_polygon(points: np.ndarray, polygon: np.ndarray) -> np.ndarray:
 class Region:
     """A named area: a rectangle ``[[xmin, xmax], [ymin, ymax]]``, a polygon, or a circle.
 
-    ``name`` is the atomic proposition that holds in the region (None for an
-    obstacle).
+    Regions are closed: points on the boundary are inside.
+
+    Parameters
+    ----------
+    name : str or None
+        The atomic proposition that holds in the region (None for an obstacle).
+    rect : [[xmin, xmax], [ymin, ymax]], optional
+        A rectangle, in metres.
+    polygon : sequence of [x, y], optional
+        A simple polygon's vertices, in order, in metres.
+    circle : ((cx, cy), radius), optional
+        A disc, in metres.  Exactly one of ``rect``, ``polygon`` and
+        ``circle`` is given.
     """
 
     name: str | None = None
