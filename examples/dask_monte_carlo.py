@@ -17,6 +17,7 @@ worker ran what.  Needs dask (``pip install ltlkit[dask]``).
 # ---------------------
 # Two worker processes, one thread each, no dashboard.  Replace ``LocalCluster``
 # by the address of a scheduler (``Client("tcp://host:8786")``) for a real cluster.
+import dataclasses
 from pathlib import Path
 
 import matplotlib.pyplot as plt
@@ -29,6 +30,7 @@ from ltlkit.planning.mission import oracle_tour, run_mission
 if __name__ == "__main__":  # worker processes import this file: start the cluster only once
     here = Path(__file__).resolve().parent if "__file__" in globals() else Path.cwd()
     sc = load_scenario(here / "scenarios" / "corridor.toml")
+    sc = dataclasses.replace(sc, sensor=dataclasses.replace(sc.sensor, particles=500))  # a quick study
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
             Client(cluster) as client:
         results = run_experiment(sc, runs=2, seed=11, executor=client.get_executor(), methods=("rhc-tlp", "rhc"))
