@@ -94,7 +94,25 @@ class Monitor:
 
 
 def check_finite(formula, trace: Iterable[Iterable[str]], **partition) -> FiniteVerdict:
-    """The LTL3 verdict of a finite trace, and the position where it became certain."""
+    """The LTL3 verdict of a finite trace, and the position where it became certain.
+
+    Parameters
+    ----------
+    formula : Formula or str
+        The formula (text is parsed).
+    trace : iterable of iterable of str
+        The letters, each the set of true propositions; reading stops at the
+        first definite verdict.
+    **partition
+        ``exclusive=`` and ``exhaustive=``, as for :class:`Monitor`.
+
+    Returns
+    -------
+    FiniteVerdict
+        ``(verdict, position)``: ``"satisfied"``, ``"violated"`` or
+        ``"inconclusive"``, and the last letter of the shortest good or bad
+        prefix (None when inconclusive).
+    """
     m = Monitor(formula, **partition)
     for letter in trace:
         if m.step(letter) != "inconclusive":

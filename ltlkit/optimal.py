@@ -37,7 +37,7 @@ __all__ = ["OptimalLasso", "optimal_lasso", "naive_optimal_lasso", "explain_no_r
 class OptimalLasso(NamedTuple):
     """An optimal accepting run.
 
-    Attributes
+    Parameters
     ----------
     lasso : Lasso
         The system states: the robot visits ``prefix``, then ``cycle`` forever.

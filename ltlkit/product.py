@@ -45,7 +45,18 @@ __all__ = ["product", "SystemProduct"]
 
 
 def product(left: Automaton, right: Automaton) -> Automaton:
-    """The synchronous product of ``left`` and ``right`` (reachable part only)."""
+    """The synchronous product of ``left`` and ``right`` (reachable part only).
+
+    Parameters
+    ----------
+    left, right : Automaton
+        Two automata (their propositions are merged).
+
+    Returns
+    -------
+    Automaton
+        An automaton accepting the words both accept (the intersection).
+    """
     aps = tuple(dict.fromkeys(left.aps + right.aps))
     pos = {a: i for i, a in enumerate(aps)}
     lmap = [pos[a] for a in left.aps]
@@ -97,7 +108,7 @@ class SystemProduct:
     ``0 .. num_states-1``; their provenance is ``system_index[p]`` (into
     ``system_states``) and ``automaton_state[p]``.
 
-    Attributes
+    Parameters
     ----------
     automaton : Automaton
         The state-based Büchi automaton (generalized ones are degeneralized).
@@ -109,6 +120,16 @@ class SystemProduct:
         Product edges (deduplicated, cheapest kept).
     initial : numpy.ndarray of int
         Initial product states.
+    system : LabelledSystem, optional
+        The system the product was built from.
+    labels : tuple of frozenset, optional
+        The label of each system state (``labels[system_index[p]]``).
+    full : bool
+        Whether every (system state, automaton state) pair is a product
+        state (:meth:`build`), or only the reachable ones (:meth:`explore`).
+
+    Attributes
+    ----------
     accepting : numpy.ndarray of bool
         Accepting product states.
     """

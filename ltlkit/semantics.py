@@ -157,6 +157,27 @@ def holds_finite(formula: Formula | str, trace, position: int = 0) -> bool:
     strong next (false there); ``F``, ``G``, ``U``, ``R``, ``W`` and ``M``
     range over the positions of the trace.
 
+    Parameters
+    ----------
+    formula : Formula or str
+        The formula (text is parsed).
+    trace : sequence of sets of str
+        The letters, each the set of true propositions (at least one).
+    position : int
+        The position to evaluate at.
+
+    Returns
+    -------
+    bool
+        Whether the formula holds at ``position``.
+
+    Raises
+    ------
+    TraceError
+        If the trace is empty.
+
+    Examples
+    --------
     >>> from ltlkit import parse
     >>> holds_finite(parse("G(a -> X b)"), [{"a"}, {"b"}]), holds_finite(parse("X[!] true"), [set()])
     (True, False)

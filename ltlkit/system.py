@@ -44,7 +44,7 @@ class LabelledSystem(Protocol):
 class IndexedSystem:
     """A finite system as arrays: states ``0 .. n-1`` and edges ``src -> dst``.
 
-    Attributes
+    Parameters
     ----------
     states : tuple
         The state objects; index ``i`` stands for ``states[i]``.

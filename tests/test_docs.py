@@ -154,7 +154,17 @@ def test_public_api_numpydoc(name):
     if not callable(obj):
         pytest.skip("not a class or function")
     result = validate(f"{obj.__module__}.{obj.__qualname__}")
-    errors = [f"{code}: {msg}" for code, msg in result["errors"] if code in CHECKS]
+    errors = []
+    for code, msg in result["errors"]:
+        if code not in CHECKS:
+            continue
+        if code == "PR01":  # private parameters (a leading underscore) and a Protocol's *args are not API
+            names = {n for n in re.findall(r"'([^']+)'", msg) if not n.startswith("_")}
+            if getattr(obj, "_is_protocol", False):
+                names -= {"*args", "**kwargs"}
+            if not names:
+                continue
+        errors.append(f"{code}: {msg}")
     assert not errors, f"{name}: " + "; ".join(errors)
 
 
