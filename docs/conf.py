@@ -36,6 +36,36 @@ numpydoc_show_class_members = False
 numpydoc_class_members_toctree = False
 templates_path = ["_templates"]
 
+# The API reference lists every name the packages export in __all__, so it cannot fall behind.
+API_SECTIONS = [
+    ("Formulas, automata, words and products (``ltlkit``)", "ltlkit"),
+    ("Planning (``ltlkit.planning``)", "ltlkit.planning"),
+    ("Control (``ltlkit.control``)", "ltlkit.control"),
+    ("Estimation (``ltlkit.estimation``)", "ltlkit.estimation"),
+]
+API_MODULES = {"ltlkit": ["monitor", "semantics", "traces", "robustness", "geometry", "fields"],
+               "ltlkit.planning": ["roadmap", "mission", "experiment", "plots"]}
+
+
+def write_api_page(path: Path) -> None:
+    import importlib
+
+    lines = ["API reference", "=============", "",
+             "Every name the packages export in ``__all__``, and the modules a user imports directly.", ""]
+    for title, pkg in API_SECTIONS:
+        exported = sorted(importlib.import_module(pkg).__all__, key=str.lower)
+        lines += [title, "-" * len(title), "", f".. currentmodule:: {pkg}", "", ".. autosummary::",
+                  "   :toctree: generated", "   :nosignatures:", ""] + [f"   {n}" for n in exported] + [""]
+        extra = [m for m in API_MODULES.get(pkg, []) if m not in exported]
+        if extra:
+            lines += [".. autosummary::", "   :toctree: generated", ""] + [f"   {m}" for m in extra] + [""]
+    text = "\n".join(lines)
+    if not path.exists() or path.read_text() != text:
+        path.write_text(text)
+
+
+write_api_page(HERE / "api.rst")
+
 # The gallery runs copies of the examples, so the figures they write land in the build folder, not examples/.
 EXAMPLES = HERE / "_build" / "_examples_src"
 if EXAMPLES.exists():

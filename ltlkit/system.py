@@ -42,7 +42,7 @@ class LabelledSystem(Protocol):
 
 @dataclass(frozen=True)
 class IndexedSystem:
-    """A finite system as arrays: states ``0 .. n-1`` and edges ``src -> dst``.
+    """A finite system as arrays: states ``i`` in ``range(n)`` and edges ``src -> dst``.
 
     Parameters
     ----------
