@@ -39,8 +39,8 @@ assert ltlkit.holds(mission, p.labels)
 # --------------------------------
 # A layered graph in networkx: layer k means "k of the three targets done";
 # entering a cell of the next target moves up a layer, lane cells are left
-# out.  Its shortest path to layer 3 is the cheapest way to do the job; the
-# plan adds the cheapest cycle (one step there and back, 0.5 m).
+# out.  Its shortest path to layer 3 is the cheapest way to do the job, and
+# the plan's run must do the job in exactly that distance.
 targets = ["pick_a", "pick_b", "pack"]
 free = {(i, j) for i in range(ws.shape[0]) for j in range(ws.shape[1])
         if ws.is_free((i, j)) and "lane" not in ws.label((i, j))}
@@ -60,8 +60,15 @@ start = ws.cell_of((0.5, 0.5))
 layered.add_edge("start", (layer_after(0, start), start), weight=0.0)
 done = {(3, c) for c in free}
 length = nx.multi_source_dijkstra_path_length(layered.reverse(), done & set(layered), weight="weight")["start"]
-print(f"layered graph: {length:.2f} m to do the job")
-assert abs(p.cost - (length + 2 * ws.cell)) < 1e-9
+run = list(p.cells.prefix) + list(p.cells.cycle) * 2  # the run, its cycle unrolled twice
+layer, driven = layer_after(0, run[0]), 0.0
+for a, b in zip(run, run[1:]):
+    if layer == 3:
+        break
+    driven += ws.cell * abs(a[0] - b[0]) + ws.cell * abs(a[1] - b[1])
+    layer = layer_after(layer, b)
+print(f"layered graph: {length:.2f} m to do the job; the plan does it in {driven:.2f} m")
+assert layer == 3 and abs(driven - length) < 1e-9
 
 # %%
 # The picture
