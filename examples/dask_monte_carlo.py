@@ -20,12 +20,11 @@ worker ran what.  Needs dask (``pip install ltlkit[dask]``).
 import dataclasses
 from pathlib import Path
 
-import matplotlib.pyplot as plt
 from distributed import Client, LocalCluster
 
 from ltlkit.planning import load_scenario
 from ltlkit.planning.experiment import format_table, run_experiment, summarize
-from ltlkit.planning.mission import oracle_tour, run_mission
+from ltlkit.planning.mission import run_mission
 
 if __name__ == "__main__":  # worker processes import this file: start the cluster only once
     here = Path(__file__).resolve().parent if "__file__" in globals() else Path.cwd()
@@ -33,13 +32,13 @@ if __name__ == "__main__":  # worker processes import this file: start the clust
     sc = dataclasses.replace(sc, sensor=dataclasses.replace(sc.sensor, particles=500))  # a quick study
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
             Client(cluster) as client:
-        results = run_experiment(sc, runs=2, seed=11, executor=client.get_executor(), methods=("rhc-tlp", "rhc"))
+        results = run_experiment(sc, runs=2, seed=11, executor=client.get_executor())
 
     # %%
     # The table, as ``ltlkit simulate`` prints it
     # -------------------------------------------
     summaries = {m: summarize(rs) for m, rs in results.items()}
-    print(format_table(sc, summaries, bound=oracle_tour(sc)))
+    print(format_table(sc, summaries))
 
     # %%
     # Seeds, not workers, decide the runs: run 1 repeated here, in this process,
@@ -50,12 +49,13 @@ if __name__ == "__main__":  # worker processes import this file: start the clust
     assert again.path_length == results["rhc-tlp"][1].path_length
 
     # %%
-    # Localisation time per run, both methods
-    # ---------------------------------------
+    # Localisation time per run
+    # ------------------------
+    import matplotlib.pyplot as plt  # here, not above: worker processes re-import this file's top
+
     fig, ax = plt.subplots(figsize=(5, 3.2))
-    for k, (method, runs) in enumerate(results.items()):
-        ax.bar([i + 0.4 * k for i in range(len(runs))], [r.localization_time for r in runs], width=0.4,
-               label=method)
+    runs = results["rhc-tlp"]
+    ax.bar(range(len(runs)), [r.localization_time for r in runs], label="RHC-TLP")
     ax.set(xlabel="run", ylabel="localisation time (s)", title=f"{Path(sc.path).name}: 2 seeded runs")
     ax.legend()
     fig.tight_layout()

@@ -23,7 +23,15 @@ run = run_mission(sc, seed=sc.experiment.seed)
 print(f"located {len(run.located_at)}/{len(sc.sources)} sources in {run.localization_time:.1f} s, "
       f"path {run.path_length:.2f} m, mean error {run.localization_error:.3f} m, collisions {run.collisions}")
 print("formula", "satisfied" if run.spec_satisfied else "violated", f"({run.verdict})")
-plot_trajectory(sc, run, "paper_case1.png")
+plot_trajectory(sc, run, "paper_case1.png")  # regions, obstacles, sources, estimates, the path
+
+# %%
+# The figure it wrote:
+import matplotlib.pyplot as plt
+
+fig, ax = plt.subplots(figsize=(6, 6))
+ax.imshow(plt.imread("paper_case1.png"))
+ax.axis("off")
 
 # %%
 # An independent check of the verdict: the region labels of the states the
