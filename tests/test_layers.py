@@ -1,8 +1,9 @@
 """The layers, checked in a fresh interpreter per import: what each package loads (sys.modules).
 
 core (formulas, automata, algorithms, products, plans on abstract systems) < geometry;
-estimation: numpy/scipy and the errors only; control: the geometry and the errors (proxsuite when a
-controller is built); planning: the core and the geometry; the mission (scenario files, the mission,
+estimation: numpy/scipy and the foundation only; control: the geometry and the foundation (proxsuite
+when a controller is built); the foundation is the errors and the documented dataclass fields, which
+import only the standard library; planning: the core and the geometry; the mission (scenario files, the mission,
 experiments, figures) and the command line sit on top.
 """
 
@@ -40,16 +41,26 @@ def test_the_lists_are_not_empty():  # a layer test over nothing would pass vacu
     assert {"ltlkit.planning.workspace", "ltlkit.planning.plan", "ltlkit.planning.roadmap"} <= set(PLANNING)
 
 
+FOUNDATION = {"ltlkit", "ltlkit.errors", "ltlkit.fields"}
+
+
+def test_the_foundation_imports_only_the_standard_library():
+    for module in ("ltlkit.errors", "ltlkit.fields"):
+        mods = loaded(module)
+        assert ours(mods) == {"ltlkit", module}, (module, ours(mods))
+        assert "numpy" not in mods and "lark" not in mods, module
+
+
 def test_estimation_loads_only_numpy_scipy_and_the_errors():
     mods = loaded("ltlkit.estimation")
-    assert ours(mods) - {"ltlkit", "ltlkit.errors"} == {m for m in ours(mods) if m.startswith("ltlkit.estimation")}
+    assert ours(mods) - FOUNDATION == {m for m in ours(mods) if m.startswith("ltlkit.estimation")}
     assert "lark" not in mods and "shapely" not in mods and "ltlkit.planning" not in mods
 
 
 def test_control_loads_only_the_geometry_and_the_errors():
     mods = loaded("ltlkit.control")
     own = {m for m in ours(mods) if not m.startswith("ltlkit.control")}
-    assert own == {"ltlkit", "ltlkit.errors", "ltlkit.geometry"}, own
+    assert own == FOUNDATION | {"ltlkit.geometry"}, own
     assert "lark" not in mods and "proxsuite" not in mods  # proxsuite: when a controller is built
 
 
