@@ -78,12 +78,18 @@ def accepting_word(aut: Automaton) -> Lasso | None:
     Parameters
     ----------
     aut : Automaton
-        The automaton.
 
     Returns
     -------
-    Lasso of frozenset or None
-        The letters of :func:`accepting_run`, or None if the language is empty.
+    Lasso or None
+        None when the language is empty.
+
+    Examples
+    --------
+    >>> from ltlkit import translate, holds
+    >>> w = accepting_word(translate("F(a & X b)"))
+    >>> holds("F(a & X b)", w), accepting_word(translate("a & !a"))
+    (True, None)
     """
     run = accepting_run(aut)
     return None if run is None else run.map(lambda step: step.letter)

@@ -14,6 +14,7 @@ from __future__ import annotations
 from typing import Iterable
 
 from . import formula as fm
+from .errors import PositionError
 from .formula import Formula
 from .lasso import Lasso
 
@@ -48,12 +49,18 @@ def holds(formula: Formula | str, word: Lasso, position: int = 0) -> bool:
     Until is a least fixpoint on the cycle: two backward passes around it
     suffice, so the cost is linear in ``|formula| * word.length``.
     ``X`` and ``X[!]`` coincide on infinite words.
+
+    Examples
+    --------
+    >>> from ltlkit import Lasso
+    >>> holds("a U b", Lasso([{"a"}], [{"b"}])), holds("G a", Lasso([{"a"}], [set()]))
+    (True, False)
     """
     from .parser import parse
 
     f = parse(formula)
     if not 0 <= position < word.length:
-        raise IndexError(f"position {position} is outside the lasso's {word.length} positions")
+        raise PositionError(f"position {position} is outside the lasso's {word.length} positions")
     table = _evaluate(f, letters(word))
     return table[f][position]
 
@@ -160,21 +167,19 @@ def holds_finite(formula: Formula | str, trace, position: int = 0) -> bool:
     Parameters
     ----------
     formula : Formula or str
-        The formula (text is parsed).
     trace : sequence of sets of str
-        The letters, each the set of true propositions (at least one).
+        The letters, at least one.
     position : int
-        The position to evaluate at.
+        A position of the trace.
 
     Returns
     -------
     bool
-        Whether the formula holds at ``position``.
 
     Raises
     ------
     TraceError
-        If the trace is empty.
+        If the trace is empty or the position outside it.
 
     Examples
     --------
@@ -202,5 +207,5 @@ def holds_finite(formula: Formula | str, trace, position: int = 0) -> bool:
         return v[1:] + [not strong]
 
     if not 0 <= position < n:
-        raise IndexError(f"position {position} is outside the trace's {n} positions")
+        raise PositionError(f"position {position} is outside the trace's {n} positions")
     return _table(f, tuple(trace), until, nexts)[f][position]

@@ -23,7 +23,7 @@ Examples
 >>> loads_scenario('[workspace]\\nbounds = [[0, 1], [0, 1]]\\ncel = 0.1\\n[mission]\\nformula = "1"\\nstart = [0, 0]')
 Traceback (most recent call last):
 ...
-ltlkit.errors.ScenarioError: workspace.cel: unknown key; expected one of bounds, cell, connectivity, partition, regions, obstacles, backend
+ltlkit.errors.ScenarioError: workspace.cel: unknown key; expected one of bounds, cell, connectivity, partition, regions, obstacles, backend, tolerance
 """
 
 from __future__ import annotations
@@ -168,9 +168,8 @@ class WorkspaceSpec:
 
     bounds: tuple[tuple[float, ...], ...] = described("The workspace rectangle ``[[xmin, xmax], [ymin, ymax]]``.",
                                                       unit="m")
-    cell: float = described("Side of the square grid cells. A cell carries a region's proposition when its "
-                            "centre lies in the region, and is blocked when its centre lies in an obstacle.",
-                            default=0.25, unit="m")
+    cell: float = described("Side of the square grid cells; the plan is a path through cell centres. A cell "
+                            "is blocked when its centre lies in an obstacle.", default=0.25, unit="m")
     connectivity: int = described("4: moves between side neighbours; 8: diagonal moves too (only when both side "
                                   "cells are free). Moves cost their length.", default=4)
     partition: tuple[str, ...] = described("Region names of which exactly one holds in every free cell; the "
@@ -180,10 +179,16 @@ class WorkspaceSpec:
                                                   default=())
     backend: Literal["grid", "roadmap"] = described("Abstraction ``ltlkit plan`` uses: the grid, or an OMPL "
                                                     "roadmap (``pip install ltlkit[ompl]``).", default="grid")
+    tolerance: Optional[float] = described("The tracking tolerance: how far the robot may stray from the plan's "
+                                           "polyline; the grid's planning labels are sound within it (unset: one "
+                                           "control step at top speed, robot.max_speed * robot.dt).",
+                                           default=None, unit="m")
 
     def __post_init__(self):
         if len(self.bounds) != 2 or any(len(b) != 2 for b in self.bounds):
             raise ScenarioError("bounds: must be [[xmin, xmax], [ymin, ymax]]")
+        if self.tolerance is not None and not self.tolerance >= 0:
+            raise ScenarioError("tolerance: must be >= 0")
 
 
 @documented
@@ -273,10 +278,14 @@ class ExperimentSpec:
         "A published localisation time (mean, standard error) to print beside ours.", default=None, unit="s")
     reference_path: Optional[tuple[float, ...]] = described(
         "A published path length (mean, standard error) to print beside ours.", default=None, unit="m")
+    cycles: int = described("For a formula without a good prefix: how many of the plan's accepting cycles the "
+                             "robot drives after localisation.", default=1)
 
     def __post_init__(self):
         if self.runs < 1 or self.max_time <= 0 or self.detection_radius <= 0 or self.convergence_radius <= 0:
             raise ScenarioError("runs, max_time, detection_radius and convergence_radius must be positive")
+        if self.cycles < 1:
+            raise ScenarioError("cycles: must be >= 1")
 
 
 @documented
@@ -303,8 +312,23 @@ class Scenario:
             return tuple(self.robot.start)
         return (self.mission.start[0], self.mission.start[1], 0.0)
 
-    def build_workspace(self, *, clearance: float = 0.0):
-        """The :class:`~ltlkit.planning.workspace.GridWorkspace` of the scenario (see its ``clearance``)."""
+    def planning_workspace(self, *, backend: str | None = None, seed: int = 0):
+        """The workspace ``ltlkit plan`` plans on: the grid, or (``backend="roadmap"``, default: the
+        scenario's ``workspace.backend``) an OMPL roadmap over it, with the sources as key points."""
+        return _planning_workspace(self, backend, seed)
+
+    @property
+    def tracking_tolerance(self) -> float:
+        """How far the robot may stray from the plan's polyline: ``workspace.tolerance`` if given, else
+        the distance of one control step at top speed (``robot.max_speed * robot.dt``), which bounds
+        the tracking error measured on the shipped scenarios (runs record theirs as ``tracking_error``)."""
+        if self.workspace.tolerance is not None:
+            return self.workspace.tolerance
+        return self.robot.max_speed * self.robot.dt
+
+    def build_workspace(self, *, clearance: float = 0.0, tolerance: float = 0.0):
+        """The :class:`~ltlkit.planning.workspace.GridWorkspace` of the scenario (see its ``clearance``
+        and ``tolerance``)."""
         from .workspace import GridWorkspace
 
         ws = self.workspace
@@ -317,7 +341,17 @@ class Scenario:
         return _located("workspace", lambda: GridWorkspace(ws.bounds, ws.cell, regions=regions,
                                                            obstacles=obstacles, connectivity=ws.connectivity,
                                                            partition=ws.partition or None,
-                                                           clearance=clearance))
+                                                           clearance=clearance, tolerance=tolerance))
+
+
+def _planning_workspace(sc: "Scenario", backend: str | None, seed: int):
+    ws = sc.build_workspace()
+    if (backend or sc.workspace.backend) == "roadmap":
+        from .roadmap import RoadmapWorkspace
+
+        ws = RoadmapWorkspace(ws, safety=sc.controller.safety_distance, seed=seed,
+                              key_points=[s.position for s in sc.sources])
+    return ws
 
 
 def _located(where: str, build):
