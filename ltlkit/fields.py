@@ -39,6 +39,8 @@ import types
 import typing
 from typing import Any, Literal, Union
 
+from .errors import OptionError
+
 __all__ = ["described", "description", "unit", "documented"]
 
 
@@ -123,17 +125,17 @@ def documented(cls):
 
     Raises
     ------
-    TypeError
+    ltlkit.OptionError
         If ``cls`` is not a dataclass, or a field has no description.
     """
     if not dataclasses.is_dataclass(cls):
-        raise TypeError(f"{cls.__name__} is not a dataclass")
+        raise OptionError(f"{cls.__name__} is not a dataclass")
     hints = typing.get_type_hints(cls)
     lines = ["", "Parameters", "----------"]
     for f in dataclasses.fields(cls):
         text = description(f)
         if not text:
-            raise TypeError(f"{cls.__name__}.{f.name} has no description; declare it with described()")
+            raise OptionError(f"{cls.__name__}.{f.name} has no description; declare it with described()")
         head = f"{f.name} : {_type_name(hints[f.name])}"
         if f.default is not dataclasses.MISSING and not dataclasses.is_dataclass(f.default):
             head += f", default {f.default!r}"

@@ -230,7 +230,7 @@ class _Tail(dict):
     def __missing__(self, key):
         if isinstance(key, _Neg):
             return -self[key.g]
-        raise KeyError(key)
+        raise AssertionError(f"no bound for {key}")  # every subformula gets one in _tails
 
 
 # -- results -----------------------------------------------------------------------------------

@@ -47,7 +47,7 @@ FOUNDATION = {"ltlkit", "ltlkit.errors", "ltlkit.fields"}
 def test_the_foundation_imports_only_the_standard_library():
     for module in ("ltlkit.errors", "ltlkit.fields"):
         mods = loaded(module)
-        assert ours(mods) == {"ltlkit", module}, (module, ours(mods))
+        assert {"ltlkit", module} <= ours(mods) <= FOUNDATION, (module, ours(mods))
         assert "numpy" not in mods and "lark" not in mods, module
 
 
