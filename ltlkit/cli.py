@@ -90,16 +90,13 @@ def _cmd_check(args) -> int:
         from ltlkit.planning.scenario import load_scenario
 
         ws = load_scenario(args.workspace).build_workspace()
-        samples = load_trajectory(args.trajectory)
-        if args.robustness:
-            (x0, x1), (y0, y1) = ws.bounds
-            outside = (samples[:, 1] < x0) | (samples[:, 1] > x1) | (samples[:, 2] < y0) | (samples[:, 2] > y1)
-            if outside.any():
-                row = int(outside.argmax()) + 2
-                raise LtlkitError(f"{args.trajectory}: line {row}: the point lies outside the workspace")
-            return _print_robustness(f, samples, ws, as_json=args.json)
         # the exact word of the path; regions are closed, so it is judged without a partition assumption
-        word = trajectory_word(samples, ws, source=args.trajectory)
+        samples = load_trajectory(args.trajectory)
+        word = trajectory_word(samples, ws, source=args.trajectory)  # also checks the points lie in the workspace
+        if args.json and not args.robustness:
+            raise LtlkitError("--json goes with --robustness")
+        if args.robustness:
+            return _print_robustness(f, samples, ws, as_json=args.json)
     elif args.robustness or args.json:
         raise LtlkitError("--robustness needs --workspace SCENARIO and --trajectory CSV")
     elif args.trace:

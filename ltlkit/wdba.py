@@ -35,7 +35,7 @@ from .label import Label
 from .lasso import Lasso
 from .product import product
 
-__all__ = ["powerset", "minimize_wdba"]
+__all__ = ["powerset", "minimize_wdba", "minimize_weak_deterministic"]
 
 
 class _TooLarge(Exception):
@@ -168,25 +168,68 @@ def _as_automaton(aps, n, edges, accepting, name, complement=False) -> Automaton
                      edges=[(s, d, lab, {0} if accepting[s] != complement else ()) for s, d, lab in edges])
 
 
+def _signature(out_s, cls, acc) -> tuple:
+    # class of each destination on each letter region (canonical by labels)
+    by_class: dict[int, Label] = {}
+    for d, lab in out_s:
+        by_class[cls[d]] = by_class[cls[d]] | lab if cls[d] in by_class else lab
+    return acc, frozenset(by_class.items())
+
+
 def _moore(n: int, edges, accepting: list[bool]) -> list[int]:
-    """Classes of states that reach the same acceptance statuses on every finite word."""
+    """Classes of states that reach the same acceptance statuses on every finite word.
+
+    Signature refinement on the states that can reach a cycle is followed by
+    one pass over the other states, successors first: their futures are
+    finite trees over already-final classes, so a chain of ``n`` such states
+    costs ``n`` signatures rather than ``n`` refinement rounds.
+    """
     out: list[list[tuple]] = [[] for _ in range(n)]
+    preds: list[list[int]] = [[] for _ in range(n)]
     for s, d, lab in edges:
         out[s].append((d, lab))
-    cls = [int(a) for a in accepting]
-    while True:
-        sig = []
-        for s in range(n):
-            # signature: class of each destination on each letter region (canonical by labels)
-            by_class: dict[int, Label] = {}
-            for d, lab in out[s]:
-                by_class[cls[d]] = by_class[cls[d]] | lab if cls[d] in by_class else lab
-            sig.append((cls[s], frozenset(by_class.items())))
-        table: dict = {}
-        new = [table.setdefault(x, len(table)) for x in sig]
-        if len(table) == len(set(cls)):
-            return new
-        cls = new
+        preds[d].append(s)
+    comp = strongly_connected(n, [e[0] for e in edges], [e[1] for e in edges])
+    closed = [False] * n  # reachable from a cycle, so closed under successors
+    queue = deque(s for s, d, _ in edges if comp[s] == comp[d])
+    for s in queue:
+        closed[s] = True
+    while queue:
+        u = queue.popleft()
+        for d, _ in out[u]:
+            if not closed[d]:
+                closed[d] = True
+                queue.append(d)
+    inside = [s for s in range(n) if closed[s]]
+    cls = [-1] * n
+    for s in inside:
+        cls[s] = int(accepting[s])
+    table: dict = {}
+    while inside:
+        table = {}
+        new = {s: table.setdefault(_signature(out[s], cls, accepting[s]), len(table)) for s in inside}
+        stable = len(table) == len({cls[s] for s in inside})
+        for s, c in new.items():
+            cls[s] = c
+        if stable:
+            break
+    table = {_signature(out[s], cls, accepting[s]): cls[s] for s in inside}  # in the final ids
+    fresh = len(set(table.values()))
+    pending = [sum(1 for d, _ in out[s] if not closed[d]) for s in range(n)]
+    ready = deque(s for s in range(n) if not closed[s] and pending[s] == 0)
+    while ready:
+        t = ready.popleft()
+        sig = _signature(out[t], cls, accepting[t])
+        if sig not in table:
+            table[sig] = fresh
+            fresh += 1
+        cls[t] = table[sig]
+        for p in preds[t]:
+            if not closed[p]:
+                pending[p] -= 1
+                if pending[p] == 0:
+                    ready.append(p)
+    return cls
 
 
 def minimize_wdba(aut: Automaton, *, negation: Automaton, max_states: int | None = None,
@@ -232,6 +275,11 @@ def minimize_wdba(aut: Automaton, *, negation: Automaton, max_states: int | None
         if accepting_lasso([prod.initial], lambda s: ((e.dst, e.marks, None) for e in prod.out(s)),
                            prod.num_sets) is not None:
             return None
+    return _quotient(aut, n, edges, accepting, subsets)
+
+
+def _quotient(aut: Automaton, n: int, edges, accepting: list[bool], subsets: list[frozenset]) -> Automaton:
+    """Merge the states of a deterministic automaton that no finite word tells apart."""
     classes = _moore(n, edges, accepting)
     k = max(classes) + 1
     rep_edges = {}
@@ -251,3 +299,51 @@ def minimize_wdba(aut: Automaton, *, negation: Automaton, max_states: int | None
     return Automaton(aps=aut.aps, num_states=k, initial=0, num_sets=1, state_based=True, name=aut.name,
                      origins=origins,
                      edges=[(num[s], num[d], lab, {0} if acc[s] else ()) for (s, d), lab in rep_edges.items()])
+
+
+def minimize_weak_deterministic(aut: Automaton) -> Automaton | None:
+    """Minimize a weak deterministic state-based Büchi automaton, or return None.
+
+    When ``aut`` is deterministic, state-based, with one acceptance set, and
+    weak (in every SCC with a cycle, all states are accepting or none is), it
+    is its own powerset automaton with the acceptance the powerset
+    construction would give each SCC, so merging the states that no finite
+    word tells apart yields the minimal weak deterministic automaton of
+    :func:`minimize_wdba` without the complement that proves it exact.
+
+    Parameters
+    ----------
+    aut : Automaton
+
+    Returns
+    -------
+    Automaton or None
+        As :func:`minimize_wdba` returns (``origins[s]`` is a frozenset of
+        origins), or None when ``aut`` is not a weak deterministic automaton.
+
+    Examples
+    --------
+    >>> from ltlkit import translate
+    >>> from ltlkit.wdba import minimize_weak_deterministic
+    >>> minimize_weak_deterministic(translate("F(a & F b)")).num_states
+    3
+    >>> minimize_weak_deterministic(translate("G F a")) is None  # not weak
+    True
+    """
+    if not (aut.state_based and aut.num_sets == 1 and aut.is_deterministic()):
+        return None
+    n = aut.num_states
+    accepting = [bool(aut.state_marks(s)) for s in range(n)]
+    comp = strongly_connected(n, [e.src for e in aut.edges], [e.dst for e in aut.edges])
+    status: dict[int, bool] = {}
+    for e in aut.edges:
+        if comp[e.src] == comp[e.dst]:
+            c = comp[e.src]
+            if status.setdefault(c, accepting[e.src]) != accepting[e.src] or accepting[e.dst] != status[c]:
+                return None
+    # states on no cycle: their acceptance does not matter; take that of the powerset construction
+    accepting = [status.get(comp[s], False) for s in range(n)]
+    edges = [(e.src, e.dst, e.label) for e in aut.edges]
+    if aut.initial != 0:
+        return None  # pragma: no cover - translate() numbers the initial state 0
+    return _quotient(aut, n, edges, accepting, [frozenset([s]) for s in range(n)])
