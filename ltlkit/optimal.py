@@ -1,8 +1,15 @@
 """Optimal accepting lassos on a system product.
 
-:func:`optimal_lasso` finds an accepting run ``prefix · cycle^ω`` of a
+:func:`optimal_lasso` finds, exactly, the accepting run of a
 :class:`~ltlkit.product.SystemProduct` that minimises
-``prefix cost + beta * cycle cost``, exactly.
+
+    d(init, p) + beta * (d(p, f) + d(f, p))
+
+over every product state ``p`` where the prefix ends and every accepting
+state ``f`` on the cycle ``p -> f -> p``: the cycle may be entered anywhere,
+not only at an accepting state.  The system lasso is then reported in
+canonical form (the shortest period of its cycle, the prefix rolled back),
+with its cost recomputed on that form.
 
 Examples
 --------
@@ -14,7 +21,7 @@ Examples
 ...                               {"c": {"goal"}}, initial=["a"])
 >>> best = optimal_lasso(SystemProduct.build(ts, translate("G F goal")), beta=1.0)
 >>> best.lasso, best.cost
-(Lasso(prefix=('a', 'b'), cycle=('c', 'a', 'b')), 5.0)
+(Lasso(prefix=(), cycle=('a', 'b', 'c')), 3.0)
 """
 
 from __future__ import annotations
@@ -22,6 +29,7 @@ from __future__ import annotations
 from typing import NamedTuple
 
 import numpy as np
+from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
 from .automaton import Automaton
@@ -40,11 +48,26 @@ class OptimalLasso(NamedTuple):
     Attributes
     ----------
     lasso : Lasso
-        The system states: the robot visits ``prefix``, then ``cycle`` forever.
+        The system states in canonical form: the robot visits ``prefix``,
+        then ``cycle`` forever; ``cycle`` is the shortest period of the
+        system-space cycle and the prefix is rolled back as far as it goes
+        (its last state differs from the cycle's last), so ``lasso[0]`` is
+        the start state.
     product_lasso : Lasso
-        The same run as product states (integers of the product).
+        The product run that was found (integers of the product).  Its
+        prefix ends at the entry state ``p`` and its cycle may lap the
+        system cycle several times before the automaton is back in ``p``.
     prefix_cost, cycle_cost, cost : float
-        ``cost = prefix_cost + beta * cycle_cost``.
+        Costs of ``lasso``: ``cost = prefix_cost + beta * cycle_cost``, each
+        lap counted once.  The prefix cost includes the move into
+        ``cycle[0]``, the cycle cost the move from ``cycle[-1]`` back to it.
+    objective : float
+        The minimised product objective ``d(init, p) + beta * (d(p, f) +
+        d(f, p))``; ``cost <= objective``, with equality unless the
+        product cycle laps its system cycle or the prefix rolls back.
+    violation : float
+        The weighted violation (``prefix + beta * cycle`` of the edge
+        ``violation`` weights) of ``lasso``; 0 without weights.
     """
 
     lasso: Lasso
@@ -52,9 +75,11 @@ class OptimalLasso(NamedTuple):
     prefix_cost: float
     cycle_cost: float
     cost: float
+    objective: float = 0.0
+    violation: float = 0.0
 
     def automaton_states(self, product: SystemProduct) -> Lasso:
-        """The automaton states along the run."""
+        """The automaton states along :attr:`product_lasso`."""
         return self.product_lasso.map(lambda p: int(product.automaton_state[p]))
 
 
@@ -66,7 +91,7 @@ def _path(pred: np.ndarray, target: int) -> list[int]:
 
 
 def _check(beta: float) -> float:
-    if not isinstance(beta, (int, float)) or not beta >= 0 or beta == float("inf"):
+    if isinstance(beta, bool) or not isinstance(beta, (int, float)) or not beta >= 0 or beta == float("inf"):
         raise OptionError(f"beta must be a finite number >= 0, not {beta!r}")
     return float(beta)
 
@@ -89,23 +114,147 @@ def _on_cycle(product: SystemProduct) -> np.ndarray:
     return nontrivial
 
 
-def _cycle_through(product: SystemProduct, f: int, limit: float):
-    """Cheapest cycle through ``f`` no costlier than ``limit``: (cost, nodes f .. u) or None."""
-    dist, pred = dijkstra(product.graph, indices=f, limit=limit, return_predecessors=True)
-    back = product.reverse_graph
-    lo, hi = back.indptr[f], back.indptr[f + 1]
-    preds, costs = back.indices[lo:hi], back.data[lo:hi]
-    if not len(preds):
-        return None
-    totals = dist[preds] + costs
-    k = int(np.argmin(totals))
-    if not np.isfinite(totals[k]) or totals[k] > limit:
-        return None
-    return float(totals[k]), _path(pred, int(preds[k]))
+class _Metric:
+    """Lexicographic edge weights ``(violation, cost)`` of a product, searched forwards or backwards.
+
+    Without violation weights the first component is 0 and every search is
+    one Dijkstra.  With them, a search is two: the violation distances
+    ``dv``, then the cheapest paths in the subgraph of *tight* edges
+    (``dv[u] + v(u, w) == dv[w]``); a path is violation-optimal exactly when
+    all its edges are tight, so the second search gives the lexicographic
+    minimum.
+    """
+
+    def __init__(self, product: SystemProduct, violation):
+        self.product = product
+        self.n = product.num_states
+        self.src, self.dst, self.cost = product.src, product.dst, product.cost
+        if violation is not None:
+            violation = np.asarray(violation, dtype=float)
+            if violation.shape != self.cost.shape or not np.isfinite(violation).all() or (violation < 0).any():
+                raise OptionError("violation must be one finite weight >= 0 per product edge")
+            if not violation.any():
+                violation = None
+        self.viol = violation
+        self.keys = self.src * max(self.n, 1) + self.dst  # sorted: product edges are sorted by (src, dst)
+
+    def _csr(self, weights, mask, reverse: bool) -> csr_matrix:
+        a, b = (self.dst, self.src) if reverse else (self.src, self.dst)
+        if mask is not None:
+            a, b, weights = a[mask], b[mask], weights[mask]
+        return csr_matrix((weights, (a, b)), shape=(self.n, self.n))
+
+    def sssp(self, sources, *, reverse: bool = False, limit: float = np.inf):
+        """``(dv, dc, pred)`` from ``sources`` (to them if ``reverse``)."""
+        if self.viol is None:
+            g = self.product.reverse_graph if reverse else self.product.graph
+            dc, pred, _ = dijkstra(g, indices=sources, min_only=True, limit=limit, return_predecessors=True)
+            return np.where(np.isfinite(dc), 0.0, np.inf), dc, pred
+        dv = dijkstra(self._csr(self.viol, None, reverse), indices=sources, min_only=True)
+        a, b = (self.dst, self.src) if reverse else (self.src, self.dst)
+        tight = np.isfinite(dv[a]) & (dv[a] + self.viol <= dv[b] + 1e-9 * (1.0 + np.abs(dv[b])))
+        dc, pred, _ = dijkstra(self._csr(self.cost, tight, reverse), indices=sources, min_only=True,
+                               limit=limit, return_predecessors=True)
+        return np.where(np.isfinite(dc), dv, np.inf), dc, pred
+
+    def edge(self, u: int, w: int) -> tuple[float, float]:
+        """``(violation, cost)`` of the product edge ``u -> w``."""
+        k = int(np.searchsorted(self.keys, u * max(self.n, 1) + w))
+        return (0.0 if self.viol is None else float(self.viol[k])), float(self.cost[k])
 
 
-def optimal_lasso(product: SystemProduct, *, beta: float = 1.0, start=None) -> OptimalLasso:
-    """The accepting lasso minimising ``prefix cost + beta * cycle cost``.
+def _lex_argmin(v: np.ndarray, c: np.ndarray) -> int:
+    """Index of the lexicographic minimum of ``(v, c)`` (``v`` compared up to a relative 1e-9)."""
+    vmin = v.min()
+    near = np.flatnonzero(v <= vmin + 1e-9 * (1.0 + abs(vmin)))
+    return int(near[np.argmin(c[near])])
+
+
+def _better(a: tuple, b: tuple | None) -> bool:
+    """``a < b`` lexicographically on ``(violation, cost)`` (violations equal up to a relative 1e-9)."""
+    if b is None:
+        return True
+    tol = 1e-9 * (1.0 + abs(b[0]))
+    return a[0] < b[0] - tol or (a[0] <= b[0] + tol and a[1] < b[1])
+
+
+def _canonical(metric: _Metric, run: Lasso, beta: float):
+    """The canonical system lasso of a product run and its (prefix, cycle) violation and cost."""
+    idx = metric.product.system_index
+    pre = [int(idx[p]) for p in run.prefix]
+    cyc = [int(idx[p]) for p in run.cycle]
+    n = len(cyc)
+    period = next(k for k in range(1, n + 1) if n % k == 0 and all(cyc[i] == cyc[i % k] for i in range(n)))
+    cut = len(pre)
+    while cut and pre[cut - 1] == cyc[(cut - 1 - len(pre)) % period]:
+        cut -= 1
+    pos = [run[i] for i in range(cut + period + 1)]
+    steps = [metric.edge(pos[i], pos[i + 1]) for i in range(cut + period)]
+    pv, pc = sum(s[0] for s in steps[:cut]), sum(s[1] for s in steps[:cut])
+    cv, cc = sum(s[0] for s in steps[cut:]), sum(s[1] for s in steps[cut:])
+    states = metric.product.system_states
+    system_run = [int(idx[p]) for p in pos]
+    lasso = Lasso([states[i] for i in system_run[:cut]], [states[i] for i in system_run[cut:cut + period]])
+    return lasso, (pv, pc), (cv, cc)
+
+
+def _result(metric: _Metric, run: Lasso, beta: float, objective: float) -> OptimalLasso:
+    lasso, (pv, pc), (cv, cc) = _canonical(metric, run, beta)
+    return OptimalLasso(lasso, run, float(pc), float(cc), float(pc + beta * cc), float(objective),
+                        float(pv + beta * cv))
+
+
+def _walk_to(pred_rev: np.ndarray, p: int) -> list[int]:
+    """The path ``p -> ... -> f`` from a reverse search rooted at ``f`` (``pred_rev[x]`` is the next node)."""
+    out = [p]
+    while pred_rev[out[-1]] >= 0:
+        out.append(int(pred_rev[out[-1]]))
+    return out
+
+
+def _best_entry(metric: _Metric, f: int, d0: tuple, beta: float, bound: tuple | None):
+    """For accepting ``f``: the best entry ``p`` and the run's total ``(violation, cost)``, or None."""
+    dv0, dc0 = d0
+    plain = metric.viol is None
+    s = min(1.0, beta)
+    lim = np.inf if (bound is None or not plain) else (bound[1] - s * dc0[f]) / beta
+    dvf, dcf, predf = metric.sssp([f], limit=lim)  # d(f, x)
+    if plain and bound is not None:
+        reach = np.isfinite(dcf) & np.isfinite(dc0)
+        if not reach.any():
+            return None
+        lim = (bound[1] - float((dc0[reach] + beta * dcf[reach]).min())) / beta
+    dvr, dcr, predr = metric.sssp([f], reverse=True, limit=lim)  # d(x, f)
+    tv = dv0 + beta * (dvr + dvf)
+    tc = dc0 + beta * (dcr + dcf)
+    # p == f: the cheapest non-empty cycle through f (d(f, f) = 0 is not a cycle)
+    lo, hi = metric.product.reverse_graph.indptr[f], metric.product.reverse_graph.indptr[f + 1]
+    into = metric.product.reverse_graph.indices[lo:hi]
+    loop = None
+    for u in into.tolist():
+        if np.isfinite(dcf[u]):
+            ev, ec = metric.edge(u, f)
+            cand = (dvf[u] + ev, dcf[u] + ec)
+            if _better(cand, loop):
+                loop, last = cand, u
+    if loop is None:
+        tv[f] = tc[f] = np.inf
+    else:
+        tv[f], tc[f] = dv0[f] + beta * loop[0], dc0[f] + beta * loop[1]
+    ok = np.isfinite(tc) & np.isfinite(tv)
+    if not ok.any():
+        return None
+    where = np.flatnonzero(ok)
+    p = int(where[_lex_argmin(tv[where], tc[where])])
+    if p == f:
+        cycle = _path(predf, last)
+    else:
+        cycle = _walk_to(predr, p)[:-1] + _path(predf, p)[:-1]
+    return (float(tv[p]), float(tc[p])), p, cycle
+
+
+def optimal_lasso(product: SystemProduct, *, beta: float = 1.0, start=None, violation=None) -> OptimalLasso:
+    """The accepting lasso minimising ``d(init, p) + beta * (d(p, f) + d(f, p))``.
 
     Parameters
     ----------
@@ -115,70 +264,163 @@ def optimal_lasso(product: SystemProduct, *, beta: float = 1.0, start=None) -> O
     start : int or sequence of int, optional
         Product states to start from instead of the initial ones (to replan
         from where the robot is).
+    violation : array of float, optional
+        A second, non-negative weight per product edge (aligned with
+        ``product.src``).  The search then minimises ``(violation, cost)``
+        lexicographically, both combined as ``prefix + beta * cycle``:
+        least violation first, then least cost (see
+        :func:`ltlkit.planning.plan`'s ``soft`` rules).
 
     Returns
     -------
     OptimalLasso
+        The run found and its canonical system lasso.
 
     Raises
     ------
     NoAcceptingRun
         With an explanation where one can be found.
+    OptionError
+        For a bad ``beta``, ``start`` or ``violation``.
+
+    Examples
+    --------
+    >>> from ltlkit import translate
+    >>> from ltlkit.system import IndexedSystem
+    >>> from ltlkit.product import SystemProduct
+    >>> ts = IndexedSystem.from_edges("xyz", [("x", "y", 4), ("y", "z", 1), ("z", "y", 1)],
+    ...                               {"z": {"goal"}}, initial=["x"])
+    >>> best = optimal_lasso(SystemProduct.build(ts, translate("G F goal")), beta=2.0)
+    >>> best.lasso, best.prefix_cost, best.cycle_cost, best.cost
+    (Lasso(prefix=('x',), cycle=('y', 'z')), 4.0, 2.0, 8.0)
 
     Notes
     -----
-    Exact and much faster than one Dijkstra per accepting state: one
-    multi-source Dijkstra gives every prefix cost; only accepting states on
-    a cycle are candidates, taken by increasing prefix cost; the search stops
-    once a candidate's prefix cost alone is no better than the best total,
-    and each cycle search is a Dijkstra limited to the cost that could still
-    improve on the best (a cycle through ``f`` never leaves ``f``'s SCC).
+    **The objective.**  A product lasso is a path ``init -> p`` followed by
+    a cycle through ``p`` that contains an accepting state ``f``; its cost
+    is ``d(init, p) + beta * (d(p, f) + d(f, p))`` with ``d`` the
+    shortest-path distance (for ``p == f``, the cheapest non-empty cycle
+    through ``f``).  This is minimised exactly over all pairs ``(p, f)``.
+    P_MAS_TG and LOMAP restrict ``p = f`` (:func:`naive_optimal_lasso`),
+    which can cost more: on the module example they pay 5 for 3.
+
+    **Canonical form.**  The system states of the cycle are reduced to
+    their shortest period (a product cycle that laps one system cycle ``k``
+    times, until the automaton is back in ``p``, is reported once, its
+    cost counted once) and the prefix is rolled back while its last state
+    equals the cycle's last; ``cost`` is recomputed on that form, so
+    ``cost <= objective``.  The canonical lasso is a run of the system
+    whose word is accepted (it is the same infinite sequence of states).
+    A cheaper system lasso can still exist when the product needs extra
+    laps to synchronise; the product objective cannot see that.
+
+    **Why it is exact.**  For a fixed accepting ``f``, ``d(f, .)`` (one
+    Dijkstra) and ``d(., f)`` (one Dijkstra on the reversed graph) give the
+    objective for every ``p`` at once, and any ``p`` with both finite lies
+    in ``f``'s SCC, so the minimum over ``p`` is exact.  Only accepting
+    states on a cycle are candidates.  For every ``p``,
+    ``d(init, p) + beta * d(p, f) >= min(1, beta) * d(init, f)``
+    (triangle inequality), so ``min(1, beta) * d(init, f)`` is a lower bound
+    of every run through ``f``: candidates are taken by increasing
+    ``d(init, f)`` and the search stops once the bound reaches the best
+    total; the two Dijkstras of a candidate are limited to the distances
+    that could still beat it.  With ``beta == 0`` the objective is
+    ``d(init, p)`` alone, minimised over the states of SCCs that hold an
+    accepting cycle (ties broken by the cheapest cycle).  With
+    ``violation`` weights the same argument holds for the pairs
+    ``(violation, cost)`` in lexicographic order, which is compatible with
+    addition and with scaling by ``beta``; the bound then only prunes
+    candidates, and the searches are not limited.
     """
     beta = _check(beta)
     sources = _sources(product, start)
     if not len(sources):
         raise NoAcceptingRun(explain_no_run(product))
-    d0, pred0, _ = dijkstra(product.graph, indices=sources, min_only=True, return_predecessors=True)
-    cand = np.flatnonzero(product.accepting & _on_cycle(product) & np.isfinite(d0))
-    cand = cand[np.argsort(d0[cand], kind="stable")]
+    metric = _Metric(product, violation)
+    dv0, dc0, pred0 = metric.sssp(sources)
+    good = product.accepting & _on_cycle(product) & np.isfinite(dc0)
+    if beta == 0:
+        return _zero_beta(product, metric, (dv0, dc0), pred0, good, sources)
+    cand = np.flatnonzero(good)
+    cand = cand[np.lexsort((dc0[cand], dv0[cand]))]
+    s = min(1.0, beta)
     best = None
     for f in cand.tolist():
-        if best is not None and d0[f] >= best[0]:
+        if best is not None and not _better((s * dv0[f], s * dc0[f]), best[0]):
             break
-        limit = np.inf if best is None or beta == 0 else (best[0] - d0[f]) / beta
-        found = _cycle_through(product, f, limit)
-        if found is None:
-            continue
-        total = d0[f] + beta * found[0]
-        if best is None or total < best[0]:
-            best = (total, f, found)
-        if beta == 0:
-            break
+        found = _best_entry(metric, f, (dv0, dc0), beta, None if best is None else best[0])
+        if found is not None and _better(found[0], None if best is None else best[0]):
+            best = found
     if best is None:
         raise NoAcceptingRun(explain_no_run(product, sources))
-    total, f, (cyc_cost, cyc_nodes) = best
-    prefix_nodes = _path(pred0, f)[:-1]
-    plan = Lasso(prefix_nodes, cyc_nodes)
-    return OptimalLasso(plan.map(lambda p: product.pair(p)[0]), plan, float(d0[f]), cyc_cost, float(total))
+    total, p, cycle = best
+    run = Lasso(_path(pred0, p)[:-1], cycle)
+    return _result(metric, run, beta, total[1])
+
+
+def _zero_beta(product, metric, d0, pred0, good, sources) -> OptimalLasso:
+    """``beta == 0``: the cheapest entry ``p`` into an SCC with an accepting cycle; then its cheapest cycle."""
+    comp = strongly_connected(product.num_states, product.src, product.dst)
+    ok = np.isin(comp, np.unique(comp[good])) & np.isfinite(d0[1]) & _on_cycle(product)
+    if not ok.any():
+        raise NoAcceptingRun(explain_no_run(product, sources))
+    where = np.flatnonzero(ok)
+    p = int(where[_lex_argmin(d0[0][where], d0[1][where])])
+    fv, fc, fpred = metric.sssp([p])  # d(p, x)
+    rv, rc, rpred = metric.sssp([p], reverse=True)  # d(x, p)
+    tv, tc = fv + rv, fc + rc
+    loop = None
+    for u in product.reverse_graph[p].indices.tolist():  # p itself accepting: a non-empty cycle through p
+        if np.isfinite(fc[u]):
+            ev, ec = metric.edge(u, p)
+            if _better((fv[u] + ev, fc[u] + ec), loop):
+                loop, last = (fv[u] + ev, fc[u] + ec), u
+    tv[p], tc[p] = loop if loop is not None else (np.inf, np.inf)
+    acc = np.flatnonzero(good & (comp == comp[p]) & np.isfinite(tc))
+    f = int(acc[_lex_argmin(tv[acc], tc[acc])])
+    cycle = _path(fpred, last) if f == p else _path(fpred, f)[:-1] + _walk_to(rpred, f)[:-1]
+    return _result(metric, Lasso(_path(pred0, p)[:-1], cycle), 0.0, float(d0[1][p]))
 
 
 def naive_optimal_lasso(product: SystemProduct, *, beta: float = 1.0, start=None) -> OptimalLasso:
-    """Reference method: a full Dijkstra from every accepting state (slow; for tests and benchmarks)."""
+    """The accepting-start formulation of P_MAS_TG and LOMAP: the cycle starts at an accepting state.
+
+    Minimises ``d(init, f) + beta * c(f)`` over accepting ``f``, with
+    ``c(f)`` the cheapest cycle through ``f``, by a full Dijkstra from every
+    accepting state (slow; a reference for tests and benchmarks).  Its
+    ``objective`` is that value; the lasso is canonicalised as in
+    :func:`optimal_lasso`, whose objective is never larger.
+
+    Examples
+    --------
+    >>> from ltlkit import translate
+    >>> from ltlkit.system import IndexedSystem
+    >>> from ltlkit.product import SystemProduct
+    >>> ts = IndexedSystem.from_edges("abc", [("a", "b", 1), ("b", "c", 1), ("c", "a", 1), ("b", "a", 5)],
+    ...                               {"c": {"goal"}}, initial=["a"])
+    >>> naive_optimal_lasso(SystemProduct.build(ts, translate("G F goal"))).objective
+    5.0
+    """
     beta = _check(beta)
     sources = _sources(product, start)
     if not len(sources):
         raise NoAcceptingRun(explain_no_run(product))
+    metric = _Metric(product, None)
     d0, pred0, _ = dijkstra(product.graph, indices=sources, min_only=True, return_predecessors=True)
     best = None
     for f in np.flatnonzero(product.accepting & np.isfinite(d0)).tolist():
-        found = _cycle_through(product, f, np.inf)
-        if found is not None and (best is None or d0[f] + beta * found[0] < best[0]):
-            best = (d0[f] + beta * found[0], f, found)
+        dist, pred = dijkstra(product.graph, indices=f, return_predecessors=True)
+        into = [(u, metric.edge(u, f)[1]) for u in product.reverse_graph[f].indices.tolist()]
+        into = [(dist[u] + c, u) for u, c in into if np.isfinite(dist[u])]
+        if not into:
+            continue
+        cyc, u = min(into)
+        if best is None or d0[f] + beta * cyc < best[0]:
+            best = (d0[f] + beta * cyc, f, _path(pred, u))
     if best is None:
         raise NoAcceptingRun(explain_no_run(product, sources))
-    total, f, (cyc_cost, cyc_nodes) = best
-    plan = Lasso(_path(pred0, f)[:-1], cyc_nodes)
-    return OptimalLasso(plan.map(lambda p: product.pair(p)[0]), plan, float(d0[f]), cyc_cost, float(total))
+    total, f, cycle = best
+    return _result(metric, Lasso(_path(pred0, f)[:-1], cycle), beta, float(total))
 
 
 def _restrict(aut: Automaton, never: set[str]) -> Automaton:
