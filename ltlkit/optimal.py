@@ -68,6 +68,9 @@ class OptimalLasso(NamedTuple):
     violation : float
         The weighted violation (``prefix + beta * cycle`` of the edge
         ``violation`` weights) of ``lasso``; 0 without weights.
+    steps : tuple of float
+        ``steps[i]`` is the cost of the move from ``lasso`` position ``i``
+        to its successor (``lasso.successor(i)``).
     """
 
     lasso: Lasso
@@ -77,6 +80,7 @@ class OptimalLasso(NamedTuple):
     cost: float
     objective: float = 0.0
     violation: float = 0.0
+    steps: tuple = ()
 
     def automaton_states(self, product: SystemProduct) -> Lasso:
         """The automaton states along :attr:`product_lasso`."""
@@ -195,13 +199,13 @@ def _canonical(metric: _Metric, run: Lasso, beta: float):
     states = metric.product.system_states
     system_run = [int(idx[p]) for p in pos]
     lasso = Lasso([states[i] for i in system_run[:cut]], [states[i] for i in system_run[cut:cut + period]])
-    return lasso, (pv, pc), (cv, cc)
+    return lasso, (pv, pc), (cv, cc), tuple(s[1] for s in steps)
 
 
 def _result(metric: _Metric, run: Lasso, beta: float, objective: float) -> OptimalLasso:
-    lasso, (pv, pc), (cv, cc) = _canonical(metric, run, beta)
+    lasso, (pv, pc), (cv, cc), steps = _canonical(metric, run, beta)
     return OptimalLasso(lasso, run, float(pc), float(cc), float(pc + beta * cc), float(objective),
-                        float(pv + beta * cv))
+                        float(pv + beta * cv), steps)
 
 
 def _walk_to(pred_rev: np.ndarray, p: int) -> list[int]:
@@ -218,12 +222,16 @@ def _best_entry(metric: _Metric, f: int, d0: tuple, beta: float, bound: tuple | 
     plain = metric.viol is None
     s = min(1.0, beta)
     lim = np.inf if (bound is None or not plain) else (bound[1] - s * dc0[f]) / beta
+    if lim < 0:
+        return None
     dvf, dcf, predf = metric.sssp([f], limit=lim)  # d(f, x)
     if plain and bound is not None:
         reach = np.isfinite(dcf) & np.isfinite(dc0)
         if not reach.any():
             return None
         lim = (bound[1] - float((dc0[reach] + beta * dcf[reach]).min())) / beta
+        if lim < 0:
+            return None
     dvr, dcr, predr = metric.sssp([f], reverse=True, limit=lim)  # d(x, f)
     tv = dv0 + beta * (dvr + dvf)
     tc = dc0 + beta * (dcr + dcf)

@@ -105,6 +105,13 @@ class Region:
         return np.where(self.contains(pts), 0.0, d)
 
 
+def _axis_centres(lo: float, hi: float, cell: float, n: int) -> np.ndarray:
+    """Centres of the ``n`` cells of ``[lo, hi]``, the last one clipped to ``hi`` when it overhangs."""
+    i = np.arange(n)
+    left = lo + i * cell
+    return np.where(left + cell <= hi + 1e-9, lo + (i + 0.5) * cell, (left + hi) / 2)
+
+
 class GridWorkspace:
     """A rectangular workspace cut into square cells.
 
@@ -113,7 +120,9 @@ class GridWorkspace:
     bounds : [[xmin, xmax], [ymin, ymax]]
         The workspace, in metres.
     cell : float
-        Cell size in metres.
+        Cell size in metres.  When it does not divide the bounds, the last
+        row or column of cells is clipped to them, and its nodes sit at the
+        centres of the clipped cells: every node lies inside the bounds.
     regions : sequence of Region
         Labelled regions; a cell carries a region's proposition when its
         centre lies in the region.
@@ -155,8 +164,10 @@ class GridWorkspace:
         nx = max(1, int(math.ceil((x1 - x0) / cell - 1e-9)))
         ny = max(1, int(math.ceil((y1 - y0) / cell - 1e-9)))
         self.shape = (nx, ny)
+        # node i sits at the centre of its cell clipped to the bounds: every node lies inside them
+        self._cx, self._cy = _axis_centres(x0, x1, cell, nx), _axis_centres(y0, y1, cell, ny)
         ii, jj = np.meshgrid(np.arange(nx), np.arange(ny), indexing="ij")
-        centres = np.stack([x0 + (ii.ravel() + 0.5) * cell, y0 + (jj.ravel() + 0.5) * cell], axis=1)
+        centres = np.stack([self._cx[ii.ravel()], self._cy[jj.ravel()]], axis=1)
         self.centres = centres.reshape(nx, ny, 2)
         if clearance < 0:
             raise ScenarioError("clearance must be >= 0")
@@ -241,9 +252,18 @@ class GridWorkspace:
                 ok[ok] &= self.free[fi[ok] + di, fj[ok]] & self.free[fi[ok], fj[ok] + dj]
             src.append(ids[fi[ok], fj[ok]])
             dst.append(ids[ti[ok], tj[ok]])
-            cost.append(np.full(ok.sum(), self.cell * math.hypot(di, dj)))
+            cost.append(self._step_cost(fi[ok], fj[ok], di, dj))
         return IndexedSystem(tuple(free_cells), np.concatenate(src), np.concatenate(dst), np.concatenate(cost),
                              tuple(self.label(c) for c in free_cells), (int(ids[start_cell]),))
+
+    def _step_cost(self, i: np.ndarray, j: np.ndarray, di: int, dj: int) -> np.ndarray:
+        """Lengths of the moves ``(i, j) -> (i + di, j + dj)``: ``cell * hypot(di, dj)`` between whole
+        cells, the distance between the nodes where a clipped cell at the bounds is involved."""
+        sx = np.abs(self._cx[i + di] - self._cx[i])
+        sy = np.abs(self._cy[j + dj] - self._cy[j])
+        whole = np.isclose(sx, abs(di) * self.cell, rtol=0, atol=1e-12) & \
+            np.isclose(sy, abs(dj) * self.cell, rtol=0, atol=1e-12)
+        return np.where(whole, self.cell * math.hypot(di, dj), np.hypot(sx, sy))
 
     def labels_along(self, points: Iterable) -> list[frozenset]:
         """The labels of the cells a sequence of points lies in."""

@@ -200,19 +200,34 @@ def test_building_mission_costs_twenty_on_a_networkx_graph():
     assert naive_optimal_lasso(SystemProduct.build(ts, translate(BUILDING))).objective == pytest.approx(25.0)
 
 
-PATROL = "G F p1 & G F p2 & G(alarm -> X(!alarm U base))"
+PATROL = "G F p1 & G F p2 & G(alarm -> F base)"
 
 
 def patrol_grid():
     return GridWorkspace([[0, 4], [0, 2]], 1.0, regions=[
         Region("p1", rect=[[3, 4], [1, 2]]), Region("p2", rect=[[3, 4], [0, 1]]),
-        Region("alarm", rect=[[2, 3], [0, 2]]), Region("base", rect=[[0, 1], [0, 1]])])
+        Region("alarm", rect=[[2, 4], [0, 1]]), Region("base", rect=[[0, 1], [0, 1]])])
 
 
-def test_patrol_with_response_grid_mission_equals_the_brute_force():
+def test_patrol_with_response_grid_mission_against_both_brute_forces():
+    """The plan is the product optimum (10); the robot's best lasso (8) needs a synchronising prefix.
+
+    The single loop through p1, p2 and base satisfies the mission, but the automaton reaches the state it
+    cycles in only after half a lap, so the product lasso on it has a 4-step prefix along the loop and costs
+    12 (its canonical form, rolled back, costs 8): a case where the product objective, which the plan
+    minimises exactly, is dearer than the robot's true optimum.
+    """
     ws = patrol_grid()
     p = plan(ws, PATROL, (0.5, 1.5))
     ts = ws.system((0.5, 1.5))
     assert holds(PATROL, p.labels)
-    assert sum(lasso_cost(ts, p.cells, 1.0)) == pytest.approx(p.cost)
-    assert best_system_lasso(ts, PATROL, 1.0, 14) == pytest.approx(p.cost)
+    assert sum(lasso_cost(ts, p.cells, 1.0)) == pytest.approx(p.cost) == pytest.approx(10.0)
+    assert p.objective == pytest.approx(product_brute_force(SystemProduct.build(ts, translate(PATROL)), 1.0))
+    assert best_system_lasso(ts, PATROL, 1.0, 10) == pytest.approx(8.0)
+    loop = [(0, 1), (1, 1), (2, 1), (3, 1), (3, 0), (2, 0), (1, 0), (0, 0)]
+    assert holds(PATROL, Lasso((), loop).map(ws.label))
+    only_loop = IndexedSystem.from_edges(ts.states, [(loop[i], loop[(i + 1) % 8], 1.0) for i in range(8)],
+                                         dict(zip(ts.states, ts.labels)), initial=[(0, 1)])
+    on_loop = optimal_lasso(SystemProduct.build(only_loop, translate(PATROL)))
+    assert (on_loop.objective, on_loop.cost, len(on_loop.product_lasso.prefix)) == (12.0, 8.0, 4)
+    assert on_loop.lasso == Lasso((), loop)
