@@ -144,23 +144,33 @@ def _cmd_plan(args) -> int:
     from ltlkit.planning.scenario import load_scenario
 
     sc = load_scenario(args.scenario)
-    ws = sc.build_workspace()
+    ws = sc.build_workspace(clearance=sc.clearance)  # the free space simulate uses too
     if (args.backend or sc.workspace.backend) == "roadmap":
         from ltlkit.planning.roadmap import RoadmapWorkspace
 
-        ws = RoadmapWorkspace(ws, safety=sc.controller.safety_distance, seed=args.seed,
+        ws = RoadmapWorkspace(sc.build_workspace(), safety=sc.clearance, seed=args.seed,
                               key_points=[s.position for s in sc.sources])
     beta = sc.mission.beta if args.beta is None else args.beta
-    result = plan(ws, sc.mission.formula, sc.mission.start, beta=beta)
+    result = plan(ws, sc.mission.formula, sc.mission.start, beta=beta, soft=sc.soft_rules)
+    clearance = {"clearance": sc.clearance, "safety_distance": sc.controller.safety_distance}
     if args.json:
-        print(json.dumps(result.to_json()))
+        print(json.dumps({**result.to_json(), **clearance}))
         return 0
     fmt = (lambda cells, labels: " ".join(f"{c}{'{' + ','.join(sorted(lab)) + '}' if lab else ''}"
                                           for c, lab in zip(cells, labels)))
     print(f"mission: {result.formula}")
+    print(f"clearance: {sc.clearance:g} m (safety distance {sc.controller.safety_distance:g} m + "
+          f"{sc.clearance - sc.controller.safety_distance:g} m margin, as in simulate)")
     print(f"plan: {len(result.cells.prefix)} prefix cells, {len(result.cells.cycle)} cycle cells; "
           f"cost {result.cost:.3f} = {result.prefix_cost:.3f} + {beta:g} x {result.cycle_cost:.3f}; "
           f"{result.product_states} product states; {result.seconds:.3f} s")
+    for v in result.violations:
+        print(f"broken soft rule: {v.formula} (weight {v.weight:g}): {v.amount:.3f} m while violating "
+              f"(prefix {v.prefix_amount:.3f}, cycle {v.cycle_amount:.3f}) at steps "
+              f"{', '.join(map(str, v.where))}")
+    if result.soft:
+        print(f"violation cost: {result.violation_cost:.3f}"
+              + ("" if result.violations else f" (all {len(result.soft)} soft rules respected)"))
     print(f"prefix: {fmt(result.cells.prefix, result.labels.prefix)}")
     print(f"cycle:  {fmt(result.cells.cycle, result.labels.cycle)}")
     return 0

@@ -68,6 +68,8 @@ class OptimalLasso(NamedTuple):
     violation : float
         The weighted violation (``prefix + beta * cycle`` of the edge
         ``violation`` weights) of ``lasso``; 0 without weights.
+    objective_violation : float
+        The violation part of the minimised objective (``>= violation``).
     steps : tuple of float
         ``steps[i]`` is the cost of the move from ``lasso`` position ``i``
         to its successor (``lasso.successor(i)``).
@@ -81,6 +83,7 @@ class OptimalLasso(NamedTuple):
     objective: float = 0.0
     violation: float = 0.0
     steps: tuple = ()
+    objective_violation: float = 0.0
 
     def automaton_states(self, product: SystemProduct) -> Lasso:
         """The automaton states along :attr:`product_lasso`."""
@@ -202,10 +205,10 @@ def _canonical(metric: _Metric, run: Lasso, beta: float):
     return lasso, (pv, pc), (cv, cc), tuple(s[1] for s in steps)
 
 
-def _result(metric: _Metric, run: Lasso, beta: float, objective: float) -> OptimalLasso:
+def _result(metric: _Metric, run: Lasso, beta: float, objective: tuple) -> OptimalLasso:
     lasso, (pv, pc), (cv, cc), steps = _canonical(metric, run, beta)
-    return OptimalLasso(lasso, run, float(pc), float(cc), float(pc + beta * cc), float(objective),
-                        float(pv + beta * cv), steps)
+    return OptimalLasso(lasso, run, float(pc), float(cc), float(pc + beta * cc), float(objective[1]),
+                        float(pv + beta * cv), steps, float(objective[0]))
 
 
 def _walk_to(pred_rev: np.ndarray, p: int) -> list[int]:
@@ -363,7 +366,7 @@ def optimal_lasso(product: SystemProduct, *, beta: float = 1.0, start=None, viol
         raise NoAcceptingRun(explain_no_run(product, sources))
     total, p, cycle = best
     run = Lasso(_path(pred0, p)[:-1], cycle)
-    return _result(metric, run, beta, total[1])
+    return _result(metric, run, beta, total)
 
 
 def _zero_beta(product, metric, d0, pred0, good, sources) -> OptimalLasso:
@@ -387,7 +390,7 @@ def _zero_beta(product, metric, d0, pred0, good, sources) -> OptimalLasso:
     acc = np.flatnonzero(good & (comp == comp[p]) & np.isfinite(tc))
     f = int(acc[_lex_argmin(tv[acc], tc[acc])])
     cycle = _path(fpred, last) if f == p else _path(fpred, f)[:-1] + _walk_to(rpred, f)[:-1]
-    return _result(metric, Lasso(_path(pred0, p)[:-1], cycle), 0.0, float(d0[1][p]))
+    return _result(metric, Lasso(_path(pred0, p)[:-1], cycle), 0.0, (float(d0[0][p]), float(d0[1][p])))
 
 
 def naive_optimal_lasso(product: SystemProduct, *, beta: float = 1.0, start=None) -> OptimalLasso:
@@ -428,7 +431,7 @@ def naive_optimal_lasso(product: SystemProduct, *, beta: float = 1.0, start=None
     if best is None:
         raise NoAcceptingRun(explain_no_run(product, sources))
     total, f, cycle = best
-    return _result(metric, Lasso(_path(pred0, f)[:-1], cycle), beta, float(total))
+    return _result(metric, Lasso(_path(pred0, f)[:-1], cycle), beta, (0.0, float(total)))
 
 
 def _restrict(aut: Automaton, never: set[str]) -> Automaton:

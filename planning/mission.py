@@ -87,7 +87,7 @@ class _Setup:
         from ltlkit.control import from_region
 
         self.sc = sc
-        self.ws = sc.build_workspace(clearance=sc.controller.safety_distance + 0.05)
+        self.ws = sc.build_workspace(clearance=sc.clearance)
         self.groups = self.ws.groups()
         self.formula = parse(sc.mission.formula)
         self.automaton = translate(self.formula, exclusive=self.groups, exhaustive=bool(self.groups))

@@ -43,8 +43,12 @@ if sys.version_info >= (3, 11):
 else:  # pragma: no cover
     import tomli as tomllib
 
-__all__ = ["RegionSpec", "WorkspaceSpec", "MissionSpec", "Scenario", "load_scenario", "loads_scenario",
+__all__ = ["RegionSpec", "WorkspaceSpec", "MissionSpec", "SoftSpec", "Scenario", "CLEARANCE_MARGIN", "load_scenario", "loads_scenario",
            "from_mapping"]
+
+
+CLEARANCE_MARGIN = 0.05
+"""Metres added to the controller's safety distance to get the planning clearance (:attr:`Scenario.clearance`)."""
 
 
 def from_mapping(cls, data: Any, where: str):
@@ -171,10 +175,25 @@ class WorkspaceSpec:
 
 
 @dataclass(frozen=True)
+class SoftSpec:
+    """A soft rule of the mission: a safety formula ``G φ`` over one state's propositions, and its weight."""
+
+    formula: str
+    weight: float = 1.0
+
+    def __post_init__(self):
+        if not (0 < self.weight < float("inf")):
+            raise ScenarioError("weight: must be a finite number > 0")
+
+
+@dataclass(frozen=True)
 class MissionSpec:
+    """The hard formula, the start, the cycle weight and the soft rules (least-violating plans)."""
+
     formula: str
     start: tuple[float, ...]
     beta: float = 1.0
+    soft: tuple[SoftSpec, ...] = ()
 
     def __post_init__(self):
         if len(self.start) != 2:
@@ -260,6 +279,23 @@ class Scenario:
             return tuple(self.robot.start)
         return (self.mission.start[0], self.mission.start[1], 0.0)
 
+    @property
+    def clearance(self) -> float:
+        """The clearance of the free space that planning and simulation both use (metres).
+
+        The controller's safety distance plus a tracking margin of
+        :data:`CLEARANCE_MARGIN`: cells whose centre is closer than this to an
+        obstacle are not traversable, for ``ltlkit plan`` and ``ltlkit simulate`` alike.
+        """
+        return self.controller.safety_distance + CLEARANCE_MARGIN
+
+    @property
+    def soft_rules(self) -> tuple:
+        """The mission's soft rules as :class:`~ltlkit.planning.violation.SoftRule` objects."""
+        from .violation import soft_rules
+
+        return soft_rules([(r.formula, r.weight) for r in self.mission.soft])
+
     def build_workspace(self, *, clearance: float = 0.0):
         """The :class:`~ltlkit.planning.workspace.GridWorkspace` of the scenario (see its ``clearance``)."""
         from .workspace import GridWorkspace
@@ -292,6 +328,17 @@ def _check_mission(sc: Scenario) -> None:
         parse(sc.mission.formula)
     except ParseError as e:
         raise ScenarioError(f"mission.formula: {e.one_line()}") from None
+    from ltlkit.errors import OptionError
+
+    from .violation import SoftRule
+
+    for i, rule in enumerate(sc.mission.soft):
+        try:
+            SoftRule(parse(rule.formula), rule.weight)
+        except ParseError as e:
+            raise ScenarioError(f"mission.soft[{i}].formula: {e.one_line()}") from None
+        except OptionError as e:
+            raise ScenarioError(f"mission.soft[{i}].formula: {e}") from None
     ids = [src.id for src in sc.sources]
     if len(set(ids)) != len(ids):
         raise ScenarioError("sources: two sources share an id")

@@ -194,12 +194,12 @@ def violations(rules: Sequence[SoftRule], labels: Lasso, steps: Sequence[float],
     """
     pos = labels.positions()
     n, cut = len(pos), len(labels.prefix)
-    bad = _violating(rules, pos)
+    bad = _violating(rules, pos).astype(float)
     out, total = [], 0.0
     for r, rule in enumerate(rules):
         half = [steps[i] / 2 * (bad[i, r] + bad[labels.successor(i), r]) for i in range(n)]
         pre, cyc = float(sum(half[:cut])), float(sum(half[cut:]))
-        where = tuple(int(i) for i in np.flatnonzero(bad[:, r]))
+        where = tuple(int(i) for i in np.flatnonzero(bad[:, r] > 0))
         if where:
             out.append(Violation(str(rule.formula), rule.weight, pre + cyc, pre, cyc, where))
         total += rule.weight * (pre + beta * cyc)

@@ -231,3 +231,193 @@ def test_patrol_with_response_grid_mission_against_both_brute_forces():
     on_loop = optimal_lasso(SystemProduct.build(only_loop, translate(PATROL)))
     assert (on_loop.objective, on_loop.cost, len(on_loop.product_lasso.prefix)) == (12.0, 8.0, 4)
     assert on_loop.lasso == Lasso((), loop)
+
+
+# ---- least-violating plans ----------------------------------------------------------------------------
+
+SOFT = [("G !w", 1.0), ("G(a -> !w)", 2.5), ("G(!a | !b)", 1.0)]
+
+
+@st.composite
+def soft_systems(draw, max_states=5):
+    n = draw(st.integers(2, max_states))
+    edges = draw(st.lists(st.tuples(st.integers(0, n - 1), st.integers(0, n - 1), st.integers(0, 4)),
+                          min_size=1, max_size=3 * n))
+    labels = {i: draw(st.frozensets(st.sampled_from(("a", "b", "w")))) for i in range(n)}
+    return IndexedSystem.from_edges(range(n), edges, labels, initial=[0])
+
+
+def independent_violation(ts, lasso: Lasso, rules, beta: float) -> float:
+    """sum weight * (prefix + beta * cycle) of c/2 per violating endpoint, judged by holds on one letter."""
+    idx = {s: i for i, s in enumerate(ts.states)}
+    cost = edge_costs(ts)
+    pos = list(lasso.positions())
+    total = 0.0
+    for text, weight in rules:
+        body = parse(text).children[0]
+        bad = [not holds(body, Lasso((), (ts.label(x),))) for x in pos]
+        for i in range(len(pos)):
+            j = lasso.successor(i)
+            amount = cost[(idx[pos[i]], idx[pos[j]])] / 2 * (bad[i] + bad[j])
+            total += weight * amount * (1.0 if i < len(lasso.prefix) else beta)
+    return total
+
+
+def lex_system_brute_force(ts, formula, rules, beta: float, max_len: int) -> tuple:
+    """The lexicographic minimum (violation, cost) over system lassos of at most max_len states."""
+    f = parse(formula)
+    best = (math.inf, math.inf)
+
+    def dfs(path):
+        nonlocal best
+        last = path[-1]
+        for j in range(len(path)):
+            if (ts.states.index(last), ts.states.index(path[j])) in edge_costs(ts):
+                lasso = Lasso(path[:j], path[j:])
+                if holds(f, lasso.map(ts.label)):
+                    pre, cyc = lasso_cost(ts, lasso, beta)
+                    key = (round(independent_violation(ts, lasso, rules, beta), 9), round(pre + beta * cyc, 9))
+                    best = min(best, key)
+        if len(path) < max_len:
+            for d, _ in ts.successors(last):
+                dfs(path + [d])
+
+    for s in ts.initial_states():
+        dfs([s])
+    return best
+
+
+@given(soft_systems(), formulas(aps=("a", "b"), max_leaves=4), st.sampled_from([0.5, 1.0, 2.0]),
+       st.lists(st.sampled_from(SOFT), min_size=1, max_size=3, unique=True))
+def test_least_violating_plan_is_the_exact_lexicographic_product_optimum(ts, f, beta, rules):
+    from ltlkit.planning.violation import edge_violation, soft_rules
+
+    product = SystemProduct.build(ts, translate(f))
+    weights = edge_violation(soft_rules(rules), product.labels, product.system_index[product.src],
+                             product.system_index[product.dst], product.cost)
+    big = 1e4  # violation differences here are >= 0.125 and costs <= 300: a scalarisation that is exact
+    scalar = SystemProduct(automaton=product.automaton, system_states=product.system_states,
+                           system_index=product.system_index, automaton_state=product.automaton_state,
+                           src=product.src, dst=product.dst, cost=big * weights + product.cost,
+                           initial=product.initial)
+    expected = product_brute_force(scalar, beta)
+    if not np.isfinite(expected):
+        with pytest.raises(NoAcceptingRun):
+            plan(ts, f, soft=rules, beta=beta)
+        return
+    best = optimal_lasso(product, beta=beta, violation=weights)
+    assert big * best.objective_violation + best.objective == pytest.approx(expected, rel=1e-9, abs=1e-6)
+    p = plan(ts, f, soft=rules, beta=beta)
+    assert holds(f, p.labels)
+    assert p.violation_cost == pytest.approx(independent_violation(ts, p.cells, rules, beta))
+    assert p.violation_cost == pytest.approx(best.violation) and p.cost == pytest.approx(best.cost)
+    assert p.violation_cost <= best.objective_violation + 1e-9
+
+
+@given(soft_systems(max_states=4), formulas(aps=("a", "b"), max_leaves=3), st.sampled_from([0.5, 1.0, 2.0]),
+       st.lists(st.sampled_from(SOFT), min_size=1, max_size=2, unique=True))
+def test_least_violating_plan_never_beats_the_system_brute_force(ts, f, beta, rules):
+    try:
+        p = plan(ts, f, soft=rules, beta=beta)
+    except NoAcceptingRun:
+        assert lex_system_brute_force(ts, f, rules, beta, 5) == (math.inf, math.inf)
+        return
+    if p.cells.length <= 5:
+        assert lex_system_brute_force(ts, f, rules, beta, 5) <= (round(p.violation_cost, 9) + 1e-9,
+                                                                 round(p.cost, 9) + 1e-9)
+
+
+def detour_grid():
+    """A 5 x 3 grid: the straight way to the goal crosses a wet strip, the detour through the top row does not."""
+    return GridWorkspace([[0, 5], [0, 3]], 1.0, regions=[
+        Region("goal", rect=[[4, 5], [0, 1]]), Region("wet", rect=[[2, 3], [0, 2]])])
+
+
+def test_least_violating_plan_takes_the_dry_detour_and_equals_the_brute_force():
+    ws = detour_grid()
+    ts = ws.system((0.5, 0.5))
+    fast = plan(ws, "F goal", (0.5, 0.5))
+    assert "wet" in set().union(*fast.labels.positions()) and fast.violations == ()
+    dry = plan(ws, "F goal", (0.5, 0.5), soft=[{"formula": "G !wet", "weight": 1.0}])
+    assert dry.violation_cost == 0.0 and dry.violations == ()
+    assert "wet" not in set().union(*dry.labels.positions())
+    assert dry.cost > fast.cost
+    # the robot's best dry lasso costs 9: the run ending goal <-> (4, 1), whose prefix rolls back one step
+    # in canonical form; in the product it ties (10) with the plan's cycle, whose prefix does not roll back
+    assert lex_system_brute_force(ts, "F goal", [("G !wet", 1.0)], 1.0, 9) == (0.0, 9.0)
+    assert dry.objective == 10.0 and dry.cost == 10.0
+    # must cross: the goal inside the wet strip's shadow, with the top row blocked
+    walled = GridWorkspace([[0, 5], [0, 3]], 1.0, regions=[
+        Region("goal", rect=[[4, 5], [0, 1]]), Region("wet", rect=[[2, 3], [0, 3]])])
+    wet = plan(walled, "F goal", (0.5, 0.5), soft=[("G !wet", 2.0)])
+    (v,) = wet.violations
+    assert (v.formula, v.weight, v.amount) == ("G!wet", 2.0, 1.0)
+    assert [wet.cells[i] for i in v.where] == [(2, 0)]
+    assert wet.violation_cost == 2.0
+
+
+def test_hard_part_impossible_still_explains_and_bad_soft_rules_are_refused():
+    ws = detour_grid()
+    with pytest.raises(NoAcceptingRun, match="nowhere never holds"):
+        plan(ws, "F nowhere", (0.5, 0.5), soft=[("G !wet", 1.0)])
+    from ltlkit.errors import OptionError
+
+    for bad in (["F wet"], [("G X wet", 1.0)], [{"formula": "G !wet", "weight": 0}], [{"rule": "G !wet"}]):
+        with pytest.raises(OptionError):
+            plan(ws, "F goal", (0.5, 0.5), soft=bad)
+
+
+# ---- any labelled system -------------------------------------------------------------------------------
+
+
+class Ring:
+    """A user class implementing only the LabelledSystem protocol: states 0..n-1 on a ring."""
+
+    def __init__(self, n, goal):
+        self.n, self.goal = n, goal
+
+    def initial_states(self):
+        return [0]
+
+    def successors(self, state):
+        return [((state + 1) % self.n, 1.0), ((state - 1) % self.n, 2.0)]
+
+    def label(self, state):
+        return frozenset({"goal"} if state == self.goal else ())
+
+
+def test_plan_runs_on_a_user_labelled_system_and_refuses_other_objects():
+    p = plan(Ring(5, 3), "G F goal")
+    assert p.waypoints is None and holds("G F goal", p.labels)
+    assert p.cost == pytest.approx(5.0)  # once round the ring forwards, entered at the start
+    started = plan(Ring(5, 3), "F goal", start=2)
+    assert started.cells[0] == 2 and started.prefix_cost == pytest.approx(1.0)
+    ts = IndexedSystem.from_edges(range(5), [(i, (i + 1) % 5, 1.0) for i in range(5)],
+                                  {3: {"goal"}}, initial=[0])
+    assert plan(ts, "G F goal").cost == plan(Ring(5, 3), "G F goal").cost
+    from ltlkit.errors import LtlkitError
+
+    with pytest.raises(LtlkitError, match="LabelledSystem"):
+        plan({"a": {"b": 1}}, "F a")
+    with pytest.raises(LtlkitError, match="not a state"):
+        plan(ts, "F goal", start="nowhere")
+    steps = plan(building(), BUILDING, "dock").to_json()
+    assert (steps["prefix"] + steps["cycle"])[0] == {"state": "dock", "labels": ["dock"]}
+
+
+def test_every_grid_node_lies_inside_the_bounds_so_a_full_height_wall_blocks():
+    bounds = [[0, 4], [0, 2.1]]  # 0.25 m cells: the top row is clipped to 0.1 m
+    kw = dict(regions=[Region("goal", rect=[[3, 4], [0, 2.1]])], obstacles=[Region(rect=[[1.8, 2.2], [0, 2.1]])])
+    ws = GridWorkspace(bounds, 0.25, **kw)
+    (x0, x1), (y0, y1) = ws.bounds
+    c = ws.centres.reshape(-1, 2)
+    assert (c[:, 0] >= x0).all() and (c[:, 0] <= x1).all() and (c[:, 1] >= y0).all() and (c[:, 1] <= y1).all()
+    with pytest.raises(NoAcceptingRun):
+        plan(ws, "F goal", (0.3, 0.3))
+    # moves into the clipped row cost the distance between the nodes
+    open_ws = GridWorkspace(bounds, 0.25, regions=kw["regions"])
+    ts = open_ws.system((0.1, 0.1))
+    k = {s: i for i, s in enumerate(ts.states)}
+    cost = edge_costs(ts)
+    assert cost[(k[(0, 7)], k[(0, 8)])] == pytest.approx(2.05 - 1.875)
+    assert cost[(k[(0, 6)], k[(0, 7)])] == 0.25
