@@ -14,8 +14,8 @@ Examples
 >>> ts = IndexedSystem.from_edges("abc", [("a", "b", 1), ("b", "c", 1), ("c", "b", 1), ("b", "a", 1)],
 ...                               {"c": {"src"}}, initial=["a"])
 >>> planner = OnlinePlanner(ts, translate("F src"))
->>> planner.plan().lasso.cycle[0]
-'c'
+>>> planner.plan().lasso
+Lasso(prefix=('a',), cycle=('b', 'c'))
 >>> planner.relabel({"c": set(), "a": {"src"}})
 >>> planner.plan().prefix_cost, float(planner.energy.values[planner.product.initial].min())
 (0.0, 0.0)

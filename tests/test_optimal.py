@@ -421,3 +421,74 @@ def test_every_grid_node_lies_inside_the_bounds_so_a_full_height_wall_blocks():
     cost = edge_costs(ts)
     assert cost[(k[(0, 7)], k[(0, 8)])] == pytest.approx(2.05 - 1.875)
     assert cost[(k[(0, 6)], k[(0, 7)])] == 0.25
+
+
+# ---- scenarios and the command line ----------------------------------------------------------------------
+
+SOFT_SCENARIO = """
+[workspace]
+bounds = [[0.0, 5.0], [0.0, 3.0]]
+cell = 1.0
+[[workspace.regions]]
+name = "goal"
+rect = [[4.0, 5.0], [0.0, 1.0]]
+[[workspace.regions]]
+name = "wet"
+rect = [[2.0, 3.0], [0.0, 3.0]]
+[[workspace.obstacles]]
+rect = [[0.0, 1.0], [2.0, 3.0]]
+[mission]
+formula = "F goal"
+start = [0.5, 0.5]
+soft = [{formula = "G !wet", weight = 2.0}, {formula = "G(goal -> !wet)"}]
+[controller]
+safety_distance = 0.5
+"""
+
+
+def test_cli_plan_reports_its_clearance_and_the_broken_soft_rules(tmp_path, capsys):
+    import json
+
+    from ltlkit.cli import main
+    from ltlkit.planning.scenario import loads_scenario
+
+    path = tmp_path / "wet.toml"
+    path.write_text(SOFT_SCENARIO)
+    sc = loads_scenario(SOFT_SCENARIO)
+    assert sc.clearance == pytest.approx(0.55) and [r.weight for r in sc.soft_rules] == [2.0, 1.0]
+    assert main(["plan", str(path), "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["clearance"] == pytest.approx(0.55) and out["safety_distance"] == 0.5
+    (v,) = out["violations"]  # the wet strip spans the whole height: crossed once, 1 m
+    assert (v["formula"], v["weight"], v["amount"]) == ("G!wet", 2.0, 1.0)
+    assert out["violation_cost"] == pytest.approx(2.0)
+    steps = out["prefix"] + out["cycle"]
+    assert [steps[i]["labels"] for i in v["where"]] == [["wet"]]
+    # the plan avoids the cells within 0.55 m of the obstacle, as simulate's workspace does
+    ws = sc.build_workspace(clearance=sc.clearance)
+    assert all(ws.is_free(tuple(s["cell"])) for s in steps) and not ws.is_free((0, 1))
+    assert sc.build_workspace().is_free((0, 1))  # 0.5 m from the obstacle: free at zero clearance
+    assert main(["plan", str(path)]) == 0
+    text = capsys.readouterr().out
+    assert "clearance: 0.55 m" in text and "broken soft rule: G!wet (weight 2)" in text
+    assert "violation cost: 2.000" in text
+
+
+def test_scenario_soft_rules_are_checked_with_their_position(tmp_path):
+    from ltlkit.errors import ScenarioError
+    from ltlkit.planning.scenario import loads_scenario
+
+    with pytest.raises(ScenarioError, match=r"mission\.soft\[1\]\.formula: .*safety rules"):
+        loads_scenario(SOFT_SCENARIO.replace('{formula = "G(goal -> !wet)"}', '{formula = "F wet"}'))
+    with pytest.raises(ScenarioError, match=r"mission\.soft\[0\]"):
+        loads_scenario(SOFT_SCENARIO.replace("weight = 2.0", "weight = -1.0"))
+    with pytest.raises(ScenarioError, match=r"mission\.soft\[0\]\.formula"):
+        loads_scenario(SOFT_SCENARIO.replace('"G !wet"', '"G ((wet"'))
+
+
+def test_simulate_and_plan_share_the_clearance():
+    import inspect
+
+    from ltlkit.planning import mission
+
+    assert "sc.clearance" in inspect.getsource(mission)

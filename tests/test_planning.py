@@ -48,8 +48,10 @@ def test_optimal_lasso_is_exact_and_its_run_satisfies_the_formula(ts, f, beta):
             optimal_lasso(product, beta=beta)
         return
     best = optimal_lasso(product, beta=beta)
-    assert best.cost == pytest.approx(expected)
-    assert naive_optimal_lasso(product, beta=beta).cost == pytest.approx(expected)
+    # the cycle may be entered anywhere (tests/test_optimal.py checks that optimum exactly); the
+    # accepting-start formulation is the expected value here, and never cheaper
+    assert best.objective <= expected + 1e-9
+    assert naive_optimal_lasso(product, beta=beta).objective == pytest.approx(expected)
     word = best.lasso.map(lambda x: ts.labels[x])  # the guard convention: labels of states visited
     assert holds(f, word)
     assert best.cost == pytest.approx(best.prefix_cost + beta * best.cycle_cost)
@@ -176,9 +178,13 @@ def test_online_planner_replans_after_relabelling():
     ws = GridWorkspace([[0, 4], [0, 1]], 1.0, regions=[Region("src", rect=[[3, 4], [0, 1]])])
     system = ws.system((0.5, 0.5))
     planner = OnlinePlanner(system, translate("F src"))
-    assert planner.plan().prefix_cost == 3.0
+    def first_src(best):
+        label = dict(zip(planner.product.system_states, planner.product.labels))
+        return next(i for i, c in enumerate(best.lasso.positions()) if "src" in label[c])
+
+    assert first_src(planner.plan()) == 3 and planner.plan().cost == 4.0  # 2 to (1, 0), then (2, 0) <-> src
     planner.relabel({(3, 0): set(), (1, 0): {"src"}})
-    assert planner.plan().prefix_cost == 1.0
+    assert first_src(planner.plan()) == 1 and planner.plan().cost == 2.0
 
 
 BAD_SCENARIOS = [
