@@ -112,8 +112,9 @@ def _sources(product: SystemProduct, start) -> np.ndarray:
     return start
 
 
-def _on_cycle(product: SystemProduct) -> np.ndarray:
-    comp = strongly_connected(product.num_states, product.src, product.dst)
+def _on_cycle(product: SystemProduct, comp: np.ndarray | None = None) -> np.ndarray:
+    if comp is None:
+        comp = strongly_connected(product.num_states, product.src, product.dst)
     sizes = np.bincount(comp, minlength=comp.max() + 1 if len(comp) else 0)
     nontrivial = sizes[comp] > 1
     loops = product.src[product.src == product.dst]
@@ -132,18 +133,24 @@ class _Metric:
     minimum.
     """
 
-    def __init__(self, product: SystemProduct, violation):
-        self.product = product
-        self.n = product.num_states
-        self.src, self.dst, self.cost = product.src, product.dst, product.cost
+    def __init__(self, n: int, src, dst, cost, viol):
+        self.n, self.src, self.dst, self.cost, self.viol = n, src, dst, cost, viol
+        self.keys = src * max(n, 1) + dst  # sorted: product edges are sorted by (src, dst)
+        self._graphs: dict = {}
+
+    @classmethod
+    def of(cls, product: SystemProduct, violation) -> "_Metric":
         if violation is not None:
             violation = np.asarray(violation, dtype=float)
-            if violation.shape != self.cost.shape or not np.isfinite(violation).all() or (violation < 0).any():
+            if violation.shape != product.cost.shape or not np.isfinite(violation).all() or (violation < 0).any():
                 raise OptionError("violation must be one finite weight >= 0 per product edge")
             if not violation.any():
                 violation = None
-        self.viol = violation
-        self.keys = self.src * max(self.n, 1) + self.dst  # sorted: product edges are sorted by (src, dst)
+        return cls(product.num_states, product.src, product.dst, product.cost, violation)
+
+    def components(self, comp: np.ndarray) -> "_Components":
+        """The SCCs ``comp`` as subgraphs, each built on first use."""
+        return _Components(self, comp)
 
     def _csr(self, weights, mask, reverse: bool) -> csr_matrix:
         a, b = (self.dst, self.src) if reverse else (self.src, self.dst)
@@ -151,11 +158,17 @@ class _Metric:
             a, b, weights = a[mask], b[mask], weights[mask]
         return csr_matrix((weights, (a, b)), shape=(self.n, self.n))
 
+    def graph(self, reverse: bool) -> csr_matrix:
+        g = self._graphs.get(reverse)
+        if g is None:
+            g = self._graphs[reverse] = self._csr(self.cost, None, reverse)
+        return g
+
     def sssp(self, sources, *, reverse: bool = False, limit: float = np.inf):
         """``(dv, dc, pred)`` from ``sources`` (to them if ``reverse``)."""
         if self.viol is None:
-            g = self.product.reverse_graph if reverse else self.product.graph
-            dc, pred, _ = dijkstra(g, indices=sources, min_only=True, limit=limit, return_predecessors=True)
+            dc, pred, _ = dijkstra(self.graph(reverse), indices=sources, min_only=True, limit=limit,
+                                   return_predecessors=True)
             return np.where(np.isfinite(dc), 0.0, np.inf), dc, pred
         dv = dijkstra(self._csr(self.viol, None, reverse), indices=sources, min_only=True)
         a, b = (self.dst, self.src) if reverse else (self.src, self.dst)
@@ -164,10 +177,46 @@ class _Metric:
                                limit=limit, return_predecessors=True)
         return np.where(np.isfinite(dc), dv, np.inf), dc, pred
 
+    def into(self, w: int) -> np.ndarray:
+        """The predecessors of ``w``."""
+        g = self.graph(True)
+        return g.indices[g.indptr[w]:g.indptr[w + 1]]
+
     def edge(self, u: int, w: int) -> tuple[float, float]:
-        """``(violation, cost)`` of the product edge ``u -> w``."""
+        """``(violation, cost)`` of the edge ``u -> w``."""
         k = int(np.searchsorted(self.keys, u * max(self.n, 1) + w))
         return (0.0 if self.viol is None else float(self.viol[k])), float(self.cost[k])
+
+
+class _Components:
+    """The strongly connected components of a :class:`_Metric`, each as its own renumbered subgraph.
+
+    Nodes and internal edges are grouped by component once (two stable sorts), so building a
+    component's subgraph costs its own size, not the whole graph's.
+    """
+
+    def __init__(self, metric: _Metric, comp: np.ndarray):
+        self.metric = metric
+        self.node_order = np.argsort(comp, kind="stable")
+        self.node_start = np.searchsorted(comp[self.node_order], np.arange(comp.max() + 2 if len(comp) else 1))
+        inner = np.flatnonzero(comp[metric.src] == comp[metric.dst])
+        self.edge_order = inner[np.argsort(comp[metric.src[inner]], kind="stable")]
+        self.edge_start = np.searchsorted(comp[metric.src[self.edge_order]],
+                                          np.arange(comp.max() + 2 if len(comp) else 1))
+        self.local = np.zeros(metric.n, dtype=np.int64)
+        self.cache: dict = {}
+
+    def get(self, c: int):
+        """``(nodes, subgraph)`` of component ``c``; ``nodes`` sorted, node ``i`` of the subgraph is ``nodes[i]``."""
+        hit = self.cache.get(c)
+        if hit is None:
+            nodes = self.node_order[self.node_start[c]:self.node_start[c + 1]]  # sorted: a stable sort
+            self.local[nodes] = np.arange(len(nodes))
+            e = self.edge_order[self.edge_start[c]:self.edge_start[c + 1]]  # in (src, dst) order: stable
+            m = self.metric
+            hit = self.cache[c] = (nodes, _Metric(len(nodes), self.local[m.src[e]], self.local[m.dst[e]],
+                                                  m.cost[e], None if m.viol is None else m.viol[e]))
+        return hit
 
 
 def _lex_argmin(v: np.ndarray, c: np.ndarray) -> int:
@@ -185,9 +234,9 @@ def _better(a: tuple, b: tuple | None) -> bool:
     return a[0] < b[0] - tol or (a[0] <= b[0] + tol and a[1] < b[1])
 
 
-def _canonical(metric: _Metric, run: Lasso, beta: float):
+def _canonical(product: SystemProduct, metric: _Metric, run: Lasso):
     """The canonical system lasso of a product run and its (prefix, cycle) violation and cost."""
-    idx = metric.product.system_index
+    idx = product.system_index
     pre = [int(idx[p]) for p in run.prefix]
     cyc = [int(idx[p]) for p in run.cycle]
     n = len(cyc)
@@ -199,14 +248,14 @@ def _canonical(metric: _Metric, run: Lasso, beta: float):
     steps = [metric.edge(pos[i], pos[i + 1]) for i in range(cut + period)]
     pv, pc = sum(s[0] for s in steps[:cut]), sum(s[1] for s in steps[:cut])
     cv, cc = sum(s[0] for s in steps[cut:]), sum(s[1] for s in steps[cut:])
-    states = metric.product.system_states
+    states = product.system_states
     system_run = [int(idx[p]) for p in pos]
     lasso = Lasso([states[i] for i in system_run[:cut]], [states[i] for i in system_run[cut:cut + period]])
     return lasso, (pv, pc), (cv, cc), tuple(s[1] for s in steps)
 
 
-def _result(metric: _Metric, run: Lasso, beta: float, objective: tuple) -> OptimalLasso:
-    lasso, (pv, pc), (cv, cc), steps = _canonical(metric, run, beta)
+def _result(product: SystemProduct, metric: _Metric, run: Lasso, beta: float, objective: tuple) -> OptimalLasso:
+    lasso, (pv, pc), (cv, cc), steps = _canonical(product, metric, run)
     return OptimalLasso(lasso, run, float(pc), float(cc), float(pc + beta * cc), float(objective[1]),
                         float(pv + beta * cv), steps, float(objective[0]))
 
@@ -220,7 +269,11 @@ def _walk_to(pred_rev: np.ndarray, p: int) -> list[int]:
 
 
 def _best_entry(metric: _Metric, f: int, d0: tuple, beta: float, bound: tuple | None):
-    """For accepting ``f``: the best entry ``p`` and the run's total ``(violation, cost)``, or None."""
+    """For accepting ``f`` (a node of ``metric``, f's SCC): the best entry ``p`` and the run's total.
+
+    Returns ``(total, p, cycle)`` with ``cycle`` a callable building the cycle's nodes ``p ..``
+    (built only for the winner), or None when no entry beats ``bound``.
+    """
     dv0, dc0 = d0
     plain = metric.viol is None
     s = min(1.0, beta)
@@ -239,10 +292,8 @@ def _best_entry(metric: _Metric, f: int, d0: tuple, beta: float, bound: tuple | 
     tv = dv0 + beta * (dvr + dvf)
     tc = dc0 + beta * (dcr + dcf)
     # p == f: the cheapest non-empty cycle through f (d(f, f) = 0 is not a cycle)
-    lo, hi = metric.product.reverse_graph.indptr[f], metric.product.reverse_graph.indptr[f + 1]
-    into = metric.product.reverse_graph.indices[lo:hi]
-    loop = None
-    for u in into.tolist():
+    loop, last = None, -1
+    for u in metric.into(f).tolist():
         if np.isfinite(dcf[u]):
             ev, ec = metric.edge(u, f)
             cand = (dvf[u] + ev, dcf[u] + ec)
@@ -252,15 +303,15 @@ def _best_entry(metric: _Metric, f: int, d0: tuple, beta: float, bound: tuple | 
         tv[f] = tc[f] = np.inf
     else:
         tv[f], tc[f] = dv0[f] + beta * loop[0], dc0[f] + beta * loop[1]
-    ok = np.isfinite(tc) & np.isfinite(tv)
-    if not ok.any():
+    where = np.flatnonzero(np.isfinite(tc) & np.isfinite(tv))
+    if not len(where):
         return None
-    where = np.flatnonzero(ok)
     p = int(where[_lex_argmin(tv[where], tc[where])])
-    if p == f:
-        cycle = _path(predf, last)
-    else:
-        cycle = _walk_to(predr, p)[:-1] + _path(predf, p)[:-1]
+
+    def cycle() -> list[int]:
+        if p == f:
+            return _path(predf, last)
+        return _walk_to(predr, p)[:-1] + _path(predf, p)[:-1]
     return (float(tv[p]), float(tc[p])), p, cycle
 
 
@@ -347,32 +398,34 @@ def optimal_lasso(product: SystemProduct, *, beta: float = 1.0, start=None, viol
     sources = _sources(product, start)
     if not len(sources):
         raise NoAcceptingRun(explain_no_run(product))
-    metric = _Metric(product, violation)
+    metric = _Metric.of(product, violation)
     dv0, dc0, pred0 = metric.sssp(sources)
-    good = product.accepting & _on_cycle(product) & np.isfinite(dc0)
+    comp = strongly_connected(product.num_states, product.src, product.dst)
+    good = product.accepting & _on_cycle(product, comp) & np.isfinite(dc0)
     if beta == 0:
-        return _zero_beta(product, metric, (dv0, dc0), pred0, good, sources)
+        return _zero_beta(product, metric, (dv0, dc0), pred0, good, sources, comp)
     cand = np.flatnonzero(good)
     cand = cand[np.lexsort((dc0[cand], dv0[cand]))]
     s = min(1.0, beta)
-    best = None
+    best, sccs = None, metric.components(comp)
     for f in cand.tolist():
         if best is not None and not _better((s * dv0[f], s * dc0[f]), best[0]):
             break
-        found = _best_entry(metric, f, (dv0, dc0), beta, None if best is None else best[0])
+        nodes, sub = sccs.get(int(comp[f]))  # a cycle through f never leaves f's SCC: search inside it
+        d0 = (dv0[nodes], dc0[nodes])
+        found = _best_entry(sub, int(np.searchsorted(nodes, f)), d0, beta, None if best is None else best[0])
         if found is not None and _better(found[0], None if best is None else best[0]):
-            best = found
+            best = (found[0], int(nodes[found[1]]), nodes, found[2])
     if best is None:
         raise NoAcceptingRun(explain_no_run(product, sources))
-    total, p, cycle = best
-    run = Lasso(_path(pred0, p)[:-1], cycle)
-    return _result(metric, run, beta, total)
+    total, p, nodes, cycle = best
+    run = Lasso(_path(pred0, p)[:-1], [int(nodes[x]) for x in cycle()])
+    return _result(product, metric, run, beta, total)
 
 
-def _zero_beta(product, metric, d0, pred0, good, sources) -> OptimalLasso:
+def _zero_beta(product, metric, d0, pred0, good, sources, comp) -> OptimalLasso:
     """``beta == 0``: the cheapest entry ``p`` into an SCC with an accepting cycle; then its cheapest cycle."""
-    comp = strongly_connected(product.num_states, product.src, product.dst)
-    ok = np.isin(comp, np.unique(comp[good])) & np.isfinite(d0[1]) & _on_cycle(product)
+    ok = np.isin(comp, np.unique(comp[good])) & np.isfinite(d0[1]) & _on_cycle(product, comp)
     if not ok.any():
         raise NoAcceptingRun(explain_no_run(product, sources))
     where = np.flatnonzero(ok)
@@ -380,8 +433,8 @@ def _zero_beta(product, metric, d0, pred0, good, sources) -> OptimalLasso:
     fv, fc, fpred = metric.sssp([p])  # d(p, x)
     rv, rc, rpred = metric.sssp([p], reverse=True)  # d(x, p)
     tv, tc = fv + rv, fc + rc
-    loop = None
-    for u in product.reverse_graph[p].indices.tolist():  # p itself accepting: a non-empty cycle through p
+    loop, last = None, -1
+    for u in metric.into(p).tolist():  # p itself accepting: a non-empty cycle through p
         if np.isfinite(fc[u]):
             ev, ec = metric.edge(u, p)
             if _better((fv[u] + ev, fc[u] + ec), loop):
@@ -390,7 +443,8 @@ def _zero_beta(product, metric, d0, pred0, good, sources) -> OptimalLasso:
     acc = np.flatnonzero(good & (comp == comp[p]) & np.isfinite(tc))
     f = int(acc[_lex_argmin(tv[acc], tc[acc])])
     cycle = _path(fpred, last) if f == p else _path(fpred, f)[:-1] + _walk_to(rpred, f)[:-1]
-    return _result(metric, Lasso(_path(pred0, p)[:-1], cycle), 0.0, (float(d0[0][p]), float(d0[1][p])))
+    return _result(product, metric, Lasso(_path(pred0, p)[:-1], cycle), 0.0,
+                   (float(d0[0][p]), float(d0[1][p])))
 
 
 def naive_optimal_lasso(product: SystemProduct, *, beta: float = 1.0, start=None) -> OptimalLasso:
@@ -416,7 +470,7 @@ def naive_optimal_lasso(product: SystemProduct, *, beta: float = 1.0, start=None
     sources = _sources(product, start)
     if not len(sources):
         raise NoAcceptingRun(explain_no_run(product))
-    metric = _Metric(product, None)
+    metric = _Metric.of(product, None)
     d0, pred0, _ = dijkstra(product.graph, indices=sources, min_only=True, return_predecessors=True)
     best = None
     for f in np.flatnonzero(product.accepting & np.isfinite(d0)).tolist():
@@ -431,7 +485,7 @@ def naive_optimal_lasso(product: SystemProduct, *, beta: float = 1.0, start=None
     if best is None:
         raise NoAcceptingRun(explain_no_run(product, sources))
     total, f, cycle = best
-    return _result(metric, Lasso(_path(pred0, f)[:-1], cycle), beta, (0.0, float(total)))
+    return _result(product, metric, Lasso(_path(pred0, f)[:-1], cycle), beta, (0.0, float(total)))
 
 
 def _restrict(aut: Automaton, never: set[str]) -> Automaton:
