@@ -26,7 +26,7 @@ Examples
 
 from __future__ import annotations
 
-from typing import NamedTuple
+from typing import Literal, NamedTuple
 
 import numpy as np
 from scipy.sparse import csr_matrix
@@ -39,7 +39,7 @@ from .graph import strongly_connected
 from .lasso import Lasso
 from .product import SystemProduct
 
-__all__ = ["OptimalLasso", "optimal_lasso", "naive_optimal_lasso", "explain_no_run"]
+__all__ = ["OptimalLasso", "optimal_lasso", "naive_optimal_lasso", "brute_force_lasso", "explain_no_run"]
 
 
 class OptimalLasso(NamedTuple):
@@ -268,7 +268,7 @@ def _walk_to(pred_rev: np.ndarray, p: int) -> list[int]:
     return out
 
 
-def _best_entry(metric: _Metric, f: int, d0: tuple, beta: float, bound: tuple | None):
+def _best_entry(metric: _Metric, f: int, d0: tuple, beta: float, bound: tuple | None, anywhere: bool = True):
     """For accepting ``f`` (a node of ``metric``, f's SCC): the best entry ``p`` and the run's total.
 
     Returns ``(total, p, cycle)`` with ``cycle`` a callable building the cycle's nodes ``p ..``
@@ -277,6 +277,7 @@ def _best_entry(metric: _Metric, f: int, d0: tuple, beta: float, bound: tuple | 
     dv0, dc0 = d0
     plain = metric.viol is None
     s = min(1.0, beta)
+    plain = plain and beta > 0
     lim = np.inf if (bound is None or not plain) else (bound[1] - s * dc0[f]) / beta
     if lim < 0:
         return None
@@ -288,9 +289,12 @@ def _best_entry(metric: _Metric, f: int, d0: tuple, beta: float, bound: tuple | 
         lim = (bound[1] - float((dc0[reach] + beta * dcf[reach]).min())) / beta
         if lim < 0:
             return None
-    dvr, dcr, predr = metric.sssp([f], reverse=True, limit=lim)  # d(x, f)
-    tv = dv0 + beta * (dvr + dvf)
-    tc = dc0 + beta * (dcr + dcf)
+    if anywhere:
+        dvr, dcr, predr = metric.sssp([f], reverse=True, limit=lim)  # d(x, f)
+        tv = dv0 + beta * (dvr + dvf)
+        tc = dc0 + beta * (dcr + dcf)
+    else:  # the accepting-start formulation: p == f only
+        tv, tc = np.full(metric.n, np.inf), np.full(metric.n, np.inf)
     # p == f: the cheapest non-empty cycle through f (d(f, f) = 0 is not a cycle)
     loop, last = None, -1
     for u in metric.into(f).tolist():
@@ -315,7 +319,8 @@ def _best_entry(metric: _Metric, f: int, d0: tuple, beta: float, bound: tuple | 
     return (float(tv[p]), float(tc[p])), p, cycle
 
 
-def optimal_lasso(product: SystemProduct, *, beta: float = 1.0, start=None, violation=None) -> OptimalLasso:
+def optimal_lasso(product: SystemProduct, *, beta: float = 1.0, start=None, violation=None,
+                  entry: Literal["any", "accepting"] = "any") -> OptimalLasso:
     """The accepting lasso minimising ``d(init, p) + beta * (d(p, f) + d(f, p))``.
 
     Parameters
@@ -332,6 +337,11 @@ def optimal_lasso(product: SystemProduct, *, beta: float = 1.0, start=None, viol
         lexicographically, both combined as ``prefix + beta * cycle``:
         least violation first, then least cost (see
         :func:`ltlkit.planning.plan`'s ``soft`` rules).
+    entry : {"any", "accepting"}
+        Where the cycle may be entered: anywhere (the exact optimum), or
+        only at an accepting state, the formulation of P_MAS_TG and LOMAP
+        (for comparisons; :func:`naive_optimal_lasso` computes the same
+        without pruning).
 
     Returns
     -------
@@ -343,7 +353,7 @@ def optimal_lasso(product: SystemProduct, *, beta: float = 1.0, start=None, viol
     NoAcceptingRun
         With an explanation where one can be found.
     OptionError
-        For a bad ``beta``, ``start`` or ``violation``.
+        For a bad ``beta``, ``start``, ``violation`` or ``entry``.
 
     Examples
     --------
@@ -395,6 +405,8 @@ def optimal_lasso(product: SystemProduct, *, beta: float = 1.0, start=None, viol
     candidates, and the searches are not limited.
     """
     beta = _check(beta)
+    if entry not in ("any", "accepting"):
+        raise OptionError(f"entry must be 'any' or 'accepting', not {entry!r}")
     sources = _sources(product, start)
     if not len(sources):
         raise NoAcceptingRun(explain_no_run(product))
@@ -402,7 +414,7 @@ def optimal_lasso(product: SystemProduct, *, beta: float = 1.0, start=None, viol
     dv0, dc0, pred0 = metric.sssp(sources)
     comp = strongly_connected(product.num_states, product.src, product.dst)
     good = product.accepting & _on_cycle(product, comp) & np.isfinite(dc0)
-    if beta == 0:
+    if beta == 0 and entry == "any":
         return _zero_beta(product, metric, (dv0, dc0), pred0, good, sources, comp)
     cand = np.flatnonzero(good)
     cand = cand[np.lexsort((dc0[cand], dv0[cand]))]
@@ -413,7 +425,8 @@ def optimal_lasso(product: SystemProduct, *, beta: float = 1.0, start=None, viol
             break
         nodes, sub = sccs.get(int(comp[f]))  # a cycle through f never leaves f's SCC: search inside it
         d0 = (dv0[nodes], dc0[nodes])
-        found = _best_entry(sub, int(np.searchsorted(nodes, f)), d0, beta, None if best is None else best[0])
+        found = _best_entry(sub, int(np.searchsorted(nodes, f)), d0, beta, None if best is None else best[0],
+                            entry == "any")
         if found is not None and _better(found[0], None if best is None else best[0]):
             best = (found[0], int(nodes[found[1]]), nodes, found[2])
     if best is None:
@@ -486,6 +499,80 @@ def naive_optimal_lasso(product: SystemProduct, *, beta: float = 1.0, start=None
         raise NoAcceptingRun(explain_no_run(product, sources))
     total, f, cycle = best
     return _result(product, metric, Lasso(_path(pred0, f)[:-1], cycle), beta, (0.0, float(total)))
+
+
+def brute_force_lasso(system, formula, *, beta: float = 1.0, max_len: int = 8):
+    """The cheapest system lasso of at most ``max_len`` states whose word satisfies ``formula``.
+
+    A reference with no product and no automaton (for tests and benchmarks;
+    exponential in ``max_len``): every path from an initial state is closed
+    into a lasso at each earlier position it has an edge back to, and the
+    word of its labels is judged by :func:`ltlkit.holds`.
+
+    Parameters
+    ----------
+    system : IndexedSystem
+        Anything with ``indexed()``.
+    formula : Formula or str
+    beta : float
+        Weight of the cycle cost.
+    max_len : int
+        Largest ``len(prefix) + len(cycle)`` tried.
+
+    Returns
+    -------
+    (float, Lasso or None)
+        The cost ``prefix + beta * cycle`` and the lasso of states (``inf, None`` if none satisfies).
+
+    Examples
+    --------
+    >>> from ltlkit.system import IndexedSystem
+    >>> ts = IndexedSystem.from_edges("abc", [("a", "b", 1), ("b", "c", 1), ("c", "a", 1), ("b", "a", 5)],
+    ...                               {"c": {"goal"}}, initial=["a"])
+    >>> brute_force_lasso(ts, "G F goal")
+    (3.0, Lasso(prefix=(), cycle=('a', 'b', 'c')))
+    """
+    from .parser import parse
+    from .semantics import holds
+
+    beta = _check(beta)
+    f = parse(formula)
+    ts = system.indexed()
+    cost: dict = {}
+    for u, w, c in zip(ts.src.tolist(), ts.dst.tolist(), ts.cost.tolist()):
+        cost[(u, w)] = min(c, cost.get((u, w), np.inf))
+    succ: dict = {}
+    for (u, w), c in cost.items():
+        succ.setdefault(u, []).append((w, c))
+    s = min(1.0, beta)
+    best = [np.inf, None]
+    seen: dict = {}
+
+    def judge(path, j) -> bool:
+        key = (tuple(ts.labels[x] for x in path[:j]), tuple(ts.labels[x] for x in path[j:]))
+        if key not in seen:
+            seen[key] = holds(f, Lasso(*key))
+        return seen[key]
+
+    def dfs(path, cum):
+        if beta > 0 and s * cum[-1] >= best[0]:  # every lasso extending path costs at least this
+            return
+        for j in range(len(path)):
+            back = cost.get((path[-1], path[j]))
+            if back is not None:
+                total = cum[j] + beta * (cum[-1] - cum[j] + back)
+                if total < best[0] and judge(path, j):
+                    best[:] = [total, (path[:j], path[j:])]
+        if len(path) < max_len:
+            for w, c in succ.get(path[-1], ()):
+                dfs(path + [w], cum + [cum[-1] + c])
+
+    for x in ts.initial:
+        dfs([x], [0.0])
+    if best[1] is None:
+        return np.inf, None
+    pre, cyc = best[1]
+    return float(best[0]), Lasso([ts.states[i] for i in pre], [ts.states[i] for i in cyc])
 
 
 def _restrict(aut: Automaton, never: set[str]) -> Automaton:

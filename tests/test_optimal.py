@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 from scipy.sparse.csgraph import floyd_warshall
 
 from ltlkit import Lasso, NoAcceptingRun, holds, parse, translate
-from ltlkit.optimal import naive_optimal_lasso, optimal_lasso
+from ltlkit.optimal import brute_force_lasso, naive_optimal_lasso, optimal_lasso
 from ltlkit.product import SystemProduct
 from ltlkit.strategies import formulas
 from ltlkit.system import IndexedSystem
@@ -56,7 +56,7 @@ def accepting_start_brute_force(product, beta):
     """The P_MAS_TG / LOMAP formulation: the cycle starts at the accepting state."""
     d = floyd_warshall(product.graph)
     best = np.inf
-    for f in np.flatnonzero(product.accepting):
+    for f in np.flatnonzero(product.accepting) if len(product.initial) else ():
         pre = min((0.0 if f == s else d[s, f]) for s in product.initial)
         into = [(u, c) for u, v, c in zip(product.src, product.dst, product.cost) if v == f]
         cyc = min((d[f, u] if u != f else 0.0) + c for u, c in into) if into else np.inf
@@ -83,44 +83,8 @@ def lasso_cost(ts, lasso: Lasso, beta: float) -> tuple[float, float]:
 
 
 def best_system_lasso(ts, formula, beta: float, max_len: int) -> float:
-    """The cheapest system lasso of at most ``max_len`` states whose labels satisfy ``formula``.
-
-    No product and no automaton: every path from an initial state is closed into a lasso at each
-    earlier position it has an edge back to, and the word of its labels is judged by ``holds``.
-    """
-    f = parse(formula)
-    cost = edge_costs(ts)
-    succ = {}
-    for (s, d), c in cost.items():
-        succ.setdefault(s, []).append((d, c))
-    s_min = min(1.0, beta)
-    best = [math.inf]
-    seen = {}
-
-    def judge(path, j):
-        key = (tuple(ts.labels[x] for x in path[:j]), tuple(ts.labels[x] for x in path[j:]))
-        if key not in seen:
-            seen[key] = holds(f, Lasso(*key))
-        return seen[key]
-
-    def dfs(path, cum):
-        if s_min * cum[-1] >= best[0] and beta > 0:
-            return
-        last = path[-1]
-        for j in range(len(path)):
-            back = cost.get((last, path[j]))
-            if back is None:
-                continue
-            total = cum[j] + beta * (cum[-1] - cum[j] + back)
-            if total < best[0] and judge(path, j):
-                best[0] = total
-        if len(path) < max_len:
-            for d, c in succ.get(last, ()):
-                dfs(path + [d], cum + [cum[-1] + c])
-
-    for s in ts.initial:
-        dfs([s], [0.0])
-    return best[0]
+    """The cheapest system lasso of at most max_len states (no product): ltlkit.optimal.brute_force_lasso."""
+    return brute_force_lasso(ts, formula, beta=beta, max_len=max_len)[0]
 
 
 @given(systems(), formulas(aps=APS, max_leaves=6), BETAS)
@@ -492,3 +456,14 @@ def test_simulate_and_plan_share_the_clearance():
     from ltlkit.planning import mission
 
     assert "sc.clearance" in inspect.getsource(mission)
+
+
+@given(systems(), formulas(aps=APS, max_leaves=6), BETAS)
+def test_accepting_entry_is_the_pruned_p_mas_tg_formulation(ts, f, beta):
+    product = SystemProduct.build(ts, translate(f))
+    expected = accepting_start_brute_force(product, beta)
+    if not np.isfinite(expected):
+        with pytest.raises(NoAcceptingRun):
+            optimal_lasso(product, beta=beta, entry="accepting")
+        return
+    assert optimal_lasso(product, beta=beta, entry="accepting").objective == pytest.approx(expected)
