@@ -11,7 +11,7 @@ from conftest import ROOT
 @pytest.mark.parametrize("argv", [
     ["estimation.py", "--seeds", "1", "--particles", "100"],
     ["control.py", "--layouts", "1"],
-    ["plan.py", "--sizes", "20", "--naive-max", "0"],
+    ["plan.py", "--sizes", "20", "--naive-max", "0", "--per-family", "1", "--random", "5"],
     ["rhc_tlp.py", "--runs", "1", "--workers", "1"],
 ])
 def test_benchmark_script_runs(argv):
