@@ -364,9 +364,10 @@ def _spec_satisfied(st: _Setup, monitor: Monitor, labels: list, pstate) -> bool:
         cont = optimal_lasso(st.product, start=pstate)
     except Exception:
         return False
-    cycle = [st.ws.label(c) for c in cont.lasso.cycle]
-    prefix = labels + [st.ws.label(c) for c in cont.lasso.prefix[1:]]
-    return holds(st.formula, Lasso(prefix, cycle))
+    run = cont.lasso  # position 0 is the state the robot is in, whose label ends ``labels``
+    rest = Lasso(run.prefix[1:], run.cycle) if run.prefix else Lasso((), run.cycle[1:] + run.cycle[:1])
+    prefix = labels + [st.ws.label(c) for c in rest.prefix]
+    return holds(st.formula, Lasso(prefix, [st.ws.label(c) for c in rest.cycle]))
 
 
 def oracle_tour(sc: Scenario) -> tuple[float, float]:
