@@ -39,7 +39,7 @@ from .graph import strongly_connected
 from .lasso import Lasso
 from .product import SystemProduct
 
-__all__ = ["OptimalLasso", "optimal_lasso", "naive_optimal_lasso", "brute_force_lasso", "explain_no_run"]
+__all__ = ["OptimalLasso", "optimal_lasso", "naive_optimal_lasso", "brute_force_lasso", "shortest_paths", "explain_no_run"]
 
 
 class OptimalLasso(NamedTuple):
@@ -499,6 +499,42 @@ def naive_optimal_lasso(product: SystemProduct, *, beta: float = 1.0, start=None
         raise NoAcceptingRun(explain_no_run(product, sources))
     total, f, cycle = best
     return _result(product, metric, Lasso(_path(pred0, f)[:-1], cycle), beta, (0.0, float(total)))
+
+
+def shortest_paths(product: SystemProduct, sources, *, violation=None, reverse: bool = False):
+    """Lexicographic ``(violation, cost)`` shortest paths from (or, ``reverse``, to) product states.
+
+    Parameters
+    ----------
+    product : SystemProduct
+    sources : int or sequence of int
+        Product states.
+    violation : array of float, optional
+        One weight >= 0 per product edge, minimised first (as in :func:`optimal_lasso`).
+    reverse : bool
+        Distances *to* the sources instead of from them.
+
+    Returns
+    -------
+    (numpy.ndarray, numpy.ndarray, numpy.ndarray)
+        The violation and the cost of the best path to each state (``inf``
+        when unreachable), and each state's predecessor on it (``< 0`` at
+        the sources and where unreachable; its successor when ``reverse``).
+
+    Examples
+    --------
+    >>> from ltlkit import translate
+    >>> from ltlkit.system import IndexedSystem
+    >>> ts = IndexedSystem.from_edges("abc", [("a", "b", 1), ("b", "c", 1), ("a", "c", 1)], {},
+    ...                               initial=["a"])
+    >>> pr = SystemProduct.build(ts, translate("G 1"))
+    >>> wet_b = [1.0 if pr.system_states[pr.system_index[d]] == "b" else 0.0 for d in pr.dst]
+    >>> v, c, _ = shortest_paths(pr, pr.initial, violation=wet_b)
+    >>> [(pr.pair(p)[0], float(v[p]), float(c[p])) for p in range(pr.num_states)]
+    [('a', 0.0, 0.0), ('b', 1.0, 1.0), ('c', 0.0, 1.0)]
+    """
+    metric = _Metric.of(product, violation)
+    return metric.sssp(np.atleast_1d(np.asarray(sources, dtype=np.int64)), reverse=reverse)
 
 
 def brute_force_lasso(system, formula, *, beta: float = 1.0, max_len: int = 8):
