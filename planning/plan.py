@@ -53,7 +53,8 @@ from ltlkit.parser import parse
 from ltlkit.product import SystemProduct
 from ltlkit.system import IndexedSystem, LabelledSystem
 
-from .violation import Violation, edge_violation, soft_rules, violations
+from .violation import edge_violation, soft_rules, violations
+from .workspace import Workspace
 
 __all__ = ["Plan", "plan"]
 
@@ -179,9 +180,10 @@ def _labelled_system(obj, start):
         return obj.system(start), (center if callable(center) else None)
     if not isinstance(obj, LabelledSystem):
         raise OptionError(
-            f"plan() needs a workspace (with system(start) and label(node), like GridWorkspace or "
-            f"RoadmapWorkspace) or a labelled system implementing the ltlkit.system.LabelledSystem protocol "
-            f"(initial_states(), successors(state), label(state)); got {type(obj).__name__}")
+            f"plan() needs a workspace implementing the ltlkit.planning.workspace.Workspace protocol (like "
+            f"GridWorkspace or RoadmapWorkspace: system(start), label(node), center(node), ...) or a labelled "
+            f"system implementing the ltlkit.system.LabelledSystem protocol (initial_states(), "
+            f"successors(state), label(state)); got {type(obj).__name__}")
     if start is None:
         return obj, None
     indexed = obj.indexed() if callable(getattr(obj, "indexed", None)) else None
@@ -194,7 +196,7 @@ def _labelled_system(obj, start):
     return _Started(obj, start), None
 
 
-def plan(workspace, formula: Formula | str, start=None, *, beta: float = 1.0,
+def plan(workspace: Workspace | LabelledSystem, formula: Formula | str, start=None, *, beta: float = 1.0,
          automaton: Automaton | None = None, soft: Sequence = ()) -> Plan:
     """The optimal (least-violating, with ``soft``) plan satisfying ``formula`` from ``start``.
 

@@ -296,6 +296,15 @@ class Scenario:
 
         return soft_rules([(r.formula, r.weight) for r in self.mission.soft])
 
+    def planning_workspace(self, *, backend: str | None = None, seed: int = 0, key_points=None):
+        """The workspace that ``ltlkit plan`` and ``ltlkit simulate`` both plan on.
+
+        The grid with :attr:`clearance`, or (``backend="roadmap"``, default: the scenario's
+        ``workspace.backend``) an OMPL roadmap over it whose obstacles are inflated by the same
+        clearance, with ``key_points`` as extra vertices (default: the sources).
+        """
+        return _planning_workspace(self, backend, seed, key_points)
+
     def build_workspace(self, *, clearance: float = 0.0):
         """The :class:`~ltlkit.planning.workspace.GridWorkspace` of the scenario (see its ``clearance``)."""
         from .workspace import GridWorkspace
@@ -311,6 +320,16 @@ class Scenario:
                                                            obstacles=obstacles, connectivity=ws.connectivity,
                                                            partition=ws.partition or None,
                                                            clearance=clearance))
+
+
+def _planning_workspace(sc: "Scenario", backend: str | None, seed: int, key_points=None):
+    ws = sc.build_workspace(clearance=sc.clearance)
+    if (backend or sc.workspace.backend) == "roadmap":
+        from .roadmap import RoadmapWorkspace
+
+        points = [s.position for s in sc.sources] if key_points is None else list(key_points)
+        ws = RoadmapWorkspace(ws, safety=sc.clearance, seed=seed, key_points=points)
+    return ws
 
 
 def _located(where: str, build):

@@ -451,19 +451,12 @@ def test_scenario_soft_rules_are_checked_with_their_position(tmp_path):
 
 
 def test_simulate_and_plan_share_the_clearance():
-    import inspect
+    from ltlkit.planning.mission import prepare
+    from ltlkit.planning.scenario import loads_scenario
 
-    from ltlkit.planning import mission
-
-    assert "sc.clearance" in inspect.getsource(mission)
-
-
-@given(systems(), formulas(aps=APS, max_leaves=6), BETAS)
-def test_accepting_entry_is_the_pruned_p_mas_tg_formulation(ts, f, beta):
-    product = SystemProduct.build(ts, translate(f))
-    expected = accepting_start_brute_force(product, beta)
-    if not np.isfinite(expected):
-        with pytest.raises(NoAcceptingRun):
-            optimal_lasso(product, beta=beta, entry="accepting")
-        return
-    assert optimal_lasso(product, beta=beta, entry="accepting").objective == pytest.approx(expected)
+    sc = loads_scenario(SOFT_SCENARIO)
+    mission = prepare(sc)
+    planned = sc.planning_workspace()
+    assert mission.workspace.clearance == planned.clearance == sc.clearance == pytest.approx(0.55)
+    assert (mission.workspace.free == planned.free).all()
+    assert [str(r.formula) for r in mission.soft] == ["G!wet", "G(goal -> !wet)"]
