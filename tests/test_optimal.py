@@ -460,3 +460,22 @@ def test_simulate_and_plan_share_the_clearance():
     assert mission.workspace.clearance == planned.clearance == sc.clearance == pytest.approx(0.55)
     assert (mission.workspace.free == planned.free).all()
     assert [str(r.formula) for r in mission.soft] == ["G!wet", "G(goal -> !wet)"]
+
+
+def test_simulate_routes_least_violating_paths():
+    """The mission loop's product routes minimise the soft rules' violation first, then the length."""
+    from ltlkit.planning.mission import prepare, route_in_product, start
+    from ltlkit.planning.scenario import loads_scenario
+
+    text = (SOFT_SCENARIO.replace("rect = [[2.0, 3.0], [0.0, 3.0]]", "rect = [[2.0, 3.0], [0.0, 2.0]]")
+            .replace("rect = [[0.0, 1.0], [2.0, 3.0]]", "rect = [[0.0, 0.2], [2.8, 3.0]]")  # a dry top row
+            + '\n[[sources]]\nid = "s"\nposition = [4.5, 0.5]\n')
+    wet = lambda mission, route: [("wet" in mission.workspace.label_of_point(p)) for p in route.points]  # noqa: E731
+    hard = prepare(loads_scenario(text.replace('soft = [{formula = "G !wet", weight = 2.0}, '
+                                               '{formula = "G(goal -> !wet)"}]', "")))
+    soft = prepare(loads_scenario(text))
+    key = {("src", "s"): (4, 0)}
+    fast = route_in_product(hard, start(hard, 0), key)
+    dry = route_in_product(soft, start(soft, 0), key)
+    assert any(wet(hard, fast)) and not any(wet(soft, dry))
+    assert len(dry.points) > len(fast.points)
