@@ -250,7 +250,7 @@ def plan(workspace: Workspace | LabelledSystem, formula: Formula | str, start=No
     label = workspace.label if _is_workspace(workspace) else system.label
     labels = cells.map(label)
     broken, vcost = violations(rules, labels, best.steps, float(beta)) if rules else ((), 0.0)
-    clearance = getattr(workspace, "clearance", None)
+    clearance = getattr(workspace, "clearance", getattr(workspace, "safety", None))  # grid / roadmap
     return Plan(f, cells, cells.map(center) if center else None, labels, best.automaton_states(product),
                 best.prefix_cost, best.cycle_cost, best.cost, product.num_states, time.perf_counter() - t0,
                 broken, vcost, float(clearance) if isinstance(clearance, (int, float)) else None,
