@@ -175,7 +175,7 @@ def scenario_rows() -> None:
     """The shipped scenarios, with the clearance simulate uses: ours vs the accepting-start formulation."""
     from ltlkit.planning.scenario import load_scenario
 
-    print(f"\n{'scenario':<20} | {'clearance':>9} | {'ours':>7} {'objective':>9} {'acc.-start':>10} {'gain':>7} | "
+    print(f"\n{'scenario (grid)':<20} | {'clearance':>9} | {'ours':>7} {'objective':>9} {'acc.-start':>10} {'gain':>7} | "
           f"{'seconds':>7}")
     for path in sorted((ROOT / "examples" / "scenarios").glob("*.toml")):
         sc = load_scenario(path)

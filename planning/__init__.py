@@ -19,12 +19,13 @@ from .energy import Energy, accepting_core, energy
 from .online import OnlinePlanner
 from .plan import Plan, plan
 from .transition_system import TransitionSystem
+from .violation import SoftRule, Violation
 from .workspace import GridWorkspace, Region, Workspace
 
 _LAZY = {"Scenario": "scenario", "load_scenario": "scenario", "loads_scenario": "scenario"}
 
 __all__ = ["Workspace", "GridWorkspace", "Region", "TransitionSystem", "Plan", "plan", "Energy", "energy",
-           "accepting_core", "OnlinePlanner", "Scenario", "load_scenario", "loads_scenario"]
+           "accepting_core", "OnlinePlanner", "SoftRule", "Violation", "Scenario", "load_scenario", "loads_scenario"]
 
 
 def __getattr__(name: str):
