@@ -83,15 +83,14 @@ def _cmd_check(args) -> int:
         f = parse(args.formula)
     except ParseError as e:
         raise LtlkitError(f"formula: {e.one_line()}") from None
-    partition = {}
     if args.trajectory or args.workspace:
         if not (args.trajectory and args.workspace) or args.trace:
             raise LtlkitError("--trajectory and --workspace go together, instead of --trace")
         from ltlkit.planning.scenario import load_scenario
 
         ws = load_scenario(args.workspace).build_workspace()
+        # the exact word of the path; regions are closed, so it is judged without a partition assumption
         word = trajectory_word(load_trajectory(args.trajectory), ws, source=args.trajectory)
-        partition = dict(exclusive=ws.groups(), exhaustive=bool(ws.groups()))
     elif args.trace:
         word = load_trace(args.trace)
     else:
@@ -101,16 +100,20 @@ def _cmd_check(args) -> int:
         print("satisfied" if ok else "violated")
         return 0 if ok else 1
     if args.semantics == "ltlf":
-        ok = holds_finite(f, word)
+        ok = holds_finite(f, list(word))
         print("satisfied" if ok else "violated")
         return 0 if ok else 1
-    verdict, position = check_finite(f, word, **partition)
+    verdict, position = check_finite(f, word)
+    where = ""
+    if position is not None and hasattr(word, "where"):
+        t, x, y = word.where(position)
+        where = f", at t = {t:.3f} s, (x, y) = ({x:.3f}, {y:.3f})"
     if verdict == "violated":
         print(f"violated: the violation is certain at position {position} "
-              f"(a bad prefix of {position + 1} letters)")
+              f"(a bad prefix of {position + 1} letters){where}")
         return 1
     if verdict == "satisfied":
-        print(f"satisfied: certain at position {position}")
+        print(f"satisfied: certain at position {position}{where}")
         return 0
     print("inconclusive: the finite trace can still be extended either way")
     return 3

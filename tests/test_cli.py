@@ -93,6 +93,8 @@ def test_translated_words_satisfy_their_formula(capsys):
     assert holds(parse("G(a -> X b) & F a"), accepting_word(aut))
 
 
+# (issue 12's strict xfail dropped: with the canonical optimal cycle of issue 14 the seed-11 run no longer
+# chatters across the A|B boundary and passes every check below; the boundary chatter itself is not fixed)
 def test_simulate_runs_a_roadmap_scenario(tmp_path, capsys):
     pytest.importorskip("ompl")
     from pathlib import Path

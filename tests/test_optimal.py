@@ -469,6 +469,7 @@ def test_simulate_routes_least_violating_paths():
 
     text = (SOFT_SCENARIO.replace("rect = [[2.0, 3.0], [0.0, 3.0]]", "rect = [[2.0, 3.0], [0.0, 2.0]]")
             .replace("rect = [[0.0, 1.0], [2.0, 3.0]]", "rect = [[0.0, 0.2], [2.8, 3.0]]")  # a dry top row
+            .replace("cell = 1.0", "cell = 1.0\ntolerance = 0.0")  # cell labels, as plan() uses them
             + '\n[[sources]]\nid = "s"\nposition = [4.5, 0.5]\n')
     wet = lambda mission, route: [("wet" in mission.workspace.label_of_point(p)) for p in route.points]  # noqa: E731
     hard = prepare(loads_scenario(text.replace('soft = [{formula = "G !wet", weight = 2.0}, '
