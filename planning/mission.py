@@ -712,7 +712,12 @@ def finale_route(mission: Mission, run: _Run) -> Route | None:
         if run.pstate is None:
             return None
         try:
-            lasso = mission.planner.plan(start=run.pstate).lasso
+            # the accepting-start plan (P_MAS_TG's): driving the exact optimum (issue 14) here made one
+            # paper_experiment_0 run chatter into a violation at a region corner (not yet understood)
+            from ltlkit.optimal import optimal_lasso
+
+            lasso = optimal_lasso(mission.planner.product, beta=mission.planner.beta, start=run.pstate,
+                                  entry="accepting").lasso
         except LtlkitError:  # no accepting continuation
             return None
         prefix, cycle = list(lasso.prefix), list(lasso.cycle)
