@@ -149,8 +149,8 @@ class SystemProduct:
     >>> from ltlkit.system import IndexedSystem
     >>> ts = IndexedSystem.from_edges("ab", [("a", "b", 1), ("b", "a", 1)], {"b": {"goal"}}, initial=["a"])
     >>> p = SystemProduct.build(ts, translate("G F goal"))
-    >>> p.num_states, list(optimal_lasso(p).lasso.cycle)
-    (4, ['b', 'a'])
+    >>> p.num_states, optimal_lasso(p).lasso
+    (4, Lasso(prefix=(), cycle=('a', 'b')))
     """
 
     def __init__(self, *, automaton, system_states, system_index, automaton_state, src, dst, cost,

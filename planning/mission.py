@@ -115,6 +115,9 @@ class Mission:
     monitor : Monitor
         The formula's online monitor before its first letter (each run steps a fresh copy); it reads
         the exact word of the trajectory, so it assumes no partition.
+    soft : tuple of SoftRule
+        The mission's soft rules (:mod:`ltlkit.planning.violation`): routes in the product minimise
+        their violation first.
     """
 
     scenario: Scenario
@@ -128,6 +131,7 @@ class Mission:
     plain_graph: object = field(repr=False)  # the workspace graph without the automaton (the baseline's)
     monitor: Monitor = field(repr=False)
     has_good_prefix: bool = True
+    soft: tuple = ()  # the mission's soft rules: routes in the product minimise their violation first
 
     @property
     def groups(self) -> list:
@@ -170,7 +174,8 @@ def prepare(sc: Scenario, *, backend: str | None = None, seed: int | None = None
     names = tuple(n for n in dict.fromkeys(ws.partition or [r.name for r in ws.regions]) if n not in avoid)
     return Mission(sc, ws, backend, formula, planner, tuple(ws.obstacles) + tuple(
         r for r in ws.regions if r.name in avoid), _default_nodes(ws, system, names), names, _graph(system),
-        Monitor(formula), has_good_prefix(formula))  # the exact word need not respect a partition
+        Monitor(formula), has_good_prefix(formula),  # the exact word need not respect a partition
+        sc.soft_rules)
 
 
 def _partition(ws: Workspace, system) -> list:
@@ -228,14 +233,12 @@ def has_good_prefix(formula) -> bool:
 
 
 def _workspace(sc: Scenario, backend: str, seed: int) -> Workspace:
-    clearance = sc.controller.safety_distance + 0.05
-    if backend == "grid":
-        return sc.build_workspace(clearance=clearance, tolerance=sc.tracking_tolerance)
-    if backend == "roadmap":
-        from .roadmap import RoadmapWorkspace
-
-        return RoadmapWorkspace(sc.build_workspace(clearance=clearance), safety=clearance, seed=seed)
-    raise OptionError(f"unknown workspace backend {backend!r}; choose 'grid' or 'roadmap'")
+    """The free space of ``ltlkit plan`` too (:meth:`Scenario.planning_workspace`: clearance
+    :attr:`Scenario.clearance`, the grid's tracking tolerance); the robot does not know the sources,
+    so they are no key points."""
+    if backend not in ("grid", "roadmap"):
+        raise OptionError(f"unknown workspace backend {backend!r}; choose 'grid' or 'roadmap'")
+    return sc.planning_workspace(backend=backend, seed=seed, key_points=())
 
 
 def _default_nodes(ws: Workspace, system, names) -> dict:
@@ -546,12 +549,32 @@ def route_in_product(mission: Mission, run: _Run, keys: dict) -> Route | None:
         states = states[np.isfinite(energy[states])]
         owners += [key] * len(states)
         goals.append(states)
-    found = product.path(run.pstate, np.concatenate(goals))
+    found = (product.path(run.pstate, np.concatenate(goals)) if not mission.soft
+             else _least_violating_path(product, mission.soft, run.pstate, np.concatenate(goals)))
     if found is None:
         return None
     _, path = found
     key = owners[int(np.flatnonzero(np.concatenate(goals) == path[-1])[0])]
     return _route(mission, run, key, [product.pair(s)[0] for s in path])
+
+
+def _least_violating_path(product, rules, start: int, goals: np.ndarray):
+    """The path to the goal of least ``(violation, cost)`` (the soft rules' measure), or None."""
+    from ltlkit.optimal import shortest_paths
+
+    from .violation import edge_violation
+
+    weights = edge_violation(rules, product.labels, product.system_index[product.src],
+                             product.system_index[product.dst], product.cost)
+    dv, dc, pred = shortest_paths(product, start, violation=weights)
+    ok = goals[np.isfinite(dc[goals])]
+    if not len(ok):
+        return None
+    n = int(ok[np.lexsort((dc[ok], np.round(dv[ok], 9)))[0]])
+    states = [n]
+    while states[-1] != start and pred[states[-1]] >= 0:
+        states.append(int(pred[states[-1]]))
+    return float(dc[n]), states[::-1]
 
 
 def route_plain(mission: Mission, run: _Run, keys: dict) -> Route | None:
@@ -718,7 +741,12 @@ def finale_route(mission: Mission, run: _Run) -> Route | None:
         if run.pstate is None:
             return None
         try:
-            lasso = mission.planner.plan(start=run.pstate).lasso
+            # the accepting-start plan (P_MAS_TG's): driving the exact optimum (issue 14) here made one
+            # paper_experiment_0 run chatter into a violation at a region corner (not yet understood)
+            from ltlkit.optimal import optimal_lasso
+
+            lasso = optimal_lasso(mission.planner.product, beta=mission.planner.beta, start=run.pstate,
+                                  entry="accepting").lasso
         except LtlkitError:  # no accepting continuation
             return None
         prefix, cycle = list(lasso.prefix), list(lasso.cycle)

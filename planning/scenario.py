@@ -48,14 +48,18 @@ if sys.version_info >= (3, 11):
 else:  # pragma: no cover
     import tomli as tomllib
 
-__all__ = ["RegionSpec", "WorkspaceSpec", "MissionSpec", "Scenario", "load_scenario", "loads_scenario",
-           "from_mapping", "check_propositions"]
+__all__ = ["RegionSpec", "WorkspaceSpec", "MissionSpec", "SoftSpec", "Scenario", "CLEARANCE_MARGIN",
+           "load_scenario", "loads_scenario", "from_mapping", "check_propositions"]
 
 
 #: The most runs an experiment may have, and the most particles a filter may have: larger values are
 #: refused when the scenario is read, before anything is allocated.
 MAX_RUNS = 100_000
 MAX_PARTICLES = 1_000_000
+
+
+CLEARANCE_MARGIN = 0.05
+"""Metres added to the controller's safety distance to get the planning clearance (:attr:`Scenario.clearance`)."""
 
 
 def from_mapping(cls, data: Any, where: str):
@@ -227,6 +231,19 @@ class WorkspaceSpec:
 
 @documented
 @dataclass(frozen=True)
+class SoftSpec:
+    """A soft rule of the mission: a safety formula ``G φ`` over one state's propositions, and its weight."""
+
+    formula: str = described("A safety rule ``G φ`` whose φ speaks of one state (``G !wet``, ``G(a -> b)``).")
+    weight: float = described("How much a metre travelled while violating the rule costs.", default=1.0)
+
+    def __post_init__(self):
+        if not (0 < self.weight < float("inf")):
+            raise ScenarioError("weight: must be a finite number > 0")
+
+
+@documented
+@dataclass(frozen=True)
 class MissionSpec:
     """The mission: an LTL formula over the region names, and where the robot starts."""
 
@@ -234,6 +251,9 @@ class MissionSpec:
     start: tuple[float, ...] = described("The start position ``[x, y]``; the plan starts at its cell.", unit="m")
     beta: float = described("Weight of the cycle's cost against the prefix's: a plan minimises prefix + β · "
                             "cycle.", default=1.0)
+    soft: tuple[SoftSpec, ...] = described("Soft rules ``[[mission.soft]]`` (``formula = "G ..."``, ``weight``): "
+                                           "the plan satisfies the formula and minimises the weighted distance "
+                                           "travelled while violating them, then its cost.", default=())
 
     def __post_init__(self):
         if len(self.start) != 2:
@@ -353,10 +373,31 @@ class Scenario:
             return tuple(self.robot.start)
         return (self.mission.start[0], self.mission.start[1], 0.0)
 
-    def planning_workspace(self, *, backend: str | None = None, seed: int = 0):
-        """The workspace ``ltlkit plan`` plans on: the grid, or (``backend="roadmap"``, default: the
-        scenario's ``workspace.backend``) an OMPL roadmap over it, with the sources as key points."""
-        return _planning_workspace(self, backend, seed)
+    @property
+    def clearance(self) -> float:
+        """The clearance of the free space that planning and simulation both use (metres).
+
+        The controller's safety distance plus a tracking margin of
+        :data:`CLEARANCE_MARGIN`: cells whose centre is closer than this to an
+        obstacle are not traversable, for ``ltlkit plan`` and ``ltlkit simulate`` alike.
+        """
+        return self.controller.safety_distance + CLEARANCE_MARGIN
+
+    @property
+    def soft_rules(self) -> tuple:
+        """The mission's soft rules as :class:`~ltlkit.planning.violation.SoftRule` objects."""
+        from .violation import soft_rules
+
+        return soft_rules([(r.formula, r.weight) for r in self.mission.soft])
+
+    def planning_workspace(self, *, backend: str | None = None, seed: int = 0, key_points=None):
+        """The workspace that ``ltlkit plan`` and ``ltlkit simulate`` both plan on.
+
+        The grid with :attr:`clearance` and :attr:`tracking_tolerance`, or (``backend="roadmap"``,
+        default: the scenario's ``workspace.backend``) an OMPL roadmap over it whose obstacles are
+        inflated by the same clearance, with ``key_points`` as extra vertices (default: the sources).
+        """
+        return _planning_workspace(self, backend, seed, key_points)
 
     @property
     def tracking_tolerance(self) -> float:
@@ -427,17 +468,17 @@ class Scenario:
         if isinstance(beta, bool) or not isinstance(beta, (int, float)) or not (math.isfinite(beta) and beta >= 0):
             raise OptionError(f"beta: must be a finite number >= 0, not {beta}")
         ws = self.planning_workspace(backend=backend, seed=seed)
-        return plan(ws, self.mission.formula, self.mission.start, beta=beta)
+        return plan(ws, self.mission.formula, self.mission.start, beta=beta, soft=self.soft_rules)
 
 
-def _planning_workspace(sc: "Scenario", backend: str | None, seed: int):
-    ws = sc.build_workspace()
+def _planning_workspace(sc: "Scenario", backend: str | None, seed: int, key_points=None):
     if (backend or sc.workspace.backend) == "roadmap":
         from .roadmap import RoadmapWorkspace
 
-        ws = RoadmapWorkspace(ws, safety=sc.controller.safety_distance, seed=seed,
-                              key_points=[s.position for s in sc.sources])
-    return ws
+        points = [s.position for s in sc.sources] if key_points is None else list(key_points)
+        return RoadmapWorkspace(sc.build_workspace(clearance=sc.clearance), safety=sc.clearance, seed=seed,
+                                key_points=points)
+    return sc.build_workspace(clearance=sc.clearance, tolerance=sc.tracking_tolerance)
 
 
 def _located(where: str, build):
@@ -457,6 +498,21 @@ def _check_mission(sc: Scenario) -> None:
         hint = _misread(sc.region_names, sc.mission.formula)
         raise ScenarioError(f"mission.formula: {hint or e.one_line()}") from None
     check_propositions(formula, sc.region_names, text=sc.mission.formula, where="mission.formula")
+    from ltlkit.errors import OptionError
+
+    from .violation import SoftRule
+
+    for i, rule in enumerate(sc.mission.soft):
+        where = f"mission.soft[{i}].formula"
+        try:
+            parsed = parse(rule.formula)
+        except ParseError as e:
+            raise ScenarioError(f"{where}: {e.one_line()}") from None
+        check_propositions(parsed, sc.region_names, text=rule.formula, where=where)
+        try:
+            SoftRule(parsed, rule.weight)
+        except OptionError as e:
+            raise ScenarioError(f"{where}: {e}") from None
     ids = [src.id for src in sc.sources]
     if len(set(ids)) != len(ids):
         raise ScenarioError("sources: two sources share an id")
