@@ -41,7 +41,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
-from typing import Hashable, Sequence
+from typing import Sequence
 
 from ltlkit import translate
 from ltlkit.automaton import Automaton

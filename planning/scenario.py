@@ -251,7 +251,7 @@ class MissionSpec:
     start: tuple[float, ...] = described("The start position ``[x, y]``; the plan starts at its cell.", unit="m")
     beta: float = described("Weight of the cycle's cost against the prefix's: a plan minimises prefix + β · "
                             "cycle.", default=1.0)
-    soft: tuple[SoftSpec, ...] = described("Soft rules ``[[mission.soft]]`` (``formula = "G ..."``, ``weight``): "
+    soft: tuple[SoftSpec, ...] = described("Soft rules ``[[mission.soft]]`` (``formula = 'G ...'``, ``weight``): "
                                            "the plan satisfies the formula and minimises the weighted distance "
                                            "travelled while violating them, then its cost.", default=())
 
