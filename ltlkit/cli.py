@@ -31,12 +31,13 @@ class _UsageError(Exception):
 def _read_formulas(args) -> list[tuple[str, str]]:
     """(where, text) pairs: where is 'argument N' or 'FILE:LINE'."""
     items = [(f"argument {i + 1}", f) for i, f in enumerate(args.formulas)]
+    from .textfile import decode_text, read_text
+
     for path in args.file or ():
-        if path == "-":
-            lines = sys.stdin.read().splitlines()
+        if path == "-":  # bytes, so that a file that is not UTF-8 gets the same one-line error
+            lines = decode_text(sys.stdin.buffer.read(), "standard input").splitlines()
         else:
-            with open(path, encoding="utf-8") as fh:
-                lines = fh.read().splitlines()
+            lines = read_text(path, what="formula file").splitlines()
         found = [(f"{path}:{n}", line) for n, line in enumerate(lines, 1)
                  if line.strip() and not line.lstrip().startswith("#")]
         if not found:

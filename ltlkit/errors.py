@@ -17,6 +17,11 @@ __all__ = [
     "NoAcceptingRun",
     "BackendUnavailable",
     "OptionError",
+    "InputTypeError",
+    "LimitError",
+    "FormulaLimitError",
+    "HOALimitError",
+    "TraceLimitError",
 ]
 
 
@@ -60,14 +65,15 @@ class HOAError(LtlkitError, ValueError):
 
     Attributes
     ----------
-    line : int
-        1-based line of the problem in the HOA text.
+    line : int or None
+        1-based line of the problem in the HOA text (None when the problem is
+        the file itself: missing, binary, not UTF-8).
     """
 
-    def __init__(self, message: str, line: int):
+    def __init__(self, message: str, line: int | None = None):
         self.message = message
         self.line = line
-        super().__init__(f"HOA line {line}: {message}")
+        super().__init__(message if line is None else f"HOA line {line}: {message}")
 
 
 class TraceError(LtlkitError, ValueError):
@@ -92,3 +98,50 @@ class BackendUnavailable(LtlkitError, ImportError):
 
 class OptionError(LtlkitError, ValueError):
     """An option has an unknown or invalid value."""
+
+
+class InputTypeError(LtlkitError, TypeError):
+    """A function was given a value of the wrong type, such as ``parse(None)`` or ``parse(b"a")``."""
+
+
+class LimitError(LtlkitError, ValueError):
+    """An input exceeds a documented limit of :mod:`ltlkit.limits`.
+
+    Raised before the large object is allocated.  The concrete classes are
+    also the usual error of their input (:class:`FormulaLimitError` is a
+    :class:`ParseError`, ...).
+
+    Attributes
+    ----------
+    limit : str
+        The name of the constant in :mod:`ltlkit.limits`, such as ``"MAX_FORMULA_DEPTH"``.
+    maximum : int
+        Its value.
+    """
+
+    limit: str
+    maximum: int
+
+
+class FormulaLimitError(ParseError, LimitError):
+    """A formula is longer, deeper or larger than :mod:`ltlkit.limits` allows."""
+
+    def __init__(self, message: str, text: str, line: int, column: int, *, limit: str, maximum: int):
+        self.limit, self.maximum = limit, maximum
+        super().__init__(message, text, line, column)
+
+
+class HOALimitError(HOAError, LimitError):
+    """A HOA automaton has more states, edges or propositions than :mod:`ltlkit.limits` allows."""
+
+    def __init__(self, message: str, line: int | None = None, *, limit: str, maximum: int):
+        self.limit, self.maximum = limit, maximum
+        super().__init__(message, line)
+
+
+class TraceLimitError(TraceError, LimitError):
+    """A trace or trajectory is longer than :mod:`ltlkit.limits` allows."""
+
+    def __init__(self, message: str, *, limit: str, maximum: int):
+        self.limit, self.maximum = limit, maximum
+        super().__init__(message)

@@ -49,6 +49,7 @@ __all__ = [
     "nnf",
     "to_spin",
     "quote_ap",
+    "subformulas",
 ]
 
 # Node kinds.  Strings keep reprs and debugging readable.
@@ -100,14 +101,26 @@ class Formula:
     name : str or None
         The atomic proposition's name, for ``kind == "ap"``.
     size : int
-        Number of operators and atoms, counting an n-ary operator n-1 times.
+        Number of operators and atoms, counting an n-ary operator n-1 times
+        (the size of the formula as a tree: shared subformulas count once
+        per occurrence).
+    depth : int
+        Nesting depth: 1 for atoms and constants.
     aps : frozenset of str
         The atomic propositions that occur in the formula.
     is_boolean : bool
         Whether the formula has no temporal operator.
+
+    Notes
+    -----
+    The text (``str``), the sort key and ``aps`` are computed on first use,
+    without recursion, so deep formulas (``X`` chained 10,000 times) cost
+    memory linear in their number of nodes; texts longer than 10,000
+    characters are not kept.
     """
 
-    __slots__ = ("kind", "children", "name", "size", "aps", "is_boolean", "_str", "_key", "__weakref__")
+    __slots__ = ("kind", "children", "name", "size", "depth", "is_boolean", "_aps", "_str", "_key",
+                 "__weakref__")
 
     def __init__(self, *args, **kwargs):
         raise TypeError("build formulas with ltlkit.parse() or the constructors of ltlkit.formula")
@@ -116,7 +129,10 @@ class Formula:
         raise AttributeError("formulas are immutable")
 
     def __reduce__(self):
-        return _intern, (self.kind, self.children, self.name)
+        # Iterative: the nodes in post-order, each as (kind, child indices, name).
+        order = subformulas(self)
+        index = {g: i for i, g in enumerate(order)}
+        return _unpickle, (tuple((g.kind, tuple(index[c] for c in g.children), g.name) for g in order),)
 
     def __copy__(self):
         return self
@@ -125,15 +141,28 @@ class Formula:
         return self
 
     def __str__(self) -> str:
-        return self._str
+        s = self._str
+        if s is None:
+            s = _render(self)
+            if len(s) <= _TEXT_CACHE:
+                object.__setattr__(self, "_str", s)
+        return s
 
     def __repr__(self) -> str:
-        return f"Formula({self._str!r})"
+        return f"Formula({str(self)!r})"
+
+    @property
+    def aps(self) -> frozenset:
+        a = self._aps
+        if a is None:
+            a = frozenset(g.name for g in subformulas(self) if g.kind == AP)
+            object.__setattr__(self, "_aps", a)
+        return a
 
     @property
     def sort_key(self) -> tuple:
         """The total order used to sort operands (literals first, then by text)."""
-        return self._key
+        return _sort_key(self)
 
     # Python operators for convenience: f & g, f | g, ~f.
     def __and__(self, other: "Formula") -> "Formula":
@@ -146,25 +175,91 @@ class Formula:
         return Not(self)
 
 
-def _text(kind: str, children: tuple, name: str | None) -> str:
-    if kind == TT:
-        return "1"
-    if kind == FF:
-        return "0"
-    if kind == AP:
-        return quote_ap(name)
+#: Texts longer than this are rebuilt on demand rather than kept on the node,
+#: so that a deep chain does not hold quadratic text.
+_TEXT_CACHE = 10_000
 
-    def wrap(c: Formula) -> str:
-        if c.kind in NARY or c.kind in BINARY:
-            return f"({c._str})"
-        return c._str
 
-    if kind in UNARY:
-        inner = wrap(children[0])
-        if inner[0].isdigit() and kind != NOT:
-            inner = f"({inner})"  # "X0" would read back as an atomic proposition
-        return kind + inner
-    return f" {kind} ".join(wrap(c) for c in children)
+def subformulas(f: Formula) -> tuple:
+    """The distinct subformulas of ``f`` in post-order (children before parents), ``f`` last.
+
+    Iterative, so it works at any depth.
+
+    >>> from ltlkit import parse
+    >>> [str(g) for g in subformulas(parse("a U (b & a)"))]
+    ['a', 'b', 'a & b', 'a U (a & b)']
+    """
+    order: list[Formula] = []
+    seen: set[int] = set()
+    stack = [(f, False)]
+    while stack:
+        g, expanded = stack.pop()
+        if expanded:
+            order.append(g)
+            continue
+        if id(g) in seen:
+            continue
+        seen.add(id(g))
+        stack.append((g, True))
+        stack.extend((c, False) for c in reversed(g.children) if id(c) not in seen)
+    return tuple(order)
+
+
+def _unpickle(nodes: tuple) -> Formula:
+    built: list[Formula] = []
+    for kind, kids, name in nodes:
+        built.append(_intern(kind, tuple(built[i] for i in kids), name))
+    return built[-1]
+
+
+def _wrapped(parent: str, c: Formula) -> bool:
+    """Whether child ``c`` is printed in parentheses under an operator of kind ``parent``."""
+    if c.kind in NARY or c.kind in BINARY:
+        return True
+    # "X0" would read back as an atomic proposition
+    return parent in UNARY and parent != NOT and c.kind in (TT, FF)
+
+
+def _render(root: Formula) -> str:
+    """The Spot-syntax text of ``root``, built with an explicit stack."""
+    out: list[str] = []
+    stack: list = [root]
+    while stack:
+        item = stack.pop()
+        if item.__class__ is str:
+            out.append(item)
+            continue
+        s = item._str
+        if s is not None:
+            out.append(s)
+            continue
+        kind, children = item.kind, item.children
+        if kind == TT:
+            out.append("1")
+        elif kind == FF:
+            out.append("0")
+        elif kind == AP:
+            out.append(quote_ap(item.name))
+        else:
+            pieces: list = []
+            for i, c in enumerate(children):
+                if i:
+                    pieces.append(f" {kind} ")
+                pieces.extend(("(", c, ")") if _wrapped(kind, c) else (c,))
+            if kind in UNARY:
+                pieces.insert(0, kind)
+            stack.extend(reversed(pieces))
+    return "".join(out)
+
+
+def _sort_key(f: Formula) -> tuple:
+    k = f._key
+    if k is None:
+        text = str(f)
+        k = (2 if f.is_boolean else 3, _natural(text), 0, text)
+        if len(text) <= _TEXT_CACHE:
+            object.__setattr__(f, "_key", k)
+    return k
 
 
 def _intern(kind: str, children: tuple = (), name: str | None = None) -> Formula:
@@ -179,23 +274,25 @@ def _intern(kind: str, children: tuple = (), name: str | None = None) -> Formula
     s(f, "name", name)
     if kind == AP:
         aps = frozenset((name,))
+    elif not children:
+        aps = frozenset()
     elif len(children) == 1:
-        aps = children[0].aps
+        aps = children[0]._aps  # may be None: computed on first use
     else:
-        aps = frozenset().union(*(c.aps for c in children))
-    s(f, "aps", aps)
+        aps = None
+    s(f, "_aps", aps)
     s(f, "size", 1 if not children else sum(c.size for c in children) + max(1, len(children) - 1))
+    s(f, "depth", 1 + max((c.depth for c in children), default=0))
     s(f, "is_boolean", kind not in TEMPORAL and all(c.is_boolean for c in children))
-    text = _text(kind, children, name)
-    s(f, "_str", text)
+    s(f, "_str", None)
     if kind in (TT, FF):
-        k = (0, (), 0)
+        k = (0, (), 0, "")
     elif kind == AP:
-        k = (1, _natural(name), 0)
+        k = (1, _natural(name), 0, name)
     elif kind == NOT and children[0].kind == AP:
-        k = (1, _natural(children[0].name), 1)
+        k = (1, _natural(children[0].name), 1, children[0].name)
     else:
-        k = (2 if f.is_boolean else 3, _natural(text), 0)
+        k = None  # (2 or 3, natural text, 0, text), computed on first use
     s(f, "_key", k)
     _table[key] = f
     return f
@@ -274,7 +371,7 @@ def _nary(kind: str, unit: Formula, zero: Formula, operands: Iterable[Formula]) 
         return unit
     if len(seen) == 1:
         return next(iter(seen))
-    return _intern(kind, tuple(sorted(seen, key=lambda f: f._key)))
+    return _intern(kind, tuple(sorted(seen, key=_sort_key)))
 
 
 def And(*operands: Formula) -> Formula:
@@ -292,7 +389,7 @@ def Or(*operands: Formula) -> Formula:
 
 
 def _sorted_pair(a: Formula, b: Formula) -> tuple:
-    return (a, b) if a._key <= b._key else (b, a)
+    return (a, b) if _sort_key(a) <= _sort_key(b) else (b, a)
 
 
 def Xor(a: Formula, b: Formula) -> Formula:
@@ -377,53 +474,73 @@ def rebuild(kind: str, children) -> Formula:
 _DUAL = {UNTIL: R, RELEASE: U, WEAK_UNTIL: M, STRONG_RELEASE: W}
 
 
+def _nnf_needs(g: Formula, neg: bool) -> tuple:
+    """The (subformula, negated) pairs whose negation normal forms make that of ``(g, neg)``."""
+    k, c = g.kind, g.children
+    if k in (TT, FF, AP):
+        return ()
+    if k == NOT:
+        return ((c[0], not neg),)
+    if k in (AND, OR):
+        return tuple((x, neg) for x in c)
+    if k == IMPLIES:
+        return ((c[0], not neg), (c[1], neg))
+    if k in (EQUIV, XOR):
+        return ((c[0], False), (c[1], False), (c[0], True), (c[1], True))
+    return tuple((x, neg) for x in c)
+
+
+def _nnf_node(g: Formula, neg: bool, memo: dict) -> Formula:
+    k, c = g.kind, g.children
+    if k in (TT, FF, AP):
+        return Not(g) if neg else g
+    if k == NOT:
+        return memo[c[0], not neg]
+    if k in (NEXT, STRONG_NEXT):
+        return rebuild(k, (memo[c[0], neg],))
+    if k == EVENTUALLY:
+        return (G if neg else F)(memo[c[0], neg])
+    if k == ALWAYS:
+        return (F if neg else G)(memo[c[0], neg])
+    if k == AND:
+        return (Or if neg else And)(*(memo[x, neg] for x in c))
+    if k == OR:
+        return (And if neg else Or)(*(memo[x, neg] for x in c))
+    if k == IMPLIES:
+        return And(memo[c[0], False], memo[c[1], True]) if neg else Or(memo[c[0], True], memo[c[1], False])
+    if k in (EQUIV, XOR):
+        a, b, na, nb = memo[c[0], False], memo[c[1], False], memo[c[0], True], memo[c[1], True]
+        if (k == XOR) != neg:  # a xor b, or !(a <-> b)
+            return Or(And(a, nb), And(na, b))
+        return Or(And(a, b), And(na, nb))
+    return (_DUAL[k] if neg else _BUILD[k])(memo[c[0], neg], memo[c[1], neg])
+
+
 def nnf(f: Formula) -> Formula:
     """Negation normal form: negations only on atomic propositions.
 
     ``->``, ``<->`` and ``xor`` are expanded.  ``!X f`` becomes ``X !f`` and
     ``!X[!] f`` becomes ``X[!] !f``, which is exact on infinite words.
+    Iterative (an explicit stack), so it works at any depth.
 
     >>> from ltlkit import parse
     >>> str(nnf(parse("!(a U G b)")))
     '!a R F!b'
     """
     memo: dict[tuple[Formula, bool], Formula] = {}
-
-    def go(g: Formula, neg: bool) -> Formula:
-        key = (g, neg)
-        hit = memo.get(key)
-        if hit is not None:
-            return hit
-        k, c = g.kind, g.children
-        if k in (TT, FF):
-            r = Not(g) if neg else g
-        elif k == AP:
-            r = Not(g) if neg else g
-        elif k == NOT:
-            r = go(c[0], not neg)
-        elif k in (NEXT, STRONG_NEXT):
-            r = rebuild(k, (go(c[0], neg),))
-        elif k == EVENTUALLY:
-            r = (G if neg else F)(go(c[0], neg))
-        elif k == ALWAYS:
-            r = (F if neg else G)(go(c[0], neg))
-        elif k == AND:
-            r = (Or if neg else And)(*(go(x, neg) for x in c))
-        elif k == OR:
-            r = (And if neg else Or)(*(go(x, neg) for x in c))
-        elif k == IMPLIES:
-            r = And(go(c[0], False), go(c[1], True)) if neg else Or(go(c[0], True), go(c[1], False))
-        elif k in (EQUIV, XOR):
-            if (k == XOR) != neg:  # a xor b, or !(a <-> b)
-                r = Or(And(go(c[0], False), go(c[1], True)), And(go(c[0], True), go(c[1], False)))
-            else:
-                r = Or(And(go(c[0], False), go(c[1], False)), And(go(c[0], True), go(c[1], True)))
-        else:
-            r = (_DUAL[k] if neg else _BUILD[k])(go(c[0], neg), go(c[1], neg))
-        memo[key] = r
-        return r
-
-    return go(f, False)
+    stack = [(f, False)]
+    while stack:
+        key = stack[-1]
+        if key in memo:
+            stack.pop()
+            continue
+        pending = [d for d in _nnf_needs(*key) if d not in memo]
+        if pending:
+            stack.extend(pending)
+            continue
+        stack.pop()
+        memo[key] = _nnf_node(key[0], key[1], memo)
+    return memo[f, False]
 
 
 _SPIN_AP = re.compile(r"[a-z_][a-zA-Z0-9_]*\Z")
@@ -437,33 +554,38 @@ def to_spin(f: Formula) -> str:
     Spin has no ``W``, ``M`` or ``xor``: they are rewritten as
     ``a W b = b V (a || b)``, ``a M b = b U (a && b)`` and
     ``a xor b = !(a <-> b)``.  Atomic propositions that are not lower-case
-    identifiers are parenthesised, as Spot does.
+    identifiers are parenthesised, as Spot does.  Iterative, so it works at
+    any depth.
 
     >>> from ltlkit import parse
     >>> to_spin(parse("G F a & (b W c)"))
     '[]<>a && (c V (b || c))'
     """
-    def go(g: Formula) -> str:
+    out: list[str] = []
+    stack: list = [f]
+    while stack:
+        g = stack.pop()
+        if g.__class__ is str:
+            out.append(g)
+            continue
         k, c = g.kind, g.children
         if k == TT:
-            return "true"
-        if k == FF:
-            return "false"
-        if k == AP:
-            return g.name if _SPIN_AP.match(g.name) and g.name not in ("true", "false") else f"({g.name})"
-        if k == WEAK_UNTIL:
-            return go(R(c[1], Or(c[0], c[1])))
-        if k == STRONG_RELEASE:
-            return go(U(c[1], And(c[0], c[1])))
-        if k == XOR:
-            return "!" + _paren(go(Equiv(c[0], c[1])))
-        if k in UNARY:
-            inner = go(c[0])
-            return _SPIN_OP[k] + (inner if c[0].kind not in NARY | BINARY else f"({inner})")
-        return f" {_SPIN_OP[k]} ".join(f"({go(x)})" if x.kind in NARY | BINARY else go(x) for x in c)
-
-    return go(f)
-
-
-def _paren(s: str) -> str:
-    return f"({s})"
+            out.append("true")
+        elif k == FF:
+            out.append("false")
+        elif k == AP:
+            out.append(g.name if _SPIN_AP.match(g.name) and g.name not in ("true", "false") else f"({g.name})")
+        elif k == WEAK_UNTIL:
+            stack.append(R(c[1], Or(c[0], c[1])))
+        elif k == STRONG_RELEASE:
+            stack.append(U(c[1], And(c[0], c[1])))
+        elif k == XOR:
+            stack += [")", Equiv(c[0], c[1]), "!("]
+        else:
+            pieces: list = [_SPIN_OP[k]] if k in UNARY else []
+            for i, x in enumerate(c):
+                if i:
+                    pieces.append(f" {_SPIN_OP[k]} ")
+                pieces.extend(("(", x, ")") if x.kind in NARY | BINARY else (x,))
+            stack.extend(reversed(pieces))
+    return "".join(out)

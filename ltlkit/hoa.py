@@ -30,8 +30,9 @@ from lark import Lark, Token, Tree
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
 
 from .automaton import Automaton
-from .errors import HOAError
+from .errors import HOAError, HOALimitError, InputTypeError
 from .label import Label
+from .limits import MAX_HOA_APS, MAX_HOA_EDGES, MAX_HOA_STATES
 
 __all__ = ["dumps", "dump", "loads", "loads_all", "load", "load_all", "read"]
 
@@ -99,6 +100,9 @@ def loads(text: str) -> Automaton:
     HOAError
         If the text is malformed, holds no or several automata, or uses an
         unsupported feature.
+    HOALimitError
+        A :class:`HOAError` too: more states, edges or propositions than
+        :mod:`ltlkit.limits` allows (checked before they are allocated).
     """
     auts = loads_all(text)
     if len(auts) != 1:
@@ -106,18 +110,29 @@ def loads(text: str) -> Automaton:
     return auts[0]
 
 
+def _read_stream(stream: IO[str]) -> str:
+    try:
+        return stream.read()
+    except UnicodeDecodeError as e:
+        raise HOAError(f"{getattr(stream, 'name', 'the stream')}: not UTF-8 text ({e.reason}); "
+                       "HOA files are UTF-8") from None
+
+
 def load(stream: IO[str]) -> Automaton:
     """Read exactly one automaton from a stream of HOA text."""
-    return loads(stream.read())
+    return loads(_read_stream(stream))
 
 
 def load_all(stream: IO[str]) -> list[Automaton]:
     """Read every automaton of a stream of HOA text."""
-    return loads_all(stream.read())
+    return loads_all(_read_stream(stream))
 
 
 def loads_all(text: str) -> list[Automaton]:
     """Read every automaton of a HOA text (separated by ``--END--``)."""
+    if not isinstance(text, str):
+        raise InputTypeError(f"HOA text must be a str, not {type(text).__name__}"
+                             + ("; decode it first (data.decode('utf-8'))" if isinstance(text, bytes) else ""))
     if not text.strip():
         raise HOAError("empty input: no automaton", 1)
     try:
@@ -134,63 +149,105 @@ def loads_all(text: str) -> list[Automaton]:
 
 
 def _line(node) -> int:
-    if isinstance(node, Token):
-        return node.line
-    for c in node.children:
-        line = _line(c)
-        if line:
-            return line
+    """The line of the first token under ``node`` (0 if there is none)."""
+    stack = [node]
+    while stack:
+        n = stack.pop()
+        if isinstance(n, Token):
+            if n.line:
+                return n.line
+        else:
+            stack.extend(reversed(n.children))
     return 0
+
+
+def _number(tok, line: int | None = None) -> int:
+    """An INT token's value; more than nine digits is refused before ``int()`` sees it."""
+    if len(tok) > 9:
+        raise HOAError(f"number {str(tok)[:12]}... ({len(tok)} digits) is too large", line or tok.line)
+    return int(tok)
+
+
+def _state_number(tok, what: str = "state") -> int:
+    if len(tok) > 9 or int(tok) >= MAX_HOA_STATES:
+        shown = str(tok) if len(tok) <= 12 else f"{str(tok)[:12]}... ({len(tok)} digits)"
+        raise HOALimitError(f"{what} {shown} is beyond the limit of {MAX_HOA_STATES} states "
+                            "(ltlkit.limits.MAX_HOA_STATES)", tok.line,
+                            limit="MAX_HOA_STATES", maximum=MAX_HOA_STATES)
+    return int(tok)
 
 
 def _acceptance(node, line: int) -> list[int]:
     """The set indices of a conjunction of Inf(i); the empty list for ``t``."""
-    if isinstance(node, Tree) and node.data == "a_bool":
-        if str(node.children[0]) == "t":
-            return []
-        raise HOAError("acceptance 'f' (empty language) is not supported", line)
-    if isinstance(node, Tree) and node.data == "a_and":
-        return _acceptance(node.children[0], line) + _acceptance(node.children[2], line)
-    if isinstance(node, Tree) and node.data == "a_set":
-        name, *rest = node.children
-        if str(name) != "Inf":
-            raise HOAError(f"{name} acceptance is not supported; only Büchi and generalized Büchi (Inf) are",
-                           line)
-        if any(isinstance(t, Token) and t.type == "NOT" for t in rest):
-            raise HOAError("negated acceptance sets Inf(!i) are not supported", line)
-        return [int(next(t for t in rest if isinstance(t, Token) and t.type == "INT"))]
-    if isinstance(node, Tree) and node.data == "a_or":
-        raise HOAError("disjunctive acceptance (Rabin, parity, ...) is not supported", line)
-    if isinstance(node, Tree) and node.data == "aatom":  # parenthesised
-        return _acceptance(node.children[1], line)
-    raise HOAError("unsupported acceptance condition", line)  # pragma: no cover
+    sets: list[int] = []
+    stack = [node]
+    while stack:  # left to right, without recursion
+        node = stack.pop()
+        if isinstance(node, Tree) and node.data == "a_bool":
+            if str(node.children[0]) != "t":
+                raise HOAError("acceptance 'f' (empty language) is not supported", line)
+        elif isinstance(node, Tree) and node.data == "a_and":
+            stack += [node.children[2], node.children[0]]
+        elif isinstance(node, Tree) and node.data == "a_set":
+            name, *rest = node.children
+            if str(name) != "Inf":
+                raise HOAError(f"{name} acceptance is not supported; only Büchi and generalized Büchi (Inf) are",
+                               line)
+            if any(isinstance(t, Token) and t.type == "NOT" for t in rest):
+                raise HOAError("negated acceptance sets Inf(!i) are not supported", line)
+            sets.append(_number(next(t for t in rest if isinstance(t, Token) and t.type == "INT"), line))
+        elif isinstance(node, Tree) and node.data == "a_or":
+            raise HOAError("disjunctive acceptance (Rabin, parity, ...) is not supported", line)
+        elif isinstance(node, Tree) and node.data == "aatom":  # parenthesised
+            stack.append(node.children[1])
+        else:  # pragma: no cover
+            raise HOAError("unsupported acceptance condition", line)
+    return sets
+
+
+_LABEL_OPERATORS = frozenset({"l_or", "l_and", "l_not", "lneg", "label"})
 
 
 def _label(node, num_aps: int, aliases: dict[str, Label]) -> Label:
-    if isinstance(node, Tree):
-        d, c = node.data, node.children
-        if d == "l_or":
-            return _label(c[0], num_aps, aliases) | _label(c[2], num_aps, aliases)
-        if d == "l_and":
-            return _label(c[0], num_aps, aliases) & _label(c[2], num_aps, aliases)
-        if d == "l_not":
-            return ~_label(c[1], num_aps, aliases)
+    """The label of a label expression, evaluated bottom-up with explicit stacks."""
+    values: list[Label] = []
+    stack = [(node, False)]
+    while stack:
+        n, expanded = stack.pop()
+        if not isinstance(n, Tree):  # pragma: no cover
+            raise HOAError("malformed label", _line(node))
+        d, c = n.data, n.children
         if d == "l_bool":
-            return Label.true() if str(c[0]) == "t" else Label.false()
-        if d == "l_var":
-            i = int(c[0])
-            if i >= num_aps:
-                raise HOAError(f"label uses proposition {i} but only {num_aps} are declared", c[0].line)
-            return Label.literal(i)
-        if d == "l_alias":
+            values.append(Label.true() if str(c[0]) == "t" else Label.false())
+        elif d == "l_var":
+            if len(c[0]) > 9 or int(c[0]) >= num_aps:
+                raise HOAError(f"label uses proposition {str(c[0])[:12]} but only {num_aps} are declared",
+                               c[0].line)
+            values.append(Label.literal(int(c[0])))
+        elif d == "l_alias":
             name = str(c[0])
             if name not in aliases:
                 raise HOAError(f"undefined alias {name}", c[0].line)
-            return aliases[name]
-        if d in ("lneg", "label"):
-            inner = [x for x in c if not isinstance(x, Token)]
-            return _label(inner[0], num_aps, aliases)
-    raise HOAError("malformed label", _line(node))  # pragma: no cover
+            values.append(aliases[name])
+        elif d in _LABEL_OPERATORS:
+            kids = [x for x in c if isinstance(x, Tree)]
+            if not expanded:
+                stack.append((n, True))
+                stack.extend((k, False) for k in reversed(kids))
+                continue
+            args = values[len(values) - len(kids):]
+            del values[len(values) - len(kids):]
+            if d == "l_or":
+                values.append(args[0] | args[1])
+            elif d == "l_and":
+                values.append(args[0] & args[1])
+            elif d == "l_not":
+                values.append(~args[0])
+            else:  # parentheses, brackets
+                values.append(args[0])
+        else:  # pragma: no cover
+            raise HOAError("malformed label", _line(n))
+    return values[0]
 
 
 def _automaton(tree: Tree) -> Automaton:
@@ -210,7 +267,7 @@ def _automaton(tree: Tree) -> Automaton:
     for item in header.children[2:]:
         line = _line(item)
         if item.data == "acceptance":
-            declared_sets = int(item.children[1])
+            declared_sets = _number(item.children[1])
             sets = _acceptance(item.children[2], line)
             if any(i >= declared_sets for i in sets) or len(set(sets)) != len(sets):
                 raise HOAError("acceptance sets must be distinct and below the declared count", line)
@@ -222,16 +279,23 @@ def _automaton(tree: Tree) -> Automaton:
         if key == "States":
             if len(values) != 1 or values[0].type != "INT":
                 raise HOAError("States: takes one number", line)
+            if len(values[0]) > 9 or int(values[0]) > MAX_HOA_STATES:
+                raise HOALimitError(f"States: {str(values[0])[:24]} is more than the limit of {MAX_HOA_STATES} "
+                                    "states (ltlkit.limits.MAX_HOA_STATES)", line,
+                                    limit="MAX_HOA_STATES", maximum=MAX_HOA_STATES)
             num_states = int(values[0])
         elif key == "Start":
             if any(v.type == "AND" for v in values):
                 raise HOAError("universal initial states (alternating automata) are not supported", line)
             if len(values) != 1 or values[0].type != "INT":
                 raise HOAError("Start: takes one state number", line)
-            starts.append(int(values[0]))
+            starts.append(_state_number(values[0], "initial state"))
         elif key == "AP":
             if not values or values[0].type != "INT" or any(v.type != "STRING" for v in values[1:]):
                 raise HOAError("AP: takes a count and that many quoted names", line)
+            if len(values[0]) > 9 or int(values[0]) > MAX_HOA_APS or len(values) - 1 > MAX_HOA_APS:
+                raise HOALimitError(f"AP: declares more than the limit of {MAX_HOA_APS} propositions "
+                                    "(ltlkit.limits.MAX_HOA_APS)", line, limit="MAX_HOA_APS", maximum=MAX_HOA_APS)
             names = [_unquote(str(v)) for v in values[1:]]
             if len(names) != int(values[0]):
                 raise HOAError(f"AP: declares {values[0]} propositions but names {len(names)}", line)
@@ -261,7 +325,7 @@ def _automaton(tree: Tree) -> Automaton:
             state_label = _label(kids[0], len(aps), aliases)
             kids = kids[1:]
         idx_tok = kids[0]
-        s = int(idx_tok)
+        s = _state_number(idx_tok)
         if s in defined:
             raise HOAError(f"state {s} is defined twice", idx_tok.line)
         defined.add(s)
@@ -269,8 +333,8 @@ def _automaton(tree: Tree) -> Automaton:
         state_marks: frozenset = frozenset()
         for k in kids[1:]:
             if isinstance(k, Tree) and k.data == "accsig":
-                state_marks = frozenset(remap[int(t)] for t in k.children if int(t) in remap)
                 _check_sets(k, declared_sets)
+                state_marks = frozenset(remap[int(t)] for t in k.children if int(t) in remap)
         for k in kids[1:]:
             if not (isinstance(k, Tree) and k.data == "edge"):
                 continue
@@ -294,8 +358,12 @@ def _automaton(tree: Tree) -> Automaton:
                     _check_sets(p, declared_sets)
                     marks = marks | frozenset(remap[int(t)] for t in p.children if int(t) in remap)
                     edge_marks_used = True
-            dst = int(targets[0])
+            dst = _state_number(targets[0], "edge target")
             max_state = max(max_state, dst)
+            if len(edges) >= MAX_HOA_EDGES:
+                raise HOALimitError(f"more than the limit of {MAX_HOA_EDGES} edges "
+                                    "(ltlkit.limits.MAX_HOA_EDGES)", targets[0].line,
+                                    limit="MAX_HOA_EDGES", maximum=MAX_HOA_EDGES)
             edges.append((s, dst, lab, marks))
     if num_states is None:
         num_states = max_state + 1
@@ -316,7 +384,7 @@ def _automaton(tree: Tree) -> Automaton:
 
 def _check_sets(sig: Tree, declared: int) -> None:
     for t in sig.children:
-        if int(t) >= declared:
+        if _number(t) >= declared:
             raise HOAError(f"acceptance set {t} is not declared (Acceptance: has {declared})", t.line)
 
 
@@ -331,7 +399,16 @@ def _unquote(s: str) -> str:
 
 
 def read(path: str | Path) -> list[Automaton]:
-    """Read every automaton of a HOA file."""
-    return loads_all(Path(path).read_text(encoding="utf-8"))
+    """Read every automaton of a HOA file.
+
+    Raises
+    ------
+    HOAError
+        Also for a file that is missing, unreadable, binary, not UTF-8 or over
+        :data:`ltlkit.limits.MAX_FILE_BYTES`; the message names the file.
+    """
+    from .textfile import read_text
+
+    return loads_all(read_text(path, what="HOA file", error=HOAError))
 
 

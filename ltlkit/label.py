@@ -60,21 +60,31 @@ def _normalize(cubes: Iterable[Cube]) -> frozenset:
 
 
 def _covered(cube: Cube, cubes: tuple) -> bool:
-    """Whether the cube implies the disjunction ``cubes`` (Shannon expansion)."""
-    p, n = cube
-    relevant = []
-    for q, m in cubes:
-        if (q & p) == q and (m & n) == m:
-            return True  # a weaker cube contains it
-        if not (q & n or m & p):
-            relevant.append((q, m))
-    if not relevant:
-        return False
-    q, m = relevant[0]
-    free = (q | m) & ~(p | n)
-    low = free & -free
-    rel = tuple(relevant)
-    return _covered((p | low, n), rel) and _covered((p, n | low), rel)
+    """Whether the cube implies the disjunction ``cubes`` (Shannon expansion).
+
+    The case split is depth-first with an explicit stack: one level per
+    free proposition, so a label over a thousand propositions needs no
+    recursion.
+    """
+    stack = [(cube[0], cube[1], cubes)]
+    while stack:
+        p, n, cubes = stack.pop()
+        relevant = []
+        for q, m in cubes:
+            if (q & p) == q and (m & n) == m:
+                break  # a weaker cube contains it: this branch is covered
+            if not (q & n or m & p):
+                relevant.append((q, m))
+        else:
+            if not relevant:
+                return False
+            q, m = relevant[0]
+            free = (q | m) & ~(p | n)
+            low = free & -free
+            rel = tuple(relevant)
+            stack.append((p, n | low, rel))
+            stack.append((p | low, n, rel))
+    return True
 
 
 class Label:

@@ -40,36 +40,51 @@ from lark import Lark, Transformer, v_args
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
 
 from . import formula as fm
-from .errors import ParseError
+from .errors import FormulaLimitError, InputTypeError, ParseError
+from .limits import MAX_BOUND, MAX_FORMULA_CHARS, MAX_FORMULA_DEPTH, MAX_FORMULA_SIZE
 
 __all__ = ["parse", "MAX_BOUND"]
-
-#: Largest bound accepted in ``X[n]``, ``F[n..m]`` and ``G[n..m]``.  Bounds
-#: expand into nested ``X``, so a larger bound means a formula that large.
-MAX_BOUND = 500
 
 _parser: Lark | None = None
 
 
 class _Positioned(Exception):
-    def __init__(self, message, token):
-        self.message, self.token = message, token
+    def __init__(self, message, token, limit: tuple[str, int] | None = None):
+        self.message, self.token, self.limit = message, token, limit
 
 
 def _bound(tok) -> int:
-    n = int(tok)
-    if n > MAX_BOUND:
-        raise _Positioned(f"bound {n} exceeds the maximum of {MAX_BOUND}", tok)
-    return n
+    if len(tok) > 9 or int(tok) > MAX_BOUND:  # no int() of a thousand digits
+        shown = str(tok) if len(tok) <= 12 else f"{str(tok)[:6]}... ({len(tok)} digits)"
+        raise _Positioned(f"bound {shown} exceeds the maximum of {MAX_BOUND} (ltlkit.limits.MAX_BOUND)", tok,
+                          ("MAX_BOUND", MAX_BOUND))
+    return int(tok)
 
 
-def _nested(step, join, lo: int, hi: int | None, f: fm.Formula) -> fm.Formula:
+def _within_limits(depth: int, size: int, tok) -> None:
+    if depth > MAX_FORMULA_DEPTH:
+        raise _Positioned(f"the formula is nested deeper than the limit of {MAX_FORMULA_DEPTH} "
+                          "(ltlkit.limits.MAX_FORMULA_DEPTH)", tok, ("MAX_FORMULA_DEPTH", MAX_FORMULA_DEPTH))
+    if size > MAX_FORMULA_SIZE:
+        raise _Positioned(f"the formula is larger than the limit of {MAX_FORMULA_SIZE} operators and atoms "
+                          "(ltlkit.limits.MAX_FORMULA_SIZE)", tok, ("MAX_FORMULA_SIZE", MAX_FORMULA_SIZE))
+
+
+def _checked(f: fm.Formula, tok) -> fm.Formula:
+    _within_limits(f.depth, f.size, tok)
+    return f
+
+
+def _nested(step, join, lo: int, hi: int | None, f: fm.Formula, tok) -> fm.Formula:
     # Spot's nested_unop_range: F[n..m] f = X^n (f | X(f | ... X f)).
     if hi is None:
+        _within_limits(f.depth + lo + 1, f.size + lo + 1, tok)
         inner = fm.F(f) if join is fm.Or else fm.G(f)
     else:
         if hi < lo:
             lo, hi = hi, lo
+        # the expansion's depth and size, checked before it is built
+        _within_limits(f.depth + lo + 2 * (hi - lo), (hi - lo + 1) * f.size + 2 * (hi - lo) + lo, tok)
         inner = f
         for _ in range(hi - lo):
             inner = join(f, step(inner))
@@ -96,62 +111,67 @@ class _Build(Transformer):
     def start(self, f):
         return f
 
-    def implies(self, a, _op, b):
-        return fm.Implies(a, b)
+    # Every operator checks the limits of ltlkit.limits on what it built (depth
+    # and size are O(1) attributes), so the error points at the operator.
+    def implies(self, a, op, b):
+        return _checked(fm.Implies(a, b), op)
 
-    def equiv(self, a, _op, b):
-        return fm.Equiv(a, b)
+    def equiv(self, a, op, b):
+        return _checked(fm.Equiv(a, b), op)
 
-    def or_(self, a, _op, b):
-        return fm.Or(a, b)
+    def or_(self, *items):  # operand, OR, operand, OR, ...
+        return _checked(fm.Or(*items[::2]), items[1])
 
-    def xor(self, a, _op, b):
-        return fm.Xor(a, b)
+    def xor(self, *items):  # left-associative: ((a xor b) xor c) ...
+        f = items[0]
+        for i in range(2, len(items), 2):
+            f = _checked(fm.Xor(f, items[i]), items[i - 1])
+        return f
 
-    def and_(self, a, _op, b):
-        return fm.And(a, b)
+    def and_(self, *items):
+        return _checked(fm.And(*items[::2]), items[1])
 
-    def until(self, a, _op, b):
-        return fm.U(a, b)
+    def until(self, a, op, b):
+        return _checked(fm.U(a, b), op)
 
-    def release(self, a, _op, b):
-        return fm.R(a, b)
+    def release(self, a, op, b):
+        return _checked(fm.R(a, b), op)
 
-    def weak_until(self, a, _op, b):
-        return fm.W(a, b)
+    def weak_until(self, a, op, b):
+        return _checked(fm.W(a, b), op)
 
-    def strong_release(self, a, _op, b):
-        return fm.M(a, b)
+    def strong_release(self, a, op, b):
+        return _checked(fm.M(a, b), op)
 
-    def not_(self, _op, f):
-        return fm.Not(f)
+    def not_(self, op, f):
+        return _checked(fm.Not(f), op)
 
-    def eventually(self, _op, f):
-        return fm.F(f)
+    def eventually(self, op, f):
+        return _checked(fm.F(f), op)
 
-    def always(self, _op, f):
-        return fm.G(f)
+    def always(self, op, f):
+        return _checked(fm.G(f), op)
 
-    def next(self, _op, f):
-        return fm.X(f)
+    def next(self, op, f):
+        return _checked(fm.X(f), op)
 
-    def strong_next(self, _op, f):
-        return fm.StrongX(f)
+    def strong_next(self, op, f):
+        return _checked(fm.StrongX(f), op)
 
-    def strong_next_bracket(self, _op, _close, f):
-        return fm.StrongX(f)
+    def strong_next_bracket(self, op, _close, f):
+        return _checked(fm.StrongX(f), op)
 
-    def next_n(self, _op, num, strong, f):
+    def next_n(self, op, num, strong, f):
         n = _bound(num)
-        return _nested(fm.StrongX if strong else fm.X, fm.Or, n, n, f)
+        return _nested(fm.StrongX if strong else fm.X, fm.Or, n, n, f, op)
 
     def eventually_range(self, op, rng, f):
         lo, hi, strong = self._range(op, rng)
-        return _nested(fm.StrongX if strong else fm.X, fm.Or, lo, hi, f)
+        return _nested(fm.StrongX if strong else fm.X, fm.Or, lo, hi, f, op)
 
     def always_range(self, op, rng, f):
         lo, hi, strong = self._range(op, rng)
-        return _nested(fm.StrongX if strong else fm.X, fm.And, lo, hi, f)
+        return _nested(fm.StrongX if strong else fm.X, fm.And, lo, hi, f, op)
 
     @staticmethod
     def _range(op, rng):
@@ -242,6 +262,12 @@ def parse(text: str) -> fm.Formula:
     ------
     ParseError
         With the line, column and a caret snippet of the first problem.
+    FormulaLimitError
+        A :class:`ParseError` too: the text, depth or size of the formula is
+        over a limit of :mod:`ltlkit.limits` (checked before the formula is
+        built, or as soon as the operator that exceeds it is read).
+    InputTypeError
+        ``text`` is not a string (``None``, ``bytes``, a number, ...).
 
     Examples
     --------
@@ -253,12 +279,22 @@ def parse(text: str) -> fm.Formula:
     if isinstance(text, fm.Formula):
         return text
     if not isinstance(text, str):
-        raise TypeError(f"parse() takes a string, not {type(text).__name__}")
+        if isinstance(text, (bytes, bytearray)):
+            raise InputTypeError("parse() takes a formula as str, not bytes; decode it first "
+                                 "(text.decode('utf-8'))")
+        raise InputTypeError(f"parse() takes a formula as str (or a Formula), not {type(text).__name__}")
+    if len(text) > MAX_FORMULA_CHARS:
+        raise FormulaLimitError(f"the formula has {len(text)} characters, more than the limit of "
+                                f"{MAX_FORMULA_CHARS} (ltlkit.limits.MAX_FORMULA_CHARS)", text, 1, 1,
+                                limit="MAX_FORMULA_CHARS", maximum=MAX_FORMULA_CHARS)
     if not text.strip() or not _strip_comments(text).strip():
         raise ParseError("empty formula", text, *_end_position(text.rstrip()) if text.strip() else (1, 1))
     try:
         return _get_parser().parse(text)
     except _Positioned as e:
+        if e.limit is not None:
+            raise FormulaLimitError(e.message, text, e.token.line, e.token.column,
+                                    limit=e.limit[0], maximum=e.limit[1]) from None
         raise ParseError(e.message, text, e.token.line, e.token.column) from None
     except UnexpectedCharacters as e:
         ch = text[e.pos_in_stream] if e.pos_in_stream < len(text) else ""
@@ -288,4 +324,4 @@ def parse(text: str) -> fm.Formula:
 
 def _strip_comments(text: str) -> str:
     import re
-    return re.sub(r"/\*(.|\n)*?\*/", " ", text)
+    return re.sub(r"/\*.*?\*/", " ", text, flags=re.S)

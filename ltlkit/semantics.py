@@ -96,20 +96,7 @@ def _table(root: Formula, letters: tuple, until, nexts) -> dict[Formula, list[bo
     def neg(v: list[bool]) -> list[bool]:
         return [not x for x in v]
 
-    order: list[Formula] = []
-    stack, seen = [root], set()
-    while stack:  # post-order without recursion
-        g = stack[-1]
-        pending = [c for c in g.children if c not in seen]
-        if pending:
-            stack.extend(pending)
-            continue
-        stack.pop()
-        if g not in seen:
-            seen.add(g)
-            order.append(g)
-
-    for g in order:
+    for g in fm.subformulas(root):  # post-order, without recursion
         k, c = g.kind, [memo[x] for x in g.children]
         v = _propositional(g, c, letters)
         if v is not None:
