@@ -170,7 +170,7 @@ def _number(tok, line: int | None = None) -> int:
 
 def _state_number(tok, what: str = "state") -> int:
     if len(tok) > 9 or int(tok) >= MAX_HOA_STATES:
-        shown = str(tok) if len(tok) <= 12 else f"{str(tok)[:12]}... ({len(tok)} digits)"
+        shown = str(tok) if len(tok) <= 24 else f"{str(tok)[:12]}... ({len(tok)} digits)"
         raise HOALimitError(f"{what} {shown} is beyond the limit of {MAX_HOA_STATES} states "
                             "(ltlkit.limits.MAX_HOA_STATES)", tok.line,
                             limit="MAX_HOA_STATES", maximum=MAX_HOA_STATES)

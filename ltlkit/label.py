@@ -50,10 +50,23 @@ def _normalize(cubes: Iterable[Cube]) -> frozenset:
                     work.add((p & ~low, n & ~low))
                     merged = True
                     break
-        keep: list[Cube] = []  # drop cubes implied by a weaker cube
+        # Drop cubes implied by a weaker cube.  Kept one-literal cubes are
+        # tested as two masks, so many literals (~(p0 & ... & p999)) cost O(n).
+        keep: list[Cube] = []
+        wide: list[Cube] = []
+        pos1 = neg1 = 0
         for p, n in sorted(work, key=_popcount):
-            if not any((kp & p) == kp and (kn & n) == kn for kp, kn in keep):
-                keep.append((p, n))
+            if p & pos1 or n & neg1 or any((kp & p) == kp and (kn & n) == kn for kp, kn in wide):
+                continue
+            keep.append((p, n))
+            bits = p | n
+            if not bits:  # the true cube implies away everything after it
+                pos1 = neg1 = -1
+            elif not bits & (bits - 1):
+                pos1 |= p
+                neg1 |= n
+            else:
+                wide.append((p, n))
         if not merged:
             return frozenset(keep)
         work = set(keep)

@@ -34,6 +34,7 @@ from . import formula as fm
 from .automaton import letter_mask
 from .parser import parse
 from .postprocess import useful_states
+from .semantics import letter as _letter
 from .translate import translate
 
 __all__ = ["Monitor", "Verdict", "FiniteVerdict", "check_finite"]
@@ -81,7 +82,14 @@ class Monitor:
         self.decided_at = max(self.position - 1, 0) if self.position else 0
 
     def step(self, letter: Iterable[str]) -> Verdict:
-        """Read one letter (the set of true propositions); return the verdict so far."""
+        """Read one letter (the set of true propositions); return the verdict so far.
+
+        Raises
+        ------
+        InputTypeError
+            If ``letter`` is a string or not a set of proposition names.
+        """
+        letter = _letter(letter)
         self.position += 1
         if self.decided_at is None:
             for k, aut in enumerate(self._auts):

@@ -280,7 +280,7 @@ def parse(text: str) -> fm.Formula:
         return text
     if not isinstance(text, str):
         if isinstance(text, (bytes, bytearray)):
-            raise InputTypeError("parse() takes a formula as str, not bytes; decode it first "
+            raise InputTypeError(f"parse() takes a formula as str, not {type(text).__name__}; decode it first "
                                  "(text.decode('utf-8'))")
         raise InputTypeError(f"parse() takes a formula as str (or a Formula), not {type(text).__name__}")
     if len(text) > MAX_FORMULA_CHARS:

@@ -17,12 +17,44 @@ from . import formula as fm
 from .formula import Formula
 from .lasso import Lasso
 
-__all__ = ["holds", "holds_finite", "letters"]
+__all__ = ["holds", "holds_finite", "letters", "letter"]
+
+
+def letter(value) -> frozenset:
+    """One letter as a frozenset of proposition names.
+
+    Raises
+    ------
+    InputTypeError
+        For a string (``"goal"`` would read as the letters g, o, a, l) or a
+        value that is not an iterable of strings.
+
+    >>> sorted(letter(["a", "b"]))
+    ['a', 'b']
+    """
+    from .errors import InputTypeError
+
+    if isinstance(value, (str, bytes)):
+        raise InputTypeError(f"a letter is a set of proposition names, not a {type(value).__name__} "
+                             f"({value[:40]!r}); write {{{value[:40]!r}}}")
+    try:
+        out = frozenset(value)
+    except TypeError:
+        raise InputTypeError(f"a letter is a set of proposition names, not {type(value).__name__}") from None
+    if not all(isinstance(a, str) for a in out):
+        raise InputTypeError("a letter's propositions must be strings, got "
+                             + ", ".join(sorted({type(a).__name__ for a in out if not isinstance(a, str)})))
+    return out
 
 
 def letters(word: Lasso) -> Lasso:
-    """Normalise a word's letters to frozensets of proposition names."""
-    return word.map(lambda letter: frozenset(letter))
+    """Normalise a word's letters to frozensets of proposition names (see :func:`letter`)."""
+    if not isinstance(word, Lasso):
+        from .errors import InputTypeError
+
+        raise InputTypeError(f"a word is a Lasso(prefix, cycle), not {type(word).__name__}; "
+                             "use holds_finite for a finite trace")
+    return word.map(letter)
 
 
 def holds(formula: Formula | str, word: Lasso, position: int = 0) -> bool:
@@ -52,9 +84,10 @@ def holds(formula: Formula | str, word: Lasso, position: int = 0) -> bool:
     from .parser import parse
 
     f = parse(formula)
+    word = letters(word)
     if not 0 <= position < word.length:
         raise IndexError(f"position {position} is outside the lasso's {word.length} positions")
-    table = _evaluate(f, letters(word))
+    table = _evaluate(f, word)
     return table[f][position]
 
 
@@ -152,7 +185,7 @@ def holds_finite(formula: Formula | str, trace, position: int = 0) -> bool:
     from .parser import parse
 
     f = parse(formula)
-    trace = [frozenset(x) for x in trace]
+    trace = [letter(x) for x in trace]
     n = len(trace)
     if n == 0:
         raise TraceError("LTLf needs a non-empty trace")
