@@ -56,8 +56,12 @@ class ParseError(LtlkitError, ValueError):
     def snippet(self) -> str:
         """The offending line with a caret under the problem."""
         lines = self.text.splitlines() or [""]
-        src = lines[min(self.line, len(lines)) - 1]
-        return f"  {src}\n  {' ' * (self.column - 1)}^"
+        src, col = lines[min(self.line, len(lines)) - 1], self.column
+        if len(src) > 80:  # a window around the problem, not a megabyte of formula
+            start = max(0, col - 40)
+            src = ("..." if start else "") + src[start:start + 80] + ("..." if start + 80 < len(src) else "")
+            col = col - start + (3 if start else 0)
+        return f"  {src}\n  {' ' * (col - 1)}^"
 
 
 class HOAError(LtlkitError, ValueError):

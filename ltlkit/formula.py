@@ -27,6 +27,8 @@ import re
 import weakref
 from typing import Iterable
 
+from .limits import MAX_FORMULA_SIZE
+
 __all__ = [
     "Formula",
     "Ap",
@@ -143,6 +145,7 @@ class Formula:
     def __str__(self) -> str:
         s = self._str
         if s is None:
+            _check_renderable(self)
             s = _render(self)
             if len(s) <= _TEXT_CACHE:
                 object.__setattr__(self, "_str", s)
@@ -178,6 +181,8 @@ class Formula:
 #: Texts longer than this are rebuilt on demand rather than kept on the node,
 #: so that a deep chain does not hold quadratic text.
 _TEXT_CACHE = 10_000
+#: Formulas larger than this (as trees) are never printed: see _check_renderable.
+_MAX_RENDERED_SIZE = 2 * MAX_FORMULA_SIZE
 
 
 def subformulas(f: Formula) -> tuple:
@@ -250,6 +255,23 @@ def _render(root: Formula) -> str:
                 pieces.insert(0, kind)
             stack.extend(reversed(pieces))
     return "".join(out)
+
+
+def _check_renderable(f: Formula) -> None:
+    """Refuse to print a formula whose text could not fit in memory (its tree size is over the limit).
+
+    Sharing lets a small DAG stand for a huge tree: ``nnf`` of a chain of a
+    thousand ``xor`` has size 2**1000.  Its text, and the text-based order of
+    operands, cannot be built; a :class:`~ltlkit.errors.LimitError` says so.
+    """
+    if f.size > _MAX_RENDERED_SIZE:
+        from .errors import LimitError
+
+        e = LimitError(f"the formula has size {f.size if f.size < 10**15 else f'about 10**{len(str(f.size)) - 1}'} "
+                       f"as a tree, over {_MAX_RENDERED_SIZE} (twice ltlkit.limits.MAX_FORMULA_SIZE): "
+                       "its text cannot be built (an expansion such as nnf of nested xor or <-> is exponential)")
+        e.limit, e.maximum = "MAX_FORMULA_SIZE", _MAX_RENDERED_SIZE
+        raise e
 
 
 def _sort_key(f: Formula) -> tuple:

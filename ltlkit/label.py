@@ -185,8 +185,8 @@ class Label:
 
     @property
     def is_true(self) -> bool:
-        """Whether every letter satisfies the label."""
-        return (~self).is_false
+        """Whether every letter satisfies the label (a Shannon case split, not a complement)."""
+        return _covered((0, 0), tuple(self.cubes))
 
     @property
     def support(self) -> int:

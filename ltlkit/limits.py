@@ -37,7 +37,7 @@ Examples
 >>> parse("X" * 20000 + " a")
 Traceback (most recent call last):
 ...
-ltlkit.errors.ParseError: line 1, column 10000: the formula is nested deeper than the limit of 10000 (ltlkit.limits.MAX_FORMULA_DEPTH)
+ltlkit.errors.FormulaLimitError: line 1, column 10001: the formula is nested deeper than the limit of 10000 (ltlkit.limits.MAX_FORMULA_DEPTH)
 ...
 """
 

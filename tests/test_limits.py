@@ -27,7 +27,6 @@ DEEP = {
     "2,000 nested negations of a U": "!" * 2000 + "(a U b)",
     "2,000 nested parentheses": "(" * 2000 + "a U b" + ")" * 2000,
     "G(a -> F b) nested 1,500 times": "G(a -> F(" * 1500 + "b" + "))" * 1500,
-    "xor chain of 2,000": _chain(2000, "xor"),
     "implication chain of 2,000": _chain(2000, "->"),
 }
 
@@ -49,7 +48,8 @@ def test_deep_and_wide_formulas_work_without_recursion(name):
     text = DEEP[name]
     f = parse(text)
     assert f.depth == _brute_depth(f) and f.depth <= limits.MAX_FORMULA_DEPTH
-    assert max(f.depth, len(f.children)) >= 300  # the case really is deep or wide
+    # the case really is deep or wide (negations and parentheses vanish from the formula, not the text)
+    assert max(f.depth, len(f.children)) >= 300 or name.startswith("2,000 nested")
     assert parse(str(f)) is f                        # printing and re-reading
     assert pickle.loads(pickle.dumps(f)) is f       # pickling (used by process pools)
     g = nnf(f)
@@ -141,3 +141,11 @@ def test_a_disjunction_of_100000_propositions():
     t0 = time.perf_counter()
     f = parse(_chain(100_000, "|"))
     assert len(f.children) == 100_000 and time.perf_counter() - t0 < 120
+
+
+@pytest.mark.slow
+def test_an_exponential_nnf_is_refused_with_a_limit_error():
+    f = parse(_chain(100, "xor"))                   # nnf expands xor: size 2**100 as a tree
+    assert parse(str(f)) is f and f.depth == 100
+    with pytest.raises(LimitError, match="cannot be built"):
+        nnf(f)
