@@ -68,7 +68,8 @@ FORMULA_FILES = {
     "binary": (bytes(range(256)) * 4, "line 1, column 1: a NUL byte: this is a binary file"),
     "too long a formula": (("p | " * 260_000 + "q\n").encode(), "MAX_FORMULA_CHARS"),
     "too deep a formula": (("X" * 20_000 + " a\n").encode(), "MAX_FORMULA_DEPTH"),
-    "too large an expansion": (b"F[0..500] F[0..500] F[0..500] a\n", "MAX_FORMULA_SIZE"),
+    "too large an expansion": (("F[0..500](" + " U ".join(f"p{i}" for i in range(2000)) + ")\n").encode(),
+                               "MAX_FORMULA_SIZE"),
     "a bound of a thousand digits": (b"X[" + b"9" * 1000 + b"] a\n", "exceeds the maximum of 500"),
 }
 

@@ -85,9 +85,9 @@ def test_labels_over_a_thousand_propositions():
 
 @pytest.mark.parametrize("text, limit", [
     ("X" * (limits.MAX_FORMULA_DEPTH + 5) + " a", "MAX_FORMULA_DEPTH"),
-    ("!" * (limits.MAX_FORMULA_DEPTH + 5) + " a U b", "MAX_FORMULA_DEPTH"),
+    ("XF" * (limits.MAX_FORMULA_DEPTH // 2 + 5) + " a", "MAX_FORMULA_DEPTH"),
     ("X[500] " * 25 + "a", "MAX_FORMULA_DEPTH"),
-    ("F[0..500] F[0..500] F[0..500] a", "MAX_FORMULA_SIZE"),
+    ("F[1..500] (" + _chain(1200, "&") + ")", "MAX_FORMULA_SIZE"),
     ("G[0..500] (" + _chain(2000, "U") + ")", "MAX_FORMULA_SIZE"),
     ("p | " * (limits.MAX_FORMULA_CHARS // 4) + "q", "MAX_FORMULA_CHARS"),
     ("X[501] a", "MAX_BOUND"),
