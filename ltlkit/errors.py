@@ -17,11 +17,13 @@ __all__ = [
     "NoAcceptingRun",
     "BackendUnavailable",
     "OptionError",
-    "InputTypeError",
     "LimitError",
     "FormulaLimitError",
     "HOALimitError",
     "TraceLimitError",
+    "ArgumentTypeError",
+    "UnknownKey",
+    "PositionError",
 ]
 
 
@@ -104,8 +106,16 @@ class OptionError(LtlkitError, ValueError):
     """An option has an unknown or invalid value."""
 
 
-class InputTypeError(LtlkitError, TypeError):
-    """A function was given a value of the wrong type, such as ``parse(None)`` or ``parse(b"a")``."""
+class ArgumentTypeError(LtlkitError, TypeError):
+    """An argument has the wrong type (a formula given as a number, say)."""
+
+
+class UnknownKey(LtlkitError, KeyError):
+    """A key that is not known (a source identifier, say)."""
+
+
+class PositionError(LtlkitError, IndexError):
+    """A position outside a word or a trace."""
 
 
 class LimitError(LtlkitError, ValueError):

@@ -30,7 +30,7 @@ from lark import Lark, Token, Tree
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
 
 from .automaton import Automaton
-from .errors import HOAError, HOALimitError, InputTypeError
+from .errors import HOAError, HOALimitError, ArgumentTypeError
 from .label import Label
 from .limits import MAX_HOA_APS, MAX_HOA_EDGES, MAX_HOA_STATES
 
@@ -52,7 +52,22 @@ def _quote(s: str) -> str:
 
 
 def dumps(aut: Automaton) -> str:
-    """The HOA text of ``aut``."""
+    """The HOA text of ``aut``.
+
+    Parameters
+    ----------
+    aut : Automaton
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> from ltlkit import translate
+    >>> dumps(translate("G a")).splitlines()[:2]
+    ['HOA: v1', 'name: "Ga"']
+    """
     k = aut.num_sets
     lines = ["HOA: v1"]
     if aut.name is not None:
@@ -88,12 +103,37 @@ def dumps(aut: Automaton) -> str:
 
 
 def dump(aut: Automaton, stream: IO[str]) -> None:
-    """Write the HOA text of ``aut`` to ``stream``."""
+    """Write the HOA text of ``aut`` to ``stream``.
+
+    Parameters
+    ----------
+    aut : Automaton
+    stream : text stream
+
+    Returns
+    -------
+    None
+
+    Examples
+    --------
+    >>> import io
+    >>> from ltlkit import translate
+    >>> buf = io.StringIO(); dump(translate("F a"), buf); buf.getvalue().rstrip().endswith("--END--")
+    True
+    """
     stream.write(dumps(aut))
 
 
 def loads(text: str) -> Automaton:
     """Read exactly one automaton from HOA text.
+
+    Parameters
+    ----------
+    text : str
+
+    Returns
+    -------
+    Automaton
 
     Raises
     ------
@@ -103,6 +143,12 @@ def loads(text: str) -> Automaton:
     HOALimitError
         A :class:`HOAError` too: more states, edges or propositions than
         :mod:`ltlkit.limits` allows (checked before they are allocated).
+
+    Examples
+    --------
+    >>> from ltlkit import translate
+    >>> loads(dumps(translate("G F a"))).num_states
+    2
     """
     auts = loads_all(text)
     if len(auts) != 1:
@@ -119,20 +165,72 @@ def _read_stream(stream: IO[str]) -> str:
 
 
 def load(stream: IO[str]) -> Automaton:
-    """Read exactly one automaton from a stream of HOA text."""
+    """Read exactly one automaton from a stream of HOA text.
+
+    Parameters
+    ----------
+    stream : text stream
+
+    Returns
+    -------
+    Automaton
+
+    Examples
+    --------
+    >>> import io
+    >>> from ltlkit import translate
+    >>> load(io.StringIO(dumps(translate("F a")))).num_states
+    2
+    """
     return loads(_read_stream(stream))
 
 
 def load_all(stream: IO[str]) -> list[Automaton]:
-    """Read every automaton of a stream of HOA text."""
+    """Read every automaton of a stream of HOA text.
+
+    Parameters
+    ----------
+    stream : text stream
+
+    Returns
+    -------
+    list of Automaton
+
+    Examples
+    --------
+    >>> import io
+    >>> from ltlkit import translate
+    >>> len(load_all(io.StringIO(dumps(translate("a")) + dumps(translate("b")))))
+    2
+    """
     return loads_all(_read_stream(stream))
 
 
 def loads_all(text: str) -> list[Automaton]:
-    """Read every automaton of a HOA text (separated by ``--END--``)."""
+    """Read every automaton of a HOA text (separated by ``--END--``).
+
+    Parameters
+    ----------
+    text : str
+
+    Returns
+    -------
+    list of Automaton
+
+    Raises
+    ------
+    HOAError
+        With the line of the problem.
+
+    Examples
+    --------
+    >>> from ltlkit import translate
+    >>> [a.name for a in loads_all(dumps(translate("a")) + dumps(translate("G b")))]
+    ['a', 'Gb']
+    """
     if not isinstance(text, str):
-        raise InputTypeError(f"HOA text must be a str, not {type(text).__name__}"
-                             + ("; decode it first (data.decode('utf-8'))" if isinstance(text, bytes) else ""))
+        raise ArgumentTypeError(f"HOA text must be a str, not {type(text).__name__}"
+                                + ("; decode it first (data.decode('utf-8'))" if isinstance(text, bytes) else ""))
     if not text.strip():
         raise HOAError("empty input: no automaton", 1)
     try:
@@ -401,11 +499,27 @@ def _unquote(s: str) -> str:
 def read(path: str | Path) -> list[Automaton]:
     """Read every automaton of a HOA file.
 
+    Parameters
+    ----------
+    path : str or Path
+
+    Returns
+    -------
+    list of Automaton
+
     Raises
     ------
     HOAError
         Also for a file that is missing, unreadable, binary, not UTF-8 or over
         :data:`ltlkit.limits.MAX_FILE_BYTES`; the message names the file.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> from ltlkit import translate
+    >>> p = pathlib.Path(tempfile.mkdtemp()) / "a.hoa"; _ = p.write_text(dumps(translate("F a")))
+    >>> [a.num_states for a in read(p)]
+    [2]
     """
     from .textfile import read_text
 

@@ -40,7 +40,7 @@ from lark import Lark, Transformer, v_args
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
 
 from . import formula as fm
-from .errors import FormulaLimitError, InputTypeError, ParseError
+from .errors import ArgumentTypeError, FormulaLimitError, ParseError
 from .limits import MAX_BOUND, MAX_FORMULA_CHARS, MAX_FORMULA_DEPTH, MAX_FORMULA_SIZE
 
 __all__ = ["parse", "MAX_BOUND"]
@@ -266,7 +266,7 @@ def parse(text: str) -> fm.Formula:
         A :class:`ParseError` too: the text, depth or size of the formula is
         over a limit of :mod:`ltlkit.limits` (checked before the formula is
         built, or as soon as the operator that exceeds it is read).
-    InputTypeError
+    ArgumentTypeError
         ``text`` is not a string (``None``, ``bytes``, a number, ...).
 
     Examples
@@ -280,9 +280,9 @@ def parse(text: str) -> fm.Formula:
         return text
     if not isinstance(text, str):
         if isinstance(text, (bytes, bytearray)):
-            raise InputTypeError(f"parse() takes a formula as str, not {type(text).__name__}; decode it first "
+            raise ArgumentTypeError(f"parse() takes a formula as str, not {type(text).__name__}; decode it first "
                                  "(text.decode('utf-8'))")
-        raise InputTypeError(f"parse() takes a formula as str (or a Formula), not {type(text).__name__}")
+        raise ArgumentTypeError(f"parse() takes a formula as str (or a Formula), not {type(text).__name__}")
     if len(text) > MAX_FORMULA_CHARS:
         raise FormulaLimitError(f"the formula has {len(text)} characters, more than the limit of "
                                 f"{MAX_FORMULA_CHARS} (ltlkit.limits.MAX_FORMULA_CHARS)", text, 1, 1,

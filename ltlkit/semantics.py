@@ -14,6 +14,7 @@ from __future__ import annotations
 from typing import Iterable
 
 from . import formula as fm
+from .errors import PositionError
 from .formula import Formula
 from .lasso import Lasso
 
@@ -25,24 +26,24 @@ def letter(value) -> frozenset:
 
     Raises
     ------
-    InputTypeError
+    ArgumentTypeError
         For a string (``"goal"`` would read as the letters g, o, a, l) or a
         value that is not an iterable of strings.
 
     >>> sorted(letter(["a", "b"]))
     ['a', 'b']
     """
-    from .errors import InputTypeError
+    from .errors import ArgumentTypeError
 
     if isinstance(value, (str, bytes)):
-        raise InputTypeError(f"a letter is a set of proposition names, not a {type(value).__name__} "
+        raise ArgumentTypeError(f"a letter is a set of proposition names, not a {type(value).__name__} "
                              f"({value[:40]!r}); write {{{value[:40]!r}}}")
     try:
         out = frozenset(value)
     except TypeError:
-        raise InputTypeError(f"a letter is a set of proposition names, not {type(value).__name__}") from None
+        raise ArgumentTypeError(f"a letter is a set of proposition names, not {type(value).__name__}") from None
     if not all(isinstance(a, str) for a in out):
-        raise InputTypeError("a letter's propositions must be strings, got "
+        raise ArgumentTypeError("a letter's propositions must be strings, got "
                              + ", ".join(sorted({type(a).__name__ for a in out if not isinstance(a, str)})))
     return out
 
@@ -50,9 +51,9 @@ def letter(value) -> frozenset:
 def letters(word: Lasso) -> Lasso:
     """Normalise a word's letters to frozensets of proposition names (see :func:`letter`)."""
     if not isinstance(word, Lasso):
-        from .errors import InputTypeError
+        from .errors import ArgumentTypeError
 
-        raise InputTypeError(f"a word is a Lasso(prefix, cycle), not {type(word).__name__}; "
+        raise ArgumentTypeError(f"a word is a Lasso(prefix, cycle), not {type(word).__name__}; "
                              "use holds_finite for a finite trace")
     return word.map(letter)
 
@@ -80,13 +81,19 @@ def holds(formula: Formula | str, word: Lasso, position: int = 0) -> bool:
     Until is a least fixpoint on the cycle: two backward passes around it
     suffice, so the cost is linear in ``|formula| * word.length``.
     ``X`` and ``X[!]`` coincide on infinite words.
+
+    Examples
+    --------
+    >>> from ltlkit import Lasso
+    >>> holds("a U b", Lasso([{"a"}], [{"b"}])), holds("G a", Lasso([{"a"}], [set()]))
+    (True, False)
     """
     from .parser import parse
 
     f = parse(formula)
     word = letters(word)
     if not 0 <= position < word.length:
-        raise IndexError(f"position {position} is outside the lasso's {word.length} positions")
+        raise PositionError(f"position {position} is outside the lasso's {word.length} positions")
     table = _evaluate(f, word)
     return table[f][position]
 
@@ -177,6 +184,25 @@ def holds_finite(formula: Formula | str, trace, position: int = 0) -> bool:
     strong next (false there); ``F``, ``G``, ``U``, ``R``, ``W`` and ``M``
     range over the positions of the trace.
 
+    Parameters
+    ----------
+    formula : Formula or str
+    trace : sequence of sets of str
+        The letters, at least one.
+    position : int
+        A position of the trace.
+
+    Returns
+    -------
+    bool
+
+    Raises
+    ------
+    TraceError
+        If the trace is empty or the position outside it.
+
+    Examples
+    --------
     >>> from ltlkit import parse
     >>> holds_finite(parse("G(a -> X b)"), [{"a"}, {"b"}]), holds_finite(parse("X[!] true"), [set()])
     (True, False)
@@ -201,5 +227,5 @@ def holds_finite(formula: Formula | str, trace, position: int = 0) -> bool:
         return v[1:] + [not strong]
 
     if not 0 <= position < n:
-        raise IndexError(f"position {position} is outside the trace's {n} positions")
+        raise PositionError(f"position {position} is outside the trace's {n} positions")
     return _table(f, tuple(trace), until, nexts)[f][position]

@@ -32,7 +32,7 @@ from .errors import TraceError, TraceLimitError
 from .lasso import Lasso
 from .limits import MAX_TRACE_LENGTH
 
-__all__ = ["lasso_from_json", "trace_from_json", "load_trace", "load_trajectory"]
+__all__ = ["lasso_from_json", "trace_from_json", "load_trace", "load_trajectory", "trajectory_word"]
 
 _KEYS = ("prefix", "cycle")
 _SHORT = reprlib.Repr()  # bounded, never deep: for values quoted in messages
@@ -202,3 +202,50 @@ def load_trajectory(path: str | Path):
     if not rows:
         raise TraceError(f"{path}: no samples after the header")
     return np.array(rows)
+
+
+def trajectory_word(samples, workspace, *, source: str = "trajectory"):
+    """The exact word of a sampled trajectory over a workspace's regions.
+
+    The samples' piecewise-linear path, labelled by
+    :func:`ltlkit.trajectory.trajectory_word` (every boundary crossing
+    between samples, stutter-free, each letter with its time and place);
+    this wrapper checks the samples against the workspace's bounds first.
+
+    Parameters
+    ----------
+    samples : (n, 3) array_like
+        Rows ``t, x, y`` (as from :func:`load_trajectory`).
+    workspace : object
+        With ``bounds`` and ``regions`` (a planning workspace).
+    source : str
+        Named in errors (the file the samples came from).
+
+    Returns
+    -------
+    ltlkit.trajectory.TrajectoryWord
+
+    Raises
+    ------
+    TraceError
+        If a sample lies outside the workspace (the line number assumes a one-line header).
+
+    Examples
+    --------
+    >>> from ltlkit.planning import GridWorkspace, Region
+    >>> ws = GridWorkspace([[0, 2], [0, 1]], 0.5, regions=[Region("a", rect=[[1, 2], [0, 1]])])
+    >>> w = trajectory_word([[0, 0.5, 0.2], [1, 1.5, 0.2]], ws)
+    >>> [sorted(x) for x in w], w.times.tolist()
+    ([[], ['a']], [0.0, 0.5])
+    """
+    import numpy as np
+
+    from .trajectory import trajectory_word as exact_word
+
+    pts = np.asarray(samples, dtype=float)
+    (x0, x1), (y0, y1) = workspace.bounds
+    eps = 1e-9
+    outside = (pts[:, 1] < x0 - eps) | (pts[:, 1] > x1 + eps) | (pts[:, 2] < y0 - eps) | (pts[:, 2] > y1 + eps)
+    if outside.any():
+        raise TraceError(f"{source}: line {int(outside.argmax()) + 2}: the point lies outside the workspace")
+    return exact_word(pts[:, 1:3], workspace.regions, times=pts[:, 0])

@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 
 from conftest import ROOT
 from ltlkit import Lasso, hoa, holds, parse, translate
-from ltlkit.errors import (HOAError, HOALimitError, InputTypeError, LimitError, LtlkitError, ParseError,
+from ltlkit.errors import (HOAError, HOALimitError, ArgumentTypeError, LimitError, LtlkitError, ParseError,
                            TraceError, TraceLimitError)
 from ltlkit.monitor import Monitor
 from ltlkit.semantics import holds_finite
@@ -192,7 +192,7 @@ def test_the_entry_point_prints_one_line_without_traceback(tmp_path):
 
 @pytest.mark.parametrize("value", [None, b"a U b", bytearray(b"a"), 3, ["a"], 2.5])
 def test_parse_refuses_what_is_not_text(value):
-    with pytest.raises(InputTypeError) as info:
+    with pytest.raises(ArgumentTypeError) as info:
         parse(value)
     assert isinstance(info.value, TypeError) and isinstance(info.value, LtlkitError)
     assert type(value).__name__ in str(info.value)
@@ -210,7 +210,7 @@ def test_parse_refuses_what_is_not_text(value):
     lambda: hoa.loads(b"HOA: v1"),
 ])
 def test_words_and_letters_of_the_wrong_type(call):
-    with pytest.raises(InputTypeError):
+    with pytest.raises(ArgumentTypeError):
         call()
 
 

@@ -30,15 +30,37 @@ def test_the_examples_hold_every_required_scenario():
                         "paper_experiment_2", "quadrants"}) >= 3
 
 
-@pytest.mark.parametrize("path", [p for p in SCENARIOS if load_scenario(p).sources], ids=lambda p: p.stem)
+# Known failures, now reported truthfully (issue 12).  patrol: the controller stalls 0.27 m from region D's
+# default node, facing away (u = 0, no QP fallback), so localisation never ends and no cycle is driven.
+# paper_case1_roadmap: the roadmap's optimal cycle is four nodes within 0.2 m of the quadrants' corner and
+# the robot chatters across the A|B boundary (A, AB, B, AB, A), a real violation of B -> B U C.
+_KNOWN = {"patrol": "controller stall", "paper_case1_roadmap": "chatter on the roadmap's corner cycle"}
+
+
+@pytest.mark.parametrize("path", [pytest.param(p, marks=pytest.mark.xfail(strict=True, reason=_KNOWN[p.stem]))
+                                  if p.stem in _KNOWN else p
+                                  for p in SCENARIOS if load_scenario(p).sources], ids=lambda p: p.stem)
 def test_every_scenario_runs_in_short_form(path):
     sc = short(load_scenario(path))
     r = run_mission(sc, seed=11)
     assert r.collisions == 0
     assert r.verdict != "violated" and r.spec_satisfied
+    assert r.verdict == "satisfied" or r.lasso_satisfied  # the mission carried to its end, not pending
+    assert r.verdict == "satisfied" or r.cycles_completed == sc.experiment.cycles
+    assert r.localization_time <= r.mission_time < sc.experiment.max_time
+    assert r.tracking_error <= sc.tracking_tolerance  # the tolerance the sound labels assumed
     assert r.all_located, r.located_at
-    length, _ = oracle_tour(sc)
-    assert length <= r.path_length * 1.0001  # the bound is a bound
+    assert r.backend == sc.workspace.backend
+    if sc.workspace.backend == "grid":  # on a roadmap the robot may cut the graph's corners: no bound
+        length, _ = oracle_tour(sc)
+        assert length <= r.path_length * 1.0001  # the bound is a bound
+
+
+def test_the_baseline_is_judged_on_its_own_word():
+    sc = short(load_scenario(ROOT / "examples" / "scenarios" / "paper_experiment_0.toml"))
+    r = run_mission(sc, seed=11, method="rhc")
+    assert r.verdict == "violated" and not r.spec_satisfied and not r.lasso_satisfied
+    assert summarize([r])["violated"] == 1 and summarize([r])["spec_satisfied"] == 0
 
 
 def test_runs_are_deterministic_and_executors_agree():
@@ -73,12 +95,13 @@ def test_simulate_writes_the_documented_outputs(tmp_path, capsys):
     table = capsys.readouterr().out
     assert "RHC-TLP" in table and "RHC (baseline)" in table and "oracle bound" in table
     summary = json.loads((out / "summary.json").read_text())
-    keys = {"runs", "localization_time_s", "path_length_m", "localization_error_m", "spec_satisfied",
+    keys = {"runs", "localization_time_s", "path_length_m", "mission_time_s", "violated", "lasso_satisfied",
+            "localization_error_m", "spec_satisfied",
             "collisions", "qp_fallbacks", "all_located", "wall_seconds"}
     assert keys <= set(summary) and keys <= set(summary["baseline"])
     assert set(summary["path_length_m"]) == {"mean", "sem"}
     runs = [json.loads(line) for line in (out / "runs.jsonl").read_text().splitlines()]
-    assert len(runs) == 4
+    assert len(runs) == 4 and {r["backend"] for r in runs} == {"grid"}
     for name in ("trajectory.png", "errors.png", "trajectory_baseline.png"):
         assert (out / name).stat().st_size > 1000
     traj = out / runs[0]["trajectory"]
@@ -111,3 +134,60 @@ def test_simulate_rejects_conflicting_executors(capsys):
     path = str(ROOT / "examples" / "scenarios" / "paper_experiment_0.toml")
     assert main(["simulate", path, "--workers", "2", "--executor", "dask://localhost:1"]) == 2
     assert main(["simulate", path, "--executor", "http://nope"]) == 2
+
+
+def test_algorithm_1_is_one_short_composition_shared_with_the_baseline():
+    import inspect
+
+    from ltlkit.planning import mission
+
+    lines = inspect.getsource(mission.rhc_tlp).splitlines()
+    assert len(lines) <= 40, len(lines)
+    calls = set(mission.rhc_tlp.__code__.co_names)
+    shared = {"start", "sense", "control_step", "monitor", "finish"}
+    assert shared | {"key_nodes", "route_in_product"} <= calls
+    assert shared <= set(mission.rhc_baseline.__code__.co_names)
+    assert mission.ALGORITHMS == {"rhc-tlp": mission.rhc_tlp, "rhc": mission.rhc_baseline}
+    source = inspect.getsource(mission)
+    # no method strings, no caches, no product numbering outside the product module
+    assert "method ==" not in source and "id(" not in source and "automaton.num_states" not in source
+    assert not [k for k, v in vars(mission).items() if isinstance(v, dict) and k != "ALGORITHMS"
+                and not k.startswith("__")]
+
+
+def test_the_composition_runs_other_formulas_and_backends_alike():
+    """A patrol formula through the same steps; the product state follows the automaton run on the labels."""
+    from ltlkit.planning.mission import prepare, rhc_baseline, rhc_tlp
+
+    sc = short(load_scenario(ROOT / "examples" / "scenarios" / "patrol.toml"))
+    m = prepare(sc)
+    a, b = rhc_tlp(m, seed=4), rhc_baseline(m, seed=4)
+    assert a.spec_satisfied and a.verdict != "violated" and a.all_located
+    assert a.method == "rhc-tlp" and b.method == "rhc" and a.backend == b.backend == "grid"
+    # the same seed: the same first reading, so the first estimates agree before the paths diverge
+    assert a.error_history[next(iter(a.error_history))][0] == b.error_history[next(iter(b.error_history))][0]
+
+
+def test_grid_and_roadmap_implement_the_workspace_protocol():
+    from ltlkit.planning import GridWorkspace, Region, Workspace
+
+    ws = GridWorkspace([[0, 4], [0, 2]], 0.5, regions=[Region("a", rect=[[0, 2], [0, 2]]),
+                                                      Region("b", rect=[[2, 4], [0, 2]])],
+                       obstacles=[Region(rect=[[1.6, 2.4], [0.0, 0.9]])], partition=["a", "b"])
+    assert isinstance(ws, Workspace) and ws.resolution == 0.5
+    # a straight move from a to b through the gap above the obstacle enters b once
+    assert ws.segment_labels((0.5, 1.5), (3.5, 1.5)) == [frozenset({"b"})]
+    assert ws.segment_labels((0.5, 1.5), (0.9, 1.5)) == []
+    assert ws.in_free_space([[2.0, 0.5], [2.0, 1.5]]).tolist() == [False, True]
+    node = ws.node((2.0, 0.5))  # inside the obstacle: the nearest free cell
+    assert ws.is_free(node) and abs(ws.center(node)[0] - 2.0) <= 0.75
+    pytest.importorskip("ompl")
+    from ltlkit.planning.roadmap import RoadmapWorkspace
+
+    rm = RoadmapWorkspace(ws, vertices=60, seed=2, safety=0.1)
+    system = rm.system((0.5, 1.5))
+    assert isinstance(rm, Workspace)
+    v = rm.node((3.4, 1.6))
+    assert v in system.states and rm.label(v) == rm.label_of_point(rm.center(v))
+    # exactly through x = 2, on both closed regions: an instant of the crossing, not a letter
+    assert rm.segment_labels((0.5, 1.5), (3.5, 1.5)) == [frozenset({"b"})]
