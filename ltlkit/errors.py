@@ -17,6 +17,10 @@ __all__ = [
     "NoAcceptingRun",
     "BackendUnavailable",
     "OptionError",
+    "LimitError",
+    "FormulaLimitError",
+    "HOALimitError",
+    "TraceLimitError",
     "ArgumentTypeError",
     "UnknownKey",
     "PositionError",
@@ -54,8 +58,12 @@ class ParseError(LtlkitError, ValueError):
     def snippet(self) -> str:
         """The offending line with a caret under the problem."""
         lines = self.text.splitlines() or [""]
-        src = lines[min(self.line, len(lines)) - 1]
-        return f"  {src}\n  {' ' * (self.column - 1)}^"
+        src, col = lines[min(self.line, len(lines)) - 1], self.column
+        if len(src) > 80:  # a window around the problem, not a megabyte of formula
+            start = max(0, col - 40)
+            src = ("..." if start else "") + src[start:start + 80] + ("..." if start + 80 < len(src) else "")
+            col = col - start + (3 if start else 0)
+        return f"  {src}\n  {' ' * (col - 1)}^"
 
 
 class HOAError(LtlkitError, ValueError):
@@ -65,14 +73,15 @@ class HOAError(LtlkitError, ValueError):
     ----------
     message : str
         What is wrong, without the position.
-    line : int
-        1-based line of the problem in the HOA text.
+    line : int or None
+        1-based line of the problem in the HOA text (None when the problem is
+        the file itself: missing, binary, not UTF-8).
     """
 
-    def __init__(self, message: str, line: int):
+    def __init__(self, message: str, line: int | None = None):
         self.message = message
         self.line = line
-        super().__init__(f"HOA line {line}: {message}")
+        super().__init__(message if line is None else f"HOA line {line}: {message}")
 
 
 class TraceError(LtlkitError, ValueError):
@@ -109,3 +118,46 @@ class UnknownKey(LtlkitError, KeyError):
 
 class PositionError(LtlkitError, IndexError):
     """A position outside a word or a trace."""
+
+
+class LimitError(LtlkitError, ValueError):
+    """An input exceeds a documented limit of :mod:`ltlkit.limits`.
+
+    Raised before the large object is allocated.  The concrete classes are
+    also the usual error of their input (:class:`FormulaLimitError` is a
+    :class:`ParseError`, ...).
+
+    Attributes
+    ----------
+    limit : str
+        The name of the constant in :mod:`ltlkit.limits`, such as ``"MAX_FORMULA_DEPTH"``.
+    maximum : int
+        Its value.
+    """
+
+    limit: str
+    maximum: int
+
+
+class FormulaLimitError(ParseError, LimitError):
+    """A formula is longer, deeper or larger than :mod:`ltlkit.limits` allows."""
+
+    def __init__(self, message: str, text: str, line: int, column: int, *, limit: str, maximum: int):
+        self.limit, self.maximum = limit, maximum
+        super().__init__(message, text, line, column)
+
+
+class HOALimitError(HOAError, LimitError):
+    """A HOA automaton has more states, edges or propositions than :mod:`ltlkit.limits` allows."""
+
+    def __init__(self, message: str, line: int | None = None, *, limit: str, maximum: int):
+        self.limit, self.maximum = limit, maximum
+        super().__init__(message, line)
+
+
+class TraceLimitError(TraceError, LimitError):
+    """A trace or trajectory is longer than :mod:`ltlkit.limits` allows."""
+
+    def __init__(self, message: str, *, limit: str, maximum: int):
+        self.limit, self.maximum = limit, maximum
+        super().__init__(message)
