@@ -24,7 +24,7 @@ True
 from __future__ import annotations
 
 from pathlib import Path
-from typing import IO, Iterable
+from typing import IO
 
 from lark import Lark, Token, Tree
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken

@@ -11,7 +11,6 @@ False
 
 from __future__ import annotations
 
-from typing import Iterable
 
 from . import formula as fm
 from .errors import PositionError
