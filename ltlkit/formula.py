@@ -520,8 +520,10 @@ def _nnf_needs(g: Formula, neg: bool) -> tuple:
     return tuple((x, neg) for x in c)
 
 
-def _nnf_node(g: Formula, neg: bool, memo: dict) -> Formula:
+def _nnf_node(g: Formula, neg: bool, memo: dict, negated_atom) -> Formula:
     k, c = g.kind, g.children
+    if k == AP and neg and negated_atom is not None:
+        return negated_atom(g)
     if k in (TT, FF, AP):
         return Not(g) if neg else g
     if k == NOT:
@@ -546,7 +548,7 @@ def _nnf_node(g: Formula, neg: bool, memo: dict) -> Formula:
     return (_DUAL[k] if neg else _BUILD[k])(memo[c[0], neg], memo[c[1], neg])
 
 
-def nnf(f: Formula) -> Formula:
+def nnf(f: Formula, *, negated_atom=None) -> Formula:
     """Negation normal form: negations only on atomic propositions.
 
     ``->``, ``<->`` and ``xor`` are expanded.  ``!X f`` becomes ``X !f`` and
@@ -557,6 +559,10 @@ def nnf(f: Formula) -> Formula:
     ----------
     f : Formula
         The formula.
+    negated_atom : callable, optional
+        The formula standing for a negated proposition (given the proposition);
+        default ``Not``.  A fresh proposition keeps ``p & !p`` from being
+        simplified to ``false``, which quantitative semantics need.
 
     Returns
     -------
@@ -581,7 +587,7 @@ def nnf(f: Formula) -> Formula:
             stack.extend(pending)
             continue
         stack.pop()
-        memo[key] = _nnf_node(key[0], key[1], memo)
+        memo[key] = _nnf_node(key[0], key[1], memo, negated_atom)
     return memo[f, False]
 
 

@@ -658,6 +658,9 @@ class Interval(NamedTuple):
         return "satisfied" if self.lo > 0 else "violated" if self.hi < 0 else "inconclusive"
 
 
+_NEGATED = "\x00not "  # the prefix of the monitor's fresh negated propositions (no formula text has NUL)
+
+
 def _tails(root: Formula, bound: float) -> tuple[dict, dict]:
     """Compositional bounds of every subformula of an NNF formula over a wholly unknown future."""
     lo, hi = _Tail(), _Tail()
@@ -742,7 +745,9 @@ class RobustMonitor:
         from .parser import parse
 
         self.formula = parse(formula)
-        self._nnf = fm.nnf(self.formula)
+        # Negated propositions become fresh ones (valued -p), so that And/Or's Boolean identities
+        # (p & !p = false) do not change the value: the NNF then has the robustness of the formula.
+        self._nnf = fm.nnf(self.formula, negated_atom=lambda p: fm.Ap(_NEGATED + p.name))
         self._regions, diameter = ([], None) if workspace_or_regions is None else _regions_of(workspace_or_regions)
         bound = diameter if bound is None else bound
         if bound is None or not (isinstance(bound, (int, float)) and math.isfinite(bound) and bound > 0):
@@ -784,6 +789,7 @@ class RobustMonitor:
     def _update(self) -> Interval:
         n = self.position
         signals = {ap: np.asarray(v) for ap, v in self._values.items()}
+        signals.update({_NEGATED + ap: -v for ap, v in signals.items()})
         lo = _table(self._nnf, signals, _Word(n, tail=self._lo_tail))[self._nnf][0]
         hi = _table(self._nnf, signals, _Word(n, tail=self._hi_tail))[self._nnf][0]
         self.interval = Interval(float(lo), float(hi))

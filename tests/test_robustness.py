@@ -465,3 +465,16 @@ def test_a_run_records_its_robustness():
     assert run.robustness < 0 and not again.holds()
     assert run.summary()["robustness"] == run.robustness
     assert summarize([run])["robustness_m"] == {"mean": run.robustness, "min": run.robustness}
+
+
+@pytest.mark.parametrize("text", ["b <-> !b", "b & !b | a", "G(b xor b) | F(a & !a)"])
+def test_monitor_bounds_formulas_that_boolean_identities_would_collapse(text):
+    """p & !p is -|p| in robustness, not false: the monitor's NNF must not simplify it away."""
+    rng = np.random.default_rng(5)
+    prefix = {ap: rng.uniform(-3, 3, 4) for ap in APS}
+    future = {ap: rng.uniform(-3, 3, 3) for ap in APS}
+    m = RobustMonitor(text, bound=BOUND)
+    for i in range(4):
+        m.step_values({ap: prefix[ap][i] for ap in APS})
+    final = evaluate(text, {ap: np.r_[prefix[ap], future[ap]] for ap in APS}, loop_start=4).value
+    assert m.interval.lo <= final <= m.interval.hi
