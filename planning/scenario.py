@@ -610,16 +610,6 @@ def check_propositions(formula, names, *, text: str | None = None, where: str = 
                         + (f"; did you mean {close[0]}?" if close else ""))
 
 
-def _decode(data: bytes, where: str) -> str:
-    if b"\x00" in data:
-        raise ScenarioError(f"{where}: a binary file, not a TOML scenario")
-    try:
-        return data.decode("utf-8-sig")
-    except UnicodeDecodeError as e:
-        raise ScenarioError(f"{where}: not UTF-8 text (byte {e.start}: {data[e.start:e.start + 1]!r}); "
-                            "a scenario is a UTF-8 TOML file") from None
-
-
 def loads_scenario(text: str, *, path: str | None = None) -> Scenario:
     """Read and validate a scenario from TOML text.
 
@@ -673,12 +663,10 @@ def load_scenario(path: str | Path) -> Scenario:
     ltlkit.ScenarioError
         ``PATH: key: problem``; also for a file that is missing, unreadable, binary or not UTF-8.
     """
+    from ltlkit.textfile import read_text
+
     p = Path(path)
-    try:
-        data = p.read_bytes()
-    except OSError as e:
-        raise ScenarioError(f"{p}: cannot read the scenario: {e.strerror or e}") from None
-    text = _decode(data, str(p))
+    text = read_text(p, what="scenario", error=ScenarioError)
     if not text.strip():
         raise ScenarioError(f"{p}: the file is empty")
     try:

@@ -162,8 +162,8 @@ def test_the_grid_limit_is_checked_before_allocation():
 
 @pytest.mark.parametrize("content, fragment", [
     (b"\x89PNG\r\n\x1a\n\x00\x00\x00\rIHDR", "a binary file"),
-    (b"[workspace]\nbounds = \xff\xfe\n", "not UTF-8 text (byte 21"),
-    ("[workspace]".encode("utf-16"), "binary file"),
+    (b"[workspace]\nbounds = \xff\xfe\n", "line 2, column 10: not UTF-8 text (byte 0xff)"),
+    ("[workspace]".encode("utf-16"), "the file is UTF-16 text"),
     (b"", "the file is empty"),
     (b"[workspace\n", "invalid TOML"),
 ], ids=["binary", "latin-1", "utf-16", "empty", "toml"])
