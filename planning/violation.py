@@ -74,6 +74,13 @@ def _evaluate(f: Formula, label: frozenset) -> bool:
 class SoftRule:
     """A weighted safety rule ``G φ``, ``φ`` a formula over the propositions of one state.
 
+    Parameters
+    ----------
+    formula : Formula or str
+        The rule, such as ``G !wet`` or ``G(door -> slow)``.
+    weight : float
+        The cost of one metre travelled while violating it (finite, > 0).
+
     Raises
     ------
     OptionError
@@ -103,12 +110,15 @@ class SoftRule:
 class Violation:
     """How much a plan violates one soft rule.
 
-    Attributes
+    Parameters
     ----------
     formula : str
+        The rule.
     weight : float
+        Its weight.
     amount, prefix_amount, cycle_amount : float
-        Distance travelled while violating: in the prefix, in one lap of the cycle, and both.
+        Distance travelled while violating: in total (prefix and one lap of the cycle), in the
+        prefix, and in one lap of the cycle.
     where : tuple of int
         The lasso positions (``0 .. len(prefix) + len(cycle) - 1``) of the violating states.
     """
