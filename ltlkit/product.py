@@ -118,7 +118,7 @@ class SystemProduct:
     ``0 .. num_states-1``; their provenance is ``system_index[p]`` (into
     ``system_states``) and ``automaton_state[p]``.
 
-    Attributes
+    Parameters
     ----------
     automaton : Automaton
         The state-based Büchi automaton (generalized ones are degeneralized).
@@ -130,6 +130,16 @@ class SystemProduct:
         Product edges (deduplicated, cheapest kept).
     initial : numpy.ndarray of int
         Initial product states.
+    system : LabelledSystem, optional
+        The system the product was built from.
+    labels : tuple of frozenset, optional
+        The label of each system state (``labels[system_index[p]]``).
+    full : bool
+        Whether every (system state, automaton state) pair is a product
+        state (:meth:`build`), or only the reachable ones (:meth:`explore`).
+
+    Attributes
+    ----------
     accepting : numpy.ndarray of bool
         Accepting product states.
 
@@ -139,8 +149,8 @@ class SystemProduct:
     >>> from ltlkit.system import IndexedSystem
     >>> ts = IndexedSystem.from_edges("ab", [("a", "b", 1), ("b", "a", 1)], {"b": {"goal"}}, initial=["a"])
     >>> p = SystemProduct.build(ts, translate("G F goal"))
-    >>> p.num_states, list(optimal_lasso(p).lasso.cycle)
-    (4, ['b', 'a'])
+    >>> p.num_states, optimal_lasso(p).lasso
+    (4, Lasso(prefix=(), cycle=('a', 'b')))
     """
 
     def __init__(self, *, automaton, system_states, system_index, automaton_state, src, dst, cost,

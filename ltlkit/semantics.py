@@ -11,19 +11,50 @@ False
 
 from __future__ import annotations
 
-from typing import Iterable
 
 from . import formula as fm
 from .errors import PositionError
 from .formula import Formula
 from .lasso import Lasso
 
-__all__ = ["holds", "holds_finite", "letters"]
+__all__ = ["holds", "holds_finite", "letters", "letter"]
+
+
+def letter(value) -> frozenset:
+    """One letter as a frozenset of proposition names.
+
+    Raises
+    ------
+    ArgumentTypeError
+        For a string (``"goal"`` would read as the letters g, o, a, l) or a
+        value that is not an iterable of strings.
+
+    >>> sorted(letter(["a", "b"]))
+    ['a', 'b']
+    """
+    from .errors import ArgumentTypeError
+
+    if isinstance(value, (str, bytes)):
+        raise ArgumentTypeError(f"a letter is a set of proposition names, not a {type(value).__name__} "
+                             f"({value[:40]!r}); write {{{value[:40]!r}}}")
+    try:
+        out = frozenset(value)
+    except TypeError:
+        raise ArgumentTypeError(f"a letter is a set of proposition names, not {type(value).__name__}") from None
+    if not all(isinstance(a, str) for a in out):
+        raise ArgumentTypeError("a letter's propositions must be strings, got "
+                             + ", ".join(sorted({type(a).__name__ for a in out if not isinstance(a, str)})))
+    return out
 
 
 def letters(word: Lasso) -> Lasso:
-    """Normalise a word's letters to frozensets of proposition names."""
-    return word.map(lambda letter: frozenset(letter))
+    """Normalise a word's letters to frozensets of proposition names (see :func:`letter`)."""
+    if not isinstance(word, Lasso):
+        from .errors import ArgumentTypeError
+
+        raise ArgumentTypeError(f"a word is a Lasso(prefix, cycle), not {type(word).__name__}; "
+                             "use holds_finite for a finite trace")
+    return word.map(letter)
 
 
 def holds(formula: Formula | str, word: Lasso, position: int = 0) -> bool:
@@ -59,9 +90,10 @@ def holds(formula: Formula | str, word: Lasso, position: int = 0) -> bool:
     from .parser import parse
 
     f = parse(formula)
+    word = letters(word)
     if not 0 <= position < word.length:
         raise PositionError(f"position {position} is outside the lasso's {word.length} positions")
-    table = _evaluate(f, letters(word))
+    table = _evaluate(f, word)
     return table[f][position]
 
 
@@ -103,20 +135,7 @@ def _table(root: Formula, letters: tuple, until, nexts) -> dict[Formula, list[bo
     def neg(v: list[bool]) -> list[bool]:
         return [not x for x in v]
 
-    order: list[Formula] = []
-    stack, seen = [root], set()
-    while stack:  # post-order without recursion
-        g = stack[-1]
-        pending = [c for c in g.children if c not in seen]
-        if pending:
-            stack.extend(pending)
-            continue
-        stack.pop()
-        if g not in seen:
-            seen.add(g)
-            order.append(g)
-
-    for g in order:
+    for g in fm.subformulas(root):  # post-order, without recursion
         k, c = g.kind, [memo[x] for x in g.children]
         v = _propositional(g, c, letters)
         if v is not None:
@@ -191,7 +210,7 @@ def holds_finite(formula: Formula | str, trace, position: int = 0) -> bool:
     from .parser import parse
 
     f = parse(formula)
-    trace = [frozenset(x) for x in trace]
+    trace = [letter(x) for x in trace]
     n = len(trace)
     if n == 0:
         raise TraceError("LTLf needs a non-empty trace")
