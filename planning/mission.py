@@ -708,8 +708,11 @@ def finale_route(mission: Mission, run: _Run) -> Route | None:
     cycles are done (or when no accepting plan is left).
 
     A node counts as reached when the robot is in it (its own cell), in order, one node may be skipped
-    (a diagonal move can clip a corner); the route looks two nodes ahead, so that the controller's
-    horizon never ends where the robot already is (a short cycle comes back to its start).
+    (a diagonal move can clip a corner) but only to a node other than the one last reached (in a cycle
+    A B A B, staying in A is not passing B); the route looks two nodes ahead, so that the controller's
+    horizon never ends where the robot already is (a short cycle comes back to its start), except where
+    it would fold back to the robot's own node (A B A): then it goes to the next node only, since the
+    tracker on a folded route hovers between the two.
     """
     cycles = mission.scenario.experiment.cycles
     if run.monitor.verdict != "inconclusive":
@@ -728,14 +731,19 @@ def finale_route(mission: Mission, run: _Run) -> Route | None:
         run.finale = _Finale(nodes, [len(nodes) - 1 - k * len(cycle) for k in range(cycles, -1, -1)])
     fin = run.finale
     for j in range(fin.reached + 1, min(fin.reached + 3, len(fin.nodes))):
-        if fin.nodes[j] == run.node:
+        # a skip must land on a node other than the one last reached: in a cycle A B A B, staying in A
+        # is not passing through B
+        if fin.nodes[j] == run.node and (j == fin.reached + 1 or run.node != fin.nodes[fin.reached]):
             fin.reached = j
             break
     while len(fin.passed) < len(fin.marks) and fin.marks[len(fin.passed)] <= fin.reached:
         fin.passed.append(run.t)
     if fin.cycles_done >= cycles:
         return None
-    return _route(mission, run, ("finish",), [run.node] + fin.nodes[fin.reached + 1:fin.reached + 3])
+    ahead = fin.nodes[fin.reached + 1:fin.reached + 3]
+    if ahead[-1] == run.node:  # a route that folds back (A B A) would let the tracker hover between A and B
+        ahead = ahead[:1]
+    return _route(mission, run, ("finish",), [run.node] + ahead)
 
 
 def _distance_to_polyline(p: np.ndarray, pts: np.ndarray) -> float:

@@ -299,6 +299,52 @@ def test_a_scenario_without_sources_is_a_plan_only_mission(tmp_path, capsys):
     assert base["steps"] == 0  # the baseline only seeks sources
 
 
+def _dense_word(rows, regions, step=1e-3):
+    """Own labelling: the polyline sampled every ``step`` metres, closed rectangles, a letter of both regions
+    at every change between them (the crossing point is on the shared boundary), stuttering removed."""
+    word = []
+    for (x0, y0), (x1, y1) in zip(rows, rows[1:] + rows[-1:]):
+        n = max(1, int(-(-((x1 - x0) ** 2 + (y1 - y0) ** 2) ** 0.5 // step)))
+        for k in range(n):
+            x, y = x0 + k / n * (x1 - x0), y0 + k / n * (y1 - y0)
+            letter = frozenset(r for r, ((a, b), (c, d)) in regions.items() if a <= x <= b and c <= y <= d)
+            if word and letter != word[-1] and not letter & word[-1]:
+                word.append(word[-1] | letter)
+            if not word or letter != word[-1]:
+                word.append(letter)
+    return word
+
+
+def test_the_plan_only_cycle_is_driven_not_credited_by_staying(tmp_path):
+    """The alternating plan-only run: its cycle (dock, goal, dock) is driven, so its lasso satisfies the formula.
+
+    The finale once credited the two-node cycle A B A B to a robot that stayed in A (a look-ahead "skip" to the
+    next A), and its folded route A B A let the tracker hover on the boundary: one "completed" cycle that never
+    re-entered goal, so ``lasso_satisfied`` was False.  Judged here on the CSV with an own labelling and Spot.
+    """
+    spot = pytest.importorskip("spot")
+    path = tmp_path / "s.toml"
+    path.write_text(GOOD.split("[[sources]]")[0].replace("max_time = 6.0", "max_time = 60.0"))
+    out = tmp_path / "out"
+    assert main(["simulate", str(path), "--runs", "1", "--out", str(out)]) == 0
+    run = json.loads((out / "runs.jsonl").read_text().splitlines()[0])
+    lines = (out / run["trajectory"]).read_text().splitlines()[1:]
+    rows = [tuple(map(float, line.split(",")[1:3])) for line in lines]
+    word = _dense_word(rows, {"goal": ((0.0, 1.5), (0.0, 3.0)), "dock": ((1.5, 3.0), (0.0, 3.0))})
+    docks = [k for k, letter in enumerate(word) if letter == {"dock"}]
+    assert run["cycles_completed"] >= 1 and len(docks) >= run["cycles_completed"] + 1  # dock, goal, dock driven
+    i, j = docks[-2], docks[-1]  # the last completed cycle: from one entry into dock to the next
+    assert {"goal"} in word[i:j]
+
+    def letters(ls):
+        return "; ".join(" & ".join(r if r in letter else "!" + r for r in ("dock", "goal")) for letter in ls)
+
+    lasso = spot.parse_word(f"{letters(word[:i])}; cycle{{{letters(word[i:j])}}}").as_automaton()
+    formula = spot.formula(GOOD.split('formula = "')[1].split('"')[0])
+    assert not lasso.intersects(spot.translate(spot.formula.Not(formula)))  # Spot: the lasso satisfies it
+    assert run["verdict"] == "inconclusive" and run["lasso_satisfied"] and run["spec_satisfied"]
+
+
 # -- fuzzing ----------------------------------------------------------------------------------
 
 _values = st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.integers(-10**20, 10**20),

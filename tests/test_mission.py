@@ -191,3 +191,30 @@ def test_grid_and_roadmap_implement_the_workspace_protocol():
     assert v in system.states and rm.label(v) == rm.label_of_point(rm.center(v))
     # exactly through x = 2, on both closed regions: an instant of the crossing, not a letter
     assert rm.segment_labels((0.5, 1.5), (3.5, 1.5)) == [frozenset({"b"})]
+
+
+def test_the_finale_counts_a_node_only_when_the_robot_gets_there():
+    """In a two-node cycle A B A B, a robot staying in A has not passed B (the look-ahead's one-node skip must
+    land on another node), and the route from A is to B alone, not the folded A B A the tracker hovers on."""
+    from ltlkit.planning.mission import _Finale, finale_route, prepare, start
+
+    sc = loads_scenario("""[workspace]
+bounds = [[0.0, 3.0], [0.0, 3.0]]
+cell = 0.25
+partition = ["goal", "dock"]
+regions = [{name = "goal", rect = [[0.0, 1.5], [0.0, 3.0]]}, {name = "dock", rect = [[1.5, 3.0], [0.0, 3.0]]}]
+[mission]
+formula = "G((goal -> goal U dock) & (dock -> dock U goal))"
+start = [1.375, 0.375]
+""")
+    mission = prepare(sc)
+    run = start(mission, 0)
+    a, b = run.node, mission.workspace.node(np.array([1.625, 0.375]))
+    run.finale = _Finale([a, b, a, b, a], marks=[2, 4])
+    for _ in range(3):  # the robot stays in A
+        route = finale_route(mission, run)
+        assert run.finale.reached == 0 and run.finale.passed == [] and route is not None
+        assert len(route.points) == 1 and mission.workspace.node(route.points[0]) == b
+    run.node = b  # it enters B: one node on, and the route goes on to A alone
+    route = finale_route(mission, run)
+    assert run.finale.reached == 1 and mission.workspace.node(route.points[-1]) == a and len(route.points) == 1
