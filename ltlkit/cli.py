@@ -33,12 +33,13 @@ class _UsageError(Exception):
 def _read_formulas(args) -> list[tuple[str, str]]:
     """(where, text) pairs: where is 'argument N' or 'FILE:LINE'."""
     items = [(f"argument {i + 1}", f) for i, f in enumerate(args.formulas)]
+    from .textfile import decode_text, read_text
+
     for path in args.file or ():
-        if path == "-":
-            lines = sys.stdin.read().splitlines()
+        if path == "-":  # bytes, so that a file that is not UTF-8 gets the same one-line error
+            lines = decode_text(sys.stdin.buffer.read(), "standard input").splitlines()
         else:
-            with open(path, encoding="utf-8") as fh:
-                lines = fh.read().splitlines()
+            lines = read_text(path, what="formula file").splitlines()
         found = [(f"{path}:{n}", line) for n, line in enumerate(lines, 1)
                  if line.strip() and not line.lstrip().startswith("#")]
         if not found:
@@ -151,16 +152,26 @@ def _cmd_plan(args) -> int:
 
     sc = load_scenario(args.scenario)
     beta = sc.mission.beta if args.beta is None else args.beta
-    result = sc.plan(backend=args.backend, beta=beta, seed=args.seed)
+    result = sc.plan(backend=args.backend, beta=beta, seed=args.seed)  # the free space simulate uses
+    clearance = {"clearance": sc.clearance, "safety_distance": sc.controller.safety_distance}
     if args.json:
-        print(dumps(result.to_json()))
+        print(dumps({**result.to_json(), **clearance}))
         return 0
     fmt = (lambda cells, labels: " ".join(f"{c}{'{' + ','.join(sorted(lab)) + '}' if lab else ''}"
                                           for c, lab in zip(cells, labels)))
     print(f"mission: {result.formula}")
+    print(f"clearance: {sc.clearance:g} m (safety distance {sc.controller.safety_distance:g} m + "
+          f"{sc.clearance - sc.controller.safety_distance:g} m margin, as in simulate)")
     print(f"plan: {len(result.cells.prefix)} prefix cells, {len(result.cells.cycle)} cycle cells; "
           f"cost {result.cost:.3f} = {result.prefix_cost:.3f} + {beta:g} x {result.cycle_cost:.3f}; "
           f"{result.product_states} product states; {result.seconds:.3f} s")
+    for v in result.violations:
+        print(f"broken soft rule: {v.formula} (weight {v.weight:g}): {v.amount:.3f} m while violating "
+              f"(prefix {v.prefix_amount:.3f}, cycle {v.cycle_amount:.3f}) at steps "
+              f"{', '.join(map(str, v.where))}")
+    if result.soft:
+        print(f"violation cost: {result.violation_cost:.3f}"
+              + ("" if result.violations else f" (all {len(result.soft)} soft rules respected)"))
     print(f"prefix: {fmt(result.cells.prefix, result.labels.prefix)}")
     print(f"cycle:  {fmt(result.cells.cycle, result.labels.cycle)}")
     return 0

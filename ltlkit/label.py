@@ -51,31 +51,54 @@ def _normalize(cubes: Iterable[Cube]) -> frozenset:
                     work.add((p & ~low, n & ~low))
                     merged = True
                     break
-        keep: list[Cube] = []  # drop cubes implied by a weaker cube
+        # Drop cubes implied by a weaker cube.  Kept one-literal cubes are
+        # tested as two masks, so many literals (~(p0 & ... & p999)) cost O(n).
+        keep: list[Cube] = []
+        wide: list[Cube] = []
+        pos1 = neg1 = 0
         for p, n in sorted(work, key=_popcount):
-            if not any((kp & p) == kp and (kn & n) == kn for kp, kn in keep):
-                keep.append((p, n))
+            if p & pos1 or n & neg1 or any((kp & p) == kp and (kn & n) == kn for kp, kn in wide):
+                continue
+            keep.append((p, n))
+            bits = p | n
+            if not bits:  # the true cube implies away everything after it
+                pos1 = neg1 = -1
+            elif not bits & (bits - 1):
+                pos1 |= p
+                neg1 |= n
+            else:
+                wide.append((p, n))
         if not merged:
             return frozenset(keep)
         work = set(keep)
 
 
 def _covered(cube: Cube, cubes: tuple) -> bool:
-    """Whether the cube implies the disjunction ``cubes`` (Shannon expansion)."""
-    p, n = cube
-    relevant = []
-    for q, m in cubes:
-        if (q & p) == q and (m & n) == m:
-            return True  # a weaker cube contains it
-        if not (q & n or m & p):
-            relevant.append((q, m))
-    if not relevant:
-        return False
-    q, m = relevant[0]
-    free = (q | m) & ~(p | n)
-    low = free & -free
-    rel = tuple(relevant)
-    return _covered((p | low, n), rel) and _covered((p, n | low), rel)
+    """Whether the cube implies the disjunction ``cubes`` (Shannon expansion).
+
+    The case split is depth-first with an explicit stack: one level per
+    free proposition, so a label over a thousand propositions needs no
+    recursion.
+    """
+    stack = [(cube[0], cube[1], cubes)]
+    while stack:
+        p, n, cubes = stack.pop()
+        relevant = []
+        for q, m in cubes:
+            if (q & p) == q and (m & n) == m:
+                break  # a weaker cube contains it: this branch is covered
+            if not (q & n or m & p):
+                relevant.append((q, m))
+        else:
+            if not relevant:
+                return False
+            q, m = relevant[0]
+            free = (q | m) & ~(p | n)
+            low = free & -free
+            rel = tuple(relevant)
+            stack.append((p, n | low, rel))
+            stack.append((p | low, n, rel))
+    return True
 
 
 class Label:
@@ -84,6 +107,14 @@ class Label:
     Build labels with :meth:`true`, :meth:`false`, :meth:`literal`,
     :meth:`cube` and the operators ``&``, ``|`` and ``~``.  Labels are
     immutable and hashable; two labels with the same cubes are equal.
+
+    Parameters
+    ----------
+    cubes : iterable of (int, int)
+        Cubes ``(positive, negative)``: bit masks of the propositions that
+        must be true and false; the label is their disjunction (normalised).
+    _normalized : bool
+        Internal: the cubes are already irredundant.
     """
 
     __slots__ = ("cubes", "_hash")
@@ -163,8 +194,8 @@ class Label:
 
     @property
     def is_true(self) -> bool:
-        """Whether every letter satisfies the label."""
-        return (~self).is_false
+        """Whether every letter satisfies the label (a Shannon case split, not a complement)."""
+        return _covered((0, 0), tuple(self.cubes))
 
     @property
     def support(self) -> int:

@@ -41,20 +41,25 @@ from typing import Any, Literal, Optional, Union, get_args, get_origin, get_type
 from ltlkit.control.rhc import RHCSettings
 from ltlkit.estimation.rss import RSSModel
 from ltlkit.errors import ParseError, ScenarioError
+from ltlkit.fields import described, documented
 
 if sys.version_info >= (3, 11):
     import tomllib
 else:  # pragma: no cover
     import tomli as tomllib
 
-__all__ = ["RegionSpec", "WorkspaceSpec", "MissionSpec", "Scenario", "load_scenario", "loads_scenario",
-           "from_mapping", "check_propositions"]
+__all__ = ["RegionSpec", "WorkspaceSpec", "MissionSpec", "SoftSpec", "Scenario", "CLEARANCE_MARGIN",
+           "load_scenario", "loads_scenario", "from_mapping", "check_propositions"]
 
 
 #: The most runs an experiment may have, and the most particles a filter may have: larger values are
 #: refused when the scenario is read, before anything is allocated.
 MAX_RUNS = 100_000
 MAX_PARTICLES = 1_000_000
+
+
+CLEARANCE_MARGIN = 0.05
+"""Metres added to the controller's safety distance to get the planning clearance (:attr:`Scenario.clearance`)."""
 
 
 def from_mapping(cls, data: Any, where: str):
@@ -146,15 +151,20 @@ def _pair(v, where: str) -> tuple[float, float]:
     return float(v[0]), float(v[1])
 
 
+@documented
 @dataclass(frozen=True)
 class RegionSpec:
     """``name`` plus exactly one of ``rect``, ``polygon`` or ``circle`` (``center`` + ``radius``)."""
 
-    name: Optional[str] = None
-    rect: Optional[tuple[tuple[float, ...], ...]] = None
-    polygon: Optional[tuple[tuple[float, ...], ...]] = None
-    center: Optional[tuple[float, ...]] = None
-    radius: Optional[float] = None
+    name: Optional[str] = described("The region's atomic proposition, as the formula names it (required for "
+                                    "regions, unused for obstacles).", default=None)
+    rect: Optional[tuple[tuple[float, ...], ...]] = described("A rectangle ``[[xmin, xmax], [ymin, ymax]]``.",
+                                                              default=None, unit="m")
+    polygon: Optional[tuple[tuple[float, ...], ...]] = described("A simple polygon, its vertices ``[[x, y], ...]`` "
+                                                                 "in order.", default=None, unit="m")
+    center: Optional[tuple[float, ...]] = described("The centre ``[x, y]`` of a circle (with ``radius``).",
+                                                    default=None, unit="m")
+    radius: Optional[float] = described("The radius of a circle (with ``center``).", default=None, unit="m")
 
     def __post_init__(self):
         if self.rect is not None and (len(self.rect) != 2 or any(len(r) != 2 for r in self.rect)):
@@ -179,16 +189,28 @@ class RegionSpec:
         return self.geometry()
 
 
+@documented
 @dataclass(frozen=True)
 class WorkspaceSpec:
-    bounds: tuple[tuple[float, ...], ...]
-    cell: float = 0.25
-    connectivity: int = 4
-    partition: tuple[str, ...] = ()
-    regions: tuple[RegionSpec, ...] = ()
-    obstacles: tuple[RegionSpec, ...] = ()
-    backend: Literal["grid", "roadmap"] = "grid"
-    tolerance: Optional[float] = None  # the tracking tolerance (m); default: Scenario.tracking_tolerance
+    """The planar workspace: its bounds, the grid, the labelled regions and the obstacles."""
+
+    bounds: tuple[tuple[float, ...], ...] = described("The workspace rectangle ``[[xmin, xmax], [ymin, ymax]]``.",
+                                                      unit="m")
+    cell: float = described("Side of the square grid cells; the plan is a path through cell centres. A cell "
+                            "is blocked when its centre lies in an obstacle.", default=0.25, unit="m")
+    connectivity: int = described("4: moves between side neighbours; 8: diagonal moves too (only when both side "
+                                  "cells are free). Moves cost their length.", default=4)
+    partition: tuple[str, ...] = described("Region names of which exactly one holds in every free cell; the "
+                                           "translator then drops impossible letters.", default=())
+    regions: tuple[RegionSpec, ...] = described("Labelled regions, ``[[workspace.regions]]`` tables.", default=())
+    obstacles: tuple[RegionSpec, ...] = described("Obstacles, ``[[workspace.obstacles]]`` tables (no name).",
+                                                  default=())
+    backend: Literal["grid", "roadmap"] = described("Abstraction ``ltlkit plan`` uses: the grid, or an OMPL "
+                                                    "roadmap (``pip install ltlkit[ompl]``).", default="grid")
+    tolerance: Optional[float] = described("The tracking tolerance: how far the robot may stray from the plan's "
+                                           "polyline; the grid's planning labels are sound within it (unset: one "
+                                           "control step at top speed, robot.max_speed * robot.dt).",
+                                           default=None, unit="m")
 
     def __post_init__(self):
         from .workspace import grid_shape
@@ -207,11 +229,31 @@ class WorkspaceSpec:
             raise ScenarioError("tolerance: must be >= 0")
 
 
+@documented
+@dataclass(frozen=True)
+class SoftSpec:
+    """A soft rule of the mission: a safety formula ``G φ`` over one state's propositions, and its weight."""
+
+    formula: str = described("A safety rule ``G φ`` whose φ speaks of one state (``G !wet``, ``G(a -> b)``).")
+    weight: float = described("How much a metre travelled while violating the rule costs.", default=1.0)
+
+    def __post_init__(self):
+        if not (0 < self.weight < float("inf")):
+            raise ScenarioError("weight: must be a finite number > 0")
+
+
+@documented
 @dataclass(frozen=True)
 class MissionSpec:
-    formula: str
-    start: tuple[float, ...]
-    beta: float = 1.0
+    """The mission: an LTL formula over the region names, and where the robot starts."""
+
+    formula: str = described("The LTL mission in Spot's syntax, over the region names.")
+    start: tuple[float, ...] = described("The start position ``[x, y]``; the plan starts at its cell.", unit="m")
+    beta: float = described("Weight of the cycle's cost against the prefix's: a plan minimises prefix + β · "
+                            "cycle.", default=1.0)
+    soft: tuple[SoftSpec, ...] = described("Soft rules ``[[mission.soft]]`` (``formula = 'G ...'``, ``weight``): "
+                                           "the plan satisfies the formula and minimises the weighted distance "
+                                           "travelled while violating them, then its cost.", default=())
 
     def __post_init__(self):
         if len(self.start) != 2:
@@ -220,24 +262,29 @@ class MissionSpec:
             raise ScenarioError("beta: must be >= 0")
 
 
+@documented
 @dataclass(frozen=True)
 class SourceSpec:
-    id: str
-    position: tuple[float, ...]
+    """A signal source to localise (its true position, unknown to the robot)."""
+
+    id: str = described("A unique name for the source.")
+    position: tuple[float, ...] = described("The source's true position ``[x, y]``, inside the workspace.", unit="m")
 
     def __post_init__(self):
         if len(self.position) != 2:
             raise ScenarioError("position: must be [x, y]")
 
 
+@documented
 @dataclass(frozen=True)
 class RobotSpec:
     """Start pose ``[x, y, theta]`` (default: the mission's start, heading 0) and limits."""
 
-    start: Optional[tuple[float, ...]] = None
-    max_speed: float = 0.3
-    max_turn_rate: float = 1.0
-    dt: float = 0.5
+    start: Optional[tuple[float, ...]] = described("The start pose ``[x, y, theta]`` (default: the mission's "
+                                                   "start, heading 0).", default=None, unit="m, m, rad")
+    max_speed: float = described("Top forward speed of the unicycle.", default=0.3, unit="m/s")
+    max_turn_rate: float = described("Top turn rate of the unicycle.", default=1.0, unit="rad/s")
+    dt: float = described("Control period: the controller steps once every dt.", default=0.5, unit="s")
 
     def __post_init__(self):
         if self.start is not None and len(self.start) != 3:
@@ -251,10 +298,13 @@ class SensorSpec(RSSModel):
     """The RSS model's parameters (:class:`ltlkit.estimation.RSSModel`, paper defaults), plus the
     sampling period and the particle filters."""
 
-    period: float = 1.0
-    particles: int = 2000
-    likelihood: Literal["quantized", "gaussian"] = "quantized"
-    rejuvenation: Literal["liu-west", "roughening", "none"] = "liu-west"
+    period: float = described("Time between two readings of the sensor.", default=1.0, unit="s")
+    particles: int = described("Particles per source in each particle filter (at least 10).", default=2000)
+    likelihood: Literal["quantized", "gaussian"] = described(
+        "The filters' likelihood: the exact probability of the integer reading, or the paper's Gaussian "
+        "density around the quantised prediction (equation 6).", default="quantized")
+    rejuvenation: Literal["liu-west", "roughening", "none"] = described(
+        "How the particle cloud is kept from collapsing after resampling.", default="liu-west")
 
     def __post_init__(self):
         super().__post_init__()
@@ -262,19 +312,28 @@ class SensorSpec(RSSModel):
             raise ScenarioError(f"period must be positive and particles between 10 and {MAX_PARTICLES}")
 
 
+@documented
 @dataclass(frozen=True)
 class ExperimentSpec:
     """Monte Carlo settings and the definition of "located" (see :mod:`ltlkit.planning.mission`)."""
 
-    runs: int = 30
-    seed: int = 0
-    max_time: float = 600.0
-    detection_radius: float = 0.5
-    convergence_radius: float = 0.3
-    confident_spread: float = 1.0
-    reference_time: Optional[tuple[float, ...]] = None  # the paper's (mean, standard error), to print beside ours
-    reference_path: Optional[tuple[float, ...]] = None
-    cycles: int = 1  # for a formula without a good prefix: the plan's accepting cycles driven after localisation
+    runs: int = described("Number of Monte Carlo runs (``ltlkit simulate --runs`` overrides it).", default=30)
+    seed: int = described("Root seed; run i uses the i-th child of ``numpy.random.SeedSequence(seed)``.",
+                          default=0)
+    max_time: float = described("A run stops at this simulated time if the mission is not done.",
+                                default=600.0, unit="s")
+    detection_radius: float = described("A source is located when the robot comes this close to its converged "
+                                        "estimate.", default=0.5, unit="m")
+    convergence_radius: float = described("An estimate has converged when the particles' RMS spread is at most "
+                                          "this.", default=0.3, unit="m")
+    confident_spread: float = described("An estimate with at most this spread becomes a key node of its region "
+                                        "(RHC-TLP heads for it).", default=1.0, unit="m")
+    reference_time: Optional[tuple[float, ...]] = described(
+        "A published localisation time (mean, standard error) to print beside ours.", default=None, unit="s")
+    reference_path: Optional[tuple[float, ...]] = described(
+        "A published path length (mean, standard error) to print beside ours.", default=None, unit="m")
+    cycles: int = described("For a formula without a good prefix: how many of the plan's accepting cycles the "
+                             "robot drives after localisation.", default=1)
 
     def __post_init__(self):
         if self.runs < 1 or self.max_time <= 0 or self.detection_radius <= 0 or self.convergence_radius <= 0:
@@ -285,16 +344,23 @@ class ExperimentSpec:
             raise ScenarioError("cycles: must be >= 1")
 
 
+@documented
 @dataclass(frozen=True)
 class Scenario:
-    workspace: WorkspaceSpec
-    mission: MissionSpec
-    sources: tuple[SourceSpec, ...] = ()
-    robot: RobotSpec = RobotSpec()
-    sensor: SensorSpec = SensorSpec()
-    controller: RHCSettings = RHCSettings()
-    experiment: ExperimentSpec = ExperimentSpec()
-    path: Optional[str] = None
+    """A scenario file: one table per section (``path`` is where it was read from, not a key)."""
+
+    workspace: WorkspaceSpec = described("The workspace, its grid, regions and obstacles.")
+    mission: MissionSpec = described("The LTL mission and the start.")
+    sources: tuple[SourceSpec, ...] = described("Signal sources to localise, ``[[sources]]`` tables (for "
+                                                "``ltlkit simulate``).", default=())
+    robot: RobotSpec = described("The unicycle robot's start pose and limits.", default=RobotSpec())
+    sensor: SensorSpec = described("The RSS sensor model and the particle filters.", default=SensorSpec())
+    controller: RHCSettings = described("The receding-horizon controller's weights and options.",
+                                        default=RHCSettings())
+    experiment: ExperimentSpec = described("Monte Carlo settings and the definition of \"located\".",
+                                           default=ExperimentSpec())
+    path: Optional[str] = described("The file the scenario was read from (set by the loader, not a key).",
+                                    default=None)
 
     @property
     def region_names(self) -> tuple[str, ...]:
@@ -307,10 +373,31 @@ class Scenario:
             return tuple(self.robot.start)
         return (self.mission.start[0], self.mission.start[1], 0.0)
 
-    def planning_workspace(self, *, backend: str | None = None, seed: int = 0):
-        """The workspace ``ltlkit plan`` plans on: the grid, or (``backend="roadmap"``, default: the
-        scenario's ``workspace.backend``) an OMPL roadmap over it, with the sources as key points."""
-        return _planning_workspace(self, backend, seed)
+    @property
+    def clearance(self) -> float:
+        """The clearance of the free space that planning and simulation both use (metres).
+
+        The controller's safety distance plus a tracking margin of
+        :data:`CLEARANCE_MARGIN`: cells whose centre is closer than this to an
+        obstacle are not traversable, for ``ltlkit plan`` and ``ltlkit simulate`` alike.
+        """
+        return self.controller.safety_distance + CLEARANCE_MARGIN
+
+    @property
+    def soft_rules(self) -> tuple:
+        """The mission's soft rules as :class:`~ltlkit.planning.violation.SoftRule` objects."""
+        from .violation import soft_rules
+
+        return soft_rules([(r.formula, r.weight) for r in self.mission.soft])
+
+    def planning_workspace(self, *, backend: str | None = None, seed: int = 0, key_points=None):
+        """The workspace that ``ltlkit plan`` and ``ltlkit simulate`` both plan on.
+
+        The grid with :attr:`clearance` and :attr:`tracking_tolerance`, or (``backend="roadmap"``,
+        default: the scenario's ``workspace.backend``) an OMPL roadmap over it whose obstacles are
+        inflated by the same clearance, with ``key_points`` as extra vertices (default: the sources).
+        """
+        return _planning_workspace(self, backend, seed, key_points)
 
     @property
     def tracking_tolerance(self) -> float:
@@ -381,17 +468,17 @@ class Scenario:
         if isinstance(beta, bool) or not isinstance(beta, (int, float)) or not (math.isfinite(beta) and beta >= 0):
             raise OptionError(f"beta: must be a finite number >= 0, not {beta}")
         ws = self.planning_workspace(backend=backend, seed=seed)
-        return plan(ws, self.mission.formula, self.mission.start, beta=beta)
+        return plan(ws, self.mission.formula, self.mission.start, beta=beta, soft=self.soft_rules)
 
 
-def _planning_workspace(sc: "Scenario", backend: str | None, seed: int):
-    ws = sc.build_workspace()
+def _planning_workspace(sc: "Scenario", backend: str | None, seed: int, key_points=None):
     if (backend or sc.workspace.backend) == "roadmap":
         from .roadmap import RoadmapWorkspace
 
-        ws = RoadmapWorkspace(ws, safety=sc.controller.safety_distance, seed=seed,
-                              key_points=[s.position for s in sc.sources])
-    return ws
+        points = [s.position for s in sc.sources] if key_points is None else list(key_points)
+        return RoadmapWorkspace(sc.build_workspace(clearance=sc.clearance), safety=sc.clearance, seed=seed,
+                                key_points=points)
+    return sc.build_workspace(clearance=sc.clearance, tolerance=sc.tracking_tolerance)
 
 
 def _located(where: str, build):
@@ -411,6 +498,21 @@ def _check_mission(sc: Scenario) -> None:
         hint = _misread(sc.region_names, sc.mission.formula)
         raise ScenarioError(f"mission.formula: {hint or e.one_line()}") from None
     check_propositions(formula, sc.region_names, text=sc.mission.formula, where="mission.formula")
+    from ltlkit.errors import OptionError
+
+    from .violation import SoftRule
+
+    for i, rule in enumerate(sc.mission.soft):
+        where = f"mission.soft[{i}].formula"
+        try:
+            parsed = parse(rule.formula)
+        except ParseError as e:
+            raise ScenarioError(f"{where}: {e.one_line()}") from None
+        check_propositions(parsed, sc.region_names, text=rule.formula, where=where)
+        try:
+            SoftRule(parsed, rule.weight)
+        except OptionError as e:
+            raise ScenarioError(f"{where}: {e}") from None
     ids = [src.id for src in sc.sources]
     if len(set(ids)) != len(ids):
         raise ScenarioError("sources: two sources share an id")
@@ -508,23 +610,26 @@ def check_propositions(formula, names, *, text: str | None = None, where: str = 
                         + (f"; did you mean {close[0]}?" if close else ""))
 
 
-def _decode(data: bytes, where: str) -> str:
-    if b"\x00" in data:
-        raise ScenarioError(f"{where}: a binary file, not a TOML scenario")
-    try:
-        return data.decode("utf-8-sig")
-    except UnicodeDecodeError as e:
-        raise ScenarioError(f"{where}: not UTF-8 text (byte {e.start}: {data[e.start:e.start + 1]!r}); "
-                            "a scenario is a UTF-8 TOML file") from None
-
-
 def loads_scenario(text: str, *, path: str | None = None) -> Scenario:
     """Read and validate a scenario from TOML text.
 
+    Parameters
+    ----------
+    text : str
+        The TOML text (see the scenario format reference).
+    path : str, optional
+        Where the text came from, kept as ``Scenario.path``.
+
+    Returns
+    -------
+    Scenario
+        The validated scenario.
+
     Raises
     ------
-    ScenarioError
-        Naming the key and the problem (the path is not repeated: :func:`load_scenario` adds it).
+    ltlkit.ScenarioError
+        Naming the offending key (``workspace.regions[2].rect``) and the reason (the path is not
+        repeated: :func:`load_scenario` adds it).
     """
     if not isinstance(text, str):
         raise ScenarioError(f"a scenario is TOML text (str), not {type(text).__name__}")
@@ -543,17 +648,25 @@ def loads_scenario(text: str, *, path: str | None = None) -> Scenario:
 def load_scenario(path: str | Path) -> Scenario:
     """Read and validate a scenario file (UTF-8 TOML).
 
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The TOML file.
+
+    Returns
+    -------
+    Scenario
+        The validated scenario, with ``path`` set.
+
     Raises
     ------
-    ScenarioError
+    ltlkit.ScenarioError
         ``PATH: key: problem``; also for a file that is missing, unreadable, binary or not UTF-8.
     """
+    from ltlkit.textfile import read_text
+
     p = Path(path)
-    try:
-        data = p.read_bytes()
-    except OSError as e:
-        raise ScenarioError(f"{p}: cannot read the scenario: {e.strerror or e}") from None
-    text = _decode(data, str(p))
+    text = read_text(p, what="scenario", error=ScenarioError)
     if not text.strip():
         raise ScenarioError(f"{p}: the file is empty")
     try:
