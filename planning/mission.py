@@ -308,8 +308,10 @@ class RunResult:
     states: np.ndarray = field(repr=False)
     estimates: dict = field(repr=False)
     error_history: dict = field(repr=False)
-    robustness: float = math.nan  # spatial robustness of the formula on the trajectory (LTLf), in metres
+    robustness: float = math.nan  # spatial robustness of the formula on the driven path, in metres
     critical: dict = field(default_factory=dict)  # where it is attained: t, x, y, subformula
+    robustness_semantics: str = "ltlf"  # "lasso": prefix then the last completed cycle, as lasso_satisfied
+    last_cycle: tuple | None = None  # (start, end) times of the last completed cycle of the plan
 
     def summary(self) -> dict:
         """The run's figures as a JSON-ready dict (one line of ``runs.jsonl``)."""
@@ -317,7 +319,7 @@ class RunResult:
                 "localization_error", "source_errors", "located_at", "spec_satisfied", "verdict", "lasso_satisfied",
                 "mission_time", "cycles_completed", "tracking_error", "collisions",
                 "min_clearance", "qp_fallbacks", "steps", "wall_seconds", "step_seconds_median",
-                "robustness", "critical"]
+                "robustness", "critical", "robustness_semantics", "last_cycle"]
         out = {k: getattr(self, k) for k in keys}
         out["estimates"] = {k: [float(v[0]), float(v[1])] for k, v in self.estimates.items()}
         return out
@@ -666,6 +668,8 @@ def finish(mission: Mission, run: _Run, *, method: str) -> RunResult:
     seg = np.diff(states[:idx, :2], axis=0)  # the distance driven until the last source was located
     seq = run.seq
     verdict, lasso = run.monitor.verdict, _lasso_satisfied(mission, run)
+    last_cycle = tuple(float(t) for t in run.finale.passed[-2:]) \
+        if run.finale is not None and run.finale.cycles_done >= 1 else None
     return RunResult(
         seed="/".join(map(str, (seq.entropy, *seq.spawn_key))), method=method, backend=mission.backend,
         all_located=all_located, localization_time=loc_time,
@@ -679,21 +683,33 @@ def finish(mission: Mission, run: _Run, *, method: str) -> RunResult:
         step_seconds_median=float(np.median(run.step_seconds)) if run.step_seconds else 0.0,
         times=np.array(run.times), states=states,
         estimates={k: f.estimate().mean for k, f in run.filters.filters.items()}, error_history=run.errors,
-        **_robustness(mission, np.array(run.times), states))
+        last_cycle=last_cycle, **_robustness(mission, run, np.array(run.times), states, last_cycle))
 
 
-def _robustness(mission: Mission, times: np.ndarray, states: np.ndarray) -> dict:
-    """The formula's spatial robustness on the driven path (samples and crossings), and its critical point."""
+def _robustness(mission: Mission, run: _Run, times: np.ndarray, states: np.ndarray, last_cycle) -> dict:
+    """The formula's spatial robustness on the driven path (samples and crossings), and its critical point.
+
+    Judged like ``lasso_satisfied``: for a formula without a good prefix whose run completed a cycle,
+    on the path so far with its last completed cycle repeated (ω semantics); otherwise on the finite
+    path (LTLf), where a recurrence such as ``G F a`` cannot be satisfied.
+    """
     from ltlkit.errors import GeometryError
     from ltlkit.robustness import diagnose
 
+    rows = np.column_stack([times, states[:, :2]])
+    trajectory, semantics = rows, "ltlf"
+    if not mission.has_good_prefix and run.monitor.verdict == "inconclusive" and last_cycle is not None:
+        i, j = np.searchsorted(times, last_cycle, side="right")
+        if j > i:
+            trajectory, semantics = Lasso([tuple(r) for r in rows[:i]], [tuple(r) for r in rows[i:j]]), "lasso"
     try:
-        r = diagnose(mission.formula, np.column_stack([times, states[:, :2]]), mission.workspace)
+        r = diagnose(mission.formula, trajectory, mission.workspace)
     except GeometryError:  # a proposition that is no region has no distance
         return {}
     c = r.critical
-    return {"robustness": r.value, "critical": {"t": c.t, "x": c.point and c.point[0],
-                                                "y": c.point and c.point[1], "subformula": c.subformula}}
+    return {"robustness": r.value, "robustness_semantics": semantics,
+            "critical": {"t": c.t, "x": c.point and c.point[0], "y": c.point and c.point[1],
+                         "subformula": c.subformula}}
 
 
 def _lasso_satisfied(mission: Mission, run: _Run) -> bool:

@@ -451,18 +451,26 @@ def test_check_robustness_json(tmp_path):
 # -- runs ----------------------------------------------------------------------------------------------
 
 def test_a_run_records_its_robustness():
+    from ltlkit import Lasso
     from ltlkit.planning.experiment import summarize
     from ltlkit.planning.mission import run_mission
     from ltlkit.planning.scenario import load_scenario
 
     sc = load_scenario(ROOT / "examples" / "scenarios" / "patrol.toml")
     run = run_mission(sc, seed=3)
-    again = diagnose(sc.mission.formula, np.column_stack([run.times, run.states[:, :2]]), sc.build_workspace())
+    rows = np.column_stack([run.times, run.states[:, :2]])
+    finite = diagnose(sc.mission.formula, rows, sc.build_workspace())
+    # G F over a finite run (LTLf): the last position must lie in every region, so it is violated
+    assert finite.value < 0 and not finite.holds()
+    # the run is judged like lasso_satisfied: the path with its last completed cycle repeated
+    assert run.robustness_semantics == "lasso" and run.lasso_satisfied and run.cycles_completed >= 1
+    start, end = np.searchsorted(run.times, run.last_cycle, side="right")
+    again = diagnose(sc.mission.formula, Lasso([tuple(r) for r in rows[:start]], [tuple(r) for r in rows[start:end]]),
+                     sc.build_workspace())
     assert run.robustness == again.value and math.isfinite(run.robustness)
+    assert run.robustness > 0  # X-free: the sign agrees with lasso_satisfied
     assert run.critical == {"t": again.critical.t, "x": again.critical.point[0], "y": again.critical.point[1],
                             "subformula": again.critical.subformula}
-    # G F over a finite run (LTLf): the last position must lie in every region, so it is violated
-    assert run.robustness < 0 and not again.holds()
     assert run.summary()["robustness"] == run.robustness
     assert summarize([run])["robustness_m"] == {"mean": run.robustness, "min": run.robustness}
 
