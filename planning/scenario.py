@@ -457,8 +457,9 @@ class Scenario:
         >>> sc = loads_scenario('[workspace]\\nbounds = [[0, 2], [0, 1]]\\ncell = 1\\n[[workspace.regions]]\\n'
         ...                     'name = "goal"\\nrect = [[1, 2], [0, 1]]\\n[mission]\\nformula = "F goal"\\n'
         ...                     'start = [0.5, 0.5]')
-        >>> sc.plan().prefix_cost
-        1.0
+        >>> p = sc.plan()  # canonical: the cycle start -> goal -> start is entered at the start
+        >>> p.prefix_cost, p.cycle_cost, p.cells.cycle
+        (0.0, 2.0, ((0, 0), (1, 0)))
         """
         from ltlkit.errors import OptionError
 
