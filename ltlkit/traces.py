@@ -228,7 +228,8 @@ def trajectory_word(samples, workspace, *, source: str = "trajectory"):
     Raises
     ------
     TraceError
-        If a sample lies outside the workspace (the line number assumes a one-line header).
+        If a sample lies outside the workspace or inside an obstacle (the line number assumes a
+        one-line header).
 
     Examples
     --------
@@ -248,4 +249,10 @@ def trajectory_word(samples, workspace, *, source: str = "trajectory"):
     outside = (pts[:, 1] < x0 - eps) | (pts[:, 1] > x1 + eps) | (pts[:, 2] < y0 - eps) | (pts[:, 2] > y1 + eps)
     if outside.any():
         raise TraceError(f"{source}: line {int(outside.argmax()) + 2}: the point lies outside the workspace")
+    for k, obstacle in enumerate(getattr(workspace, "obstacles", ())):
+        inside = obstacle.signed_distance(pts[:, 1:3]) > eps  # the interior: touching is no collision
+        if inside.any():
+            i = int(inside.argmax())
+            raise TraceError(f"{source}: line {i + 2}: the point ({pts[i, 1]:g}, {pts[i, 2]:g}) lies inside "
+                             f"obstacle {k} of the workspace (a collision, not a trajectory to judge)")
     return exact_word(pts[:, 1:3], workspace.regions, times=pts[:, 0])

@@ -150,6 +150,7 @@ TRAJECTORIES = {
     "no samples": ("t,x,y\n", "no samples"),
     "empty": ("", "the file is empty"),
     "outside the workspace": ("t,x,y\n0,1,1\n1,50,1\n", "line 3: the point lies outside the workspace"),
+    "inside an obstacle": ("t,x,y\n0,1,1\n1,-2.75,1.25\n", "line 3: the point (-2.75, 1.25) lies inside obstacle 0"),
 }
 
 
