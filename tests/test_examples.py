@@ -24,7 +24,8 @@ CPU_BUDGET = 10.0
 def test_the_examples_are_there():
     names = {p.stem for p in EXAMPLES}
     for name in ("first_mission", "verify_trajectory", "building_graph", "warehouse_grid", "roadmap_dubins",
-                 "online_monitor", "property_testing", "paper_case1", "dask_monte_carlo", "robustness"):
+                 "online_monitor", "property_testing", "paper_case1", "dask_monte_carlo", "robustness",
+                 "least_violating"):
         assert name in names
     assert (ROOT / "examples" / "scenarios" / "paper_case1.toml").is_file()  # users' command lines use it
 

@@ -21,7 +21,8 @@ from docutils.statemachine import StringList
 from sphinx.util.docutils import SphinxDirective
 
 EXAMPLE_ORDER = ["first_mission", "verify_trajectory", "online_monitor", "building_graph", "warehouse_grid",
-                 "roadmap_dubins", "property_testing", "robustness", "paper_case1", "dask_monte_carlo"]
+                 "roadmap_dubins", "property_testing", "robustness", "least_violating", "paper_case1",
+                 "dask_monte_carlo"]
 
 
 class ExampleOrder:
