@@ -46,7 +46,9 @@ def natural_aps(names) -> tuple:
 
 
 def _weight(t: Term) -> int:
-    return (t[0] | t[1]).bit_count() + t[2].bit_count() + t[3].bit_count()
+    # strictly monotone under inclusion of every mask, so a dominating term sorts before the terms it
+    # dominates (p | n would tie a contradictory p & n term with its dominator)
+    return t[0].bit_count() + t[1].bit_count() + t[2].bit_count() + t[3].bit_count()
 
 
 def _prune(terms: list[Term]) -> list[Term]:
