@@ -16,16 +16,9 @@ from ltlkit.system import IndexedSystem
 from ltlkit.planning import GridWorkspace, Region, TransitionSystem, plan
 
 APS = ("a", "b")
+
+from test_planning import systems  # noqa: E402  (one random-system strategy for both files)
 BETAS = st.sampled_from([0.0, 0.25, 0.5, 1.0, 2.0, 3.5])
-
-
-@st.composite
-def systems(draw, max_states=6):
-    n = draw(st.integers(2, max_states))
-    edges = draw(st.lists(st.tuples(st.integers(0, n - 1), st.integers(0, n - 1), st.integers(0, 4)),
-                          min_size=1, max_size=3 * n))
-    labels = {i: draw(st.frozensets(st.sampled_from(APS))) for i in range(n)}
-    return IndexedSystem.from_edges(range(n), edges, labels, initial=[0])
 
 
 def product_brute_force(product, beta):
