@@ -51,6 +51,11 @@ __all__ = ["RHCSettings", "StepResult", "RecedingHorizonController"]
 _INF = 1e20
 
 
+def _wrap(angle: float) -> float:
+    """``angle`` wrapped into [-π, π)."""
+    return (angle + math.pi) % (2 * math.pi) - math.pi
+
+
 def _import_proxsuite():
     try:
         import proxsuite
@@ -94,6 +99,13 @@ class RHCSettings:
                                    "\"paper\" only).", default=2.0)
     paper_beta: float = described("β of the paper's cost (11): weight of the velocity term (obstacle_cost = "
                                   "\"paper\" only).", default=1.0)
+    stall_steps: int = described("Stall recovery: after this many steps in which the robot's pose stayed within "
+                                 "1 cm and 0.05 rad while a target lies farther than stall_distance, the "
+                                 "controller turns in place toward that target and takes one straight step to "
+                                 "it (see the module docstring); 0 turns the recovery off.", default=4,
+                                 unit="steps")
+    stall_distance: float = described("A robot within this distance of every target has arrived: it is never "
+                                      "stalled.", default=0.1, unit="m")
     max_iter: int = described("Iteration cap of each QP solve; a solve that hits it falls back to the shifted "
                               "previous solution.", default=200)
     eps_abs: float = described("Absolute tolerance of the QP solver.", default=1e-6)
@@ -105,6 +117,8 @@ class RHCSettings:
             raise OptionError(f"unknown obstacle_cost {self.obstacle_cost!r}; choose 'halfplane' or 'paper'")
         if self.max_obstacles < 0 or self.safety_distance < 0 or self.max_iter < 1:
             raise OptionError("max_obstacles and safety_distance must be >= 0, max_iter >= 1")
+        if not (isinstance(self.stall_steps, int) and self.stall_steps >= 0) or not self.stall_distance >= 0:
+            raise OptionError("stall_steps must be an integer >= 0 and stall_distance >= 0")
 
 
 @dataclass(frozen=True)
@@ -120,13 +134,15 @@ class StepResult:
     predicted : numpy.ndarray
         The predicted states ``(N + 1, 3)`` (with the nonlinear model).
     status : str
-        ``"solved"``, or the QP's failure (then ``fallback`` is True).
+        ``"solved"``, the QP's failure, or ``"stalled"`` (a step of the stall recovery); ``fallback`` is True
+        for all but ``"solved"``.
     iterations : int
-        QP iterations.
+        QP iterations (0 in a recovery step, which solves no QP).
     solve_seconds : float
         Wall time of the QP update and solve.
     fallback : bool
-        Whether the shifted previous solution was applied instead.
+        Whether the QP's solution was not applied: the shifted previous solution after a failed solve, or
+        the stall recovery's turn or straight step.
     """
 
     u: np.ndarray
@@ -160,9 +176,12 @@ class RecedingHorizonController:
         self.settings = RHCSettings(**settings)
         self.model = model
         self.obstacles = list(obstacles)
-        self.fallbacks = 0
+        self.fallbacks = 0  # steps whose QP solution was not applied (failed solves and recovery steps)
+        self.stalls = 0  # stall recoveries begun
         self._prev: np.ndarray | None = None  # last planned inputs (N, 2)
         self._last_u = np.zeros(2)
+        self._poses: list = []  # the poses of the last stall_steps + 1 steps
+        self._recovering = False
         self._qp = None
         self._proxsuite = _import_proxsuite()
         s = self.settings
@@ -171,9 +190,11 @@ class RecedingHorizonController:
         self.n_in = N * M + 4 * N  # obstacle rows, then position-box rows (x, y lower and upper per step)
 
     def reset(self) -> None:
-        """Forget the previous solution (the next step starts cold)."""
+        """Forget the previous solution and the recent poses (the next step starts cold)."""
         self._prev = None
         self._last_u = np.zeros(2)
+        self._poses = []
+        self._recovering = False
 
     # -- the QP -----------------------------------------------------------------------------
     def _nominal(self, state: np.ndarray):
@@ -224,6 +245,7 @@ class RecedingHorizonController:
         """Tracking, heading, input, rate and slack terms of the cost (in place)."""
         s, N, M = self.settings, self.settings.horizon, self.settings.max_obstacles
         U = slice(0, 2 * N)
+        here, heading = xbar[0, :2], float(xbar[0, 2])
         for k in range(1, N + 1):
             w = s.terminal_weight if k == N else s.track_weight
             P = S[k, :2]
@@ -232,8 +254,7 @@ class RecedingHorizonController:
             g[U] += 2 * w * P.T @ err
             dist = float(np.hypot(*err))
             if s.heading_weight and dist > 1e-3:
-                want = math.atan2(-err[1], -err[0])
-                e = (xbar[k, 2] - want + math.pi) % (2 * math.pi) - math.pi
+                e = self._heading_error(float(xbar[k, 2]), err, targets[k - 1] - here, heading)
                 wh = s.heading_weight * min(1.0, dist / 0.3)
                 T = S[k, 2]
                 H[U, U] += 2 * wh * np.outer(T, T)
@@ -250,6 +271,22 @@ class RecedingHorizonController:
         for j in range(M + 1):  # slacks: quadratic plus linear (exact) penalty
             H[2 * N + j, 2 * N + j] += 2 * s.slack_weight
             g[2 * N + j] += s.slack_weight
+
+    @staticmethod
+    def _heading_error(theta: float, err: np.ndarray, ahead: np.ndarray, heading: float) -> float:
+        """The predicted heading ``theta`` minus the bearing of the target seen from the predicted position
+        (``err`` = position - target), for a robot now at ``heading`` with the target ``ahead`` of it.
+
+        The bearing is taken on the branch nearest the current heading and the error is not wrapped, so a
+        nominal that turns the long way round pays for every radian: wrapped per step, the errors past ±π
+        pulled the other way, and the plan could settle facing away with its first turn always postponed
+        (the ``patrol`` stall).  Where the prediction has passed the target (seen from the robot) the
+        bearing flips, and the error is wrapped as before.
+        """
+        bearing = math.atan2(-err[1], -err[0])
+        if float(np.dot(err, ahead)) > 0:  # passed
+            return _wrap(theta - bearing)
+        return theta - (heading + _wrap(bearing - heading))
 
     def _obstacle_rows(self, j, ob, H, g, C, lo, ubar, xbar, S) -> None:
         """Obstacle ``j``: half-plane rows with slack, or the paper's cost (11) (in place)."""
@@ -344,6 +381,9 @@ class RecedingHorizonController:
         tg = np.tile(np.asarray(target, float), (N, 1)) if target is not None else np.asarray(targets, float)
         if tg.shape != (N, 2) or not np.isfinite(tg).all():
             raise OptionError(f"targets must be finite, with shape ({N}, 2)")
+        recovery = self._recovery_input(state, tg)
+        if recovery is not None:
+            return self._result(state, np.vstack([recovery, np.zeros((N - 1, 2))]), "stalled", 0, 0.0, True)
         ubar, xbar, H, g, C, lo, hi, lbox, ubox = self._build(state, tg, boxes)
         t0 = time.perf_counter()
         try:
@@ -361,10 +401,64 @@ class RecedingHorizonController:
                 inputs = np.zeros((N, 2))
             else:
                 inputs = np.vstack([self._prev[1:], [0.0, 0.0]])  # shifted, then stop
+        return self._result(state, inputs, status, iters, seconds, fallback)
+
+    def _result(self, state, inputs, status, iters, seconds, fallback) -> StepResult:
+        N = self.settings.horizon
         predicted = np.empty((N + 1, 3))
         predicted[0] = state
         for k in range(N):
             predicted[k + 1] = self.model.step(predicted[k], inputs[k])
-        self._prev = inputs
+        self._prev = None if status == "stalled" else inputs  # after a recovery step the QP starts cold
         self._last_u = inputs[0].copy()
         return StepResult(inputs[0].copy(), inputs, predicted, status, iters, seconds, fallback)
+
+    # -- stall recovery ------------------------------------------------------------------------
+    def _recovery_input(self, state, targets) -> np.ndarray | None:
+        """The input of a stall-recovery step at ``state``, or None when the QP is to be applied.
+
+        The robot is stalled when its last ``stall_steps + 1`` poses lie within 1 cm and 0.05 rad of the
+        current one while some target lies farther than ``stall_distance``; the first such target is the
+        aim.  The recovery turns in place toward the aim (at most the turn rate), then takes one straight
+        step toward it, at most its distance, shortened so that the robot never comes closer than the
+        safety distance to an obstacle (or than it already is); then the QP takes over again, cold.
+        """
+        s, m = self.settings, self.model
+        if not s.stall_steps:
+            return None
+        self._poses = (self._poses + [np.array(state, dtype=float)])[-(s.stall_steps + 1):]
+        far = np.flatnonzero(np.hypot(*(targets - state[:2]).T) > s.stall_distance)
+        if not len(far):
+            self._recovering = False
+            return None
+        if not self._recovering:
+            poses = np.array(self._poses)
+            still = len(poses) == s.stall_steps + 1 and \
+                np.hypot(*(poses[:, :2] - state[:2]).T).max() < 0.01 and np.abs(poses[:, 2] - state[2]).max() < 0.05
+            if not still:
+                return None
+            self._recovering = True
+            self.stalls += 1
+        self.fallbacks += 1
+        aim = targets[far[0]]
+        turn = _wrap(math.atan2(aim[1] - state[1], aim[0] - state[0]) - float(state[2]))
+        if abs(turn) > 0.05:  # turn in place toward the aim
+            return np.array([m.min_speed, float(np.clip(turn / m.dt, -m.max_turn_rate, m.max_turn_rate))])
+        self._recovering = False  # facing the aim: one straight step, then the QP again
+        self._poses = []
+        length = self._safe_advance(state, float(np.hypot(*(aim - state[:2]))))
+        return np.array([float(np.clip(length / m.dt, m.min_speed, m.max_speed)), 0.0])
+
+    def _safe_advance(self, state, length: float) -> float:
+        """The longest of ``length``, its halves down to 1 cm, or 0, that keeps every obstacle at the safety
+        distance from the straight step ahead (or at the distance it already is, if nearer)."""
+        direction = np.array([math.cos(state[2]), math.sin(state[2])])
+        length = min(length, self.model.max_speed * self.model.dt)
+        obstacles = self._active_obstacles(state)
+        keep = [min(self.settings.safety_distance, o.point_distance(state[0], state[1])) for o in obstacles]
+        while length >= 0.01:
+            pts = state[:2] + np.linspace(0, length, 9)[1:, None] * direction
+            if all(float(o.distance(pts).min()) >= d for o, d in zip(obstacles, keep)):
+                return length
+            length /= 2
+        return 0.0

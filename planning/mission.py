@@ -312,6 +312,7 @@ class RunResult:
     critical: dict = field(default_factory=dict)  # where it is attained: t, x, y, subformula
     robustness_semantics: str = "ltlf"  # "lasso": prefix then the last completed cycle, as lasso_satisfied
     last_cycle: tuple | None = None  # (start, end) times of the last completed cycle of the plan
+    stall_recoveries: int = 0  # the controller's stall recoveries (their steps count in qp_fallbacks)
 
     def summary(self) -> dict:
         """The run's figures as a JSON-ready dict (one line of ``runs.jsonl``)."""
@@ -319,7 +320,7 @@ class RunResult:
                 "localization_error", "source_errors", "located_at", "spec_satisfied", "verdict", "lasso_satisfied",
                 "mission_time", "cycles_completed", "tracking_error", "collisions",
                 "min_clearance", "qp_fallbacks", "steps", "wall_seconds", "step_seconds_median",
-                "robustness", "critical", "robustness_semantics", "last_cycle"]
+                "robustness", "critical", "robustness_semantics", "last_cycle", "stall_recoveries"]
         out = {k: getattr(self, k) for k in keys}
         out["estimates"] = {k: [float(v[0]), float(v[1])] for k, v in self.estimates.items()}
         return out
@@ -683,7 +684,8 @@ def finish(mission: Mission, run: _Run, *, method: str) -> RunResult:
         step_seconds_median=float(np.median(run.step_seconds)) if run.step_seconds else 0.0,
         times=np.array(run.times), states=states,
         estimates={k: f.estimate().mean for k, f in run.filters.filters.items()}, error_history=run.errors,
-        last_cycle=last_cycle, **_robustness(mission, run, np.array(run.times), states, last_cycle))
+        last_cycle=last_cycle, stall_recoveries=run.controller.stalls,
+        **_robustness(mission, run, np.array(run.times), states, last_cycle))
 
 
 def _robustness(mission: Mission, run: _Run, times: np.ndarray, states: np.ndarray, last_cycle) -> dict:

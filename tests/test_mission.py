@@ -30,11 +30,11 @@ def test_the_examples_hold_every_required_scenario():
                         "paper_experiment_2", "quadrants"}) >= 3
 
 
-# Known failures, now reported truthfully (issue 12).  patrol: the controller stalls 0.27 m from region D's
-# default node, facing away (u = 0, no QP fallback), so localisation never ends and no cycle is driven.
-# paper_case1_roadmap: the roadmap's optimal cycle is four nodes within 0.2 m of the quadrants' corner and
-# the robot chatters across the A|B boundary (A, AB, B, AB, A), a real violation of B -> B U C.
-_KNOWN = {"patrol": "controller stall", "paper_case1_roadmap": "chatter on the roadmap's corner cycle"}
+# Known failures, now reported truthfully (issue 12): none at seed 11.  paper_case1_roadmap passes at seed 11
+# since the controller's heading fix, but not at every seed: its optimal cycle is four nodes within 0.2 m of
+# the quadrants' corner, and on some seeds (1 and 4 of 0..5) the robot chatters across the A|B boundary
+# (A, AB, B, AB, A), a real violation of B -> B U C (open in issue 12).
+_KNOWN: dict = {}
 
 
 @pytest.mark.parametrize("path", [pytest.param(p, marks=pytest.mark.xfail(strict=True, reason=_KNOWN[p.stem]))
