@@ -17,9 +17,32 @@ available as ``obstacle_cost="paper"``; it is documented with its known
 weakness: being two-sided, it pulls the robot *toward* obstacles it passes,
 and with two obstacles it can trap the robot between them.
 
+A heading term pulls each predicted heading toward the bearing of its
+target, so that a robot facing away turns.  The bearing is taken on the
+branch nearest the robot's current heading and the error is not wrapped: a
+nominal that turns the long way round pays for every radian.  (Wrapped per
+step, the errors past ±π pulled the other way; the plan then settled with its
+first turn always postponed, and the ``patrol`` scenario's robot stood still
+0.27 m beside its target, facing away.)  Where the prediction has passed its
+target, as seen from the robot, the bearing flips, and that step's error is
+wrapped.
+
 If a solve fails or hits its iteration cap, the controller applies the
 shifted previous solution, counts the fallback and carries on: a run never
 crashes on a QP failure.
+
+**Stall recovery.**  A receding horizon can still settle where standing
+still is cheapest over the horizon (a route that folds back, say).  When the
+robot's pose has stayed within 1 cm and 0.05 rad for ``stall_steps`` steps
+(default 4) while some target lies farther than ``stall_distance`` (0.1 m),
+the controller stops solving and recovers: it turns in place toward the first
+such target (at most the turn rate) and then takes one straight step toward
+it, at most its distance and shortened (halved, down to 1 cm, else none) so
+that the robot comes no closer than the safety distance to any obstacle it
+knows, or than it already is.  Then the QP takes over again from a cold
+start.  Recovery steps are results with status ``"stalled"`` and
+``fallback`` True; ``fallbacks`` counts them with the failed solves, and
+``stalls`` counts the recoveries.
 
 Examples
 --------
