@@ -35,11 +35,12 @@ crashes on a QP failure.
 still is cheapest over the horizon (a route that folds back, say).  When the
 robot's pose has stayed within 1 cm and 0.05 rad for ``stall_steps`` steps
 (default 4) while some target lies farther than ``stall_distance`` (0.1 m),
-the controller stops solving and recovers: it turns in place toward the first
-such target (at most the turn rate) and then takes one straight step toward
-it, at most its distance and shortened (halved, down to 1 cm, else none) so
-that the robot comes no closer than the safety distance to any obstacle it
-knows, or than it already is.  Then the QP takes over again from a cold
+the controller stops solving and recovers: it turns in place (at the model's
+minimum speed, 0 by default) toward the first such target, at most at the
+turn rate, and then takes one straight step toward it, at most its distance,
+shortened (halved, down to 1 cm, else none) so that the robot comes no
+closer than the safety distance to any obstacle it knows, or than it already
+is.  Then the QP takes over again from a cold
 start.  Recovery steps are results with status ``"stalled"`` and
 ``fallback`` True; ``fallbacks`` counts them with the failed solves, and
 ``stalls`` counts the recoveries.
