@@ -34,7 +34,9 @@ crashes on a QP failure.
 **Stall recovery.**  A receding horizon can still settle where standing
 still is cheapest over the horizon (a route that folds back, say).  When the
 robot's pose has stayed within 1 cm and 0.05 rad for ``stall_steps`` steps
-(default 4) while some target lies farther than ``stall_distance`` (0.1 m),
+(default 4), or its position within 1 cm for longer than a full turn at the
+turn rate plus ``stall_steps`` steps (spinning in place), while some target
+lies farther than ``stall_distance`` (0.1 m),
 the controller stops solving and recovers: it turns in place (at the model's
 minimum speed, 0 by default) toward the first such target, at most at the
 turn rate, and then takes one straight step toward it, at most its distance,
@@ -124,10 +126,10 @@ class RHCSettings:
     paper_beta: float = described("β of the paper's cost (11): weight of the velocity term (obstacle_cost = "
                                   "\"paper\" only).", default=1.0)
     stall_steps: int = described("Stall recovery: after this many steps in which the robot's pose stayed within "
-                                 "1 cm and 0.05 rad while a target lies farther than stall_distance, the "
-                                 "controller turns in place toward that target and takes one straight step to "
-                                 "it (see the module docstring); 0 turns the recovery off.", default=4,
-                                 unit="steps")
+                                 "1 cm and 0.05 rad (or its position within 1 cm for a full turn longer) while "
+                                 "a target lies farther than stall_distance, the controller turns in place "
+                                 "toward that target and takes one straight step to it (see the module "
+                                 "docstring); 0 turns the recovery off.", default=4, unit="steps")
     stall_distance: float = described("A robot within this distance of every target has arrived: it is never "
                                       "stalled.", default=0.1, unit="m")
     max_iter: int = described("Iteration cap of each QP solve; a solve that hits it falls back to the shifted "
@@ -442,24 +444,29 @@ class RecedingHorizonController:
         """The input of a stall-recovery step at ``state``, or None when the QP is to be applied.
 
         The robot is stalled when its last ``stall_steps + 1`` poses lie within 1 cm and 0.05 rad of the
-        current one while some target lies farther than ``stall_distance``; the first such target is the
-        aim.  The recovery turns in place toward the aim (at most the turn rate), then takes one straight
+        current one, or its positions within 1 cm for longer than a full turn plus ``stall_steps`` steps
+        (spinning in place), while some target lies farther than ``stall_distance``; the first such
+        target is the aim.  The recovery turns in place toward the aim (at most the turn rate), then takes one straight
         step toward it, at most its distance, shortened so that the robot never comes closer than the
         safety distance to an obstacle (or than it already is); then the QP takes over again, cold.
         """
         s, m = self.settings, self.model
         if not s.stall_steps:
             return None
-        self._poses = (self._poses + [np.array(state, dtype=float)])[-(s.stall_steps + 1):]
+        spin = s.stall_steps + math.ceil(2 * math.pi / (m.max_turn_rate * m.dt))  # longer than a full turn
+        self._poses = (self._poses + [np.array(state, dtype=float)])[-(spin + 1):]
         far = np.flatnonzero(np.hypot(*(targets - state[:2]).T) > s.stall_distance)
         if not len(far):
             self._recovering = False
             return None
         if not self._recovering:
             poses = np.array(self._poses)
-            still = len(poses) == s.stall_steps + 1 and \
-                np.hypot(*(poses[:, :2] - state[:2]).T).max() < 0.01 and np.abs(poses[:, 2] - state[2]).max() < 0.05
-            if not still:
+            moved = np.hypot(*(poses[:, :2] - state[:2]).T)
+            recent = slice(-(s.stall_steps + 1), None)
+            still = len(poses) > s.stall_steps and moved[recent].max() < 0.01 and \
+                np.abs(poses[recent, 2] - state[2]).max() < 0.05
+            spinning = len(poses) > spin and moved.max() < 0.01  # turning in place for longer than a full turn
+            if not (still or spinning):
                 return None
             self._recovering = True
             self.stalls += 1

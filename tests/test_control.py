@@ -168,6 +168,14 @@ def test_a_stalled_qp_falls_back_to_turning_toward_the_target(bearing):
     assert rhc.fallbacks == len(recovery)
 
 
+def test_spinning_in_place_counts_as_a_stall():
+    # a robot that turns on the spot (whatever the QP says) is stalled once it has stood for longer than a full
+    # turn (2 pi / (max_turn_rate dt) = 12.6 steps) plus stall_steps; a shorter turn in place is no stall
+    rhc = RecedingHorizonController(Unicycle())
+    statuses = [rhc.step(np.array([0.0, 0.0, 0.5 * k]), target=np.array([2.0, 1.0])).status for k in range(19)]
+    assert statuses[:17] == ["solved"] * 17 and statuses[17] == "stalled" and rhc.stalls == 1
+
+
 def test_the_recovery_step_keeps_the_safety_distance():
     # the target lies behind the robot, beyond a wall 0.4 m behind it: the straight step of the recovery is
     # shortened so that the robot never comes within the safety distance (0.3 m) of the wall
