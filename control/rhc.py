@@ -36,16 +36,15 @@ still is cheapest over the horizon (a route that folds back, say).  When the
 robot's pose has stayed within 1 cm and 0.05 rad for ``stall_steps`` steps
 (default 4), or its position within 1 cm for longer than a full turn at the
 turn rate plus ``stall_steps`` steps (spinning in place), while some target
-lies farther than ``stall_distance`` (0.1 m),
-the controller stops solving and recovers: it turns in place (at the model's
-minimum speed, 0 by default) toward the first such target, at most at the
-turn rate, and then takes one straight step toward it, at most its distance,
-shortened (halved, down to 1 cm, else none) so that the robot comes no
-closer than the safety distance to any obstacle it knows, or than it already
-is.  Then the QP takes over again from a cold
-start.  Recovery steps are results with status ``"stalled"`` and
-``fallback`` True; ``fallbacks`` counts them with the failed solves, and
-``stalls`` counts the recoveries.
+lies farther than ``stall_distance`` (0.1 m), the controller stops solving
+and recovers: it turns in place (at the model's minimum speed, 0 by default)
+toward the first such target, at most at the turn rate, and then takes one
+straight step toward it, at most its distance, shortened (halved, down to
+1 cm, else none) so that the robot comes no closer than the safety distance
+to any obstacle it knows, or than it already is.  Then the QP takes over
+again from a cold start.  Recovery steps are results with status
+``"stalled"`` and ``fallback`` True; ``fallbacks`` counts them with the
+failed solves, and ``stalls`` counts the recoveries.
 
 Examples
 --------
@@ -206,7 +205,7 @@ class RecedingHorizonController:
         self.stalls = 0  # stall recoveries begun
         self._prev: np.ndarray | None = None  # last planned inputs (N, 2)
         self._last_u = np.zeros(2)
-        self._poses: list = []  # the poses of the last stall_steps + 1 steps
+        self._poses: list = []  # the recent poses (a full turn's steps plus stall_steps), for the stall test
         self._recovering = False
         self._qp = None
         self._proxsuite = _import_proxsuite()
@@ -446,9 +445,10 @@ class RecedingHorizonController:
         The robot is stalled when its last ``stall_steps + 1`` poses lie within 1 cm and 0.05 rad of the
         current one, or its positions within 1 cm for longer than a full turn plus ``stall_steps`` steps
         (spinning in place), while some target lies farther than ``stall_distance``; the first such
-        target is the aim.  The recovery turns in place toward the aim (at most the turn rate), then takes one straight
-        step toward it, at most its distance, shortened so that the robot never comes closer than the
-        safety distance to an obstacle (or than it already is); then the QP takes over again, cold.
+        target is the aim.  The recovery turns in place toward the aim (at most at the turn rate), then
+        takes one straight step toward it, at most its distance, shortened so that the robot never comes
+        closer than the safety distance to an obstacle (or than it already is); then the QP takes over
+        again, cold.
         """
         s, m = self.settings, self.model
         if not s.stall_steps:
