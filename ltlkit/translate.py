@@ -33,6 +33,7 @@ from .simulation import reduce_by_simulation
 from .wdba import minimize_wdba, minimize_weak_deterministic
 from .postprocess import simplify_acceptance
 from .partition import Partition
+from .sccreduce import merge_transient, reduce_marks_per_scc
 from . import formula as fm
 
 __all__ = ["translate", "Backend", "AcceptanceKind", "Level"]
@@ -126,6 +127,7 @@ def translate(formula: Formula | str, *, backend: Backend = "native",
         tgba = simplify_acceptance(tgba)
     if level == "high":
         tgba = reduce_by_simulation(tgba, partition=part)
+        tgba = reduce_marks_per_scc(tgba)
     if acceptance == "generalized" and level != "high":
         return tgba
     ba = _buchi(tgba, tries=6 if level == "high" else 1, partition=part)
@@ -139,6 +141,8 @@ def translate(formula: Formula | str, *, backend: Backend = "native",
         wdba = minimize_wdba(tgba, negation=negation, partition=part)
         if wdba is not None and wdba.num_states <= ba.num_states:
             ba = wdba
+    if level == "high":
+        ba = merge_transient(ba)
     if acceptance == "generalized" and tgba.num_states <= ba.num_states:
         return tgba
     return ba

@@ -168,12 +168,112 @@ def _as_automaton(aps, n, edges, accepting, name, complement=False) -> Automaton
                      edges=[(s, d, lab, {0} if accepting[s] != complement else ()) for s, d, lab in edges])
 
 
-def _signature(out_s, cls, acc) -> tuple:
-    # class of each destination on each letter region (canonical by labels)
+def _normal_acceptance(n: int, edges, accepting: list[bool], care: Label) -> list[bool]:
+    """Löding's normal acceptance of a weak deterministic automaton, for minimization.
+
+    Only the verdicts of SCCs with a cycle matter; a state on no cycle may
+    take either.  Each SCC gets a colour, sink SCCs first: the least colour
+    of its successor SCCs (a state missing some letter of ``care`` has the
+    rejecting sink as a successor), lowered by one where its parity (even:
+    accepting) disagrees with the SCC's verdict; an SCC without a cycle
+    keeps the least colour unchanged.  A state accepts when its colour is
+    even.  Moore minimization of this normal form gives the minimal weak
+    deterministic automaton [2]_; with every transient state rejecting it
+    can leave several times more states.
+
+    References
+    ----------
+    .. [2] C. Löding, "Efficient minimization of deterministic weak
+       ω-automata", Information Processing Letters 79(3), 2001.
+    """
+    comp = strongly_connected(n, [e[0] for e in edges], [e[1] for e in edges]).tolist()
+    count = max(comp) + 1 if comp else 0
+    succ: list[set[int]] = [set() for _ in range(count)]
+    cyclic = [False] * count
+    out_label = [Label.false() for _ in range(n)]
+    for s, d, lab in edges:
+        out_label[s] = out_label[s] | lab
+        if comp[s] == comp[d]:
+            cyclic[comp[s]] = True
+        else:
+            succ[comp[s]].add(comp[d])
+    top = 2 * (count + 1)
+    least = [top] * count
+    verdict = [False] * count
+    for s in range(n):
+        verdict[comp[s]] = accepting[s]
+        if not care.implies(out_label[s]):
+            least[comp[s]] = top - 1  # the implicit rejecting sink
+    # successors first: Kahn's algorithm on the reversed condensation
+    pending = [len(x) for x in succ]
+    preds: list[list[int]] = [[] for _ in range(count)]
+    for c in range(count):
+        for d in succ[c]:
+            preds[d].append(c)
+    ready = deque(c for c in range(count) if pending[c] == 0)
+    colour = [0] * count
+    while ready:
+        c = ready.popleft()
+        m = min([least[c]] + [colour[d] for d in succ[c]])
+        if cyclic[c] and (m % 2 == 0) != verdict[c]:
+            m -= 1
+        colour[c] = m
+        for p in preds[c]:
+            pending[p] -= 1
+            if pending[p] == 0:
+                ready.append(p)
+    return [colour[comp[s]] % 2 == 0 for s in range(n)]
+
+
+class _TruthTables:
+    """Canonical keys of labels: their truth tables over the propositions in use (at most 12).
+
+    Labels are irredundant cube sets, and two equivalent labels can have
+    different cubes; Moore refinement needs equal keys for equal letter sets.
+    Beyond 12 propositions the label itself is the key (finer, still sound).
+    """
+
+    def __init__(self, labels):
+        support = 0
+        for lab in labels:
+            support |= lab.support
+        self.bits = [i for i in range(support.bit_length()) if support >> i & 1]
+        self.memo: dict[Label, object] = {}
+        size = 1 << len(self.bits)
+        self.full = (1 << size) - 1
+        self.var = {}
+        if len(self.bits) <= 12:
+            for j, b in enumerate(self.bits):
+                width = 1 << j
+                block = ((1 << width) - 1) << width
+                self.var[b] = block * (self.full // ((1 << (2 * width)) - 1))
+
+    def __call__(self, lab: Label):
+        if len(self.bits) > 12:
+            return lab
+        key = self.memo.get(lab)
+        if key is None:
+            key = 0
+            for p, n in lab.cubes:
+                t = self.full
+                for b, v in self.var.items():
+                    if p >> b & 1:
+                        t &= v
+                    elif n >> b & 1:
+                        t &= ~v
+                key |= t
+            self.memo[lab] = key
+        return key
+
+
+def _signature(out_s, cls, acc, table=None) -> tuple:
+    # class of each destination on each letter region (canonical by truth tables)
     by_class: dict[int, Label] = {}
     for d, lab in out_s:
         by_class[cls[d]] = by_class[cls[d]] | lab if cls[d] in by_class else lab
-    return acc, frozenset(by_class.items())
+    if table is None:
+        return acc, frozenset(by_class.items())
+    return acc, frozenset((c, table(lab)) for c, lab in by_class.items())
 
 
 def _moore(n: int, edges, accepting: list[bool]) -> list[int]:
@@ -189,6 +289,7 @@ def _moore(n: int, edges, accepting: list[bool]) -> list[int]:
     for s, d, lab in edges:
         out[s].append((d, lab))
         preds[d].append(s)
+    keys = _TruthTables(lab for _, _, lab in edges)
     comp = strongly_connected(n, [e[0] for e in edges], [e[1] for e in edges])
     closed = [False] * n  # reachable from a cycle, so closed under successors
     queue = deque(s for s, d, _ in edges if comp[s] == comp[d])
@@ -207,19 +308,19 @@ def _moore(n: int, edges, accepting: list[bool]) -> list[int]:
     table: dict = {}
     while inside:
         table = {}
-        new = {s: table.setdefault(_signature(out[s], cls, accepting[s]), len(table)) for s in inside}
+        new = {s: table.setdefault(_signature(out[s], cls, accepting[s], keys), len(table)) for s in inside}
         stable = len(table) == len({cls[s] for s in inside})
         for s, c in new.items():
             cls[s] = c
         if stable:
             break
-    table = {_signature(out[s], cls, accepting[s]): cls[s] for s in inside}  # in the final ids
+    table = {_signature(out[s], cls, accepting[s], keys): cls[s] for s in inside}  # in the final ids
     fresh = len(set(table.values()))
     pending = [sum(1 for d, _ in out[s] if not closed[d]) for s in range(n)]
     ready = deque(s for s in range(n) if not closed[s] and pending[s] == 0)
     while ready:
         t = ready.popleft()
-        sig = _signature(out[t], cls, accepting[t])
+        sig = _signature(out[t], cls, accepting[t], keys)
         if sig not in table:
             table[sig] = fresh
             fresh += 1
@@ -275,7 +376,7 @@ def minimize_wdba(aut: Automaton, *, negation: Automaton, max_states: int | None
         if accepting_lasso([prod.initial], lambda s: ((e.dst, e.marks, None) for e in prod.out(s)),
                            prod.num_sets) is not None:
             return None
-    return _quotient(aut, n, edges, accepting, subsets)
+    return _quotient(aut, n, edges, _normal_acceptance(n, edges, accepting, care), subsets)
 
 
 def _quotient(aut: Automaton, n: int, edges, accepting: list[bool], subsets: list[frozenset]) -> Automaton:
@@ -341,9 +442,9 @@ def minimize_weak_deterministic(aut: Automaton) -> Automaton | None:
             c = comp[e.src]
             if status.setdefault(c, accepting[e.src]) != accepting[e.src] or accepting[e.dst] != status[c]:
                 return None
-    # states on no cycle: their acceptance does not matter; take that of the powerset construction
-    accepting = [status.get(comp[s], False) for s in range(n)]
+    # states on no cycle: their acceptance does not matter; take Löding's normal form
     edges = [(e.src, e.dst, e.label) for e in aut.edges]
+    accepting = _normal_acceptance(n, edges, [status.get(comp[s], False) for s in range(n)], Label.true())
     if aut.initial != 0:
         return None  # pragma: no cover - translate() numbers the initial state 0
     return _quotient(aut, n, edges, accepting, [frozenset([s]) for s in range(n)])
