@@ -233,3 +233,4 @@ def merge_transient(aut: Automaton) -> Automaton:
         result = trim(Automaton(aps=result.aps, num_states=result.num_states,
                                 initial=target[result.initial], edges=edges, num_sets=result.num_sets,
                                 state_based=result.state_based, origins=result.origins, name=result.name))
+

@@ -14,6 +14,12 @@ rewritings [3]_:
   ``G X F f = GF f``,
   ``GF(f | g) = GF f | GF g`` for suspendable results, and G/F distribute
   where a part becomes suspendable.
+* **Suspendable operands join F and G** (as Spot writes them):
+  ``F a | GF b = F(a | GF b)``, ``FG a | GF b = F(G a | GF b)``,
+  ``G a & GF b = G(a & F b)``, ``G(a & X F b) = G(a & F b)``; a suspendable
+  operand is no longer pulled out of ``F(a | s)`` or ``G(a & s)``.
+  ``u W b = u | b`` for a purely universal ``u``, ``e M b = e & b`` for a
+  pure eventuality ``e``.
 * **Merging.**  ``F a | F b = F(a | b)``, ``G a & G b = G(a & b)``,
   ``X a & X b = X(a & b)``, ``GF a | GF b = GF(a | b)``, ``(a U b) | G a = a W b``,
   ``(a R b) & F a = a M b``, ``a U (a & b) = b M a``, ``a R (a | b) = b W a``,
@@ -42,7 +48,7 @@ Examples
 >>> from ltlkit import parse
 >>> from ltlkit.simplify import simplify
 >>> str(simplify(parse("G(p0 & XF(p1 & XF(p2 & XF p3)))")))
-'GFp1 & GFp2 & GFp3 & Gp0'
+'G(p0 & Fp1 & Fp2 & Fp3)'
 >>> str(simplify(parse("F a & G F a")))
 'GFa'
 """
@@ -333,7 +339,8 @@ def _and(children) -> Formula:
     kids = _merge_binary(kids, fm.UNTIL, 1, _and)    # (a U b) & (c U b) = (a & c) U b
     kids = _merge_binary(kids, fm.RELEASE, 0, _and)  # (a R b) & (a R c) = a R (b & c)
     # G a & G b = G(a & b); X a & X b = X(a & b); FG a & FG b = FG(a & b)
-    gs = [k for k in kids if k.kind == fm.ALWAYS and not is_suspendable(k)]
+    # GF b joins the G merge as G(F b) when it is not alone: G a & GF b = G(a & F b)
+    gs = [k for k in kids if k.kind == fm.ALWAYS and (not is_suspendable(k) or k.children[0].kind == fm.EVENTUALLY)]
     xs = [k for k in kids if k.kind == fm.NEXT]
     fgs = [k for k in kids if k.kind == fm.EVENTUALLY and k.children[0].kind == fm.ALWAYS]
     if len(gs) > 1:
@@ -371,12 +378,15 @@ def _or(children) -> Formula:
             present = set(kids)
     kids = _merge_binary(kids, fm.UNTIL, 0, _or)     # (a U b) | (a U c) = a U (b | c)
     kids = _merge_binary(kids, fm.RELEASE, 1, _or)   # (a R b) | (c R b) = (a | c) R b
-    fs = [k for k in kids if k.kind == fm.EVENTUALLY and not is_suspendable(k)]
     gfs = [k for k in kids if k.kind == fm.ALWAYS and k.children[0].kind == fm.EVENTUALLY]
-    if len(fs) > 1:
-        kids = [k for k in kids if k not in fs] + [fm.F(_or([x.children[0] for x in fs]))]
     if len(gfs) > 1:
         kids = [k for k in kids if k not in gfs] + [fm.G(fm.F(_or([x.children[0].children[0] for x in gfs])))]
+    # F a | F b = F(a | b), FG a and GF b included (GF b = F GF b): F a | GF b = F(a | GF b)
+    fs = [k for k in kids if k.kind == fm.EVENTUALLY
+          or (k.kind == fm.ALWAYS and k.children[0].kind == fm.EVENTUALLY)]
+    if len(fs) > 1:
+        kids = [k for k in kids if k not in fs] + [fm.F(_or([x.children[0] if x.kind == fm.EVENTUALLY else x
+                                                             for x in fs]))]
     kept: list[Formula] = []
     for i, k in enumerate(kids):
         if any(j != i and implies(k, o) and not (implies(o, k) and j > i) for j, o in enumerate(kids)):
@@ -410,6 +420,15 @@ def _gf(body: Formula) -> Formula:
     if is_suspendable(body):
         return body
     return fm.G(fm.F(body))
+
+
+def _under_g(s: Formula) -> Formula:
+    """A formula ``h`` with ``G h = s``, for a suspendable ``s``: ``F b`` for ``GF b``, conjunct-wise."""
+    if s.kind == fm.ALWAYS:
+        return s.children[0]
+    if s.kind == fm.AND:
+        return fm.And(*(_under_g(p) for p in s.children))
+    return s
 
 
 def _rewrite(f: Formula, memo: dict) -> Formula:
@@ -455,11 +474,7 @@ def _rule(f: Formula, c: list, memo: dict) -> Formula:
         elif x.kind == fm.ALWAYS and x.children[0].kind == fm.EVENTUALLY:
             r = x
         else:
-            rest, pulled = _split(x, fm.OR, lambda p: is_suspendable(_nested(fm.F(p), memo))) \
-                if x.kind == fm.OR else ([x], [])
-            if pulled and rest:
-                r = _or([fm.F(_or(rest))] + [_nested(fm.F(p), memo) for p in pulled])
-            elif x.kind == fm.OR and _or([fm.F(p) for p in x.children]) is fm.TRUE:
+            if x.kind == fm.OR and _or([fm.F(p) for p in x.children]) is fm.TRUE:
                 r = fm.TRUE  # e.g. F(a | X !a)
             elif x.kind == fm.UNTIL:  # F(a U b) = F b
                 while x.kind == fm.UNTIL:
@@ -482,10 +497,9 @@ def _rule(f: Formula, c: list, memo: dict) -> Formula:
             if susp:
                 r = _or([fm.G(_or(rest)) if rest else fm.FALSE] + susp)
             else:
-                rest, pulled = _split(x, fm.AND, lambda p: is_suspendable(_nested(fm.G(p), memo))) \
-                    if x.kind == fm.AND else ([x], [])
-                if pulled and rest:
-                    r = _and([fm.G(_and(rest))] + [_nested(fm.G(p), memo) for p in pulled])
+                flat = [_nested(fm.G(p), memo) for p in x.children] if x.kind == fm.AND else []
+                if any(is_suspendable(g) for g in flat):  # G(a & X F b) = G(a & F b)
+                    r = fm.G(_and([_under_g(g) if is_suspendable(g) else p for p, g in zip(x.children, flat)]))
                 elif x.kind == fm.RELEASE:  # G(a R b) = G b
                     while x.kind == fm.RELEASE:
                         x = x.children[1]
@@ -527,6 +541,8 @@ def _rule(f: Formula, c: list, memo: dict) -> Formula:
             r = b
         elif b is fm.FALSE:
             r = _nested(fm.G(a), memo)
+        elif is_universal(a):  # u W b = u | b: u now holds forever
+            r = _or([a, b])
         else:
             r = fm.W(a, b)
     elif k == fm.STRONG_RELEASE:
@@ -537,6 +553,8 @@ def _rule(f: Formula, c: list, memo: dict) -> Formula:
             r = b
         elif b is fm.TRUE:
             r = _nested(fm.F(a), memo)
+        elif is_eventual(a):  # e M b = e & b: e fails now only if it fails forever
+            r = _and([a, b])
         else:
             r = fm.M(a, b)
     else:  # pragma: no cover

@@ -47,7 +47,7 @@ def test_syntactic_hierarchy_examples():
 
 @pytest.mark.parametrize("text, expected", [
     ("F a & G F a", "GFa"), ("X G F a", "GFa"), ("(a U b) | G a", "a W b"), ("F(a | X !a)", "1"),
-    ("(X a U X b) | !X(a U b)", "1"), ("G(a & X F b)", "GFb & Ga"), ("a U (a & b)", "b M a"),
+    ("(X a U X b) | !X(a U b)", "1"), ("G(a & X F b)", "G(a & Fb)"), ("a U (a & b)", "b M a"),
 ])
 def test_simplification_examples(text, expected):
     assert str(simplify(parse(text))) == expected
