@@ -14,9 +14,12 @@ syntactic implication ``f ⊢ g`` are applied again with the exact test
 * ``f R g = g`` and ``f M g = g`` when ``g ⊆ f``;
   ``f R g = G g`` and ``f M g = 0`` when ``g ⊆ !f``.
 
-Each check is one translation, so checks are memoised and bounded: pairs
-whose conjunction has more than ``max_temporal`` temporal operators are not
-checked (they count as "not contained", which is always sound).
+Each check is one translation, so checks are memoised, filtered and
+bounded.  Both formulas are first evaluated on a fixed sample of lasso
+words (every suffix of each): a suffix that satisfies ``f`` and not ``g``
+refutes the containment at once, and most pairs end there.  Pairs whose
+conjunction has more than ``max_temporal`` temporal operators are not
+translated (they count as "not contained", which is always sound).
 
 References
 ----------
@@ -36,14 +39,137 @@ True
 
 from __future__ import annotations
 
+import random
+
 from . import formula as fm
 from .formula import Formula, nnf
+from .lasso import Lasso
 from .simplify import implies, in_nnf, postorder, simplify
 
 __all__ = ["contained", "simplify_by_containment"]
 
 _verdicts: dict[tuple[Formula, Formula], bool] = {}
 _rewrites: dict[tuple[Formula, int], Formula] = {}
+_words: dict[tuple, list[Lasso]] = {}
+_signatures: dict[tuple[Formula, tuple], int] = {}
+
+
+def _sample(aps: tuple) -> list[Lasso]:
+    """Lasso words over ``aps``: constant letters (none, all, each one alone) and seeded random lassos."""
+    hit = _words.get(aps)
+    if hit is not None:
+        return hit
+    rng = random.Random(1729)
+    every = frozenset(aps)
+    words = [Lasso([], [frozenset()]), Lasso([], [every])] + [Lasso([], [frozenset([a])]) for a in aps]
+    for _ in range(24):
+        def letter():
+            return frozenset(a for a in aps if rng.random() < 0.5)
+        words.append(Lasso([letter() for _ in range(rng.randint(0, 3))],
+                           [letter() for _ in range(rng.randint(1, 3))]))
+    if len(_words) > 1_000:
+        _words.clear()
+    _words[aps] = words
+    return words
+
+
+class _Sample:
+    """The sample words laid end to end: one bit per (word, position), operators as integer operations."""
+
+    def __init__(self, aps: tuple):
+        self.words = _sample(aps)
+        self.truth: dict[str, int] = {a: 0 for a in aps}
+        self.loops: list[tuple[int, int]] = []  # (bit of the loop start, bit of the last position)
+        last = 0
+        i = 0
+        for w in self.words:
+            for letter in w.positions():
+                for a in letter:
+                    self.truth[a] |= 1 << i
+                i += 1
+            self.loops.append((1 << (i - len(w.cycle)), 1 << (i - 1)))
+            last |= 1 << (i - 1)
+        self.all = (1 << i) - 1
+        self.inner = self.all & ~last
+        self.rounds = 2 * max(w.length for w in self.words) + 1
+
+    def next(self, v: int) -> int:
+        r = (v >> 1) & self.inner
+        for loop, end in self.loops:
+            if v & loop:
+                r |= end
+        return r
+
+    def until(self, a: int, b: int) -> int:
+        r = b
+        for _ in range(self.rounds):  # least fixpoint of b | (a & X r)
+            nxt = b | (a & self.next(r))
+            if nxt == r:
+                break
+            r = nxt
+        return r
+
+
+_samples: dict[tuple, _Sample] = {}
+
+
+def _signature(f: Formula, aps: tuple) -> int:
+    """Bit set of the (sample word, position) pairs where ``f`` holds; subformulas are cached too."""
+    hit = _signatures.get((f, aps))
+    if hit is not None:
+        return hit
+    sample = _samples.get(aps)
+    if sample is None:
+        if len(_samples) > 1_000:
+            _samples.clear()
+        sample = _samples[aps] = _Sample(aps)
+    if len(_signatures) > 200_000:
+        _signatures.clear()
+    every = sample.all
+    for g in postorder(f):
+        key = (g, aps)
+        if key in _signatures:
+            continue
+        k = g.kind
+        c = [_signatures[(x, aps)] for x in g.children]
+        if k == fm.TT:
+            v = every
+        elif k == fm.FF:
+            v = 0
+        elif k == fm.AP:
+            v = sample.truth.get(g.name, 0)
+        elif k == fm.NOT:
+            v = every & ~c[0]
+        elif k == fm.AND:
+            v = every
+            for x in c:
+                v &= x
+        elif k == fm.OR:
+            v = 0
+            for x in c:
+                v |= x
+        elif k == fm.XOR:
+            v = c[0] ^ c[1]
+        elif k == fm.EQUIV:
+            v = every & ~(c[0] ^ c[1])
+        elif k == fm.IMPLIES:
+            v = (every & ~c[0]) | c[1]
+        elif k in (fm.NEXT, fm.STRONG_NEXT):
+            v = sample.next(c[0])
+        elif k == fm.EVENTUALLY:
+            v = sample.until(every, c[0])
+        elif k == fm.ALWAYS:
+            v = every & ~sample.until(every, every & ~c[0])
+        elif k == fm.UNTIL:
+            v = sample.until(c[0], c[1])
+        elif k == fm.RELEASE:  # a R b = !(!a U !b)
+            v = every & ~sample.until(every & ~c[0], every & ~c[1])
+        elif k == fm.WEAK_UNTIL:  # a W b = !(!b U (!a & !b))
+            v = every & ~sample.until(every & ~c[1], every & ~(c[0] | c[1]))
+        else:  # a M b = b U (a & b)
+            v = sample.until(c[1], c[0] & c[1])
+        _signatures[key] = v
+    return _signatures[(f, aps)]
 
 
 def _temporal_count(f: Formula, limit: int) -> int:
@@ -57,7 +183,7 @@ def _temporal_count(f: Formula, limit: int) -> int:
     return n
 
 
-def contained(f: Formula, g: Formula, *, max_temporal: int = 12) -> bool:
+def contained(f: Formula, g: Formula, *, max_temporal: int = 12, aps: tuple | None = None) -> bool:
     """Whether every word that satisfies ``f`` satisfies ``g`` (``L(f) ⊆ L(g)``).
 
     Parameters
@@ -67,6 +193,9 @@ def contained(f: Formula, g: Formula, *, max_temporal: int = 12) -> bool:
         Decide by translation only when ``f & !g`` has at most this many
         distinct temporal subformulas; beyond it, only the syntactic test
         :func:`ltlkit.simplify.implies` is used.
+    aps : tuple of str, optional
+        The propositions of the sample words that filter the pairs (a
+        superset of those of ``f`` and ``g``; by default theirs).
 
     Returns
     -------
@@ -91,6 +220,11 @@ def contained(f: Formula, g: Formula, *, max_temporal: int = 12) -> bool:
     hit = _verdicts.get(key)
     if hit is not None:
         return hit
+    alphabet = tuple(sorted(f.aps | g.aps)) if aps is None else aps
+    if _signature(f, alphabet) & ~_signature(g, alphabet):  # a sample word satisfies f and not g
+        verdict = False
+        _verdicts[key] = verdict
+        return verdict
     both = simplify(fm.And(f, nnf(fm.Not(g))))
     if both is fm.FALSE:
         verdict = True
@@ -170,8 +304,10 @@ def simplify_by_containment(f: Formula, *, max_temporal: int = 12) -> Formula:
     if hit is not None:
         return hit
 
+    alphabet = tuple(sorted(f.aps))
+
     def check(a: Formula, b: Formula) -> bool:
-        return contained(a, b, max_temporal=max_temporal)
+        return contained(a, b, max_temporal=max_temporal, aps=alphabet)
 
     g = simplify(f)
     memo: dict[Formula, Formula] = {}

@@ -24,7 +24,8 @@ from .automaton import Automaton
 from .degeneralize import degeneralize, single_mark
 from .errors import BackendUnavailable, OptionError
 from .formula import Formula
-from .ltl2tgba import ltl_to_tgba
+from .containment import simplify_by_containment
+from .ltl2tgba import ltl_to_tgba, natural_aps
 from .parser import parse
 from .postprocess import trim
 from .simplify import is_syntactic_obligation, simplify
@@ -120,8 +121,12 @@ def translate(formula: Formula | str, *, backend: Backend = "native",
         if groups:
             raise OptionError("region partitions (exclusive=) are only supported by the native backend")
         return _spot_translate(f, acceptance)
-    tgba = trim(ltl_to_tgba(f, simplify=None if level == "low" else simplify,
+    tgba = trim(ltl_to_tgba(simplify_by_containment(f) if level == "high" else f,
+                            simplify=None if level == "low" else simplify,
+                            aps=natural_aps(f.aps | {a for g in groups for a in g}),
                             exclusive=groups, exhaustive=exhaustive))
+    if tgba.name != str(f):
+        tgba = _renamed(tgba, str(f))
     part = Partition(tgba.aps, groups, exhaustive=exhaustive) if groups else None
     if level != "low":
         tgba = simplify_acceptance(tgba)
@@ -166,6 +171,12 @@ def _check_groups(exclusive, exhaustive) -> tuple:
     if exhaustive and not groups:
         raise OptionError("exhaustive=True needs exclusive groups")
     return tuple(groups)
+
+
+def _renamed(aut: Automaton, name: str) -> Automaton:
+    """``aut`` named ``name`` (the formula as given, not as simplified)."""
+    return Automaton(aps=aut.aps, num_states=aut.num_states, initial=aut.initial, edges=aut.edges,
+                     num_sets=aut.num_sets, state_based=aut.state_based, origins=aut.origins, name=name)
 
 
 def _with_levels(tgba: Automaton, ba: Automaton) -> Automaton:
