@@ -228,8 +228,10 @@ def contained(f: Formula, g: Formula, *, max_temporal: int = 12, aps: tuple | No
     both = simplify(fm.And(f, nnf(fm.Not(g))))
     if both is fm.FALSE:
         verdict = True
-    elif both is fm.TRUE or _temporal_count(both, max_temporal) > max_temporal:
+    elif both is fm.TRUE:
         verdict = False
+    elif _temporal_count(both, max_temporal) > max_temporal:
+        return False  # not decided: not cached, a larger bound may decide it
     else:
         verdict = is_empty(ltl_to_tgba(both, simplify=simplify))
     if len(_verdicts) > 100_000:
