@@ -29,11 +29,13 @@ ROOT = Path(__file__).resolve().parent.parent
 # module -> the test files that exercise it (the quick, targeted ones)
 MODULES = {
     "ltlkit/semantics.py": ["tests/test_semantics.py", "tests/test_oracles.py", "tests/test_monitor.py"],
-    "ltlkit/simplify.py": ["tests/test_quality.py", "tests/test_oracles.py"],
+    "ltlkit/simplify.py": ["tests/test_quality.py", "tests/test_containment.py", "tests/test_oracles.py"],
+    "ltlkit/containment.py": ["tests/test_containment.py"],
+    "ltlkit/sccreduce.py": ["tests/test_sccreduce.py"],
     "ltlkit/ltl2tgba.py": ["tests/test_translate.py", "tests/test_oracles.py"],
     "ltlkit/simulation.py": ["tests/test_quality.py", "tests/test_oracles.py"],
     "ltlkit/degeneralize.py": ["tests/test_automata.py", "tests/test_quality.py", "tests/test_oracles.py"],
-    "ltlkit/wdba.py": ["tests/test_quality.py", "tests/test_oracles.py"],
+    "ltlkit/wdba.py": ["tests/test_quality.py", "tests/test_sccreduce.py", "tests/test_oracles.py"],
     "ltlkit/product.py": ["tests/test_quality.py", "tests/test_planning.py", "tests/test_oracles.py"],
     "ltlkit/optimal.py": ["tests/test_planning.py", "tests/test_optimal.py"],
     "planning/energy.py": ["tests/test_planning.py"],
