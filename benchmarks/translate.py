@@ -66,7 +66,7 @@ def random_size40(n: int, seed: int) -> list[str]:
     return [str(f) for f in spot.randltl(4, n, seed=seed, tree_size=40)]
 
 
-def measure(formulas: list[str], run) -> tuple[int, int, list[float]]:
+def measure(formulas: list[str], run, sizes: list | None = None) -> tuple[int, int, list[float]]:
     states = edges = 0
     times = []
     for f in formulas:
@@ -75,6 +75,8 @@ def measure(formulas: list[str], run) -> tuple[int, int, list[float]]:
         times.append(1000 * (time.perf_counter() - t0))
         states += s
         edges += e
+        if sizes is not None:
+            sizes.append(s)
     return states, edges, times
 
 
@@ -83,6 +85,7 @@ def main() -> None:
     ap.add_argument("--random", type=int, default=200)
     ap.add_argument("--seed", type=int, default=2022)
     ap.add_argument("--size40", type=int, default=40)
+    ap.add_argument("--worst", type=int, default=3, help="list the N formulas furthest above Spot per set")
     args = ap.parse_args()
     try:
         import spot
@@ -106,20 +109,30 @@ def main() -> None:
         head += f" | {'spot st':>7} {'edges':>6} {'med ms':>7} {'max ms':>7} | {'ratio':>5}"
     print(head)
     total = [0, 0]
+    gaps = []  # (native - spot states, native, spot, set, formula)
     for name, fs in sets.items():
         for f in fs:
             parse(f)  # warm the parser and formula tables outside the timings
-        s, e, t = measure(fs, native)
+        mine: list[int] = []
+        s, e, t = measure(fs, native, mine)
         line = f"{name:>10} {len(fs):>4} | {s:>9} {e:>6} {statistics.median(t):>7.2f} {max(t):>8.1f}"
         if spot:
-            s2, e2, t2 = measure(fs, with_spot)
+            theirs: list[int] = []
+            s2, e2, t2 = measure(fs, with_spot, theirs)
             line += f" | {s2:>7} {e2:>6} {statistics.median(t2):>7.2f} {max(t2):>7.1f} | {s / s2:>5.3f}"
             if name in FAMILIES:
                 total[0] += s
                 total[1] += s2
+            gaps += [(a - b, a, b, name, f) for a, b, f in zip(mine, theirs, fs)]
         print(line)
     if spot:
         print(f"{'5 families':>10}      | {total[0]:>9}{'':>31}| {total[1]:>7}{'':>31}| {total[0] / total[1]:>5.3f}")
+        for group, names in (("5 families", FAMILIES), ("size40", ("size40",))):
+            worst = sorted((g for g in gaps if g[3] in names), reverse=True)[:args.worst]
+            if worst and worst[0][0] > 0:
+                print(f"furthest above Spot ({group}, native/Spot states):")
+                for _, a, b, name, f in worst:
+                    print(f"  {a:>4}/{b:<4} {name:<6} {f if len(f) <= 90 else f[:87] + '...'}")
 
     print("\nscalable families (ltlkit translate --stats):")
     scalable = {

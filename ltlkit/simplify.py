@@ -19,7 +19,7 @@ rewritings [3]_:
   ``G a & GF b = G(a & F b)``, ``G(a & X F b) = G(a & F b)``; a suspendable
   operand is no longer pulled out of ``F(a | s)`` or ``G(a & s)``.
   ``u W b = u | b`` for a purely universal ``u``, ``e M b = e & b`` for a
-  pure eventuality ``e``.
+  pure eventuality ``e``; ``a U (b | G a) = a W b``, ``a R (b & F a) = a M b``.
 * **Merging.**  ``F a | F b = F(a | b)``, ``G a & G b = G(a & b)``,
   ``X a & X b = X(a & b)``, ``GF a | GF b = GF(a | b)``, ``(a U b) | G a = a W b``,
   ``(a R b) & F a = a M b``, ``a U (a & b) = b M a``, ``a R (a | b) = b W a``,
@@ -521,6 +521,8 @@ def _rule(f: Formula, c: list, memo: dict) -> Formula:
             r = fm.M(_and([x for x in b.children if x is not a]), a)
         elif b.kind == fm.UNTIL and b.children[1] is a:  # a U (b U a) = b U a
             r = b
+        elif b.kind == fm.OR and fm.G(a) in b.children:  # a U (b | G a) = a W b
+            r = _nested(fm.W(a, _or([x for x in b.children if x is not fm.G(a)])), memo)
         else:
             r = fm.U(a, b)
     elif k == fm.RELEASE:
@@ -533,6 +535,8 @@ def _rule(f: Formula, c: list, memo: dict) -> Formula:
             r = fm.W(_or([x for x in b.children if x is not a]), a)
         elif b.kind == fm.RELEASE and b.children[1] is a:  # a R (b R a) = b R a
             r = b
+        elif b.kind == fm.AND and fm.F(a) in b.children:  # a R (b & F a) = a M b
+            r = _nested(fm.M(a, _and([x for x in b.children if x is not fm.F(a)])), memo)
         else:
             r = fm.R(a, b)
     elif k == fm.WEAK_UNTIL:

@@ -58,7 +58,8 @@ def test_containment_rules(text, expected):
     ("G(p0 & XF(p1 & XF(p2 & XF p3)))", "G(p0 & Fp1 & Fp2 & Fp3)"),
     ("F(a | GFb)", "F(a | GFb)"), ("GFa | GFb", "GF(a | b)"),
     ("G a W b", "b | Ga"), ("F a M b", "b & Fa"), ("(a U b) W c", "(a U b) W c"),
-    ("a M F b", "a M Fb"),
+    ("a M F b", "a M Fb"), ("a U (b | G a)", "a W b"), ("a R (b & F a)", "a M b"),
+    ("a U (b | G c)", "a U (b | Gc)"), ("a R (b & F c)", "a R (b & Fc)"),
 ])
 def test_suspendable_and_class_rules(text, expected):
     assert str(simplify(parse(text))) == expected
