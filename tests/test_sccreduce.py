@@ -1,5 +1,7 @@
 """SCC-aware reductions (ltlkit.sccreduce) and the normal form of weak deterministic automata (ltlkit.wdba)."""
 
+import functools
+
 import pytest
 from hypothesis import given
 
@@ -119,13 +121,20 @@ def test_minimal_weak_deterministic_sizes(text, states):
     assert translate(f).num_states == states
 
 
+_DAC = parse("G(!p0 | (!p2 U (p1 | (!p2 & p3 & X(!p2 U p4)))) | G!p1)")
+
+
+@functools.lru_cache(maxsize=None)
+def _dac_minimal():
+    m = minimize_wdba(translate(_DAC, acceptance="generalized"), negation=translate(fm.Not(_DAC)), max_states=500)
+    return m, minimize_weak_deterministic(m)
+
+
 @given(lasso_words(aps=("p0", "p1", "p2", "p3", "p4")))
 def test_normal_form_keeps_the_language(w):
-    f = parse("G(!p0 | (!p2 U (p1 | (!p2 & p3 & X(!p2 U p4)))) | G!p1)")
-    m = minimize_wdba(translate(f, acceptance="generalized"), negation=translate(fm.Not(f)), max_states=500)
-    assert accepts(m, w) == holds(f, w)
-    again = minimize_weak_deterministic(m)
-    assert again.num_states == m.num_states and accepts(again, w) == holds(f, w)
+    m, again = _dac_minimal()
+    assert accepts(m, w) == holds(_DAC, w)
+    assert again.num_states == m.num_states and accepts(again, w) == holds(_DAC, w)
 
 
 @given(automata(max_states=5, max_sets=2, max_edges=12))
