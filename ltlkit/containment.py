@@ -42,8 +42,10 @@ from __future__ import annotations
 import random
 
 from . import formula as fm
+from .emptiness import is_empty
 from .formula import Formula, nnf
 from .lasso import Lasso
+from .ltl2tgba import ltl_to_tgba
 from .simplify import implies, in_nnf, postorder, simplify
 
 __all__ = ["contained", "simplify_by_containment"]
@@ -51,7 +53,7 @@ __all__ = ["contained", "simplify_by_containment"]
 _verdicts: dict[tuple[Formula, Formula], bool] = {}
 _rewrites: dict[tuple[Formula, int], Formula] = {}
 _words: dict[tuple, list[Lasso]] = {}
-_signatures: dict[tuple[Formula, tuple], int] = {}
+_signatures: dict[tuple, dict[Formula, int]] = {}  # alphabet -> formula -> bits
 
 
 def _sample(aps: tuple) -> list[Lasso]:
@@ -115,7 +117,12 @@ _samples: dict[tuple, _Sample] = {}
 
 def _signature(f: Formula, aps: tuple) -> int:
     """Bit set of the (sample word, position) pairs where ``f`` holds; subformulas are cached too."""
-    hit = _signatures.get((f, aps))
+    table = _signatures.get(aps)
+    if table is None:
+        if len(_signatures) > 1_000:
+            _signatures.clear()
+        table = _signatures[aps] = {}
+    hit = table.get(f)
     if hit is not None:
         return hit
     sample = _samples.get(aps)
@@ -123,15 +130,12 @@ def _signature(f: Formula, aps: tuple) -> int:
         if len(_samples) > 1_000:
             _samples.clear()
         sample = _samples[aps] = _Sample(aps)
-    if len(_signatures) > 200_000:
-        _signatures.clear()
+    if len(table) > 200_000:
+        table.clear()
     every = sample.all
-    for g in postorder(f):
-        key = (g, aps)
-        if key in _signatures:
-            continue
+    for g in postorder(f, table):
         k = g.kind
-        c = [_signatures[(x, aps)] for x in g.children]
+        c = [table[x] for x in g.children]
         if k == fm.TT:
             v = every
         elif k == fm.FF:
@@ -168,8 +172,8 @@ def _signature(f: Formula, aps: tuple) -> int:
             v = every & ~sample.until(every & ~c[1], every & ~(c[0] | c[1]))
         else:  # a M b = b U (a & b)
             v = sample.until(c[1], c[0] & c[1])
-        _signatures[key] = v
-    return _signatures[(f, aps)]
+        table[g] = v
+    return table[f]
 
 
 def _temporal_count(f: Formula, limit: int) -> int:
@@ -209,9 +213,6 @@ def contained(f: Formula, g: Formula, *, max_temporal: int = 12, aps: tuple | No
     >>> contained(parse("G a"), parse("a W b")), contained(parse("a W b"), parse("G a"))
     (True, False)
     """
-    from .emptiness import is_empty
-    from .ltl2tgba import ltl_to_tgba
-
     f = f if in_nnf(f) else nnf(f)
     g = g if in_nnf(g) else nnf(g)
     if implies(f, g):
