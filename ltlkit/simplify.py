@@ -12,12 +12,12 @@ rewritings [3]_:
   ``X(f & s) = X f & s`` and ``X(f | s) = X f | s``.
 * **GF context.**  ``GF(X f) = GF f``, ``GF(f & F g) = GF f & GF g``,
   ``G X F f = GF f``,
-  ``GF(f | g) = GF f | GF g`` for suspendable results, and G/F distribute
-  where a part becomes suspendable.
+  ``GF(f | g) = GF f | GF g`` for suspendable results.
 * **Suspendable operands join F and G** (as Spot writes them):
   ``F a | GF b = F(a | GF b)``, ``FG a | GF b = F(G a | GF b)``,
-  ``G a & GF b = G(a & F b)``, ``G(a & X F b) = G(a & F b)``; a suspendable
-  operand is no longer pulled out of ``F(a | s)`` or ``G(a & s)``.
+  ``G a & GF b = G(a & F b)``, ``GF a & GF b = G(F a & F b)``,
+  ``G(a & X F b) = G(a & F b)``; a suspendable operand is not pulled out of
+  ``F(a | s)`` or ``G(a & s)``.
   ``u W b = u | b`` for a purely universal ``u``, ``e M b = e & b`` for a
   pure eventuality ``e``; ``a U (b | G a) = a W b``, ``a R (b & F a) = a M b``.
 * **Merging.**  ``F a | F b = F(a | b)``, ``G a & G b = G(a & b)``,
