@@ -24,7 +24,8 @@ from .automaton import Automaton
 from .degeneralize import degeneralize, single_mark
 from .errors import BackendUnavailable, OptionError
 from .formula import Formula
-from .ltl2tgba import ltl_to_tgba
+from .containment import simplify_by_containment
+from .ltl2tgba import ltl_to_tgba, natural_aps
 from .parser import parse
 from .postprocess import trim
 from .simplify import is_syntactic_obligation, simplify
@@ -33,6 +34,7 @@ from .simulation import reduce_by_simulation
 from .wdba import minimize_wdba, minimize_weak_deterministic
 from .postprocess import simplify_acceptance
 from .partition import Partition
+from .sccreduce import merge_transient, reduce_marks_per_scc
 from . import formula as fm
 
 __all__ = ["translate", "Backend", "AcceptanceKind", "Level"]
@@ -119,13 +121,18 @@ def translate(formula: Formula | str, *, backend: Backend = "native",
         if groups:
             raise OptionError("region partitions (exclusive=) are only supported by the native backend")
         return _spot_translate(f, acceptance)
-    tgba = trim(ltl_to_tgba(f, simplify=None if level == "low" else simplify,
+    tgba = trim(ltl_to_tgba(simplify_by_containment(f) if level == "high" else f,
+                            simplify=None if level == "low" else simplify,
+                            aps=natural_aps(f.aps | {a for g in groups for a in g}),
                             exclusive=groups, exhaustive=exhaustive))
+    if tgba.name != str(f):
+        tgba = _renamed(tgba, str(f))
     part = Partition(tgba.aps, groups, exhaustive=exhaustive) if groups else None
     if level != "low":
         tgba = simplify_acceptance(tgba)
     if level == "high":
         tgba = reduce_by_simulation(tgba, partition=part)
+        tgba = reduce_marks_per_scc(tgba)
     if acceptance == "generalized" and level != "high":
         return tgba
     ba = _buchi(tgba, tries=6 if level == "high" else 1, partition=part)
@@ -139,6 +146,8 @@ def translate(formula: Formula | str, *, backend: Backend = "native",
         wdba = minimize_wdba(tgba, negation=negation, partition=part)
         if wdba is not None and wdba.num_states <= ba.num_states:
             ba = wdba
+    if level == "high":
+        ba = merge_transient(ba)
     if acceptance == "generalized" and tgba.num_states <= ba.num_states:
         return tgba
     return ba
@@ -162,6 +171,12 @@ def _check_groups(exclusive, exhaustive) -> tuple:
     if exhaustive and not groups:
         raise OptionError("exhaustive=True needs exclusive groups")
     return tuple(groups)
+
+
+def _renamed(aut: Automaton, name: str) -> Automaton:
+    """``aut`` named ``name`` (the formula as given, not as simplified)."""
+    return Automaton(aps=aut.aps, num_states=aut.num_states, initial=aut.initial, edges=aut.edges,
+                     num_sets=aut.num_sets, state_based=aut.state_based, origins=aut.origins, name=name)
 
 
 def _with_levels(tgba: Automaton, ba: Automaton) -> Automaton:
