@@ -22,7 +22,7 @@ from __future__ import annotations
 
 from typing import Iterable, NamedTuple, Sequence
 
-from .label import Label
+from .label import Label, disjunction
 from .errors import OptionError
 
 __all__ = ["Edge", "Automaton", "letter_mask"]
@@ -93,25 +93,38 @@ class Automaton:
         if num_sets < 0:
             raise OptionError("num_sets must be >= 0")
         full = (1 << len(aps)) - 1
-        merged: dict[tuple, Label] = {}
+        merged: dict[tuple, list] = {}
+        valid_marks: dict = {}  # each distinct mark set is checked once
         for e in edges:
             src, dst, label, marks = e
-            marks = frozenset(marks)
             if not (0 <= src < num_states and 0 <= dst < num_states):
                 raise OptionError(f"edge {src}->{dst} leaves the states 0..{num_states - 1}")
             if label.support & ~full:
                 raise OptionError(f"label {label} uses propositions beyond the {len(aps)} declared")
-            if any(not 0 <= m < num_sets for m in marks):
-                raise OptionError(f"edge {src}->{dst} has marks {sorted(marks)} outside 0..{num_sets - 1}")
+            checked = valid_marks.get(marks) if isinstance(marks, (frozenset, tuple)) else None
+            if checked is None:
+                checked = frozenset(marks)
+                if any(not 0 <= m < num_sets for m in checked):
+                    raise OptionError(f"edge {src}->{dst} has marks {sorted(checked)} outside 0..{num_sets - 1}")
+                if isinstance(marks, (frozenset, tuple)):
+                    valid_marks[marks] = checked
+            marks = checked
             if label.is_false:
                 continue
             key = (src, dst, marks)
-            merged[key] = merged[key] | label if key in merged else label
+            if key in merged:
+                merged[key].append(label)
+            else:
+                merged[key] = [label]
         out: list[list[Edge]] = [[] for _ in range(num_states)]
-        for (src, dst, marks), label in merged.items():
-            out[src].append(Edge(src, dst, label, marks))
+        for (src, dst, marks), labels in merged.items():
+            out[src].append(Edge(src, dst, labels[0] if len(labels) == 1 else disjunction(labels, len(aps)),
+                                 marks))
+        order: dict[frozenset, list] = {}
         for lst in out:
-            lst.sort(key=lambda e: (e.dst, sorted(e.marks)))
+            if len(lst) > 1:
+                lst.sort(key=lambda e: (e.dst, order[e.marks] if e.marks in order
+                                        else order.setdefault(e.marks, sorted(e.marks))))
         if state_based:
             for s, lst in enumerate(out):
                 if len({e.marks for e in lst}) > 1:

@@ -23,7 +23,7 @@ from __future__ import annotations
 from typing import Iterable, Sequence
 from .errors import ArgumentTypeError, OptionError
 
-__all__ = ["Label", "Cube"]
+__all__ = ["Label", "Cube", "truth_table", "from_truth_table", "disjunction", "MAX_TABLE_APS"]
 
 Cube = tuple  # (pos_mask, neg_mask)
 
@@ -117,12 +117,16 @@ class Label:
         Internal: the cubes are already irredundant.
     """
 
-    __slots__ = ("cubes", "_hash")
+    __slots__ = ("cubes", "_hash", "_support")
 
     def __init__(self, cubes: Iterable[Cube] = (), *, _normalized: bool = False):
         cubes = frozenset(cubes) if _normalized else _normalize(c for c in cubes if not (c[0] & c[1]))
+        support = 0
+        for p, n in cubes:
+            support |= p | n
         object.__setattr__(self, "cubes", cubes)
         object.__setattr__(self, "_hash", hash(cubes))
+        object.__setattr__(self, "_support", support)
 
     def __setattr__(self, attr, value):
         raise AttributeError("labels are immutable")
@@ -149,7 +153,7 @@ class Label:
     @staticmethod
     def cube(pos: int, neg: int) -> "Label":
         """The conjunction of the literals in ``pos`` and the negations in ``neg``."""
-        return Label([(pos, neg)])
+        return _FALSE if pos & neg else Label([(pos, neg)], _normalized=True)  # one cube is irredundant
 
     def __eq__(self, other) -> bool:
         return isinstance(other, Label) and self.cubes == other.cubes
@@ -160,17 +164,38 @@ class Label:
     def __and__(self, other: "Label") -> "Label":
         if not self.cubes or not other.cubes:
             return _FALSE
-        return Label((p1 | p2, n1 | n2) for p1, n1 in self.cubes for p2, n2 in other.cubes
-                     if not ((p1 | p2) & (n1 | n2)))
+        key = (self, other)
+        hit = _conjunctions.get(key)
+        if hit is not None:
+            return hit
+        if len(self.cubes) == 1 and len(other.cubes) == 1:  # one cube is irredundant
+            (p1, n1), = self.cubes
+            (p2, n2), = other.cubes
+            p, n = p1 | p2, n1 | n2
+            result = _FALSE if p & n else Label([(p, n)], _normalized=True)
+        else:
+            result = Label((p1 | p2, n1 | n2) for p1, n1 in self.cubes for p2, n2 in other.cubes
+                           if not ((p1 | p2) & (n1 | n2)))
+        return _remember(_conjunctions, key, result)
 
     def __or__(self, other: "Label") -> "Label":
         if not self.cubes:
             return other
         if not other.cubes:
             return self
-        return Label(self.cubes | other.cubes)
+        key = (self, other)
+        hit = _disjunctions.get(key)
+        if hit is not None:
+            return hit
+        return _remember(_disjunctions, key, Label(self.cubes | other.cubes))
 
     def __invert__(self) -> "Label":
+        hit = _complements.get(self)
+        if hit is not None:
+            return hit
+        return _remember(_complements, self, self._complement())
+
+    def _complement(self) -> "Label":
         result = _TRUE
         for p, n in self.cubes:
             negated = []
@@ -200,10 +225,7 @@ class Label:
     @property
     def support(self) -> int:
         """Bit mask of the propositions the label mentions."""
-        m = 0
-        for p, n in self.cubes:
-            m |= p | n
-        return m
+        return self._support
 
     def implies(self, other: "Label") -> bool:
         """Whether every letter satisfying ``self`` satisfies ``other``."""
@@ -280,3 +302,203 @@ class Label:
 
 _TRUE = Label([(0, 0)], _normalized=True)
 _FALSE = Label([], _normalized=True)
+
+# The operators are pure functions of immutable labels, and the automaton
+# algorithms apply them to the same few labels over and over: remember them.
+_conjunctions: dict[tuple, Label] = {}
+_disjunctions: dict[tuple, Label] = {}
+_complements: dict[Label, Label] = {}
+
+
+def _remember(cache: dict, key, value: Label) -> Label:
+    if len(cache) > 100_000:
+        cache.clear()
+    cache[key] = value
+    return value
+
+
+# Truth tables: a label over propositions 0 .. n-1 as the bit set of the letters
+# that satisfy it (bit m for the letter whose true propositions are the bits of m).
+# Conjunction, union, complement and inclusion are then single integer operations,
+# which the automaton algorithms (simulation, powerset) use in their inner loops.
+MAX_TABLE_APS = 14
+"""Truth tables are used for at most this many propositions (2**14 bits per table)."""
+
+_variables: dict[int, tuple[int, tuple, tuple]] = {}
+_tables: dict[tuple, int] = {}
+_from_tables: dict[tuple, "Label"] = {}
+
+
+def _variable_tables(n: int) -> tuple[int, tuple, tuple]:
+    """``(all letters, letters with i true, letters with i false)`` over ``n`` propositions."""
+    hit = _variables.get(n)
+    if hit is None:
+        size = 1 << n
+        full = (1 << size) - 1
+        pos = []
+        for i in range(n):
+            width = 1 << i
+            x = ((1 << width) - 1) << width  # one period: width zeros, then width ones
+            period = 2 * width
+            while period < size:
+                x |= x << period
+                period *= 2
+            pos.append(x)
+        hit = _variables[n] = (full, tuple(pos), tuple(full ^ x for x in pos))
+    return hit
+
+
+def truth_table(label: Label, num_aps: int) -> int:
+    """The letters satisfying ``label``, as a bit set over the ``2**num_aps`` letters.
+
+    Parameters
+    ----------
+    label : Label
+        A label over propositions ``0 .. num_aps-1``.
+    num_aps : int
+        At most :data:`MAX_TABLE_APS`.
+
+    Returns
+    -------
+    int
+        Bit ``m`` is set when the letter ``m`` (bit ``i``: proposition ``i``
+        is true) satisfies the label.
+
+    Raises
+    ------
+    OptionError
+        If ``num_aps`` is out of range or the label mentions a proposition
+        beyond it.
+
+    Examples
+    --------
+    >>> a, b = Label.literal(0), Label.literal(1)
+    >>> bin(truth_table(a & ~b, 2)), bin(truth_table(a | b, 2))
+    ('0b10', '0b1110')
+    """
+    key = (label, num_aps)
+    hit = _tables.get(key)
+    if hit is not None:
+        return hit
+    if not 0 <= num_aps <= MAX_TABLE_APS:
+        raise OptionError(f"truth tables are for 0..{MAX_TABLE_APS} propositions, not {num_aps}")
+    if label.support >> num_aps:
+        raise OptionError(f"label {label} mentions propositions beyond the {num_aps} given")
+    full, pos, neg = _variable_tables(num_aps)
+    table = 0
+    for p, n in label.cubes:
+        t = full
+        while p:
+            low = p & -p
+            p ^= low
+            t &= pos[low.bit_length() - 1]
+        while n:
+            low = n & -n
+            n ^= low
+            t &= neg[low.bit_length() - 1]
+        table |= t
+    if len(_tables) > 200_000:
+        _tables.clear()
+    _tables[key] = table
+    return table
+
+
+def _isop(lower: int, upper: int, n: int) -> tuple[list, int]:
+    """Minato-Morreale irredundant sum of products between ``lower`` and ``upper``.
+
+    Returns the cubes and their truth table (over ``n`` propositions).
+    """
+    if not lower:
+        return [], 0
+    full = (1 << (1 << n)) - 1
+    if upper == full:
+        return [(0, 0)], full
+    i = n - 1
+    half = 1 << i  # the letters of proposition i false are the low half of the table
+    low_mask = (1 << half) - 1
+    l0, l1 = lower & low_mask, lower >> half
+    u0, u1 = upper & low_mask, upper >> half
+    c0, r0 = _isop(l0 & ~u1, u0, i)
+    c1, r1 = _isop(l1 & ~u0, u1, i)
+    cs, rs = _isop((l0 & ~r0) | (l1 & ~r1), u0 & u1, i)
+    bit = 1 << i
+    cubes = [(p, m | bit) for p, m in c0] + [(p | bit, m) for p, m in c1] + cs
+    return cubes, (r0 | rs) | ((r1 | rs) << half)
+
+
+def from_truth_table(table: int, num_aps: int) -> Label:
+    """The label whose letters are the bits of ``table`` (the inverse of :func:`truth_table`).
+
+    Parameters
+    ----------
+    table : int
+        A bit set over the ``2**num_aps`` letters.
+    num_aps : int
+        At most :data:`MAX_TABLE_APS`.
+
+    Returns
+    -------
+    Label
+        An irredundant sum of products (Minato and Morreale's construction).
+
+    Raises
+    ------
+    OptionError
+        If ``num_aps`` is out of range or ``table`` has bits beyond its letters.
+
+    Examples
+    --------
+    >>> from_truth_table(0b1110, 2).to_hoa()
+    '0 | 1'
+    >>> all(truth_table(from_truth_table(t, 2), 2) == t for t in range(16))
+    True
+    """
+    key = (table, num_aps)
+    hit = _from_tables.get(key)
+    if hit is not None:
+        return hit
+    if not 0 <= num_aps <= MAX_TABLE_APS:
+        raise OptionError(f"truth tables are for 0..{MAX_TABLE_APS} propositions, not {num_aps}")
+    if table < 0 or table >> (1 << num_aps):
+        raise OptionError(f"the table has bits beyond the {1 << num_aps} letters of {num_aps} propositions")
+    cubes, _ = _isop(table, table, num_aps)
+    label = Label(cubes)
+    if len(_from_tables) > 200_000:
+        _from_tables.clear()
+    _from_tables[key] = label
+    return label
+
+
+def disjunction(labels, num_aps: int | None = None) -> Label:
+    """The union of ``labels``, normalised once rather than pair by pair.
+
+    Parameters
+    ----------
+    labels : iterable of Label
+    num_aps : int, optional
+        The number of propositions the labels range over.  Up to
+        :data:`MAX_TABLE_APS`, the union is taken on truth tables and read
+        back as an irredundant sum of products.
+
+    Returns
+    -------
+    Label
+        The one distinct label itself, or their union.
+
+    Examples
+    --------
+    >>> a, b = Label.literal(0), Label.literal(1)
+    >>> disjunction([a & b, a & ~b, b], 2).equivalent(a | b)
+    True
+    >>> disjunction([a & b, a & ~b, b]).equivalent(a | b)
+    True
+    """
+    distinct = list(dict.fromkeys(labels))
+    if len(distinct) == 1:
+        return distinct[0]
+    if num_aps is not None and num_aps <= MAX_TABLE_APS:
+        table = 0
+        for lab in distinct:
+            table |= truth_table(lab, num_aps)
+        return from_truth_table(table, num_aps)
+    return Label(c for lab in distinct for c in lab.cubes)

@@ -35,7 +35,7 @@ from __future__ import annotations
 from collections import defaultdict
 
 from .automaton import Automaton
-from .label import Label, _covered
+from .label import MAX_TABLE_APS, Label, _covered, truth_table
 from .postprocess import trim
 
 __all__ = ["direct_simulation", "reverse_simulation", "reduce_by_simulation"]
@@ -44,41 +44,61 @@ __all__ = ["direct_simulation", "reverse_simulation", "reduce_by_simulation"]
 # an in-edge (other = source) for reverse simulation.
 
 
-def _preorder(n: int, moves: list[list[tuple]], allowed) -> set[tuple[int, int]]:
-    enabled = [tuple(c for lab, _, _ in ms for c in lab.cubes) for ms in moves]
-    rel = {(q, p) for q in range(n) for p in range(n)
-           if q == p or (allowed(q, p) and all(_covered(c, enabled[p]) for lab, _, _ in moves[q]
-                                                for c in lab.cubes))}
-    # Worklist: when (q, p) dies, pairs whose moves lead to q and p must be re-checked.
+def _letter_sets(num_aps: int):
+    """``(encode, join, within)``: labels as letter sets, a union of them, and inclusion.
+
+    Up to :data:`~ltlkit.label.MAX_TABLE_APS` propositions a letter set is a
+    truth table (one integer, so union and inclusion are single operations);
+    beyond, it is a tuple of cubes, and inclusion a Shannon case split.
+    """
+    if num_aps <= MAX_TABLE_APS:
+        def join(sets: list) -> int:
+            out = 0
+            for x in sets:
+                out |= x
+            return out
+        return (lambda lab: truth_table(lab, num_aps)), join, (lambda x, cover: not x & ~cover)
+    return ((lambda lab: tuple(lab.cubes)), (lambda sets: tuple(c for x in sets for c in x)),
+            (lambda x, cover: all(_covered(c, cover) for c in x)))
+
+
+def _preorder(n: int, moves: list[list[tuple]], allowed, num_aps: int) -> set[tuple[int, int]]:
+    encode, join, within = _letter_sets(num_aps)
+    moves = [[(encode(lab), marks, t) for lab, marks, t in ms] for ms in moves]
+    enabled = [join([x for x, _, _ in ms]) for ms in moves]
+    # sims[q] has bit p when p simulates q (so far)
+    sims = [sum(1 << p for p in range(n)
+                if q == p or (allowed(q, p) and all(within(x, enabled[p]) for x, _, _ in moves[q])))
+            for q in range(n)]
+    # Rounds over the pairs that may have died: when (q, p) dies, the pairs whose moves lead
+    # to q and p are checked again in the next round.  (A LIFO worklist re-checked dense
+    # automata's pairs thousands of times.)
     back: list[set[int]] = [set() for _ in range(n)]
     for s in range(n):
         for _, _, t in moves[s]:
             back[t].add(s)
-    work = sorted(pair for pair in rel if pair[0] != pair[1])
-    queued = set(work)
-    while work:
-        q, p = work.pop()
-        queued.discard((q, p))
-        if (q, p) not in rel:
-            continue
-        for lab, marks, t in moves[q]:
-            cover = tuple(c for lab2, marks2, t2 in moves[p] if marks <= marks2 and (t, t2) in rel
-                          for c in lab2.cubes)
-            if not all(_covered(c, cover) for c in lab.cubes):
-                rel.discard((q, p))
-                for q0 in back[q]:
-                    for p0 in back[p]:
-                        if q0 != p0 and (q0, p0) in rel and (q0, p0) not in queued:
-                            queued.add((q0, p0))
-                            work.append((q0, p0))
-                break
-    return rel
+    dirty = [(q, p) for q in range(n) for p in range(n) if q != p and sims[q] >> p & 1]
+    while dirty:
+        again: set[tuple[int, int]] = set()
+        for q, p in dirty:
+            if not sims[q] >> p & 1:
+                continue
+            for x, marks, t in moves[q]:
+                st = sims[t]
+                if not within(x, join([x2 for x2, marks2, t2 in moves[p] if st >> t2 & 1 and marks <= marks2])):
+                    sims[q] &= ~(1 << p)
+                    for q0 in back[q]:
+                        row = sims[q0]
+                        again.update((q0, p0) for p0 in back[p] if q0 != p0 and row >> p0 & 1)
+                    break
+        dirty = sorted(again)
+    return {(q, p) for q in range(n) for p in range(n) if sims[q] >> p & 1}
 
 
 def direct_simulation(aut: Automaton) -> set[tuple[int, int]]:
     """The direct simulation preorder: the pairs ``(q, p)`` where ``p`` simulates ``q``."""
     moves = [[(e.label, e.marks, e.dst) for e in aut.out(s)] for s in range(aut.num_states)]
-    return _preorder(aut.num_states, moves, lambda q, p: True)
+    return _preorder(aut.num_states, moves, lambda q, p: True, len(aut.aps))
 
 
 def reverse_simulation(aut: Automaton) -> set[tuple[int, int]]:
@@ -93,8 +113,9 @@ def reverse_simulation(aut: Automaton) -> set[tuple[int, int]]:
     init = aut.initial
     if aut.state_based:
         own = [aut.state_marks(s) for s in range(aut.num_states)]
-        return _preorder(aut.num_states, moves, lambda q, p: (q != init or p == init) and own[q] <= own[p])
-    return _preorder(aut.num_states, moves, lambda q, p: q != init or p == init)
+        return _preorder(aut.num_states, moves, lambda q, p: (q != init or p == init) and own[q] <= own[p],
+                         len(aut.aps))
+    return _preorder(aut.num_states, moves, lambda q, p: q != init or p == init, len(aut.aps))
 
 
 def _classes(n: int, rel: set, initial: int) -> list[int]:
@@ -133,14 +154,27 @@ def _direct_step(aut: Automaton, care) -> Automaton:
     for (s, d, m), lab in merged.items():
         by_src[s].append([s, d, lab, m])
     edges = []
+    n = len(aut.aps)
+    tables = n <= MAX_TABLE_APS
     for lst in by_src.values():
+        first: dict[int, Label] = {}  # big brother i's label when it was first used
         negated: dict[int, Label] = {}
         for e1 in lst:  # little brothers lose the letters their big brothers cover
             for i, e2 in enumerate(lst):
-                if e1 is not e2 and e1[3] <= e2[3] and (e1[1], e2[1]) in rel \
-                        and _intersect(e1[2], e2[2]):
+                if e1 is not e2 and e1[3] <= e2[3] and (e1[1], e2[1]) in rel:
+                    if tables:  # the decisions of the label algebra below, in one operation each
+                        t1 = truth_table(e1[2], n)
+                        if not t1 & truth_table(e2[2], n):
+                            continue
+                        big = first.setdefault(i, e2[2])
+                        if not t1 & ~truth_table(big, n):  # covered: e1 & ~big is the false label
+                            e1[2] = Label.false()
+                            break
+                    elif not _intersect(e1[2], e2[2]):
+                        continue
+                    big = first.setdefault(i, e2[2])
                     if i not in negated:
-                        negated[i] = ~e2[2]
+                        negated[i] = ~big
                     e1[2] = e1[2] & negated[i]
                     if care is not None:
                         e1[2] = care.canonical(e1[2])

@@ -31,9 +31,8 @@ from collections import deque
 from .automaton import Automaton
 from .emptiness import accepts
 from .graph import accepting_lasso, strongly_connected
-from .label import Label
+from .label import MAX_TABLE_APS, Label, from_truth_table, truth_table
 from .lasso import Lasso
-from .product import product
 
 __all__ = ["powerset", "minimize_wdba", "minimize_weak_deterministic"]
 
@@ -42,26 +41,33 @@ class _TooLarge(Exception):
     pass
 
 
-def _split(edges, care: Label, max_regions: int = 256) -> list[tuple[Label, frozenset]]:
-    """Partition the letters of ``care`` by the set of destinations they lead to."""
-    regions: list[tuple[Label, frozenset]] = [(care, frozenset())]
+def _split(edges, care: Label, num_aps: int, max_regions: int = 256) -> list[tuple[Label, frozenset]]:
+    """Partition the letters of ``care`` by the set of destinations they lead to.
+
+    Up to :data:`~ltlkit.label.MAX_TABLE_APS` propositions the regions are
+    truth tables (one integer operation per split); beyond, labels.
+    """
+    tables = num_aps <= MAX_TABLE_APS
+    regions: list[tuple] = [(truth_table(care, num_aps) if tables else care, frozenset())]
     for lab, dst in edges:
         if len(regions) > max_regions:
             raise _TooLarge
+        t = truth_table(lab, num_aps) if tables else lab
+        nt = ~t
         nxt = []
         for r, dests in regions:
-            inside = r & lab
-            if not inside.is_false:
+            inside = r & t
+            if inside if tables else not inside.is_false:
                 nxt.append((inside, dests | {dst}))
-            outside = r & ~lab
-            if not outside.is_false:
+            outside = r & nt
+            if outside if tables else not outside.is_false:
                 nxt.append((outside, dests))
         regions = nxt
-    merged: dict[frozenset, Label] = {}
+    merged: dict[frozenset, object] = {}
     for r, dests in regions:
         if dests:
             merged[dests] = merged[dests] | r if dests in merged else r
-    return [(lab, dests) for dests, lab in merged.items()]
+    return [(from_truth_table(r, num_aps) if tables else r, dests) for dests, r in merged.items()]
 
 
 def powerset(aut: Automaton, *, max_states: int, care: Label | None = None
@@ -85,7 +91,7 @@ def _powerset(aut, max_states, care):
     edges = []
     while queue:
         s = queue.popleft()
-        for lab, dests in _split([(e.label, e.dst) for q in s for e in aut.out(q)], care):
+        for lab, dests in _split([(e.label, e.dst) for q in s for e in aut.out(q)], care, len(aut.aps)):
             if dests not in index:
                 if len(subsets) >= max_states:
                     return None
@@ -169,25 +175,29 @@ def _as_automaton(aps, n, edges, accepting, name, complement=False) -> Automaton
 
 
 def _signature(out_s, cls, acc) -> tuple:
-    # class of each destination on each letter region (canonical by labels)
-    by_class: dict[int, Label] = {}
+    # class of each destination on each letter region (canonical: truth tables, or labels)
+    by_class: dict[int, object] = {}
     for d, lab in out_s:
         by_class[cls[d]] = by_class[cls[d]] | lab if cls[d] in by_class else lab
     return acc, frozenset(by_class.items())
 
 
-def _moore(n: int, edges, accepting: list[bool]) -> list[int]:
+def _moore(n: int, edges, accepting: list[bool], num_aps: int) -> list[int]:
     """Classes of states that reach the same acceptance statuses on every finite word.
 
     Signature refinement on the states that can reach a cycle is followed by
     one pass over the other states, successors first: their futures are
     finite trees over already-final classes, so a chain of ``n`` such states
-    costs ``n`` signatures rather than ``n`` refinement rounds.
+    costs ``n`` signatures rather than ``n`` refinement rounds.  Up to
+    :data:`~ltlkit.label.MAX_TABLE_APS` propositions the letters of a
+    signature are truth tables, so that equal letter sets always compare equal
+    (labels are compared by their cubes).
     """
     out: list[list[tuple]] = [[] for _ in range(n)]
     preds: list[list[int]] = [[] for _ in range(n)]
+    tables = num_aps <= MAX_TABLE_APS
     for s, d, lab in edges:
-        out[s].append((d, lab))
+        out[s].append((d, truth_table(lab, num_aps) if tables else lab))
         preds[d].append(s)
     comp = strongly_connected(n, [e[0] for e in edges], [e[1] for e in edges])
     closed = [False] * n  # reachable from a cycle, so closed under successors
@@ -271,16 +281,46 @@ def minimize_wdba(aut: Automaton, *, negation: Automaton, max_states: int | None
     candidate = _as_automaton(aut.aps, n, edges, accepting, aut.name)
     # Exactness: L(aut) ⊆ L(candidate) and L(candidate) ∩ L(negation) = ∅.
     for left, right in ((aut, complement), (candidate, negation)):
-        prod = product(left, right)
-        if accepting_lasso([prod.initial], lambda s: ((e.dst, e.marks, None) for e in prod.out(s)),
-                           prod.num_sets) is not None:
+        if _meet(left, right):
             return None
     return _quotient(aut, n, edges, accepting, subsets)
 
 
+def _meet(left: Automaton, right: Automaton) -> bool:
+    """Whether the languages of ``left`` and ``right`` intersect.
+
+    The emptiness check of their :func:`~ltlkit.product.product`, explored
+    on the fly without building the product's labels: up to
+    :data:`~ltlkit.label.MAX_TABLE_APS` propositions two labels meet when
+    their truth tables do.
+    """
+    aps = tuple(dict.fromkeys(left.aps + right.aps))
+    pos = {a: i for i, a in enumerate(aps)}
+    n = len(aps)
+    tables = n <= MAX_TABLE_APS
+
+    def moves(aut: Automaton, shift: int) -> list[list[tuple]]:
+        mapping = [pos[a] for a in aut.aps]
+        marks = {m: frozenset(k + shift for k in m) for m in {e.marks for e in aut.edges}}
+        return [[(truth_table(e.label.remap(mapping), n) if tables else e.label.remap(mapping),
+                  marks[e.marks], e.dst) for e in aut.out(s)] for s in range(aut.num_states)]
+
+    lout, rout = moves(left, 0), moves(right, left.num_sets)
+
+    def successors(node):
+        p, q = node
+        for l1, m1, d1 in lout[p]:
+            for l2, m2, d2 in rout[q]:
+                if (l1 & l2) if tables else not (l1 & l2).is_false:
+                    yield (d1, d2), m1 | m2, None
+
+    return accepting_lasso([(left.initial, right.initial)], successors,
+                           left.num_sets + right.num_sets) is not None
+
+
 def _quotient(aut: Automaton, n: int, edges, accepting: list[bool], subsets: list[frozenset]) -> Automaton:
     """Merge the states of a deterministic automaton that no finite word tells apart."""
-    classes = _moore(n, edges, accepting)
+    classes = _moore(n, edges, accepting, len(aut.aps))
     k = max(classes) + 1
     rep_edges = {}
     for s, d, lab in edges:
