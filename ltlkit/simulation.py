@@ -35,7 +35,7 @@ from __future__ import annotations
 from collections import defaultdict
 
 from .automaton import Automaton
-from .label import MAX_TABLE_APS, Label, _covered, truth_table
+from .label import MAX_TABLE_APS, Label, _covered, disjunction, from_truth_table, truth_table
 from .postprocess import trim
 
 __all__ = ["direct_simulation", "reverse_simulation", "reduce_by_simulation"]
@@ -142,42 +142,53 @@ def _intersect(a: Label, b: Label) -> bool:
     return any(not ((p1 | p2) & (n1 | n2)) for p1, n1 in a.cubes for p2, n2 in b.cubes)
 
 
+def _little_brothers(lst: list[list], rel, care) -> None:
+    """Little brothers (edges ``[src, dst, label, marks]`` of one state) lose the letters
+    their big brothers cover: edges with at least their marks to a simulating state."""
+    negated: dict[int, Label] = {}  # a big brother's complement, from its label when first used
+    for e1 in lst:
+        for i, e2 in enumerate(lst):
+            if e1 is not e2 and e1[3] <= e2[3] and (e1[1], e2[1]) in rel and _intersect(e1[2], e2[2]):
+                if i not in negated:
+                    negated[i] = ~e2[2]
+                e1[2] = e1[2] & negated[i]
+                if care is not None:
+                    e1[2] = care.canonical(e1[2])
+
+
+def _little_brothers_tables(lst: list[list], rel, n: int) -> None:
+    """:func:`_little_brothers` on truth tables over ``n`` propositions (no partition)."""
+    tables = [truth_table(e[2], n) for e in lst]
+    first: dict[int, int] = {}
+    for j, e1 in enumerate(lst):
+        t1 = tables[j]
+        for i, e2 in enumerate(lst):
+            if i != j and e1[3] <= e2[3] and (e1[1], e2[1]) in rel and t1 & tables[i]:
+                t1 &= ~first.setdefault(i, tables[i])
+                if not t1:
+                    break
+        if t1 != tables[j]:
+            tables[j] = t1
+            e1[2] = from_truth_table(t1, n) if t1 else Label.false()
+
+
 def _direct_step(aut: Automaton, care) -> Automaton:
     rel = direct_simulation(aut)
     rep = _classes(aut.num_states, rel, aut.initial)
-    merged: dict[tuple, Label] = {}
+    merged: dict[tuple, list] = {}
     for e in aut.edges:
         if rep[e.src] == e.src:  # a merged state's edges are those of its representative
-            key = (e.src, rep[e.dst], e.marks)
-            merged[key] = merged[key] | e.label if key in merged else e.label
-    by_src: dict[int, list] = defaultdict(list)
-    for (s, d, m), lab in merged.items():
-        by_src[s].append([s, d, lab, m])
-    edges = []
+            merged.setdefault((e.src, rep[e.dst], e.marks), []).append(e.label)
     n = len(aut.aps)
-    tables = n <= MAX_TABLE_APS
+    by_src: dict[int, list] = defaultdict(list)
+    for (s, d, m), labels in merged.items():
+        by_src[s].append([s, d, disjunction(labels, n), m])
+    edges = []
     for lst in by_src.values():
-        first: dict[int, Label] = {}  # big brother i's label when it was first used
-        negated: dict[int, Label] = {}
-        for e1 in lst:  # little brothers lose the letters their big brothers cover
-            for i, e2 in enumerate(lst):
-                if e1 is not e2 and e1[3] <= e2[3] and (e1[1], e2[1]) in rel:
-                    if tables:  # the decisions of the label algebra below, in one operation each
-                        t1 = truth_table(e1[2], n)
-                        if not t1 & truth_table(e2[2], n):
-                            continue
-                        big = first.setdefault(i, e2[2])
-                        if not t1 & ~truth_table(big, n):  # covered: e1 & ~big is the false label
-                            e1[2] = Label.false()
-                            break
-                    elif not _intersect(e1[2], e2[2]):
-                        continue
-                    big = first.setdefault(i, e2[2])
-                    if i not in negated:
-                        negated[i] = ~big
-                    e1[2] = e1[2] & negated[i]
-                    if care is not None:
-                        e1[2] = care.canonical(e1[2])
+        if n <= MAX_TABLE_APS and care is None:
+            _little_brothers_tables(lst, rel, n)
+        else:
+            _little_brothers(lst, rel, care)
         edges += [tuple(e) for e in lst if not e[2].is_false]
     return _build(aut, edges)
 
