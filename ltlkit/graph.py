@@ -20,13 +20,70 @@ Successors = Callable[[Hashable], Iterable[tuple[Hashable, Iterable[int], Any]]]
 
 
 def strongly_connected(num_nodes: int, src, dst) -> np.ndarray:
-    """SCC label of every node of the graph with edges ``src[i] -> dst[i]``."""
+    """SCC label of every node of the graph with edges ``src[i] -> dst[i]``.
+
+    The labels are ``0 .. k-1`` for ``k`` components.  Small graphs (most
+    automata) are decomposed by an iterative Tarjan search, which costs less
+    than building scipy's sparse matrix; large ones by scipy.
+
+    >>> strongly_connected(4, [0, 1, 2], [1, 0, 3]).tolist()
+    [0, 0, 2, 1]
+    """
     if num_nodes == 0:
         return np.zeros(0, dtype=np.int32)
+    if len(src) <= _SMALL_GRAPH:
+        return np.array(_tarjan(num_nodes, src, dst), dtype=np.int32)
     src = np.asarray(src, dtype=np.int64)
     dst = np.asarray(dst, dtype=np.int64)
     g = csr_matrix((np.ones(len(src), dtype=np.int8), (src, dst)), shape=(num_nodes, num_nodes))
     return connected_components(g, directed=True, connection="strong")[1]
+
+
+_SMALL_GRAPH = 4096  # edges
+
+
+def _tarjan(n: int, src, dst) -> list[int]:
+    """Tarjan's SCC algorithm with an explicit stack; components numbered as they close."""
+    succ: list[list[int]] = [[] for _ in range(n)]
+    for u, v in zip(src, dst):
+        succ[int(u)].append(int(v))
+    index = [-1] * n
+    low = [0] * n
+    comp = [-1] * n
+    stack: list[int] = []
+    counter = found = 0
+    for root in range(n):
+        if index[root] >= 0:
+            continue
+        index[root] = low[root] = counter
+        counter += 1
+        stack.append(root)
+        calls = [(root, iter(succ[root]))]
+        while calls:
+            u, it = calls[-1]
+            for v in it:
+                if index[v] < 0:
+                    index[v] = low[v] = counter
+                    counter += 1
+                    stack.append(v)
+                    calls.append((v, iter(succ[v])))
+                    break
+                if comp[v] < 0 and index[v] < low[u]:
+                    low[u] = index[v]
+            else:
+                calls.pop()
+                if calls:
+                    parent = calls[-1][0]
+                    if low[u] < low[parent]:
+                        low[parent] = low[u]
+                if low[u] == index[u]:
+                    while True:
+                        w = stack.pop()
+                        comp[w] = found
+                        if w == u:
+                            break
+                    found += 1
+    return comp
 
 
 def accepting_lasso(initial: Iterable[Hashable], successors: Successors, num_sets: int):
