@@ -65,7 +65,7 @@ def degeneralize(aut: Automaton, *, order: tuple[int, ...] | None = None) -> Aut
     rank = list(range(k)) if order is None else list(order)
     if sorted(rank) != list(range(k)):
         raise OptionError(f"order must be a permutation of 0..{k - 1}")
-    comp = strongly_connected(aut.num_states, [e.src for e in aut.edges], [e.dst for e in aut.edges])
+    comp = strongly_connected(aut.num_states, [e.src for e in aut.edges], [e.dst for e in aut.edges]).tolist()
     full = frozenset(range(k))
     seen: dict[int, set] = {}
     for e in aut.edges:
@@ -127,7 +127,7 @@ def _accepting_cycle(n: int, edges: list, k: int) -> bool:
     """Whether the graph of ``edges`` (src, dst, marks) has a cycle through every mark ``0..k-1``."""
     if not edges:
         return False
-    comp = strongly_connected(n, [e[0] for e in edges], [e[1] for e in edges])
+    comp = strongly_connected(n, [e[0] for e in edges], [e[1] for e in edges]).tolist()
     seen: dict[int, set] = {}
     for s, d, marks in edges:
         if comp[s] == comp[d]:
@@ -183,7 +183,7 @@ def single_mark(aut: Automaton, *, max_work: int = 40_000) -> Automaton | None:
     if k < 2:
         return None
     edges = aut.edges
-    comp = strongly_connected(n, [e.src for e in edges], [e.dst for e in edges])
+    comp = strongly_connected(n, [e.src for e in edges], [e.dst for e in edges]).tolist()
     by_comp: dict[int, list[int]] = {}
     for i, e in enumerate(edges):
         if comp[e.src] == comp[e.dst]:
@@ -198,7 +198,7 @@ def single_mark(aut: Automaton, *, max_work: int = 40_000) -> Automaton | None:
             rest = [i for i in members if j not in edges[i].marks]
             if not rest:
                 continue
-            sub = strongly_connected(n, [edges[i].src for i in rest], [edges[i].dst for i in rest])
+            sub = strongly_connected(n, [edges[i].src for i in rest], [edges[i].dst for i in rest]).tolist()
             bad.update(i for i in rest if sub[edges[i].src] == sub[edges[i].dst])
         good = [i for i in members if i not in bad]
         if _accepting_cycle(n, [(edges[i].src, edges[i].dst, edges[i].marks)

@@ -145,7 +145,7 @@ def accepting_lasso(initial: Iterable[Hashable], successors: Successors, num_set
         out.append([])
     if n == 0:
         return None
-    comp = strongly_connected(n, src, dst)
+    comp = strongly_connected(n, src, dst).tolist()
     seen_marks: dict[int, int] = {}
     for e in range(len(src)):
         c = comp[src[e]]

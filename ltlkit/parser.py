@@ -245,6 +245,9 @@ def _end_position(text: str) -> tuple[int, int]:
     return len(lines), len(lines[-1]) + 1
 
 
+_parsed: dict[str, fm.Formula] = {}
+
+
 def parse(text: str) -> fm.Formula:
     """Parse an LTL formula in Spot's syntax.
 
@@ -287,10 +290,17 @@ def parse(text: str) -> fm.Formula:
         raise FormulaLimitError(f"the formula has {len(text)} characters, more than the limit of "
                                 f"{MAX_FORMULA_CHARS} (ltlkit.limits.MAX_FORMULA_CHARS)", text, 1, 1,
                                 limit="MAX_FORMULA_CHARS", maximum=MAX_FORMULA_CHARS)
+    hit = _parsed.get(text)
+    if hit is not None:
+        return hit
     if not text.strip() or not _strip_comments(text).strip():
         raise ParseError("empty formula", text, *_end_position(text.rstrip()) if text.strip() else (1, 1))
     try:
-        return _get_parser().parse(text)
+        f = _get_parser().parse(text)
+        if len(_parsed) > 10_000:
+            _parsed.clear()
+        _parsed[text] = f  # formulas are immutable values: parse each text once
+        return f
     except _Positioned as e:
         if e.limit is not None:
             raise FormulaLimitError(e.message, text, e.token.line, e.token.column,

@@ -25,32 +25,32 @@ __all__ = ["trim", "useful_states", "simplify_acceptance"]
 def useful_states(aut: Automaton) -> np.ndarray:
     """Boolean mask of the states that are reachable and lie on or before an accepting cycle."""
     n = aut.num_states
-    src = [e.src for e in aut.edges]
-    dst = [e.dst for e in aut.edges]
-    comp = strongly_connected(n, src, dst)
+    edges = aut.edges
+    comp = strongly_connected(n, [e.src for e in edges], [e.dst for e in edges]).tolist()
     full = (1 << aut.num_sets) - 1
     marks: dict[int, int] = {}
-    for e in aut.edges:
-        if comp[e.src] == comp[e.dst]:
-            m = 0
-            for k in e.marks:
-                m |= 1 << k
-            marks[comp[e.src]] = marks.get(comp[e.src], 0) | m
-    good = np.zeros(n, dtype=bool)
-    accepting_comps = [c for c, m in marks.items() if m & full == full]
-    good[np.isin(comp, accepting_comps)] = True
+    bits: dict[frozenset, int] = {}
+    for e in edges:
+        c = comp[e.src]
+        if c == comp[e.dst]:
+            m = bits.get(e.marks)
+            if m is None:
+                m = bits[e.marks] = sum(1 << k for k in e.marks)
+            marks[c] = marks.get(c, 0) | m
+    accepting_comps = {c for c, m in marks.items() if m & full == full}
+    good = [c in accepting_comps for c in comp]
     # backward closure: states that can reach an accepting component
     preds: list[list[int]] = [[] for _ in range(n)]
-    for e in aut.edges:
+    for e in edges:
         preds[e.dst].append(e.src)
-    queue = deque(np.flatnonzero(good).tolist())
+    queue = deque(v for v in range(n) if good[v])
     while queue:
         v = queue.popleft()
         for u in preds[v]:
             if not good[u]:
                 good[u] = True
                 queue.append(u)
-    reach = np.zeros(n, dtype=bool)
+    reach = [False] * n
     reach[aut.initial] = True
     queue = deque([aut.initial])
     while queue:
@@ -59,7 +59,7 @@ def useful_states(aut: Automaton) -> np.ndarray:
             if not reach[e.dst]:
                 reach[e.dst] = True
                 queue.append(e.dst)
-    return good & reach
+    return np.array([g and r for g, r in zip(good, reach)], dtype=bool)
 
 
 def trim(aut: Automaton) -> Automaton:
@@ -69,7 +69,7 @@ def trim(aut: Automaton) -> Automaton:
     ``origins`` follow.  An automaton with an empty language becomes a single
     state without edges.
     """
-    keep = useful_states(aut)
+    keep = useful_states(aut).tolist()
     order = [aut.initial]
     index = {aut.initial: 0}
     queue = deque([aut.initial])
@@ -82,6 +82,8 @@ def trim(aut: Automaton) -> Automaton:
                 queue.append(e.dst)
     if not keep[aut.initial]:
         order, index = [aut.initial], {aut.initial: 0}
+    elif len(order) == aut.num_states and all(q == i for i, q in enumerate(order)):
+        return aut  # nothing to remove, already in breadth-first order
     edges = [(index[e.src], index[e.dst], e.label, e.marks) for e in aut.edges
              if e.src in index and e.dst in index and keep[e.src] and keep[e.dst]]
     origins = None if aut.origins is None else [aut.origins[q] for q in order]
@@ -106,7 +108,7 @@ def simplify_acceptance(aut: Automaton) -> Automaton:
     k = aut.num_sets
     if k == 0 or aut.state_based:
         return aut
-    comp = strongly_connected(aut.num_states, [e.src for e in aut.edges], [e.dst for e in aut.edges])
+    comp = strongly_connected(aut.num_states, [e.src for e in aut.edges], [e.dst for e in aut.edges]).tolist()
     inner = [e for e in aut.edges if comp[e.src] == comp[e.dst]]
     alive = set(range(k))
     changed = True

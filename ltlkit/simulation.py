@@ -67,8 +67,7 @@ def _preorder(n: int, moves: list[list[tuple]], allowed, num_aps: int) -> set[tu
     moves = [[(encode(lab), marks, t) for lab, marks, t in ms] for ms in moves]
     enabled = [join([x for x, _, _ in ms]) for ms in moves]
     # sims[q] has bit p when p simulates q (so far)
-    sims = [sum(1 << p for p in range(n)
-                if q == p or (allowed(q, p) and all(within(x, enabled[p]) for x, _, _ in moves[q])))
+    sims = [sum(1 << p for p in range(n) if q == p or (allowed(q, p) and within(enabled[q], enabled[p])))
             for q in range(n)]
     # Rounds over the pairs that may have died: when (q, p) dies, the pairs whose moves lead
     # to q and p are checked again in the next round.  (A LIFO worklist re-checked dense

@@ -109,7 +109,7 @@ def _letter(aps, label: Label) -> frozenset:
 
 def _scc_acceptance(aut: Automaton, n: int, edges) -> list[bool]:
     """Accepting status of each powerset state: that of a sample cycle of its SCC."""
-    comp = strongly_connected(n, [e[0] for e in edges], [e[1] for e in edges])
+    comp = strongly_connected(n, [e[0] for e in edges], [e[1] for e in edges]).tolist()
     out: list[list[tuple]] = [[] for _ in range(n)]
     for s, d, lab in edges:
         out[s].append((d, lab))
@@ -199,7 +199,7 @@ def _moore(n: int, edges, accepting: list[bool], num_aps: int) -> list[int]:
     for s, d, lab in edges:
         out[s].append((d, truth_table(lab, num_aps) if tables else lab))
         preds[d].append(s)
-    comp = strongly_connected(n, [e[0] for e in edges], [e[1] for e in edges])
+    comp = strongly_connected(n, [e[0] for e in edges], [e[1] for e in edges]).tolist()
     closed = [False] * n  # reachable from a cycle, so closed under successors
     queue = deque(s for s, d, _ in edges if comp[s] == comp[d])
     for s in queue:
@@ -301,9 +301,14 @@ def _meet(left: Automaton, right: Automaton) -> bool:
 
     def moves(aut: Automaton, shift: int) -> list[list[tuple]]:
         mapping = [pos[a] for a in aut.aps]
+        same = mapping == list(range(len(mapping)))
         marks = {m: frozenset(k + shift for k in m) for m in {e.marks for e in aut.edges}}
-        return [[(truth_table(e.label.remap(mapping), n) if tables else e.label.remap(mapping),
-                  marks[e.marks], e.dst) for e in aut.out(s)] for s in range(aut.num_states)]
+        labels = {}
+        for e in aut.edges:
+            if e.label not in labels:
+                lab = e.label if same else e.label.remap(mapping)
+                labels[e.label] = truth_table(lab, n) if tables else lab
+        return [[(labels[e.label], marks[e.marks], e.dst) for e in aut.out(s)] for s in range(aut.num_states)]
 
     lout, rout = moves(left, 0), moves(right, left.num_sets)
 
@@ -374,7 +379,7 @@ def minimize_weak_deterministic(aut: Automaton) -> Automaton | None:
         return None
     n = aut.num_states
     accepting = [bool(aut.state_marks(s)) for s in range(n)]
-    comp = strongly_connected(n, [e.src for e in aut.edges], [e.dst for e in aut.edges])
+    comp = strongly_connected(n, [e.src for e in aut.edges], [e.dst for e in aut.edges]).tolist()
     status: dict[int, bool] = {}
     for e in aut.edges:
         if comp[e.src] == comp[e.dst]:
