@@ -151,6 +151,16 @@ class Automaton:
         return _rebuild, (self.aps, self.num_states, self.initial, self.edges, self.num_sets,
                           self.state_based, self.origins, self.name)
 
+    def _with_origins(self, origins: Sequence) -> "Automaton":
+        """This automaton with other provenance (its validated edges are shared, not rebuilt)."""
+        origins = tuple(origins)
+        if len(origins) != self.num_states:
+            raise OptionError("origins must have one entry per state")
+        copy = object.__new__(Automaton)
+        for attr in Automaton.__slots__:
+            object.__setattr__(copy, attr, origins if attr == "origins" else getattr(self, attr))
+        return copy
+
     def out(self, state: int) -> tuple:
         """The edges leaving ``state``."""
         return self._out[state]

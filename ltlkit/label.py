@@ -23,7 +23,7 @@ from __future__ import annotations
 from typing import Iterable, Sequence
 from .errors import ArgumentTypeError, OptionError
 
-__all__ = ["Label", "Cube", "truth_table", "from_truth_table", "disjunction", "MAX_TABLE_APS"]
+__all__ = ["Label", "Cube", "truth_table", "from_truth_table", "disjunction", "cover", "MAX_TABLE_APS"]
 
 Cube = tuple  # (pos_mask, neg_mask)
 
@@ -348,6 +348,23 @@ def _variable_tables(n: int) -> tuple[int, tuple, tuple]:
     return hit
 
 
+def _cubes_table(cubes, num_aps: int) -> int:
+    full, pos, neg = _variable_tables(num_aps)
+    table = 0
+    for p, n in cubes:
+        t = full
+        while p:
+            low = p & -p
+            p ^= low
+            t &= pos[low.bit_length() - 1]
+        while n:
+            low = n & -n
+            n ^= low
+            t &= neg[low.bit_length() - 1]
+        table |= t
+    return table
+
+
 def truth_table(label: Label, num_aps: int) -> int:
     """The letters satisfying ``label``, as a bit set over the ``2**num_aps`` letters.
 
@@ -384,19 +401,7 @@ def truth_table(label: Label, num_aps: int) -> int:
         raise OptionError(f"truth tables are for 0..{MAX_TABLE_APS} propositions, not {num_aps}")
     if label.support >> num_aps:
         raise OptionError(f"label {label} mentions propositions beyond the {num_aps} given")
-    full, pos, neg = _variable_tables(num_aps)
-    table = 0
-    for p, n in label.cubes:
-        t = full
-        while p:
-            low = p & -p
-            p ^= low
-            t &= pos[low.bit_length() - 1]
-        while n:
-            low = n & -n
-            n ^= low
-            t &= neg[low.bit_length() - 1]
-        table |= t
+    table = _cubes_table(label.cubes, num_aps)
     if len(_tables) > 200_000:
         _tables.clear()
     _tables[key] = table
@@ -418,6 +423,9 @@ def _isop(lower: int, upper: int, n: int) -> tuple[list, int]:
     low_mask = (1 << half) - 1
     l0, l1 = lower & low_mask, lower >> half
     u0, u1 = upper & low_mask, upper >> half
+    if l0 == l1 and u0 == u1:  # independent of proposition i
+        cubes, r = _isop(l0, u0, i)
+        return cubes, r | (r << half)
     c0, r0 = _isop(l0 & ~u1, u0, i)
     c1, r1 = _isop(l1 & ~u0, u1, i)
     cs, rs = _isop((l0 & ~r0) | (l1 & ~r1), u0 & u1, i)
@@ -496,9 +504,33 @@ def disjunction(labels, num_aps: int | None = None) -> Label:
     distinct = list(dict.fromkeys(labels))
     if len(distinct) == 1:
         return distinct[0]
-    if num_aps is not None and num_aps <= MAX_TABLE_APS:
-        table = 0
-        for lab in distinct:
-            table |= truth_table(lab, num_aps)
-        return from_truth_table(table, num_aps)
-    return Label(c for lab in distinct for c in lab.cubes)
+    return cover([c for lab in distinct for c in lab.cubes], num_aps)
+
+
+def cover(cubes: Sequence[Cube], num_aps: int | None = None) -> Label:
+    """The disjunction of ``cubes`` (pairs of masks), as a normalised label.
+
+    Parameters
+    ----------
+    cubes : sequence of (int, int)
+    num_aps : int, optional
+        The number of propositions the cubes range over.  Many cubes over at
+        most :data:`MAX_TABLE_APS` propositions are joined on truth tables and
+        read back as an irredundant sum of products; otherwise the cubes are
+        normalised directly.
+
+    Returns
+    -------
+    Label
+
+    Examples
+    --------
+    >>> cover([(0b01, 0b10), (0b11, 0)]).to_hoa()
+    '0'
+    """
+    if len(cubes) == 1:
+        p, n = cubes[0]
+        return Label.cube(p, n)
+    if num_aps is not None and num_aps <= MAX_TABLE_APS and len(cubes) > 8:
+        return from_truth_table(_cubes_table(cubes, num_aps), num_aps)
+    return Label(cubes)

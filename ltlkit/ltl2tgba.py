@@ -29,7 +29,7 @@ from typing import Callable, Collection, Sequence
 from . import formula as fm
 from .automaton import Automaton
 from .formula import Formula, nnf
-from .label import Label
+from .label import Label, cover
 from .partition import Partition
 from .simplify import in_nnf, postorder
 
@@ -283,7 +283,8 @@ def ltl_to_tgba(formula: Formula, *, simplify: Callable[[Formula], Formula] | No
     order = [root]
     queue = deque([root])
     targets: dict[int, Formula] = {}  # next mask -> simplified state formula
-    raw: list[tuple] = []
+    raw: dict[tuple, list] = {}  # (state, successor, promised sets) -> cubes
+    proms: dict[int, frozenset] = {}  # promise mask -> the acceptance sets it postpones
     while queue:
         f = queue.popleft()
         s = index[f]
@@ -297,15 +298,21 @@ def ltl_to_tgba(formula: Formula, *, simplify: Callable[[Formula], Formula] | No
                 index[dst] = len(order)
                 order.append(dst)
                 queue.append(dst)
-            prom = set()
-            while promises:
-                low = promises & -promises
-                promises ^= low
-                prom.add(events.setdefault(low, len(events)))
-            lab = Label.cube(p, n)
-            raw.append((s, index[dst], partition.canonical(lab) if partition else lab, prom))
+            prom = proms.get(promises)
+            if prom is None:
+                bits, sets = promises, set()
+                while bits:
+                    low = bits & -bits
+                    bits ^= low
+                    sets.add(events.setdefault(low, len(events)))
+                prom = proms[promises] = frozenset(sets)
+            cubes = raw.setdefault((s, index[dst], prom), [])
+            if partition:
+                cubes.extend(partition.canonical(Label.cube(p, n)).cubes)
+            else:
+                cubes.append((p, n))
     # Edge e is in the set of eventuality v unless it postpones v.
     all_sets = frozenset(range(len(events)))
-    edges = [(s, d, lab, all_sets - prom) for s, d, lab, prom in raw]
+    edges = [(s, d, cover(cubes, len(aps)), all_sets - prom) for (s, d, prom), cubes in raw.items() if cubes]
     return Automaton(aps=aps, num_states=len(order), initial=0, edges=edges,
                      num_sets=len(events), origins=order, name=str(formula))

@@ -167,9 +167,7 @@ def _check_groups(exclusive, exhaustive) -> tuple:
 def _with_levels(tgba: Automaton, ba: Automaton) -> Automaton:
     """Trimmed ``ba``, a degeneralization of ``tgba``, with origins (formula, level)."""
     if ba is not tgba:
-        ba = Automaton(aps=ba.aps, num_states=ba.num_states, initial=ba.initial, edges=ba.edges,
-                       num_sets=1, state_based=True, name=ba.name,
-                       origins=[(tgba.origins[q], lvl) for q, lvl in ba.origins])
+        ba = ba._with_origins([(tgba.origins[q], lvl) for q, lvl in ba.origins])
     return trim(ba)
 
 
