@@ -311,9 +311,31 @@ def _merge_binary(kids: list[Formula], kind: str, shared: int, join) -> list[For
     return kids
 
 
+def _is_literal(f: Formula) -> bool:
+    return f.kind in (fm.AP, fm.NOT)
+
+
+def _partners(kids: list[Formula]):
+    """``others(k)``: the operands ``(j, o)`` that may stand in an implication with ``k``
+    other than identity.
+
+    Between two literals, ``implies`` holds only when they are the same formula, so
+    a literal is only paired with the non-literal operands (the literal pairs are
+    decided by set membership), which keeps a conjunction of a thousand
+    propositions linear instead of a million implication tests.
+    """
+    every = list(enumerate(kids))
+    temporal = [(j, o) for j, o in every if not _is_literal(o)]
+    return lambda k: temporal if _is_literal(k) else every
+
+
 def _complementary(kids: list[Formula], left_to_right) -> bool:
     """Whether some operand's negation is implied by (or implies) another operand."""
-    return any(j != i and left_to_right(o, _neg(k)) for i, k in enumerate(kids) for j, o in enumerate(kids))
+    literals = {k for k in kids if _is_literal(k)}
+    if any(_neg(k) in literals for k in literals):  # the literal pairs: k and !k
+        return True
+    others = _partners(kids)
+    return any(j != i and left_to_right(o, _neg(k)) for i, k in enumerate(kids) for j, o in others(k))
 
 
 @_bounded(lambda children: fm.And(*children))
@@ -344,14 +366,18 @@ def _and(children) -> Formula:
         kids = [k for k in kids if k not in fgs] + [fm.F(fm.G(_and([x.children[0].children[0] for x in fgs])))]
     # drop operands implied by others; detect contradictions
     kept: list[Formula] = []
+    others = _partners(kids)
+    first = {}
     for i, k in enumerate(kids):
-        if any(j != i and implies(o, k) and not (implies(k, o) and j > i) for j, o in enumerate(kids)):
+        first.setdefault(k, i)
+    for i, k in enumerate(kids):
+        if any(j != i and (o is k or implies(o, k)) and not (implies(k, o) and j > i) for j, o in others(k)):
             continue
+        if _is_literal(k) and first[k] < i:
+            continue  # a repeated literal: the first copy stays
         kept.append(k)
-    for i, k in enumerate(kept):
-        nk = _neg(k)
-        if any(j != i and implies(o, nk) for j, o in enumerate(kept)):
-            return fm.FALSE
+    if _complementary(kept, implies):
+        return fm.FALSE
     return fm.And(*kept)
 
 
@@ -378,14 +404,18 @@ def _or(children) -> Formula:
     if len(gfs) > 1:
         kids = [k for k in kids if k not in gfs] + [fm.G(fm.F(_or([x.children[0].children[0] for x in gfs])))]
     kept: list[Formula] = []
+    others = _partners(kids)
+    first = {}
     for i, k in enumerate(kids):
-        if any(j != i and implies(k, o) and not (implies(o, k) and j > i) for j, o in enumerate(kids)):
+        first.setdefault(k, i)
+    for i, k in enumerate(kids):
+        if any(j != i and (o is k or implies(k, o)) and not (implies(o, k) and j > i) for j, o in others(k)):
             continue
+        if _is_literal(k) and first[k] < i:
+            continue  # a repeated literal: the first copy stays
         kept.append(k)
-    for i, k in enumerate(kept):
-        nk = _neg(k)
-        if any(j != i and implies(nk, o) for j, o in enumerate(kept)):
-            return fm.TRUE
+    if _complementary(kept, lambda o, nk: implies(nk, o)):
+        return fm.TRUE
     return fm.Or(*kept)
 
 
