@@ -1,0 +1,129 @@
+"""The translator's fast paths agree with the slow ones they replace.
+
+Truth tables stand in for labels up to ``MAX_TABLE_APS`` propositions
+(simulation, the WDBA powerset and Moore signatures, the tableau's edge
+unions), label operators are cached, small graphs get an iterative Tarjan
+search instead of scipy's, and ``simplify`` pairs literals only with temporal
+operands.  Each test runs the fast path and the general one on the same
+random input: if a fast path were wrong, they would differ.
+"""
+
+import numpy as np
+from hypothesis import given, strategies as st
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import connected_components
+
+from ltlkit import holds, parse
+from ltlkit.graph import _tarjan, accepting_lasso, strongly_connected
+from ltlkit.label import (MAX_TABLE_APS, Label, cover, disjunction, from_truth_table,
+                          truth_table)
+from ltlkit.product import product
+from ltlkit.simplify import _and, _or, simplify
+from ltlkit.simulation import _little_brothers, _little_brothers_tables, _preorder
+from ltlkit.strategies import automata, lasso_words
+from ltlkit.wdba import _meet, _split
+
+N = 4  # propositions of the random labels
+
+
+@st.composite
+def labels(draw, n=N):
+    cubes = []
+    for _ in range(draw(st.integers(0, 4))):
+        pos = draw(st.integers(0, (1 << n) - 1))
+        cubes.append((pos, draw(st.integers(0, (1 << n) - 1)) & ~pos))
+    return Label(cubes)
+
+
+def letters_of(label: Label, n: int = N) -> set:
+    return {m for m in range(1 << n) if label.evaluate(m)}
+
+
+@given(st.integers(0, 7), st.data())
+def test_truth_tables_round_trip(n, data):
+    table = data.draw(st.integers(0, (1 << (1 << n)) - 1))
+    label = from_truth_table(table, n)
+    assert truth_table(label, n) == table
+    assert {m for m in range(1 << n) if label.evaluate(m)} == {m for m in range(1 << n) if table >> m & 1}
+
+
+@given(labels(), labels())
+def test_cached_operators_and_unions_keep_the_letters(a, b):
+    for _ in range(2):  # the second round is answered from the caches
+        assert letters_of(a & b) == letters_of(a) & letters_of(b)
+        assert letters_of(a | b) == letters_of(a) | letters_of(b)
+        assert letters_of(~a) == set(range(1 << N)) - letters_of(a)
+    assert truth_table(a, N) == sum(1 << m for m in letters_of(a))
+    union = letters_of(a) | letters_of(b)
+    assert letters_of(disjunction([a, b, a], N)) == union
+    assert letters_of(disjunction([a, b])) == union  # without tables
+    cubes = list(a.cubes) + list(b.cubes)
+    assert letters_of(cover(cubes * 3, N)) == union  # more than 8 cubes: through a table
+    if cubes:
+        assert letters_of(cover(cubes)) == union
+
+
+@given(st.integers(1, 12), st.data())
+def test_tarjan_finds_scipys_components(n, data):
+    m = data.draw(st.integers(0, 3 * n))
+    src = data.draw(st.lists(st.integers(0, n - 1), min_size=m, max_size=m))
+    dst = data.draw(st.lists(st.integers(0, n - 1), min_size=m, max_size=m))
+    ours = _tarjan(n, src, dst)
+    g = csr_matrix((np.ones(m, dtype=np.int8), (np.array(src, dtype=np.int64), np.array(dst, dtype=np.int64))),
+                   shape=(n, n))
+    theirs = connected_components(g, directed=True, connection="strong")[1]
+    assert sorted(set(ours)) == list(range(len(set(ours))))
+    assert all((ours[i] == ours[j]) == (theirs[i] == theirs[j]) for i in range(n) for j in range(n))
+    assert strongly_connected(n, src, dst).tolist() == ours
+
+
+AUTOMATA = automata(aps=("a", "b", "c"), max_states=5, max_sets=2, max_edges=14)
+
+
+@given(AUTOMATA)
+def test_simulation_on_tables_equals_simulation_on_cubes(aut):
+    moves = [[(e.label, e.marks, e.dst) for e in aut.out(s)] for s in range(aut.num_states)]
+    fast = _preorder(aut.num_states, moves, lambda q, p: True, len(aut.aps))
+    slow = _preorder(aut.num_states, moves, lambda q, p: True, MAX_TABLE_APS + 1)
+    assert fast == slow
+    # little brothers: the same letters remain on every edge
+    for s in range(aut.num_states):
+        a = [[e.src, e.dst, e.label, e.marks] for e in aut.out(s)]
+        b = [list(e) for e in a]
+        _little_brothers_tables(a, fast, len(aut.aps))
+        _little_brothers(b, fast, None)
+        assert [truth_table(e[2], len(aut.aps)) for e in a] == [truth_table(e[2], len(aut.aps)) for e in b]
+
+
+@given(st.lists(st.tuples(labels(), st.integers(0, 3)), max_size=6), labels())
+def test_powerset_split_on_tables_equals_split_on_labels(edges, care):
+    def canon(regions):
+        return sorted((truth_table(lab, N), tuple(sorted(dests))) for lab, dests in regions)
+
+    assert canon(_split(edges, care, N)) == canon(_split(edges, care, MAX_TABLE_APS + 1))
+
+
+@given(AUTOMATA, AUTOMATA)
+def test_on_the_fly_meet_is_the_product_emptiness_check(left, right):
+    prod = product(left, right)
+    nonempty = accepting_lasso([prod.initial], lambda s: ((e.dst, e.marks, None) for e in prod.out(s)),
+                               prod.num_sets) is not None
+    assert _meet(left, right) == nonempty
+
+
+LITERALS = st.lists(st.sampled_from(["a", "!a", "b", "!b", "c", "F a", "G b", "a U c", "X !c", "G F a", "a | b"]),
+                    min_size=1, max_size=6)
+
+
+@given(LITERALS, lasso_words(aps=("a", "b", "c")))
+def test_literal_shortcut_keeps_the_meaning_of_and_and_or(texts, word):
+    kids = [simplify(parse(t)) for t in texts]
+    literals = {k for k in kids if k.kind in ("ap", "!")}
+    clash = any(simplify(parse(f"!({k})")) in literals for k in literals)
+    for build, join in ((_and, " & "), (_or, " | ")):
+        got = build(kids)
+        assert holds(got, word) == holds(join.join(f"({t})" for t in texts), word)
+        if clash:  # k and !k among the operands
+            assert got == parse("0" if build is _and else "1")
+        elif literals == set(kids):  # literals alone: nothing implies another, none is dropped
+            assert set(got.children if len(literals) > 1 else [got]) == literals
