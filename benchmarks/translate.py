@@ -9,7 +9,10 @@ with a fixed seed, and for a seeded set of random formulas of tree size 40
 leaves from ltlkit.strategies): total states and edges of the state-based Büchi automata
 of the native translator and of Spot (when installed), the ratio native/Spot,
 and the median and maximum milliseconds per formula of each.  Then the
-`ltlkit translate --stats` figures of the scalable families.
+native translations that took over 0.3 s, and the `ltlkit translate --stats`
+figures of the scalable families (a fresh process: its seconds include parsing
+and building the parser) beside the seconds of the same translation in this
+process, after parsing.
 """
 
 from __future__ import annotations
@@ -106,10 +109,12 @@ def main() -> None:
         head += f" | {'spot st':>7} {'edges':>6} {'med ms':>7} {'max ms':>7} | {'ratio':>5}"
     print(head)
     total = [0, 0]
+    slow = []
     for name, fs in sets.items():
         for f in fs:
             parse(f)  # warm the parser and formula tables outside the timings
         s, e, t = measure(fs, native)
+        slow += [(ms, name, f) for ms, f in zip(t, fs) if ms > 300]
         line = f"{name:>10} {len(fs):>4} | {s:>9} {e:>6} {statistics.median(t):>7.2f} {max(t):>8.1f}"
         if spot:
             s2, e2, t2 = measure(fs, with_spot)
@@ -121,12 +126,17 @@ def main() -> None:
     if spot:
         print(f"{'5 families':>10}      | {total[0]:>9}{'':>31}| {total[1]:>7}{'':>31}| {total[0] / total[1]:>5.3f}")
 
+    print(f"\nnative translations over 0.3 s: {len(slow)}")
+    for ms, name, f in sorted(slow, reverse=True):
+        print(f"  {ms / 1000:7.2f} s  {name}: {f}")
+
     print("\nscalable families (ltlkit translate --stats):")
     scalable = {
         "GF a1 & ... & GF a8": " & ".join(f"GF a{i}" for i in range(1, 9)),
         "F(a1 & F(a2 & ... F a10))": "F(a1 & " + " & ".join(f"F(a{i}" for i in range(2, 10)) + " & F a10" + ")" * 9,
         "a1 U a2 U ... U a10": " U ".join(f"a{i}" for i in range(1, 11)),
         "6 responses, 12 APs": " & ".join(f"G(p{i} -> F q{i})" for i in range(6)),
+        "coverage F a1..F a4 & G !obs": "F a1 & F a2 & F a3 & F a4 & G !obstacle",
         "paper (4) with partition": "G((A -> A U B) & (B -> B U C) & (C -> C U D) & (D -> D U A))",
     }
     for name, f in scalable.items():
@@ -139,8 +149,12 @@ def main() -> None:
             extra = f"; with A-D exclusive and exhaustive: {part.num_states} Büchi / {gen.num_states} TGBA states"
         else:
             extra = ""
+        parse(f)
+        t0 = time.perf_counter()
+        translate(f)
+        here = time.perf_counter() - t0
         print(f"  {name:<28} states={stats['states']:<5} edges={stats['edges']:<6} "
-              f"seconds={stats['seconds']:.3f}{extra}")
+              f"seconds={stats['seconds']:.3f} (in process {here:.3f}){extra}")
 
 
 if __name__ == "__main__":
