@@ -49,10 +49,14 @@ def _split(edges, care: Label, num_aps: int, max_regions: int = 256) -> list[tup
     """
     tables = num_aps <= MAX_TABLE_APS
     regions: list[tuple] = [(truth_table(care, num_aps) if tables else care, frozenset())]
-    for lab, dst in edges:
+    if tables:  # one split per destination: the letters that lead there
+        joined: dict[int, int] = {}
+        for lab, dst in edges:
+            joined[dst] = joined.get(dst, 0) | truth_table(lab, num_aps)
+        edges = [(t, dst) for dst, t in joined.items()]
+    for t, dst in edges:
         if len(regions) > max_regions:
             raise _TooLarge
-        t = truth_table(lab, num_aps) if tables else lab
         nt = ~t
         nxt = []
         for r, dests in regions:
