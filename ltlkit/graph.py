@@ -2,7 +2,8 @@
 
 This is the one emptiness engine of ltlkit: automata, automaton × word
 products and system × automaton products all call :func:`accepting_lasso`.
-Strongly connected components come from :mod:`scipy.sparse.csgraph`.
+Strongly connected components come from an iterative Tarjan search on small
+graphs and from :mod:`scipy.sparse.csgraph` on large ones.
 """
 
 from __future__ import annotations
