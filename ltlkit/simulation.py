@@ -35,7 +35,7 @@ from __future__ import annotations
 from collections import defaultdict
 
 from .automaton import Automaton
-from .label import Label, _covered
+from .label import MAX_TABLE_APS, Label, _covered, disjunction, from_truth_table, truth_table
 from .postprocess import trim
 
 __all__ = ["direct_simulation", "reverse_simulation", "reduce_by_simulation"]
@@ -44,41 +44,60 @@ __all__ = ["direct_simulation", "reverse_simulation", "reduce_by_simulation"]
 # an in-edge (other = source) for reverse simulation.
 
 
-def _preorder(n: int, moves: list[list[tuple]], allowed) -> set[tuple[int, int]]:
-    enabled = [tuple(c for lab, _, _ in ms for c in lab.cubes) for ms in moves]
-    rel = {(q, p) for q in range(n) for p in range(n)
-           if q == p or (allowed(q, p) and all(_covered(c, enabled[p]) for lab, _, _ in moves[q]
-                                                for c in lab.cubes))}
-    # Worklist: when (q, p) dies, pairs whose moves lead to q and p must be re-checked.
+def _letter_sets(num_aps: int):
+    """``(encode, join, within)``: labels as letter sets, a union of them, and inclusion.
+
+    Up to :data:`~ltlkit.label.MAX_TABLE_APS` propositions a letter set is a
+    truth table (one integer, so union and inclusion are single operations);
+    beyond, it is a tuple of cubes, and inclusion a Shannon case split.
+    """
+    if num_aps <= MAX_TABLE_APS:
+        def join(sets: list) -> int:
+            out = 0
+            for x in sets:
+                out |= x
+            return out
+        return (lambda lab: truth_table(lab, num_aps)), join, (lambda x, cover: not x & ~cover)
+    return ((lambda lab: tuple(lab.cubes)), (lambda sets: tuple(c for x in sets for c in x)),
+            (lambda x, cover: all(_covered(c, cover) for c in x)))
+
+
+def _preorder(n: int, moves: list[list[tuple]], allowed, num_aps: int) -> set[tuple[int, int]]:
+    encode, join, within = _letter_sets(num_aps)
+    moves = [[(encode(lab), marks, t) for lab, marks, t in ms] for ms in moves]
+    enabled = [join([x for x, _, _ in ms]) for ms in moves]
+    # sims[q] has bit p when p simulates q (so far)
+    sims = [sum(1 << p for p in range(n) if q == p or (allowed(q, p) and within(enabled[q], enabled[p])))
+            for q in range(n)]
+    # Rounds over the pairs that may have died: when (q, p) dies, the pairs whose moves lead
+    # to q and p are checked again in the next round.  (A LIFO worklist re-checked dense
+    # automata's pairs thousands of times.)
     back: list[set[int]] = [set() for _ in range(n)]
     for s in range(n):
         for _, _, t in moves[s]:
             back[t].add(s)
-    work = sorted(pair for pair in rel if pair[0] != pair[1])
-    queued = set(work)
-    while work:
-        q, p = work.pop()
-        queued.discard((q, p))
-        if (q, p) not in rel:
-            continue
-        for lab, marks, t in moves[q]:
-            cover = tuple(c for lab2, marks2, t2 in moves[p] if marks <= marks2 and (t, t2) in rel
-                          for c in lab2.cubes)
-            if not all(_covered(c, cover) for c in lab.cubes):
-                rel.discard((q, p))
-                for q0 in back[q]:
-                    for p0 in back[p]:
-                        if q0 != p0 and (q0, p0) in rel and (q0, p0) not in queued:
-                            queued.add((q0, p0))
-                            work.append((q0, p0))
-                break
-    return rel
+    dirty = [(q, p) for q in range(n) for p in range(n) if q != p and sims[q] >> p & 1]
+    while dirty:
+        again: set[tuple[int, int]] = set()
+        for q, p in dirty:
+            if not sims[q] >> p & 1:
+                continue
+            for x, marks, t in moves[q]:
+                st = sims[t]
+                if not within(x, join([x2 for x2, marks2, t2 in moves[p] if st >> t2 & 1 and marks <= marks2])):
+                    sims[q] &= ~(1 << p)
+                    for q0 in back[q]:
+                        row = sims[q0]
+                        again.update((q0, p0) for p0 in back[p] if q0 != p0 and row >> p0 & 1)
+                    break
+        dirty = sorted(again)
+    return {(q, p) for q in range(n) for p in range(n) if sims[q] >> p & 1}
 
 
 def direct_simulation(aut: Automaton) -> set[tuple[int, int]]:
     """The direct simulation preorder: the pairs ``(q, p)`` where ``p`` simulates ``q``."""
     moves = [[(e.label, e.marks, e.dst) for e in aut.out(s)] for s in range(aut.num_states)]
-    return _preorder(aut.num_states, moves, lambda q, p: True)
+    return _preorder(aut.num_states, moves, lambda q, p: True, len(aut.aps))
 
 
 def reverse_simulation(aut: Automaton) -> set[tuple[int, int]]:
@@ -93,8 +112,9 @@ def reverse_simulation(aut: Automaton) -> set[tuple[int, int]]:
     init = aut.initial
     if aut.state_based:
         own = [aut.state_marks(s) for s in range(aut.num_states)]
-        return _preorder(aut.num_states, moves, lambda q, p: (q != init or p == init) and own[q] <= own[p])
-    return _preorder(aut.num_states, moves, lambda q, p: q != init or p == init)
+        return _preorder(aut.num_states, moves, lambda q, p: (q != init or p == init) and own[q] <= own[p],
+                         len(aut.aps))
+    return _preorder(aut.num_states, moves, lambda q, p: q != init or p == init, len(aut.aps))
 
 
 def _classes(n: int, rel: set, initial: int) -> list[int]:
@@ -121,29 +141,53 @@ def _intersect(a: Label, b: Label) -> bool:
     return any(not ((p1 | p2) & (n1 | n2)) for p1, n1 in a.cubes for p2, n2 in b.cubes)
 
 
+def _little_brothers(lst: list[list], rel, care) -> None:
+    """Little brothers (edges ``[src, dst, label, marks]`` of one state) lose the letters
+    their big brothers cover: edges with at least their marks to a simulating state."""
+    negated: dict[int, Label] = {}  # a big brother's complement, from its label when first used
+    for e1 in lst:
+        for i, e2 in enumerate(lst):
+            if e1 is not e2 and e1[3] <= e2[3] and (e1[1], e2[1]) in rel and _intersect(e1[2], e2[2]):
+                if i not in negated:
+                    negated[i] = ~e2[2]
+                e1[2] = e1[2] & negated[i]
+                if care is not None:
+                    e1[2] = care.canonical(e1[2])
+
+
+def _little_brothers_tables(lst: list[list], rel, n: int) -> None:
+    """:func:`_little_brothers` on truth tables over ``n`` propositions (no partition)."""
+    tables = [truth_table(e[2], n) for e in lst]
+    first: dict[int, int] = {}
+    for j, e1 in enumerate(lst):
+        t1 = tables[j]
+        for i, e2 in enumerate(lst):
+            if i != j and e1[3] <= e2[3] and (e1[1], e2[1]) in rel and t1 & tables[i]:
+                t1 &= ~first.setdefault(i, tables[i])
+                if not t1:
+                    break
+        if t1 != tables[j]:
+            tables[j] = t1
+            e1[2] = from_truth_table(t1, n) if t1 else Label.false()
+
+
 def _direct_step(aut: Automaton, care) -> Automaton:
     rel = direct_simulation(aut)
     rep = _classes(aut.num_states, rel, aut.initial)
-    merged: dict[tuple, Label] = {}
+    merged: dict[tuple, list] = {}
     for e in aut.edges:
         if rep[e.src] == e.src:  # a merged state's edges are those of its representative
-            key = (e.src, rep[e.dst], e.marks)
-            merged[key] = merged[key] | e.label if key in merged else e.label
+            merged.setdefault((e.src, rep[e.dst], e.marks), []).append(e.label)
+    n = len(aut.aps)
     by_src: dict[int, list] = defaultdict(list)
-    for (s, d, m), lab in merged.items():
-        by_src[s].append([s, d, lab, m])
+    for (s, d, m), labels in merged.items():
+        by_src[s].append([s, d, disjunction(labels, n), m])
     edges = []
     for lst in by_src.values():
-        negated: dict[int, Label] = {}
-        for e1 in lst:  # little brothers lose the letters their big brothers cover
-            for i, e2 in enumerate(lst):
-                if e1 is not e2 and e1[3] <= e2[3] and (e1[1], e2[1]) in rel \
-                        and _intersect(e1[2], e2[2]):
-                    if i not in negated:
-                        negated[i] = ~e2[2]
-                    e1[2] = e1[2] & negated[i]
-                    if care is not None:
-                        e1[2] = care.canonical(e1[2])
+        if n <= MAX_TABLE_APS and care is None:
+            _little_brothers_tables(lst, rel, n)
+        else:
+            _little_brothers(lst, rel, care)
         edges += [tuple(e) for e in lst if not e[2].is_false]
     return _build(aut, edges)
 
