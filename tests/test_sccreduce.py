@@ -8,10 +8,10 @@ from hypothesis import given
 from ltlkit import Lasso, accepting_word, accepts, hoa, holds, parse, translate
 from ltlkit import formula as fm
 from ltlkit.automaton import Automaton
-from ltlkit.label import Label
+from ltlkit.label import Label, truth_table
 from ltlkit.sccreduce import _EXAMPLE, merge_transient, reduce_marks_per_scc, transient_states
 from ltlkit.strategies import automata, lasso_words
-from ltlkit.wdba import _TruthTables, minimize_wdba, minimize_weak_deterministic
+from ltlkit.wdba import minimize_wdba, minimize_weak_deterministic
 
 
 def _same_language_on(a: Automaton, b: Automaton, words) -> None:
@@ -100,7 +100,9 @@ def test_transient_state_joins_the_cycle_state_not_the_reverse():
 
 def test_truth_table_keys_identify_equivalent_labels():
     a, b = Label.literal(0), Label.literal(1)
-    keys = _TruthTables([a, b])
+    def keys(lab):
+        return truth_table(lab, 2)
+
     split = a | (~a & b)   # a | !a & b, as other cubes
     assert split.cubes != (a | b).cubes
     assert keys(split) == keys(a | b)
