@@ -152,8 +152,11 @@ def _cmd_plan(args) -> int:
 
     sc = load_scenario(args.scenario)
     beta = sc.mission.beta if args.beta is None else args.beta
-    result = sc.plan(backend=args.backend, beta=beta, seed=args.seed)  # the free space simulate uses
-    clearance = {"clearance": sc.clearance, "safety_distance": sc.controller.safety_distance}
+    labels = "centre" if args.centre_labels else "sound"
+    # the free space and the labelling simulate plans with
+    result = sc.plan(backend=args.backend, beta=beta, seed=args.seed, labels=labels)
+    clearance = {"clearance": sc.clearance, "safety_distance": sc.controller.safety_distance,
+                 "labels": labels, "tracking_tolerance": sc.tracking_tolerance}
     if args.json:
         print(dumps({**result.to_json(), **clearance}))
         return 0
@@ -162,6 +165,8 @@ def _cmd_plan(args) -> int:
     print(f"mission: {result.formula}")
     print(f"clearance: {sc.clearance:g} m (safety distance {sc.controller.safety_distance:g} m + "
           f"{sc.clearance - sc.controller.safety_distance:g} m margin, as in simulate)")
+    print(f"labels: cell centres (--centre-labels; simulate does not drive this plan)" if args.centre_labels else
+          f"labels: sound for a tracking tolerance of {sc.tracking_tolerance:g} m, as in simulate")
     print(f"plan: {len(result.cells.prefix)} prefix cells, {len(result.cells.cycle)} cycle cells; "
           f"cost {result.cost:.3f} = {result.prefix_cost:.3f} + {beta:g} x {result.cycle_cost:.3f}; "
           f"{result.product_states} product states; {result.seconds:.3f} s")
@@ -330,6 +335,9 @@ def _build_parser() -> _Parser:
     pl.add_argument("--backend", choices=["grid", "roadmap"], help="workspace abstraction (default: the "
                     "scenario's workspace.backend); roadmap needs OMPL (pip install ltlkit[ompl])")
     pl.add_argument("--seed", type=_at_least(0), default=0, help="roadmap seed")
+    pl.add_argument("--centre-labels", action="store_true",
+                    help="label nodes by their centres, ignoring the tracking tolerance (the old labelling; "
+                         "by default the plan uses the tolerance-sound labels that simulate drives)")
     pl.set_defaults(run=_cmd_plan)
 
     sm = sub.add_parser("simulate", help="Monte Carlo runs of a scenario (RHC-TLP, optionally the baseline)")

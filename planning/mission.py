@@ -186,13 +186,11 @@ def _partition(ws: Workspace, system) -> list:
 
 
 def _system(ws: Workspace, sc: Scenario, formula):
-    """The planning system: on the grid, labelled soundly for the tracking tolerance."""
-    if hasattr(ws, "sound_labels"):
-        start = sc.start_pose[:2]
-        if not ws.in_free_space([start])[0]:
-            raise LtlkitError(f"the start {tuple(start)} lies in an obstacle")
-        return ws.system_from_cell(ws.node(start), labels=ws.sound_labels(formula))
-    return ws.system(sc.start_pose[:2])
+    """The planning system: the sound one of :mod:`ltlkit.planning.sound` (``ws`` wraps it)."""
+    start = sc.start_pose[:2]
+    if not ws.in_free_space([start])[0]:
+        raise LtlkitError(f"the start {tuple(start)} lies in an obstacle")
+    return ws.system(start)
 
 
 def has_good_prefix(formula) -> bool:
@@ -247,11 +245,16 @@ def _default_nodes(ws: Workspace, system, names) -> dict:
     for r in ws.regions:
         if r.name not in names or r.name in out:
             continue
-        nodes = [c for c, lab in zip(system.states, system.labels) if r.name in lab]
+        nodes = [c for c, lab in zip(system.states, system.labels) if r.name in lab and not _passing(ws, c)]
         if nodes:
             centre = np.mean([ws.center(c) for c in nodes], axis=0)
             out[r.name] = min(nodes, key=lambda c: np.hypot(*(np.array(ws.center(c)) - centre)))
     return out
+
+
+def _passing(ws: Workspace, node) -> bool:
+    """Whether a node is one the robot only passes (a boundary crossing), never a key node."""
+    return bool(getattr(ws, "is_pass_through", lambda _: False)(node))
 
 
 def _graph(system):
@@ -748,7 +751,9 @@ def finale_route(mission: Mission, run: _Run) -> Route | None:
 
     A node counts as reached when the robot is in it (its own cell), in order, one node may be skipped
     (a diagonal move can clip a corner) but only to a node other than the one last reached (in a cycle
-    A B A B, staying in A is not passing B); the route looks two nodes ahead, so that the controller's
+    A B A B, staying in A is not passing B); a boundary crossing (a pass-through node of
+    :mod:`ltlkit.planning.sound`) is never the robot's node, so the node before one also counts as
+    reached once the robot is on the move from it into the crossing; the route looks two nodes ahead, so that the controller's
     horizon never ends where the robot already is (a short cycle comes back to its start), except where
     it would fold back to the robot's own node (A B A): then it goes to the next node only, since the
     tracker on a folded route hovers between the two.
@@ -780,6 +785,9 @@ def finale_route(mission: Mission, run: _Run) -> Route | None:
         if fin.nodes[j] == run.node and (j == fin.reached + 1 or run.node != fin.nodes[fin.reached]):
             fin.reached = j
             break
+    else:
+        if _into_crossing(mission, run, fin):
+            fin.reached += 1
     while len(fin.passed) < len(fin.marks) and fin.marks[len(fin.passed)] <= fin.reached:
         fin.passed.append(run.t)
     if fin.cycles_done >= cycles:
@@ -788,6 +796,22 @@ def finale_route(mission: Mission, run: _Run) -> Route | None:
     if ahead[-1] == run.node:  # a route that folds back (A B A) would let the tracker hover between A and B
         ahead = ahead[:1]
     return _route(mission, run, ("finish",), [run.node] + ahead)
+
+
+def _into_crossing(mission: Mission, run: _Run, fin: _Finale) -> bool:
+    """Whether the robot, having cut the corner at the next node, is already on the move from it into a
+    boundary crossing (a pass-through node, which is never the robot's own): within the tracking tolerance of
+    that move, strictly between its ends, while the node last reached is not (the plan does not fold back)."""
+    k = fin.reached + 1
+    if k + 1 >= len(fin.nodes) or not _passing(mission.workspace, fin.nodes[k + 1]):
+        return False
+    ws, tol = mission.workspace, mission.scenario.tracking_tolerance
+    a, b = np.array(ws.center(fin.nodes[k])), np.array(ws.center(fin.nodes[k + 1]))
+    ab = b - a
+    s = float(np.dot(run.x[:2] - a, ab) / max(float(np.dot(ab, ab)), 1e-12))
+    seg = np.array([a, b])
+    return 0.0 < s < 1.0 and _distance_to_polyline(run.x[:2], seg) <= tol and \
+        _distance_to_polyline(np.array(ws.center(fin.nodes[fin.reached])), seg) > tol
 
 
 def _distance_to_polyline(p: np.ndarray, pts: np.ndarray) -> float:

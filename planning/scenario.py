@@ -390,14 +390,28 @@ class Scenario:
 
         return soft_rules([(r.formula, r.weight) for r in self.mission.soft])
 
-    def planning_workspace(self, *, backend: str | None = None, seed: int = 0, key_points=None):
+    def planning_workspace(self, *, backend: str | None = None, seed: int = 0, key_points=None,
+                           labels: Literal["sound", "centre"] = "sound"):
         """The workspace that ``ltlkit plan`` and ``ltlkit simulate`` both plan on.
 
         The grid with :attr:`clearance` and :attr:`tracking_tolerance`, or (``backend="roadmap"``,
         default: the scenario's ``workspace.backend``) an OMPL roadmap over it whose obstacles are
         inflated by the same clearance, with ``key_points`` as extra vertices (default: the sources).
+        With ``labels="sound"`` (the default, what ``simulate`` drives) it is wrapped in a
+        :class:`~ltlkit.planning.sound.SoundWorkspace` for the mission's formula and
+        :attr:`tracking_tolerance`; ``labels="centre"`` gives the bare workspace, nodes labelled by
+        their centres (``ltlkit plan --centre-labels``).
         """
-        return _planning_workspace(self, backend, seed, key_points)
+        if labels not in ("sound", "centre"):
+            from ltlkit.errors import OptionError
+
+            raise OptionError(f"labels: must be 'sound' or 'centre', not {labels!r}")
+        ws = _planning_workspace(self, backend, seed, key_points)
+        if labels == "centre":
+            return ws
+        from .sound import SoundWorkspace
+
+        return SoundWorkspace(ws, self.mission.formula, tolerance=self.tracking_tolerance)
 
     @property
     def tracking_tolerance(self) -> float:
@@ -426,7 +440,7 @@ class Scenario:
                                                            clearance=clearance, tolerance=tolerance))
 
     def plan(self, *, backend: Literal["grid", "roadmap"] | None = None, beta: float | None = None,
-             seed: int = 0):
+             seed: int = 0, labels: Literal["sound", "centre"] = "sound"):
         """The optimal plan of the mission from ``mission.start``: the one check that ``ltlkit plan`` and
         ``ltlkit simulate`` (before any run) share.
 
@@ -438,6 +452,9 @@ class Scenario:
             The weight of the cycle cost (default: ``mission.beta``); finite and >= 0.
         seed : int
             The roadmap's seed.
+        labels : {"sound", "centre"}
+            The labelling (see :meth:`planning_workspace`): by default the one ``ltlkit simulate``
+            plans with.
 
         Returns
         -------
@@ -468,7 +485,7 @@ class Scenario:
         beta = self.mission.beta if beta is None else beta
         if isinstance(beta, bool) or not isinstance(beta, (int, float)) or not (math.isfinite(beta) and beta >= 0):
             raise OptionError(f"beta: must be a finite number >= 0, not {beta}")
-        ws = self.planning_workspace(backend=backend, seed=seed)
+        ws = self.planning_workspace(backend=backend, seed=seed, labels=labels)
         return plan(ws, self.mission.formula, self.mission.start, beta=beta, soft=self.soft_rules)
 
 

@@ -93,10 +93,6 @@ def test_translated_words_satisfy_their_formula(capsys):
     assert holds(parse("G(a -> X b) & F a"), accepting_word(aut))
 
 
-@pytest.mark.xfail(strict=True, reason="issue 12: carried to its end, the run drives the roadmap's optimal cycle, "
-                   "four nodes within 0.2 m of the quadrants' corner, and the robot chatters across the A|B "
-                   "boundary (A, AB, B, AB, A at t = 109-115 s with seed 11): its exact word violates "
-                   "B -> B U C")
 def test_simulate_runs_a_roadmap_scenario(tmp_path, capsys):
     pytest.importorskip("ompl")
     from pathlib import Path

@@ -32,9 +32,7 @@ def test_the_examples_hold_every_required_scenario():
 
 # Known failures, now reported truthfully (issue 12).  patrol: the controller stalls 0.27 m from region D's
 # default node, facing away (u = 0, no QP fallback), so localisation never ends and no cycle is driven.
-# paper_case1_roadmap: the roadmap's optimal cycle is four nodes within 0.2 m of the quadrants' corner and
-# the robot chatters across the A|B boundary (A, AB, B, AB, A), a real violation of B -> B U C.
-_KNOWN = {"patrol": "controller stall", "paper_case1_roadmap": "chatter on the roadmap's corner cycle"}
+_KNOWN = {"patrol": "controller stall"}
 
 
 @pytest.mark.parametrize("path", [pytest.param(p, marks=pytest.mark.xfail(strict=True, reason=_KNOWN[p.stem]))
