@@ -30,9 +30,8 @@ def test_the_examples_hold_every_required_scenario():
                         "paper_experiment_2", "quadrants"}) >= 3
 
 
-# Known failures, now reported truthfully (issue 12).  patrol: the controller stalls 0.27 m from region D's
-# default node, facing away (u = 0, no QP fallback), so localisation never ends and no cycle is driven.
-_KNOWN = {"patrol": "controller stall"}
+# Known failures, now reported truthfully (issue 12).
+_KNOWN: dict = {}
 
 
 @pytest.mark.parametrize("path", [pytest.param(p, marks=pytest.mark.xfail(strict=True, reason=_KNOWN[p.stem]))
