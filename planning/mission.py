@@ -50,11 +50,13 @@ True for a good prefix and False when no cycle was completed.
 finite prefix can satisfy (``G F``, ``G !p``, the paper's formula (4)),
 ``lasso_satisfied``: never a merely pending obligation.
 
-**Sound labels.**  On the grid the planning system is labelled by
-:meth:`GridWorkspace.sound_labels` for the scenario's tracking tolerance
-(:attr:`Scenario.tracking_tolerance`), so a plan enters the regions it must
-enter and keeps out of those it must avoid, whatever the tracking error up
-to that tolerance (the argument is in :mod:`ltlkit.planning.workspace`).
+**Sound labels.**  The planning system, on the grid and on the roadmap, is
+the one of :class:`~ltlkit.planning.sound.SoundWorkspace` for the
+scenario's tracking tolerance (:attr:`Scenario.tracking_tolerance`), the
+same that ``ltlkit plan`` shows: a plan enters the regions it must enter,
+keeps out of those it must avoid, and crosses an ordered boundary only
+along a straight transversal move, whatever the tracking error up to that
+tolerance (the argument and its assumption are in :mod:`ltlkit.planning.sound`).
 Each run records its ``tracking_error``, the largest distance of the robot
 from the polyline it was tracking.
 
@@ -752,8 +754,9 @@ def finale_route(mission: Mission, run: _Run) -> Route | None:
     A node counts as reached when the robot is in it (its own cell), in order, one node may be skipped
     (a diagonal move can clip a corner) but only to a node other than the one last reached (in a cycle
     A B A B, staying in A is not passing B); a boundary crossing (a pass-through node of
-    :mod:`ltlkit.planning.sound`) is never the robot's node, so the node before one also counts as
-    reached once the robot is on the move from it into the crossing; the route looks two nodes ahead, so that the controller's
+    :mod:`ltlkit.planning.sound`) is never the robot's node: it counts as reached once the robot's exact
+    letter is the label of the node after it, and the node before one once the robot is on the move from
+    it into the crossing; the route looks two nodes ahead, so that the controller's
     horizon never ends where the robot already is (a short cycle comes back to its start), except where
     it would fold back to the robot's own node (A B A): then it goes to the next node only, since the
     tracker on a folded route hovers between the two.
@@ -786,7 +789,7 @@ def finale_route(mission: Mission, run: _Run) -> Route | None:
             fin.reached = j
             break
     else:
-        if _into_crossing(mission, run, fin):
+        if _into_crossing(mission, run, fin) or _crossed(mission, run, fin):
             fin.reached += 1
     while len(fin.passed) < len(fin.marks) and fin.marks[len(fin.passed)] <= fin.reached:
         fin.passed.append(run.t)
@@ -812,6 +815,16 @@ def _into_crossing(mission: Mission, run: _Run, fin: _Finale) -> bool:
     seg = np.array([a, b])
     return 0.0 < s < 1.0 and _distance_to_polyline(run.x[:2], seg) <= tol and \
         _distance_to_polyline(np.array(ws.center(fin.nodes[fin.reached])), seg) > tol
+
+
+def _crossed(mission: Mission, run: _Run, fin: _Finale) -> bool:
+    """Whether the next node is a boundary crossing that the robot has made: its exact letter now is, on the
+    formula's propositions, the label of the node after the crossing."""
+    k = fin.reached + 1
+    if k + 1 >= len(fin.nodes) or not _passing(mission.workspace, fin.nodes[k]):
+        return False
+    aps = mission.formula.aps
+    return run.labels[-1] & aps == mission.workspace.label(fin.nodes[k + 1]) & aps
 
 
 def _distance_to_polyline(p: np.ndarray, pts: np.ndarray) -> float:

@@ -474,9 +474,18 @@ class Scenario:
         >>> sc = loads_scenario('[workspace]\\nbounds = [[0, 2], [0, 1]]\\ncell = 1\\n[[workspace.regions]]\\n'
         ...                     'name = "goal"\\nrect = [[1, 2], [0, 1]]\\n[mission]\\nformula = "F goal"\\n'
         ...                     'start = [0.5, 0.5]')
-        >>> p = sc.plan()  # canonical: the cycle start -> goal -> start is entered at the start
+        >>> p = sc.plan(labels="centre")  # canonical: the cycle start -> goal -> start is entered at the start
         >>> p.prefix_cost, p.cycle_cost, p.cells.cycle
         (0.0, 2.0, ((0, 0), (1, 0)))
+
+        The goal cell's centre is 0.5 m inside the goal, less than the tracking tolerance (0.15 m) plus
+        half a move (0.5 m): the robot could reach the cell without entering the goal, so the sound
+        labels, which ``simulate`` drives, find no plan.
+
+        >>> sc.plan()
+        Traceback (most recent call last):
+        ...
+        ltlkit.errors.NoAcceptingRun: goal never holds in a state reachable from the start (unreachable or blocked), and the mission Fgoal needs it
         """
         from ltlkit.errors import OptionError
 

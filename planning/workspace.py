@@ -43,15 +43,18 @@ implies the robot's word satisfies ``phi``, provided the robot stays within
 ``tau`` of the plan's polyline (the runs record their tracking error to
 check it, see :mod:`ltlkit.planning.mission`).
 
-A proposition of both polarities (``A -> A U B``) or a formula with ``X``
-has no such monotone reading: an ambiguous node could make a letter that
-the plan did not consider, and a boundary crossing can chatter.  Such
-propositions keep the label of the cell centre, and the guarantee does not
-cover them.  Nor does it cover the regions of a declared partition: on the
-band along a shared boundary the truth is "left or middle", which no single
-label says, and the definite reading (neither) would cut every crossing,
-while a crossing that chatters can indeed violate an ordering such as
-``left U middle``; the plan relies on the crossing, and the run is judged; every run is then judged on its exact word instead (its
+A proposition of both polarities (``A -> A U B``) has no such monotone
+reading: an ambiguous node could make a letter that the plan did not
+consider, and a boundary crossing can chatter.  Nor do the regions of a
+declared partition: on the band along a shared boundary the truth is "left
+or middle", which no single label says, and a crossing that chatters does
+violate an ordering such as ``left U middle``.  For those formulas
+:class:`~ltlkit.planning.sound.SoundWorkspace` (which both ``ltlkit plan``
+and ``ltlkit simulate`` plan on, on the grid and on the roadmap) reads the
+regions exactly instead: it uses only nodes farther than ``tau`` from every
+boundary and crosses a boundary only along a straight, transversal move whose
+exact word the product reads.  :meth:`GridWorkspace.sound_labels` is the
+monotone labelling alone.  Every run is judged on its exact word (its
 ``verdict``), which is what the reports count.
 
 Examples
