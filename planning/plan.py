@@ -45,7 +45,7 @@ from typing import Sequence
 
 from ltlkit import translate
 from ltlkit.automaton import Automaton
-from ltlkit.errors import OptionError
+from ltlkit.errors import NoAcceptingRun, OptionError
 from ltlkit.formula import Formula
 from ltlkit.lasso import Lasso
 from ltlkit.optimal import optimal_lasso
@@ -196,6 +196,17 @@ def _labelled_system(obj, start):
     return _Started(obj, start), None
 
 
+def _unsatisfiable_over_the_partition(workspace, f: Formula, groups: list) -> None:
+    """Raise the plainer reason when a workspace declares a partition that the automaton was translated
+    without (the sound labels' boundary letters break it) and no behaviour satisfies the formula over it."""
+    from ltlkit.emptiness import is_empty
+
+    declared = tuple(getattr(workspace, "partition", ()) or ()) if _is_workspace(workspace) else ()
+    if declared and not groups and is_empty(translate(f, exclusive=[set(declared)], exhaustive=True)):
+        raise NoAcceptingRun(f"the mission {f} is unsatisfiable over the partition {', '.join(declared)}: no "
+                             f"behaviour in which exactly one of them holds satisfies it") from None
+
+
 def plan(workspace: Workspace | LabelledSystem, formula: Formula | str, start=None, *, beta: float = 1.0,
          automaton: Automaton | None = None, soft: Sequence = ()) -> Plan:
     """The optimal (least-violating, with ``soft``) plan satisfying ``formula`` from ``start``.
@@ -247,7 +258,11 @@ def plan(workspace: Workspace | LabelledSystem, formula: Formula | str, start=No
     if rules:
         weights = edge_violation(rules, product.labels, product.system_index[product.src],
                                  product.system_index[product.dst], product.cost)
-    best = optimal_lasso(product, beta=beta, violation=weights)
+    try:
+        best = optimal_lasso(product, beta=beta, violation=weights)
+    except NoAcceptingRun:
+        _unsatisfiable_over_the_partition(workspace, f, groups)
+        raise
     cells = best.lasso
     label = workspace.label if _is_workspace(workspace) else system.label
     labels = cells.map(label)

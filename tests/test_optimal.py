@@ -411,7 +411,12 @@ def test_cli_plan_reports_its_clearance_and_the_broken_soft_rules(tmp_path, caps
 
     path = tmp_path / "wet.toml"
     path.write_text(SOFT_SCENARIO)
-    sc = loads_scenario(SOFT_SCENARIO)
+    # the 1 m goal cell's centre is 0.5 m inside the goal: not inside it by the default tracking tolerance
+    # (0.15 m) plus half a move, so neither `plan` nor `simulate` (the same sound labels) has a plan
+    assert main(["plan", str(path), "--json"]) == 2 and "goal never holds" in capsys.readouterr().err
+    text = SOFT_SCENARIO.replace("cell = 1.0", "cell = 1.0\ntolerance = 0.0")  # a robot on its polyline
+    path.write_text(text)
+    sc = loads_scenario(text)
     assert sc.clearance == pytest.approx(0.55) and [r.weight for r in sc.soft_rules] == [2.0, 1.0]
     assert main(["plan", str(path), "--json"]) == 0
     out = json.loads(capsys.readouterr().out)

@@ -297,3 +297,21 @@ def test_plan_and_simulate_plan_the_same_on_the_same_labels(capsys):
     assert main(["plan", path, "--centre-labels", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["labels"] == "centre" and out["cost"] == pytest.approx(old.cost)
+
+
+@settings(max_examples=10, deadline=None)
+@given(st.floats(0.0, 0.3), st.sampled_from(["F goal & G !hazard", "G F goal & G F home", "G !hazard"]),
+       st.sampled_from([4, 8]))
+def test_the_monotone_regime_is_the_grids_sound_labelling(tau, formula, connectivity):
+    """For a formula whose regions each have one polarity nothing is removed, and the labels are the grid's
+    own GridWorkspace.sound_labels (the disc of tolerance + half a move)."""
+    regions = [Region("goal", rect=[[3, 4], [2, 3]]), Region("hazard", circle=((2.0, 1.5), 0.6)),
+               Region("home", rect=[[0, 1], [0, 1]])]
+    grid = GridWorkspace([[0, 4], [0, 3]], 0.25, regions=regions, tolerance=tau, connectivity=connectivity,
+                         obstacles=[Region(rect=[[1.0, 1.3], [2.0, 3.0]])])
+    ws = SoundWorkspace(grid, formula, tolerance=tau)
+    assert not ws.strict
+    system, raw = ws.system((0.4, 0.4)), grid.system((0.4, 0.4))
+    label = grid.sound_labels(formula)
+    assert system.states == raw.states and system.labels == tuple(label(c) for c in raw.states)
+    assert (system.src == raw.src).all() and (system.dst == raw.dst).all()
