@@ -390,12 +390,19 @@ class SoundWorkspace:
         return good.tolist(), crossing
 
     def _lookup(self, system: IndexedSystem, pos: np.ndarray) -> dict:
+        """Where to find a point's node: the kept nodes (no crossing) by their label on the strict
+        propositions, each group in a k-d tree."""
         from scipy.spatial import cKDTree
 
         real = [k for k, s in enumerate(system.states) if not isinstance(s, Crossing)]
+        groups: dict = {}
+        for k in real:
+            groups.setdefault(system.labels[k] & self.strict, []).append(k)
+        trees = {lab: (cKDTree(pos[ks]), ks) for lab, ks in groups.items()}
+        if real:
+            trees[None] = (cKDTree(pos[real]), real)
         return {"states": system.states, "index": {s: k for k, s in enumerate(system.states)},
-                "pos": pos, "real": real, "tree": cKDTree(pos[real]) if real else None,
-                "labels": system.labels}
+                "trees": trees, "labels": system.labels}
 
     # -- the Workspace protocol --------------------------------------------------------------
 
@@ -405,17 +412,21 @@ class SoundWorkspace:
         return self._last[1]
 
     def node(self, point) -> Hashable:
-        """The node of the planning system for a point: the base's node when the system keeps it, else the
-        nearest kept node (never a :class:`Crossing`)."""
+        """The node of the planning system for a point (never a :class:`Crossing`): the base's node when the
+        system keeps it and it lies on the point's side of every boundary the formula reads exactly, else the
+        nearest kept node on that side (the nearest kept node when none is, as on a boundary)."""
         if self._last is None:
             return self.base.node(point)
         info = self._built()
+        xy = np.asarray(point[:2], dtype=float)
+        side = frozenset(p for p, v in _signed(self.regions, self.strict, xy[None]).items() if v[0] >= 0)
         own = self.base.node(point)
         k = info["index"].get(own)
-        if k is not None:
+        if k is not None and info["labels"][k] & self.strict == side:
             return own
-        _, j = info["tree"].query(np.asarray(point[:2], dtype=float))
-        return info["states"][info["real"][int(j)]]
+        tree, ks = info["trees"].get(side) or info["trees"][None]
+        _, j = tree.query(xy)
+        return info["states"][ks[int(j)]]
 
     def center(self, node) -> tuple[float, float]:
         """The position of a node (a crossing's point)."""
