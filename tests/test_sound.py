@@ -315,3 +315,16 @@ def test_the_monotone_regime_is_the_grids_sound_labelling(tau, formula, connecti
     label = grid.sound_labels(formula)
     assert system.states == raw.states and system.labels == tuple(label(c) for c in raw.states)
     assert (system.src == raw.src).all() and (system.dst == raw.dst).all()
+
+
+def test_a_point_in_a_band_gets_a_node_on_its_own_side():
+    """The robot's node (what the product state follows) is never across an exactly-read boundary from it."""
+    grid = GridWorkspace([[0, 2], [0, 1]], 0.25, partition=["A", "B"],
+                         regions=[Region("A", rect=[[0, 1], [0, 1]]), Region("B", rect=[[1, 2], [0, 1]])])
+    ws = SoundWorkspace(grid, "A U B & F G B", tolerance=0.15)
+    ws.system((0.4, 0.4))
+    for x in (0.86, 0.95, 0.999):
+        assert ws.label(ws.node((x, 0.4))) == {"A"} and grid.node((x, 0.4)) not in ws.system((0.4, 0.4)).states
+    for x in (1.001, 1.05, 1.14):
+        assert ws.label(ws.node((x, 0.4))) == {"B"}
+    assert ws.node((0.4, 0.4)) == grid.node((0.4, 0.4))  # a kept node is its own
