@@ -2,7 +2,6 @@
 
 import json
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -264,7 +263,8 @@ def test_a_shallow_or_corner_crossing_is_not_used():
     crossings = [s for s in system.states if isinstance(s, Crossing)]
     assert {c.point for c in crossings} == {(2.0, 1.0)} and len(crossings) == 2  # one node per direction
     there = next(c for c in crossings if c.src == pts["s"])
-    assert {(pts["s"], there), (there, pts["far_b"])} <= kept and system.labels[system.states.index(there)] == {"a", "b"}
+    assert {(pts["s"], there), (there, pts["far_b"])} <= kept
+    assert system.labels[system.states.index(there)] == {"a", "b"}
     assert (pts["s"], pts["corner_a"]) in kept and (pts["s"], pts["low_a"]) in kept
     for name in ("corner_c", "high_b"):  # sure nodes, but their only moves clip c or cross shallowly
         assert all(abs(float(r.signed_distance(np.array([pts[name]]))[0])) > 0.15 for r in grid.regions)
