@@ -116,6 +116,8 @@ class Crossing:
     ----------
     point : (float, float)
         Where the straight move meets the boundary.
+    src, dst : node
+        The sure nodes the move joins (a move and its reverse have one crossing node each).
     """
 
     point: tuple
