@@ -30,16 +30,7 @@ def test_the_examples_hold_every_required_scenario():
                         "paper_experiment_2", "quadrants"}) >= 3
 
 
-# Known failures, now reported truthfully (issue 12): none at seed 11.  paper_case1_roadmap passes at seed 11
-# since the controller's heading fix, but not at every seed: its optimal cycle is four nodes within 0.2 m of
-# the quadrants' corner, and on some seeds (1 and 4 of 0..5) the robot chatters across the A|B boundary
-# (A, AB, B, AB, A), a real violation of B -> B U C (open in issue 12).
-_KNOWN: dict = {}
-
-
-@pytest.mark.parametrize("path", [pytest.param(p, marks=pytest.mark.xfail(strict=True, reason=_KNOWN[p.stem]))
-                                  if p.stem in _KNOWN else p
-                                  for p in SCENARIOS if load_scenario(p).sources], ids=lambda p: p.stem)
+@pytest.mark.parametrize("path", [p for p in SCENARIOS if load_scenario(p).sources], ids=lambda p: p.stem)
 def test_every_scenario_runs_in_short_form(path):
     sc = short(load_scenario(path))
     r = run_mission(sc, seed=11)
