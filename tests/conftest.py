@@ -1,8 +1,15 @@
 """Shared test configuration.
 
-Hypothesis profiles: ``ci`` (default, bounded), ``dev`` (quick) and
-``thorough`` (slow; select with LTLKIT_PROFILE=thorough or LTLKIT_SLOW=1).
+Hypothesis profiles: ``ci`` (default, bounded), ``dev`` (quick),
+``mutation`` (derandomized and database-free, so that tests/mutation.py judges
+every mutant on the same examples) and ``thorough`` (slow; select with
+LTLKIT_PROFILE=thorough or LTLKIT_SLOW=1).
+
+LTLKIT_MUTATION_SELECT names a JSON list of test node ids: only those run, in
+that order (tests/mutation.py's per-mutant test selection).
 """
+
+import json
 
 import os
 import sys
@@ -14,6 +21,8 @@ from hypothesis import HealthCheck, settings
 settings.register_profile("ci", max_examples=120, deadline=None,
                           suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 settings.register_profile("dev", max_examples=30, deadline=None)
+settings.register_profile("mutation", max_examples=60, deadline=None, derandomize=True, database=None,
+                          suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 settings.register_profile("thorough", max_examples=2000, deadline=None,
                           suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 _profile = os.environ.get("LTLKIT_PROFILE") or ("thorough" if os.environ.get("LTLKIT_SLOW") else "ci")
@@ -46,6 +55,12 @@ def bench_formulas() -> list[tuple[str, str]]:
 
 
 def pytest_collection_modifyitems(config, items):
+    select = os.environ.get("LTLKIT_MUTATION_SELECT")
+    if select:  # keep only the listed tests, in the listed order
+        order = {nodeid: i for i, nodeid in enumerate(json.loads(Path(select).read_text()))}
+        kept = sorted((item for item in items if item.nodeid in order), key=lambda item: order[item.nodeid])
+        config.hook.pytest_deselected(items=[item for item in items if item.nodeid not in order])
+        items[:] = kept
     if os.environ.get("LTLKIT_SLOW"):
         return
     skip = pytest.mark.skip(reason="slow; set LTLKIT_SLOW=1")

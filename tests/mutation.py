@@ -2,31 +2,57 @@
 
     pip install -e ".[test,mutation]"
     python tests/mutation.py                      # every module, every mutant (hours)
-    python tests/mutation.py ltlkit/monitor.py    # one module
+    python tests/mutation.py ltlkit/monitor.py    # one module, every mutant
     python tests/mutation.py --sample 40 --seed 1 # a seeded random sample per module (an estimate)
     LTLKIT_NO_SPOT=1 python tests/mutation.py ... # judge the native tests alone (Spot tests skip)
 
 Each module is mutated in place, one mutant at a time (cosmic-ray's local
-distributor), and judged by the test files that exercise it, so run it in a
-checkout nobody else is using.  It prints, per module, the killed / judged
-mutants and the score, then every survivor as a diff.  A survivor is either
-equivalent (listed in ``EQUIVALENT`` below with the reason) or a missing test.
-Sessions are kept in ``out/mutation/`` and resumed when run again.
+distributor), so run it in a checkout nobody else is using.  The script keeps
+a copy of the module and writes it back when the run ends, fails or is
+interrupted (SIGINT, SIGTERM); a copy left by a run that was killed outright
+is written back at the next start.
+
+How a mutant is judged (cheaply, and as strictly as running the module's test
+files): once per module, the module's test files and its doctests run under
+coverage, recording which tests execute each line (the *map*; the suite must
+pass).  A mutant changes some lines; a test that never executes the function
+holding them behaves exactly as on the original code (the tests are
+deterministic: the ``mutation`` hypothesis profile is derandomized and has no
+example database), so only the tests that execute that function run, fastest
+first, with ``pytest -x``.  A change outside every function body (module
+constants, signatures, defaults, decorators) runs all of the module's tests.
+A mutant that no test reaches survives without a run.  A run longer than
+``--timeout-factor`` times the selected tests' mapped time (plus 30 s) is
+killed as a timeout; timeouts are counted separately.
+
+It prints, per module, killed / survived / equivalent counts and the score
+killed / (killed + survived), then every survivor as a diff.  A survivor is
+either equivalent (listed in ``EQUIVALENT`` below with the reason) or a missing
+test.  Sessions are kept in ``out/mutation/`` and resumed when run again; a
+session whose module has changed since it was made starts afresh, and the
+sample is drawn by (operator, occurrence), so a seed names the same mutants
+of the same code.
 """
 
 from __future__ import annotations
 
 import argparse
+import ast
+import difflib
+import hashlib
 import json
 import os
 import random
+import signal
 import subprocess
 import sys
+import tempfile
+import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 
-# module -> the test files that exercise it (the quick, targeted ones)
+# module -> the test files that exercise it (the quick, targeted ones); the module's doctests are added.
 MODULES = {
     "ltlkit/semantics.py": ["tests/test_semantics.py", "tests/test_oracles.py", "tests/test_monitor.py"],
     "ltlkit/simplify.py": ["tests/test_quality.py", "tests/test_oracles.py"],
@@ -61,10 +87,193 @@ EQUIVALENT: list[tuple[str, str, str]] = [
 ]
 
 
-def _config(module: str, tests: list[str], timeout: float) -> str:
-    tests = [t for t in tests if (ROOT / t).exists()]
-    command = f"{sys.executable} -m pytest -x -q -p no:cacheprovider -p no:randomly {' '.join(tests)}"
-    return (f'[cosmic-ray]\nmodule-path = "{module}"\ntimeout = {timeout}\nexcluded-modules = []\n'
+PYTEST = ["-m", "pytest", "-x", "-q", "-p", "no:cacheprovider", "-p", "no:randomly"]
+MARK = "MUTATION-JUDGE "  # the judge's one-line summary in a mutant's recorded output
+
+
+def _dotted(module: str) -> str:
+    """The installed name of a module path: ``planning/energy.py`` is ``ltlkit.planning.energy``."""
+    name = module.removesuffix(".py").replace("/", ".")
+    return name if name.startswith("ltlkit.") else "ltlkit." + name
+
+
+def _candidates(module: str) -> list[str]:
+    """The test arguments that judge ``module``: its test files and its doctests."""
+    files = [t for t in MODULES[module] if (ROOT / t).exists()]
+    return files + [f"tests/test_doctests.py::test_docstring_examples[{_dotted(module)}]"]
+
+
+def _digest(*paths: str | Path) -> str:
+    h = hashlib.sha256()
+    for p in paths:
+        h.update(str(p).encode() + b"\0" + (ROOT / p).read_bytes() + b"\0")
+    return h.hexdigest()[:16]
+
+
+def _map_key(module: str) -> str:
+    files = [t.split("::")[0] for t in _candidates(module)]
+    env = (os.environ.get("LTLKIT_NO_SPOT", ""), _profile())
+    return _digest(module, "tests/conftest.py", *sorted(set(files))) + repr(env)
+
+
+def _profile() -> str:
+    return os.environ.get("LTLKIT_PROFILE", "mutation")
+
+
+def _env() -> dict:
+    return dict(os.environ, LTLKIT_PROFILE=_profile(), PYTHONHASHSEED="0", PYTHONDONTWRITEBYTECODE="1")
+
+
+# ---- the coverage map ---------------------------------------------------------------------------------
+
+
+def _trace(out: str, modules: list[str], args: list[str]) -> int:
+    """Run pytest on ``args`` under coverage; write, per module, the tests that execute each line."""
+    import coverage
+    import pytest
+
+    files = {str(ROOT / m): m for m in modules}
+    cov = coverage.Coverage(data_file=None, include=list(files), branch=False)
+    durations: dict[str, float] = {}
+    failed: list[str] = []
+
+    class Tracer:
+        @pytest.hookimpl(hookwrapper=True)
+        def pytest_runtest_protocol(self, item, nextitem):
+            cov.switch_context(item.nodeid)
+            yield
+            cov.switch_context("")
+
+        def pytest_runtest_logreport(self, report):
+            durations[report.nodeid] = durations.get(report.nodeid, 0.0) + report.duration
+            if report.failed:
+                failed.append(report.nodeid)
+
+    cov.start()
+    try:
+        code = pytest.main(["-q", "-p", "no:cacheprovider", "-p", "no:randomly", *args], plugins=[Tracer()])
+    finally:
+        cov.stop()
+    data = cov.get_data()
+    lines = {}
+    for path, module in files.items():
+        by_line = data.contexts_by_lineno(path) if path in data.measured_files() else {}
+        lines[module] = {str(n): sorted(c for c in ctx if c) for n, ctx in by_line.items()}
+    Path(out).write_text(json.dumps({"code": int(code), "failed": failed, "durations": durations,
+                                     "lines": lines}))
+    return 0
+
+
+def _load_maps(modules: list[str], out: Path) -> dict:
+    """The coverage map of each module, (re)made in one traced run for those that are missing or stale."""
+    path = out / "coverage-map.json"
+    maps = json.loads(path.read_text()) if path.exists() else {}
+    stale = [m for m in modules if maps.get(m, {}).get("key") != _map_key(m)]
+    if stale:
+        args = sorted({a for m in stale for a in _candidates(m)})
+        print(f"mapping {', '.join(stale)}: {' '.join(args)}", flush=True)
+        with tempfile.NamedTemporaryFile(suffix=".json", dir=out, delete=False) as tmp:
+            pass
+        start = time.perf_counter()
+        proc = subprocess.run([sys.executable, __file__, "--_trace", tmp.name, *stale, "--", *args],
+                              cwd=ROOT, env=_env(), capture_output=True, text=True)
+        traced = json.loads(Path(tmp.name).read_text()) if Path(tmp.name).stat().st_size else None
+        os.unlink(tmp.name)
+        if traced is None or traced["code"] != 0:
+            why = traced["failed"] if traced else proc.stderr.strip()[-800:]
+            raise SystemExit(f"the tests of {', '.join(stale)} must pass before mutation: {why}\n"
+                             f"{proc.stdout.strip()[-1500:]}")
+        print(f"mapped in {time.perf_counter() - start:.0f} s", flush=True)
+        for m in stale:
+            files = {a.split("::")[0] for a in _candidates(m)}
+            tests = {n: d for n, d in traced["durations"].items()
+                     if n.split("::")[0] in files and (n in _candidates(m) or "test_doctests" not in n)}
+            maps[m] = {"key": _map_key(m), "tests": tests, "lines": traced["lines"][m]}
+        path.write_text(json.dumps(maps))
+    return {m: maps[m] for m in modules}
+
+
+# ---- judging one mutant -------------------------------------------------------------------------------
+
+
+def _scopes(source: str) -> list[tuple[int, int]]:
+    """(first, last) line of every function body, innermost last among nested ones."""
+    spans = [(node.body[0].lineno, node.end_lineno) for node in ast.walk(ast.parse(source))
+             if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef))]
+    return sorted(spans, key=lambda s: (s[0], -s[1]))
+
+
+def _changed_lines(original: str, mutated: str) -> set[int]:
+    """1-based lines of ``original`` that the mutation replaced or deleted (or, for an insertion, follows)."""
+    a, b = original.splitlines(), mutated.splitlines()
+    changed = set()
+    for tag, i1, i2, _, _ in difflib.SequenceMatcher(None, a, b, autojunk=False).get_opcodes():
+        if tag != "equal":
+            changed.update(range(i1 + 1, max(i2, i1 + 1) + 1))
+    return changed
+
+
+def select(original: str, mutated: str, mapping: dict) -> tuple[str, list[str]]:
+    """The scope of a mutant and the tests that can tell it from the original, fastest first.
+
+    The scope is ``"function"`` when every changed line lies in a function body (then the tests are those
+    that execute any line of the innermost such body), else ``"module"`` (all the module's tests).
+    """
+    tests = mapping["tests"]
+    spans = _scopes(original)
+    chosen: set[str] = set()
+    for line in _changed_lines(original, mutated):
+        inner = [s for s in spans if s[0] <= line <= s[1]]
+        if not inner:
+            return "module", sorted(tests, key=lambda n: (tests[n], n))
+        first, last = max(inner, key=lambda s: s[0])
+        for n in range(first, last + 1):
+            chosen.update(mapping["lines"].get(str(n), ()))
+    chosen &= set(tests)
+    return "function", sorted(chosen, key=lambda n: (tests[n], n))
+
+
+def _judge(module: str, out: Path, factor: float) -> int:
+    """The test command of a mutant: exit 0 if the selected tests pass (survived), 1 if not (killed)."""
+    stem = _stem(module)
+    mapping = json.loads((out / "coverage-map.json").read_text())[module]
+    original = (out / f"{stem}.orig").read_text()
+    scope, tests = select(original, (ROOT / module).read_text(), mapping)
+    summary = {"scope": scope, "tests": len(tests)}
+    if not tests:
+        print(MARK + json.dumps(dict(summary, verdict="no test executes the mutated code")))
+        return 0
+    budget = 30.0 + factor * sum(mapping["tests"][n] for n in tests)
+    with tempfile.NamedTemporaryFile("w", suffix=".json", dir=out, delete=False) as tmp:
+        json.dump(tests, tmp)
+    files = sorted({n.split("::")[0] for n in tests} - {"tests/test_doctests.py"})
+    files += sorted({n for n in tests if n.startswith("tests/test_doctests.py::")})
+    start = time.perf_counter()
+    try:
+        proc = subprocess.run([sys.executable, *PYTEST, *files], cwd=ROOT, capture_output=True, text=True,
+                              env=dict(_env(), LTLKIT_MUTATION_SELECT=tmp.name), timeout=budget)
+        code, tail = proc.returncode, proc.stdout.strip().splitlines()[-3:]
+    except subprocess.TimeoutExpired:
+        code, tail = -1, [f"timeout after {budget:.0f} s"]
+    finally:
+        os.unlink(tmp.name)
+    verdict = {0: "survived", -1: "timeout", 5: "no test collected"}.get(code, "killed")
+    print(MARK + json.dumps(dict(summary, verdict=verdict, seconds=round(time.perf_counter() - start, 2),
+                                 tail=tail)))
+    return 0 if code == 0 else 1
+
+
+# ---- sessions ------------------------------------------------------------------------------------------
+
+
+def _stem(module: str) -> str:
+    return module.replace("/", "_").removesuffix(".py")
+
+
+def _config(module: str, out: Path, factor: float) -> str:
+    command = f"{sys.executable} {__file__} --_judge {module} --out {out} --timeout-factor {factor}"
+    # the judge keeps its own time limit; cosmic-ray's is only a backstop
+    return (f'[cosmic-ray]\nmodule-path = "{module}"\ntimeout = 7200\nexcluded-modules = []\n'
             f'test-command = "{command}"\n\n[cosmic-ray.distributor]\nname = "local"\n')
 
 
@@ -73,15 +282,16 @@ def _run(*argv: str, env=None) -> subprocess.CompletedProcess:
 
 
 def _sample(session: Path, size: int, seed: int) -> None:
-    """Mark all but a seeded random sample of the pending mutants as skipped."""
+    """Mark all but a seeded random sample of the mutants as skipped (drawn by operator and occurrence)."""
     from cosmic_ray.work_db import WorkDB, use_db
     from cosmic_ray.work_item import WorkerOutcome, WorkResult
     with use_db(str(session), WorkDB.Mode.open) as db:
-        pending = sorted(item.job_id for item in db.pending_work_items)
-        if len(pending) + db.num_results <= size:
+        items = sorted(db.pending_work_items,
+                       key=lambda w: [(m.operator_name, m.occurrence, str(m.module_path)) for m in w.mutations])
+        if len(items) <= size:
             return
-        keep = set(random.Random(seed).sample(pending, max(size - db.num_results, 0)))
-        db.set_multiple_results([j for j in pending if j not in keep],
+        keep = {w.job_id for w in random.Random(seed).sample(items, size)}
+        db.set_multiple_results([w.job_id for w in items if w.job_id not in keep],
                                 WorkResult(worker_outcome=WorkerOutcome.SKIPPED))
 
 
@@ -100,54 +310,137 @@ def _equivalent(module: str, diff: str) -> str | None:
     return None
 
 
-def mutate(module: str, *, sample: int | None, seed: int, timeout: float, out: Path) -> dict:
-    stem = module.replace("/", "_").removesuffix(".py")
-    config, session = out / f"{stem}.toml", out / f"{stem}.sqlite"
-    config.write_text(_config(module, MODULES[module], timeout))
+def _summary(output: str | None) -> dict:
+    for line in (output or "").splitlines():
+        if line.startswith(MARK):
+            return json.loads(line[len(MARK):])
+    return {}
+
+
+class _Interrupted(Exception):
+    pass
+
+
+def _restore_stale(module: str, out: Path) -> None:
+    """Write back a module copy left by a run that was killed before it could restore the module itself."""
+    backup = out / f"{_stem(module)}.orig"
+    if backup.exists():
+        if (ROOT / module).read_text() != backup.read_text():
+            (ROOT / module).write_text(backup.read_text())
+            print(f"restored {module} from {backup} (left by an interrupted run)", flush=True)
+        backup.unlink()
+
+
+def mutate(module: str, *, sample: int | None, seed: int, factor: float, out: Path) -> dict:
+    stem = _stem(module)
+    config, session, backup = out / f"{stem}.toml", out / f"{stem}.sqlite", out / f"{stem}.orig"
+    source_key = out / f"{stem}.source"
+    _restore_stale(module, out)
+    original = (ROOT / module).read_text()
+    config.write_text(_config(module, out, factor))
+    want = f"{_digest(module)} sample={sample} seed={seed}"
+    if session.exists() and (not source_key.exists() or source_key.read_text() != want):
+        session.unlink()  # the module changed (or another sample was asked for): its mutants are other ones
     if not session.exists():
         init = _run("cosmic-ray", "init", str(config), str(session))
         if init.returncode:
             raise SystemExit(f"cosmic-ray init failed for {module}: {init.stderr.strip()}")
         if sample:
             _sample(session, sample, seed)
-    env = dict(os.environ, LTLKIT_PROFILE=os.environ.get("LTLKIT_PROFILE", "dev"))
-    run = _run("cosmic-ray", "exec", str(config), str(session), env=env)
-    if run.returncode:
-        raise SystemExit(f"cosmic-ray exec failed for {module}: {run.stderr.strip()[-500:]}")
-    killed, survivors, equivalent = 0, [], []
+        source_key.write_text(want)
+    _load_maps([module], out)
+    backup.write_text(original)
+    start, before = time.perf_counter(), sum(1 for _ in _results(session))
+    proc = subprocess.Popen(["cosmic-ray", "exec", str(config), str(session)], cwd=ROOT, env=_env(),
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+
+    def stop(signum, frame):
+        raise _Interrupted(signal.Signals(signum).name)
+
+    handlers = {s: signal.signal(s, stop) for s in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        _, err = proc.communicate()
+    except _Interrupted:
+        os.killpg(proc.pid, signal.SIGTERM)
+        proc.wait()
+        raise
+    finally:
+        for s, h in handlers.items():
+            signal.signal(s, h)
+        if (ROOT / module).read_text() != original:
+            (ROOT / module).write_text(original)
+        backup.unlink()
+    if proc.returncode:
+        raise SystemExit(f"cosmic-ray exec failed for {module}: {err.strip()[-500:]}")
+    elapsed = time.perf_counter() - start
+    row = {"module": module, "killed": 0, "timeouts": 0, "survived": 0, "equivalent": 0, "errors": 0,
+           "survivors": []}
+    judged = 0
     for item, result in _results(session):
-        if result["test_outcome"] != "survived":
-            killed += 1
-            continue
-        diff = result.get("diff") or ""
-        reason = _equivalent(module, diff)
-        (equivalent if reason else survivors).append((item, diff, reason))
-    judged = killed + len(survivors)
-    return {"module": module, "killed": killed, "survived": len(survivors), "equivalent": len(equivalent),
-            "score": killed / judged if judged else None, "survivors": survivors}
+        judged += 1
+        summary = _summary(result.get("output"))
+        if result["test_outcome"] == "incompetent" or result["worker_outcome"] == "exception":
+            row["errors"] += 1
+        elif result["test_outcome"] == "killed":
+            row["killed"] += 1
+            row["timeouts"] += summary.get("verdict") == "timeout"
+        else:
+            diff = result.get("diff") or ""
+            reason = _equivalent(module, diff)
+            if reason:
+                row["equivalent"] += 1
+            else:
+                row["survived"] += 1
+                row["survivors"].append((item, diff, summary))
+    row["total"] = judged
+    row["score"] = row["killed"] / (row["killed"] + row["survived"]) if row["killed"] + row["survived"] else None
+    row["seconds_per_mutant"] = elapsed / (judged - before) if judged > before else None
+    return row
 
 
 def main(argv=None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    if argv[:1] == ["--_trace"]:
+        split = argv.index("--")
+        return _trace(argv[1], argv[2:split], argv[split + 1:])
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("modules", nargs="*", help="modules to mutate (default: all of MODULES)")
     ap.add_argument("--sample", type=int, help="judge a seeded random sample of this many mutants per module")
     ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--timeout", type=float, default=300.0, help="seconds per mutant before it counts as killed")
+    ap.add_argument("--timeout-factor", type=float, default=5.0,
+                    help="a mutant whose tests run longer than this times their mapped time (+30 s) is killed")
     ap.add_argument("--out", type=Path, default=ROOT / "out" / "mutation")
+    ap.add_argument("--_judge", metavar="MODULE", help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
+    if args._judge:
+        return _judge(args._judge, args.out, args.timeout_factor)
     unknown = [m for m in args.modules if m not in MODULES]
     if unknown:
         ap.error(f"not configured: {', '.join(unknown)}; known: {', '.join(MODULES)}")
     args.out.mkdir(parents=True, exist_ok=True)
-    rows = [mutate(m, sample=args.sample, seed=args.seed, timeout=args.timeout, out=args.out)
-            for m in (args.modules or MODULES)]
-    print(f"{'module':32} {'killed':>7} {'survived':>9} {'equivalent':>11} {'score':>7}")
+    modules = args.modules or list(MODULES)
+    for m in modules:
+        _restore_stale(m, args.out)
+    _load_maps(modules, args.out)  # one traced run for every module whose map is missing or stale
+    rows = []
+    for m in modules:
+        rows.append(mutate(m, sample=args.sample, seed=args.seed, factor=args.timeout_factor, out=args.out))
+        r = rows[-1]
+        print(f"{m}: {r['killed']} killed ({r['timeouts']} by timeout), {r['survived']} survived, "
+              f"{r['equivalent']} equivalent, {r['errors']} errors"
+              + (f", {r['seconds_per_mutant']:.1f} s per mutant" if r["seconds_per_mutant"] else ""), flush=True)
+    what = f"seeded sample of {args.sample} per module, seed {args.seed}" if args.sample else "every mutant"
+    print(f"\n{what}; profile {_profile()}; Spot {'absent' if os.environ.get('LTLKIT_NO_SPOT') else 'present'}")
+    print(f"{'module':32} {'mutants':>8} {'killed':>7} {'survived':>9} {'equivalent':>11} {'score':>7}")
     for r in rows:
         score = "-" if r["score"] is None else f"{100 * r['score']:.1f}%"
-        print(f"{r['module']:32} {r['killed']:7d} {r['survived']:9d} {r['equivalent']:11d} {score:>7}")
+        print(f"{r['module']:32} {r['total']:8d} {r['killed']:7d} {r['survived']:9d} {r['equivalent']:11d} "
+              f"{score:>7}")
     for r in rows:
-        for item, diff, _ in r["survivors"]:
-            print(f"\nSURVIVED {r['module']} {item['mutations'][0]['operator_name']}\n{diff}")
+        for item, diff, summary in r["survivors"]:
+            how = summary.get("verdict", "")
+            how = f"{how} ({summary['tests']} tests, {summary['scope']} scope)" if "tests" in summary else how
+            print(f"\nSURVIVED {r['module']} {item['mutations'][0]['operator_name']}: {how}\n{diff}")
     return 0
 
 
