@@ -54,18 +54,19 @@ ROOT = Path(__file__).resolve().parent.parent
 
 # module -> the test files that exercise it (the quick, targeted ones); the module's doctests are added.
 MODULES = {
-    "ltlkit/semantics.py": ["tests/test_semantics.py", "tests/test_oracles.py", "tests/test_monitor.py"],
-    "ltlkit/simplify.py": ["tests/test_quality.py", "tests/test_oracles.py"],
+    "ltlkit/semantics.py": ["tests/test_semantics.py", "tests/test_oracles.py", "tests/test_monitor.py",
+                            "tests/test_mutation_kills_semantics.py"],
+    "ltlkit/simplify.py": ["tests/test_quality.py", "tests/test_oracles.py", "tests/test_mutation_kills_simplify.py"],
     "ltlkit/ltl2tgba.py": ["tests/test_translate.py", "tests/test_oracles.py"],
     "ltlkit/simulation.py": ["tests/test_quality.py", "tests/test_oracles.py"],
     "ltlkit/degeneralize.py": ["tests/test_automata.py", "tests/test_quality.py", "tests/test_oracles.py"],
     "ltlkit/wdba.py": ["tests/test_quality.py", "tests/test_oracles.py"],
     "ltlkit/product.py": ["tests/test_quality.py", "tests/test_planning.py", "tests/test_oracles.py"],
     "ltlkit/optimal.py": ["tests/test_planning.py", "tests/test_optimal.py"],
-    "planning/energy.py": ["tests/test_planning.py"],
-    "planning/online.py": ["tests/test_planning.py"],
+    "planning/energy.py": ["tests/test_planning.py", "tests/test_mutation_kills_planning.py"],
+    "planning/online.py": ["tests/test_planning.py", "tests/test_mutation_kills_planning.py"],
     "ltlkit/monitor.py": ["tests/test_monitor.py", "tests/test_oracles.py"],
-    "ltlkit/hoa.py": ["tests/test_automata.py", "tests/test_oracles.py"],
+    "ltlkit/hoa.py": ["tests/test_automata.py", "tests/test_oracles.py", "tests/test_mutation_kills_hoa.py"],
     "estimation/particle_filter.py": ["tests/test_estimation.py", "tests/test_estimation_exact.py",
                                       "tests/test_oracles.py"],
     "estimation/rss.py": ["tests/test_estimation.py", "tests/test_estimation_exact.py", "tests/test_oracles.py"],
@@ -84,6 +85,41 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/monitor.py", "max(self.position - 1, -1)", "position >= 1 on that branch, so position - 1 >= 0"),
     ("estimation/rss.py", "np.floor(m - self.sigma * rng.standard_normal())",
      "the noise is a centred normal, so m - v and m + v have the same distribution"),
+    ("ltlkit/semantics.py", "+    if k is fm.AND:",
+     "'&' is one character: CPython keeps a single object for each one-character string, so every kind "
+     "'&' (the constant, or unpickled) is that object and `is` agrees with `==`"),
+    ("ltlkit/semantics.py", "neg(until([True] * n, neg(c[ -1])))", "G has one child: c[-1] is c[0]"),
+    ("ltlkit/semantics.py", "+    if k <= fm.IMPLIES:",
+     "the kinds left at that test are '->' and the temporal X, X[!], F, G, U, R, W, M, which all sort after "
+     "'->' (capitals after '-'), so <= picks '->' alone"),
+    ("ltlkit/semantics.py", "+        elif k <= fm.EVENTUALLY:",
+     "the kinds left at that test are F, G, U, R, W, M, and only 'F' <= 'F'"),
+    ("ltlkit/hoa.py", 't.type <= "INT"), line))',
+     "after the Inf(!i) check the tokens of an a_set are LPAR INT RPAR, and LPAR, RPAR sort after INT"),
+    ("ltlkit/hoa.py", "if len(values[0]) >= 9 or int(values[0]) > MAX_HOA_STATES:",
+     "an HOA INT has no leading zeros (hoa.lark: 0|[1-9][0-9]*), so 9 digits are >= 10**8 > MAX_HOA_STATES "
+     "(10**6): the same error either way"),
+    ("ltlkit/hoa.py", "if len(values[0]) >= 9 or int(values[0]) > MAX_HOA_APS",
+     "no leading zeros, so 9 digits are >= 10**8 > MAX_HOA_APS (10**4): the same error either way"),
+    ("ltlkit/hoa.py", "if len(c[0]) >= 9 or int(c[0]) >= num_aps:",
+     "no leading zeros, so 9 digits are >= 10**8 > num_aps (at most MAX_HOA_APS): the same error either way"),
+    ("ltlkit/hoa.py", "if len(tok) >= 9 or int(tok) >= MAX_HOA_STATES:",
+     "no leading zeros, so 9 digits are >= 10**8 > MAX_HOA_STATES: the same error either way"),
+    ("ltlkit/hoa.py", "+            if len(set(names)) < len(names):", "a set is never larger than its list"),
+    ("ltlkit/hoa.py", "+                               c[ -1].line)", "an l_var node has the one child INT"),
+    ("planning/online.py", "+        if new != self.product:",
+     "SystemProduct defines no __eq__, so != is the identity test `is not`"),
+    ("planning/energy.py", "(p.system_index == i) * (p.automaton_state == automaton_state)",
+     "on boolean arrays numpy's * is the logical and"),
+    ("planning/energy.py", "on_cycle = sizes[comp] != 1",
+     "every state is in its own component, so sizes[comp] >= 1 and != 1 is > 1"),
+    ("planning/energy.py", "minlength=int(comp.max()) | 1 if n else 0",
+     "bincount's length is max(minlength, comp.max() + 1), and max | 1 <= max + 1"),
+    ("ltlkit/simplify.py", "+    if k <= fm.NOT:", "'!' sorts before every other kind, so <= '!' is == '!'"),
+    ("ltlkit/wdba.py", "not closed[s] and pending[s] <= 0)",
+     "pending holds counts of successors, >= 0 when the queue is made"),
+    ("ltlkit/wdba.py", "accepting[e.dst] is not status[c]:",
+     "accepting holds Python bools (bool(...)) and status copies them: `is not` on the two singletons is !="),
 ]
 
 
@@ -233,16 +269,44 @@ def select(original: str, mutated: str, mapping: dict) -> tuple[str, list[str]]:
     return "function", sorted(chosen, key=lambda n: (tests[n], n))
 
 
+ANNOTATION_ONLY = ("changes only a parameter or return annotation, which `from __future__ import annotations` "
+                   "keeps as an unevaluated string (typing.get_type_hints is only called on dataclasses, whose "
+                   "field annotations are judged as code)")
+
+
+def annotation_only(original: str, mutated: str) -> bool:
+    """Whether the mutation changes nothing but parameter and return annotations, kept as strings."""
+    if "from __future__ import annotations" not in original:
+        return False
+
+    def bare(source: str) -> str:
+        tree = ast.parse(source)
+        for node in ast.walk(tree):
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                node.returns = None
+            elif isinstance(node, ast.arg):
+                node.annotation = None
+        return ast.dump(tree)
+
+    return bare(original) == bare(mutated)
+
+
 def _judge(module: str, out: Path, factor: float) -> int:
     """The test command of a mutant: exit 0 if the selected tests pass (survived), 1 if not (killed)."""
     stem = _stem(module)
     mapping = json.loads((out / "coverage-map.json").read_text())[module]
-    original = (out / f"{stem}.orig").read_text()
-    scope, tests = select(original, (ROOT / module).read_text(), mapping)
+    original, mutated = (out / f"{stem}.orig").read_text(), (ROOT / module).read_text()
+    if annotation_only(original, mutated):
+        print(MARK + json.dumps({"scope": "annotation", "tests": 0, "verdict": "annotation only"}))
+        return 0
+    scope, tests = select(original, mutated, mapping)
     summary = {"scope": scope, "tests": len(tests)}
     if not tests:
         print(MARK + json.dumps(dict(summary, verdict="no test executes the mutated code")))
         return 0
+    marker = out / f"{stem}.judge"  # names this judge's process group while it runs, for the runner to stop it
+    if os.getpgrp() == os.getpid():
+        marker.write_text(str(os.getpid()))
     budget = 30.0 + factor * sum(mapping["tests"][n] for n in tests)
     with tempfile.NamedTemporaryFile("w", suffix=".json", dir=out, delete=False) as tmp:
         json.dump(tests, tmp)
@@ -257,6 +321,7 @@ def _judge(module: str, out: Path, factor: float) -> int:
         code, tail = -1, [f"timeout after {budget:.0f} s"]
     finally:
         os.unlink(tmp.name)
+        marker.unlink(missing_ok=True)
     verdict = {0: "survived", -1: "timeout", 5: "no test collected"}.get(code, "killed")
     print(MARK + json.dumps(dict(summary, verdict=verdict, seconds=round(time.perf_counter() - start, 2),
                                  tail=tail)))
@@ -295,6 +360,14 @@ def _sample(session: Path, size: int, seed: int) -> None:
                                 WorkResult(worker_outcome=WorkerOutcome.SKIPPED))
 
 
+def _forget_survivors(session: Path) -> int:
+    """Drop the results of the surviving mutants so that the next exec judges them again (new tests)."""
+    import sqlite3
+    with sqlite3.connect(session) as db:
+        gone = db.execute("DELETE FROM work_results WHERE test_outcome = 'SURVIVED'").rowcount
+    return gone
+
+
 def _results(session: Path):
     proc = _run("cosmic-ray", "dump", str(session))
     for line in proc.stdout.splitlines():
@@ -331,7 +404,8 @@ def _restore_stale(module: str, out: Path) -> None:
         backup.unlink()
 
 
-def mutate(module: str, *, sample: int | None, seed: int, factor: float, out: Path) -> dict:
+def mutate(module: str, *, sample: int | None, seed: int, factor: float, out: Path,
+           rejudge: bool = False) -> dict:
     stem = _stem(module)
     config, session, backup = out / f"{stem}.toml", out / f"{stem}.sqlite", out / f"{stem}.orig"
     source_key = out / f"{stem}.source"
@@ -348,6 +422,8 @@ def mutate(module: str, *, sample: int | None, seed: int, factor: float, out: Pa
         if sample:
             _sample(session, sample, seed)
         source_key.write_text(want)
+    elif rejudge:
+        print(f"{module}: judging {_forget_survivors(session)} survivors again", flush=True)
     _load_maps([module], out)
     backup.write_text(original)
     start, before = time.perf_counter(), sum(1 for _ in _results(session))
@@ -363,6 +439,12 @@ def mutate(module: str, *, sample: int | None, seed: int, factor: float, out: Pa
     except _Interrupted:
         os.killpg(proc.pid, signal.SIGTERM)
         proc.wait()
+        judge = out / f"{stem}.judge"  # cosmic-ray starts each test command in a session of its own
+        if judge.exists():
+            try:
+                os.killpg(int(judge.read_text()), signal.SIGTERM)
+            except (ProcessLookupError, ValueError):
+                pass
         raise
     finally:
         for s, h in handlers.items():
@@ -386,7 +468,7 @@ def mutate(module: str, *, sample: int | None, seed: int, factor: float, out: Pa
             row["timeouts"] += summary.get("verdict") == "timeout"
         else:
             diff = result.get("diff") or ""
-            reason = _equivalent(module, diff)
+            reason = ANNOTATION_ONLY if summary.get("verdict") == "annotation only" else _equivalent(module, diff)
             if reason:
                 row["equivalent"] += 1
             else:
@@ -410,6 +492,8 @@ def main(argv=None) -> int:
     ap.add_argument("--timeout-factor", type=float, default=5.0,
                     help="a mutant whose tests run longer than this times their mapped time (+30 s) is killed")
     ap.add_argument("--out", type=Path, default=ROOT / "out" / "mutation")
+    ap.add_argument("--rejudge", action="store_true",
+                    help="judge the survivors of the existing sessions again (after adding tests)")
     ap.add_argument("--_judge", metavar="MODULE", help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
     if args._judge:
@@ -424,7 +508,8 @@ def main(argv=None) -> int:
     _load_maps(modules, args.out)  # one traced run for every module whose map is missing or stale
     rows = []
     for m in modules:
-        rows.append(mutate(m, sample=args.sample, seed=args.seed, factor=args.timeout_factor, out=args.out))
+        rows.append(mutate(m, sample=args.sample, seed=args.seed, factor=args.timeout_factor, out=args.out,
+                           rejudge=args.rejudge))
         r = rows[-1]
         print(f"{m}: {r['killed']} killed ({r['timeouts']} by timeout), {r['survived']} survived, "
               f"{r['equivalent']} equivalent, {r['errors']} errors"

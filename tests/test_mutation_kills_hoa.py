@@ -1,0 +1,40 @@
+"""HOA header checks at their exact boundaries (tests/mutation.py's survivors)."""
+
+import pytest
+
+from ltlkit import hoa
+from ltlkit.errors import HOAError, HOALimitError
+from ltlkit.limits import MAX_HOA_APS, MAX_HOA_STATES
+
+
+def _with_aps(count: int, names: int) -> str:
+    quoted = " ".join(f'"p{i}"' for i in range(names))
+    return (f"HOA: v1\nStates: 1\nStart: 0\nAP: {count} {quoted}\nAcceptance: 0 t\n--BODY--\n"
+            "State: 0\n[t] 0\n--END--\n")
+
+
+def test_exactly_the_limit_of_propositions_is_read_and_one_more_is_refused():
+    assert len(hoa.loads(_with_aps(MAX_HOA_APS, MAX_HOA_APS)).aps) == MAX_HOA_APS
+    with pytest.raises(HOALimitError, match="MAX_HOA_APS"):
+        hoa.loads(_with_aps(MAX_HOA_APS + 1, MAX_HOA_APS + 1))
+
+
+@pytest.mark.parametrize("count", ["t", "abc", "@x", '"a"', "(", ")", "!", "&", "|"])
+def test_an_ap_count_that_is_not_a_number_is_an_hoa_error(count):
+    text = f'HOA: v1\nStates: 1\nStart: 0\nAP: {count} "a"\nAcceptance: 0 t\n--BODY--\n--END--\n'
+    with pytest.raises(HOAError, match="AP: takes a count") as info:
+        hoa.loads(text)
+    assert info.value.line == 4
+
+
+def test_a_huge_state_number_is_shown_in_full_up_to_24_digits():
+    def message(start):
+        with pytest.raises(HOALimitError) as info:
+            hoa.loads(f"HOA: v1\nStates: 1\nStart: {start}\nAcceptance: 0 t\n--BODY--\n--END--\n")
+        return str(info.value)
+
+    assert "9" * 24 + " is beyond" in message("9" * 24)
+    assert "9" * 12 + "... (25 digits) is beyond" in message("9" * 25)
+    assert f"{MAX_HOA_STATES} is beyond the limit of {MAX_HOA_STATES}" in message(str(MAX_HOA_STATES))
+    assert hoa.loads("HOA: v1\nStates: 1\nStart: 0\nAcceptance: 0 t\n--BODY--\nState: 0\n[t] 0\n--END--\n"
+                     ).initial == 0

@@ -1,0 +1,161 @@
+"""Energy and online replanning against brute-force references (tests/mutation.py's survivors).
+
+The references are written from the definitions, in plain Python over the product's edge lists:
+F* is the greatest set of accepting states that each reach F* again in one or more steps, and
+V(p) is the cheapest path cost from p into F*.
+"""
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from ltlkit import NoAcceptingRun, translate
+from ltlkit.optimal import optimal_lasso
+from ltlkit.planning import OnlinePlanner, energy
+from ltlkit.planning.energy import accepting_core
+from ltlkit.product import SystemProduct
+from ltlkit.strategies import formulas
+from ltlkit.system import IndexedSystem
+
+APS = ("a", "b")
+
+
+@st.composite
+def systems(draw, max_states=5):
+    n = draw(st.integers(1, max_states))
+    edges = draw(st.lists(st.tuples(st.integers(0, n - 1), st.integers(0, n - 1), st.integers(0, 3)),
+                          min_size=1, max_size=3 * n))
+    labels = {i: draw(st.frozensets(st.sampled_from(APS))) for i in range(n)}
+    initial = draw(st.lists(st.integers(0, n - 1), min_size=1, max_size=2, unique=True))
+    return IndexedSystem.from_edges(range(n), edges, labels, initial=initial)
+
+
+def _distances(product):
+    """All-pairs cheapest path costs (0 on the diagonal), by Floyd-Warshall over the edge lists."""
+    n = product.num_states
+    d = [[0.0 if i == j else math.inf for j in range(n)] for i in range(n)]
+    for u, v, c in zip(product.src.tolist(), product.dst.tolist(), product.cost.tolist()):
+        d[u][v] = min(d[u][v], c) if u != v else 0.0
+    for k in range(n):
+        for i in range(n):
+            for j in range(n):
+                d[i][j] = min(d[i][j], d[i][k] + d[k][j])
+    return d
+
+
+def _core(product):
+    """F* as the greatest fixed point: drop accepting states with no path of >= 1 step back into the set."""
+    n = product.num_states
+    succ = [set() for _ in range(n)]
+    for u, v in zip(product.src.tolist(), product.dst.tolist()):
+        succ[u].add(v)
+    reach = [set(s) for s in succ]  # states reachable in >= 1 step
+    changed = True
+    while changed:
+        changed = False
+        for u in range(n):
+            more = set().union(*(reach[v] for v in reach[u])) - reach[u] if reach[u] else set()
+            if more:
+                reach[u] |= more
+                changed = True
+    core = {p for p in range(n) if product.accepting[p]}
+    while True:
+        keep = {p for p in core if reach[p] & core}
+        if keep == core:
+            return core
+        core = keep
+
+
+@given(systems(), formulas(aps=APS, max_leaves=6), st.sampled_from(["build", "explore"]))
+def test_energy_matches_the_definition(ts, f, how):
+    product = getattr(SystemProduct, how)(ts, translate(f))  # the lazy product lacks some pairs
+    core, d = _core(product), _distances(product)
+    e = energy(product)
+    assert set(np.flatnonzero(e.core).tolist()) == core
+    assert set(np.flatnonzero(accepting_core(product)).tolist()) == core
+    for p in range(product.num_states):
+        expected = min((d[p][c] for c in core), default=math.inf)
+        assert e.values[p] == pytest.approx(expected) if math.isfinite(expected) else e.values[p] == math.inf
+        assert bool(e.trimmed[p]) == (not math.isfinite(expected))
+        system_state, q = product.pair(p)
+        assert e.at(system_state, q) == e.values[p]
+    for s in product.system_states:  # a pair that is not a product state has no accepting run
+        for q in range(product.automaton.num_states):
+            if product.state(s, q) is None:
+                assert e.at(s, q) == math.inf
+    if product.num_states:
+        with pytest.raises(ValueError):
+            e.values[0] = 1.0  # read-only
+
+
+def test_energy_of_a_self_loop_and_of_a_dead_end():
+    # b loops on itself with the goal; a's only move enters it: V(a) = 2, V(b) = 0; c has no goal on a cycle
+    ts = IndexedSystem.from_edges("abc", [("a", "b", 2), ("b", "b", 1), ("c", "a", 5)], {"b": {"a"}},
+                                  initial=["a", "c"])
+    product = SystemProduct.build(ts, translate("G F a"))
+    e = energy(product)
+    assert [e.at(x, q) for x, q in map(product.pair, product.initial)] == [2.0, 7.0]
+    assert e.core.sum() >= 1 and not e.trimmed.any()
+    never = SystemProduct.build(ts, translate("G F b"))  # b never holds: the core is empty
+    e = energy(never)
+    assert not e.core.any() and e.trimmed.all() and e.values.shape == (never.num_states,)
+
+
+@given(systems(), formulas(aps=APS, max_leaves=5), st.data())
+def test_online_planner_equals_planning_from_scratch(ts, f, data):
+    aut = translate(f)
+    beta = data.draw(st.sampled_from([0.0, 0.25, 1.0, 4.0]))
+    planner = OnlinePlanner(ts, aut, beta=beta)
+    changes = data.draw(st.dictionaries(st.integers(0, ts.num_states - 1),
+                                        st.frozensets(st.sampled_from(APS)), max_size=3))
+    planner.relabel({k: set(v) for k, v in changes.items()})
+    labels = [changes.get(i, ts.labels[i]) for i in range(ts.num_states)]
+    rebuilt = SystemProduct.build(ts.with_labels(labels), aut)
+    reference = energy(rebuilt)
+    assert planner.beta == beta
+    for p in range(rebuilt.num_states):
+        q = planner.product.state(*rebuilt.pair(p))
+        assert q is not None and planner.energy.values[q] == reference.values[p]
+    try:
+        expected = optimal_lasso(rebuilt, beta=beta)
+    except NoAcceptingRun:
+        with pytest.raises(NoAcceptingRun):
+            planner.plan()
+        return
+    best = planner.plan()
+    assert best.cost == pytest.approx(expected.cost)
+    start = data.draw(st.integers(0, planner.product.num_states - 1))
+    try:
+        from_start = optimal_lasso(planner.product, beta=beta, start=start)
+    except NoAcceptingRun:
+        with pytest.raises(NoAcceptingRun):
+            planner.plan(start=start)
+    else:
+        assert planner.plan(start=start).cost == pytest.approx(from_start.cost)
+
+
+def test_online_planner_options_are_keyword_only():
+    ts = IndexedSystem.from_edges("ab", [("a", "b", 1), ("b", "a", 1)], {"b": {"a"}}, initial=["a"])
+    aut = translate("G F a")
+    with pytest.raises(TypeError):
+        OnlinePlanner(ts, aut, 0.5)
+    planner = OnlinePlanner(ts, aut, beta=0.5)
+    with pytest.raises(TypeError):
+        planner.plan(0)
+    assert planner.plan(start=planner.product.initial[0]).cost == pytest.approx(0.5 * 2.0)  # the cycle a -> b -> a, entered at the start
+
+
+def test_energy_of_an_empty_lazy_product():
+    # the lazy product of a system whose start violates the formula has no state at all
+    ts = IndexedSystem.from_edges("ab", [("a", "b", 1)], {"b": {"a"}}, initial=["a"])
+    product = SystemProduct.explore(ts, translate("G a"))
+    assert product.num_states == 0
+    e = energy(product)
+    assert e.values.shape == (0,) and e.core.shape == (0,) and e.trimmed.shape == (0,)
+    assert e.at("a", 0) == math.inf
+    with pytest.raises(dataclasses.FrozenInstanceError):  # an immutable value
+        e.values = np.zeros(0)

@@ -1,0 +1,110 @@
+"""`holds` and `holds_finite` against a reference written from the textbook definitions.
+
+The reference walks the word position by position (no fixpoints, no dualities): ``a U b`` looks
+for the first position where ``b`` holds and checks ``a`` before it, and so on for each operator.
+On a lasso the walk from any position revisits a position within ``length`` steps, so looking that
+far ahead decides every operator.  (tests/mutation.py's survivors: EQUIV read as implication.)
+"""
+
+from hypothesis import given
+from hypothesis import strategies as st
+
+from ltlkit import holds
+from ltlkit import formula as fm
+from ltlkit.semantics import holds_finite
+from ltlkit.strategies import formulas, lasso_words, letters
+
+APS = ("a", "b")
+
+
+def _ahead(i, n, succ):
+    """Positions i, succ(i), ... (n of them: on a lasso every reachable position is among them)."""
+    out = []
+    for _ in range(n):
+        out.append(i)
+        i = succ(i)
+        if i is None:
+            break
+    return out
+
+
+def reference(f, word, i, succ, n, finite=False):
+    """Truth of f at position i.  ``succ(i)`` is the next position, None past a finite trace's end."""
+    k, c = f.kind, f.children
+
+    def at(g, j):
+        return reference(g, word, j, succ, n, finite)
+
+    if k == fm.TT:
+        return True
+    if k == fm.FF:
+        return False
+    if k == fm.AP:
+        return f.name in word[i]
+    if k == fm.NOT:
+        return not at(c[0], i)
+    if k == fm.AND:
+        return all(at(g, i) for g in c)
+    if k == fm.OR:
+        return any(at(g, i) for g in c)
+    if k == fm.XOR:
+        return at(c[0], i) != at(c[1], i)
+    if k == fm.EQUIV:
+        return at(c[0], i) == at(c[1], i)
+    if k == fm.IMPLIES:
+        return (not at(c[0], i)) or at(c[1], i)
+    if k in (fm.NEXT, fm.STRONG_NEXT):
+        j = succ(i)
+        if j is None:  # LTLf: weak next holds at the end, strong next fails
+            return k == fm.NEXT
+        return at(c[0], j)
+    path = _ahead(i, n, succ)
+    if k == fm.EVENTUALLY:
+        return any(at(c[0], j) for j in path)
+    if k == fm.ALWAYS:
+        return all(at(c[0], j) for j in path)
+    a, b = c[0], c[1]
+    if k == fm.UNTIL:  # b at some j, a at every position before j
+        return any(at(b, j) and all(at(a, m) for m in path[:t]) for t, j in enumerate(path))
+    if k == fm.WEAK_UNTIL:  # a U b, or a forever
+        return all(at(a, j) for j in path) or any(
+            at(b, j) and all(at(a, m) for m in path[:t]) for t, j in enumerate(path))
+    if k == fm.RELEASE:  # b holds up to and including the first a, or forever
+        return all(at(b, j) for j in path) or any(
+            at(a, j) and all(at(b, m) for m in path[:t + 1]) for t, j in enumerate(path))
+    if k == fm.STRONG_RELEASE:  # a R b where a does come
+        return any(at(a, j) and all(at(b, m) for m in path[:t + 1]) for t, j in enumerate(path))
+    raise AssertionError(k)
+
+
+def _lasso_succ(word):
+    n, start = word.length, word.loop_start
+    return lambda i: i + 1 if i + 1 < n else start
+
+
+@given(formulas(aps=APS, max_leaves=6, strong_next=True), lasso_words(aps=APS))
+def test_holds_agrees_with_the_definitions_at_every_position(f, word):
+    positions, succ = word.positions(), _lasso_succ(word)
+    for i in range(word.length):
+        assert holds(f, word, position=i) == reference(f, positions, i, succ, word.length), (str(f), word, i)
+
+
+@given(formulas(aps=APS, max_leaves=6, strong_next=True), st.lists(letters(APS), min_size=1, max_size=5))
+def test_holds_finite_agrees_with_the_ltlf_definitions(f, trace):
+    n = len(trace)
+    succ = lambda i: i + 1 if i + 1 < n else None  # noqa: E731
+    for i in range(n):
+        assert holds_finite(f, trace, position=i) == reference(f, trace, i, succ, n, finite=True), (str(f), i)
+
+
+def test_each_binary_connective_on_its_four_rows():
+    from ltlkit import Lasso, parse
+    rows = [(x, y) for x in (False, True) for y in (False, True)]
+    table = {"a <-> b": [True, False, False, True], "a -> b": [True, True, False, True],
+             "a xor b": [False, True, True, False], "a & b": [False, False, False, True],
+             "a | b": [False, True, True, True]}
+    for text, expected in table.items():
+        got = [holds(parse(text), Lasso([], [{n for n, v in zip("ab", row) if v}])) for row in rows]
+        assert got == expected, text
+        got = [holds_finite(parse(text), [{n for n, v in zip("ab", row) if v}]) for row in rows]
+        assert got == expected, text

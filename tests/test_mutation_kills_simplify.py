@@ -1,0 +1,89 @@
+"""The simplifier's classes, implication and rewrite rules against `holds`, on an enumerated family.
+
+Random formulas rarely combine operands of different classes under one operator (``(G a) W (F c)``),
+which is where a rule computed from the wrong operand goes wrong, so the family here is every unary
+and binary operator over a set of base formulas of each class, judged on every short lasso word.
+(tests/mutation.py's survivors: is_universal of W from one operand, the merge of ``U`` operands.)
+"""
+
+import itertools
+
+import pytest
+
+from ltlkit import Lasso, holds, parse
+from ltlkit import formula as fm
+from ltlkit.simplify import implies, is_eventual, is_suspendable, is_universal, simplify
+
+BASES = ["a", "c", "F a", "G c", "X a", "G F a", "F G c", "a U c", "true"]
+BINARY = ["&", "|", "U", "R", "W", "M", "->", "<->", "xor"]
+LETTERS = [frozenset(s) for s in ([], ["a"], ["c"], ["a", "c"])]
+# every lasso with a prefix of at most one letter and a one-letter cycle, and every two-letter cycle
+WORDS = ([Lasso(p, [c]) for p in [[]] + [[x] for x in LETTERS] for c in LETTERS]
+         + [Lasso([], [x, y]) for x, y in itertools.product(LETTERS, LETTERS) if x != y])
+FAMILY = sorted({parse(f"{u}({b})") for u in ("!", "X", "F", "G") for b in BASES}
+                | {parse(f"({x}) {op} ({y})") for op in BINARY for x in BASES for y in BASES}, key=str)
+
+
+def _truth(f):
+    return tuple(holds(f, w) for w in WORDS)
+
+
+@pytest.fixture(scope="module")
+def truth():
+    return {f: _truth(f) for f in FAMILY}
+
+
+def test_the_words_separate_the_bases(truth):
+    assert len({_truth(parse(b)) for b in BASES}) == len(BASES)
+
+
+def test_the_syntactic_classes_are_semantic_on_the_family(truth):
+    checked = {"eventual": 0, "universal": 0}
+    for f in FAMILY:
+        if is_eventual(f):
+            assert _truth(fm.F(f)) == truth[f], f"is_eventual({f}) but F({f}) differs"
+            checked["eventual"] += 1
+        if is_universal(f):
+            assert _truth(fm.G(f)) == truth[f], f"is_universal({f}) but G({f}) differs"
+            checked["universal"] += 1
+        if is_suspendable(f):
+            assert is_eventual(f) and is_universal(f), f
+    assert min(checked.values()) >= 50  # the family exercises both classes
+
+
+def test_simplify_is_sound_on_the_family(truth):
+    for f in FAMILY:
+        g = simplify(f)
+        assert _truth(g) == truth[f], f"simplify({f}) = {g} differs"
+
+
+def test_implication_is_sound_on_the_family(truth):
+    small = [f for f in FAMILY if f.size <= 3]
+    claims = 0
+    for f, g in itertools.product(small, small):
+        if implies(f, g):
+            claims += 1
+            assert all(y or not x for x, y in zip(truth[f], truth[g])), f"implies({f}, {g}) is false"
+    assert claims > len(small)  # more than the reflexive claims
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("G a & G b", "G(a & b)"), ("X a & X b", "X(a & b)"), ("F G a & F G b", "F G(a & b)"),
+    ("(a U b) & (c U b)", "(a & c) U b"), ("(a R b) & (a R c)", "a R (b & c)"),
+    ("(a U b) | (a U c)", "a U (b | c)"), ("(a R b) | (c R b)", "(a | c) R b"),
+    ("F a | F b", "F(a | b)"), ("G F a | G F b", "G F(a | b)"), ("(a R b) & F a", "a M b"),
+])
+def test_each_merging_rule_applies(text, expected):
+    assert simplify(parse(text)) == parse(expected)
+
+
+def test_postorder_lists_each_subformula_once_and_skips_the_done_ones():
+    from ltlkit.simplify import postorder
+    f = parse("(a U b) & X(a U b)")
+    u, xu = parse("a U b"), parse("X(a U b)")
+    order = postorder(f)
+    assert len(order) == len(set(order)) == 5  # a, b, a U b, X(a U b), the conjunction
+    assert order[-1] == f and order.index(parse("a")) < order.index(u) < order.index(xu)
+    assert postorder(f, done={u}) == [xu, f]
+    g = parse("c & X(a U b)")  # the only way to a U b is through X, whose children are skipped
+    assert sorted(map(str, postorder(g, skip=lambda h: h.kind == fm.NEXT))) == sorted(map(str, [parse("c"), xu, g]))
