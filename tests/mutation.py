@@ -57,7 +57,8 @@ MODULES = {
     "ltlkit/semantics.py": ["tests/test_semantics.py", "tests/test_oracles.py", "tests/test_monitor.py",
                             "tests/test_mutation_kills_semantics.py"],
     "ltlkit/simplify.py": ["tests/test_quality.py", "tests/test_oracles.py", "tests/test_mutation_kills_simplify.py"],
-    "ltlkit/ltl2tgba.py": ["tests/test_translate.py", "tests/test_oracles.py"],
+    "ltlkit/ltl2tgba.py": ["tests/test_translate.py", "tests/test_oracles.py", "tests/test_quality.py",
+                           "tests/test_mutation_kills_translate.py"],
     "ltlkit/simulation.py": ["tests/test_quality.py", "tests/test_oracles.py"],
     "ltlkit/degeneralize.py": ["tests/test_automata.py", "tests/test_quality.py", "tests/test_oracles.py"],
     "ltlkit/wdba.py": ["tests/test_quality.py", "tests/test_oracles.py"],
@@ -116,6 +117,14 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("planning/energy.py", "minlength=int(comp.max()) | 1 if n else 0",
      "bincount's length is max(minlength, comp.max() + 1), and max | 1 <= max + 1"),
     ("ltlkit/simplify.py", "+    if k <= fm.NOT:", "'!' sorts before every other kind, so <= '!' is == '!'"),
+    ("ltlkit/simplify.py", "+            r = g.children[ -1]", "a negation has one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "+    if not len(_negations) > 200_000:",
+     "only empties the memo of negations before filling it again: the same results, computed afresh"),
+    ("ltlkit/simplify.py", "x.kind == fm.ALWAYS and x.children[ -1].kind == fm.EVENTUALLY",
+     "G has one child: children[-1] is children[0]"),
+    ("ltlkit/ltl2tgba.py", "+        elif k >= fm.WEAK_UNTIL:",
+     "the kinds that sort at or after 'W' are W, X, X[!], xor, |, ap, tt, ff: earlier branches take all but "
+     "W and xor, and the input is in negation normal form (no xor)"),
     ("ltlkit/wdba.py", "not closed[s] and pending[s] <= 0)",
      "pending holds counts of successors, >= 0 when the queue is made"),
     ("ltlkit/wdba.py", "accepting[e.dst] is not status[c]:",
@@ -291,31 +300,45 @@ def annotation_only(original: str, mutated: str) -> bool:
     return bare(original) == bare(mutated)
 
 
-def _judge(module: str, out: Path, factor: float) -> int:
-    """The test command of a mutant: exit 0 if the selected tests pass (survived), 1 if not (killed)."""
+def _judge(module: str, out: Path, factor: float, full: bool = False) -> int:
+    """The test command of a mutant: exit 0 if the selected tests pass (survived), 1 if not (killed).
+
+    With ``full``, every test of the module's files runs (the new ones first), without the map.
+    """
     stem = _stem(module)
-    mapping = json.loads((out / "coverage-map.json").read_text())[module]
+    maps = json.loads((out / "coverage-map.json").read_text()) if (out / "coverage-map.json").exists() else {}
+    mapping = maps.get(module, {"tests": {}, "lines": {}})
     original, mutated = (out / f"{stem}.orig").read_text(), (ROOT / module).read_text()
     if annotation_only(original, mutated):
         print(MARK + json.dumps({"scope": "annotation", "tests": 0, "verdict": "annotation only"}))
         return 0
-    scope, tests = select(original, mutated, mapping)
+    if full:
+        scope, tests = "full", []
+    else:
+        scope, tests = select(original, mutated, mapping)
+        if not tests:
+            print(MARK + json.dumps({"scope": scope, "tests": 0, "verdict": "no test executes the mutated code"}))
+            return 0
     summary = {"scope": scope, "tests": len(tests)}
-    if not tests:
-        print(MARK + json.dumps(dict(summary, verdict="no test executes the mutated code")))
-        return 0
     marker = out / f"{stem}.judge"  # names this judge's process group while it runs, for the runner to stop it
     if os.getpgrp() == os.getpid():
         marker.write_text(str(os.getpid()))
-    budget = 30.0 + factor * sum(mapping["tests"][n] for n in tests)
+    if full:  # the files no map has timed (new tests) first
+        files = sorted(_candidates(module), key=lambda a: any(n.startswith(a) for n in mapping["tests"]))
+        budget = 90.0 + factor * sum(mapping["tests"].values())
+        env = _env()
+    else:
+        files = sorted({n.split("::")[0] for n in tests} - {"tests/test_doctests.py"})
+        files += sorted({n for n in tests if n.startswith("tests/test_doctests.py::")})
+        budget = 30.0 + factor * sum(mapping["tests"][n] for n in tests)
     with tempfile.NamedTemporaryFile("w", suffix=".json", dir=out, delete=False) as tmp:
         json.dump(tests, tmp)
-    files = sorted({n.split("::")[0] for n in tests} - {"tests/test_doctests.py"})
-    files += sorted({n for n in tests if n.startswith("tests/test_doctests.py::")})
+    if not full:
+        env = dict(_env(), LTLKIT_MUTATION_SELECT=tmp.name)
     start = time.perf_counter()
     try:
         proc = subprocess.run([sys.executable, *PYTEST, *files], cwd=ROOT, capture_output=True, text=True,
-                              env=dict(_env(), LTLKIT_MUTATION_SELECT=tmp.name), timeout=budget)
+                              env=env, timeout=budget)
         code, tail = proc.returncode, proc.stdout.strip().splitlines()[-3:]
     except subprocess.TimeoutExpired:
         code, tail = -1, [f"timeout after {budget:.0f} s"]
@@ -335,8 +358,9 @@ def _stem(module: str) -> str:
     return module.replace("/", "_").removesuffix(".py")
 
 
-def _config(module: str, out: Path, factor: float) -> str:
+def _config(module: str, out: Path, factor: float, full: bool = False) -> str:
     command = f"{sys.executable} {__file__} --_judge {module} --out {out} --timeout-factor {factor}"
+    command += " --full" if full else ""
     # the judge keeps its own time limit; cosmic-ray's is only a backstop
     return (f'[cosmic-ray]\nmodule-path = "{module}"\ntimeout = 7200\nexcluded-modules = []\n'
             f'test-command = "{command}"\n\n[cosmic-ray.distributor]\nname = "local"\n')
@@ -360,12 +384,15 @@ def _sample(session: Path, size: int, seed: int) -> None:
                                 WorkResult(worker_outcome=WorkerOutcome.SKIPPED))
 
 
-def _forget_survivors(session: Path) -> int:
-    """Drop the results of the surviving mutants so that the next exec judges them again (new tests)."""
+def _forget_survivors(session: Path, module: str) -> int:
+    """Drop the results of the surviving mutants not known to be equivalent, so that they are judged again."""
     import sqlite3
     with sqlite3.connect(session) as db:
-        gone = db.execute("DELETE FROM work_results WHERE test_outcome = 'SURVIVED'").rowcount
-    return gone
+        rows = db.execute("SELECT job_id, diff, output FROM work_results WHERE test_outcome = 'SURVIVED'").fetchall()
+        again = [job for job, diff, output in rows
+                 if _summary(output).get("verdict") != "annotation only" and not _equivalent(module, diff or "")]
+        db.executemany("DELETE FROM work_results WHERE job_id = ?", [(job,) for job in again])
+    return len(again)
 
 
 def _results(session: Path):
@@ -411,7 +438,7 @@ def mutate(module: str, *, sample: int | None, seed: int, factor: float, out: Pa
     source_key = out / f"{stem}.source"
     _restore_stale(module, out)
     original = (ROOT / module).read_text()
-    config.write_text(_config(module, out, factor))
+    config.write_text(_config(module, out, factor, full=rejudge))
     want = f"{_digest(module)} sample={sample} seed={seed}"
     if session.exists() and (not source_key.exists() or source_key.read_text() != want):
         session.unlink()  # the module changed (or another sample was asked for): its mutants are other ones
@@ -423,8 +450,10 @@ def mutate(module: str, *, sample: int | None, seed: int, factor: float, out: Pa
             _sample(session, sample, seed)
         source_key.write_text(want)
     elif rejudge:
-        print(f"{module}: judging {_forget_survivors(session)} survivors again", flush=True)
-    _load_maps([module], out)
+        print(f"{module}: judging {_forget_survivors(session, module)} survivors again, by all its tests",
+              flush=True)
+    if not rejudge:
+        _load_maps([module], out)
     backup.write_text(original)
     start, before = time.perf_counter(), sum(1 for _ in _results(session))
     proc = subprocess.Popen(["cosmic-ray", "exec", str(config), str(session)], cwd=ROOT, env=_env(),
@@ -493,11 +522,13 @@ def main(argv=None) -> int:
                     help="a mutant whose tests run longer than this times their mapped time (+30 s) is killed")
     ap.add_argument("--out", type=Path, default=ROOT / "out" / "mutation")
     ap.add_argument("--rejudge", action="store_true",
-                    help="judge the survivors of the existing sessions again (after adding tests)")
+                    help="judge the survivors not listed as equivalent again, by all the module's tests "
+                         "(after adding tests)")
     ap.add_argument("--_judge", metavar="MODULE", help=argparse.SUPPRESS)
+    ap.add_argument("--full", action="store_true", help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
     if args._judge:
-        return _judge(args._judge, args.out, args.timeout_factor)
+        return _judge(args._judge, args.out, args.timeout_factor, full=args.full)
     unknown = [m for m in args.modules if m not in MODULES]
     if unknown:
         ap.error(f"not configured: {', '.join(unknown)}; known: {', '.join(MODULES)}")
@@ -505,7 +536,8 @@ def main(argv=None) -> int:
     modules = args.modules or list(MODULES)
     for m in modules:
         _restore_stale(m, args.out)
-    _load_maps(modules, args.out)  # one traced run for every module whose map is missing or stale
+    if not args.rejudge:
+        _load_maps(modules, args.out)  # one traced run for every module whose map is missing or stale
     rows = []
     for m in modules:
         rows.append(mutate(m, sample=args.sample, seed=args.seed, factor=args.timeout_factor, out=args.out,

@@ -146,7 +146,8 @@ def test_online_planner_options_are_keyword_only():
     planner = OnlinePlanner(ts, aut, beta=0.5)
     with pytest.raises(TypeError):
         planner.plan(0)
-    assert planner.plan(start=planner.product.initial[0]).cost == pytest.approx(0.5 * 2.0)  # the cycle a -> b -> a, entered at the start
+    # the cycle a -> b -> a, entered at the start
+    assert planner.plan(start=planner.product.initial[0]).cost == pytest.approx(0.5 * 2.0)
 
 
 def test_energy_of_an_empty_lazy_product():
