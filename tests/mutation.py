@@ -437,6 +437,7 @@ def mutate(module: str, *, sample: int | None, seed: int, factor: float, out: Pa
     config, session, backup = out / f"{stem}.toml", out / f"{stem}.sqlite", out / f"{stem}.orig"
     source_key = out / f"{stem}.source"
     _restore_stale(module, out)
+    (out / f"{stem}.judge").unlink(missing_ok=True)  # left by a judge killed outright: its group is gone
     original = (ROOT / module).read_text()
     config.write_text(_config(module, out, factor, full=rejudge))
     want = f"{_digest(module)} sample={sample} seed={seed}"
@@ -474,6 +475,7 @@ def mutate(module: str, *, sample: int | None, seed: int, factor: float, out: Pa
                 os.killpg(int(judge.read_text()), signal.SIGTERM)
             except (ProcessLookupError, ValueError):
                 pass
+            judge.unlink(missing_ok=True)
         raise
     finally:
         for s, h in handlers.items():
