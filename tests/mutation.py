@@ -125,6 +125,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/ltl2tgba.py", "+        elif k >= fm.WEAK_UNTIL:",
      "the kinds that sort at or after 'W' are W, X, X[!], xor, |, ap, tt, ff: earlier branches take all but "
      "W and xor, and the input is in negation normal form (no xor)"),
+    ("ltlkit/ltl2tgba.py", "+            r = [(p1 | p2, n1 ^ n2, x1 | x2, q1 | q2)",
+     "flat() folds factors whose supports are disjoint (factor lists with more than one factor come only "
+     "from _conjoin's independent groups), so n1 & n2 == 0 and n1 ^ n2 == n1 | n2"),
     ("ltlkit/wdba.py", "not closed[s] and pending[s] <= 0)",
      "pending holds counts of successors, >= 0 when the queue is made"),
     ("ltlkit/wdba.py", "accepting[e.dst] is not status[c]:",
@@ -558,7 +561,10 @@ def main(argv=None) -> int:
     for r in rows:
         for item, diff, summary in r["survivors"]:
             how = summary.get("verdict", "")
-            how = f"{how} ({summary['tests']} tests, {summary['scope']} scope)" if "tests" in summary else how
+            if summary.get("scope") == "full":
+                how += " (all the module's tests)"
+            elif "tests" in summary:
+                how += f" ({summary['tests']} tests, {summary['scope']} scope)"
             print(f"\nSURVIVED {r['module']} {item['mutations'][0]['operator_name']}: {how}\n{diff}")
     return 0
 
