@@ -160,3 +160,15 @@ def test_energy_of_an_empty_lazy_product():
     assert e.at("a", 0) == math.inf
     with pytest.raises(dataclasses.FrozenInstanceError):  # an immutable value
         e.values = np.zeros(0)
+
+
+@given(st.lists(st.integers(1, 9), min_size=2, max_size=4))
+def test_parallel_edges_keep_only_the_cheapest(costs):
+    # b -> a several times over: the product keeps one edge per pair, the cheapest (sparse matrices add them)
+    edges = [("a", "b", 1)] + [("b", "a", c) for c in costs]
+    ts = IndexedSystem.from_edges("ab", edges, {"a": {"a"}}, initial=["a"])
+    for how in ("build", "explore"):
+        product = getattr(SystemProduct, how)(ts, translate("G F a"))
+        pairs = list(zip(product.src.tolist(), product.dst.tolist()))
+        assert len(pairs) == len(set(pairs)), how
+        assert optimal_lasso(product).cycle_cost == 1 + min(costs), how
