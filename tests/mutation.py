@@ -64,7 +64,7 @@ MODULES = {
     "ltlkit/wdba.py": ["tests/test_quality.py", "tests/test_oracles.py"],
     "ltlkit/product.py": ["tests/test_quality.py", "tests/test_planning.py", "tests/test_oracles.py",
                           "tests/test_mutation_kills_planning.py"],
-    "ltlkit/optimal.py": ["tests/test_planning.py", "tests/test_optimal.py"],
+    "ltlkit/optimal.py": ["tests/test_planning.py", "tests/test_optimal.py", "tests/test_mutation_kills_planning.py"],
     "planning/energy.py": ["tests/test_planning.py", "tests/test_mutation_kills_planning.py"],
     "planning/online.py": ["tests/test_planning.py", "tests/test_mutation_kills_planning.py"],
     "ltlkit/monitor.py": ["tests/test_monitor.py", "tests/test_oracles.py"],

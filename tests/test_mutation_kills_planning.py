@@ -172,3 +172,18 @@ def test_parallel_edges_keep_only_the_cheapest(costs):
         pairs = list(zip(product.src.tolist(), product.dst.tolist()))
         assert len(pairs) == len(set(pairs)), how
         assert optimal_lasso(product).cycle_cost == 1 + min(costs), how
+
+
+@pytest.mark.parametrize("cheap_first", [True, False])
+def test_a_violation_difference_far_above_the_tolerance_decides_against_a_cheaper_plan(cheap_first):
+    # two cycles through a: via b (cost 2, violation 1 + 1e-7) and via c (cost 1e4, violation 1);
+    # violations are equal only up to 1e-9 relative, so the dear cycle with less violation wins
+    names = ("a", "b", "c") if cheap_first else ("a", "c", "b")
+    edges = [("a", "b", 1), ("b", "a", 1), ("a", "c", 5000), ("c", "a", 5000)]
+    ts = IndexedSystem.from_edges(names, edges, {"a": {"a"}}, initial=["a"])
+    product = SystemProduct.build(ts, translate("G F a"))
+    via_b = np.array([("b" in (product.pair(u)[0], product.pair(v)[0]))
+                      for u, v in zip(product.src.tolist(), product.dst.tolist())])
+    weights = np.where(via_b, 0.5 + 5e-8, 0.5)
+    best = optimal_lasso(product, violation=weights)
+    assert best.cycle_cost == 10000.0 and best.violation == pytest.approx(1.0, abs=1e-12)
