@@ -365,6 +365,11 @@ def _cubes_table(cubes, num_aps: int) -> int:
     return table
 
 
+def _check_table_size(num_aps: int) -> None:
+    if not 0 <= num_aps <= MAX_TABLE_APS:
+        raise OptionError(f"truth tables are for 0..{MAX_TABLE_APS} propositions, not {num_aps}")
+
+
 def truth_table(label: Label, num_aps: int) -> int:
     """The letters satisfying ``label``, as a bit set over the ``2**num_aps`` letters.
 
@@ -397,8 +402,7 @@ def truth_table(label: Label, num_aps: int) -> int:
     hit = _tables.get(key)
     if hit is not None:
         return hit
-    if not 0 <= num_aps <= MAX_TABLE_APS:
-        raise OptionError(f"truth tables are for 0..{MAX_TABLE_APS} propositions, not {num_aps}")
+    _check_table_size(num_aps)
     if label.support >> num_aps:
         raise OptionError(f"label {label} mentions propositions beyond the {num_aps} given")
     table = _cubes_table(label.cubes, num_aps)
@@ -465,8 +469,7 @@ def from_truth_table(table: int, num_aps: int) -> Label:
     hit = _from_tables.get(key)
     if hit is not None:
         return hit
-    if not 0 <= num_aps <= MAX_TABLE_APS:
-        raise OptionError(f"truth tables are for 0..{MAX_TABLE_APS} propositions, not {num_aps}")
+    _check_table_size(num_aps)
     if table < 0 or table >> (1 << num_aps):
         raise OptionError(f"the table has bits beyond the {1 << num_aps} letters of {num_aps} propositions")
     cubes, _ = _isop(table, table, num_aps)

@@ -21,17 +21,13 @@ from ltlkit.product import SystemProduct
 from ltlkit.strategies import formulas
 from ltlkit.system import IndexedSystem
 
-APS = ("a", "b")
+from test_planning import APS
+from test_planning import systems as planning_systems  # one random-system strategy for the planning tests
 
 
-@st.composite
-def systems(draw, max_states=5):
-    n = draw(st.integers(1, max_states))
-    edges = draw(st.lists(st.tuples(st.integers(0, n - 1), st.integers(0, n - 1), st.integers(0, 3)),
-                          min_size=1, max_size=3 * n))
-    labels = {i: draw(st.frozensets(st.sampled_from(APS))) for i in range(n)}
-    initial = draw(st.lists(st.integers(0, n - 1), min_size=1, max_size=2, unique=True))
-    return IndexedSystem.from_edges(range(n), edges, labels, initial=initial)
+def systems():
+    # several initial states and one-state systems too
+    return planning_systems(5, min_states=1, max_initial=2)
 
 
 def _distances(product):

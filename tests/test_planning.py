@@ -18,12 +18,14 @@ APS = ("a", "b")
 
 
 @st.composite
-def systems(draw, max_states=6):
-    n = draw(st.integers(2, max_states))
+def systems(draw, max_states=6, *, min_states=2, max_initial=1):
+    n = draw(st.integers(min_states, max_states))
     edges = draw(st.lists(st.tuples(st.integers(0, n - 1), st.integers(0, n - 1), st.integers(0, 4)),
                           min_size=1, max_size=3 * n))
     labels = {i: draw(st.frozensets(st.sampled_from(APS))) for i in range(n)}
-    return IndexedSystem.from_edges(range(n), edges, labels, initial=[0])
+    initial = [0] if max_initial == 1 else draw(st.lists(st.integers(0, n - 1), min_size=1,
+                                                          max_size=max_initial, unique=True))
+    return IndexedSystem.from_edges(range(n), edges, labels, initial=initial)
 
 
 def brute_force_cost(product, beta):
