@@ -215,7 +215,7 @@ class SystemProduct:
     def state(self, system_state, automaton_state: int) -> int | None:
         """The product state ``(system_state, automaton_state)``, or None if the product lacks it."""
         i = self._state_index.get(system_state)
-        if i is None:
+        if i is None or not 0 <= int(automaton_state) < self.automaton.num_states:
             return None
         if self.full:
             return i * self.automaton.num_states + int(automaton_state)

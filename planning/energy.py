@@ -89,11 +89,13 @@ class Energy:
         return ~np.isfinite(self.values)
 
     def at(self, system_state, automaton_state: int) -> float:
-        """The energy of the product state ``(system_state, automaton_state)``."""
-        p = self.product
-        i = p._state_index[system_state]
-        hit = np.flatnonzero((p.system_index == i) & (p.automaton_state == automaton_state))
-        return float(self.values[hit[0]]) if len(hit) else float("inf")
+        """The energy of the product state ``(system_state, automaton_state)``; inf if the product lacks it.
+
+        A lazily explored product lacks the pairs it never reached, and no
+        accepting run starts from a state that is not there.
+        """
+        p = self.product.state(system_state, automaton_state)
+        return float("inf") if p is None else float(self.values[p])
 
 
 def energy(product: SystemProduct) -> Energy:

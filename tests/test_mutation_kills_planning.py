@@ -83,6 +83,10 @@ def test_energy_matches_the_definition(ts, f, how):
         for q in range(product.automaton.num_states):
             if product.state(s, q) is None:
                 assert e.at(s, q) == math.inf
+    for s in set(range(ts.num_states)) - set(product.system_states):  # never reached by the lazy product
+        assert e.at(s, 0) == math.inf
+    for s in product.system_states[:1]:  # an automaton state out of range is no product state either
+        assert e.at(s, product.automaton.num_states) == math.inf and product.state(s, -1) is None
     if product.num_states:
         with pytest.raises(ValueError):
             e.values[0] = 1.0  # read-only
