@@ -255,9 +255,8 @@ def _junction(kind: str, kids: list[Formula], check) -> Formula:
             continue
         kept = [o for o in kept if not (check(k, o) if conj else check(o, k))] + [k]
     for i, k in enumerate(kept):
-        nk = _neg(k)
         for j, o in enumerate(kept):
-            if i != j and (check(o, nk) if conj else check(nk, o)):
+            if i != j and (check(o, k, not_b=True) if conj else check(k, o, not_a=True)):
                 return fm.FALSE if conj else fm.TRUE  # o ⊆ !k: o & k = 0;  !k ⊆ o: o | k = 1
     return fm.And(*kept) if conj else fm.Or(*kept)
 
@@ -270,13 +269,13 @@ def _rule(f: Formula, c: list[Formula], check) -> Formula:
         a, b = c
         if check(a, b):
             return b
-        if check(_neg(b), a):
+        if check(b, a, not_a=True):  # !b ⊆ a
             return fm.F(b) if k == fm.UNTIL else fm.TRUE
     if k in (fm.RELEASE, fm.STRONG_RELEASE):
         a, b = c
         if check(b, a):
             return b
-        if check(b, _neg(a)):
+        if check(b, a, not_b=True):  # b ⊆ !a
             return fm.G(b) if k == fm.RELEASE else fm.FALSE
     return fm.rebuild(k, tuple(c)) if c else f
 
@@ -307,11 +306,34 @@ def simplify_by_containment(f: Formula, *, max_temporal: int = 12) -> Formula:
     if hit is not None:
         return hit
 
-    alphabet = tuple(sorted(f.aps))
+    result = _rewritten(f, _checker(tuple(sorted(f.aps)), max_temporal))
+    if len(_rewrites) > 10_000:
+        _rewrites.clear()
+    _rewrites[key] = result
+    return result
 
-    def check(a: Formula, b: Formula) -> bool:
-        return contained(a, b, max_temporal=max_temporal, aps=alphabet)
 
+def _checker(alphabet: tuple, max_temporal: int):
+    """The containment test of the rules: ``check(a, b, not_a=, not_b=)`` decides ``[!]a ⊆ [!]b``.
+
+    A negated operand is built (in negation normal form) only when the sample
+    words do not refute the pair already: the signature of ``!a`` is the
+    complement of that of ``a``.  A refuted pair is not contained, and
+    :func:`contained` would say so too (its syntactic test is sound), so the
+    verdicts are those of :func:`contained` on the negated formulas.
+    """
+    def check(a: Formula, b: Formula, *, not_a: bool = False, not_b: bool = False) -> bool:
+        sa, sb = _signature(a, alphabet), _signature(b, alphabet)
+        every = _samples[alphabet].all
+        if (every & ~sa if not_a else sa) & ~(every & ~sb if not_b else sb):
+            return False
+        return contained(_neg(a) if not_a else a, _neg(b) if not_b else b,
+                         max_temporal=max_temporal, aps=alphabet)
+    return check
+
+
+def _rewritten(f: Formula, check) -> Formula:
+    """``f`` simplified, rewritten bottom-up by the rules with ``check``, and simplified again."""
     g = simplify(f)
     memo: dict[Formula, Formula] = {}
     for h in postorder(g):
@@ -319,8 +341,4 @@ def simplify_by_containment(f: Formula, *, max_temporal: int = 12) -> Formula:
             memo[h] = h
         else:
             memo[h] = _rule(h, [memo[x] for x in h.children], check)
-    result = simplify(memo[g])
-    if len(_rewrites) > 10_000:
-        _rewrites.clear()
-    _rewrites[key] = result
-    return result
+    return simplify(memo[g])

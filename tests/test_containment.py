@@ -10,7 +10,9 @@ from hypothesis import given, settings
 
 from ltlkit import formula as fm
 from ltlkit import holds, parse, translate
-from ltlkit.containment import _sample, _signature, _temporal_count, contained, simplify_by_containment
+from ltlkit import containment
+from ltlkit.containment import (_checker, _rewritten, _sample, _signature, _temporal_count, contained,
+                                simplify_by_containment)
 from ltlkit.simplify import simplify
 from ltlkit.strategies import formulas, lasso_words
 
@@ -94,6 +96,40 @@ def test_signature_is_the_semantics_on_the_sample(f):
         for i in range(w.length):
             assert bool(sig >> bit & 1) == holds(f, w, i)
             bit += 1
+
+
+def _plain_check(max_temporal=12):
+    """The rules' check without the signature filter: every pair goes to contained()."""
+    def check(a, b, *, not_a=False, not_b=False):
+        return containment.contained(fm.nnf(fm.Not(a)) if not_a else a, fm.nnf(fm.Not(b)) if not_b else b,
+                                     max_temporal=max_temporal)
+    return check
+
+
+@settings(max_examples=200)
+@given(formulas(aps=("a", "b", "c"), max_leaves=10))
+def test_signature_filter_gives_the_same_rewrite(f):
+    # differential: the filtered checks (negations built only for unrefuted pairs) rewrite exactly as
+    # plain contained() on the negated formulas, so the translation's input is the same formula
+    assert _rewritten(f, _checker(tuple(sorted(f.aps)), 12)) == _rewritten(f, _plain_check())
+
+
+def test_signature_filter_skips_contained_calls(monkeypatch):
+    f = parse("G((p0 & !p1 & Fp1) -> ((p2 -> (!p1 U (!p1 & p3))) U p1))")
+    calls = []
+    real = containment.contained
+
+    def counted(*args, **kwargs):
+        calls.append(args)
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(containment, "contained", counted)
+    fast = _rewritten(f, _checker(tuple(sorted(f.aps)), 12))
+    n_fast = len(calls)
+    calls.clear()
+    plain = _rewritten(f, _plain_check())
+    assert fast == plain
+    assert n_fast < len(calls)
 
 
 @given(formulas(max_leaves=8), formulas(max_leaves=8), lasso_words())
