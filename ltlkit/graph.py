@@ -95,7 +95,9 @@ def accepting_lasso(initial: Iterable[Hashable], successors: Successors, num_set
     initial : iterable of hashable
         Initial nodes.
     successors : callable
-        ``successors(node)`` yields ``(next_node, marks, payload)``.
+        ``successors(node)`` yields ``(next_node, marks, payload)``; ``marks``
+        is an iterable of mark numbers, or an ``int`` bit mask (bit ``k`` for
+        mark ``k``).
     num_sets : int
         The marks ``0 .. num_sets-1`` must all be visited infinitely often.
 
@@ -122,6 +124,7 @@ def accepting_lasso(initial: Iterable[Hashable], successors: Successors, num_set
             parent.append(-1)
             queue.append(index[s])
     out: list[list[int]] = []
+    masks: dict[frozenset, int] = {}  # each distinct mark set converted once
     while queue:
         u = queue.popleft()
         while len(out) <= u:
@@ -133,9 +136,16 @@ def accepting_lasso(initial: Iterable[Hashable], successors: Successors, num_set
                 nodes.append(v)
                 parent.append(len(src))
                 queue.append(vi)
-            m = 0
-            for k in marks:
-                m |= 1 << k
+            if isinstance(marks, int):
+                m = marks
+            else:
+                m = masks.get(marks) if isinstance(marks, frozenset) else None
+                if m is None:
+                    m = 0
+                    for k in marks:
+                        m |= 1 << k
+                    if isinstance(marks, frozenset):
+                        masks[marks] = m
             out[u].append(len(src))
             src.append(u)
             dst.append(vi)

@@ -363,7 +363,7 @@ def _meet(left: Automaton, right: Automaton) -> bool:
     def moves(aut: Automaton, shift: int) -> list[list[tuple]]:
         mapping = [pos[a] for a in aut.aps]
         same = mapping == list(range(len(mapping)))
-        marks = {m: frozenset(k + shift for k in m) for m in {e.marks for e in aut.edges}}
+        marks = {m: sum(1 << (k + shift) for k in m) for m in {e.marks for e in aut.edges}}  # bit masks
         labels = {}
         for e in aut.edges:
             if e.label not in labels:
