@@ -141,9 +141,10 @@ def translate(formula: Formula | str, *, backend: Backend = "native",
         if weak.num_states <= ba.num_states:
             ba = weak
     elif level == "high" and (is_syntactic_obligation(nnf(f)) or tgba.num_edges <= 64):
-        negation = translate(fm.Not(f), acceptance="generalized", level="medium", exclusive=groups,
+        def negation():
+            return translate(fm.Not(f), acceptance="generalized", level="medium", exclusive=groups,
                              exhaustive=exhaustive)
-        wdba = minimize_wdba(tgba, negation=negation, partition=part)
+        wdba = minimize_wdba(tgba, negation=negation, partition=part)  # translated only when needed
         if wdba is not None and wdba.num_states <= ba.num_states:
             ba = wdba
     if level == "high":

@@ -27,6 +27,7 @@ True
 from __future__ import annotations
 
 from collections import deque
+from typing import Callable
 
 from .automaton import Automaton
 from .emptiness import accepts
@@ -303,17 +304,20 @@ def _moore(n: int, edges, accepting: list[bool], num_aps: int) -> list[int]:
     return cls
 
 
-def minimize_wdba(aut: Automaton, *, negation: Automaton, max_states: int | None = None,
-                  partition=None) -> Automaton | None:
+def minimize_wdba(aut: Automaton, *, negation: Automaton | Callable[[], Automaton],
+                  max_states: int | None = None, partition=None) -> Automaton | None:
     """An equivalent minimal weak deterministic Büchi automaton, or None.
 
     Parameters
     ----------
     aut : Automaton
         An automaton for the property.
-    negation : Automaton
+    negation : Automaton or callable
         An automaton for its complement (e.g. the translation of the negated
-        formula); it is used to check that the result is exact.
+        formula); it is used to check that the result is exact.  A callable
+        without arguments that returns it is called only when that check is
+        reached (not when the powerset is too large or the first half of the
+        check already fails).
     max_states : int, optional
         Give up when the powerset construction exceeds this many subsets
         (default ``max(64, 8 * aut.num_states)``).
@@ -341,9 +345,10 @@ def minimize_wdba(aut: Automaton, *, negation: Automaton, max_states: int | None
     complement = _as_automaton(aut.aps, n + 1, full_edges, full_acc, aut.name, complement=True)
     candidate = _as_automaton(aut.aps, n, edges, accepting, aut.name)
     # Exactness: L(aut) ⊆ L(candidate) and L(candidate) ∩ L(negation) = ∅.
-    for left, right in ((aut, complement), (candidate, negation)):
-        if _meet(left, right):
-            return None
+    if _meet(aut, complement):
+        return None
+    if _meet(candidate, negation() if callable(negation) else negation):
+        return None
     return _quotient(aut, n, edges, _normal_acceptance(n, edges, accepting, care), subsets)
 
 

@@ -103,6 +103,34 @@ def test_wdba_is_exact_and_deterministic_when_it_exists(f, w):
         assert accepts(wdba, w) == holds(f, w)
 
 
+@given(formulas(max_leaves=9))
+def test_wdba_with_a_lazy_negation_is_the_eager_result(f):
+    tgba = translate(f, acceptance="generalized", level="medium")
+    negation = translate(fm.Not(f), acceptance="generalized", level="medium")
+    calls = []
+
+    def lazy():
+        calls.append(1)
+        return negation
+
+    eager, late = minimize_wdba(tgba, negation=negation), minimize_wdba(tgba, negation=lazy)
+    assert (eager is None) == (late is None)
+    if eager is not None:
+        assert (eager.num_states, eager.initial, eager.edges) == (late.num_states, late.initial, late.edges)
+        assert calls == [1]  # an exact result needs the complement check
+    assert len(calls) <= 1
+
+
+def test_wdba_skips_the_negation_when_the_powerset_already_fails():
+    # F G a: the powerset automaton misses words of the formula, so the complement is never needed
+    f = parse("F G a")
+
+    def negation():
+        raise AssertionError("negation translated")
+
+    assert minimize_wdba(translate(f, acceptance="generalized"), negation=negation) is None
+
+
 def test_wdba_refuses_non_obligations():
     f = parse("G F a")
     assert minimize_wdba(translate(f, acceptance="generalized"),
