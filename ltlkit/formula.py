@@ -129,7 +129,7 @@ class Formula:
     characters are not kept.
     """
 
-    __slots__ = ("kind", "children", "name", "size", "depth", "is_boolean", "_aps", "_str", "_key",
+    __slots__ = ("kind", "children", "name", "size", "depth", "is_boolean", "_aps", "_str", "_key", "_head",
                  "__weakref__")
 
     def __init__(self, *args, **kwargs):
@@ -235,24 +235,41 @@ def _wrapped(parent: str, c: Formula) -> bool:
 
 def _render(root: Formula) -> str:
     """The Spot-syntax text of ``root``, built with an explicit stack."""
-    out: list[str] = []
+    return "".join(_pieces(root))
+
+
+def _pieces(root: Formula, keep: int = 0, heads: bool = False):
+    """The Spot-syntax text of ``root`` as a stream of pieces (kept texts whole), left to right.
+
+    A generator, so a caller that needs only a prefix (:func:`_compare`) stops
+    early.  Subformulas of size at most ``keep`` are printed with ``str``,
+    which keeps their text on the node for the next time.  With ``heads``, a
+    subformula's kept head (see :func:`_prefix`) stands for its text: the
+    caller must want at most ``_PREFIX`` characters.
+    """
     stack: list = [root]
     while stack:
         item = stack.pop()
         if item.__class__ is str:
-            out.append(item)
+            yield item
             continue
         s = item._str
         if s is not None:
-            out.append(s)
+            yield s
+            continue
+        if item.size <= keep:
+            yield str(item)
+            continue
+        if heads and item._head is not None:
+            yield item._head[0]  # all of the text, or at least _PREFIX characters of it
             continue
         kind, children = item.kind, item.children
         if kind == TT:
-            out.append("1")
+            yield "1"
         elif kind == FF:
-            out.append("0")
+            yield "0"
         elif kind == AP:
-            out.append(quote_ap(item.name))
+            yield quote_ap(item.name)
         else:
             pieces: list = []
             for i, c in enumerate(children):
@@ -262,7 +279,6 @@ def _render(root: Formula) -> str:
             if kind in UNARY:
                 pieces.insert(0, kind)
             stack.extend(reversed(pieces))
-    return "".join(out)
 
 
 def _check_renderable(f: Formula) -> None:
@@ -290,6 +306,146 @@ def _sort_key(f: Formula) -> tuple:
         if len(text) <= _TEXT_CACHE:
             object.__setattr__(f, "_key", k)
     return k
+
+
+#: Formulas up to this size are ordered by their (kept) sort keys; larger ones by _compare's prefixes.
+_KEYED_SIZE = 2_000
+#: Subformulas up to this size keep their text once _compare has printed a prefix through them.
+_KEPT_PIECE = 2_000
+#: The first text prefix _compare renders; it grows fourfold while the prefixes agree.
+_PREFIX = 2_048
+
+
+def _prefix(f: Formula, length: int) -> tuple:
+    """At least ``length`` characters of the text of ``f`` (all of it if shorter), and whether that is all.
+
+    The first ``_PREFIX`` characters are kept on the node (``_head``), so a
+    parent's head is built from its children's.
+    """
+    head = length <= _PREFIX
+    if head and f._head is not None:
+        return f._head
+    out: list[str] = []
+    n = 0
+    for piece in _pieces(f, _KEPT_PIECE, heads=head):
+        out.append(piece)
+        n += len(piece)
+        if n >= length:
+            break
+    else:
+        r = "".join(out), True
+        if head:
+            object.__setattr__(f, "_head", r)
+        return r
+    r = "".join(out), False
+    if length == _PREFIX:
+        object.__setattr__(f, "_head", r)
+    return r
+
+
+def _first_difference(s: str, t: str, m: int) -> int:
+    """The first index below ``m`` where ``s`` and ``t`` differ, or ``m`` (a bisection on slices)."""
+    lo, hi = 0, m  # s[:lo] == t[:lo]; the difference, if any, is below hi
+    while lo < hi:
+        mid = (lo + hi + 1) // 2
+        if s[lo:mid] == t[lo:mid]:
+            lo = mid
+        else:
+            hi = mid - 1
+    return lo
+
+
+def _decide(s: str, s_all: bool, t: str, t_all: bool):
+    """The sign of ``(_natural(S), 0, S)`` against the same of ``T``, from prefixes ``s`` and ``t``.
+
+    ``S`` and ``T`` are the full texts; ``s_all`` says whether ``s`` is all of
+    ``S``.  None when the prefixes do not decide it (longer ones are needed).
+    The natural order compares alternating text and digit-run tokens; the
+    first difference of the texts decides it unless it falls in a run of
+    digits, which are then compared as numbers once both runs are complete.
+    """
+    m = min(len(s), len(t))
+    d = _first_difference(s, t, m)
+    if d == m:
+        if len(s) == len(t) and s_all and t_all:
+            return 0
+        if len(s) == m and s_all:
+            return -1  # a proper prefix is smaller in the natural order, and as text
+        if len(t) == m and t_all:
+            return 1
+        return None
+    sd, td = s[d].isdecimal(), t[d].isdecimal()
+    after_digit = d > 0 and s[d - 1].isdecimal()
+    if not after_digit and not (sd and td):
+        if sd:
+            return -1  # the text token of s ends here, t's goes on
+        if td:
+            return 1
+        return -1 if s[d] < t[d] else 1
+    r = d
+    while r > 0 and s[r - 1].isdecimal():
+        r -= 1
+    es, et = d, d
+    while es < len(s) and s[es].isdecimal():
+        es += 1
+    while et < len(t) and t[et].isdecimal():
+        et += 1
+    if (es == len(s) and not s_all) or (et == len(t) and not t_all):
+        return None
+    ns, nt = int(s[r:es]), int(t[r:et])
+    if ns != nt:
+        return -1 if ns < nt else 1
+    if es == et:  # the same run: the text tokens after it differ at d
+        return -1 if s[d] < t[d] else 1
+    return "full"  # equal numbers spelt differently (leading zeros): compare the whole keys
+
+
+def _class(f: Formula) -> int:
+    k = f._key
+    if k is not None:
+        return k[0]
+    return 2 if f.is_boolean else 3
+
+
+def _compare(f: Formula, g: Formula) -> int:
+    """The sign of ``_sort_key(f)`` against ``_sort_key(g)``, without rendering large texts in full.
+
+    Small formulas compare their sort keys (kept on the node); large ones
+    compare growing prefixes of their texts and stop at the first difference
+    that decides the order (see :func:`_decide`), so sorting the operands of a
+    large formula does not render its megabyte-long text again and again.
+    """
+    if f is g:
+        return 0
+    cf, cg = _class(f), _class(g)
+    if cf != cg:
+        return -1 if cf < cg else 1
+    if (f._key is not None or f.size <= _KEYED_SIZE) and (g._key is not None or g.size <= _KEYED_SIZE):
+        a, b = _sort_key(f), _sort_key(g)
+        return 0 if a == b else (-1 if a < b else 1)
+    length = _PREFIX
+    while True:
+        s, s_all = _prefix(f, length)
+        t, t_all = _prefix(g, length)
+        r = _decide(s, s_all, t, t_all)
+        if r == "full":
+            a, b = _sort_key(f), _sort_key(g)
+            return 0 if a == b else (-1 if a < b else 1)
+        if r is not None:
+            return r
+        length *= 4
+
+
+class _Order:
+    """A sort key for :func:`sorted` that orders formulas as :func:`_sort_key` does, through :func:`_compare`."""
+
+    __slots__ = ("f",)
+
+    def __init__(self, f: Formula):
+        self.f = f
+
+    def __lt__(self, other: "_Order") -> bool:
+        return _compare(self.f, other.f) < 0
 
 
 def _intern(kind: str, children: tuple = (), name: str | None = None) -> Formula:
@@ -324,6 +480,7 @@ def _intern(kind: str, children: tuple = (), name: str | None = None) -> Formula
     else:
         k = None  # (2 or 3, natural text, 0, text), computed on first use
     s(f, "_key", k)
+    s(f, "_head", None)
     _table[key] = f
     return f
 
@@ -401,7 +558,7 @@ def _nary(kind: str, unit: Formula, zero: Formula, operands: Iterable[Formula]) 
         return unit
     if len(seen) == 1:
         return next(iter(seen))
-    return _intern(kind, tuple(sorted(seen, key=_sort_key)))
+    return _intern(kind, tuple(sorted(seen, key=_Order)))
 
 
 def And(*operands: Formula) -> Formula:
@@ -419,7 +576,7 @@ def Or(*operands: Formula) -> Formula:
 
 
 def _sorted_pair(a: Formula, b: Formula) -> tuple:
-    return (a, b) if _sort_key(a) <= _sort_key(b) else (b, a)
+    return (a, b) if _compare(a, b) <= 0 else (b, a)
 
 
 def Xor(a: Formula, b: Formula) -> Formula:
