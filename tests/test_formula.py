@@ -3,6 +3,7 @@ import pickle
 
 import pytest
 from hypothesis import given
+from hypothesis import strategies as st
 
 from ltlkit import Lasso, holds, nnf, parse, to_spin
 from ltlkit import formula as fm
@@ -54,6 +55,58 @@ def test_size_aps_and_boolean():
 
 def test_operands_sort_naturally():
     assert str(parse("p10 & p2 & p1")) == "p1 & p2 & p10"
+
+
+@pytest.mark.parametrize("text, canonical", [
+    ("a01 & a1 & a001 & a10 & a9", "a001 & a01 & a1 & a9 & a10"),
+    ("X a01 | X a1 | X a001 | X a10 | Xa9 | X b", "Xa001 | Xa01 | Xa1 | Xa9 | Xa10 | Xb"),
+    ("F(a0 U b) & F(a00 U b) & F(a U b) & G c", "F(a0 U b) & F(a00 U b) & F(a U b) & Gc"),
+    ("(X X a1 <-> X X a01)", "XXa01 <-> XXa1"),
+    ("F x10y & F x9y & F x9 & F x", "Fx & Fx9 & Fx9y & Fx10y"),
+])
+def test_the_canonical_order_of_operands(text, canonical):
+    # literals first, then boolean, then temporal formulas, each by the natural order of their text
+    assert str(parse(text)) == canonical
+
+
+def test_large_operands_are_ordered_by_their_whole_text():
+    # the texts first differ past the first prefix that is compared (2,048 characters), in a digit run
+    n = 3000
+    x9, x10, x01, x1 = (fm.X(parse("X" * (n - 1) + " " + p)) for p in ("a9", "a10", "a01", "a1"))
+    assert min(f.size for f in (x9, x10, x01, x1)) > fm._KEYED_SIZE
+    assert str(fm.Or(x10, x9)) == "X" * n + "a9 | " + "X" * n + "a10"           # 9 < 10 as numbers
+    assert str(fm.And(x1, x01)) == "X" * n + "a01 & " + "X" * n + "a1"          # equal numbers: by text
+    assert str(fm.Xor(x10, x1)).startswith("X" * n + "a1 xor")
+    assert str(fm.Or(x9, fm.F(x10))) == "F" + "X" * n + "a10 | " + "X" * n + "a9"    # "F" < "X"
+
+
+_DIGITY = st.text(alphabet="a0129 |()XU", max_size=12)
+
+
+@given(_DIGITY, _DIGITY)
+def test_a_prefix_decides_the_order_only_as_the_whole_texts_do(s, t):
+    whole = (fm._natural(s), 0, s), (fm._natural(t), 0, t)
+    sign = (whole[0] > whole[1]) - (whole[0] < whole[1])
+    decided = fm._decide(s, True, t, True)
+    assert decided == sign or (decided == "full" and fm._natural(s) == fm._natural(t))
+    for i in range(len(s) + 1):
+        for j in range(len(t) + 1):
+            r = fm._decide(s[:i], i == len(s), t[:j], j == len(t))
+            assert r is None or r == "full" or r == sign, (s[:i], t[:j])
+
+
+@given(st.lists(formulas(aps=("a", "b", "p1", "p01", "p10", "p2"), max_leaves=10), min_size=2, max_size=6))
+def test_prefix_comparison_agrees_with_the_sort_key(fs):
+    keyed = sorted(fs, key=fm._sort_key)
+    saved = fm._KEYED_SIZE, fm._PREFIX
+    fm._KEYED_SIZE, fm._PREFIX = -1, 1   # every pair through the prefixes, from a single character on
+    try:
+        assert sorted(fs, key=fm._Order) == keyed
+        for f, g in zip(fs, fs[1:]):
+            key_f, key_g = fm._sort_key(f), fm._sort_key(g)
+            assert fm._compare(f, g) == (key_f > key_g) - (key_f < key_g)
+    finally:
+        fm._KEYED_SIZE, fm._PREFIX = saved
 
 
 def test_ap_names_are_quoted_when_needed():

@@ -114,6 +114,27 @@ def test_a_bounded_operator_is_refused_before_it_is_expanded():
     assert f.size < limits.MAX_FORMULA_SIZE
 
 
+def test_nested_bounded_operators_are_built_without_printing_their_text(monkeypatch):
+    # operands are ordered by text prefixes: F[0..500] F[0..500] a (1.76 million characters) is built
+    # printing a few million characters in all, not its 500 large subformulas' texts in full
+    printed = []
+    pieces = fm._pieces
+
+    def counted(*args, **kwargs):
+        for p in pieces(*args, **kwargs):
+            printed.append(len(p))
+            yield p
+
+    monkeypatch.setattr(fm, "_pieces", counted)
+    f = parse("F[0..500] F[0..500] a")
+    assert f.size == 753_001 and sum(printed) < 5_000_000
+    with pytest.raises(FormulaLimitError) as info:
+        parse("F[0..500] F[0..500] F[0..500] a")   # size 376 million: refused before it is built
+    e = info.value
+    assert e.limit == "MAX_FORMULA_SIZE" and (e.line, e.column) == (1, 1)
+    assert sum(printed) < 10_000_000
+
+
 def test_the_depth_error_points_at_the_operator_that_crossed_the_limit():
     n = limits.MAX_FORMULA_DEPTH
     with pytest.raises(FormulaLimitError) as info:
