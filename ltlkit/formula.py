@@ -126,7 +126,11 @@ class Formula:
     The text (``str``), the sort key and ``aps`` are computed on first use,
     without recursion, so deep formulas (``X`` chained 10,000 times) cost
     memory linear in their number of nodes; texts longer than 10,000
-    characters are not kept.
+    characters are not kept.  Operands larger than 2,000 are ordered by
+    comparing prefixes of their texts (the first 2,048 characters are kept on
+    the node) up to the first difference that decides the order, which is
+    the order of :attr:`sort_key`, so building a large formula does not print
+    its subformulas in full.
     """
 
     __slots__ = ("kind", "children", "name", "size", "depth", "is_boolean", "_aps", "_str", "_key", "_head",
