@@ -71,6 +71,11 @@ def to_rtamt(f) -> str:
     raise AssertionError(k)
 
 
+def _has_constant(f) -> bool:
+    """Whether ``true`` or ``false`` occurs in ``f`` (rtamt's syntax has neither)."""
+    return f.kind in (fm.TRUE.kind, fm.FALSE.kind) or any(_has_constant(g) for g in f.children)
+
+
 def rtamt_values(f, signals: dict) -> np.ndarray:
     rtamt = pytest.importorskip("rtamt")
     spec = rtamt.StlDiscreteTimeSpecification()
@@ -96,7 +101,7 @@ def signal_sets(draw, min_size=1, max_size=8):
 @settings(max_examples=2000 if SLOW else 150)
 @given(formulas(aps=APS, max_leaves=6, constants=False), signal_sets(min_size=2))
 def test_equals_rtamt_at_every_position(f, signals):
-    assume(f.aps)  # the constructors can still fold a formula into true or false
+    assume(not _has_constant(f))  # the constructors can fold a subformula (a | !a) into true or false
     r = evaluate(f, signals)
     np.testing.assert_allclose(r.traces[f], rtamt_values(f, signals), rtol=0, atol=1e-9)
 
