@@ -1,0 +1,98 @@
+"""Degeneralization and WDBA minimization at the edges the other tests miss.
+
+Each test pins one behaviour that a survivor of tests/mutation.py (``ltlkit/degeneralize.py``,
+``ltlkit/wdba.py``, seed 1, sample 15) changed: a state-based automaton with no acceptance set,
+the always-full shortcut of the counter, the exact ``max_work`` budget of :func:`single_mark`, and
+truth-table signatures at exactly :data:`~ltlkit.label.MAX_TABLE_APS` propositions.  The figures
+are worked out by hand in each docstring.
+"""
+
+from ltlkit import degeneralize
+from ltlkit.automaton import Automaton
+from ltlkit.degeneralize import single_mark
+from ltlkit.label import MAX_TABLE_APS, Label
+from ltlkit.wdba import minimize_weak_deterministic
+
+
+def test_state_based_without_sets_becomes_one_set_accepting_everything():
+    """No acceptance set: every infinite run accepts, so the result marks every state with set 0."""
+    t = Label.true()
+    a = Label.literal(0)
+    aut = Automaton(aps=("a",), num_states=2, initial=0, num_sets=0, state_based=True,
+                    edges=[(0, 1, a, ()), (0, 0, ~a, ()), (1, 1, t, ())])
+    ba = degeneralize(aut)
+    assert ba.num_sets == 1 and ba.state_based
+    assert ba.num_states == 2
+    assert len(ba.edges) == 3 and all(e.marks == frozenset({0}) for e in ba.edges)
+    assert list(ba.origins) == [(0, 0), (1, 0)]
+
+
+def test_always_full_state_gets_one_copy():
+    """A self-loop carrying both sets: the initial state starts at level k, so one state suffices.
+
+    Without the always-full shortcut the initial copy is at level 0 and its loop leads to the
+    level-2 copy: two states.
+    """
+    t = Label.true()
+    aut = Automaton(aps=("a",), num_states=1, initial=0, num_sets=2, edges=[(0, 0, t, {0, 1})])
+    ba = degeneralize(aut)
+    assert ba.num_states == 1
+    assert ba.origins[0] == (0, 2)
+    assert [(e.src, e.dst, e.marks) for e in ba.edges] == [(0, 0, frozenset({0}))]
+
+
+def _ring(n):
+    t = Label.true()
+    return Automaton(aps=("a",), num_states=n, initial=0, num_sets=2,
+                     edges=[(i, (i + 1) % n, t, {0, 1}) for i in range(n)])
+
+
+def test_single_mark_budget_is_inclusive():
+    """A ring whose edges all carry both sets: every edge may be in ``E``, and one is enough.
+
+    With ``n`` edges the shrink costs ``|E| * n = n * n``; at the default ``max_work = 40_000`` a
+    ring of 200 (exactly the budget) is shrunk to one marked edge (the last one tried: dropping it
+    would leave the whole ring unmarked), while a ring of 201 (over the budget) keeps all marked.
+    """
+    assert 200 * 200 == 40_000
+    small = single_mark(_ring(200))
+    assert [i for i, e in enumerate(small.edges) if e.marks] == [199]
+    big = single_mark(_ring(201))
+    assert all(e.marks == frozenset({0}) for e in big.edges)
+    # the same shrink is reachable under the budget by passing it explicitly
+    assert sum(1 for e in single_mark(_ring(201), max_work=201 * 201).edges if e.marks) == 1
+    assert sum(1 for e in single_mark(_ring(200), max_work=200 * 200 - 1).edges if e.marks) == 200
+
+
+def _two_covers():
+    """Two irredundant covers of 'p0, p1, p2 not all equal': equal letters, different cubes."""
+    p0, p1, p2 = (Label.literal(i) for i in range(3))
+    first = (p0 & ~p1) | (p1 & ~p2) | (p2 & ~p0)
+    second = (~p0 & p1) | (~p1 & p2) | (~p2 & p0)
+    return first, second
+
+
+def _diamond(num_aps):
+    """0 -p0-> 1, 0 -!p0-> 2; 1 and 2 go to the accepting sink 3 on the same letters, written
+    with different cubes, and to the rejecting sink 4 otherwise; 1 and 2 are Moore-equivalent."""
+    first, second = _two_covers()
+    assert first != second and first.cubes != second.cubes
+    assert (first & ~second).is_false and (second & ~first).is_false  # the same letters
+    t = Label.true()
+    p0 = Label.literal(0)
+    aps = tuple(f"p{i}" for i in range(num_aps))
+    return Automaton(aps=aps, num_states=5, initial=0, num_sets=1, state_based=True, edges=[
+        (0, 1, p0, ()), (0, 2, ~p0, ()),
+        (1, 3, first, ()), (1, 4, ~first, ()),
+        (2, 3, second, ()), (2, 4, ~second, ()),
+        (3, 3, t, {0}), (4, 4, t, ())])
+
+
+def test_moore_merges_equal_letter_sets_at_max_table_aps():
+    """Up to MAX_TABLE_APS propositions the signatures compare truth tables, so states 1 and 2
+    merge: four states (0, {1, 2}, accepting sink, rejecting sink), at 3 and at exactly 14."""
+    assert MAX_TABLE_APS == 14
+    for num_aps in (3, MAX_TABLE_APS):
+        small = minimize_weak_deterministic(_diamond(num_aps))
+        assert small.num_states == 4, num_aps
+        assert sorted(min(o) for o in small.origins) == [0, 1, 3, 4]  # one class holds 1 and 2
