@@ -63,9 +63,10 @@ MODULES = {
     "ltlkit/ltl2tgba.py": ["tests/test_translate.py", "tests/test_oracles.py", "tests/test_quality.py",
                            "tests/test_fast_paths.py", "tests/test_mutation_kills_translate.py"],
     "ltlkit/simulation.py": ["tests/test_quality.py", "tests/test_oracles.py", "tests/test_fast_paths.py"],
-    "ltlkit/degeneralize.py": ["tests/test_automata.py", "tests/test_quality.py", "tests/test_oracles.py"],
+    "ltlkit/degeneralize.py": ["tests/test_automata.py", "tests/test_quality.py", "tests/test_oracles.py",
+                               "tests/test_mutation_kills_automata.py"],
     "ltlkit/wdba.py": ["tests/test_quality.py", "tests/test_sccreduce.py", "tests/test_oracles.py",
-                       "tests/test_fast_paths.py"],
+                       "tests/test_fast_paths.py", "tests/test_mutation_kills_automata.py"],
     "ltlkit/product.py": ["tests/test_quality.py", "tests/test_planning.py", "tests/test_oracles.py",
                           "tests/test_mutation_kills_planning.py"],
     "ltlkit/optimal.py": ["tests/test_planning.py", "tests/test_optimal.py", "tests/test_mutation_kills_planning.py"],
@@ -133,6 +134,18 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/ltl2tgba.py", "+            r = [(p1 | p2, n1 ^ n2, x1 | x2, q1 | q2)",
      "flat() folds factors whose supports are disjoint (factor lists with more than one factor come only "
      "from _conjoin's independent groups), so n1 & n2 == 0 and n1 ^ n2 == n1 | n2"),
+    ("ltlkit/degeneralize.py", "+                while nxt != k and rank[nxt] in e.marks:",
+     "nxt starts at base <= k - 1 (k >= 1 there: k == 0 returned earlier) and grows by one, so the first "
+     "value that fails < k is k itself: != k stops at the same place"),
+    ("ltlkit/wdba.py", "+    top = 2 * (count ** 1)",
+     "every colour is top or top - 1 lowered by the decrements along the condensation, so top - 2 shifts "
+     "every colour by the same even amount; only parities (verdicts) and min are used, both unchanged "
+     "(Python's % gives the parity of negative colours too)"),
+    ("ltlkit/wdba.py", "+    cls = [- 2] * n",
+     "the initial class is never read: states reaching a cycle get int(accepting) before refinement and "
+     "their signatures read only such states (closed under successors); the others lie on no cycle "
+     "(every state on one seeds the closed set), so they form a DAG that Kahn's pass assigns successors "
+     "first, each before a predecessor reads it; every entry is overwritten before it is returned"),
     ("ltlkit/wdba.py", "not closed[s] and pending[s] <= 0)",
      "pending holds counts of successors, >= 0 when the queue is made"),
     ("ltlkit/wdba.py", "accepting[e.dst] is not status[c]:",

@@ -96,3 +96,16 @@ def test_moore_merges_equal_letter_sets_at_max_table_aps():
         small = minimize_weak_deterministic(_diamond(num_aps))
         assert small.num_states == 4, num_aps
         assert sorted(min(o) for o in small.origins) == [0, 1, 3, 4]  # one class holds 1 and 2
+
+
+def test_quotient_numbers_cycle_classes_before_transient_ones():
+    """The state order of the minimized automaton: the initial class first, then the classes of the
+    states that reach a cycle (numbered by the refinement over those states alone), then the
+    transient classes, successors first.  On the diamond: 0, sink 3, sink 4, then {1, 2}.
+
+    (Refining every state together gives the same partition but numbers the classes in state
+    order, 0, {1, 2}, 3, 4, and costs one refinement round per transient state of a chain.)
+    """
+    small = minimize_weak_deterministic(_diamond(3))
+    assert list(small.origins) == [frozenset({0}), frozenset({3}), frozenset({4}), frozenset({1})]
+    assert [(e.src, e.dst) for e in small.edges if e.marks] == [(1, 1)]  # sink 3 accepts
