@@ -27,6 +27,7 @@ from ltlkit.geometry import Region
 from ltlkit.monitor import Monitor
 from ltlkit.robustness import Interval, RobustMonitor, diagnose, evaluate, robustness
 from ltlkit.semantics import holds_finite
+from ltlkit.simplify import postorder
 from ltlkit.strategies import formulas, lasso_words
 
 from conftest import ROOT
@@ -73,7 +74,7 @@ def to_rtamt(f) -> str:
 
 def _has_constant(f) -> bool:
     """Whether ``true`` or ``false`` occurs in ``f`` (rtamt's syntax has neither)."""
-    return f.kind in (fm.TRUE.kind, fm.FALSE.kind) or any(_has_constant(g) for g in f.children)
+    return any(g.kind in (fm.TRUE.kind, fm.FALSE.kind) for g in postorder(f))
 
 
 def rtamt_values(f, signals: dict) -> np.ndarray:
