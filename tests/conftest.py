@@ -6,12 +6,17 @@ every mutant on the same examples) and ``thorough`` (slow; select with
 LTLKIT_PROFILE=thorough or LTLKIT_SLOW=1).
 
 LTLKIT_MUTATION_SELECT names a JSON list of test node ids: only those run, in
-that order (tests/mutation.py's per-mutant test selection).
+that order (tests/mutation.py's per-mutant test selection).  It may instead
+name a JSON object from node id to a time limit in seconds: then a test that
+runs (setup, call and teardown) longer than its limit ends the whole run with
+exit status 124 (TIMEOUT_EXIT), so that one hung test does not use up the
+judge's budget for all of them.
 """
 
 import json
 
 import os
+import signal
 import sys
 from pathlib import Path
 
@@ -54,10 +59,44 @@ def bench_formulas() -> list[tuple[str, str]]:
     return out
 
 
+TIMEOUT_EXIT = 124  # the exit status of a run stopped by a per-test time limit (tests/mutation.py)
+_limits: dict[str, float] = {}  # node id -> seconds, from LTLKIT_MUTATION_SELECT
+_running: list = []  # the item whose limit is armed
+
+
+def _over_limit(signum, frame):
+    item = _running[0]
+    capture = item.config.pluginmanager.getplugin("capturemanager")
+    if capture is not None:
+        capture.suspend_global_capture(in_=True)
+    sys.stdout.write(f"\nper-test time limit exceeded ({item.nodeid})\n")
+    sys.stdout.flush()
+    os._exit(TIMEOUT_EXIT)  # not an exception: the code under test could catch that
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_protocol(item, nextitem):
+    limit = _limits.get(item.nodeid)
+    if limit is None:
+        yield
+        return
+    _running[:] = [item]
+    previous = signal.signal(signal.SIGALRM, _over_limit)
+    signal.setitimer(signal.ITIMER_REAL, limit)
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
+
+
 def pytest_collection_modifyitems(config, items):
     select = os.environ.get("LTLKIT_MUTATION_SELECT")
     if select:  # keep only the listed tests, in the listed order
-        order = {nodeid: i for i, nodeid in enumerate(json.loads(Path(select).read_text()))}
+        listed = json.loads(Path(select).read_text())
+        if isinstance(listed, dict):
+            _limits.update({nodeid: float(limit) for nodeid, limit in listed.items()})
+        order = {nodeid: i for i, nodeid in enumerate(listed)}
         kept = sorted((item for item in items if item.nodeid in order), key=lambda item: order[item.nodeid])
         config.hook.pytest_deselected(items=[item for item in items if item.nodeid not in order])
         items[:] = kept

@@ -23,7 +23,10 @@ first, with ``pytest -x``.  A change outside every function body (module
 constants, signatures, defaults, decorators) runs all of the module's tests.
 A mutant that no test reaches survives without a run.  A run longer than
 ``--timeout-factor`` times the selected tests' mapped time (plus 30 s) is
-killed as a timeout; timeouts are counted separately.
+killed as a timeout, and so is one whose test runs longer than that factor
+times its own mapped time (plus ``PER_TEST_GRACE``), which stops a mutant that
+hangs one test long before the whole budget; timeouts count as kills and are
+also counted separately.
 
 It prints, per module, killed / survived / equivalent counts and the score
 killed / (killed + survived), then every survivor as a diff.  A survivor is
@@ -134,6 +137,38 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/ltl2tgba.py", "+            r = [(p1 | p2, n1 ^ n2, x1 | x2, q1 | q2)",
      "flat() folds factors whose supports are disjoint (factor lists with more than one factor come only "
      "from _conjoin's independent groups), so n1 & n2 == 0 and n1 ^ n2 == n1 | n2"),
+    ("ltlkit/ltl2tgba.py", "+            r = [(p1 ^ p2, n1 | n2, x1 | x2, q1 | q2)",
+     "the same reason for the positive literals: flat()'s factors have disjoint supports, so p1 & p2 == 0"),
+    ("ltlkit/ltl2tgba.py", "+        elif k is fm.EVENTUALLY:",
+     "'F' is one character: CPython keeps a single object for each one-character string, so `is` agrees "
+     "with `==` on every kind"),
+    ("ltlkit/ltl2tgba.py", "+    step = max( 0, 2_000_000 // n)",
+     "2_000_000 // n >= 1 unless one call prunes more than two million distinct terms; only there does "
+     "the mutant differ (range() with step 0 raises), and the original would then need n passes over "
+     "n x 1 matrices (over 4e12 comparisons): no translation that finishes gets there"),
+    # The next four only add _prune calls on products of independent operands (no shared literal,
+    # obligation or promise).  Such a product is duplicate-free and irredundant: a term dominating
+    # t1 x t2 is some u1 x u2 with u1 dominating t1 and u2 dominating t2 (the bits are disjoint), and
+    # every factor is irredundant (it comes out of _prune or is such a product); so _prune returns the
+    # same terms, stably sorted by weight.  The automata are the same up to the numbering of states and
+    # sets: checked on 1,838 formulas (the bench families, their negations and 1,500 random ones), all
+    # identical edge for edge except 25 renumbered under `a[1] * b[1]`.
+    ("ltlkit/ltl2tgba.py", "+    if not (la & lb or xa ** xb or qa & qb):",
+     "with la & lb == 0, xa ** xb is 0 only when xa == 0 < xb, where xa & xb == 0 as well (and qa & qb == 0, "
+     "promise bits being next bits): the mutant never skips a pruning, it only adds prunings of "
+     "independent products (see the note above)"),
+    ("ltlkit/ltl2tgba.py", "+    if not (la & lb or xa & xb or qa >> qb):",
+     "a term's promise bits are among its next bits (a promise is only made as (0, 0, me, me), and products "
+     "and unions take unions), so qa & qb != 0 implies xa & xb != 0: the third test never decides, and the "
+     "mutant only adds prunings of independent products (see the note above)"),
+    ("ltlkit/ltl2tgba.py", "+    return not (a[0] & b[0] or a[1] * b[1] or a[2] & b[2])",
+     "a[1] * b[1] is nonzero whenever a[1] & b[1] is, so _conjoin only puts more factors into one group; "
+     "their product is the flat product of the separate factors, pruned where independent (see the note "
+     "above): the same terms"),
+    ("ltlkit/ltl2tgba.py", "for t in members[ 0:]:",
+     "multiplies a group's first factor by itself first: t x t = t, and t x u for t != u is dominated by t; "
+     "the self-product shares its support, so _prune keeps exactly the factor's terms (it is irredundant), "
+     "sorted by weight: the same terms, then the same products (identical automata on the 1,838 formulas)"),
     ("ltlkit/degeneralize.py", "+                while nxt != k and rank[nxt] in e.marks:",
      "nxt starts at base <= k - 1 (k >= 1 there: k == 0 returned earlier) and grows by one, so the first "
      "value that fails < k is k itself: != k stops at the same place"),
@@ -154,6 +189,8 @@ EQUIVALENT: list[tuple[str, str, str]] = [
 
 
 PYTEST = ["-m", "pytest", "-x", "-q", "-p", "no:cacheprovider", "-p", "no:randomly"]
+PER_TEST_GRACE = 10.0  # seconds a selected test may run beyond factor * its mapped time
+TIMEOUT_EXIT = 124  # tests/conftest.py's exit status when a test runs past its limit
 MARK = "MUTATION-JUDGE "  # the judge's one-line summary in a mutant's recorded output
 
 
@@ -321,6 +358,11 @@ def annotation_only(original: str, mutated: str) -> bool:
     return bare(original) == bare(mutated)
 
 
+def limits(tests: list[str], mapping: dict, factor: float) -> dict[str, float]:
+    """Each selected test's time limit, in the order given: ``factor`` times its mapped time plus a grace."""
+    return {n: round(PER_TEST_GRACE + factor * mapping["tests"][n], 2) for n in tests}
+
+
 def _judge(module: str, out: Path, factor: float, full: bool = False) -> int:
     """The test command of a mutant: exit 0 if the selected tests pass (survived), 1 if not (killed).
 
@@ -353,7 +395,7 @@ def _judge(module: str, out: Path, factor: float, full: bool = False) -> int:
         files += sorted({n for n in tests if n.startswith("tests/test_doctests.py::")})
         budget = 30.0 + factor * sum(mapping["tests"][n] for n in tests)
     with tempfile.NamedTemporaryFile("w", suffix=".json", dir=out, delete=False) as tmp:
-        json.dump(tests, tmp)
+        json.dump(limits(tests, mapping, factor), tmp)
     if not full:
         env = dict(_env(), LTLKIT_MUTATION_SELECT=tmp.name)
     start = time.perf_counter()
@@ -366,7 +408,7 @@ def _judge(module: str, out: Path, factor: float, full: bool = False) -> int:
     finally:
         os.unlink(tmp.name)
         marker.unlink(missing_ok=True)
-    verdict = {0: "survived", -1: "timeout", 5: "no test collected"}.get(code, "killed")
+    verdict = {0: "survived", -1: "timeout", TIMEOUT_EXIT: "timeout", 5: "no test collected"}.get(code, "killed")
     print(MARK + json.dumps(dict(summary, verdict=verdict, seconds=round(time.perf_counter() - start, 2),
                                  tail=tail)))
     return 0 if code == 0 else 1
@@ -391,18 +433,42 @@ def _run(*argv: str, env=None) -> subprocess.CompletedProcess:
     return subprocess.run(argv, cwd=ROOT, env=env, capture_output=True, text=True)
 
 
+def drawn(items: list, size: int, seed: int) -> set:
+    """The job ids of a seeded sample of ``size`` work items (all of them if there are no more)."""
+    items = sorted(items, key=lambda w: [(m.operator_name, m.occurrence, str(m.module_path)) for m in w.mutations])
+    return {w.job_id for w in (random.Random(seed).sample(items, size) if len(items) > size else items)}
+
+
 def _sample(session: Path, size: int, seed: int) -> None:
     """Mark all but a seeded random sample of the mutants as skipped (drawn by operator and occurrence)."""
     from cosmic_ray.work_db import WorkDB, use_db
     from cosmic_ray.work_item import WorkerOutcome, WorkResult
     with use_db(str(session), WorkDB.Mode.open) as db:
-        items = sorted(db.pending_work_items,
-                       key=lambda w: [(m.operator_name, m.occurrence, str(m.module_path)) for m in w.mutations])
-        if len(items) <= size:
-            return
-        keep = {w.job_id for w in random.Random(seed).sample(items, size)}
+        items = db.pending_work_items
+        keep = drawn(items, size, seed)
         db.set_multiple_results([w.job_id for w in items if w.job_id not in keep],
                                 WorkResult(worker_outcome=WorkerOutcome.SKIPPED))
+
+
+def _grow(session: Path, old: int, size: int, seed: int) -> bool:
+    """Extend a session's seeded sample of ``old`` mutants to ``size``, keeping the judged ones.
+
+    The mutants the larger sample adds lose their "skipped" mark and are judged next.  False (nothing
+    changed) if the smaller sample is not part of the larger one: ``random.sample`` draws a prefix of the
+    same sequence for every size, except where it switches method (e.g. 20 and 25 of 100 items).
+    """
+    import sqlite3
+
+    from cosmic_ray.work_db import WorkDB, use_db
+    with use_db(str(session), WorkDB.Mode.open) as db:
+        items = db.work_items
+    before, after = drawn(items, old, seed), drawn(items, size, seed)
+    if not before <= after:
+        return False
+    with sqlite3.connect(session) as con:
+        con.executemany("DELETE FROM work_results WHERE job_id = ? AND worker_outcome = 'SKIPPED'",
+                        [(job,) for job in after - before])
+    return True
 
 
 def _forget_survivors(session: Path, module: str) -> int:
@@ -461,7 +527,14 @@ def mutate(module: str, *, sample: int | None, seed: int, factor: float, out: Pa
     (out / f"{stem}.judge").unlink(missing_ok=True)  # left by a judge killed outright: its group is gone
     original = (ROOT / module).read_text()
     config.write_text(_config(module, out, factor, full=rejudge))
-    want = f"{_digest(module)} sample={sample} seed={seed}"
+    code = _digest(module)
+    want = f"{code} sample={sample} seed={seed}"
+    had = source_key.read_text().split() if source_key.exists() else []
+    if (session.exists() and sample and len(had) == 3 and had[0] == code and had[2] == f"seed={seed}"
+            and had[1].startswith("sample=") and had[1][7:].isdigit() and int(had[1][7:]) < sample
+            and _grow(session, int(had[1][7:]), sample, seed)):
+        source_key.write_text(want)  # a larger sample of the same code and seed: the judged mutants stay
+        print(f"{module}: sample grown from {had[1][7:]} to {sample} mutants (seed {seed})", flush=True)
     if session.exists() and (not source_key.exists() or source_key.read_text() != want):
         session.unlink()  # the module changed (or another sample was asked for): its mutants are other ones
     if not session.exists():

@@ -77,3 +77,60 @@ def test_the_selection_variable_runs_exactly_the_listed_tests_in_order(tmp_path)
                           cwd=tmp_path, env=dict(env, PYTHONPATH=str(ROOT / "tests")), capture_output=True, text=True)
     ran = [line.split("::")[1].split()[0] for line in proc.stdout.splitlines() if "PASSED" in line]
     assert proc.returncode == 0 and ran == ["test_b", "test_a"], proc.stdout
+
+
+def test_a_test_past_its_time_limit_ends_the_run_as_a_timeout(tmp_path):
+    target = tmp_path / "test_hang.py"
+    target.write_text("import time\n\ndef test_quick():\n    pass\n\ndef test_hang():\n    time.sleep(60)\n\n"
+                      "def test_after():\n    pass\n")
+    listed = tmp_path / "select.json"
+    listed.write_text(json.dumps({f"{target.name}::test_quick": 5.0, f"{target.name}::test_hang": 0.5,
+                                  f"{target.name}::test_after": 5.0}))
+    env = dict(os.environ, LTLKIT_MUTATION_SELECT=str(listed), PYTHONPATH=str(ROOT / "tests"))
+    proc = subprocess.run([sys.executable, "-m", "pytest", "-v", "-p", "no:cacheprovider", "--rootdir", str(tmp_path),
+                           "-c", os.devnull, "--confcutdir", str(ROOT / "tests"), "-p", "conftest", str(target)],
+                          cwd=tmp_path, env=env, capture_output=True, text=True, timeout=50)
+    assert proc.returncode == job.TIMEOUT_EXIT, proc.stdout
+    assert "test_quick PASSED" in proc.stdout and "test_after" not in proc.stdout, proc.stdout
+    assert f"per-test time limit exceeded ({target.name}::test_hang)" in proc.stdout
+
+
+def test_each_selected_test_gets_factor_times_its_mapped_time_plus_the_grace():
+    got = job.limits(["t::slow", "t::fast"], MAPPING, 5.0)
+    assert list(got) == ["t::slow", "t::fast"]
+    assert got == {"t::slow": job.PER_TEST_GRACE + 10.0, "t::fast": job.PER_TEST_GRACE + 0.5}
+
+
+def test_a_larger_sample_of_the_same_seed_keeps_the_judged_mutants_and_adds_the_next(tmp_path):
+    from cosmic_ray.work_db import WorkDB, use_db
+    from cosmic_ray.work_item import TestOutcome, WorkerOutcome, WorkResult
+    module = tmp_path / "small.py"
+    module.write_text(SOURCE)
+    config = tmp_path / "cr.toml"
+    config.write_text(f'[cosmic-ray]\nmodule-path = "{module}"\ntimeout = 10\nexcluded-modules = []\n'
+                      'test-command = "true"\n\n[cosmic-ray.distributor]\nname = "local"\n')
+    session = tmp_path / "s.sqlite"
+    subprocess.run(["cosmic-ray", "init", str(config), str(session)], check=True, capture_output=True)
+    job._sample(session, 3, 7)
+    with use_db(str(session), WorkDB.Mode.open) as db:
+        items = db.work_items
+        first = {w.job_id for w in db.pending_work_items}
+        judged = sorted(first)[0]
+        db.set_result(judged, WorkResult(worker_outcome=WorkerOutcome.NORMAL, test_outcome=TestOutcome.KILLED))
+    assert len(items) > 5 and first == job.drawn(items, 3, 7)
+    assert job._grow(session, 3, 5, 7)
+    with use_db(str(session), WorkDB.Mode.open) as db:
+        pending = {w.job_id for w in db.pending_work_items}
+        kept = {job_id: r.test_outcome for job_id, r in db.results if r.worker_outcome != WorkerOutcome.SKIPPED}
+    assert pending | {judged} == job.drawn(items, 5, 7) and kept == {judged: TestOutcome.KILLED}
+
+
+def test_the_same_seed_draws_nested_samples_except_where_random_sample_switches_method():
+    class Item:
+        def __init__(self, i):
+            self.job_id, self.mutations = str(i), [type("M", (), {"operator_name": "op", "occurrence": i,
+                                                                   "module_path": "m.py"})()]
+    items = [Item(i) for i in range(1052)]
+    assert job.drawn(items, 20, 1) <= job.drawn(items, 30, 1)  # the ltl2tgba samples of this session
+    small = items[:100]
+    assert not job.drawn(small, 20, 1) <= job.drawn(small, 25, 1)  # why _grow checks the inclusion
