@@ -65,7 +65,8 @@ MODULES = {
     "ltlkit/sccreduce.py": ["tests/test_sccreduce.py"],
     "ltlkit/ltl2tgba.py": ["tests/test_translate.py", "tests/test_oracles.py", "tests/test_quality.py",
                            "tests/test_fast_paths.py", "tests/test_mutation_kills_translate.py"],
-    "ltlkit/simulation.py": ["tests/test_quality.py", "tests/test_oracles.py", "tests/test_fast_paths.py"],
+    "ltlkit/simulation.py": ["tests/test_quality.py", "tests/test_oracles.py", "tests/test_fast_paths.py",
+                             "tests/test_mutation_kills_reductions.py"],
     "ltlkit/degeneralize.py": ["tests/test_automata.py", "tests/test_quality.py", "tests/test_oracles.py",
                                "tests/test_mutation_kills_automata.py"],
     "ltlkit/wdba.py": ["tests/test_quality.py", "tests/test_sccreduce.py", "tests/test_oracles.py",
@@ -169,6 +170,23 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "multiplies a group's first factor by itself first: t x t = t, and t x u for t != u is dominated by t; "
      "the self-product shares its support, so _prune keeps exactly the factor's terms (it is irredundant), "
      "sorted by weight: the same terms, then the same products (identical automata on the 1,838 formulas)"),
+    ("ltlkit/simulation.py", "if q != p and sims[q] >> p | 1]",
+     "only makes every pair (q, p), q != p, dirty at the start; the loop skips a pair whose bit is clear "
+     "(`if not sims[q] >> p & 1: continue`), so the extra pairs change nothing but the work"),
+    ("ltlkit/simulation.py", "if q0 != p0 and row | p0 & 1)",
+     "only adds pairs to the next round's dirty list; the loop skips a pair whose bit is clear, so the "
+     "extra pairs change nothing but the work"),
+    ("ltlkit/simulation.py", "+        if n == MAX_TABLE_APS and care is None:",
+     "below MAX_TABLE_APS the mutant prunes little brothers with _little_brothers (cubes) instead of "
+     "_little_brothers_tables: the same rule, and tests/test_fast_paths.py checks that both leave the same "
+     "letters on every edge; only the cubes that write a label may differ"),
+    ("ltlkit/simulation.py", "+        if new is size:",
+     "never breaks, so up to max_rounds rounds run; a round that keeps the state and edge counts merged no "
+     "state (a merged state is trimmed) and dropped no edge, so it only removed letters of little brothers. "
+     "That pruning keeps the direct simulation (a pruned letter stays on a big brother, to a simulating "
+     "state with at least its marks), so the next round finds the same classes, no letter left to prune "
+     "(each little brother lost every letter of its big brothers), and the same reverse classes: it returns "
+     "the same automaton. Checked: identical results on 3,676 automata and 2,400 partitioned translations"),
     ("ltlkit/degeneralize.py", "+                while nxt != k and rank[nxt] in e.marks:",
      "nxt starts at base <= k - 1 (k >= 1 there: k == 0 returned earlier) and grows by one, so the first "
      "value that fails < k is k itself: != k stops at the same place"),
@@ -372,6 +390,11 @@ def _judge(module: str, out: Path, factor: float, full: bool = False) -> int:
     maps = json.loads((out / "coverage-map.json").read_text()) if (out / "coverage-map.json").exists() else {}
     mapping = maps.get(module, {"tests": {}, "lines": {}})
     original, mutated = (out / f"{stem}.orig").read_text(), (ROOT / module).read_text()
+    try:
+        ast.parse(mutated)
+    except SyntaxError:  # cosmic-ray can write one (`*` of keyword-only parameters made `&`): no test judges it
+        print(MARK + json.dumps({"scope": "module", "tests": 0, "verdict": "syntax error"}))
+        return 1
     if annotation_only(original, mutated):
         print(MARK + json.dumps({"scope": "annotation", "tests": 0, "verdict": "annotation only"}))
         return 0
@@ -588,6 +611,8 @@ def mutate(module: str, *, sample: int | None, seed: int, factor: float, out: Pa
         summary = _summary(result.get("output"))
         if result["test_outcome"] == "incompetent" or result["worker_outcome"] == "exception":
             row["errors"] += 1
+        elif result["test_outcome"] == "killed" and summary.get("verdict", "syntax error") == "syntax error":
+            row["errors"] += 1  # the judge recorded no verdict: it failed before any test ran (a syntax error)
         elif result["test_outcome"] == "killed":
             row["killed"] += 1
             row["timeouts"] += summary.get("verdict") == "timeout"

@@ -134,3 +134,17 @@ def test_the_same_seed_draws_nested_samples_except_where_random_sample_switches_
     assert job.drawn(items, 20, 1) <= job.drawn(items, 30, 1)  # the ltl2tgba samples of this session
     small = items[:100]
     assert not job.drawn(small, 20, 1) <= job.drawn(small, 25, 1)  # why _grow checks the inclusion
+
+
+def test_a_mutant_that_does_not_parse_is_an_error_not_a_kill(tmp_path, capsys):
+    module = "ltlkit/semantics.py"
+    (tmp_path / "ltlkit_semantics.orig").write_text((ROOT / module).read_text())
+    original = job.ROOT
+    try:
+        job.ROOT = tmp_path
+        (tmp_path / "ltlkit").mkdir()
+        (tmp_path / module).write_text("def f(*, x):\n    return x\n".replace("*", "&"))
+        assert job._judge(module, tmp_path, 5.0) == 1
+    finally:
+        job.ROOT = original
+    assert '"verdict": "syntax error"' in capsys.readouterr().out
