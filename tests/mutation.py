@@ -61,8 +61,8 @@ MODULES = {
                             "tests/test_mutation_kills_semantics.py"],
     "ltlkit/simplify.py": ["tests/test_quality.py", "tests/test_containment.py", "tests/test_oracles.py",
                            "tests/test_fast_paths.py", "tests/test_mutation_kills_simplify.py"],
-    "ltlkit/containment.py": ["tests/test_containment.py"],
-    "ltlkit/sccreduce.py": ["tests/test_sccreduce.py"],
+    "ltlkit/containment.py": ["tests/test_containment.py", "tests/test_mutation_kills_reductions.py"],
+    "ltlkit/sccreduce.py": ["tests/test_sccreduce.py", "tests/test_mutation_kills_reductions.py"],
     "ltlkit/ltl2tgba.py": ["tests/test_translate.py", "tests/test_oracles.py", "tests/test_quality.py",
                            "tests/test_fast_paths.py", "tests/test_mutation_kills_translate.py"],
     "ltlkit/simulation.py": ["tests/test_quality.py", "tests/test_oracles.py", "tests/test_fast_paths.py",
@@ -187,6 +187,19 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "state with at least its marks), so the next round finds the same classes, no letter left to prune "
      "(each little brother lost every letter of its big brothers), and the same reverse classes: it returns "
      "the same automaton. Checked: identical results on 3,676 automata and 2,400 partitioned translations"),
+    ("ltlkit/containment.py", "+    if len(table) > 200001:",
+     "only decides when the memo of signatures is emptied; an emptied memo is refilled with the same values"),
+    ("ltlkit/containment.py", "+        if len(_samples) >= 1_000:",
+     "only decides when the memo of sample encodings is emptied; it is rebuilt the same (seeded) way"),
+    ("ltlkit/containment.py", "+        elif k >= fm.OR:",
+     "'|' sorts after every other kind (!, &, ->, <->, F, G, M, R, U, W, X, X[!], ap, ff, tt, xor), so >= '|' "
+     "is == '|'"),
+    ("ltlkit/containment.py", "+        last = 1",
+     "bit 0 is the only position of the first sample word, Lasso([], [frozenset()]), which is its own last "
+     "position, so the loop sets bit 0 of last anyway"),
+    ("ltlkit/sccreduce.py", "if seen >= full else None",
+     "seen is a union of edge marks, which Automaton keeps within range(num_sets) = full, so seen <= full "
+     "and >= is =="),
     ("ltlkit/degeneralize.py", "+                while nxt != k and rank[nxt] in e.marks:",
      "nxt starts at base <= k - 1 (k >= 1 there: k == 0 returned earlier) and grows by one, so the first "
      "value that fails < k is k itself: != k stops at the same place"),

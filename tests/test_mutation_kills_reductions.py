@@ -4,15 +4,23 @@ tests/mutation.py's survivors: a simulation step that kept a little brother whos
 big brother's (the language is the same, the automaton has a redundant edge); a reverse simulation
 that let a non-initial state simulate the initial one (for pairs (q, p) with q > p, and, through
 `is not`, for an initial state numbered above 256); a class representative other than the initial
-state (the initial state then lost its edges).
+state (the initial state then lost its edges); a containment check that stopped translating one
+temporal operator before its documented bound; an SCC reduction that kept a mark implied by another
+(more sets, the same language), marks left inside a rejecting SCC, and a transient-state merge that failed on two edges with different
+marks to one destination.
 """
 
 import itertools
 
+import networkx as nx
 from hypothesis import given
 
-from ltlkit import Automaton, Lasso, accepts, degeneralize
+from ltlkit import Automaton, Lasso, accepts, degeneralize, nnf, parse
+from ltlkit import formula as fm
+from ltlkit.containment import contained
 from ltlkit.label import Label, truth_table
+from ltlkit.sccreduce import merge_transient, reduce_marks_per_scc
+from ltlkit.simplify import implies, simplify
 from ltlkit.simulation import direct_simulation, reduce_by_simulation, reverse_simulation
 from ltlkit.strategies import automata
 
@@ -94,3 +102,82 @@ def test_an_initial_state_equivalent_to_a_lower_numbered_state_represents_its_cl
     aut = Automaton(aps=("a",), num_states=2, initial=1, num_sets=1, edges=[(0, 0, t, (0,)), (1, 1, t, (0,))])
     red = reduce_by_simulation(aut)
     assert _same_language(red, aut) and (red.num_states, red.num_edges) == (1, 1)
+
+
+def test_containment_is_decided_by_translation_at_exactly_max_temporal_operators():
+    # Propositions no other test uses, so no verdict is cached; an undecided pair is not cached.
+    f, g = parse("X(r1 M r0)"), parse("X r0 U r1")
+    both = simplify(fm.And(nnf(f), nnf(fm.Not(g))))
+    n = len({h for h in fm.subformulas(both) if h.kind in fm.TEMPORAL})
+    assert n >= 2 and not implies(nnf(f), nnf(g))  # only the translation decides it
+    assert contained(f, g, max_temporal=n - 1) is False  # beyond the bound: "not contained" (sound)
+    assert contained(f, g, max_temporal=n) is True
+
+
+def _scc_reference(aut):
+    """The documented result of reduce_marks_per_scc, from networkx's SCCs: its width (per accepting
+    SCC, the number of distinct minimal edge sets among its marks that some internal edge lacks: a mark
+    carried wherever a stronger one is, or everywhere, is not needed), and per edge whether it is
+    transient (then it carries every set) or internal to a rejecting SCC (then it carries none)."""
+    g = nx.DiGraph()
+    g.add_nodes_from(range(aut.num_states))
+    g.add_edges_from((e.src, e.dst) for e in aut.edges)
+    comp = {s: i for i, scc in enumerate(nx.strongly_connected_components(g)) for s in scc}
+    width, kind = 1, {}
+    for c in set(comp.values()):
+        inner = [i for i, e in enumerate(aut.edges) if comp[e.src] == comp[e.dst] == c]
+        carried = {j: frozenset(i for i in inner if j in aut.edges[i].marks) for j in range(aut.num_sets)}
+        if not all(carried.values()):  # a mark missing: rejecting
+            kind.update({(aut.edges[i].src, aut.edges[i].dst, aut.edges[i].label): "rejecting" for i in inner})
+            continue
+        open_ = {m for m in carried.values() if m != frozenset(inner)}
+        width = max(width, len({m for m in open_ if not any(o < m for o in open_)}))
+    kind.update({(e.src, e.dst, e.label): "transient" for e in aut.edges if comp[e.src] != comp[e.dst]})
+    return width, kind
+
+
+@given(automata(aps=AB, max_states=5, max_sets=3, max_edges=12))
+def test_each_scc_keeps_only_the_marks_it_needs(aut):
+    red = reduce_marks_per_scc(aut)
+    # same states; edges whose marks become equal merge (Automaton merges equal ends and marks)
+    assert red.num_states == aut.num_states and red.num_edges <= aut.num_edges
+    assert _same_language(red, aut)
+    if not aut.num_sets:
+        assert red.num_sets == 0
+        return
+    width, kind = _scc_reference(aut)
+    assert red.num_sets == width
+    for e in red.edges:
+        if kind.get((e.src, e.dst, e.label)) == "transient":
+            assert e.marks == frozenset(range(width)), e
+        elif kind.get((e.src, e.dst, e.label)) == "rejecting":
+            assert not e.marks, e
+
+
+def test_a_mark_implied_by_another_is_dropped():
+    # one state: every edge with mark 0 carries mark 1, so only mark 0 is needed
+    a = Label.literal(0)
+    aut = Automaton(aps=("a",), num_states=1, initial=0, num_sets=2,
+                    edges=[(0, 0, a, (0, 1)), (0, 0, ~a, (1,)), (0, 0, Label.true(), ())])
+    red = reduce_marks_per_scc(aut)
+    assert red.num_sets == 1 and _same_language(red, aut)
+
+
+def test_a_transient_state_with_two_edges_to_one_state_merges():
+    # state 0 reaches 1 on a (marked) and on !a (unmarked): its moves are {1: true}, as state 1's are
+    a = Label.literal(0)
+    aut = Automaton(aps=("a",), num_states=2, initial=0, num_sets=1,
+                    edges=[(0, 1, a, (0,)), (0, 1, ~a, ()), (1, 1, Label.true(), (0,))])
+    red = merge_transient(aut)
+    assert red.num_states == 1 and _same_language(red, aut)
+
+
+def test_the_internal_edges_of_a_rejecting_scc_carry_no_mark():
+    # state 0 needs both sets; state 1's loop never carries set 1, so that SCC is rejecting
+    a = Label.literal(0)
+    aut = Automaton(aps=("a",), num_states=2, initial=0, num_sets=2,
+                    edges=[(0, 0, a, (0,)), (0, 0, ~a, (1,)), (0, 1, a, ()), (1, 1, Label.true(), (0,))])
+    red = reduce_marks_per_scc(aut)
+    assert red.num_sets == 2 and _same_language(red, aut)
+    assert [e.marks for e in red.out(1)] == [frozenset()]
+    assert [e.marks for e in red.out(0) if e.dst == 1] == [frozenset({0, 1})]
