@@ -1,9 +1,10 @@
 """Shared test configuration.
 
 Hypothesis profiles: ``ci`` (default, bounded), ``dev`` (quick),
-``mutation`` (derandomized and database-free, so that tests/mutation.py judges
-every mutant on the same examples) and ``thorough`` (slow; select with
-LTLKIT_PROFILE=thorough or LTLKIT_SLOW=1).
+``mutation`` (derandomized, database-free and without shrinking, so that
+tests/mutation.py judges every mutant on the same examples and stops at the
+first failing one) and ``thorough`` (slow; select with LTLKIT_PROFILE=thorough
+or LTLKIT_SLOW=1).
 
 LTLKIT_MUTATION_SELECT names a JSON list of test node ids: only those run, in
 that order (tests/mutation.py's per-mutant test selection).  It may instead
@@ -21,12 +22,15 @@ import sys
 from pathlib import Path
 
 import pytest
-from hypothesis import HealthCheck, settings
+from hypothesis import HealthCheck, Phase, settings
 
 settings.register_profile("ci", max_examples=120, deadline=None,
                           suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 settings.register_profile("dev", max_examples=30, deadline=None)
+# no shrinking under `mutation`: the judge needs only whether some example fails, and shrinking a
+# failure through an expensive check took minutes per killed mutant
 settings.register_profile("mutation", max_examples=60, deadline=None, derandomize=True, database=None,
+                          phases=[Phase.explicit, Phase.reuse, Phase.generate],
                           suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 settings.register_profile("thorough", max_examples=2000, deadline=None,
                           suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
