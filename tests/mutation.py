@@ -200,6 +200,8 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/sccreduce.py", "if seen >= full else None",
      "seen is a union of edge marks, which Automaton keeps within range(num_sets) = full, so seen <= full "
      "and >= is =="),
+    ("ltlkit/degeneralize.py", "+        base = 0 if level >= k else level",
+     "levels lie in 0..k (fresh() and the counter stop at k), so level >= k is level == k"),
     ("ltlkit/degeneralize.py", "+                while nxt != k and rank[nxt] in e.marks:",
      "nxt starts at base <= k - 1 (k >= 1 there: k == 0 returned earlier) and grows by one, so the first "
      "value that fails < k is k itself: != k stops at the same place"),
