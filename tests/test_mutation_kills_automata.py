@@ -7,11 +7,14 @@ truth-table signatures at exactly :data:`~ltlkit.label.MAX_TABLE_APS` propositio
 are worked out by hand in each docstring.
 """
 
+from hypothesis import given
+from hypothesis import strategies as st
+
 from ltlkit import degeneralize
 from ltlkit.automaton import Automaton
 from ltlkit.degeneralize import single_mark
-from ltlkit.label import MAX_TABLE_APS, Label
-from ltlkit.wdba import minimize_weak_deterministic
+from ltlkit.label import MAX_TABLE_APS, Label, from_truth_table
+from ltlkit.wdba import _complete, _normal_acceptance, minimize_weak_deterministic
 
 
 def test_state_based_without_sets_becomes_one_set_accepting_everything():
@@ -109,3 +112,32 @@ def test_quotient_numbers_cycle_classes_before_transient_ones():
     small = minimize_weak_deterministic(_diamond(3))
     assert list(small.origins) == [frozenset({0}), frozenset({3}), frozenset({4}), frozenset({1})]
     assert [(e.src, e.dst) for e in small.edges if e.marks] == [(1, 1)]  # sink 3 accepts
+
+
+@st.composite
+def _weak_parts(draw):
+    """A random automaton as _normal_acceptance takes it: states, edges over 2 propositions (some
+    letters missing), a verdict per state."""
+    n = draw(st.integers(1, 6))
+    edges = draw(st.lists(st.tuples(st.integers(0, n - 1), st.integers(0, n - 1), st.integers(1, 15)),
+                          max_size=3 * n))
+    accepting = draw(st.lists(st.booleans(), min_size=n, max_size=n))
+    return n, [(s, d, from_truth_table(t, 2)) for s, d, t in edges], accepting
+
+
+@given(_weak_parts())
+def test_normal_acceptance_treats_missing_letters_as_an_explicit_rejecting_sink(parts):
+    """A state missing a letter has the implicit rejecting sink as successor: adding that sink
+    explicitly (a rejecting state looping on every letter) leaves every state's verdict unchanged.
+    (The survivor gave the implicit sink an even colour, an accepting one: a transient state whose
+    only way out is a missing letter then accepted.)"""
+    n, edges, accepting = parts
+    care = Label.true()
+    implicit = _normal_acceptance(n, edges, accepting, care)
+    explicit = _normal_acceptance(n + 1, *_complete(n, edges, accepting, care), care)
+    assert explicit[n] is False
+    assert implicit == explicit[:n]
+
+
+def test_normal_acceptance_of_a_state_with_no_way_out_is_rejecting():
+    assert _normal_acceptance(1, [], [True], Label.true()) == [False]
