@@ -9,8 +9,9 @@ language-preserving reductions follow:
   edge carrying ``i`` carries ``j``), constrains nothing there.  Each SCC keeps
   only the marks it needs, renumbered from 0, and the remaining sets are put
   on every internal edge; the automaton then needs only as many sets as its
-  most demanding SCC.  Internal edges of a non-accepting SCC lose their marks
-  and transient edges get every mark (neither can change a verdict).
+  most demanding SCC.  Internal edges of a non-accepting SCC and transient
+  edges lose their marks (neither can change a verdict), as in Spot's
+  ``scc_filter``: marks there would only keep simulation from relating states.
 * :func:`merge_transient`: a *transient state* (one on no cycle) is visited
   at most once by a run, so its own marks never matter.  When it has exactly
   the outgoing edges (destinations and letters) of another state, the two
@@ -119,8 +120,7 @@ def reduce_marks_per_scc(aut: Automaton) -> Automaton:
         of marks an SCC needs (at least 1 when ``aut`` had a set).  Inside an
         accepting SCC the needed marks are renumbered ``0, 1, ...`` in their
         original order and the other sets are on every internal edge;
-        internal edges of other SCCs carry no mark; transient edges carry
-        every mark.
+        internal edges of other SCCs and transient edges carry no mark.
 
     Examples
     --------
@@ -143,13 +143,10 @@ def reduce_marks_per_scc(aut: Automaton) -> Automaton:
         seen = frozenset().union(*marks)
         rank[c] = {j: n for n, j in enumerate(_needed(marks, k))} if seen == full else None
     width = max([1] + [len(r) for r in rank.values() if r is not None])
-    every = frozenset(range(width))
     edges = []
     for e in aut.edges:
         c = comp[e.src]
-        if c != comp[e.dst]:
-            marks = every
-        elif rank[c] is None:
+        if c != comp[e.dst] or rank[c] is None:
             marks = frozenset()
         else:
             r = rank[c]

@@ -34,6 +34,8 @@ from __future__ import annotations
 
 from collections import defaultdict
 
+import numpy as np
+
 from .automaton import Automaton
 from .label import MAX_TABLE_APS, Label, _covered, disjunction, from_truth_table, truth_table
 from .postprocess import trim
@@ -94,10 +96,173 @@ def _preorder(n: int, moves: list[list[tuple]], allowed, num_aps: int) -> set[tu
     return {(q, p) for q in range(n) for p in range(n) if sims[q] >> p & 1}
 
 
+def _atoms(tables: list[int], limit: int) -> list[int] | None:
+    """The coarsest partition of the letters of ``tables`` (truth tables) into
+    sets that no table splits, so that each table is a union of these
+    *atoms*; None when there are more than ``limit``."""
+    everything = 0
+    for x in tables:
+        everything |= x
+    parts = [everything] if everything else []
+    for x in set(tables):
+        split = []
+        for part in parts:
+            inside = part & x
+            if inside and inside != part:
+                split += [inside, part & ~x]
+            else:
+                split.append(part)
+        parts = split
+        if len(parts) > limit:
+            return None
+    return parts
+
+
+def _preorder_matrix(n: int, moves: list[list[tuple]], allowed: np.ndarray, num_aps: int,
+                     budget: int) -> np.ndarray | None:
+    """:func:`_preorder` as a boolean matrix (``[q, p]``: ``p`` simulates ``q``), by vectorised rounds.
+
+    A move ``(label, M, t)`` leads to the *node* ``(M, t)``; node ``(M, t)``
+    is below ``(M', t')`` when ``M ⊆ M'`` and ``t'`` simulates ``t``.  The
+    letters are cut into atoms (:func:`_atoms`) and each label becomes a bit
+    set of atoms, in 64-bit words.  A round computes, for every node ``ν``
+    and state ``p``, the atoms that ``p`` covers with moves to nodes above
+    ``ν`` (an OR over ``p``'s moves, ``nodes x moves`` words), and keeps
+    ``(q, p)`` when each move of ``q`` is within what ``p`` covers for its
+    node.  Rows of the relation only lose pairs, so after the first round
+    only the nodes whose state lost pairs are computed again.  The rounds
+    stop at the greatest fixpoint, the relation of :func:`_preorder`.
+    Returns None when the work, ``nodes x moves x words`` summed over the
+    rounds, exceeds ``budget``, or the labels have more than
+    :data:`~ltlkit.label.MAX_TABLE_APS` propositions.
+    """
+    rel = allowed.copy()
+    np.fill_diagonal(rel, True)
+    if num_aps > MAX_TABLE_APS:
+        return None
+    flat = [(s, lab, m, t) for s, ms in enumerate(moves) for lab, m, t in ms]
+    if not flat:
+        return rel
+    src, labels, marks, dst = zip(*flat)
+    table_of = {lab: truth_table(lab, num_aps) for lab in set(labels)}
+    tables = [table_of[lab] for lab in labels]
+    mark_sets = list(dict.fromkeys(marks))
+    mark_index = {m: i for i, m in enumerate(mark_sets)}
+    edge_marks = [mark_index[m] for m in marks]
+    node_index: dict[tuple, int] = {}
+    node_of = np.array([node_index.setdefault(key, len(node_index)) for key in zip(edge_marks, dst)])
+    # the first round, the costliest, may take a quarter of the budget
+    atoms = _atoms(tables, 64 * (budget // (4 * len(node_index) * len(src))))
+    if atoms is None:
+        return None
+    words = (len(atoms) + 63) // 64
+    distinct = {x: i for i, x in enumerate(dict.fromkeys(tables))}
+    bits = np.array([[sum(1 << (i - 64 * w) for i in range(64 * w, min(64 * w + 64, len(atoms))) if x & atoms[i])
+                      for w in range(words)] for x in distinct], dtype=np.uint64)[[distinct[x] for x in tables]]
+    node_marks = np.array([m for m, _ in node_index], dtype=np.intp)
+    node_dst = np.array([t for _, t in node_index], dtype=np.intp)
+    src = np.array(src)
+    dst = np.array(dst)
+    included = np.array([[a <= b for b in mark_sets] for a in mark_sets], dtype=bool)
+    marks_ok = included[np.ix_(node_marks, edge_marks)]  # [ν, e]: the marks of ν are within e's
+    sources, first = np.unique(src, return_index=True)  # moves are grouped by state
+    by_edge = rel[:, dst]  # [t, e]: e's destination simulates t
+    cover = np.zeros((words, len(node_index), n), dtype=np.uint64)  # [w, ν, p]: atoms p covers above ν
+    nodes = np.arange(len(node_index))
+    zero = np.uint64(0)
+    work = 0
+    while len(nodes):
+        work += len(nodes) * len(src) * words
+        if work > budget:  # long chains need as many rounds as states
+            return None
+        above = by_edge[node_dst[nodes]] & marks_ok[nodes]  # [ν, e]: e leads to a node above ν
+        for w in range(words):
+            cover[w][nodes[:, None], sources] = np.bitwise_or.reduceat(np.where(above, bits[:, w], zero),
+                                                                        first, axis=1)
+        again = np.zeros(len(node_index), dtype=bool)
+        again[nodes] = True
+        moved = np.flatnonzero(again[node_of])  # sorted by state
+        states, start = np.unique(src[moved], return_index=True)
+        missed = np.zeros((len(moved), n), dtype=bool)  # [move, p]: p misses atoms of the move
+        for w in range(words):
+            missed |= (bits[moved, w][:, None] & ~cover[w][node_of[moved]]) != zero
+        kept = rel[states] & ~np.logical_or.reduceat(missed, start, axis=0)
+        changed = states[(kept != rel[states]).any(axis=1)]
+        rel[states] = kept
+        by_edge[changed] = rel[changed][:, dst]
+        lost = np.zeros(n, dtype=bool)
+        lost[changed] = True
+        nodes = np.flatnonzero(lost[node_dst])
+    return rel
+
+
+def _relation(aut: Automaton, *, reverse: bool, budget: int, matrix_budget: int) -> np.ndarray | None:
+    """The direct (or reverse) simulation preorder as a matrix, or None when over budget.
+
+    Above :data:`_SMALL` edges, by :func:`_preorder_matrix` within
+    ``matrix_budget`` (states squared, and its work); otherwise, on small
+    automata, where it costs less than numpy's overheads, and when labels
+    have too many propositions for truth tables, by :func:`_preorder` when
+    ``num_edges ** 2`` is within ``budget``.
+    """
+    n, m = aut.num_states, aut.num_edges
+    matrix = m > _SMALL and len(aut.aps) <= MAX_TABLE_APS
+    if matrix and n * n > matrix_budget or not matrix and m * m > budget:
+        return None
+    moves = _reverse_moves(aut) if reverse else _direct_moves(aut)
+    allowed = _allowed(aut, reverse=reverse)
+    if matrix:
+        return _preorder_matrix(n, moves, allowed, len(aut.aps), matrix_budget)
+    rel = np.zeros((n, n), dtype=bool)
+    pairs = _preorder(n, moves, lambda q, p: allowed[q, p], len(aut.aps))
+    rel[tuple(np.array(sorted(pairs)).T)] = True
+    return rel
+
+
+_SMALL = 64  # edges: the pairs algorithm is the faster one up to about this size (measured)
+
+
+def _pairs(rel: np.ndarray) -> set[tuple[int, int]]:
+    return set(zip(*(a.tolist() for a in np.nonzero(rel))))
+
+
+def _direct_moves(aut: Automaton) -> list[list[tuple]]:
+    return [[(e.label, e.marks, e.dst) for e in aut.out(s)] for s in range(aut.num_states)]
+
+
+def _reverse_moves(aut: Automaton) -> list[list[tuple]]:
+    """In-edges as moves."""
+    moves: list[list[tuple]] = [[] for _ in range(aut.num_states)]
+    for e in aut.edges:
+        moves[e.dst].append((e.label, e.marks, e.src))
+    return moves
+
+
+def _allowed(aut: Automaton, *, reverse: bool) -> np.ndarray:
+    """The pairs ``[q, p]`` that may be related before any move is compared.
+
+    Every pair for direct simulation.  For reverse simulation the initial
+    state may only be simulated by itself, and in a state-based automaton,
+    where a state's own marks sit on its outgoing edges, ``p`` must carry at
+    least the marks of ``q``.
+    """
+    n = aut.num_states
+    allowed = np.ones((n, n), dtype=bool)
+    if reverse:
+        allowed[aut.initial, :] = False
+        allowed[aut.initial, aut.initial] = True
+        if aut.state_based:
+            own = [aut.state_marks(s) for s in range(n)]
+            sets = {m: i for i, m in enumerate(dict.fromkeys(own))}
+            within = np.array([[a <= b for b in sets] for a in sets], dtype=bool)
+            index = np.array([sets[m] for m in own])
+            allowed &= within[np.ix_(index, index)]
+    return allowed
+
+
 def direct_simulation(aut: Automaton) -> set[tuple[int, int]]:
     """The direct simulation preorder: the pairs ``(q, p)`` where ``p`` simulates ``q``."""
-    moves = [[(e.label, e.marks, e.dst) for e in aut.out(s)] for s in range(aut.num_states)]
-    return _preorder(aut.num_states, moves, lambda q, p: True, len(aut.aps))
+    return _pairs(_relation(aut, reverse=False, budget=_UNBOUNDED, matrix_budget=_UNBOUNDED))
 
 
 def reverse_simulation(aut: Automaton) -> set[tuple[int, int]]:
@@ -106,22 +271,20 @@ def reverse_simulation(aut: Automaton) -> set[tuple[int, int]]:
     For a state-based automaton, where a state's own marks sit on its
     outgoing edges, ``p`` must also carry at least the marks of ``q``.
     """
-    moves: list[list[tuple]] = [[] for _ in range(aut.num_states)]
-    for e in aut.edges:
-        moves[e.dst].append((e.label, e.marks, e.src))
-    init = aut.initial
-    if aut.state_based:
-        own = [aut.state_marks(s) for s in range(aut.num_states)]
-        return _preorder(aut.num_states, moves, lambda q, p: (q != init or p == init) and own[q] <= own[p],
-                         len(aut.aps))
-    return _preorder(aut.num_states, moves, lambda q, p: q != init or p == init, len(aut.aps))
+    return _pairs(_relation(aut, reverse=True, budget=_UNBOUNDED, matrix_budget=_UNBOUNDED))
 
 
-def _classes(n: int, rel: set, initial: int) -> list[int]:
+_UNBOUNDED = 1 << 62
+
+
+def _classes(rel: np.ndarray, initial: int) -> list[int]:
+    """A representative for each state: the first state simulation-equivalent to it."""
+    n = len(rel)
+    equal = rel & rel.T
     rep = list(range(n))
     for q in range(n):
-        for p in range(q):
-            if rep[p] == p and (q, p) in rel and (p, q) in rel:
+        for p in np.flatnonzero(equal[q, :q]).tolist():
+            if rep[p] == p:
                 rep[q] = p
                 break
     root = rep[initial]
@@ -171,9 +334,12 @@ def _little_brothers_tables(lst: list[list], rel, n: int) -> None:
             e1[2] = from_truth_table(t1, n) if t1 else Label.false()
 
 
-def _direct_step(aut: Automaton, care) -> Automaton:
-    rel = direct_simulation(aut)
-    rep = _classes(aut.num_states, rel, aut.initial)
+def _direct_step(aut: Automaton, care, budget: int, matrix_budget: int) -> Automaton | None:
+    rel = _relation(aut, reverse=False, budget=budget, matrix_budget=matrix_budget)
+    if rel is None:
+        return None
+    rep = _classes(rel, aut.initial)
+    rel = _pairs(rel)
     merged: dict[tuple, list] = {}
     for e in aut.edges:
         if rep[e.src] == e.src:  # a merged state's edges are those of its representative
@@ -192,13 +358,17 @@ def _direct_step(aut: Automaton, care) -> Automaton:
     return _build(aut, edges)
 
 
-def _reverse_step(aut: Automaton) -> Automaton:
-    rep = _classes(aut.num_states, reverse_simulation(aut), aut.initial)
+def _reverse_step(aut: Automaton, budget: int, matrix_budget: int) -> Automaton | None:
+    rel = _relation(aut, reverse=True, budget=budget, matrix_budget=matrix_budget)
+    if rel is None:
+        return None
+    rep = _classes(rel, aut.initial)
     return _build(aut, [(rep[e.src], rep[e.dst], e.label, e.marks) for e in aut.edges])
 
 
 def reduce_by_simulation(aut: Automaton, *, reverse: bool = True, max_rounds: int = 6,
-                         budget: int = 250_000, partition=None) -> Automaton:
+                         budget: int = 250_000, matrix_budget: int = 2_000_000,
+                         partition=None) -> Automaton:
     """Merge simulation-equivalent states and prune little-brother edges.
 
     Parameters
@@ -210,8 +380,14 @@ def reduce_by_simulation(aut: Automaton, *, reverse: bool = True, max_rounds: in
     max_rounds : int
         Bound on the alternations.
     budget : int
-        Skip the reduction when ``num_edges ** 2`` exceeds this: a round of
-        the relation matches every edge against every edge.
+        For automata whose labels have more than
+        :data:`~ltlkit.label.MAX_TABLE_APS` propositions, or that exceed
+        ``matrix_budget``: skip a step when ``num_edges ** 2`` exceeds this
+        (that relation matches every edge against every edge).
+    matrix_budget : int
+        Bound on the work of the vectorised relation (see
+        :func:`_preorder_matrix`: nodes times moves summed over its rounds,
+        and the states squared), which is used within it.
     partition : Partition, optional
         Keep labels canonical modulo this region partition.
 
@@ -222,12 +398,16 @@ def reduce_by_simulation(aut: Automaton, *, reverse: bool = True, max_rounds: in
         each class representative.
     """
     size = (aut.num_states, aut.num_edges)
-    if size[1] ** 2 > budget:
-        return aut
     for _ in range(max_rounds):
-        aut = _direct_step(aut, partition)
+        step = _direct_step(aut, partition, budget, matrix_budget)
+        if step is None:
+            break
+        aut = step
         if reverse:
-            aut = _reverse_step(aut)
+            step = _reverse_step(aut, budget, matrix_budget)
+            if step is None:
+                break
+            aut = step
         new = (aut.num_states, aut.num_edges)
         if new == size:
             break

@@ -130,9 +130,8 @@ def translate(formula: Formula | str, *, backend: Backend = "native",
     part = Partition(tgba.aps, groups, exhaustive=exhaustive) if groups else None
     if level != "low":
         tgba = simplify_acceptance(tgba)
-    if level == "high":
-        tgba = reduce_by_simulation(tgba, partition=part)
-        tgba = reduce_marks_per_scc(tgba)
+    if level == "high":  # marks off transient edges first: they would keep states apart
+        tgba = reduce_marks_per_scc(reduce_by_simulation(reduce_marks_per_scc(tgba), partition=part))
     if acceptance == "generalized" and level != "high":
         return tgba
     ba = _buchi(tgba, tries=6 if level == "high" else 1, partition=part)
