@@ -8,6 +8,7 @@ from hypothesis import given
 from ltlkit import Lasso, accepting_word, accepts, hoa, holds, parse, translate
 from ltlkit import formula as fm
 from ltlkit.automaton import Automaton
+from ltlkit.graph import strongly_connected
 from ltlkit.label import Label, truth_table
 from ltlkit.sccreduce import _EXAMPLE, merge_transient, reduce_marks_per_scc, transient_states
 from ltlkit.strategies import automata, lasso_words
@@ -25,6 +26,9 @@ def test_per_scc_marks_keep_the_language(aut, w):
     red = reduce_marks_per_scc(aut)
     assert red.num_states == aut.num_states and red.num_sets <= max(1, aut.num_sets)
     _same_language_on(aut, red, [w])
+    if aut.num_sets:  # edges between SCCs carry no mark (as in Spot's scc_filter)
+        comp = strongly_connected(red.num_states, [e.src for e in red.edges], [e.dst for e in red.edges])
+        assert all(not e.marks for e in red.edges if comp[e.src] != comp[e.dst])
 
 
 @given(automata(max_states=5, max_sets=2, max_edges=12), lasso_words(aps=("a", "b")))
