@@ -200,14 +200,16 @@ def _relation(aut: Automaton, *, reverse: bool, budget: int, matrix_budget: int)
     """The direct (or reverse) simulation preorder as a matrix, or None when over budget.
 
     Above :data:`_SMALL` edges, by :func:`_preorder_matrix` within
-    ``matrix_budget`` (states squared, and its work); otherwise, on small
+    ``matrix_budget`` (states squared, eight times states x edges, and its
+    work); otherwise, on small
     automata, where it costs less than numpy's overheads, and when labels
     have too many propositions for truth tables, by :func:`_preorder` when
     ``num_edges ** 2`` is within ``budget``.
     """
     n, m = aut.num_states, aut.num_edges
     matrix = m > _SMALL and len(aut.aps) <= MAX_TABLE_APS
-    if matrix and n * n > matrix_budget or not matrix and m * m > budget:
+    # a round costs about states x edges: the first is skipped beyond an eighth of the budget
+    if matrix and max(n * n, 8 * n * m) > matrix_budget or not matrix and m * m > budget:
         return None
     moves = _reverse_moves(aut) if reverse else _direct_moves(aut)
     allowed = _allowed(aut, reverse=reverse)
