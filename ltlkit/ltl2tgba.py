@@ -73,11 +73,17 @@ def _prune(terms: list[Term]) -> list[Term]:
 
 
 def _prune_numpy(terms: list[Term]) -> list[Term] | None:
-    """:func:`_prune` on distinct terms as one vectorised domination test (masks below 2**63)."""
-    cols = list(zip(*terms))
-    if any(max(col) >> 63 for col in cols):
-        return None
-    masks = [np.array(col, dtype=np.int64) for col in cols]
+    """:func:`_prune` on distinct terms as one vectorised domination test.
+
+    Masks are cut into 63-bit words (one int64 column each); None when that
+    would take more than 64 columns.
+    """
+    masks = []
+    for col in zip(*terms):
+        words = (max(col).bit_length() + 62) // 63
+        if len(masks) + words > 64:
+            return None
+        masks += [np.array([(v >> (63 * w)) & _WORD for v in col], dtype=np.int64) for w in range(words)]
     n = len(terms)
     dominated = np.zeros(n, dtype=bool)
     step = max(1, 2_000_000 // n)
@@ -90,6 +96,9 @@ def _prune_numpy(terms: list[Term]) -> list[Term] | None:
         bad[np.arange(lo, hi), np.arange(hi - lo)] = True  # a term does not dominate itself
         dominated[lo:hi] = ~bad.all(axis=0)
     return [t for t, d in zip(terms, dominated) if not d]
+
+
+_WORD = (1 << 63) - 1
 
 
 def _support(terms: list[Term]) -> tuple[int, int, int]:
@@ -120,6 +129,14 @@ def _product(a: list[Term], b: list[Term], ok=None) -> list[Term]:
 _NEXTS = (fm.NEXT, fm.STRONG_NEXT)
 
 
+def _without(terms: list[Term], mask: int) -> list[Term]:
+    """``terms`` with the next bits of ``mask`` removed, pruned (the same list when none has them)."""
+    if not mask or not any(x & mask for _, _, x, _ in terms):
+        return terms
+    keep = ~mask
+    return _prune([(p, n, x & keep, q) for p, n, x, q in terms])
+
+
 def _independent(a: tuple, b: tuple) -> bool:
     return not (a[0] & b[0] or a[1] & b[1] or a[2] & b[2])
 
@@ -140,6 +157,7 @@ class _Expander:
         self.memo: dict[Formula, list[list[Term]]] = {}
         self.index: dict[Formula, int] = {}  # formula -> bit of next/promise masks
         self.formulas: list[Formula] = []
+        self.implied: dict[Formula, int] = {}  # formula -> next bits its terms already contain (nonzero only)
 
     def fbit(self, f: Formula) -> int:
         i = self.index.get(f)
@@ -161,8 +179,35 @@ class _Expander:
         if hit is not None:
             return hit
         for g in postorder(f, memo, lambda g: g.kind in _NEXTS):
+            self._note_implied(g)
             memo[g] = self._expand(g)
         return memo[f]
+
+    def _note_implied(self, f: Formula) -> None:
+        """Record the next bits that ``f`` makes redundant (see :meth:`_subsumed`).
+
+        Every term of ``b`` is a factor of every term of ``a R b``, ``a M b``
+        (and of ``G b``, and of a conjunction with conjunct ``b``), so in a
+        term that also has ``X f``, ``X b`` adds nothing: ``X f & X b`` and
+        ``X f`` have the same models, and the next step expands both into the
+        same terms (those of ``b`` times those of ``f`` are dominated by
+        ``f``'s own).  Transitively for ``b``'s own such operands.
+        """
+        k, c = f.kind, f.children
+        if k in (fm.RELEASE, fm.STRONG_RELEASE):
+            subs = c[1:]
+        elif k == fm.ALWAYS or k == fm.AND:
+            subs = c
+        else:
+            return
+        m = 0
+        for g in subs:
+            i = self.index.get(g)
+            if i is not None:
+                m |= 1 << i
+            m |= self.implied.get(g, 0)
+        if m:
+            self.implied[f] = m
 
     def flat(self, factors: list[list[Term]]) -> list[Term]:
         r = [(0, 0, 0, 0)]
@@ -219,7 +264,7 @@ class _Expander:
             return self._conjoin([t for g in c for t in e[g]])
         me = self.fbit(f)
         if k == fm.ALWAYS:
-            return self._conjoin(e[c[0]] + [[(0, 0, me, 0)]])
+            return self._conjoin([_without(t, self.implied.get(f, 0)) for t in e[c[0]]] + [[(0, 0, me, 0)]])
         x = [self.flat(e[g]) for g in c]
         if k == fm.OR:
             r = _prune([t for ts in x for t in ts])
@@ -228,9 +273,11 @@ class _Expander:
         elif k == fm.EVENTUALLY:
             r = _prune(x[0] + [(0, 0, me, me)])
         elif k == fm.STRONG_RELEASE:  # a M b = (a & b) | (b & X(a M b)), promising a
-            r = _prune(self.product(x[0], x[1]) + self.product(x[1], [(0, 0, me, me)]))
+            r = _prune(self.product(x[0], x[1]) + self.product(_without(x[1], self.implied.get(f, 0)),
+                                                               [(0, 0, me, me)]))
         elif k == fm.RELEASE:  # a R b = (a & b) | (b & X(a R b))
-            r = _prune(self.product(x[0], x[1]) + self.product(x[1], [(0, 0, me, 0)]))
+            r = _prune(self.product(x[0], x[1]) + self.product(_without(x[1], self.implied.get(f, 0)),
+                                                               [(0, 0, me, 0)]))
         elif k == fm.WEAK_UNTIL:  # a W b = b | (a & X(a W b))
             r = _prune(x[1] + self.product(x[0], [(0, 0, me, 0)]))
         else:  # pragma: no cover - nnf() removed every other operator

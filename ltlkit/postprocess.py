@@ -110,18 +110,15 @@ def simplify_acceptance(aut: Automaton) -> Automaton:
         return aut
     comp = strongly_connected(aut.num_states, [e.src for e in aut.edges], [e.dst for e in aut.edges]).tolist()
     inner = [e for e in aut.edges if comp[e.src] == comp[e.dst]]
+    # common[i]: the sets on every inner edge that carries i (all sets when none does)
+    common = [frozenset(range(k))] * k
+    for e in inner:
+        for i in e.marks:
+            common[i] = common[i] & e.marks
     alive = set(range(k))
-    changed = True
-    while changed:
-        changed = False
-        for j in sorted(alive):
-            for i in sorted(alive - {j}):
-                if all(j in e.marks for e in inner if i in e.marks):
-                    alive.discard(j)
-                    changed = True
-                    break
-            if changed:
-                break
+    for j in range(k):  # dropping j never makes an earlier set droppable (it only shrinks alive)
+        if any(j in common[i] for i in alive if i != j):
+            alive.discard(j)
     rank = {s: n for n, s in enumerate(sorted(alive))}
     full = frozenset(range(len(rank)))
     edges = [(e.src, e.dst, e.label,

@@ -40,6 +40,11 @@ from .postprocess import trim
 
 __all__ = ["direct_simulation", "reverse_simulation", "reduce_by_simulation"]
 
+#: How many times a cube-set inclusion test costs more than a truth-table one, roughly (the
+#: F-chain ``F(a1 & F(a2 & ... F a30))``, 31 states and 496 edges over 30 propositions, took
+#: over 100 s in the simulation with the tables' budget).
+LABEL_COST = 100
+
 # A move: (label, marks, other state) -- an out-edge for direct simulation,
 # an in-edge (other = source) for reverse simulation.
 
@@ -211,7 +216,10 @@ def reduce_by_simulation(aut: Automaton, *, reverse: bool = True, max_rounds: in
         Bound on the alternations.
     budget : int
         Skip the reduction when ``num_edges ** 2`` exceeds this: a round of
-        the relation matches every edge against every edge.
+        the relation matches every edge against every edge.  Beyond
+        :data:`~ltlkit.label.MAX_TABLE_APS` propositions, where letter sets
+        are cubes and inclusion is a case split, when it exceeds
+        ``budget // LABEL_COST``.
     partition : Partition, optional
         Keep labels canonical modulo this region partition.
 
@@ -222,7 +230,7 @@ def reduce_by_simulation(aut: Automaton, *, reverse: bool = True, max_rounds: in
         each class representative.
     """
     size = (aut.num_states, aut.num_edges)
-    if size[1] ** 2 > budget:
+    if size[1] ** 2 > (budget if len(aut.aps) <= MAX_TABLE_APS else budget // LABEL_COST):
         return aut
     for _ in range(max_rounds):
         aut = _direct_step(aut, partition)

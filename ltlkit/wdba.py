@@ -42,11 +42,20 @@ class _TooLarge(Exception):
     pass
 
 
-def _split(edges, care: Label, num_aps: int, max_regions: int = 256) -> list[tuple[Label, frozenset]]:
+#: Work allowed to :func:`powerset` beyond :data:`~ltlkit.label.MAX_TABLE_APS` propositions, in cube
+#: pairs conjoined while splitting letters (about 0.1 s at 40 propositions); the construction gives up beyond it.
+LABEL_WORK = 25_000
+
+
+def _split(edges, care: Label, num_aps: int, max_regions: int = 256, work: list | None = None
+           ) -> list[tuple[Label, frozenset]]:
     """Partition the letters of ``care`` by the set of destinations they lead to.
 
     Up to :data:`~ltlkit.label.MAX_TABLE_APS` propositions the regions are
-    truth tables (one integer operation per split); beyond, labels.
+    truth tables (one integer operation per split); beyond, labels, and each
+    conjunction of a region with a label (or its complement) spends the
+    product of their cube counts from ``work[0]``: :class:`_TooLarge` when
+    it runs out.
     """
     tables = num_aps <= MAX_TABLE_APS
     regions: list[tuple] = [(truth_table(care, num_aps) if tables else care, frozenset())]
@@ -60,6 +69,10 @@ def _split(edges, care: Label, num_aps: int, max_regions: int = 256) -> list[tup
             raise _TooLarge
         nt = ~t
         nxt = []
+        if not tables and work is not None:
+            work[0] -= sum(len(r.cubes) for r, _ in regions) * (len(t.cubes) + len(nt.cubes))
+            if work[0] < 0:
+                raise _TooLarge
         for r, dests in regions:
             inside = r & t
             if inside if tables else not inside.is_false:
@@ -79,7 +92,8 @@ def powerset(aut: Automaton, *, max_states: int, care: Label | None = None
              ) -> tuple[list[frozenset], list[tuple]] | None:
     """Subset construction (acceptance ignored) over the letters of ``care``.
 
-    Returns None beyond ``max_states`` subsets.
+    Returns None beyond ``max_states`` subsets, or beyond :data:`LABEL_WORK` (labels over more than
+    :data:`~ltlkit.label.MAX_TABLE_APS` propositions).
     """
     care = Label.true() if care is None else care
     try:
@@ -94,9 +108,11 @@ def _powerset(aut, max_states, care):
     subsets = [start]
     queue = deque([start])
     edges = []
+    work = [LABEL_WORK]
     while queue:
         s = queue.popleft()
-        for lab, dests in _split([(e.label, e.dst) for q in s for e in aut.out(q)], care, len(aut.aps)):
+        for lab, dests in _split([(e.label, e.dst) for q in s for e in aut.out(q)], care, len(aut.aps),
+                                 work=work):
             if dests not in index:
                 if len(subsets) >= max_states:
                     return None
