@@ -8,8 +8,9 @@ with a fixed seed, and for a seeded set of random formulas of tree size 40
 (``spot.randltl(4, N, seed=40, tree_size=40)``; without Spot, formulas of 20
 leaves from ltlkit.strategies): total states and edges of the state-based Büchi automata
 of the native translator and of Spot (when installed), the ratio native/Spot,
-and the median and maximum milliseconds per formula of each.  Then the
-native translations that took over 0.3 s, and the `ltlkit translate --stats`
+and the median and maximum milliseconds per formula of each, on the wall
+clock and in CPU time (with the ratio of the CPU medians).  Then the
+native translations that took over 0.3 s of CPU, and the `ltlkit translate --stats`
 figures of the scalable families (a fresh process: its seconds include parsing
 and building the parser) beside the seconds of the same translation in this
 process, after parsing.
@@ -69,13 +70,17 @@ def random_size40(n: int, seed: int) -> list[str]:
     return [str(f) for f in spot.randltl(4, n, seed=seed, tree_size=40)]
 
 
-def measure(formulas: list[str], run, sizes: list | None = None) -> tuple[int, int, list[float]]:
+def measure(formulas: list[str], run, sizes: list | None = None, cpu: list | None = None
+            ) -> tuple[int, int, list[float]]:
     states = edges = 0
     times = []
     for f in formulas:
+        c0 = time.process_time()
         t0 = time.perf_counter()
         s, e = run(f)
         times.append(1000 * (time.perf_counter() - t0))
+        if cpu is not None:
+            cpu.append(1000 * (time.process_time() - c0))
         states += s
         edges += e
         if sizes is not None:
@@ -112,24 +117,31 @@ def main() -> None:
         head += f" | {'spot st':>7} {'edges':>6} {'med ms':>7} {'max ms':>7} | {'ratio':>5}"
     print(head)
     total = [0, 0]
+    cpu_lines: list[str] = []
     gaps = []  # (native - spot states, native, spot, set, formula)
     slow = []
     for name, fs in sets.items():
         for f in fs:
             parse(f)  # warm the parser and formula tables outside the timings
         mine: list[int] = []
-        s, e, t = measure(fs, native, mine)
-        slow += [(ms, name, f) for ms, f in zip(t, fs) if ms > 300]
+        c1: list[float] = []
+        s, e, t = measure(fs, native, mine, c1)
+        slow += [(ms, name, f) for ms, f in zip(c1, fs) if ms > 300]
         line = f"{name:>10} {len(fs):>4} | {s:>9} {e:>6} {statistics.median(t):>7.2f} {max(t):>8.1f}"
+        cpu_line = f"{name:>10} {statistics.median(c1):>7.2f} {max(c1):>8.1f}"
         if spot:
             theirs: list[int] = []
-            s2, e2, t2 = measure(fs, with_spot, theirs)
+            c2: list[float] = []
+            s2, e2, t2 = measure(fs, with_spot, theirs, c2)
             line += f" | {s2:>7} {e2:>6} {statistics.median(t2):>7.2f} {max(t2):>7.1f} | {s / s2:>5.3f}"
+            cpu_line += (f" | {statistics.median(c2):>7.2f} {max(c2):>7.1f}"
+                         f" | {statistics.median(c1) / statistics.median(c2):>6.2f}")
             if name in FAMILIES:
                 total[0] += s
                 total[1] += s2
             gaps += [(a - b, a, b, name, f) for a, b, f in zip(mine, theirs, fs)]
         print(line)
+        cpu_lines.append(cpu_line)
     if spot:
         print(f"{'5 families':>10}      | {total[0]:>9}{'':>31}| {total[1]:>7}{'':>31}| {total[0] / total[1]:>5.3f}")
         for group, names in (("5 families", FAMILIES), ("size40", ("size40",))):
@@ -139,7 +151,13 @@ def main() -> None:
                 for _, a, b, name, f in worst:
                     print(f"  {a:>4}/{b:<4} {name:<6} {f if len(f) <= 90 else f[:87] + '...'}")
 
-    print(f"\nnative translations over 0.3 s: {len(slow)}")
+    print("\nCPU time (time.process_time), ms per formula:")
+    print(f"{'family':>10} {'med ms':>7} {'max ms':>8}" + (f" | {'spot med':>7} {'max':>7} | {'median ratio':>6}"
+                                                          if spot else ""))
+    for line in cpu_lines:
+        print(line)
+
+    print(f"\nnative translations over 0.3 s of CPU: {len(slow)}")
     for ms, name, f in sorted(slow, reverse=True):
         print(f"  {ms / 1000:7.2f} s  {name}: {f}")
 
@@ -150,6 +168,9 @@ def main() -> None:
         "a1 U a2 U ... U a10": " U ".join(f"a{i}" for i in range(1, 11)),
         "6 responses, 12 APs": " & ".join(f"G(p{i} -> F q{i})" for i in range(6)),
         "coverage F a1..F a4 & G !obs": "F a1 & F a2 & F a3 & F a4 & G !obstacle",
+        "a1 U a2 U ... U a40": " U ".join(f"a{i}" for i in range(1, 41)),
+        "a1 R a2 R ... R a40": " R ".join(f"a{i}" for i in range(1, 41)),
+        "F(a1 & F(a2 & ... F a40))": "F(a1 & " + " & ".join(f"F(a{i}" for i in range(2, 40)) + " & F a40" + ")" * 39,
         "paper (4) with partition": "G((A -> A U B) & (B -> B U C) & (C -> C U D) & (D -> D U A))",
     }
     for name, f in scalable.items():

@@ -179,13 +179,24 @@ def _scc_acceptance(aut: Automaton, n: int, edges) -> list[bool]:
     return [status.get(comp[s], False) for s in range(n)]
 
 
-def _complete(n: int, edges, accepting: list[bool], care: Label):
-    """Add a rejecting sink so that every letter of ``care`` has a successor."""
-    out_label = [Label.false() for _ in range(n + 1)]
-    for s, _, lab in edges:
-        out_label[s] = out_label[s] | lab
+def _complete(n: int, edges, accepting: list[bool], care: Label, num_aps: int):
+    """Add a rejecting sink so that every letter of ``care`` has a successor.
+
+    Up to :data:`~ltlkit.label.MAX_TABLE_APS` propositions the missing
+    letters are found on truth tables.
+    """
     sink = n
-    extra = [(s, sink, care & ~out_label[s]) for s in range(n) if not care.implies(out_label[s])]
+    if num_aps <= MAX_TABLE_APS:
+        full = truth_table(care, num_aps)
+        out_table = [0] * n
+        for s, _, lab in edges:
+            out_table[s] |= truth_table(lab, num_aps)
+        extra = [(s, sink, from_truth_table(full & ~t, num_aps)) for s, t in enumerate(out_table) if full & ~t]
+    else:
+        out_label = [Label.false() for _ in range(n)]
+        for s, _, lab in edges:
+            out_label[s] = out_label[s] | lab
+        extra = [(s, sink, care & ~out_label[s]) for s in range(n) if not care.implies(out_label[s])]
     extra.append((sink, sink, care))
     return edges + extra, accepting + [False]
 
@@ -357,7 +368,7 @@ def minimize_wdba(aut: Automaton, *, negation: Automaton | Callable[[], Automato
     subsets, edges = built
     n = len(subsets)
     accepting = _scc_acceptance(aut, n, edges)
-    full_edges, full_acc = _complete(n, edges, accepting, care)
+    full_edges, full_acc = _complete(n, edges, accepting, care, len(aut.aps))
     complement = _as_automaton(aut.aps, n + 1, full_edges, full_acc, aut.name, complement=True)
     candidate = _as_automaton(aut.aps, n, edges, accepting, aut.name)
     # Exactness: L(aut) ⊆ L(candidate) and L(candidate) ∩ L(negation) = ∅.

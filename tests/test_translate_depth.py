@@ -248,3 +248,36 @@ def test_simulation_budget_on_cubes_is_smaller():
     assert small.num_edges ** 2 <= 250_000 and len(small.aps) <= MAX_TABLE_APS
     raw = ltl_to_tgba(parse("G F a"))
     assert reduce_by_simulation(raw).num_states == 1
+
+
+# -- the WDBA check's completion on truth tables ---------------------------------------------------
+
+@st.composite
+def small_labels(draw, n=4):
+    cubes = []
+    for _ in range(draw(st.integers(0, 3))):
+        pos = draw(st.integers(0, (1 << n) - 1))
+        cubes.append((pos, draw(st.integers(0, (1 << n) - 1)) & ~pos))
+    return Label(cubes)
+
+
+@given(st.integers(1, 4), st.lists(st.tuples(st.integers(0, 3), st.integers(0, 3), small_labels()), max_size=8),
+       small_labels())
+def test_completion_on_tables_equals_completion_on_labels(n, edges, care):
+    edges = [(s % n, d % n, lab) for s, d, lab in edges if not lab.is_false]
+    acc = [bool(s % 2) for s in range(n)]
+    fast, fast_acc = wdba._complete(n, edges, acc, care, 4)
+    slow, slow_acc = wdba._complete(n, edges, acc, care, MAX_TABLE_APS + 1)  # the label path
+
+    def missing(out):
+        letters = {}
+        for s, d, lab in out[len(edges):]:
+            assert d == n
+            letters.setdefault(s, set()).update(m for m in range(16) if lab.evaluate(m))
+        return letters
+    assert fast_acc == slow_acc == acc + [False]
+    assert missing(fast) == missing(slow)
+    for s in range(n):  # and it is what is missing: care minus the letters s has
+        have = {m for _, lab in [(d, lab) for src, d, lab in edges if src == s] for m in range(16) if lab.evaluate(m)}
+        want = {m for m in range(16) if care.evaluate(m)} - have
+        assert missing(fast).get(s, set()) == want
