@@ -25,9 +25,9 @@ Examples
 >>> from ltlkit import parse
 >>> from ltlkit.ltl2tgba import ltl_to_tgba
 >>> from ltlkit.simulation import reduce_by_simulation
->>> raw = ltl_to_tgba(parse("G F a"))
+>>> raw = ltl_to_tgba(parse("a U (b U a)"))
 >>> raw.num_states, reduce_by_simulation(raw).num_states
-(2, 1)
+(3, 2)
 """
 
 from __future__ import annotations

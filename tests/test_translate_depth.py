@@ -246,8 +246,8 @@ def test_simulation_budget_on_cubes_is_smaller():
     assert reduce_by_simulation(big) is big
     small = translate(nested_f(12), acceptance="generalized", level="medium")  # tables: reduced
     assert small.num_edges ** 2 <= 250_000 and len(small.aps) <= MAX_TABLE_APS
-    raw = ltl_to_tgba(parse("G F a"))
-    assert reduce_by_simulation(raw).num_states == 1
+    raw = ltl_to_tgba(parse("a U (b U a)"))  # few propositions: the tables' budget, and it reduces
+    assert (raw.num_states, reduce_by_simulation(raw).num_states) == (3, 2)
 
 
 # -- the WDBA check's completion on truth tables ---------------------------------------------------
