@@ -25,9 +25,9 @@ Examples
 >>> from ltlkit import parse
 >>> from ltlkit.ltl2tgba import ltl_to_tgba
 >>> from ltlkit.simulation import reduce_by_simulation
->>> raw = ltl_to_tgba(parse("G F a"))
+>>> raw = ltl_to_tgba(parse("a U (b U a)"))
 >>> raw.num_states, reduce_by_simulation(raw).num_states
-(2, 1)
+(3, 2)
 """
 
 from __future__ import annotations
@@ -41,6 +41,11 @@ from .label import MAX_TABLE_APS, Label, _covered, disjunction, from_truth_table
 from .postprocess import trim
 
 __all__ = ["direct_simulation", "reverse_simulation", "reduce_by_simulation"]
+
+#: How many times a cube-set inclusion test costs more than a truth-table one, roughly (the
+#: F-chain ``F(a1 & F(a2 & ... F a30))``, 31 states and 496 edges over 30 propositions, took
+#: over 100 s in the simulation with the tables' budget).
+LABEL_COST = 100
 
 # A move: (label, marks, other state) -- an out-edge for direct simulation,
 # an in-edge (other = source) for reverse simulation.
@@ -204,12 +209,13 @@ def _relation(aut: Automaton, *, reverse: bool, budget: int, matrix_budget: int)
     work); otherwise, on small
     automata, where it costs less than numpy's overheads, and when labels
     have too many propositions for truth tables, by :func:`_preorder` when
-    ``num_edges ** 2`` is within ``budget``.
+    ``num_edges ** 2`` is within ``budget`` (``budget // LABEL_COST`` on cubes).
     """
     n, m = aut.num_states, aut.num_edges
     matrix = m > _SMALL and len(aut.aps) <= MAX_TABLE_APS
     # a round costs about states x edges: the first is skipped beyond an eighth of the budget
-    if matrix and max(n * n, 8 * n * m) > matrix_budget or not matrix and m * m > budget:
+    pair_budget = budget if len(aut.aps) <= MAX_TABLE_APS else budget // LABEL_COST
+    if matrix and max(n * n, 8 * n * m) > matrix_budget or not matrix and m * m > pair_budget:
         return None
     moves = _reverse_moves(aut) if reverse else _direct_moves(aut)
     allowed = _allowed(aut, reverse=reverse)
@@ -382,10 +388,12 @@ def reduce_by_simulation(aut: Automaton, *, reverse: bool = True, max_rounds: in
     max_rounds : int
         Bound on the alternations.
     budget : int
-        For automata whose labels have more than
-        :data:`~ltlkit.label.MAX_TABLE_APS` propositions, or that exceed
-        ``matrix_budget``: skip a step when ``num_edges ** 2`` exceeds this
-        (that relation matches every edge against every edge).
+        For small automata, and for automata whose labels have more than
+        :data:`~ltlkit.label.MAX_TABLE_APS` propositions: skip a step when
+        ``num_edges ** 2`` exceeds this (that relation matches every edge
+        against every edge); beyond ``MAX_TABLE_APS`` propositions, where
+        letter sets are cubes and inclusion is a case split, when it exceeds
+        ``budget // LABEL_COST``.
     matrix_budget : int
         Bound on the work of the vectorised relation (see
         :func:`_preorder_matrix`: nodes times moves summed over its rounds,
