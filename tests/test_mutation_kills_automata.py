@@ -134,7 +134,7 @@ def test_normal_acceptance_treats_missing_letters_as_an_explicit_rejecting_sink(
     n, edges, accepting = parts
     care = Label.true()
     implicit = _normal_acceptance(n, edges, accepting, care)
-    explicit = _normal_acceptance(n + 1, *_complete(n, edges, accepting, care), care)
+    explicit = _normal_acceptance(n + 1, *_complete(n, edges, accepting, care, 2), care)
     assert explicit[n] is False
     assert implicit == explicit[:n]
 

@@ -118,7 +118,7 @@ def _scc_reference(aut):
     """The documented result of reduce_marks_per_scc, from networkx's SCCs: its width (per accepting
     SCC, the number of distinct minimal edge sets among its marks that some internal edge lacks: a mark
     carried wherever a stronger one is, or everywhere, is not needed), and per edge whether it is
-    transient (then it carries every set) or internal to a rejecting SCC (then it carries none)."""
+    transient or internal to a rejecting SCC (then it carries no set either way)."""
     g = nx.DiGraph()
     g.add_nodes_from(range(aut.num_states))
     g.add_edges_from((e.src, e.dst) for e in aut.edges)
@@ -148,9 +148,7 @@ def test_each_scc_keeps_only_the_marks_it_needs(aut):
     width, kind = _scc_reference(aut)
     assert red.num_sets == width
     for e in red.edges:
-        if kind.get((e.src, e.dst, e.label)) == "transient":
-            assert e.marks == frozenset(range(width)), e
-        elif kind.get((e.src, e.dst, e.label)) == "rejecting":
+        if kind.get((e.src, e.dst, e.label)) in ("transient", "rejecting"):
             assert not e.marks, e
 
 
@@ -180,4 +178,4 @@ def test_the_internal_edges_of_a_rejecting_scc_carry_no_mark():
     red = reduce_marks_per_scc(aut)
     assert red.num_sets == 2 and _same_language(red, aut)
     assert [e.marks for e in red.out(1)] == [frozenset()]
-    assert [e.marks for e in red.out(0) if e.dst == 1] == [frozenset({0, 1})]
+    assert [e.marks for e in red.out(0) if e.dst == 1] == [frozenset()]  # transient: no mark (scc_filter)
