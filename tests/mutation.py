@@ -4,6 +4,8 @@
     python tests/mutation.py                      # every module, every mutant (hours)
     python tests/mutation.py ltlkit/monitor.py    # one module, every mutant
     python tests/mutation.py --sample 40 --seed 1 # a seeded random sample per module (an estimate)
+    python tests/mutation.py control/rhc.py --functions _build,_tracking_cost --sample 30 --seed 1
+                                                  # a sample of the mutants inside those functions only
     LTLKIT_NO_SPOT=1 python tests/mutation.py ... # judge the native tests alone (Spot tests skip)
 
 Each module is mutated in place, one mutant at a time (cosmic-ray's local
@@ -77,7 +79,7 @@ MODULES = {
     "estimation/particle_filter.py": ["tests/test_estimation.py", "tests/test_estimation_exact.py",
                                       "tests/test_oracles.py"],
     "estimation/rss.py": ["tests/test_estimation.py", "tests/test_estimation_exact.py", "tests/test_oracles.py"],
-    "control/rhc.py": ["tests/test_control.py"],
+    "control/rhc.py": ["tests/test_control.py", "tests/test_mutation_kills_control.py"],
 }
 
 # Survivors that are equivalent to the original (no test can kill them), by a substring of their diff
@@ -122,6 +124,7 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "every state is in its own component, so sizes[comp] >= 1 and != 1 is > 1"),
     ("planning/energy.py", "minlength=int(comp.max()) | 1 if n else 0",
      "bincount's length is max(minlength, comp.max() + 1), and max | 1 <= max + 1"),
+    ("ltlkit/product.py", "((masks & p) == p) * ((masks & n) == 0)", "on boolean arrays numpy's * is the logical and"),
     ("ltlkit/simplify.py", "+    if k <= fm.NOT:", "'!' sorts before every other kind, so <= '!' is == '!'"),
     ("ltlkit/simplify.py", "+            r = g.children[ -1]", "a negation has one child: children[-1] is children[0]"),
     ("ltlkit/simplify.py", "+    if not len(_negations) > 200_000:",
@@ -391,18 +394,52 @@ def _run(*argv: str, env=None) -> subprocess.CompletedProcess:
     return subprocess.run(argv, cwd=ROOT, env=env, capture_output=True, text=True)
 
 
-def _sample(session: Path, size: int, seed: int) -> None:
-    """Mark all but a seeded random sample of the mutants as skipped (drawn by operator and occurrence)."""
+def function_lines(source: str, names: list[str]) -> set[int]:
+    """The lines of the functions called ``names`` in ``source``, from ``def`` to the end of the body.
+
+    A name is a function's own name (every function of that name) or its dotted qualified name
+    (``Class.method``, ``outer.inner``); a name that matches no function is an error.
+    """
+    spans: dict[str, list[tuple[int, int]]] = {}
+
+    def visit(node, prefix):
+        for child in ast.iter_child_nodes(node):
+            if isinstance(child, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
+                qual = prefix + child.name
+                if not isinstance(child, ast.ClassDef):
+                    for key in {child.name, qual}:
+                        spans.setdefault(key, []).append((child.lineno, child.end_lineno))
+                visit(child, qual + ".")
+            else:
+                visit(child, prefix)
+
+    visit(ast.parse(source), "")
+    unknown = [n for n in names if n not in spans]
+    if unknown:
+        raise SystemExit(f"no function named {', '.join(unknown)}")
+    return {line for n in names for first, last in spans[n] for line in range(first, last + 1)}
+
+
+def _sample(session: Path, size: int | None, seed: int, lines: set[int] | None = None) -> int:
+    """Mark all but a seeded random sample of the mutants as skipped (drawn by operator and occurrence).
+
+    With ``lines``, only the mutants that start on one of those lines are drawn from (all of them
+    without ``size``).  Returns how many mutants the module has in all.
+    """
     from cosmic_ray.work_db import WorkDB, use_db
     from cosmic_ray.work_item import WorkerOutcome, WorkResult
     with use_db(str(session), WorkDB.Mode.open) as db:
         items = sorted(db.pending_work_items,
                        key=lambda w: [(m.operator_name, m.occurrence, str(m.module_path)) for m in w.mutations])
-        if len(items) <= size:
-            return
-        keep = {w.job_id for w in random.Random(seed).sample(items, size)}
-        db.set_multiple_results([w.job_id for w in items if w.job_id not in keep],
-                                WorkResult(worker_outcome=WorkerOutcome.SKIPPED))
+        pool = items if lines is None else [w for w in items if all(m.start_pos[0] in lines for m in w.mutations)]
+        if size is None or len(pool) <= size:
+            keep = {w.job_id for w in pool}
+        else:
+            keep = {w.job_id for w in random.Random(seed).sample(pool, size)}
+        if len(keep) < len(items):
+            db.set_multiple_results([w.job_id for w in items if w.job_id not in keep],
+                                    WorkResult(worker_outcome=WorkerOutcome.SKIPPED))
+        return len(items)
 
 
 def _forget_survivors(session: Path, module: str) -> int:
@@ -453,7 +490,7 @@ def _restore_stale(module: str, out: Path) -> None:
 
 
 def mutate(module: str, *, sample: int | None, seed: int, factor: float, out: Path,
-           rejudge: bool = False) -> dict:
+           rejudge: bool = False, functions: list[str] | None = None) -> dict:
     stem = _stem(module)
     config, session, backup = out / f"{stem}.toml", out / f"{stem}.sqlite", out / f"{stem}.orig"
     source_key = out / f"{stem}.source"
@@ -462,14 +499,17 @@ def mutate(module: str, *, sample: int | None, seed: int, factor: float, out: Pa
     original = (ROOT / module).read_text()
     config.write_text(_config(module, out, factor, full=rejudge))
     want = f"{_digest(module)} sample={sample} seed={seed}"
+    want += f" functions={','.join(functions)}" if functions else ""
+    lines = function_lines(original, functions) if functions else None
     if session.exists() and (not source_key.exists() or source_key.read_text() != want):
         session.unlink()  # the module changed (or another sample was asked for): its mutants are other ones
     if not session.exists():
         init = _run("cosmic-ray", "init", str(config), str(session))
         if init.returncode:
             raise SystemExit(f"cosmic-ray init failed for {module}: {init.stderr.strip()}")
-        if sample:
-            _sample(session, sample, seed)
+        if sample or functions:
+            total = _sample(session, sample, seed, lines)
+            print(f"{module}: {total} mutants in all", flush=True)
         source_key.write_text(want)
     elif rejudge:
         print(f"{module}: judging {_forget_survivors(session, module)} survivors again, by all its tests",
@@ -541,6 +581,9 @@ def main(argv=None) -> int:
     ap.add_argument("modules", nargs="*", help="modules to mutate (default: all of MODULES)")
     ap.add_argument("--sample", type=int, help="judge a seeded random sample of this many mutants per module")
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--functions", type=lambda v: [n for n in v.split(",") if n],
+                    help="only mutants that start inside these functions (comma-separated names, or "
+                         "Class.method); with --sample, the sample is drawn from those")
     ap.add_argument("--timeout-factor", type=float, default=5.0,
                     help="a mutant whose tests run longer than this times their mapped time (+30 s) is killed")
     ap.add_argument("--out", type=Path, default=ROOT / "out" / "mutation")
@@ -564,12 +607,13 @@ def main(argv=None) -> int:
     rows = []
     for m in modules:
         rows.append(mutate(m, sample=args.sample, seed=args.seed, factor=args.timeout_factor, out=args.out,
-                           rejudge=args.rejudge))
+                           rejudge=args.rejudge, functions=args.functions))
         r = rows[-1]
         print(f"{m}: {r['killed']} killed ({r['timeouts']} by timeout), {r['survived']} survived, "
               f"{r['equivalent']} equivalent, {r['errors']} errors"
               + (f", {r['seconds_per_mutant']:.1f} s per mutant" if r["seconds_per_mutant"] else ""), flush=True)
     what = f"seeded sample of {args.sample} per module, seed {args.seed}" if args.sample else "every mutant"
+    what += f" of {', '.join(args.functions)}" if args.functions else ""
     print(f"\n{what}; profile {_profile()}; Spot {'absent' if os.environ.get('LTLKIT_NO_SPOT') else 'present'}")
     print(f"{'module':32} {'mutants':>8} {'killed':>7} {'survived':>9} {'equivalent':>11} {'score':>7}")
     for r in rows:

@@ -7,6 +7,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 ROOT = Path(__file__).resolve().parent.parent
 _spec = importlib.util.spec_from_file_location("ltlkit_mutation_job", ROOT / "tests" / "mutation.py")
 job = importlib.util.module_from_spec(_spec)
@@ -56,6 +58,36 @@ def test_only_parameter_and_return_annotations_are_annotation_only():
     assert not job.annotation_only(SOURCE.replace("from __future__ import annotations\n", ""),
                                    SOURCE.replace("from __future__ import annotations\n", "").replace(
                                        "int | None", "int - None"))
+
+
+def test_functions_name_their_lines_by_name_or_qualified_name():
+    source = SOURCE + "\n\nclass K:\n    def f(self):\n        return 0\n"
+    assert job.function_lines(source, ["g"]) == set(range(11, 15))
+    assert job.function_lines(source, ["inner"]) == job.function_lines(source, ["g.inner"]) == {12, 13}
+    assert job.function_lines(source, ["K.f"]) == {18, 19}
+    assert job.function_lines(source, ["f"]) == {6, 7, 8, 18, 19}  # every function of that name
+    with pytest.raises(SystemExit, match="no function named h"):
+        job.function_lines(source, ["h", "f"])
+
+
+def test_the_sample_is_drawn_from_the_named_functions_only(tmp_path):
+    module = tmp_path / "m.py"
+    module.write_text(SOURCE)
+    config = tmp_path / "c.toml"
+    config.write_text(f'[cosmic-ray]\nmodule-path = "{module}"\ntimeout = 10\nexcluded-modules = []\n'
+                      f'test-command = "true"\n\n[cosmic-ray.distributor]\nname = "local"\n')
+    session = tmp_path / "s.sqlite"
+    subprocess.run(["cosmic-ray", "init", str(config), str(session)], check=True, capture_output=True)
+    from cosmic_ray.work_db import WorkDB, use_db
+    with use_db(str(session), WorkDB.Mode.open) as db:
+        everything = [w.mutations[0].start_pos[0] for w in db.pending_work_items]
+    lines = job.function_lines(SOURCE, ["g"])
+    inside = sum(1 for n in everything if n in lines)
+    assert 3 <= inside < len(everything)
+    assert job._sample(session, 2, 1, lines) == len(everything)
+    with use_db(str(session), WorkDB.Mode.open) as db:
+        kept = [w.mutations[0].start_pos[0] for w in db.pending_work_items]
+    assert len(kept) == 2 and all(n in lines for n in kept)
 
 
 def test_every_configured_module_and_test_file_exists():

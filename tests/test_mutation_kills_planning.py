@@ -187,3 +187,63 @@ def test_a_violation_difference_far_above_the_tolerance_decides_against_a_cheape
     weights = np.where(via_b, 0.5 + 5e-8, 0.5)
     best = optimal_lasso(product, violation=weights)
     assert best.cycle_cost == 10000.0 and best.violation == pytest.approx(1.0, abs=1e-12)
+
+
+# -- the product (tests/mutation.py's survivors in ltlkit/product.py) ----------------------------------------
+
+GFA_GFB_STATE_BASED = """HOA: v1
+States: 4
+Start: 0
+AP: 2 "a" "b"
+Acceptance: 2 Inf(0)&Inf(1)
+properties: state-acc
+--BODY--
+State: 0
+[!0&!1] 0 [0&!1] 1 [!0&1] 2 [0&1] 3
+State: 1 {0}
+[!0&!1] 0 [0&!1] 1 [!0&1] 2 [0&1] 3
+State: 2 {1}
+[!0&!1] 0 [0&!1] 1 [!0&1] 2 [0&1] 3
+State: 3 {0 1}
+[!0&!1] 0 [0&!1] 1 [!0&1] 2 [0&1] 3
+--END--
+"""
+
+
+@pytest.mark.parametrize("how", ["build", "explore"])
+def test_a_state_based_generalized_automaton_is_degeneralized(how):
+    # G F a & G F b with two state-based sets: a product state is accepting only once both sets were seen,
+    # so a system that never shows b has no accepting run, and one that alternates a and b has the cycle
+    from ltlkit.hoa import loads
+    aut = loads(GFA_GFB_STATE_BASED)
+    assert aut.state_based and aut.num_sets == 2
+    only_a = IndexedSystem.from_edges("x", [("x", "x", 1)], {"x": {"a"}}, initial=["x"])
+    product = getattr(SystemProduct, how)(only_a, aut)
+    assert product.automaton.num_sets == 1
+    with pytest.raises(NoAcceptingRun):
+        optimal_lasso(product)
+    both = IndexedSystem.from_edges("xy", [("x", "y", 1), ("y", "x", 2), ("x", "x", 1)], {"x": {"a"}, "y": {"b"}},
+                                    initial=["x"])
+    assert optimal_lasso(getattr(SystemProduct, how)(both, aut)).cycle_cost == 3.0
+
+
+@given(systems(), formulas(aps=APS, max_leaves=5), st.sampled_from(["build", "explore"]))
+def test_state_and_enter_agree_with_the_product_edges(ts, f, how):
+    product = getattr(SystemProduct, how)(ts, translate(f))
+    m = product.automaton.num_states
+    index = {product.pair(p): p for p in range(product.num_states)}
+    for s in product.system_states:
+        for q in range(-1, m + 3):  # out of range on both sides: no product state
+            assert product.state(s, q) == index.get((s, q))
+    succ = {}
+    for u, v in zip(product.src.tolist(), product.dst.tolist()):
+        succ.setdefault((u, product.pair(v)[0]), set()).add(v)
+    system_succ = {}
+    for u, v in zip(ts.src.tolist(), ts.dst.tolist()):
+        system_succ.setdefault(ts.states[u], set()).add(ts.states[v])
+    for p in range(product.num_states):
+        here = product.pair(p)[0]
+        for x in system_succ.get(here, ()):
+            if x in product.system_states:  # entering x along a system edge: exactly the product's edges
+                got = product.enter(p, x)
+                assert got.dtype == np.int64 and set(got.tolist()) == succ.get((p, x), set())

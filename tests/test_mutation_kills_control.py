@@ -1,0 +1,377 @@
+"""The RHC's QP, rebuilt independently (issue 18: the QP construction was never measured).
+
+The reference below writes the QP of one step from the controller's documented model, not from its
+code: the cost is the Gauss-Newton model ``|r(U)|²`` of a residual vector ``r`` evaluated on the
+*nonlinear* rollout of the inputs ``U`` (tracking, heading, effort, rate and, for the paper's cost, the
+distance and velocity terms), its Jacobian taken by central finite differences, so ``H = 2 JᵀJ`` and
+``g = 2 Jᵀ r``; the slacks' penalty is added by hand; the half-plane rows are the finite-difference
+gradients of ``n · p_k(U)``; the virtual robots and obstacle distances come from the shapes' own
+formulas (disc and rectangle).  The solve is checked as a primal-dual point of the reference QP.
+"""
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
+
+from ltlkit.control import RecedingHorizonController, Unicycle
+from ltlkit.control.obstacles import Box, Circle
+
+FD = 1e-6
+
+
+# ---- shapes, by their own formulas ----------------------------------------------------------------------
+
+def nearest_point(shape, p):
+    kind, data = shape
+    if kind == "circle":
+        (cx, cy), r = data
+        v = p - (cx, cy)
+        n = math.hypot(*v)
+        return p.copy() if n <= r else np.array([cx, cy]) + v * (r / n)
+    (x0, x1), (y0, y1) = data
+    return np.array([min(max(p[0], x0), x1), min(max(p[1], y0), y1)])
+
+
+def centre(shape):
+    kind, data = shape
+    if kind == "circle":
+        return np.array(data[0], float)
+    (x0, x1), (y0, y1) = data
+    return np.array([(x0 + x1) / 2, (y0 + y1) / 2])
+
+
+def region(shape):
+    kind, data = shape
+    if kind == "circle":
+        (cx, cy), r = data
+        return Circle(cx, cy, r)
+    (x0, x1), (y0, y1) = data
+    return Box(x0, x1, y0, y1)
+
+
+def wrapped(a):
+    """``a`` in [-π, π), by the definition (not by the controller's formula)."""
+    while a >= math.pi:
+        a -= 2 * math.pi
+    while a < -math.pi:
+        a += 2 * math.pi
+    return a
+
+
+def heading_error(theta, p, target, here, heading):
+    """θ minus the target's bearing from p, on the branch the controller documents: wrapped into [-π, π)
+    where the prediction has passed the target as seen from the robot, else within π of θ - heading."""
+    bearing = math.atan2(target[1] - p[1], target[0] - p[0])
+    e = theta - bearing
+    passed = float(np.dot(p - target, target - here)) > 0
+    centre_ = 0.0 if passed else theta - heading
+    while e >= centre_ + math.pi:
+        e -= 2 * math.pi
+    while e < centre_ - math.pi:
+        e += 2 * math.pi
+    if not passed and e == centre_ - math.pi:  # the half-open interval is (c - π, c + π] on this branch
+        e += 2 * math.pi
+    return e
+
+
+# ---- the reference QP ----------------------------------------------------------------------------------
+
+def rollout(model, x0, U):
+    xs = [np.asarray(x0, float)]
+    for u in U:
+        xs.append(model.step(xs[-1], u))
+    return np.array(xs)
+
+
+def jacobian(f, u0):
+    cols = []
+    for i in range(u0.size):
+        e = np.zeros(u0.size)
+        e[i] = FD
+        cols.append((f(u0 + e) - f(u0 - e)) / (2 * FD))
+    return np.column_stack(cols)
+
+
+def reference_qp(model, opts, shapes, state, targets, prev, last_u, boxes):
+    N = opts["horizon"]
+    M = opts["max_obstacles"]
+    d = opts["safety_distance"]
+    paper = opts["obstacle_cost"] == "paper"
+    n = 2 * N + M + 1
+    n_in = N * M + 4 * N
+    # the nominal: the previous plan shifted by one step (its last input kept), at the minimum speed
+    ubar = np.zeros((N, 2)) if prev is None else np.array([*prev[1:], prev[-1]], float)
+    ubar[:, 0] = np.maximum(ubar[:, 0], max(opts["linearization_speed"], model.min_speed))
+    ubar = np.clip(ubar, model.lower, model.upper)
+    xbar = rollout(model, state, ubar)
+    here, heading = xbar[0, :2], xbar[0, 2]
+    # the obstacles in the QP: the nearest M within reach of one horizon
+    reach = opts["influence"] + model.max_speed * model.dt * N
+    dist0 = [float(np.hypot(*(state[:2] - nearest_point(s, state[:2])))) for s in shapes]
+    active = sorted((dk, i) for i, dk in enumerate(dist0) if dk <= reach)[:M]
+    active = [shapes[i] for _, i in active]
+    frozen = []  # per active obstacle and step: the normal and the virtual robot at the nominal
+    for s in active:
+        per = []
+        for k in range(1, N + 1):
+            p = xbar[k, :2]
+            near = nearest_point(s, p)
+            diff = p - near
+            if np.hypot(*diff) < 1e-9:
+                diff = p - centre(s)
+            per.append((diff / max(float(np.hypot(*diff)), 1e-9), near))
+        frozen.append(per)
+    weights = []  # the heading weights and errors at the nominal, frozen like the bearings
+    for k in range(1, N + 1):
+        dist = float(np.hypot(*(xbar[k, :2] - targets[k - 1])))
+        if opts["heading_weight"] and dist > 1e-3:
+            e = heading_error(xbar[k, 2], xbar[k, :2], targets[k - 1], here, heading)
+            weights.append((opts["heading_weight"] * min(1.0, dist / 0.3), e))
+        else:
+            weights.append(None)
+
+    def residual(dU):
+        U = ubar + dU.reshape(N, 2)
+        xs = rollout(model, state, U)
+        r = []
+        for k in range(1, N + 1):
+            w = opts["terminal_weight"] if k == N else opts["track_weight"]
+            r.extend(math.sqrt(w) * (xs[k, :2] - targets[k - 1]))
+            if weights[k - 1] is not None:
+                wh, e = weights[k - 1]
+                r.append(math.sqrt(wh) * (xs[k, 2] - xbar[k, 2] + e))
+        r.extend(math.sqrt(opts["speed_weight"]) * U[:, 0])
+        r.extend(math.sqrt(opts["turn_weight"]) * U[:, 1])
+        rw = math.sqrt(opts["rate_weight"])
+        r.extend(rw * (U[0] - last_u))
+        for k in range(1, N):
+            r.extend(rw * (U[k] - U[k - 1]))
+        if paper:
+            for per in frozen:
+                for k in range(1, N + 1):
+                    nrm, near = per[k - 1]
+                    dist = float(np.hypot(*(xbar[k, :2] - near)))
+                    r.append(math.sqrt(opts["paper_alpha"]) * (dist + nrm @ (xs[k, :2] - xbar[k, :2]) - d))
+                    th, mu = xs[k - 1, 2], U[k - 1, 0]
+                    v = mu * np.array([math.cos(th), math.sin(th)])
+                    r.extend(math.sqrt(opts["paper_beta"]) * np.outer(nrm, nrm) @ v)
+        return np.array(r)
+
+    dU0 = np.zeros(2 * N)
+    J, r0 = jacobian(residual, dU0), residual(dU0)
+    H, g = np.zeros((n, n)), np.zeros(n)
+    H[:2 * N, :2 * N] = 2 * J.T @ J
+    g[:2 * N] = 2 * J.T @ r0
+    for j in range(M + 1):
+        H[2 * N + j, 2 * N + j] = 2 * opts["slack_weight"]
+        g[2 * N + j] = opts["slack_weight"]
+    C, lo, hi = np.zeros((n_in, n)), np.full(n_in, -1e20), np.full(n_in, 1e20)
+    position = lambda k, axis: (lambda dU: rollout(model, state, ubar + dU.reshape(N, 2))[k, axis])  # noqa: E731
+    if not paper:
+        for j, per in enumerate(frozen):
+            for k in range(1, N + 1):
+                nrm, near = per[k - 1]
+                row = (k - 1) * M + j
+                C[row, :2 * N] = jacobian(lambda dU: np.array([nrm @ np.array(
+                    [position(k, 0)(dU), position(k, 1)(dU)])]), dU0)[0]
+                C[row, 2 * N + j] = 1.0
+                lo[row] = d - float(np.hypot(*(xbar[k, :2] - near)))
+    for k, ((x0, x1), (y0, y1)) in (boxes or {}).items():
+        for axis, (b0, b1) in enumerate(((x0, x1), (y0, y1))):
+            grad = jacobian(lambda dU: np.array([position(k, axis)(dU)]), dU0)[0]
+            row = N * M + 4 * (k - 1) + 2 * axis
+            C[row, :2 * N], C[row, 2 * N + M], lo[row] = grad, 1.0, b0 - xbar[k, axis]  # p + s >= b0
+            C[row + 1, :2 * N], C[row + 1, 2 * N + M], hi[row + 1] = grad, -1.0, b1 - xbar[k, axis]  # p - s <= b1
+    lbox = np.concatenate([(model.lower - ubar).ravel(), np.zeros(M + 1)])
+    ubox = np.concatenate([(model.upper - ubar).ravel(), np.full(M + 1, 1e20)])
+    return ubar, xbar, H, g, C, lo, hi, lbox, ubox
+
+
+# ---- random problems -----------------------------------------------------------------------------------
+
+def shapes_strategy():
+    circle = st.tuples(st.floats(-1.5, 1.5), st.floats(-1.5, 1.5), st.floats(0.1, 0.5)).map(
+        lambda t: ("circle", ((t[0], t[1]), t[2])))
+    rect = st.tuples(st.floats(-1.5, 1.5), st.floats(-1.5, 1.5), st.floats(0.1, 0.8), st.floats(0.1, 0.8)).map(
+        lambda t: ("rect", ((t[0], t[0] + t[2]), (t[1], t[1] + t[3]))))
+    return st.lists(st.one_of(circle, rect), max_size=4)
+
+
+@st.composite
+def problems(draw, *, paper=None):
+    N = draw(st.integers(1, 4))
+    weight = st.floats(0.01, 5.0)
+    opts = dict(horizon=N, max_obstacles=draw(st.integers(0, 3)), track_weight=draw(weight),
+                terminal_weight=draw(weight), speed_weight=draw(weight), turn_weight=draw(weight),
+                rate_weight=draw(st.floats(0.0, 2.0)), heading_weight=draw(st.sampled_from([0.0, 0.3, 1.7])),
+                safety_distance=draw(st.floats(0.0, 0.5)), slack_weight=draw(st.floats(10.0, 3e3)),
+                influence=draw(st.floats(0.0, 2.0)), linearization_speed=draw(st.floats(0.0, 0.2)),
+                obstacle_cost=draw(st.sampled_from(["halfplane", "paper"])) if paper is None else
+                ("paper" if paper else "halfplane"),
+                paper_alpha=draw(st.floats(0.1, 3.0)), paper_beta=draw(st.floats(0.1, 3.0)), stall_steps=0)
+    model = Unicycle(dt=draw(st.sampled_from([0.3, 0.5])), max_speed=0.3, min_speed=draw(st.sampled_from([0.0, 0.08])),
+                     max_turn_rate=draw(st.sampled_from([1.0, 0.6])))
+    coord = st.floats(-2.0, 2.0)
+    state = np.array([draw(coord), draw(coord), draw(st.floats(-7.0, 7.0))])
+    targets = np.array([[draw(coord), draw(coord)] for _ in range(N)])
+    if draw(st.booleans()):
+        targets[:] = targets[-1]  # one waypoint for every step, as with target=
+    prev = None
+    if draw(st.booleans()):
+        prev = np.array([[draw(st.floats(-0.1, 0.4)), draw(st.floats(-1.5, 1.5))] for _ in range(N)])
+    last_u = np.array([draw(st.floats(0.0, 0.3)), draw(st.floats(-1.0, 1.0))])
+    boxes = {}
+    for k in draw(st.sets(st.integers(1, N))):
+        x0, y0 = draw(coord), draw(coord)
+        boxes[k] = ((x0, x0 + draw(st.floats(0.0, 2.0))), (y0, y0 + draw(st.floats(0.0, 2.0))))
+    return model, opts, draw(shapes_strategy()), state, targets, prev, last_u, boxes or None
+
+
+def controller(model, opts, shapes, prev, last_u):
+    rhc = RecedingHorizonController(model, obstacles=[region(s) for s in shapes], **opts)
+    rhc._prev = None if prev is None else prev.copy()
+    rhc._last_u = last_u.copy()
+    return rhc
+
+
+def close(a, b, scale=1.0):
+    return np.allclose(a, b, rtol=1e-5, atol=1e-6 * scale)
+
+
+@settings(max_examples=40, deadline=None)
+@given(problems())
+def test_the_qp_is_the_gauss_newton_model_of_the_documented_cost_and_constraints(problem):
+    model, opts, shapes, state, targets, prev, last_u, boxes = problem
+    rhc = controller(model, opts, shapes, prev, last_u)
+    got = rhc._build(state, targets, boxes)
+    want = reference_qp(model, opts, shapes, state, targets, prev, last_u, boxes)
+    names = ["ubar", "xbar", "H", "g", "C", "lo", "hi", "lbox", "ubox"]
+    for name, a, b in zip(names, got, want):
+        assert a.shape == b.shape, name
+        assert close(a, b, scale=1.0 + np.abs(b[np.abs(b) < 1e19]).max(initial=0.0)), (name, a, b)
+
+
+@settings(max_examples=40, deadline=None)
+@given(problems())
+def test_the_linearisation_is_the_derivative_of_the_nonlinear_rollout(problem):
+    model, opts, shapes, state, targets, prev, last_u, _ = problem
+    rhc = controller(model, opts, shapes, prev, last_u)
+    ubar, xbar, S = rhc._nominal(state)
+    N = opts["horizon"]
+    assert np.allclose(xbar, rollout(model, state, ubar), atol=1e-12)
+    numeric = jacobian(lambda dU: rollout(model, state, ubar + dU.reshape(N, 2)).ravel(), np.zeros(2 * N))
+    assert np.allclose(S.reshape(-1, 2 * N), numeric, atol=1e-6)
+    assert not S[0].any()  # the current state is given: no correction moves it
+
+
+@given(st.floats(-20, 20), st.floats(-3, 3), st.floats(-3, 3), st.floats(-3, 3), st.floats(-3, 3),
+       st.floats(-20, 20))
+def test_the_heading_error_is_the_bearing_difference_on_the_documented_branch(theta, px, py, tx, ty, heading):
+    p, target, here = np.array([px, py]), np.array([tx, ty]), np.array([0.4, -0.3])
+    assume(math.hypot(px - tx, py - ty) > 1e-3)  # the controller asks only then
+    e = RecedingHorizonController._heading_error(theta, p - target, target - here, heading)
+    want = heading_error(theta, p, target, here, heading)
+    centre_ = 0.0 if float(np.dot(p - target, target - here)) > 0 else theta - heading
+    on_edge = abs(abs(want - centre_) - math.pi) < 1e-9  # on a branch's edge rounding may pick either end
+    assert math.isclose(e, want, abs_tol=1e-9) or (on_edge and math.isclose(abs(e - want), 2 * math.pi,
+                                                                             abs_tol=1e-9))
+
+
+def test_the_heading_error_branches_by_hand():
+    h = RecedingHorizonController._heading_error
+    here = np.zeros(2)
+    # target straight ahead at (1, 0) from p = (0, 0), robot facing it: no error
+    assert h(0.0, np.array([-1.0, 0.0]), np.array([1.0, 0.0]) - here, 0.0) == pytest.approx(0.0)
+    # the robot has turned a full circle while facing it: the unwrapped branch charges the 2π
+    assert h(2 * math.pi, np.array([-1.0, 0.0]), np.array([1.0, 0.0]), 0.0) == pytest.approx(2 * math.pi)
+    # ... but near the current heading (here 2π) it is no error
+    assert h(2 * math.pi, np.array([-1.0, 0.0]), np.array([1.0, 0.0]), 2 * math.pi) == pytest.approx(0.0)
+    # passed: the prediction lies beyond the target (err · ahead > 0): wrapped into [-π, π)
+    assert h(2 * math.pi + 0.5, np.array([1.0, 0.0]), np.array([1.0, 0.0]), 0.0) == pytest.approx(0.5 - math.pi)
+
+
+def test_the_nearest_obstacles_within_reach_enter_the_qp_nearest_first():
+    model = Unicycle(max_speed=0.25)  # one horizon (4 steps of 0.5 s) drives at most 0.5 m
+    far = Circle(2.875, 0.0, 0.25)  # 2.625 m away: beyond influence 2 + 0.5
+    edge = Circle(2.75, 0.0, 0.25)  # 2.5 m: just within reach
+    obs = [far, Circle(0.0, 1.25, 0.25), edge, Box(0.5, 0.75, -0.25, 0.25), Circle(-1.0, 0.0, 0.25)]
+
+    def active(**kw):
+        rhc = RecedingHorizonController(model, obstacles=obs, horizon=4, **kw)
+        return [obs.index(o) for o in rhc._active_obstacles(np.zeros(3))]
+
+    assert active(max_obstacles=3) == [3, 4, 1]  # 0.5, 0.75 and 1 m away, nearest first
+    assert active() == [3, 4, 1, 2]  # the edge is in: 2.5 <= 2 + 0.5, the bound is inclusive
+    assert active(influence=1.99) == [3, 4, 1]
+    assert active(max_obstacles=0) == []
+
+
+def certificate(H, g, C, lo, hi, lbox, ubox, x, z):
+    """How far ``(x, z)`` is from a primal-dual point of the reference QP: the largest bound violation of
+    ``x``, the dual residual ``|Hx + g + Cᵀz_C + z_box|``, and the largest multiplier on an infinite bound
+    (proxsuite's sign convention: ``z > 0`` on an upper bound, ``z < 0`` on a lower one)."""
+    cx = C @ x
+    violation = max(0.0, (lo - cx).max(initial=0.0), (cx - hi).max(initial=0.0), (lbox - x).max(),
+                    (x - ubox).max())
+    zc, zb = z[:len(lo)], z[len(lo):]
+    dual = float(np.abs(H @ x + g + C.T @ zc + zb).max())
+    wrong_sign = np.concatenate([zc[hi >= 1e19].clip(0), -zc[lo <= -1e19].clip(None, 0),
+                                 zb[ubox >= 1e19].clip(0), -zb[lbox <= -1e19].clip(None, 0)])
+    return violation, dual, float(wrong_sign.max(initial=0.0))
+
+
+@settings(max_examples=25, deadline=None)
+@given(problems())
+def test_the_applied_plan_solves_the_reference_qp(problem):
+    # proxsuite stops on the primal and dual residuals (eps_abs = 1e-6) and does not test complementarity,
+    # so (x, z) is checked as a primal-dual pair of the *reference* QP: a QP built or passed wrongly leaves a
+    # dual residual.  (Measured over 150 random problems: the plans lie within 1.6e-5 of a 1e-10 solve of the
+    # reference QP, costs within 1.4e-6.)
+    model, opts, shapes, state, targets, prev, last_u, boxes = problem
+    rhc = controller(model, opts, shapes, prev, last_u)
+    ubar, xbar, H, g, C, lo, hi, lbox, ubox = reference_qp(model, opts, shapes, state, targets, prev, last_u, boxes)
+    res = rhc.step(state, targets=targets, boxes=boxes)
+    assert res.status == "solved" and not res.fallback and res.iterations >= 1
+    N = opts["horizon"]
+    x, z = rhc._qp.results.x, rhc._qp.results.z
+    assert np.allclose(res.inputs, model.clip(ubar + x[:2 * N].reshape(N, 2)), atol=1e-12)
+    assert np.allclose(res.u, res.inputs[0]) and np.allclose(res.predicted, rollout(model, state, res.inputs))
+    violation, dual, wrong_sign = certificate(H, g, C, lo, hi, lbox, ubox, x, z)
+    scale = 1.0 + np.abs(g).max()
+    assert violation <= 1e-5 and dual <= 1e-5 * scale and wrong_sign <= 1e-5 * scale
+    assert np.array_equal(rhc._last_u, res.inputs[0]) and np.array_equal(rhc._prev, res.inputs)
+    worse = x.copy()  # the check can fail: another plan with the same multipliers is no dual point
+    worse[0] += 0.01 if worse[0] + 0.01 <= ubox[0] else -0.01
+    assert certificate(H, g, C, lo, hi, lbox, ubox, worse, z)[1] > 1e-4
+
+
+def test_a_halfplane_row_is_active_where_the_obstacle_blocks_the_way():
+    # a wall right ahead: without it the plan drives through x = 0.6; with it the first-step safety row binds
+    model = Unicycle()
+    wall = Box(0.5, 0.7, -1.0, 1.0)
+    free = RecedingHorizonController(model, horizon=3).step(np.zeros(3), target=np.array([2.0, 0.0]))
+    assert free.predicted[-1, 0] > 0.5 - 0.3  # would come within the safety distance
+    rhc = RecedingHorizonController(model, obstacles=[wall], horizon=3, slack_weight=1e5)
+    ubar, xbar, H, g, C, lo, hi, lbox, ubox = rhc._build(np.zeros(3), np.tile([2.0, 0.0], (3, 1)), None)
+    res = rhc.step(np.zeros(3), target=np.array([2.0, 0.0]))  # the same QP: no previous plan yet
+    x = rhc._qp.results.x
+    rows = C[:3 * rhc.settings.max_obstacles] @ x - lo[:3 * rhc.settings.max_obstacles]
+    assert rows.min() == pytest.approx(0.0, abs=1e-5)  # some safety row binds
+    assert x[6:].max() < 1e-4  # without slack
+    assert wall.point_distance(*res.predicted[-1, :2]) >= 0.3 - 0.02  # linearisation error only
+
+
+def test_a_failed_solve_applies_the_shifted_plan_then_stops():
+    model = Unicycle()
+    rhc = RecedingHorizonController(model)
+    first = rhc.step(np.zeros(3), target=np.array([2.0, 1.0]))
+    rhc._qp.settings.max_iter = 1
+    rhc._qp.settings.eps_abs = 1e-14
+    res = rhc.step(np.array([0.05, 0.0, 0.1]), target=np.array([2.0, 1.0]))
+    assert res.fallback and res.status != "solved"
+    assert np.array_equal(res.inputs, np.vstack([first.inputs[1:], [0.0, 0.0]]))
+    cold = RecedingHorizonController(model, max_iter=1, eps_abs=1e-14)
+    assert np.array_equal(cold.step(np.zeros(3), target=np.array([2.0, 1.0])).inputs, np.zeros((6, 2)))
