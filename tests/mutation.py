@@ -125,6 +125,8 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("planning/energy.py", "minlength=int(comp.max()) | 1 if n else 0",
      "bincount's length is max(minlength, comp.max() + 1), and max | 1 <= max + 1"),
     ("ltlkit/product.py", "((masks & p) == p) * ((masks & n) == 0)", "on boolean arrays numpy's * is the logical and"),
+    ("ltlkit/optimal.py", "_on_cycle(product, comp) * np.isfinite(dc0)",
+     "* binds tighter than &, and on boolean arrays numpy's * is the logical and"),
     ("ltlkit/simplify.py", "+    if k <= fm.NOT:", "'!' sorts before every other kind, so <= '!' is == '!'"),
     ("ltlkit/simplify.py", "+            r = g.children[ -1]", "a negation has one child: children[-1] is children[0]"),
     ("ltlkit/simplify.py", "+    if not len(_negations) > 200_000:",

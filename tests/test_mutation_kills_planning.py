@@ -7,20 +7,22 @@ V(p) is the cheapest path cost from p into F*.
 
 import dataclasses
 import math
+import warnings
 
 import numpy as np
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from ltlkit import NoAcceptingRun, translate
-from ltlkit.optimal import optimal_lasso
+from ltlkit import Lasso, NoAcceptingRun, holds, translate
+from ltlkit.optimal import naive_optimal_lasso, optimal_lasso
 from ltlkit.planning import OnlinePlanner, energy
 from ltlkit.planning.energy import accepting_core
 from ltlkit.product import SystemProduct
 from ltlkit.strategies import formulas
 from ltlkit.system import IndexedSystem
 
+from test_optimal import accepting_start_brute_force, lasso_cost, product_brute_force
 from test_planning import APS
 from test_planning import systems as planning_systems  # one random-system strategy for the planning tests
 
@@ -247,3 +249,56 @@ def test_state_and_enter_agree_with_the_product_edges(ts, f, how):
             if x in product.system_states:  # entering x along a system edge: exactly the product's edges
                 got = product.enter(p, x)
                 assert got.dtype == np.int64 and set(got.tolist()) == succ.get((p, x), set())
+
+
+# -- optimal plans (tests/mutation.py's survivors in ltlkit/optimal.py) --------------------------------------
+
+@given(systems(), formulas(aps=APS, max_leaves=6), st.one_of(st.just(0.0), st.floats(0.0, 4.0)),
+       st.sampled_from(["build", "explore"]))
+def test_optimal_lasso_is_exact_for_any_beta(ts, f, beta, how):
+    # issue 18: exact optimality against the naive reference with a random beta (beta < 1: a later candidate
+    # with a dearer cycle can win; beta > 1: the cycle dominates)
+    product = getattr(SystemProduct, how)(ts, translate(f))
+    expected = product_brute_force(product, beta)
+    if not math.isfinite(expected):
+        with pytest.raises(NoAcceptingRun):
+            optimal_lasso(product, beta=beta)
+        return
+    best = optimal_lasso(product, beta=beta)
+    assert best.objective == pytest.approx(expected, rel=1e-9, abs=1e-9)
+    assert best.cost == pytest.approx(best.prefix_cost + beta * best.cycle_cost, rel=1e-9, abs=1e-9)
+    assert best.cost <= best.objective + 1e-9
+    # the lasso is a run of the system whose word satisfies the formula, and its costs are its own
+    assert holds(f, best.lasso.map(ts.label)) and best.lasso[0] in ts.initial_states()
+    pre, cyc = lasso_cost(ts, best.lasso, beta)
+    assert (best.prefix_cost, best.cycle_cost) == (pytest.approx(pre), pytest.approx(cyc))
+    naive = naive_optimal_lasso(product, beta=beta)
+    assert naive.objective == pytest.approx(accepting_start_brute_force(product, beta), rel=1e-9, abs=1e-9)
+    assert best.objective <= naive.objective + 1e-9
+
+
+@pytest.mark.parametrize("how", ["build", "explore"])
+def test_beta_zero_enters_the_cycle_where_it_is_cheapest_and_reports_the_prefix_cost(how):
+    # s -(2)-> x -> w -> y -> x, goal at y: with beta = 0 the objective is the prefix cost 2 (entering the cycle
+    # at x), and the cycle runs x -> w -> y -> x (entry x, accepting y: different states, a path between them)
+    ts = IndexedSystem.from_edges("sxwy", [("s", "x", 2), ("x", "w", 3), ("w", "y", 1), ("y", "x", 4)],
+                                  {"y": {"a"}}, initial=["s"])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # and quietly: no numpy warning on the way
+        best = optimal_lasso(getattr(SystemProduct, how)(ts, translate("G F a")), beta=0.0)
+    assert best.objective == 2.0 and best.lasso == Lasso(("s",), ("x", "w", "y"))
+    assert (best.prefix_cost, best.cycle_cost, best.cost) == (2.0, 8.0, 2.0)
+
+
+@pytest.mark.parametrize("how", ["build", "explore"])
+def test_no_run_is_explained_by_a_missing_proposition_only_when_one_is_missing(how):
+    # both a and b hold in reachable states (x, y), but every run reaches b: G !b & F a has no run here
+    ts = IndexedSystem.from_edges("xy", [("x", "y", 1), ("y", "y", 1)], {"x": {"a"}, "y": {"b"}}, initial=["x"])
+    with pytest.raises(NoAcceptingRun) as err:
+        optimal_lasso(getattr(SystemProduct, how)(ts, translate("G !b & F a")))
+    assert "never" not in str(err.value) and "no run of the system satisfies" in str(err.value)
+    # a state with b that cannot be reached: then b is the missing proposition
+    ts = IndexedSystem.from_edges("xyz", [("x", "y", 1), ("y", "y", 1), ("z", "z", 1)],
+                                  {"x": {"a"}, "z": {"b"}}, initial=["x"])
+    with pytest.raises(NoAcceptingRun, match="b never holds in a state reachable from the start"):
+        optimal_lasso(getattr(SystemProduct, how)(ts, translate("G F b")))
