@@ -127,6 +127,8 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/product.py", "((masks & p) == p) * ((masks & n) == 0)", "on boolean arrays numpy's * is the logical and"),
     ("ltlkit/optimal.py", "_on_cycle(product, comp) * np.isfinite(dc0)",
      "* binds tighter than &, and on boolean arrays numpy's * is the logical and"),
+    ("control/rhc.py", "w = s.terminal_weight if k >= N else s.track_weight",
+     "k runs over range(1, N + 1), so k >= N only at k == N"),
     ("ltlkit/simplify.py", "+    if k <= fm.NOT:", "'!' sorts before every other kind, so <= '!' is == '!'"),
     ("ltlkit/simplify.py", "+            r = g.children[ -1]", "a negation has one child: children[-1] is children[0]"),
     ("ltlkit/simplify.py", "+    if not len(_negations) > 200_000:",

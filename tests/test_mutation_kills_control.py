@@ -222,6 +222,9 @@ def problems(draw, *, paper=None):
     prev = None
     if draw(st.booleans()):
         prev = np.array([[draw(st.floats(-0.1, 0.4)), draw(st.floats(-1.5, 1.5))] for _ in range(N)])
+        if draw(st.booleans()):  # targets beside the nominal path: some behind, some passed (the heading's branches)
+            nominal = rollout(model, state, np.clip(np.array([*prev[1:], prev[-1]]), model.lower, model.upper))
+            targets = nominal[1:, :2] + np.array([[draw(st.floats(-0.4, 0.4)) for _ in range(2)] for _ in range(N)])
     last_u = np.array([draw(st.floats(0.0, 0.3)), draw(st.floats(-1.0, 1.0))])
     boxes = {}
     for k in draw(st.sets(st.integers(1, N))):
@@ -371,7 +374,16 @@ def test_a_failed_solve_applies_the_shifted_plan_then_stops():
     rhc._qp.settings.max_iter = 1
     rhc._qp.settings.eps_abs = 1e-14
     res = rhc.step(np.array([0.05, 0.0, 0.1]), target=np.array([2.0, 1.0]))
-    assert res.fallback and res.status != "solved"
+    assert res.fallback and res.status == "proxqp_max_iter_reached"  # the solver's own word, lower case
     assert np.array_equal(res.inputs, np.vstack([first.inputs[1:], [0.0, 0.0]]))
     cold = RecedingHorizonController(model, max_iter=1, eps_abs=1e-14)
     assert np.array_equal(cold.step(np.zeros(3), target=np.array([2.0, 1.0])).inputs, np.zeros((6, 2)))
+
+
+def test_the_obstacle_model_is_chosen_by_value_not_by_identity():
+    # a setting read from a scenario file is an equal string, not the interned literal
+    name = "".join(["half", "plane"])
+    assert name == "halfplane" and id(name) != id("halfplane")
+    rhc = RecedingHorizonController(Unicycle(), obstacles=[Circle(1.0, 0.0, 0.3)], obstacle_cost=name)
+    C = rhc._build(np.zeros(3), np.tile([2.0, 0.0], (6, 1)), None)[4]
+    assert C[:6 * rhc.settings.max_obstacles].any()  # the half-plane rows, not the paper's cost
