@@ -77,8 +77,9 @@ MODULES = {
     "ltlkit/monitor.py": ["tests/test_monitor.py", "tests/test_oracles.py"],
     "ltlkit/hoa.py": ["tests/test_automata.py", "tests/test_oracles.py", "tests/test_mutation_kills_hoa.py"],
     "estimation/particle_filter.py": ["tests/test_estimation.py", "tests/test_estimation_exact.py",
-                                      "tests/test_oracles.py"],
-    "estimation/rss.py": ["tests/test_estimation.py", "tests/test_estimation_exact.py", "tests/test_oracles.py"],
+                                      "tests/test_oracles.py", "tests/test_mutation_kills_estimation.py"],
+    "estimation/rss.py": ["tests/test_estimation.py", "tests/test_estimation_exact.py", "tests/test_oracles.py",
+                          "tests/test_mutation_kills_estimation.py"],
     "control/rhc.py": ["tests/test_control.py", "tests/test_mutation_kills_control.py"],
 }
 
@@ -94,6 +95,7 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/monitor.py", "max(self.position - 1, -1)", "position >= 1 on that branch, so position - 1 >= 0"),
     ("estimation/rss.py", "np.floor(m - self.sigma * rng.standard_normal())",
      "the noise is a centred normal, so m - v and m + v have the same distribution"),
+    ("estimation/rss.py", "m = self.expected(pose, src)[ -1]", "src holds one source: [-1] is [0]"),
     ("ltlkit/semantics.py", "+    if k is fm.AND:",
      "'&' is one character: CPython keeps a single object for each one-character string, so every kind "
      "'&' (the constant, or unpickled) is that object and `is` agrees with `==`"),
