@@ -5,6 +5,7 @@ The expected reading is equation (2) with the gain of equation (3), computed per
 relative to the heading, wrapped into [-pi, pi).
 """
 
+import copy
 import math
 
 import numpy as np
@@ -12,12 +13,14 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
+from ltlkit import OptionError
+from ltlkit.estimation.particle_filter import ParticleFilter
 from ltlkit.estimation.rss import RSSModel
 
 
 def reference_reading(model, pose, source):
     x, y, theta = pose
-    d = math.hypot(source[0] - x, source[1] - y)
+    d = max(math.hypot(source[0] - x, source[1] - y), 1e-6)  # the model clamps d at 1 µm
     phi = math.atan2(source[1] - y, source[0] - x) - theta
     phi = (phi + math.pi) % (2 * math.pi) - math.pi
     beam = math.radians(model.beam)
@@ -27,7 +30,7 @@ def reference_reading(model, pose, source):
         gain = math.cos(model.lam * phi) ** 2
     else:
         gain = math.cos(model.lam * beam) ** 2
-    return 10 * (math.log10(model.c) - model.alpha * math.log10(max(d, 1e-6)) + math.log10(gain))
+    return 10 * (math.log10(model.c) - model.alpha * math.log10(d) + math.log10(gain))
 
 
 coord = st.floats(-5.0, 5.0)
@@ -60,3 +63,65 @@ def test_a_noise_variance_below_one_is_a_valid_model():
     assert RSSModel(noise_variance=0.25).sigma == 0.5
     with pytest.raises(Exception, match="positive"):
         RSSModel(noise_variance=0.0)
+
+
+@pytest.mark.parametrize("bad", [dict(c=0.0), dict(antenna_length=-0.5), dict(beam=0.0), dict(beam=180.5),
+                                 dict(noise_variance=0.0), dict(lam=0.0), dict(alpha=0.0)])
+def test_bad_models_are_refused(bad):
+    with pytest.raises(OptionError):
+        RSSModel(**bad)
+
+
+def test_the_edges_of_the_valid_models_are_accepted():
+    assert RSSModel(beam=180.0).beam == 180.0 and RSSModel(antenna_length=0.0).antenna_length == 0.0
+
+
+# -- the particle filter --------------------------------------------------------------------------------
+
+def test_the_effective_sample_size_is_one_over_the_sum_of_squared_weights():
+    pf = ParticleFilter([[0, 1], [0, 1]], n=4, rng=np.random.default_rng(0))
+    assert pf.ess() == pytest.approx(4.0)
+    pf.log_w = np.log(np.array([0.5, 0.5, 1e-300, 1e-300]))
+    assert pf.ess() == pytest.approx(2.0)
+    pf.log_w = np.log(np.array([0.7, 0.1, 0.1, 0.1]))
+    assert pf.ess() == pytest.approx(1 / (0.49 + 0.03))
+
+
+def test_silence_rules_out_the_particles_in_range():
+    pf = ParticleFilter([[0, 10], [0, 10]], n=200, model=RSSModel(max_range=3.0), rng=np.random.default_rng(1))
+    pose = (2.0, 2.0, 0.0)
+    heard = np.hypot(pf.particles[:, 0] - 2.0, pf.particles[:, 1] - 2.0) <= 3.0
+    assert 0 < heard.sum() < 200
+    assert pf.update(pose, float("nan"))
+    w = pf.weights
+    assert (w[heard] == 0).all() and w.sum() == pytest.approx(1.0)
+    assert np.allclose(w[~heard], 1.0 / (~heard).sum()) or pf.resamples == 1
+
+
+@pytest.mark.parametrize("rejuvenation", ["liu-west", "roughening", None])
+def test_resampling_is_systematic_with_the_documented_rejuvenation(rejuvenation):
+    pf = ParticleFilter([[0, 4], [-1, 1]], n=50, rejuvenation=rejuvenation, shrinkage=0.9, roughening=0.3,
+                        rng=np.random.default_rng(7))
+    w = np.random.default_rng(3).random(50) ** 4
+    pf.log_w = np.log(w / w.sum())
+    twin = copy.deepcopy(pf.rng)  # the same draws, taken here in the documented order
+    positions = (twin.random() + np.arange(50)) / 50
+    cdf = np.cumsum(w / w.sum())
+    cdf[-1] = 1.0
+    pts = pf.particles[np.searchsorted(cdf, positions)]
+    if rejuvenation == "liu-west":
+        a = 0.9
+        cov = np.cov(pts.T) + 1e-12 * np.eye(2)
+        pts = a * pts + (1 - a) * pts.mean(axis=0) + twin.multivariate_normal(np.zeros(2), (1 - a * a) * cov, 50)
+    elif rejuvenation == "roughening":
+        extent = pts.max(axis=0) - pts.min(axis=0)
+        pts = pts + twin.standard_normal(pts.shape) * (0.3 * extent / math.sqrt(50))
+    pf._resample()
+    assert np.allclose(pf.particles, np.clip(pts, [0, -1], [4, 1]), atol=1e-12)
+    assert np.allclose(pf.weights, 1 / 50) and pf.resamples == 1
+
+
+@pytest.mark.parametrize("shrinkage", [0.0, -0.5, 1.0])
+def test_shrinkage_outside_zero_one_is_refused(shrinkage):
+    with pytest.raises(OptionError):
+        ParticleFilter([[0, 1], [0, 1]], shrinkage=shrinkage, rng=np.random.default_rng(0))
