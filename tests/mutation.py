@@ -96,6 +96,8 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("estimation/rss.py", "np.floor(m - self.sigma * rng.standard_normal())",
      "the noise is a centred normal, so m - v and m + v have the same distribution"),
     ("estimation/rss.py", "m = self.expected(pose, src)[ -1]", "src holds one source: [-1] is [0]"),
+    ("estimation/particle_filter.py", "if np.isfinite(top) else np.inf",
+     "total is only read by np.isfinite(total) on that branch, which is False for -inf and inf alike"),
     ("ltlkit/semantics.py", "+    if k is fm.AND:",
      "'&' is one character: CPython keeps a single object for each one-character string, so every kind "
      "'&' (the constant, or unpickled) is that object and `is` agrees with `==`"),

@@ -125,3 +125,21 @@ def test_resampling_is_systematic_with_the_documented_rejuvenation(rejuvenation)
 def test_shrinkage_outside_zero_one_is_refused(shrinkage):
     with pytest.raises(OptionError):
         ParticleFilter([[0, 1], [0, 1]], shrinkage=shrinkage, rng=np.random.default_rng(0))
+
+
+def test_a_reading_rules_out_the_particles_out_of_range():
+    pf = ParticleFilter([[0, 10], [0, 10]], n=200, model=RSSModel(max_range=3.0), ess_threshold=1e-9,
+                        rng=np.random.default_rng(2))
+    pose = (2.0, 2.0, 0.0)
+    far = np.hypot(pf.particles[:, 0] - 2.0, pf.particles[:, 1] - 2.0) > 3.0
+    assert 0 < far.sum() < 200
+    assert pf.update(pose, -40.0)
+    assert (pf.weights[far] == 0).all() and pf.weights.sum() == pytest.approx(1.0)
+
+
+def test_convergence_includes_the_radius_and_thresholds_are_checked():
+    pf = ParticleFilter([[0, 1], [0, 1]], n=10, rng=np.random.default_rng(0))
+    spread = pf.estimate().spread
+    assert spread > 0 and pf.converged(spread) and not pf.converged(0.99 * spread)
+    with pytest.raises(OptionError):
+        ParticleFilter([[0, 1], [0, 1]], ess_threshold=1.5, rng=np.random.default_rng(0))
