@@ -4,6 +4,8 @@
     python tests/mutation.py                      # every module, every mutant (hours)
     python tests/mutation.py ltlkit/monitor.py    # one module, every mutant
     python tests/mutation.py --sample 40 --seed 1 # a seeded random sample per module (an estimate)
+    python tests/mutation.py control/rhc.py --functions _build,_tracking_cost --sample 30 --seed 1
+                                                  # a sample of the mutants inside those functions only
     LTLKIT_NO_SPOT=1 python tests/mutation.py ... # judge the native tests alone (Spot tests skip)
 
 Each module is mutated in place, one mutant at a time (cosmic-ray's local
@@ -79,9 +81,10 @@ MODULES = {
     "ltlkit/monitor.py": ["tests/test_monitor.py", "tests/test_oracles.py"],
     "ltlkit/hoa.py": ["tests/test_automata.py", "tests/test_oracles.py", "tests/test_mutation_kills_hoa.py"],
     "estimation/particle_filter.py": ["tests/test_estimation.py", "tests/test_estimation_exact.py",
-                                      "tests/test_oracles.py"],
-    "estimation/rss.py": ["tests/test_estimation.py", "tests/test_estimation_exact.py", "tests/test_oracles.py"],
-    "control/rhc.py": ["tests/test_control.py"],
+                                      "tests/test_oracles.py", "tests/test_mutation_kills_estimation.py"],
+    "estimation/rss.py": ["tests/test_estimation.py", "tests/test_estimation_exact.py", "tests/test_oracles.py",
+                          "tests/test_mutation_kills_estimation.py"],
+    "control/rhc.py": ["tests/test_control.py", "tests/test_mutation_kills_control.py"],
 }
 
 # Survivors that are equivalent to the original (no test can kill them), by a substring of their diff
@@ -96,6 +99,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/monitor.py", "max(self.position - 1, -1)", "position >= 1 on that branch, so position - 1 >= 0"),
     ("estimation/rss.py", "np.floor(m - self.sigma * rng.standard_normal())",
      "the noise is a centred normal, so m - v and m + v have the same distribution"),
+    ("estimation/rss.py", "m = self.expected(pose, src)[ -1]", "src holds one source: [-1] is [0]"),
+    ("estimation/particle_filter.py", "if np.isfinite(top) else np.inf",
+     "total is only read by np.isfinite(total) on that branch, which is False for -inf and inf alike"),
     ("ltlkit/semantics.py", "+    if k is fm.AND:",
      "'&' is one character: CPython keeps a single object for each one-character string, so every kind "
      "'&' (the constant, or unpickled) is that object and `is` agrees with `==`"),
@@ -126,6 +132,11 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "every state is in its own component, so sizes[comp] >= 1 and != 1 is > 1"),
     ("planning/energy.py", "minlength=int(comp.max()) | 1 if n else 0",
      "bincount's length is max(minlength, comp.max() + 1), and max | 1 <= max + 1"),
+    ("ltlkit/product.py", "((masks & p) == p) * ((masks & n) == 0)", "on boolean arrays numpy's * is the logical and"),
+    ("ltlkit/optimal.py", "_on_cycle(product, comp) * np.isfinite(dc0)",
+     "* binds tighter than &, and on boolean arrays numpy's * is the logical and"),
+    ("control/rhc.py", "w = s.terminal_weight if k >= N else s.track_weight",
+     "k runs over range(1, N + 1), so k >= N only at k == N"),
     ("ltlkit/simplify.py", "+    if k <= fm.NOT:", "'!' sorts before every other kind, so <= '!' is == '!'"),
     ("ltlkit/simplify.py", "+            r = g.children[ -1]", "a negation has one child: children[-1] is children[0]"),
     ("ltlkit/simplify.py", "+    if not len(_negations) > 200_000:",
@@ -471,24 +482,60 @@ def _run(*argv: str, env=None) -> subprocess.CompletedProcess:
     return subprocess.run(argv, cwd=ROOT, env=env, capture_output=True, text=True)
 
 
-def drawn(items: list, size: int, seed: int) -> set:
-    """The job ids of a seeded sample of ``size`` work items (all of them if there are no more)."""
+def drawn(items: list, size: int | None, seed: int, lines: set[int] | None = None) -> set:
+    """The job ids of a seeded sample of ``size`` work items (all of them if there are no more, or
+    without ``size``), drawn by operator and occurrence; with ``lines``, only from the mutants that
+    start on one of those lines."""
     items = sorted(items, key=lambda w: [(m.operator_name, m.occurrence, str(m.module_path)) for m in w.mutations])
-    return {w.job_id for w in (random.Random(seed).sample(items, size) if len(items) > size else items)}
+    pool = items if lines is None else [w for w in items if all(m.start_pos[0] in lines for m in w.mutations)]
+    if size is None or len(pool) <= size:
+        return {w.job_id for w in pool}
+    return {w.job_id for w in random.Random(seed).sample(pool, size)}
 
 
-def _sample(session: Path, size: int, seed: int) -> None:
-    """Mark all but a seeded random sample of the mutants as skipped (drawn by operator and occurrence)."""
+def function_lines(source: str, names: list[str]) -> set[int]:
+    """The lines of the functions called ``names`` in ``source``, from ``def`` to the end of the body.
+
+    A name is a function's own name (every function of that name) or its dotted qualified name
+    (``Class.method``, ``outer.inner``); a name that matches no function is an error.
+    """
+    spans: dict[str, list[tuple[int, int]]] = {}
+
+    def visit(node, prefix):
+        for child in ast.iter_child_nodes(node):
+            if isinstance(child, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
+                qual = prefix + child.name
+                if not isinstance(child, ast.ClassDef):
+                    for key in {child.name, qual}:
+                        spans.setdefault(key, []).append((child.lineno, child.end_lineno))
+                visit(child, qual + ".")
+            else:
+                visit(child, prefix)
+
+    visit(ast.parse(source), "")
+    unknown = [n for n in names if n not in spans]
+    if unknown:
+        raise SystemExit(f"no function named {', '.join(unknown)}")
+    return {line for n in names for first, last in spans[n] for line in range(first, last + 1)}
+
+
+def _sample(session: Path, size: int | None, seed: int, lines: set[int] | None = None) -> int:
+    """Mark all but a seeded random sample of the mutants as skipped (see :func:`drawn`).
+
+    Returns how many mutants the module has in all.
+    """
     from cosmic_ray.work_db import WorkDB, use_db
     from cosmic_ray.work_item import WorkerOutcome, WorkResult
     with use_db(str(session), WorkDB.Mode.open) as db:
         items = db.pending_work_items
-        keep = drawn(items, size, seed)
-        db.set_multiple_results([w.job_id for w in items if w.job_id not in keep],
-                                WorkResult(worker_outcome=WorkerOutcome.SKIPPED))
+        keep = drawn(items, size, seed, lines)
+        if len(keep) < len(items):
+            db.set_multiple_results([w.job_id for w in items if w.job_id not in keep],
+                                    WorkResult(worker_outcome=WorkerOutcome.SKIPPED))
+        return len(items)
 
 
-def _grow(session: Path, old: int, size: int, seed: int) -> bool:
+def _grow(session: Path, old: int, size: int, seed: int, lines: set[int] | None = None) -> bool:
     """Extend a session's seeded sample of ``old`` mutants to ``size``, keeping the judged ones.
 
     The mutants the larger sample adds lose their "skipped" mark and are judged next.  False (nothing
@@ -500,7 +547,7 @@ def _grow(session: Path, old: int, size: int, seed: int) -> bool:
     from cosmic_ray.work_db import WorkDB, use_db
     with use_db(str(session), WorkDB.Mode.open) as db:
         items = db.work_items
-    before, after = drawn(items, old, seed), drawn(items, size, seed)
+    before, after = drawn(items, old, seed, lines), drawn(items, size, seed, lines)
     if not before <= after:
         return False
     with sqlite3.connect(session) as con:
@@ -557,7 +604,7 @@ def _restore_stale(module: str, out: Path) -> None:
 
 
 def mutate(module: str, *, sample: int | None, seed: int, factor: float, out: Path,
-           rejudge: bool = False) -> dict:
+           rejudge: bool = False, functions: list[str] | None = None) -> dict:
     stem = _stem(module)
     config, session, backup = out / f"{stem}.toml", out / f"{stem}.sqlite", out / f"{stem}.orig"
     source_key = out / f"{stem}.source"
@@ -565,13 +612,14 @@ def mutate(module: str, *, sample: int | None, seed: int, factor: float, out: Pa
     (out / f"{stem}.judge").unlink(missing_ok=True)  # left by a judge killed outright: its group is gone
     original = (ROOT / module).read_text()
     config.write_text(_config(module, out, factor, full=rejudge))
-    code = _digest(module)
-    want = f"{code} sample={sample} seed={seed}"
-    had = source_key.read_text().split() if source_key.exists() else []
-    if (session.exists() and sample and len(had) == 3 and had[0] == code and had[2] == f"seed={seed}"
+    want = f"{_digest(module)} sample={sample} seed={seed}"
+    want += f" functions={','.join(functions)}" if functions else ""
+    lines = function_lines(original, functions) if functions else None
+    had, asked = (source_key.read_text().split() if source_key.exists() else []), want.split()
+    if (session.exists() and sample and len(had) == len(asked) and had[::2] == asked[::2] and had[3:] == asked[3:]
             and had[1].startswith("sample=") and had[1][7:].isdigit() and int(had[1][7:]) < sample
-            and _grow(session, int(had[1][7:]), sample, seed)):
-        source_key.write_text(want)  # a larger sample of the same code and seed: the judged mutants stay
+            and _grow(session, int(had[1][7:]), sample, seed, lines)):
+        source_key.write_text(want)  # a larger sample of the same code, seed and functions: the judged mutants stay
         print(f"{module}: sample grown from {had[1][7:]} to {sample} mutants (seed {seed})", flush=True)
     if session.exists() and (not source_key.exists() or source_key.read_text() != want):
         session.unlink()  # the module changed (or another sample was asked for): its mutants are other ones
@@ -579,8 +627,9 @@ def mutate(module: str, *, sample: int | None, seed: int, factor: float, out: Pa
         init = _run("cosmic-ray", "init", str(config), str(session))
         if init.returncode:
             raise SystemExit(f"cosmic-ray init failed for {module}: {init.stderr.strip()}")
-        if sample:
-            _sample(session, sample, seed)
+        if sample or functions:
+            total = _sample(session, sample, seed, lines)
+            print(f"{module}: {total} mutants in all", flush=True)
         source_key.write_text(want)
     elif rejudge:
         print(f"{module}: judging {_forget_survivors(session, module)} survivors again, by all its tests",
@@ -654,6 +703,9 @@ def main(argv=None) -> int:
     ap.add_argument("modules", nargs="*", help="modules to mutate (default: all of MODULES)")
     ap.add_argument("--sample", type=int, help="judge a seeded random sample of this many mutants per module")
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--functions", type=lambda v: [n for n in v.split(",") if n],
+                    help="only mutants that start inside these functions (comma-separated names, or "
+                         "Class.method); with --sample, the sample is drawn from those")
     ap.add_argument("--timeout-factor", type=float, default=5.0,
                     help="a mutant whose tests run longer than this times their mapped time (+30 s) is killed")
     ap.add_argument("--out", type=Path, default=ROOT / "out" / "mutation")
@@ -677,12 +729,13 @@ def main(argv=None) -> int:
     rows = []
     for m in modules:
         rows.append(mutate(m, sample=args.sample, seed=args.seed, factor=args.timeout_factor, out=args.out,
-                           rejudge=args.rejudge))
+                           rejudge=args.rejudge, functions=args.functions))
         r = rows[-1]
         print(f"{m}: {r['killed']} killed ({r['timeouts']} by timeout), {r['survived']} survived, "
               f"{r['equivalent']} equivalent, {r['errors']} errors"
               + (f", {r['seconds_per_mutant']:.1f} s per mutant" if r["seconds_per_mutant"] else ""), flush=True)
     what = f"seeded sample of {args.sample} per module, seed {args.seed}" if args.sample else "every mutant"
+    what += f" of {', '.join(args.functions)}" if args.functions else ""
     print(f"\n{what}; profile {_profile()}; Spot {'absent' if os.environ.get('LTLKIT_NO_SPOT') else 'present'}")
     print(f"{'module':32} {'mutants':>8} {'killed':>7} {'survived':>9} {'equivalent':>11} {'score':>7}")
     for r in rows:

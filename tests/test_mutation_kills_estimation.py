@@ -1,0 +1,145 @@
+"""The RSS model and the particle filter against references written from their definitions (issue 18).
+
+The expected reading is equation (2) with the gain of equation (3), computed per source with ``math``:
+``m = 10 (log10 c - alpha log10 d + log10 Phi(phi))``, the bearing ``phi`` the source's direction
+relative to the heading, wrapped into [-pi, pi).
+"""
+
+import copy
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from ltlkit import OptionError
+from ltlkit.estimation.particle_filter import ParticleFilter
+from ltlkit.estimation.rss import RSSModel
+
+
+def reference_reading(model, pose, source):
+    x, y, theta = pose
+    d = max(math.hypot(source[0] - x, source[1] - y), 1e-6)  # the model clamps d at 1 µm
+    phi = math.atan2(source[1] - y, source[0] - x) - theta
+    phi = (phi + math.pi) % (2 * math.pi) - math.pi
+    beam = math.radians(model.beam)
+    if d <= model.antenna_length:
+        gain = 1.0
+    elif abs(phi) <= beam:
+        gain = math.cos(model.lam * phi) ** 2
+    else:
+        gain = math.cos(model.lam * beam) ** 2
+    return 10 * (math.log10(model.c) - model.alpha * math.log10(d) + math.log10(gain))
+
+
+coord = st.floats(-5.0, 5.0)
+poses = st.tuples(coord, coord, st.floats(-7.0, 7.0))
+
+
+@given(poses, st.lists(st.tuples(coord, coord), min_size=1, max_size=5), st.floats(10.0, 90.0),
+       st.floats(0.5, 3.0), st.floats(0.0, 0.5))
+def test_the_expected_reading_is_equations_2_and_3_at_any_pose(pose, sources, beam, lam, antenna):
+    model = RSSModel(beam=beam, lam=lam, antenna_length=antenna)
+    src = np.array(sources)
+    got = model.expected(pose, src)
+    for s, m in zip(sources, got):
+        want = reference_reading(model, pose, s)
+        gain_zero = not math.isfinite(want) or want < -200  # cos² = 0 exactly at a null of the beam
+        assert gain_zero or m == pytest.approx(want, rel=1e-9, abs=1e-7)
+
+
+@given(poses, st.lists(st.tuples(coord, coord), min_size=1, max_size=6), st.one_of(st.none(), st.floats(0.1, 6.0)))
+def test_in_range_is_the_distance_test_for_any_shape_of_candidates(pose, sources, max_range):
+    model = RSSModel(max_range=max_range)
+    src = np.array(sources)
+    want = [max_range is None or math.hypot(s[0] - pose[0], s[1] - pose[1]) <= max_range for s in sources]
+    assert model.in_range(pose, src).tolist() == want
+    grid = np.stack([src, src[::-1], src])  # (3, k, 2): candidates on a grid, vectorised like expected()
+    assert model.in_range(pose, grid).shape == grid.shape[:-1] == model.expected(pose, grid).shape
+
+
+def test_a_noise_variance_below_one_is_a_valid_model():
+    assert RSSModel(noise_variance=0.25).sigma == 0.5
+    with pytest.raises(Exception, match="positive"):
+        RSSModel(noise_variance=0.0)
+
+
+@pytest.mark.parametrize("bad", [dict(c=0.0), dict(antenna_length=-0.5), dict(beam=0.0), dict(beam=180.5),
+                                 dict(noise_variance=0.0), dict(lam=0.0), dict(alpha=0.0)])
+def test_bad_models_are_refused(bad):
+    with pytest.raises(OptionError):
+        RSSModel(**bad)
+
+
+def test_the_edges_of_the_valid_models_are_accepted():
+    assert RSSModel(beam=180.0).beam == 180.0 and RSSModel(antenna_length=0.0).antenna_length == 0.0
+
+
+# -- the particle filter --------------------------------------------------------------------------------
+
+def test_the_effective_sample_size_is_one_over_the_sum_of_squared_weights():
+    pf = ParticleFilter([[0, 1], [0, 1]], n=4, rng=np.random.default_rng(0))
+    assert pf.ess() == pytest.approx(4.0)
+    pf.log_w = np.log(np.array([0.5, 0.5, 1e-300, 1e-300]))
+    assert pf.ess() == pytest.approx(2.0)
+    pf.log_w = np.log(np.array([0.7, 0.1, 0.1, 0.1]))
+    assert pf.ess() == pytest.approx(1 / (0.49 + 0.03))
+
+
+def test_silence_rules_out_the_particles_in_range():
+    pf = ParticleFilter([[0, 10], [0, 10]], n=200, model=RSSModel(max_range=3.0), rng=np.random.default_rng(1))
+    pose = (2.0, 2.0, 0.0)
+    heard = np.hypot(pf.particles[:, 0] - 2.0, pf.particles[:, 1] - 2.0) <= 3.0
+    assert 0 < heard.sum() < 200
+    assert pf.update(pose, float("nan"))
+    w = pf.weights
+    assert (w[heard] == 0).all() and w.sum() == pytest.approx(1.0)
+    assert np.allclose(w[~heard], 1.0 / (~heard).sum()) or pf.resamples == 1
+
+
+@pytest.mark.parametrize("rejuvenation", ["liu-west", "roughening", None])
+def test_resampling_is_systematic_with_the_documented_rejuvenation(rejuvenation):
+    pf = ParticleFilter([[0, 4], [-1, 1]], n=50, rejuvenation=rejuvenation, shrinkage=0.9, roughening=0.3,
+                        rng=np.random.default_rng(7))
+    w = np.random.default_rng(3).random(50) ** 4
+    pf.log_w = np.log(w / w.sum())
+    twin = copy.deepcopy(pf.rng)  # the same draws, taken here in the documented order
+    positions = (twin.random() + np.arange(50)) / 50
+    cdf = np.cumsum(w / w.sum())
+    cdf[-1] = 1.0
+    pts = pf.particles[np.searchsorted(cdf, positions)]
+    if rejuvenation == "liu-west":
+        a = 0.9
+        cov = np.cov(pts.T) + 1e-12 * np.eye(2)
+        pts = a * pts + (1 - a) * pts.mean(axis=0) + twin.multivariate_normal(np.zeros(2), (1 - a * a) * cov, 50)
+    elif rejuvenation == "roughening":
+        extent = pts.max(axis=0) - pts.min(axis=0)
+        pts = pts + twin.standard_normal(pts.shape) * (0.3 * extent / math.sqrt(50))
+    pf._resample()
+    assert np.allclose(pf.particles, np.clip(pts, [0, -1], [4, 1]), atol=1e-12)
+    assert np.allclose(pf.weights, 1 / 50) and pf.resamples == 1
+
+
+@pytest.mark.parametrize("shrinkage", [0.0, -0.5, 1.0])
+def test_shrinkage_outside_zero_one_is_refused(shrinkage):
+    with pytest.raises(OptionError):
+        ParticleFilter([[0, 1], [0, 1]], shrinkage=shrinkage, rng=np.random.default_rng(0))
+
+
+def test_a_reading_rules_out_the_particles_out_of_range():
+    pf = ParticleFilter([[0, 10], [0, 10]], n=200, model=RSSModel(max_range=3.0), ess_threshold=1e-9,
+                        rng=np.random.default_rng(2))
+    pose = (2.0, 2.0, 0.0)
+    far = np.hypot(pf.particles[:, 0] - 2.0, pf.particles[:, 1] - 2.0) > 3.0
+    assert 0 < far.sum() < 200
+    assert pf.update(pose, -40.0)
+    assert (pf.weights[far] == 0).all() and pf.weights.sum() == pytest.approx(1.0)
+
+
+def test_convergence_includes_the_radius_and_thresholds_are_checked():
+    pf = ParticleFilter([[0, 1], [0, 1]], n=10, rng=np.random.default_rng(0))
+    spread = pf.estimate().spread
+    assert spread > 0 and pf.converged(spread) and not pf.converged(0.99 * spread)
+    with pytest.raises(OptionError):
+        ParticleFilter([[0, 1], [0, 1]], ess_threshold=1.5, rng=np.random.default_rng(0))
