@@ -130,11 +130,15 @@ _NEXTS = (fm.NEXT, fm.STRONG_NEXT)
 
 
 def _without(terms: list[Term], mask: int) -> list[Term]:
-    """``terms`` with the next bits of ``mask`` removed, pruned (the same list when none has them)."""
-    if not mask or not any(x & mask for _, _, x, _ in terms):
+    """``terms`` with the next bits of ``mask`` removed, pruned (the same list when none has them).
+
+    A next bit that is also the term's promise stays: a term's promises are
+    among its next bits (which the independence test of :func:`_product`
+    relies on).
+    """
+    if not mask or not any(x & mask & ~q for _, _, x, q in terms):
         return terms
-    keep = ~mask
-    return _prune([(p, n, x & keep, q) for p, n, x, q in terms])
+    return _prune([(p, n, x & (~mask | q), q) for p, n, x, q in terms])
 
 
 def _independent(a: tuple, b: tuple) -> bool:
