@@ -1,9 +1,11 @@
 """Shared test configuration.
 
-Hypothesis profiles: ``ci`` (default, bounded), ``dev`` (quick),
-``mutation`` (derandomized and database-free, so that tests/mutation.py judges
-every mutant on the same examples) and ``thorough`` (slow; select with
-LTLKIT_PROFILE=thorough or LTLKIT_SLOW=1).
+Hypothesis profiles: ``ci`` (default, bounded; derandomized and database-free,
+so that every run, local or CI, draws the same examples and a green local run
+predicts the CI result), ``dev`` (quick, random), ``mutation`` (derandomized and
+database-free, so that tests/mutation.py judges every mutant on the same
+examples) and ``thorough`` (slow and random: new examples are explored there,
+not in CI; select with LTLKIT_PROFILE=thorough or LTLKIT_SLOW=1).
 
 LTLKIT_MUTATION_SELECT names a JSON list of test node ids: only those run, in
 that order (tests/mutation.py's per-mutant test selection).
@@ -18,7 +20,7 @@ from pathlib import Path
 import pytest
 from hypothesis import HealthCheck, settings
 
-settings.register_profile("ci", max_examples=120, deadline=None,
+settings.register_profile("ci", max_examples=120, deadline=None, derandomize=True, database=None,
                           suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 settings.register_profile("dev", max_examples=30, deadline=None)
 settings.register_profile("mutation", max_examples=60, deadline=None, derandomize=True, database=None,
