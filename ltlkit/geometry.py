@@ -316,6 +316,12 @@ class Region:
     def crossings(self, points) -> tuple[np.ndarray, np.ndarray]:
         """Where the polyline through ``points`` meets the region's boundary between samples.
 
+        A meeting within rounding of a sample (at most :data:`AT_SAMPLE` times
+        the segment's scale ``max(1, |a|, |b|, |b - a|)``, in the max norm, from
+        the sample) is the sample itself, which :meth:`contains` classifies,
+        and is not listed: the numpy and GEOS computations of such a point
+        differ in the last bits, so only this rule makes them agree.
+
         Returns
         -------
         segment : ndarray of int
@@ -324,7 +330,13 @@ class Region:
             The position in ``(0, 1)`` along that segment, sorted within each segment.
             A segment that runs along the boundary contributes the ends of the overlap.
         """
-        pts = as_points(points)
+        seg, t = self._meetings(as_points(points))
+        inner = (t > 0) & (t < 1)
+        return seg[inner], t[inner]
+
+    def _meetings(self, pts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Every point where the segments meet the boundary, sorted, one per place: ``t`` in ``[0, 1]``,
+        exactly 0 (1) for a meeting at (within rounding of) the segment's start (end)."""
         if len(pts) < 2:
             return np.zeros(0, dtype=np.int64), np.zeros(0)
         a, b = pts[:-1], pts[1:]
@@ -359,7 +371,12 @@ class Region:
                                                       return_index=True)
                 seg = hit[idx]
                 t = ((coords - a[seg]) * ab[seg]).sum(axis=1) / length2[seg]
-        keep = (t > 0) & (t < 1)
+        # within rounding of an end: the end itself (GEOS rounds such a point onto the sample, numpy need not)
+        norm = np.abs(ab[seg]).max(axis=1)
+        tol = AT_SAMPLE * np.maximum.reduce([np.ones(len(seg)), np.abs(a[seg]).max(axis=1),
+                                             np.abs(b[seg]).max(axis=1), norm])
+        t = np.where(np.abs(t) * norm <= tol, 0.0, np.where(np.abs(1 - t) * norm <= tol, 1.0, t))
+        keep = (t >= 0) & (t <= 1)
         seg, t = seg[keep], t[keep]
         order = np.lexsort((t, seg))
         seg, t = seg[order], t[order]
@@ -368,6 +385,9 @@ class Region:
             seg, t = seg[distinct], t[distinct]
         return seg.astype(np.int64), t
 
+
+AT_SAMPLE = 1e-12
+"""How near a sample (relative to the segment's scale) a boundary meeting is the sample itself."""
 
 # Polygons with at most this many edges get their crossings and boundary distances from numpy,
 # edge by edge; larger ones from shapely (GEOS), which indexes the edges.  Crossovers measured
@@ -399,8 +419,8 @@ def _edge_crossings(a, b, length2, edges) -> tuple[np.ndarray, np.ndarray]:
         tp = (apx * abx + apy * aby) / length2  # the edge's ends projected on the segment
         tq = (aqx * abx + aqy * aby) / length2
         collinear = (o_p == 0) & (o_q == 0)
-        crossing = np.flatnonzero((np.sign(o_p) * np.sign(o_q) <= 0) & (np.sign(o_a) * np.sign(o_b) < 0)
-                                  & ~collinear)
+        crossing = np.flatnonzero((np.sign(o_p) * np.sign(o_q) <= 0) & (np.sign(o_a) * np.sign(o_b) <= 0)
+                                  & ((o_a != 0) | (o_b != 0)) & ~collinear)
         o_a, o_b = o_a[crossing], o_b[crossing]
         t = np.where(o_p[crossing] == 0, tp[crossing],
                      np.where(o_q[crossing] == 0, tq[crossing], o_a / (o_a - o_b)))
@@ -439,6 +459,13 @@ def refine_at_crossings(points, regions, *, times=None) -> tuple[np.ndarray, np.
     changes in the open segment; it can change only at a vertex.  This is
     what makes a trajectory's word (and the sign of its robustness) exact.
 
+    A boundary meeting within rounding of a sample (see
+    :meth:`Region.crossings`) is not a vertex of its own, unless the sample
+    lies outside that region: then the sample is repeated as an added vertex
+    (after it for its outgoing segment, before it for its incoming one), so a
+    path that touches a region within rounding of a sample still has a
+    vertex on the boundary.
+
     Parameters
     ----------
     points : (n, 2) array_like
@@ -460,6 +487,13 @@ def refine_at_crossings(points, regions, *, times=None) -> tuple[np.ndarray, np.
     >>> pts, ts, sample = refine_at_crossings([[0, 0], [4, 0]], [Region("a", rect=[[1, 2], [-1, 1]])])
     >>> pts.tolist(), ts.tolist(), sample.tolist()
     ([[0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [4.0, 0.0]], [0.0, 0.25, 0.5, 1.0], [True, False, False, True])
+
+    A corner touched 1e-13 from the first sample, which lies outside:
+
+    >>> pts, ts, sample = refine_at_crossings([[1 + 1e-13, 1 - 1e-13], [1e-13, 2 - 1e-13]],
+    ...                                       [Region("a", rect=[[0, 1], [0, 1]])])
+    >>> sample.tolist(), bool((pts[0] == pts[1]).all())
+    ([True, False, True], True)
     """
     pts = as_points(points)
     n = len(pts)
@@ -467,10 +501,18 @@ def refine_at_crossings(points, regions, *, times=None) -> tuple[np.ndarray, np.
     if ts.shape != (n,):
         raise GeometryError(f"times must have one entry per point ({n}), got shape {ts.shape}")
     segs, params = [np.arange(n, dtype=np.int64)], [np.zeros(n)]
+    after = np.zeros(n, dtype=bool)  # a region outside sample k meets segment k at its start
+    before = np.zeros(n, dtype=bool)  # ... or segment k - 1 at its end
     for region in regions:
-        seg, t = region.crossings(pts)
-        segs.append(seg)
-        params.append(t)
+        seg, t = region._meetings(pts)
+        inner = (t > 0) & (t < 1)
+        segs.append(seg[inner])
+        params.append(t[inner])
+        at_start, at_end = seg[t == 0], seg[t == 1] + 1
+        if len(at_start) or len(at_end):
+            outside = ~region.contains(pts)
+            after[at_start[outside[at_start]]] = True
+            before[at_end[outside[at_end]]] = True
     seg, t = np.concatenate(segs), np.concatenate(params)
     order = np.lexsort((t, seg))
     seg, t = seg[order], t[order]
@@ -478,4 +520,13 @@ def refine_at_crossings(points, regions, *, times=None) -> tuple[np.ndarray, np.
     seg, t = seg[keep], t[keep]
     nxt = np.minimum(seg + 1, n - 1)
     out = pts[seg] + t[:, None] * (pts[nxt] - pts[seg])
-    return out, ts[seg] + t * (ts[nxt] - ts[seg]), t == 0
+    out_t = ts[seg] + t * (ts[nxt] - ts[seg])
+    is_sample = t == 0
+    if after.any() or before.any():  # the repeated samples: where they go, and copies of their values
+        sample_at = np.flatnonzero(is_sample)  # the refined index of sample k
+        where = np.r_[sample_at[after] + 1, sample_at[before]]
+        src = np.r_[np.flatnonzero(after), np.flatnonzero(before)]
+        out = np.insert(out, where, pts[src], axis=0)
+        out_t = np.insert(out_t, where, ts[src])
+        is_sample = np.insert(is_sample, where, False)
+    return out, out_t, is_sample

@@ -58,16 +58,18 @@ def paths(draw, region):
 
 
 def shapely_crossings(region, pts):
-    """Crossings from GEOS, one segment at a time (intersection points and overlap ends, t in (0, 1))."""
+    """Crossings from GEOS, one segment at a time (intersection points and overlap ends, t in (0, 1)),
+    without those within rounding of a sample (the documented rule: such a point is the sample)."""
     out = []
     for i, (a, b) in enumerate(zip(pts[:-1], pts[1:])):
         ab = b - a
         if not ab @ ab > 0:  # zero length (or underflowing to it): no crossing
             continue
+        tol = geometry.AT_SAMPLE * max(1.0, *np.abs(a), *np.abs(b), *np.abs(ab))
         hit = shapely.intersection(shapely.LineString([a, b]), region.shape.boundary)
         for c in shapely.get_coordinates(hit):
             t = float((c - a) @ ab / (ab @ ab))
-            if 0 < t < 1:
+            if 0 < t < 1 and min(np.abs(c - a).max(), np.abs(c - b).max()) > tol:
                 out.append((i, t))
     out.sort()
     events = []
@@ -151,3 +153,54 @@ def test_degenerate_crossings_by_hand(path, expected):
     assert expected == shapely_crossings(region, pts)  # the oracle agrees with the hand answer
     seg, t = region.crossings(pts)
     assert_same_crossings(region, pts, seg, t, expected)
+
+
+# The CI failure of session 2: a star polygon's spike (3.5, 2) -> (3, 2) -> (4, 2.0000000000000004) and
+# segments leaving its vertex (3.5, 2), which lies 2.2e-16 below the spike's other edge.  numpy reported
+# that edge at t ~ 1e-16, GEOS (rounding the point onto the sample) nothing; now both report nothing.
+SPIKE = [(3.5, 2.0), (3.0, 2.0), (4.0, 2.0000000000000004), (2 + 2 * np.cos(1.5), 2 + 2 * np.sin(1.5)),
+         (2 + 2 * np.cos(3.0), 2 + 2 * np.sin(3.0)), (2 + 2 * np.cos(4.5), 2 + 2 * np.sin(4.5))]
+
+
+@pytest.mark.parametrize("fast", [True, False])
+@pytest.mark.parametrize("end", [(3.5, 3.0), (3.6, 3.0), (3.4, 3.0), (4.0, 4.0), (2.0, 4.0), (3.5, 5.0),
+                                 (np.nextafter(3.5, 4), 3.0), (np.nextafter(3.5, 3), 3.0)])
+def test_spike_vertex_crossings(fast, end, shapely_only):
+    region = Region("p", polygon=SPIKE)
+    for start in [(3.5, 2.0), (3.5, np.nextafter(2.0, 3)), (3.5, np.nextafter(2.0, 1))]:
+        pts = np.array([start, end])
+        if not fast:
+            shapely_only()
+        seg, t = region.crossings(pts)
+        assert seg.tolist() == [0] and 0.1 < t[0] < 1, (start, end, t)  # the far side only, not the spike
+        assert_same_crossings(region, pts, seg, t, shapely_crossings(region, pts))
+        back, tb = region.crossings(pts[::-1])  # and the other way round: the same point, near t = 1
+        assert back.tolist() == [0] and np.allclose(tb, 1 - t, rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("fast", [True, False])
+@pytest.mark.parametrize("d", [2.0 ** -52, 1e-15, 1e-13])
+def test_touch_within_rounding_of_a_sample_is_kept(fast, d, shapely_only):
+    """A path whose first segment touches a corner d from its start (outside): the crossing is the sample
+    itself, and refine_at_crossings repeats the sample as a boundary vertex, so the touch is in the word."""
+    from ltlkit.trajectory import trajectory_word
+    from fractions import Fraction
+    region = Region("r", polygon=[(0, 0), (1, 0), (1, 1), (0, 1)])
+    a = np.array([1 + d, 1 - d])
+    k = 2.0 ** int(-np.log2(d))  # b = a + (k + 1) ((1, 1) - a), exactly: the segment passes through (1, 1)
+    pts = np.array([a, (1 - k * (a[0] - 1), 1 + k * (1 - a[1]))])
+    (ax, ay), (bx, by) = [[Fraction(float(v)) for v in p] for p in pts]
+    assert (bx - ax) * (1 - ay) == (by - ay) * (1 - ax) and 0 < (1 - ax) / (bx - ax) < 1e-12
+    if not fast:
+        shapely_only()
+    assert not region.contains(pts).any() and region.boundary_distance(pts[:1])[0] <= 2 * d
+    seg, t = region.crossings(pts)
+    assert len(seg) == 0
+    for path, near in ((pts, 0), (pts[::-1], 1)):  # the repeated sample: after the start, before the end
+        out, ts, sample = refine_at_crossings(path, [region], times=[0.0, 2.0])
+        assert sample.tolist() == [True, False, True]
+        assert (out[1] == path[near]).all() and ts[1] == 2.0 * near
+        assert [sorted(x) for x in trajectory_word(path, [region]).letters] == [[], ["r"], []]
+    # a segment entering the region there keeps the outside sample's letter first
+    into = np.array([a, (0.5, 0.5)])
+    assert [sorted(x) for x in trajectory_word(into, [region]).letters] == [[], ["r"]]
