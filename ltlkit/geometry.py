@@ -399,7 +399,10 @@ def _edge_crossings(a, b, length2, edges) -> tuple[np.ndarray, np.ndarray]:
     """Where the segments ``a -> b`` (positive lengths) meet the edges: (segment index, t), unsorted.
 
     A transversal meeting gives one point; a segment along an edge gives the
-    ends of the overlap.  The tests are orientations (signs of cross products):
+    ends of the overlap.  The tests are orientations (signs of cross products,
+    exact: :func:`_orientation`), as in GEOS, so the two agree on which
+    segments meet the boundary even when a segment runs within rounding of an
+    edge or ends there:
     a vertex on a segment's line has the same orientation, hence the same
     answer and the same ``t`` (its projection), from both of its edges, so
     rounding neither loses a crossing through a vertex nor counts it twice,
@@ -412,10 +415,10 @@ def _edge_crossings(a, b, length2, edges) -> tuple[np.ndarray, np.ndarray]:
         ex, ey = qx - px, qy - py
         apx, apy = px - a[:, 0], py - a[:, 1]
         aqx, aqy = qx - a[:, 0], qy - a[:, 1]
-        o_p = abx * apy - aby * apx  # the edge's ends against the segment's line
-        o_q = abx * aqy - aby * aqx
-        o_a = ex * (a[:, 1] - py) - ey * (a[:, 0] - px)  # the segment's ends against the edge's line
-        o_b = ex * (b[:, 1] - py) - ey * (b[:, 0] - px)
+        o_p = _orientation(a, b, (px, py))  # the edge's ends against the segment's line
+        o_q = _orientation(a, b, (qx, qy))
+        o_a = _orientation((px, py), (qx, qy), a)  # the segment's ends against the edge's line
+        o_b = _orientation((px, py), (qx, qy), b)
         tp = (apx * abx + apy * aby) / length2  # the edge's ends projected on the segment
         tq = (aqx * abx + aqy * aby) / length2
         collinear = (o_p == 0) & (o_q == 0)
@@ -434,6 +437,46 @@ def _edge_crossings(a, b, length2, edges) -> tuple[np.ndarray, np.ndarray]:
             segs += [along[overlap], along[overlap]]
             ts += [lo[overlap], hi[overlap]]
     return np.concatenate(segs), np.concatenate(ts)
+
+
+_ORIENTATION_BOUND = (3 + 16 * 2.0 ** -53) * 2.0 ** -53  # Shewchuk's ccwerrboundA for orient2d
+
+
+def _orientation(o, u, v) -> np.ndarray:
+    """``(u - o) x (v - o)`` for points or ``(n, 2)`` arrays (an ``(n,)`` or ``(1,)`` array), with the exact sign.
+
+    The floating-point value where Shewchuk's error bound proves its sign
+    (nearly always), else the exact value (integer arithmetic) rounded, so
+    it is 0 exactly when the three points are collinear (barring underflow).
+    """
+    (ox, oy), (ux, uy), (vx, vy) = (np.moveaxis(np.atleast_2d(np.asarray(p, dtype=float)), -1, 0)
+                                    for p in (o, u, v))
+    left = (ux - ox) * (vy - oy)
+    right = (uy - oy) * (vx - ox)
+    det = left - right
+    unsure = np.abs(det) < _ORIENTATION_BOUND * np.abs(left + right)  # only if left, right have one sign
+    if unsure.any():
+        unsure &= (ux != vx) | (uy != vy)  # v = u (a sample at a vertex): exactly 0 already
+    if unsure.any():
+        coords = np.broadcast_arrays(ox, oy, ux, uy, vx, vy)
+        det = det.copy()
+        for i in np.flatnonzero(unsure):
+            c = [_fixed(float(w.flat[i])) for w in coords]
+            exact = (c[2] - c[0]) * (c[5] - c[1]) - (c[3] - c[1]) * (c[4] - c[0])  # in units of 2**-2148
+            value = exact / _UNIT2  # correctly rounded
+            if exact and not value:  # underflow: keep the sign
+                value = math.copysign(5e-324, exact)
+            det.flat[i] = value
+    return det
+
+
+_UNIT2 = 1 << 2148  # the unit of a product of two _fixed numbers
+
+
+def _fixed(x: float) -> int:
+    """``x`` as an integer number of units ``2**-1074`` (every finite double is one, exactly)."""
+    num, den = x.as_integer_ratio()
+    return num << (1075 - den.bit_length())
 
 
 def _boundary_distance(pts, edges) -> np.ndarray:
@@ -510,9 +553,9 @@ def refine_at_crossings(points, regions, *, times=None) -> tuple[np.ndarray, np.
         params.append(t[inner])
         at_start, at_end = seg[t == 0], seg[t == 1] + 1
         if len(at_start) or len(at_end):
-            outside = ~region.contains(pts)
-            after[at_start[outside[at_start]]] = True
-            before[at_end[outside[at_end]]] = True
+            outside = ~region.contains(pts[np.r_[at_start, at_end]])
+            after[at_start[outside[:len(at_start)]]] = True
+            before[at_end[outside[len(at_start):]]] = True
     seg, t = np.concatenate(segs), np.concatenate(params)
     order = np.lexsort((t, seg))
     seg, t = seg[order], t[order]

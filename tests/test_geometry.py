@@ -204,3 +204,38 @@ def test_touch_within_rounding_of_a_sample_is_kept(fast, d, shapely_only):
     # a segment entering the region there keeps the outside sample's letter first
     into = np.array([a, (0.5, 0.5)])
     assert [sorted(x) for x in trajectory_word(into, [region]).letters] == [[], ["r"]]
+
+
+FLOAT = st.floats(-1, 5).map(lambda v: round(v, 9))
+
+
+@given(st.tuples(FLOAT, FLOAT), st.tuples(FLOAT, FLOAT), st.floats(-2, 3), st.integers(-3, 3), st.integers(-3, 3))
+def test_orientation_sign_is_exact(o, u, s, dx, dy):
+    """Near-collinear triples (v on the line o-u, moved a few ulps): the sign is the rational one
+    (v is kept off the subnormals, where the products underflow)."""
+    from fractions import Fraction
+    o, u = np.array(o), np.array(u)
+    v = o + s * (u - o)
+    v = v + np.array([dx, dy]) * np.spacing(np.maximum(np.abs(v), 1e-300))
+    got = geometry._orientation(o, u, v)
+    (ox, oy), (ux, uy), (vx, vy) = [[Fraction(float(c)) for c in p] for p in (o, u, v)]
+    exact = (ux - ox) * (vy - oy) - (uy - oy) * (vx - ox)
+    assert got.shape == (1,) and np.sign(got[0]) == np.sign(exact)
+
+
+def test_near_collinear_segment_agrees_with_geos(shapely_only):
+    """A segment from one vertex to the next, each end moved one ulp: it crosses the edge between them
+    (GEOS's exact orientations say so); floating-point orientations missed that crossing."""
+    poly = [(5.0, 2.0), (1.747267145642115, 2.431423346990072), (0.0283374504132341, 1.6645200593820633),
+            (1.3475479904161465, 1.2421699562632853), (1.7775519407369913, 1.5522089092778633),
+            (2.1061310443225145, 0.0028179348314254504)]
+    region = Region("p", polygon=poly)
+    pts = np.array([(1.3475479904161467, 1.2421699562632853), (5.0, 1.9999999999999998),
+                    (1.7472671456421152, 2.431423346990072)])
+    expected = shapely_crossings(region, pts)
+    assert [s for s, _ in expected] == [0, 1]
+    for fast in (True, False):
+        if not fast:
+            shapely_only()
+        seg, t = region.crossings(pts)
+        assert_same_crossings(region, pts, seg, t, expected)
