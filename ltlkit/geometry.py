@@ -8,9 +8,10 @@ Regions are *closed* sets: a point on the boundary is inside.  Circles are
 handled analytically, so they are exact (shapely would approximate them by
 polygons).  Rectangles and polygons with few edges get their crossings and
 boundary distances from numpy, edge by edge, with exact orientation signs
-(the same answers as GEOS, which tests/test_geometry.py checks; a segment
-that runs within a few ulps of an edge along its length is ill-conditioned,
-and there GEOS's overlay, which snaps, can still count differently); large
+(the same answers as GEOS, which tests/test_geometry.py checks; where a
+segment runs within a few ulps of an edge along its length, or a sample lies
+within a few ulps of a vertex, GEOS's overlay, which snaps, can still count
+differently); large
 polygons, grown regions and polygon containment go through shapely 2
 (vectorised GEOS).
 
