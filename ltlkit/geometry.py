@@ -413,16 +413,17 @@ def _edge_crossings(a, b, length2, edges) -> tuple[np.ndarray, np.ndarray]:
     and a sample exactly on an edge gives ``t`` exactly 0 or 1.
     ``t`` is not yet restricted to ``(0, 1)``.
     """
-    abx, aby = b[:, 0] - a[:, 0], b[:, 1] - a[:, 1]
+    (ax, ay), (bx, by) = a.T, b.T
+    abx, aby = bx - ax, by - ay
     segs, ts = [], []
-    for (px, py), (qx, qy) in edges:
+    for (px, py), (qx, qy) in edges.tolist():
         ex, ey = qx - px, qy - py
-        apx, apy = px - a[:, 0], py - a[:, 1]
-        aqx, aqy = qx - a[:, 0], qy - a[:, 1]
-        o_p = _orientation(a, b, (px, py))  # the edge's ends against the segment's line
-        o_q = _orientation(a, b, (qx, qy))
-        o_a = _orientation((px, py), (qx, qy), a)  # the segment's ends against the edge's line
-        o_b = _orientation((px, py), (qx, qy), b)
+        apx, apy = px - ax, py - ay
+        aqx, aqy = qx - ax, qy - ay
+        o_p = _orientation(ax, ay, bx, by, px, py)  # the edge's ends against the segment's line
+        o_q = _orientation(ax, ay, bx, by, qx, qy)
+        o_a = _orientation(px, py, qx, qy, ax, ay)  # the segment's ends against the edge's line
+        o_b = _orientation(px, py, qx, qy, bx, by)
         tp = (apx * abx + apy * aby) / length2  # the edge's ends projected on the segment
         tq = (aqx * abx + aqy * aby) / length2
         collinear = (o_p == 0) & (o_q == 0)
@@ -446,15 +447,14 @@ def _edge_crossings(a, b, length2, edges) -> tuple[np.ndarray, np.ndarray]:
 _ORIENTATION_BOUND = (3 + 16 * 2.0 ** -53) * 2.0 ** -53  # Shewchuk's ccwerrboundA for orient2d
 
 
-def _orientation(o, u, v) -> np.ndarray:
-    """``(u - o) x (v - o)`` for points or ``(n, 2)`` arrays (an ``(n,)`` or ``(1,)`` array), with the exact sign.
+def _orientation(ox, oy, ux, uy, vx, vy) -> np.ndarray:
+    """``(u - o) x (v - o)`` for coordinates given as floats or ``(n,)`` arrays (at least one an array),
+    with the exact sign.
 
     The floating-point value where Shewchuk's error bound proves its sign
     (nearly always), else the exact value (integer arithmetic) rounded, so
     it is 0 exactly when the three points are collinear (barring underflow).
     """
-    (ox, oy), (ux, uy), (vx, vy) = (np.moveaxis(np.atleast_2d(np.asarray(p, dtype=float)), -1, 0)
-                                    for p in (o, u, v))
     left = (ux - ox) * (vy - oy)
     right = (uy - oy) * (vx - ox)
     det = left - right
@@ -465,12 +465,12 @@ def _orientation(o, u, v) -> np.ndarray:
         coords = np.broadcast_arrays(ox, oy, ux, uy, vx, vy)
         det = det.copy()
         for i in np.flatnonzero(unsure):
-            c = [_fixed(float(w.flat[i])) for w in coords]
+            c = [_fixed(float(w[i])) for w in coords]
             exact = (c[2] - c[0]) * (c[5] - c[1]) - (c[3] - c[1]) * (c[4] - c[0])  # in units of 2**-2148
             value = exact / _UNIT2  # correctly rounded
             if exact and not value:  # underflow: keep the sign
                 value = math.copysign(5e-324, exact)
-            det.flat[i] = value
+            det[i] = value
     return det
 
 

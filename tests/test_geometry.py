@@ -217,7 +217,7 @@ def test_orientation_sign_is_exact(o, u, s, dx, dy):
     o, u = np.array(o), np.array(u)
     v = o + s * (u - o)
     v = v + np.array([dx, dy]) * np.spacing(np.maximum(np.abs(v), 1e-300))
-    got = geometry._orientation(o, u, v)
+    got = geometry._orientation(*o, *u, *np.atleast_2d(v).T)
     (ox, oy), (ux, uy), (vx, vy) = [[Fraction(float(c)) for c in p] for p in (o, u, v)]
     exact = (ux - ox) * (vy - oy) - (uy - oy) * (vx - ox)
     assert got.shape == (1,) and np.sign(got[0]) == np.sign(exact)
