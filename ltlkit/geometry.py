@@ -7,9 +7,13 @@ continuous trajectory) and robustness (signed distances).
 Regions are *closed* sets: a point on the boundary is inside.  Circles are
 handled analytically, so they are exact (shapely would approximate them by
 polygons).  Rectangles and polygons with few edges get their crossings and
-boundary distances from numpy, edge by edge (the same answers as GEOS, which
-tests/test_geometry.py checks); large polygons, grown regions and polygon
-containment go through shapely 2 (vectorised GEOS).
+boundary distances from numpy, edge by edge, with exact orientation signs
+(the same answers as GEOS, which tests/test_geometry.py checks; where a
+segment runs within a few ulps of an edge along its length, or a sample lies
+within a few ulps of a vertex, GEOS's overlay, which snaps, can still count
+differently); large
+polygons, grown regions and polygon containment go through shapely 2
+(vectorised GEOS).
 
 Examples
 --------
@@ -316,6 +320,12 @@ class Region:
     def crossings(self, points) -> tuple[np.ndarray, np.ndarray]:
         """Where the polyline through ``points`` meets the region's boundary between samples.
 
+        A meeting within rounding of a sample (at most :data:`AT_SAMPLE` times
+        the segment's scale ``max(1, |a|, |b|, |b - a|)``, in the max norm, from
+        the sample) is the sample itself, which :meth:`contains` classifies,
+        and is not listed: the numpy and GEOS computations of such a point
+        differ in the last bits, so only this rule makes them agree.
+
         Returns
         -------
         segment : ndarray of int
@@ -324,7 +334,13 @@ class Region:
             The position in ``(0, 1)`` along that segment, sorted within each segment.
             A segment that runs along the boundary contributes the ends of the overlap.
         """
-        pts = as_points(points)
+        seg, t = self._meetings(as_points(points))
+        inner = (t > 0) & (t < 1)
+        return seg[inner], t[inner]
+
+    def _meetings(self, pts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Every point where the segments meet the boundary, sorted, one per place: ``t`` in ``[0, 1]``,
+        exactly 0 (1) for a meeting at (within rounding of) the segment's start (end)."""
         if len(pts) < 2:
             return np.zeros(0, dtype=np.int64), np.zeros(0)
         a, b = pts[:-1], pts[1:]
@@ -359,7 +375,12 @@ class Region:
                                                       return_index=True)
                 seg = hit[idx]
                 t = ((coords - a[seg]) * ab[seg]).sum(axis=1) / length2[seg]
-        keep = (t > 0) & (t < 1)
+        # within rounding of an end: the end itself (GEOS rounds such a point onto the sample, numpy need not)
+        norm = np.abs(ab[seg]).max(axis=1)
+        tol = AT_SAMPLE * np.maximum.reduce([np.ones(len(seg)), np.abs(a[seg]).max(axis=1),
+                                             np.abs(b[seg]).max(axis=1), norm])
+        t = np.where(np.abs(t) * norm <= tol, 0.0, np.where(np.abs(1 - t) * norm <= tol, 1.0, t))
+        keep = (t >= 0) & (t <= 1)
         seg, t = seg[keep], t[keep]
         order = np.lexsort((t, seg))
         seg, t = seg[order], t[order]
@@ -368,6 +389,9 @@ class Region:
             seg, t = seg[distinct], t[distinct]
         return seg.astype(np.int64), t
 
+
+AT_SAMPLE = 1e-12
+"""How near a sample (relative to the segment's scale) a boundary meeting is the sample itself."""
 
 # Polygons with at most this many edges get their crossings and boundary distances from numpy,
 # edge by edge; larger ones from shapely (GEOS), which indexes the edges.  Crossovers measured
@@ -379,28 +403,32 @@ def _edge_crossings(a, b, length2, edges) -> tuple[np.ndarray, np.ndarray]:
     """Where the segments ``a -> b`` (positive lengths) meet the edges: (segment index, t), unsorted.
 
     A transversal meeting gives one point; a segment along an edge gives the
-    ends of the overlap.  The tests are orientations (signs of cross products):
+    ends of the overlap.  The tests are orientations (signs of cross products,
+    exact: :func:`_orientation`), as in GEOS, so the two agree on which
+    segments meet the boundary even when a segment runs within rounding of an
+    edge or ends there:
     a vertex on a segment's line has the same orientation, hence the same
     answer and the same ``t`` (its projection), from both of its edges, so
     rounding neither loses a crossing through a vertex nor counts it twice,
     and a sample exactly on an edge gives ``t`` exactly 0 or 1.
     ``t`` is not yet restricted to ``(0, 1)``.
     """
-    abx, aby = b[:, 0] - a[:, 0], b[:, 1] - a[:, 1]
+    (ax, ay), (bx, by) = a.T, b.T
+    abx, aby = bx - ax, by - ay
     segs, ts = [], []
-    for (px, py), (qx, qy) in edges:
+    for (px, py), (qx, qy) in edges.tolist():
         ex, ey = qx - px, qy - py
-        apx, apy = px - a[:, 0], py - a[:, 1]
-        aqx, aqy = qx - a[:, 0], qy - a[:, 1]
-        o_p = abx * apy - aby * apx  # the edge's ends against the segment's line
-        o_q = abx * aqy - aby * aqx
-        o_a = ex * (a[:, 1] - py) - ey * (a[:, 0] - px)  # the segment's ends against the edge's line
-        o_b = ex * (b[:, 1] - py) - ey * (b[:, 0] - px)
+        apx, apy = px - ax, py - ay
+        aqx, aqy = qx - ax, qy - ay
+        o_p = _orientation(ax, ay, bx, by, px, py)  # the edge's ends against the segment's line
+        o_q = _orientation(ax, ay, bx, by, qx, qy)
+        o_a = _orientation(px, py, qx, qy, ax, ay)  # the segment's ends against the edge's line
+        o_b = _orientation(px, py, qx, qy, bx, by)
         tp = (apx * abx + apy * aby) / length2  # the edge's ends projected on the segment
         tq = (aqx * abx + aqy * aby) / length2
         collinear = (o_p == 0) & (o_q == 0)
-        crossing = np.flatnonzero((np.sign(o_p) * np.sign(o_q) <= 0) & (np.sign(o_a) * np.sign(o_b) < 0)
-                                  & ~collinear)
+        crossing = np.flatnonzero((np.sign(o_p) * np.sign(o_q) <= 0) & (np.sign(o_a) * np.sign(o_b) <= 0)
+                                  & ((o_a != 0) | (o_b != 0)) & ~collinear)
         o_a, o_b = o_a[crossing], o_b[crossing]
         t = np.where(o_p[crossing] == 0, tp[crossing],
                      np.where(o_q[crossing] == 0, tq[crossing], o_a / (o_a - o_b)))
@@ -414,6 +442,45 @@ def _edge_crossings(a, b, length2, edges) -> tuple[np.ndarray, np.ndarray]:
             segs += [along[overlap], along[overlap]]
             ts += [lo[overlap], hi[overlap]]
     return np.concatenate(segs), np.concatenate(ts)
+
+
+_ORIENTATION_BOUND = (3 + 16 * 2.0 ** -53) * 2.0 ** -53  # Shewchuk's ccwerrboundA for orient2d
+
+
+def _orientation(ox, oy, ux, uy, vx, vy) -> np.ndarray:
+    """``(u - o) x (v - o)`` for coordinates given as floats or ``(n,)`` arrays (at least one an array),
+    with the exact sign.
+
+    The floating-point value where Shewchuk's error bound proves its sign
+    (nearly always), else the exact value (integer arithmetic) rounded, so
+    it is 0 exactly when the three points are collinear (barring underflow).
+    """
+    left = (ux - ox) * (vy - oy)
+    right = (uy - oy) * (vx - ox)
+    det = left - right
+    unsure = np.abs(det) < _ORIENTATION_BOUND * np.abs(left + right)  # only if left, right have one sign
+    if unsure.any():
+        unsure &= (ux != vx) | (uy != vy)  # v = u (a sample at a vertex): exactly 0 already
+    if unsure.any():
+        coords = np.broadcast_arrays(ox, oy, ux, uy, vx, vy)
+        det = det.copy()
+        for i in np.flatnonzero(unsure):
+            c = [_fixed(float(w[i])) for w in coords]
+            exact = (c[2] - c[0]) * (c[5] - c[1]) - (c[3] - c[1]) * (c[4] - c[0])  # in units of 2**-2148
+            value = exact / _UNIT2  # correctly rounded
+            if exact and not value:  # underflow: keep the sign
+                value = math.copysign(5e-324, exact)
+            det[i] = value
+    return det
+
+
+_UNIT2 = 1 << 2148  # the unit of a product of two _fixed numbers
+
+
+def _fixed(x: float) -> int:
+    """``x`` as an integer number of units ``2**-1074`` (every finite double is one, exactly)."""
+    num, den = x.as_integer_ratio()
+    return num << (1075 - den.bit_length())
 
 
 def _boundary_distance(pts, edges) -> np.ndarray:
@@ -439,6 +506,13 @@ def refine_at_crossings(points, regions, *, times=None) -> tuple[np.ndarray, np.
     changes in the open segment; it can change only at a vertex.  This is
     what makes a trajectory's word (and the sign of its robustness) exact.
 
+    A boundary meeting within rounding of a sample (see
+    :meth:`Region.crossings`) is not a vertex of its own, unless the sample
+    lies outside that region: then the sample is repeated as an added vertex
+    (after it for its outgoing segment, before it for its incoming one), so a
+    path that touches a region within rounding of a sample still has a
+    vertex on the boundary.
+
     Parameters
     ----------
     points : (n, 2) array_like
@@ -460,6 +534,13 @@ def refine_at_crossings(points, regions, *, times=None) -> tuple[np.ndarray, np.
     >>> pts, ts, sample = refine_at_crossings([[0, 0], [4, 0]], [Region("a", rect=[[1, 2], [-1, 1]])])
     >>> pts.tolist(), ts.tolist(), sample.tolist()
     ([[0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [4.0, 0.0]], [0.0, 0.25, 0.5, 1.0], [True, False, False, True])
+
+    A corner touched 1e-13 from the first sample, which lies outside:
+
+    >>> pts, ts, sample = refine_at_crossings([[1 + 1e-13, 1 - 1e-13], [1e-13, 2 - 1e-13]],
+    ...                                       [Region("a", rect=[[0, 1], [0, 1]])])
+    >>> sample.tolist(), bool((pts[0] == pts[1]).all())
+    ([True, False, True], True)
     """
     pts = as_points(points)
     n = len(pts)
@@ -467,10 +548,18 @@ def refine_at_crossings(points, regions, *, times=None) -> tuple[np.ndarray, np.
     if ts.shape != (n,):
         raise GeometryError(f"times must have one entry per point ({n}), got shape {ts.shape}")
     segs, params = [np.arange(n, dtype=np.int64)], [np.zeros(n)]
+    after = np.zeros(n, dtype=bool)  # a region outside sample k meets segment k at its start
+    before = np.zeros(n, dtype=bool)  # ... or segment k - 1 at its end
     for region in regions:
-        seg, t = region.crossings(pts)
-        segs.append(seg)
-        params.append(t)
+        seg, t = region._meetings(pts)
+        inner = (t > 0) & (t < 1)
+        segs.append(seg[inner])
+        params.append(t[inner])
+        at_start, at_end = seg[t == 0], seg[t == 1] + 1
+        if len(at_start) or len(at_end):
+            outside = ~region.contains(pts[np.r_[at_start, at_end]])
+            after[at_start[outside[:len(at_start)]]] = True
+            before[at_end[outside[len(at_start):]]] = True
     seg, t = np.concatenate(segs), np.concatenate(params)
     order = np.lexsort((t, seg))
     seg, t = seg[order], t[order]
@@ -478,4 +567,13 @@ def refine_at_crossings(points, regions, *, times=None) -> tuple[np.ndarray, np.
     seg, t = seg[keep], t[keep]
     nxt = np.minimum(seg + 1, n - 1)
     out = pts[seg] + t[:, None] * (pts[nxt] - pts[seg])
-    return out, ts[seg] + t * (ts[nxt] - ts[seg]), t == 0
+    out_t = ts[seg] + t * (ts[nxt] - ts[seg])
+    is_sample = t == 0
+    if after.any() or before.any():  # the repeated samples: where they go, and copies of their values
+        sample_at = np.flatnonzero(is_sample)  # the refined index of sample k
+        where = np.r_[sample_at[after] + 1, sample_at[before]]
+        src = np.r_[np.flatnonzero(after), np.flatnonzero(before)]
+        out = np.insert(out, where, pts[src], axis=0)
+        out_t = np.insert(out_t, where, ts[src])
+        is_sample = np.insert(is_sample, where, False)
+    return out, out_t, is_sample

@@ -1,10 +1,12 @@
 """Shared test configuration.
 
-Hypothesis profiles: ``ci`` (default, bounded), ``dev`` (quick),
-``mutation`` (derandomized, database-free and without shrinking, so that
-tests/mutation.py judges every mutant on the same examples and stops at the
-first failing one) and ``thorough`` (slow; select with LTLKIT_PROFILE=thorough
-or LTLKIT_SLOW=1).
+Hypothesis profiles: ``ci`` (default, bounded; derandomized and database-free,
+so that every run, local or CI, draws the same examples and a green local run
+predicts the CI result), ``dev`` (quick, random), ``mutation`` (derandomized,
+database-free and without shrinking, so that tests/mutation.py judges every
+mutant on the same examples and stops at the first failing one) and
+``thorough`` (slow and random: new examples are explored there, not in CI;
+select with LTLKIT_PROFILE=thorough or LTLKIT_SLOW=1).
 
 LTLKIT_MUTATION_SELECT names a JSON list of test node ids: only those run, in
 that order (tests/mutation.py's per-mutant test selection).  It may instead
@@ -24,7 +26,7 @@ from pathlib import Path
 import pytest
 from hypothesis import HealthCheck, Phase, settings
 
-settings.register_profile("ci", max_examples=120, deadline=None,
+settings.register_profile("ci", max_examples=120, deadline=None, derandomize=True, database=None,
                           suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 settings.register_profile("dev", max_examples=30, deadline=None)
 # no shrinking under `mutation`: the judge needs only whether some example fails, and shrinking a
