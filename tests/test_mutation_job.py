@@ -70,6 +70,8 @@ def test_functions_name_their_lines_by_name_or_qualified_name():
         job.function_lines(source, ["h", "f"])
 
 
+@pytest.mark.skipif(importlib.util.find_spec("cosmic_ray") is None,
+                    reason="needs the mutation extra (pip install -e '.[test,mutation]'), as the job does")
 def test_the_sample_is_drawn_from_the_named_functions_only(tmp_path):
     module = tmp_path / "m.py"
     module.write_text(SOURCE)
@@ -133,6 +135,8 @@ def test_each_selected_test_gets_factor_times_its_mapped_time_plus_the_grace():
     assert got == {"t::slow": job.PER_TEST_GRACE + 10.0, "t::fast": job.PER_TEST_GRACE + 0.5}
 
 
+@pytest.mark.skipif(importlib.util.find_spec("cosmic_ray") is None,
+                    reason="needs the mutation extra (pip install -e '.[test,mutation]'), as the job does")
 def test_a_larger_sample_of_the_same_seed_keeps_the_judged_mutants_and_adds_the_next(tmp_path):
     from cosmic_ray.work_db import WorkDB, use_db
     from cosmic_ray.work_item import TestOutcome, WorkerOutcome, WorkResult

@@ -143,3 +143,16 @@ def test_convergence_includes_the_radius_and_thresholds_are_checked():
     assert spread > 0 and pf.converged(spread) and not pf.converged(0.99 * spread)
     with pytest.raises(OptionError):
         ParticleFilter([[0, 1], [0, 1]], ess_threshold=1.5, rng=np.random.default_rng(0))
+
+
+def test_a_filter_whose_particles_are_all_ruled_out_restarts_from_the_uniform_prior():
+    """Survivor (seed 2): the restart drew one number per particle for both coordinates, putting every
+    particle on the box's diagonal; the prior is uniform on the box, each coordinate independent."""
+    pf = ParticleFilter([[0, 10], [20, 30]], n=2000, model=RSSModel(max_range=100.0), rng=np.random.default_rng(3))
+    with pytest.warns(RuntimeWarning, match="reinitialising"):
+        assert pf.update((5.0, 25.0, 0.0), float("nan"))  # silence, every particle in range: all ruled out
+    x, y = pf.particles.T
+    assert pf.particles.shape == (2000, 2)
+    assert (0 <= x).all() and (x <= 10).all() and (20 <= y).all() and (y <= 30).all()
+    assert abs(np.corrcoef(x, y)[0, 1]) < 0.1  # independent (on the diagonal it would be 1)
+    assert np.allclose(pf.weights, 1 / 2000)

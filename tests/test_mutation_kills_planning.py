@@ -14,12 +14,12 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from ltlkit import Lasso, NoAcceptingRun, holds, translate
+from ltlkit import Lasso, NoAcceptingRun, accepts, holds, product, translate
 from ltlkit.optimal import naive_optimal_lasso, optimal_lasso
 from ltlkit.planning import OnlinePlanner, energy
 from ltlkit.planning.energy import accepting_core
 from ltlkit.product import SystemProduct
-from ltlkit.strategies import formulas
+from ltlkit.strategies import automata, formulas, lasso_words
 from ltlkit.system import IndexedSystem
 
 from test_optimal import accepting_start_brute_force, lasso_cost, product_brute_force
@@ -302,3 +302,23 @@ def test_no_run_is_explained_by_a_missing_proposition_only_when_one_is_missing(h
                                   {"x": {"a"}, "z": {"b"}}, initial=["x"])
     with pytest.raises(NoAcceptingRun, match="b never holds in a state reachable from the start"):
         optimal_lasso(getattr(SystemProduct, how)(ts, translate("G F b")))
+
+
+@given(systems(), formulas(aps=APS, max_leaves=4))
+def test_states_at_lists_the_product_states_over_each_system_state(ts, f):
+    """Survivor (seed 2): ``(i + 1) ** m`` for ``(i + 1) * m`` in the full product's range."""
+    p = SystemProduct.build(ts, translate(f))
+    for i, s in enumerate(p.system_states):
+        assert p.states_at(s).tolist() == np.flatnonzero(p.system_index == i).tolist()
+
+
+@given(automata(aps=("a", "b"), max_states=3, max_sets=3, max_edges=8),
+       automata(aps=("b", "c"), max_states=3, max_sets=3, max_edges=8),
+       st.lists(lasso_words(aps=("a", "b", "c"), max_prefix=2, max_cycle=3), min_size=1, max_size=4))
+def test_the_product_of_two_automata_accepts_their_intersection(left, right, words):
+    """Survivor (seed 2): the right automaton's marks shifted by ``m ^ shift`` instead of
+    ``m + shift``, which folds some of them onto the left automaton's sets."""
+    both = product(left, right)
+    assert both.num_sets == left.num_sets + right.num_sets
+    for w in words:
+        assert accepts(both, w) == (accepts(left, w) and accepts(right, w)), w
