@@ -229,6 +229,17 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "pending holds counts of successors, >= 0 when the queue is made"),
     ("ltlkit/wdba.py", "accepting[e.dst] is not status[c]:",
      "accepting holds Python bools (bool(...)) and status copies them: `is not` on the two singletons is !="),
+    # from the unseen seed-2 sample (10 a module) drawn after the seed-1 tests were written
+    ("ltlkit/simplify.py", "+    elif k is fm.AND:",
+     "'&' is one character: CPython keeps a single object for each one-character string, so `is` agrees "
+     "with `==` on every kind"),
+    ("ltlkit/simplify.py", "b.children[1] == a:",
+     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+    ("ltlkit/containment.py", "if len(_signatures) > 999:",
+     "only empties the memo of signatures one alphabet earlier: the same results, computed afresh"),
+    ("ltlkit/hoa.py", "if len(tok) > 10 or int(tok) >= MAX_HOA_STATES:",
+     "no leading zeros (hoa.lark), so 10 digits are >= 10**9 > MAX_HOA_STATES: the same error either way"),
+    ("ltlkit/semantics.py", "v = nexts(c[ -1], k == fm.STRONG_NEXT)", "X and X[!] have one child: c[-1] is c[0]"),
 ]
 
 

@@ -141,3 +141,11 @@ def test_normal_acceptance_treats_missing_letters_as_an_explicit_rejecting_sink(
 
 def test_normal_acceptance_of_a_state_with_no_way_out_is_rejecting():
     assert _normal_acceptance(1, [], [True], Label.true()) == [False]
+
+
+def test_the_powerset_ranges_over_every_letter_by_default():
+    """Survivor (seed 2): the default ``care`` (every letter) inverted into None."""
+    from ltlkit import translate
+    from ltlkit.wdba import powerset
+    aut = translate("a U b", acceptance="generalized")
+    assert powerset(aut, max_states=16) == powerset(aut, max_states=16, care=Label.true())

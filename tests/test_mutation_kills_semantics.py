@@ -6,6 +6,7 @@ On a lasso the walk from any position revisits a position within ``length`` step
 far ahead decides every operator.  (tests/mutation.py's survivors: EQUIV read as implication.)
 """
 
+import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
@@ -108,3 +109,11 @@ def test_each_binary_connective_on_its_four_rows():
         assert got == expected, text
         got = [holds_finite(parse(text), [{n for n, v in zip("ab", row) if v}]) for row in rows]
         assert got == expected, text
+
+
+def test_a_position_outside_the_trace_is_a_position_error_on_either_side():
+    """Survivor (seed 2): ``0 <= position is not n`` let positions past the end through (an IndexError)."""
+    from ltlkit.errors import PositionError
+    for position in (-1, 2, 3, 10):
+        with pytest.raises(PositionError, match=f"position {position} is outside"):
+            holds_finite("a", [{"a"}, set()], position=position)

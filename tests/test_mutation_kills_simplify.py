@@ -87,3 +87,9 @@ def test_postorder_lists_each_subformula_once_and_skips_the_done_ones():
     assert postorder(f, done={u}) == [xu, f]
     g = parse("c & X(a U b)")  # the only way to a U b is through X, whose children are skipped
     assert sorted(map(str, postorder(g, skip=lambda h: h.kind == fm.NEXT))) == sorted(map(str, [parse("c"), xu, g]))
+
+
+def test_true_until_is_an_eventuality():
+    """Survivor (seed 2): ``is_eventual(a U b)`` tested ``b`` against true instead of ``a``; ``1 U b``
+    is ``F b`` (the constructor keeps it as an until), a pure eventuality."""
+    assert is_eventual(parse("1 U b")) and not is_eventual(parse("a U b"))
