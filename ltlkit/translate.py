@@ -139,11 +139,13 @@ def translate(formula: Formula | str, *, backend: Backend = "native",
     if weak is not None:  # already a weak deterministic automaton: minimize it directly
         if weak.num_states <= ba.num_states:
             ba = weak
-    elif level == "high" and (is_syntactic_obligation(nnf(f)) or tgba.num_edges <= 64):
+    elif level == "high" and ((obligation := is_syntactic_obligation(nnf(f))) or tgba.num_edges <= 64):
         def negation():
             return translate(fm.Not(f), acceptance="generalized", level="medium", exclusive=groups,
                              exhaustive=exhaustive)
-        wdba = minimize_wdba(tgba, negation=negation, partition=part)  # translated only when needed
+        # the negation is translated only when the check needs it; a syntactic obligation needs none
+        wdba = minimize_wdba(tgba, negation=None if obligation else negation, partition=part,
+                             obligation=obligation)
         if wdba is not None and wdba.num_states <= ba.num_states:
             ba = wdba
     if level == "high":

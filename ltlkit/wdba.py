@@ -7,7 +7,8 @@ much smaller than a nondeterministic translation and make smaller products.
 acceptance of each of its SCCs from the original automaton [1]_, checks that
 the result is equivalent to the original (so it is exact for every formula:
 when the property is not an obligation, the check fails and ``None`` is
-returned), and merges states that no finite word can tell apart.
+returned; a property known to be an obligation needs no check [1]_), and
+merges states that no finite word can tell apart.
 
 References
 ----------
@@ -31,6 +32,7 @@ from typing import Callable
 
 from .automaton import Automaton
 from .emptiness import accepts
+from .errors import OptionError
 from .graph import accepting_lasso, strongly_connected
 from .label import MAX_TABLE_APS, Label, from_truth_table, truth_table
 from .lasso import Lasso
@@ -128,8 +130,12 @@ def _letter(aps, label: Label) -> frozenset:
     return frozenset(a for i, a in enumerate(aps) if (m >> i) & 1)
 
 
-def _scc_acceptance(aut: Automaton, n: int, edges) -> list[bool]:
-    """Accepting status of each powerset state: that of a sample cycle of its SCC."""
+def _lassos(aut: Automaton, n: int, edges):
+    """The powerset's SCCs and, for a state, a lasso that ends in a cycle through it inside its SCC.
+
+    Returns ``comp`` and a function from a state to that lasso (a word over
+    ``aut.aps``), or to None when the state is on no cycle.
+    """
     comp = strongly_connected(n, [e[0] for e in edges], [e[1] for e in edges]).tolist()
     out: list[list[tuple]] = [[] for _ in range(n)]
     for s, d, lab in edges:
@@ -142,11 +148,9 @@ def _scc_acceptance(aut: Automaton, n: int, edges) -> list[bool]:
             if v not in parent:
                 parent[v] = (u, lab)
                 queue.append(v)
-    status: dict[int, bool] = {}
-    for s in range(n):
+
+    def lasso(s: int) -> Lasso | None:
         c = comp[s]
-        if c in status:
-            continue
         # a cycle through s inside its SCC, by BFS back to s
         back = {s: None}
         queue = deque([s])
@@ -168,15 +172,37 @@ def _scc_acceptance(aut: Automaton, n: int, edges) -> list[bool]:
                     back[v] = (u, lab)
                     queue.append(v)
         if cycle is None:
-            continue  # trivial SCC: no run stays there
+            return None  # trivial SCC: no run stays there
         prefix, w = [], s
         while parent[w] is not None:
             w, lab = parent[w]
             prefix.append(lab)
         prefix.reverse()
-        word = Lasso([_letter(aut.aps, x) for x in prefix], [_letter(aut.aps, x) for x in cycle])
-        status[c] = accepts(aut, word)
+        return Lasso([_letter(aut.aps, x) for x in prefix], [_letter(aut.aps, x) for x in cycle])
+
+    return comp, lasso
+
+
+def _scc_acceptance(aut: Automaton, n: int, edges) -> list[bool]:
+    """Accepting status of each powerset state: that of a sample cycle of its SCC."""
+    comp, lasso = _lassos(aut, n, edges)
+    status: dict[int, bool] = {}
+    for s in range(n):
+        if comp[s] not in status and (word := lasso(s)) is not None:
+            status[comp[s]] = accepts(aut, word)
     return [status.get(comp[s], False) for s in range(n)]
+
+
+def _refuted(aut: Automaton, n: int, edges, accepting: list[bool]) -> bool:
+    """Whether a word through some state of an accepting SCC of the powerset is one ``aut`` rejects.
+
+    Such a word is in the candidate's language and not in ``aut``'s, so the
+    candidate is not exact; finding it is much cheaper than translating the
+    negation, which the full check needs (a recurrence such as
+    ``G(a -> F b)`` is usually refuted here).
+    """
+    _, lasso = _lassos(aut, n, edges)
+    return any((word := lasso(s)) is not None and not accepts(aut, word) for s in range(n) if accepting[s])
 
 
 def _complete(n: int, edges, accepting: list[bool], care: Label, num_aps: int):
@@ -331,8 +357,9 @@ def _moore(n: int, edges, accepting: list[bool], num_aps: int) -> list[int]:
     return cls
 
 
-def minimize_wdba(aut: Automaton, *, negation: Automaton | Callable[[], Automaton],
-                  max_states: int | None = None, partition=None) -> Automaton | None:
+def minimize_wdba(aut: Automaton, *, negation: Automaton | Callable[[], Automaton] | None,
+                  max_states: int | None = None, partition=None,
+                  obligation: bool = False) -> Automaton | None:
     """An equivalent minimal weak deterministic Büchi automaton, or None.
 
     Parameters
@@ -344,13 +371,20 @@ def minimize_wdba(aut: Automaton, *, negation: Automaton | Callable[[], Automato
         formula); it is used to check that the result is exact.  A callable
         without arguments that returns it is called only when that check is
         reached (not when the powerset is too large or the first half of the
-        check already fails).
+        check already fails).  May be None with ``obligation=True``.
     max_states : int, optional
         Give up when the powerset construction exceeds this many subsets
         (default ``max(64, 8 * aut.num_states)``).
     partition : Partition, optional
         Only letters allowed by this region partition are considered (and
         ``negation`` must use the same partition).
+    obligation : bool, optional
+        The language is known to be an obligation (``aut`` translates a
+        syntactic obligation formula,
+        :func:`ltlkit.simplify.is_syntactic_obligation`).  The powerset
+        automaton is then exact (the theorem of Dax, Eisinger and Klaedtke,
+        ATVA 2007, which Spot's ``minimize_obligation`` relies on too), so
+        the check is skipped.
 
     Returns
     -------
@@ -372,10 +406,13 @@ def minimize_wdba(aut: Automaton, *, negation: Automaton | Callable[[], Automato
     complement = _as_automaton(aut.aps, n + 1, full_edges, full_acc, aut.name, complement=True)
     candidate = _as_automaton(aut.aps, n, edges, accepting, aut.name)
     # Exactness: L(aut) ⊆ L(candidate) and L(candidate) ∩ L(negation) = ∅.
-    if _meet(aut, complement):
-        return None
-    if _meet(candidate, negation() if callable(negation) else negation):
-        return None
+    if not isinstance(obligation, bool):
+        raise OptionError(f"obligation must be True or False, not {obligation!r}")
+    if negation is None and not obligation:
+        raise OptionError("minimize_wdba needs the negation's automaton unless obligation=True")
+    if not obligation and (_meet(aut, complement) or _refuted(aut, n, edges, accepting)
+                           or _meet(candidate, negation() if callable(negation) else negation)):
+        return None  # the negation is translated last, when the cheaper tests have passed
     return _quotient(aut, n, edges, _normal_acceptance(n, edges, accepting, care), subsets)
 
 

@@ -9,19 +9,19 @@ random input: if a fast path were wrong, they would differ.
 """
 
 import numpy as np
-from hypothesis import given, strategies as st
+from hypothesis import assume, example, given, strategies as st
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import connected_components
 
-from ltlkit import holds, parse
+from ltlkit import accepts, holds, parse
 from ltlkit.graph import _tarjan, accepting_lasso, strongly_connected
 from ltlkit.label import (MAX_TABLE_APS, Label, cover, disjunction, from_truth_table,
                           truth_table)
 from ltlkit.product import product
 from ltlkit.simplify import _and, _or, simplify
 from ltlkit.simulation import _little_brothers, _little_brothers_tables, _preorder
-from ltlkit.strategies import automata, lasso_words
-from ltlkit.wdba import _meet, _split
+from ltlkit.strategies import automata, formulas, lasso_words
+from ltlkit.wdba import _meet, _split, minimize_wdba
 
 N = 4  # propositions of the random labels
 
@@ -127,3 +127,56 @@ def test_literal_shortcut_keeps_the_meaning_of_and_and_or(texts, word):
             assert got == parse("0" if build is _and else "1")
         elif literals == set(kids):  # literals alone: nothing implies another, none is dropped
             assert set(got.children if len(literals) > 1 else [got]) == literals
+
+
+def _wdba_both_ways(f):
+    """A formula's TGBA and its negation's, as translate() gives minimize_wdba."""
+    from ltlkit import formula as fm
+    from ltlkit import translate
+    tgba = translate(f, acceptance="generalized", level="medium")
+    negation = translate(fm.Not(f), acceptance="generalized", level="medium")
+    return tgba, negation
+
+
+@given(formulas(aps=("a", "b"), max_leaves=6), st.lists(lasso_words(aps=("a", "b")), max_size=5))
+@example(parse("G F a"), []).via("not an obligation: a lenient classifier fails here")
+@example(parse("F G a"), []).via("not an obligation")
+@example(parse("G(a -> F b)"), []).via("not an obligation")
+@example(parse("G(a -> X b) & F(a U b)"), [])
+def test_a_syntactic_obligation_needs_no_exactness_check(f, words):
+    """The powerset of a syntactic obligation's automaton is exact (Dax, Eisinger and Klaedtke), so
+    ``obligation=True`` skips the check: the result is the checked one, and equivalent to ``f``.  A
+    classifier that called a non-obligation (``G F a``) an obligation would fail here."""
+    from ltlkit.simplify import is_syntactic_obligation
+    from ltlkit.formula import nnf
+    assume(is_syntactic_obligation(nnf(f)))
+    tgba, negation = _wdba_both_ways(f)
+    checked = minimize_wdba(tgba, negation=negation)
+    trusted = minimize_wdba(tgba, negation=None, obligation=True)
+    assert (checked is None) == (trusted is None)  # None only when the powerset is too large
+    if trusted is not None:
+        assert (trusted.initial, trusted.edges) == (checked.initial, checked.edges)
+        for w in words:
+            assert accepts(trusted, w) == holds(f, w), w
+
+
+@given(formulas(aps=("a", "b"), max_leaves=6))
+def test_the_refutation_by_sample_words_only_rejects_inexact_candidates(f):
+    """``_refuted`` runs before the negation is translated: whenever it refutes a candidate, the
+    full check refutes it too (it found a word the candidate accepts and the formula does not)."""
+    import ltlkit.wdba as wdba
+    tgba, negation = _wdba_both_ways(f)
+    calls = []
+    original = wdba._refuted
+
+    def spy(*args):
+        calls.append(original(*args))
+        return False
+    wdba._refuted = spy
+    try:
+        unfiltered = minimize_wdba(tgba, negation=negation)
+    finally:
+        wdba._refuted = original
+    if calls and calls[0]:
+        assert unfiltered is None
+    assert (minimize_wdba(tgba, negation=negation) is None) == (unfiltered is None)
