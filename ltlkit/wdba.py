@@ -183,9 +183,9 @@ def _lassos(aut: Automaton, n: int, edges):
     return comp, lasso
 
 
-def _scc_acceptance(aut: Automaton, n: int, edges) -> list[bool]:
-    """Accepting status of each powerset state: that of a sample cycle of its SCC."""
-    comp, lasso = _lassos(aut, n, edges)
+def _scc_acceptance(aut: Automaton, comp: list[int], lasso) -> list[bool]:
+    """Accepting status of each powerset state: that of a sample cycle of its SCC (see :func:`_lassos`)."""
+    n = len(comp)
     status: dict[int, bool] = {}
     for s in range(n):
         if comp[s] not in status and (word := lasso(s)) is not None:
@@ -193,7 +193,7 @@ def _scc_acceptance(aut: Automaton, n: int, edges) -> list[bool]:
     return [status.get(comp[s], False) for s in range(n)]
 
 
-def _refuted(aut: Automaton, n: int, edges, accepting: list[bool]) -> bool:
+def _refuted(aut: Automaton, lasso, accepting: list[bool]) -> bool:
     """Whether a word through some state of an accepting SCC of the powerset is one ``aut`` rejects.
 
     Such a word is in the candidate's language and not in ``aut``'s, so the
@@ -201,8 +201,8 @@ def _refuted(aut: Automaton, n: int, edges, accepting: list[bool]) -> bool:
     negation, which the full check needs (a recurrence such as
     ``G(a -> F b)`` is usually refuted here).
     """
-    _, lasso = _lassos(aut, n, edges)
-    return any((word := lasso(s)) is not None and not accepts(aut, word) for s in range(n) if accepting[s])
+    return any((word := lasso(s)) is not None and not accepts(aut, word)
+               for s in range(len(accepting)) if accepting[s])
 
 
 def _complete(n: int, edges, accepting: list[bool], care: Label, num_aps: int):
@@ -394,6 +394,10 @@ def minimize_wdba(aut: Automaton, *, negation: Automaton | Callable[[], Automato
         ``origins[s]`` is the set of origins of ``aut``'s states in the
         powerset state that ``s`` represents.
     """
+    if not isinstance(obligation, bool):
+        raise OptionError(f"obligation must be True or False, not {obligation!r}")
+    if negation is None and not obligation:
+        raise OptionError("minimize_wdba needs the negation's automaton unless obligation=True")
     limit = max_states if max_states is not None else max(64, 8 * aut.num_states)
     care = partition.care() if partition is not None else Label.true()
     built = powerset(aut, max_states=limit, care=care)
@@ -401,18 +405,17 @@ def minimize_wdba(aut: Automaton, *, negation: Automaton | Callable[[], Automato
         return None
     subsets, edges = built
     n = len(subsets)
-    accepting = _scc_acceptance(aut, n, edges)
-    full_edges, full_acc = _complete(n, edges, accepting, care, len(aut.aps))
-    complement = _as_automaton(aut.aps, n + 1, full_edges, full_acc, aut.name, complement=True)
-    candidate = _as_automaton(aut.aps, n, edges, accepting, aut.name)
-    # Exactness: L(aut) ⊆ L(candidate) and L(candidate) ∩ L(negation) = ∅.
-    if not isinstance(obligation, bool):
-        raise OptionError(f"obligation must be True or False, not {obligation!r}")
-    if negation is None and not obligation:
-        raise OptionError("minimize_wdba needs the negation's automaton unless obligation=True")
-    if not obligation and (_meet(aut, complement) or _refuted(aut, n, edges, accepting)
-                           or _meet(candidate, negation() if callable(negation) else negation)):
-        return None  # the negation is translated last, when the cheaper tests have passed
+    comp, lasso = _lassos(aut, n, edges)
+    accepting = _scc_acceptance(aut, comp, lasso)
+    if not obligation:
+        # Exactness: L(aut) ⊆ L(candidate) and L(candidate) ∩ L(negation) = ∅; the negation is
+        # translated last, when the cheaper tests have passed
+        full_edges, full_acc = _complete(n, edges, accepting, care, len(aut.aps))
+        complement = _as_automaton(aut.aps, n + 1, full_edges, full_acc, aut.name, complement=True)
+        candidate = _as_automaton(aut.aps, n, edges, accepting, aut.name)
+        if (_meet(aut, complement) or _refuted(aut, lasso, accepting)
+                or _meet(candidate, negation() if callable(negation) else negation)):
+            return None
     return _quotient(aut, n, edges, _normal_acceptance(n, edges, accepting, care), subsets)
 
 
