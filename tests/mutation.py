@@ -627,7 +627,7 @@ def mutate(module: str, *, sample: int | None, seed: int, factor: float, out: Pa
     want += f" functions={','.join(functions)}" if functions else ""
     lines = function_lines(original, functions) if functions else None
     had, asked = (source_key.read_text().split() if source_key.exists() else []), want.split()
-    if (session.exists() and sample and len(had) == len(asked) and had[::2] == asked[::2] and had[3:] == asked[3:]
+    if (session.exists() and sample and had[:1] + had[2:] == asked[:1] + asked[2:]
             and had[1].startswith("sample=") and had[1][7:].isdigit() and int(had[1][7:]) < sample
             and _grow(session, int(had[1][7:]), sample, seed, lines)):
         source_key.write_text(want)  # a larger sample of the same code, seed and functions: the judged mutants stay

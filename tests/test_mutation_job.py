@@ -70,16 +70,26 @@ def test_functions_name_their_lines_by_name_or_qualified_name():
         job.function_lines(source, ["h", "f"])
 
 
-@pytest.mark.skipif(importlib.util.find_spec("cosmic_ray") is None,
-                    reason="needs the mutation extra (pip install -e '.[test,mutation]'), as the job does")
-def test_the_sample_is_drawn_from_the_named_functions_only(tmp_path):
+needs_cosmic_ray = pytest.mark.skipif(importlib.util.find_spec("cosmic_ray") is None,
+                                      reason="needs the mutation extra (pip install -e '.[test,mutation]'), "
+                                             "as the job does")
+
+
+def _session(tmp_path) -> Path:
+    """A cosmic-ray session of every mutant of SOURCE (the test command is never run)."""
     module = tmp_path / "m.py"
     module.write_text(SOURCE)
     config = tmp_path / "c.toml"
     config.write_text(f'[cosmic-ray]\nmodule-path = "{module}"\ntimeout = 10\nexcluded-modules = []\n'
-                      f'test-command = "true"\n\n[cosmic-ray.distributor]\nname = "local"\n')
+                      'test-command = "true"\n\n[cosmic-ray.distributor]\nname = "local"\n')
     session = tmp_path / "s.sqlite"
     subprocess.run(["cosmic-ray", "init", str(config), str(session)], check=True, capture_output=True)
+    return session
+
+
+@needs_cosmic_ray
+def test_the_sample_is_drawn_from_the_named_functions_only(tmp_path):
+    session = _session(tmp_path)
     from cosmic_ray.work_db import WorkDB, use_db
     with use_db(str(session), WorkDB.Mode.open) as db:
         everything = [w.mutations[0].start_pos[0] for w in db.pending_work_items]
@@ -100,15 +110,21 @@ def test_every_configured_module_and_test_file_exists():
     assert {m for m, _, _ in job.EQUIVALENT} <= set(job.MODULES)
 
 
+def _pytest_selected(target: Path, selection, *, timeout=None) -> subprocess.CompletedProcess:
+    """pytest -v on ``target`` with tests/conftest.py and LTLKIT_MUTATION_SELECT naming ``selection``."""
+    listed = target.parent / "select.json"
+    listed.write_text(json.dumps(selection))
+    env = dict(os.environ, LTLKIT_MUTATION_SELECT=str(listed), PYTHONPATH=str(ROOT / "tests"))
+    return subprocess.run([sys.executable, "-m", "pytest", "-v", "-p", "no:cacheprovider",
+                           "--rootdir", str(target.parent), "-c", os.devnull, "--confcutdir", str(ROOT / "tests"),
+                           "-p", "conftest", str(target)],
+                          cwd=target.parent, env=env, capture_output=True, text=True, timeout=timeout)
+
+
 def test_the_selection_variable_runs_exactly_the_listed_tests_in_order(tmp_path):
     target = tmp_path / "test_pick.py"
     target.write_text("def test_a():\n    pass\n\ndef test_b():\n    pass\n\ndef test_c():\n    assert False\n")
-    listed = tmp_path / "select.json"
-    listed.write_text(json.dumps(["tests/x.py::nothing", f"{target.name}::test_b", f"{target.name}::test_a"]))
-    env = dict(os.environ, LTLKIT_MUTATION_SELECT=str(listed))
-    proc = subprocess.run([sys.executable, "-m", "pytest", "-v", "-p", "no:cacheprovider", "--rootdir", str(tmp_path),
-                           "-c", os.devnull, "--confcutdir", str(ROOT / "tests"), "-p", "conftest", str(target)],
-                          cwd=tmp_path, env=dict(env, PYTHONPATH=str(ROOT / "tests")), capture_output=True, text=True)
+    proc = _pytest_selected(target, ["tests/x.py::nothing", f"{target.name}::test_b", f"{target.name}::test_a"])
     ran = [line.split("::")[1].split()[0] for line in proc.stdout.splitlines() if "PASSED" in line]
     assert proc.returncode == 0 and ran == ["test_b", "test_a"], proc.stdout
 
@@ -117,13 +133,8 @@ def test_a_test_past_its_time_limit_ends_the_run_as_a_timeout(tmp_path):
     target = tmp_path / "test_hang.py"
     target.write_text("import time\n\ndef test_quick():\n    pass\n\ndef test_hang():\n    time.sleep(60)\n\n"
                       "def test_after():\n    pass\n")
-    listed = tmp_path / "select.json"
-    listed.write_text(json.dumps({f"{target.name}::test_quick": 5.0, f"{target.name}::test_hang": 0.5,
-                                  f"{target.name}::test_after": 5.0}))
-    env = dict(os.environ, LTLKIT_MUTATION_SELECT=str(listed), PYTHONPATH=str(ROOT / "tests"))
-    proc = subprocess.run([sys.executable, "-m", "pytest", "-v", "-p", "no:cacheprovider", "--rootdir", str(tmp_path),
-                           "-c", os.devnull, "--confcutdir", str(ROOT / "tests"), "-p", "conftest", str(target)],
-                          cwd=tmp_path, env=env, capture_output=True, text=True, timeout=50)
+    proc = _pytest_selected(target, {f"{target.name}::test_quick": 5.0, f"{target.name}::test_hang": 0.5,
+                                     f"{target.name}::test_after": 5.0}, timeout=50)
     assert proc.returncode == job.TIMEOUT_EXIT, proc.stdout
     assert "test_quick PASSED" in proc.stdout and "test_after" not in proc.stdout, proc.stdout
     assert f"per-test time limit exceeded ({target.name}::test_hang)" in proc.stdout
@@ -135,18 +146,11 @@ def test_each_selected_test_gets_factor_times_its_mapped_time_plus_the_grace():
     assert got == {"t::slow": job.PER_TEST_GRACE + 10.0, "t::fast": job.PER_TEST_GRACE + 0.5}
 
 
-@pytest.mark.skipif(importlib.util.find_spec("cosmic_ray") is None,
-                    reason="needs the mutation extra (pip install -e '.[test,mutation]'), as the job does")
+@needs_cosmic_ray
 def test_a_larger_sample_of_the_same_seed_keeps_the_judged_mutants_and_adds_the_next(tmp_path):
     from cosmic_ray.work_db import WorkDB, use_db
     from cosmic_ray.work_item import TestOutcome, WorkerOutcome, WorkResult
-    module = tmp_path / "small.py"
-    module.write_text(SOURCE)
-    config = tmp_path / "cr.toml"
-    config.write_text(f'[cosmic-ray]\nmodule-path = "{module}"\ntimeout = 10\nexcluded-modules = []\n'
-                      'test-command = "true"\n\n[cosmic-ray.distributor]\nname = "local"\n')
-    session = tmp_path / "s.sqlite"
-    subprocess.run(["cosmic-ray", "init", str(config), str(session)], check=True, capture_output=True)
+    session = _session(tmp_path)
     job._sample(session, 3, 7)
     with use_db(str(session), WorkDB.Mode.open) as db:
         items = db.work_items
