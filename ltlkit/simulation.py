@@ -357,13 +357,23 @@ def _direct_step(aut: Automaton, care, budget: int, matrix_budget: int) -> Autom
     for (s, d, m), labels in merged.items():
         by_src[s].append([s, d, disjunction(labels, n), m])
     edges = []
+    pruned = False
     for lst in by_src.values():
+        before = [e[2] for e in lst]
         if n <= MAX_TABLE_APS and care is None:
             _little_brothers_tables(lst, rel, n)
         else:
             _little_brothers(lst, rel, care)
+        pruned = pruned or any(e[2] != b for e, b in zip(lst, before))
         edges += [tuple(e) for e in lst if not e[2].is_false]
+    if not pruned and _identity(rep):
+        return trim(aut)  # the same edges: rebuilding would give this automaton again
     return _build(aut, edges)
+
+
+def _identity(rep: list[int]) -> bool:
+    """Whether every state represents its own class (no two states are merged)."""
+    return all(r == q for q, r in enumerate(rep))
 
 
 def _reverse_step(aut: Automaton, budget: int, matrix_budget: int) -> Automaton | None:
@@ -371,6 +381,8 @@ def _reverse_step(aut: Automaton, budget: int, matrix_budget: int) -> Automaton 
     if rel is None:
         return None
     rep = _classes(rel, aut.initial)
+    if _identity(rep):
+        return trim(aut)  # the same edges: rebuilding would give this automaton again
     return _build(aut, [(rep[e.src], rep[e.dst], e.label, e.marks) for e in aut.edges])
 
 

@@ -14,6 +14,7 @@ from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import connected_components
 
 from ltlkit import accepts, holds, parse
+from ltlkit.automaton import Automaton
 from ltlkit.graph import _tarjan, accepting_lasso, strongly_connected
 from ltlkit.label import (MAX_TABLE_APS, Label, cover, disjunction, from_truth_table,
                           truth_table)
@@ -93,6 +94,48 @@ def test_simulation_on_tables_equals_simulation_on_cubes(aut):
         _little_brothers_tables(a, fast, len(aut.aps))
         _little_brothers(b, fast, None)
         assert [truth_table(e[2], len(aut.aps)) for e in a] == [truth_table(e[2], len(aut.aps)) for e in b]
+
+
+def _structure(aut):
+    return aut.aps, aut.num_states, aut.initial, aut.edges, aut.num_sets, aut.state_based, aut.origins
+
+
+# 0 -a-> 1 and 0 -a-> 2, where 2 simulates 1 (1 loops on a, 2 on every letter) but 1 does not
+# simulate 2: no two states merge, yet the edge to 1 is a little brother and loses its letters
+_BROTHERS = Automaton(aps=("a",), num_states=3, initial=0, num_sets=1, state_based=False, edges=[
+    (0, 1, Label.literal(0), frozenset()), (0, 2, Label.literal(0), frozenset()),
+    (1, 1, Label.literal(0), frozenset([0])), (2, 2, Label.true(), frozenset([0]))])
+# the same destination with fewer marks: also a little brother, with every state its own class
+_MARKS = Automaton(aps=("a",), num_states=2, initial=0, num_sets=1, state_based=False, edges=[
+    (0, 1, Label.literal(0), frozenset()), (0, 1, Label.true(), frozenset([0])),
+    (1, 1, Label.literal(0), frozenset([0]))])
+
+
+@given(AUTOMATA)
+@example(_BROTHERS).via("no merge, a little brother to another state: skipping it fails here")
+@example(_MARKS).via("no merge, a little brother with fewer marks")
+def test_simulation_steps_that_change_nothing_skip_the_rebuild(aut):
+    """A step with every state its own class and no little brother returns ``trim(aut)``;
+    forcing the rebuild (``_identity`` never true) must give the same automaton."""
+    from unittest import mock
+
+    from ltlkit import simulation
+
+    fast = (simulation._direct_step(aut, None, 1 << 40, 1 << 40), simulation._reverse_step(aut, 1 << 40, 1 << 40))
+    with mock.patch.object(simulation, "_identity", lambda rep: False):
+        slow = (simulation._direct_step(aut, None, 1 << 40, 1 << 40),
+                simulation._reverse_step(aut, 1 << 40, 1 << 40))
+    assert [_structure(a) for a in fast] == [_structure(a) for a in slow]
+
+
+def test_the_little_brother_examples_lose_letters_without_a_merge():
+    from ltlkit import simulation
+
+    for aut in (_BROTHERS, _MARKS):
+        rel = simulation.direct_simulation(aut)
+        assert not any(q != p and (p, q) in rel for q, p in rel)  # no two states merge
+        step = simulation._direct_step(aut, None, 1 << 40, 1 << 40)
+        assert _structure(step) != _structure(aut)  # but an edge lost letters
 
 
 @given(st.lists(st.tuples(labels(), st.integers(0, 3)), max_size=6), labels())
