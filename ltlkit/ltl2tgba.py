@@ -300,7 +300,7 @@ class _Expander:
 
 def ltl_to_tgba(formula: Formula, *, simplify: Callable[[Formula], Formula] | None = None,
                 aps: tuple | None = None, exclusive: Sequence[Collection[str]] = (),
-                exhaustive: bool = False) -> Automaton:
+                exhaustive: bool = False, max_states: int | None = None) -> Automaton | None:
     """Translate ``formula`` into a transition-based generalized Büchi automaton.
 
     Parameters
@@ -316,12 +316,25 @@ def ltl_to_tgba(formula: Formula, *, simplify: Callable[[Formula], Formula] | No
         A region partition (:class:`~ltlkit.partition.Partition`): terms whose
         letter condition no allowed letter satisfies are dropped, and labels
         are made canonical modulo the partition.
+    max_states : int, optional
+        Give up, returning None, when the automaton would need more states.
 
     Returns
     -------
-    Automaton
-        ``origins[s]`` is the formula state ``s`` stands for.
+    Automaton or None
+        ``origins[s]`` is the formula state ``s`` stands for.  None only
+        beyond ``max_states``.
+
+    Examples
+    --------
+    >>> from ltlkit import parse
+    >>> ltl_to_tgba(parse("F(a & F(b & F c))")).num_states
+    4
+    >>> ltl_to_tgba(parse("F(a & F(b & F c))"), max_states=3) is None
+    True
     """
+    if max_states is not None and max_states < 1:
+        return None  # every automaton has a state
     simp = simplify or (lambda g: g)
     root = simp(formula if in_nnf(formula) else nnf(formula))
     members = {a for g in exclusive for a in g}
@@ -346,6 +359,8 @@ def ltl_to_tgba(formula: Formula, *, simplify: Callable[[Formula], Formula] | No
             if dst is fm.FALSE:
                 continue
             if dst not in index:
+                if max_states is not None and len(order) >= max_states:
+                    return None
                 index[dst] = len(order)
                 order.append(dst)
                 queue.append(dst)

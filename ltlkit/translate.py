@@ -141,6 +141,13 @@ def translate(formula: Formula | str, *, backend: Backend = "native",
             ba = weak
     elif level == "high" and ((obligation := is_syntactic_obligation(nnf(f))) or tgba.num_edges <= 64):
         def negation():
+            # the plain tableau costs about half the simplified one and only serves the exactness
+            # check, whose verdict does not depend on the negation's size; when it grows beyond
+            # the bound, the simplified translation is used instead
+            plain = ltl_to_tgba(fm.Not(f), aps=tgba.aps, exclusive=groups, exhaustive=exhaustive,
+                                max_states=NEGATION_STATES + 4 * tgba.num_states)
+            if plain is not None:
+                return trim(plain)
             return translate(fm.Not(f), acceptance="generalized", level="medium", exclusive=groups,
                              exhaustive=exhaustive)
         # the negation is translated only when the check needs it; a syntactic obligation needs none
@@ -153,6 +160,11 @@ def translate(formula: Formula | str, *, backend: Backend = "native",
     if acceptance == "generalized" and tgba.num_states <= ba.num_states:
         return tgba
     return ba
+
+
+#: The plain tableau of the negation, for the WDBA exactness check, is given up beyond this many
+#: states plus four per state of the formula's automaton (and the simplified one built instead).
+NEGATION_STATES = 16
 
 
 def _check_groups(exclusive, exhaustive) -> tuple:

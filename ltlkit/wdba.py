@@ -408,13 +408,15 @@ def minimize_wdba(aut: Automaton, *, negation: Automaton | Callable[[], Automato
     comp, lasso = _lassos(aut, n, edges)
     accepting = _scc_acceptance(aut, comp, lasso)
     if not obligation:
-        # Exactness: L(aut) ⊆ L(candidate) and L(candidate) ∩ L(negation) = ∅; the negation is
-        # translated last, when the cheaper tests have passed
+        # Exactness: L(aut) ⊆ L(candidate) and L(candidate) ∩ L(negation) = ∅.  Sample words of
+        # the candidate refute most inexact candidates first, before the complement is built; the
+        # negation is translated last, when the cheaper tests have passed
+        if _refuted(aut, lasso, accepting):
+            return None
         full_edges, full_acc = _complete(n, edges, accepting, care, len(aut.aps))
         complement = _as_automaton(aut.aps, n + 1, full_edges, full_acc, aut.name, complement=True)
         candidate = _as_automaton(aut.aps, n, edges, accepting, aut.name)
-        if (_meet(aut, complement) or _refuted(aut, lasso, accepting)
-                or _meet(candidate, negation() if callable(negation) else negation)):
+        if _meet(aut, complement) or _meet(candidate, negation() if callable(negation) else negation):
             return None
     return _quotient(aut, n, edges, _normal_acceptance(n, edges, accepting, care), subsets)
 

@@ -223,3 +223,34 @@ def test_the_refutation_by_sample_words_only_rejects_inexact_candidates(f):
     if calls and calls[0]:
         assert unfiltered is None
     assert (minimize_wdba(tgba, negation=negation) is None) == (unfiltered is None)
+
+
+@given(formulas(aps=("a", "b"), max_leaves=8), st.integers(0, 6))
+def test_the_tableau_gives_up_exactly_beyond_its_state_bound(f, bound):
+    from ltlkit.ltl2tgba import ltl_to_tgba
+
+    full = ltl_to_tgba(f)
+    bounded = ltl_to_tgba(f, max_states=bound)
+    if full.num_states > bound:
+        assert bounded is None
+    else:
+        assert bounded is not None and _structure(bounded) == _structure(full)
+
+
+@given(formulas(aps=("a", "b"), max_leaves=7))
+@example(parse("G(a -> F b)")).via("refuted by sample words: no negation needed")
+@example(parse("G((a & F b) -> (a U b))")).via("not a syntactic obligation, but an obligation: the negation proves it")
+@example(parse("!(G F a -> G F b)")).via("an inexact candidate that only the negation refutes")
+def test_the_plain_negation_gives_the_verdicts_of_the_simplified_one(f):
+    """The WDBA check's negation is the bounded plain tableau; forcing the simplified translation
+    (the fallback, bound below zero) must give the same automaton."""
+    from unittest import mock
+    import importlib
+
+    from ltlkit import translate
+
+    module = importlib.import_module("ltlkit.translate")
+    plain = translate(f)
+    with mock.patch.object(module, "NEGATION_STATES", -(1 << 30)):
+        simplified = translate(f)
+    assert _structure(plain) == _structure(simplified)
