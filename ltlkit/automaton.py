@@ -156,9 +156,14 @@ class Automaton:
         origins = tuple(origins)
         if len(origins) != self.num_states:
             raise OptionError("origins must have one entry per state")
+        return self._replaced(origins=origins)
+
+    def _replaced(self, **attrs) -> "Automaton":
+        """This automaton with some attributes replaced by values already valid for it (its
+        validated edges are shared, not rebuilt)."""
         copy = object.__new__(Automaton)
         for attr in Automaton.__slots__:
-            object.__setattr__(copy, attr, origins if attr == "origins" else getattr(self, attr))
+            object.__setattr__(copy, attr, attrs[attr] if attr in attrs else getattr(self, attr))
         return copy
 
     def out(self, state: int) -> tuple:

@@ -152,6 +152,8 @@ def reduce_marks_per_scc(aut: Automaton) -> Automaton:
             r = rank[c]
             marks = frozenset(r[j] for j in e.marks if j in r) | frozenset(range(len(r), width))
         edges.append((e.src, e.dst, e.label, marks))
+    if width == k and all(m == e.marks for e, (_, _, _, m) in zip(aut.edges, edges)):
+        return aut  # every edge keeps its marks
     return Automaton(aps=aut.aps, num_states=aut.num_states, initial=aut.initial, edges=edges,
                      num_sets=width, origins=aut.origins, name=aut.name)
 

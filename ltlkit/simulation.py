@@ -52,7 +52,9 @@ LABEL_COST = 100
 
 
 def _letter_sets(num_aps: int):
-    """``(encode, join, within)``: labels as letter sets, a union of them, and inclusion.
+    """``(encode, join, within, covered)``: labels as letter sets, a union of them, inclusion, and
+    ``covered(x, moves, above, marks)``: whether ``x`` is within the union of the letter sets of
+    the ``moves`` ``(y, M, t)`` with ``t`` in the bit set ``above`` and ``marks ⊆ M``.
 
     Up to :data:`~ltlkit.label.MAX_TABLE_APS` propositions a letter set is a
     truth table (one integer, so union and inclusion are single operations);
@@ -64,13 +66,28 @@ def _letter_sets(num_aps: int):
             for x in sets:
                 out |= x
             return out
-        return (lambda lab: truth_table(lab, num_aps)), join, (lambda x, cover: not x & ~cover)
-    return ((lambda lab: tuple(lab.cubes)), (lambda sets: tuple(c for x in sets for c in x)),
-            (lambda x, cover: all(_covered(c, cover) for c in x)))
+
+        def covered(x: int, moves: list, above: int, marks: frozenset) -> bool:
+            for y, m, t in moves:
+                if above >> t & 1 and marks <= m:
+                    x &= ~y
+                    if not x:
+                        return True
+            return not x
+        return (lambda lab: truth_table(lab, num_aps)), join, (lambda x, cover: not x & ~cover), covered
+
+    def within(x, cover) -> bool:
+        return all(_covered(c, cover) for c in x)
+
+    def join_cubes(sets) -> tuple:
+        return tuple(c for x in sets for c in x)
+    return ((lambda lab: tuple(lab.cubes)), join_cubes, within,
+            lambda x, moves, above, marks: within(x, join_cubes(y for y, m, t in moves
+                                                                if above >> t & 1 and marks <= m)))
 
 
 def _preorder(n: int, moves: list[list[tuple]], allowed, num_aps: int) -> set[tuple[int, int]]:
-    encode, join, within = _letter_sets(num_aps)
+    encode, join, within, covered = _letter_sets(num_aps)
     moves = [[(encode(lab), marks, t) for lab, marks, t in ms] for ms in moves]
     enabled = [join([x for x, _, _ in ms]) for ms in moves]
     # sims[q] has bit p when p simulates q (so far)
@@ -89,9 +106,9 @@ def _preorder(n: int, moves: list[list[tuple]], allowed, num_aps: int) -> set[tu
         for q, p in dirty:
             if not sims[q] >> p & 1:
                 continue
+            mp = moves[p]
             for x, marks, t in moves[q]:
-                st = sims[t]
-                if not within(x, join([x2 for x2, marks2, t2 in moves[p] if st >> t2 & 1 and marks <= marks2])):
+                if not covered(x, mp, sims[t], marks):
                     sims[q] &= ~(1 << p)
                     for q0 in back[q]:
                         row = sims[q0]

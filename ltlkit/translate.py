@@ -189,8 +189,7 @@ def _check_groups(exclusive, exhaustive) -> tuple:
 
 def _renamed(aut: Automaton, name: str) -> Automaton:
     """``aut`` named ``name`` (the formula as given, not as simplified)."""
-    return Automaton(aps=aut.aps, num_states=aut.num_states, initial=aut.initial, edges=aut.edges,
-                     num_sets=aut.num_sets, state_based=aut.state_based, origins=aut.origins, name=name)
+    return aut._replaced(name=name)
 
 
 def _with_levels(tgba: Automaton, ba: Automaton) -> Automaton:

@@ -183,26 +183,32 @@ def _lassos(aut: Automaton, n: int, edges):
     return comp, lasso
 
 
-def _scc_acceptance(aut: Automaton, comp: list[int], lasso) -> list[bool]:
-    """Accepting status of each powerset state: that of a sample cycle of its SCC (see :func:`_lassos`)."""
+def _scc_acceptance(aut: Automaton, comp: list[int], lasso) -> tuple[list[bool], set[int]]:
+    """Accepting status of each powerset state: that of a sample cycle of its SCC (see :func:`_lassos`).
+
+    Also returns the states whose sample word was tried (one per SCC with a cycle).
+    """
     n = len(comp)
     status: dict[int, bool] = {}
+    tried = set()
     for s in range(n):
         if comp[s] not in status and (word := lasso(s)) is not None:
             status[comp[s]] = accepts(aut, word)
-    return [status.get(comp[s], False) for s in range(n)]
+            tried.add(s)
+    return [status.get(comp[s], False) for s in range(n)], tried
 
 
-def _refuted(aut: Automaton, lasso, accepting: list[bool]) -> bool:
+def _refuted(aut: Automaton, lasso, accepting: list[bool], tried: set[int] = frozenset()) -> bool:
     """Whether a word through some state of an accepting SCC of the powerset is one ``aut`` rejects.
 
     Such a word is in the candidate's language and not in ``aut``'s, so the
     candidate is not exact; finding it is much cheaper than translating the
     negation, which the full check needs (a recurrence such as
-    ``G(a -> F b)`` is usually refuted here).
+    ``G(a -> F b)`` is usually refuted here).  The states of ``tried``
+    are skipped: ``aut`` accepts the word of each (that made its SCC accepting).
     """
     return any((word := lasso(s)) is not None and not accepts(aut, word)
-               for s in range(len(accepting)) if accepting[s])
+               for s in range(len(accepting)) if accepting[s] and s not in tried)
 
 
 def _complete(n: int, edges, accepting: list[bool], care: Label, num_aps: int):
@@ -406,12 +412,12 @@ def minimize_wdba(aut: Automaton, *, negation: Automaton | Callable[[], Automato
     subsets, edges = built
     n = len(subsets)
     comp, lasso = _lassos(aut, n, edges)
-    accepting = _scc_acceptance(aut, comp, lasso)
+    accepting, tried = _scc_acceptance(aut, comp, lasso)
     if not obligation:
         # Exactness: L(aut) ⊆ L(candidate) and L(candidate) ∩ L(negation) = ∅.  Sample words of
         # the candidate refute most inexact candidates first, before the complement is built; the
         # negation is translated last, when the cheaper tests have passed
-        if _refuted(aut, lasso, accepting):
+        if _refuted(aut, lasso, accepting, tried):
             return None
         full_edges, full_acc = _complete(n, edges, accepting, care, len(aut.aps))
         complement = _as_automaton(aut.aps, n + 1, full_edges, full_acc, aut.name, complement=True)

@@ -225,6 +225,21 @@ def test_the_refutation_by_sample_words_only_rejects_inexact_candidates(f):
     assert (minimize_wdba(tgba, negation=negation) is None) == (unfiltered is None)
 
 
+@given(formulas(aps=("a", "b"), max_leaves=6))
+def test_the_refutation_skips_only_states_whose_word_was_accepted(f):
+    """The states whose sample word decided their SCC's acceptance are skipped by ``_refuted``:
+    ``aut`` accepts their words, so skipping them gives the verdict of trying every state."""
+    from ltlkit import wdba
+    tgba, _ = _wdba_both_ways(f)
+    built = wdba.powerset(tgba, max_states=64)
+    assume(built is not None)
+    subsets, edges = built
+    comp, lasso = wdba._lassos(tgba, len(subsets), edges)
+    accepting, tried = wdba._scc_acceptance(tgba, comp, lasso)
+    assert all(accepts(tgba, lasso(s)) == accepting[s] for s in tried)
+    assert wdba._refuted(tgba, lasso, accepting, tried) == wdba._refuted(tgba, lasso, accepting)
+
+
 @given(formulas(aps=("a", "b"), max_leaves=8), st.integers(0, 6))
 def test_the_tableau_gives_up_exactly_beyond_its_state_bound(f, bound):
     from ltlkit.ltl2tgba import ltl_to_tgba
