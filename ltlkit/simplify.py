@@ -352,6 +352,7 @@ def _and(children) -> Formula:
     kids = list(f.children)
     if _complementary(kids, implies):  # some o implies !k: o & k = 0
         return fm.FALSE
+    checked = kids
     # (a R b) & F a = a M b
     present = set(kids)
     for k in list(kids):
@@ -383,7 +384,8 @@ def _and(children) -> Formula:
         if _is_literal(k) and first[k] < i:
             continue  # a repeated literal: the first copy stays
         kept.append(k)
-    if _complementary(kept, implies):
+    # operands kept from the checked ones were checked already (a subset has fewer pairs)
+    if kids != checked and _complementary(kept, implies):
         return fm.FALSE
     return fm.And(*kept)
 
@@ -396,6 +398,7 @@ def _or(children) -> Formula:
     kids = list(f.children)
     if _complementary(kids, lambda o, nk: implies(nk, o)):  # !k implies o: o | k = 1
         return fm.TRUE
+    checked = kids
     # (a U b) | G a = a W b
     present = set(kids)
     for k in list(kids):
@@ -424,7 +427,7 @@ def _or(children) -> Formula:
         if _is_literal(k) and first[k] < i:
             continue  # a repeated literal: the first copy stays
         kept.append(k)
-    if _complementary(kept, lambda o, nk: implies(nk, o)):
+    if kids != checked and _complementary(kept, lambda o, nk: implies(nk, o)):
         return fm.TRUE
     return fm.Or(*kept)
 

@@ -359,7 +359,13 @@ def _little_brothers_tables(lst: list[list], rel, n: int) -> None:
             e1[2] = from_truth_table(t1, n) if t1 else Label.false()
 
 
-def _direct_step(aut: Automaton, care, budget: int, matrix_budget: int) -> Automaton | None:
+def _direct_step(aut: Automaton, care, budget: int, matrix_budget: int, trimmed: bool = False
+                 ) -> Automaton | None:
+    """One direct-simulation step: merge equivalent states, prune little brothers, trim (None over budget).
+
+    ``trimmed`` says that ``aut`` is already trimmed (the result of a step), so that a step that
+    changes nothing returns it as it is.
+    """
     rel = _relation(aut, reverse=False, budget=budget, matrix_budget=matrix_budget)
     if rel is None:
         return None
@@ -383,8 +389,8 @@ def _direct_step(aut: Automaton, care, budget: int, matrix_budget: int) -> Autom
             _little_brothers(lst, rel, care)
         pruned = pruned or any(e[2] != b for e, b in zip(lst, before))
         edges += [tuple(e) for e in lst if not e[2].is_false]
-    if not pruned and _identity(rep):
-        return trim(aut)  # the same edges: rebuilding would give this automaton again
+    if not pruned and _identity(rep):  # the same edges: rebuilding would give this automaton again
+        return aut if trimmed else trim(aut)
     return _build(aut, edges)
 
 
@@ -393,13 +399,16 @@ def _identity(rep: list[int]) -> bool:
     return all(r == q for q, r in enumerate(rep))
 
 
-def _reverse_step(aut: Automaton, budget: int, matrix_budget: int) -> Automaton | None:
+def _reverse_step(aut: Automaton, budget: int, matrix_budget: int, trimmed: bool = False
+                  ) -> Automaton | None:
+    """One reverse-simulation step: merge equivalent states, trim (None over budget; ``trimmed`` as
+    for :func:`_direct_step`)."""
     rel = _relation(aut, reverse=True, budget=budget, matrix_budget=matrix_budget)
     if rel is None:
         return None
     rep = _classes(rel, aut.initial)
-    if _identity(rep):
-        return trim(aut)  # the same edges: rebuilding would give this automaton again
+    if _identity(rep):  # the same edges: rebuilding would give this automaton again
+        return aut if trimmed else trim(aut)
     return _build(aut, [(rep[e.src], rep[e.dst], e.label, e.marks) for e in aut.edges])
 
 
@@ -437,13 +446,14 @@ def reduce_by_simulation(aut: Automaton, *, reverse: bool = True, max_rounds: in
         each class representative.
     """
     size = (aut.num_states, aut.num_edges)
+    start = aut
     for _ in range(max_rounds):
-        step = _direct_step(aut, partition, budget, matrix_budget)
+        step = _direct_step(aut, partition, budget, matrix_budget, trimmed=aut is not start)
         if step is None:
             break
         aut = step
         if reverse:
-            step = _reverse_step(aut, budget, matrix_budget)
+            step = _reverse_step(aut, budget, matrix_budget, trimmed=True)
             if step is None:
                 break
             aut = step

@@ -121,10 +121,14 @@ def test_simulation_steps_that_change_nothing_skip_the_rebuild(aut):
 
     from ltlkit import simulation
 
-    fast = (simulation._direct_step(aut, None, 1 << 40, 1 << 40), simulation._reverse_step(aut, 1 << 40, 1 << 40))
+    from ltlkit.postprocess import trim
+
+    def steps(a, trimmed):
+        return (simulation._direct_step(a, None, 1 << 40, 1 << 40, trimmed=trimmed),
+                simulation._reverse_step(a, 1 << 40, 1 << 40, trimmed=trimmed))
+    fast = steps(aut, False) + steps(trim(aut), True)  # a trimmed input is returned as it is
     with mock.patch.object(simulation, "_identity", lambda rep: False):
-        slow = (simulation._direct_step(aut, None, 1 << 40, 1 << 40),
-                simulation._reverse_step(aut, 1 << 40, 1 << 40))
+        slow = steps(aut, False) + steps(trim(aut), True)
     assert [_structure(a) for a in fast] == [_structure(a) for a in slow]
 
 
@@ -269,3 +273,32 @@ def test_the_plain_negation_gives_the_verdicts_of_the_simplified_one(f):
     with mock.patch.object(module, "NEGATION_STATES", -(1 << 30)):
         simplified = translate(f)
     assert _structure(plain) == _structure(simplified)
+
+
+def test_the_second_contradiction_check_runs_only_after_a_merge():
+    """``_and`` and ``_or`` test their operands for a contradiction (a tautology) first, and test
+    the kept ones again only when a merge made new operands: a subset of the tested operands has no
+    new pair.  Skipping the second test after a merge misses ``G(a & b) & F(!a | !b) = 0``."""
+    import importlib
+    from unittest import mock
+
+    module = importlib.import_module("ltlkit.simplify")
+    original = module._complementary
+    calls = []
+
+    def spy(kids, test):
+        calls.append(tuple(kids))
+        return original(kids, test)
+    with mock.patch.object(module, "_complementary", spy):
+        for op, texts, merged, verdict in (
+                (module._and, ["G a", "F b"], None, None),
+                (module._or, ["G a", "F b"], None, None),
+                (module._and, ["G a", "G b", "F(!a | !b)"], "G(a & b)", "0"),
+                (module._or, ["F a", "F b", "G(!a & !b)"], "F(a | b)", "1")):
+            calls.clear()
+            result = op([parse(t) for t in texts])
+            if merged is None:
+                assert len(calls) == 1, calls  # nothing merged: no second test
+            else:
+                assert str(result) == verdict
+                assert set(calls[-1]) == {parse(merged), parse(texts[-1])}, calls  # the second test
