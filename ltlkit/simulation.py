@@ -218,8 +218,9 @@ def _preorder_matrix(n: int, moves: list[list[tuple]], allowed: np.ndarray, num_
     return rel
 
 
-def _relation(aut: Automaton, *, reverse: bool, budget: int, matrix_budget: int) -> np.ndarray | None:
-    """The direct (or reverse) simulation preorder as a matrix, or None when over budget.
+def _relation(aut: Automaton, *, reverse: bool, budget: int, matrix_budget: int) -> set[tuple[int, int]] | None:
+    """The direct (or reverse) simulation preorder, the pairs ``(q, p)`` where ``p`` simulates ``q``,
+    or None when over budget.
 
     Above :data:`_SMALL` edges, by :func:`_preorder_matrix` within
     ``matrix_budget`` (states squared, eight times states x edges, and its
@@ -237,11 +238,10 @@ def _relation(aut: Automaton, *, reverse: bool, budget: int, matrix_budget: int)
     moves = _reverse_moves(aut) if reverse else _direct_moves(aut)
     allowed = _allowed(aut, reverse=reverse)
     if matrix:
-        return _preorder_matrix(n, moves, allowed, len(aut.aps), matrix_budget)
-    rel = np.zeros((n, n), dtype=bool)
-    pairs = _preorder(n, moves, lambda q, p: allowed[q, p], len(aut.aps))
-    rel[tuple(np.array(sorted(pairs)).T)] = True
-    return rel
+        rel = _preorder_matrix(n, moves, allowed, len(aut.aps), matrix_budget)
+        return None if rel is None else _pairs(rel)
+    rows = allowed.tolist()
+    return _preorder(n, moves, lambda q, p: rows[q][p], len(aut.aps))
 
 
 _SMALL = 64  # edges: the pairs algorithm is the faster one up to about this size (measured)
@@ -287,7 +287,7 @@ def _allowed(aut: Automaton, *, reverse: bool) -> np.ndarray:
 
 def direct_simulation(aut: Automaton) -> set[tuple[int, int]]:
     """The direct simulation preorder: the pairs ``(q, p)`` where ``p`` simulates ``q``."""
-    return _pairs(_relation(aut, reverse=False, budget=_UNBOUNDED, matrix_budget=_UNBOUNDED))
+    return _relation(aut, reverse=False, budget=_UNBOUNDED, matrix_budget=_UNBOUNDED)
 
 
 def reverse_simulation(aut: Automaton) -> set[tuple[int, int]]:
@@ -296,19 +296,21 @@ def reverse_simulation(aut: Automaton) -> set[tuple[int, int]]:
     For a state-based automaton, where a state's own marks sit on its
     outgoing edges, ``p`` must also carry at least the marks of ``q``.
     """
-    return _pairs(_relation(aut, reverse=True, budget=_UNBOUNDED, matrix_budget=_UNBOUNDED))
+    return _relation(aut, reverse=True, budget=_UNBOUNDED, matrix_budget=_UNBOUNDED)
 
 
 _UNBOUNDED = 1 << 62
 
 
-def _classes(rel: np.ndarray, initial: int) -> list[int]:
-    """A representative for each state: the first state simulation-equivalent to it."""
-    n = len(rel)
-    equal = rel & rel.T
+def _classes(rel: set[tuple[int, int]], n: int, initial: int) -> list[int]:
+    """A representative for each of the ``n`` states: the first state simulation-equivalent to it."""
+    earlier: list[list[int]] = [[] for _ in range(n)]  # the states p < q equivalent to q
+    for q, p in rel:
+        if p < q and (p, q) in rel:
+            earlier[q].append(p)
     rep = list(range(n))
     for q in range(n):
-        for p in np.flatnonzero(equal[q, :q]).tolist():
+        for p in sorted(earlier[q]):
             if rep[p] == p:
                 rep[q] = p
                 break
@@ -369,8 +371,7 @@ def _direct_step(aut: Automaton, care, budget: int, matrix_budget: int, trimmed:
     rel = _relation(aut, reverse=False, budget=budget, matrix_budget=matrix_budget)
     if rel is None:
         return None
-    rep = _classes(rel, aut.initial)
-    rel = _pairs(rel)
+    rep = _classes(rel, aut.num_states, aut.initial)
     merged: dict[tuple, list] = {}
     for e in aut.edges:
         if rep[e.src] == e.src:  # a merged state's edges are those of its representative
@@ -406,7 +407,7 @@ def _reverse_step(aut: Automaton, budget: int, matrix_budget: int, trimmed: bool
     rel = _relation(aut, reverse=True, budget=budget, matrix_budget=matrix_budget)
     if rel is None:
         return None
-    rep = _classes(rel, aut.initial)
+    rep = _classes(rel, aut.num_states, aut.initial)
     if _identity(rep):  # the same edges: rebuilding would give this automaton again
         return aut if trimmed else trim(aut)
     return _build(aut, [(rep[e.src], rep[e.dst], e.label, e.marks) for e in aut.edges])
