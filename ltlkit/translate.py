@@ -121,7 +121,8 @@ def translate(formula: Formula | str, *, backend: Backend = "native",
         if groups:
             raise OptionError("region partitions (exclusive=) are only supported by the native backend")
         return _spot_translate(f, acceptance)
-    tgba = trim(ltl_to_tgba(simplify_by_containment(f) if level == "high" else f,
+    normal = nnf(f) if level == "high" else None  # for the containment rules and the obligation test
+    tgba = trim(ltl_to_tgba(simplify_by_containment(normal) if level == "high" else f,
                             simplify=None if level == "low" else simplify,
                             aps=natural_aps(f.aps | {a for g in groups for a in g}),
                             exclusive=groups, exhaustive=exhaustive))
@@ -139,7 +140,7 @@ def translate(formula: Formula | str, *, backend: Backend = "native",
     if weak is not None:  # already a weak deterministic automaton: minimize it directly
         if weak.num_states <= ba.num_states:
             ba = weak
-    elif level == "high" and ((obligation := is_syntactic_obligation(nnf(f))) or tgba.num_edges <= 64):
+    elif level == "high" and ((obligation := is_syntactic_obligation(normal)) or tgba.num_edges <= 64):
         def negation():
             # the plain tableau costs about half the simplified one and only serves the exactness
             # check, whose verdict does not depend on the negation's size; when it grows beyond
