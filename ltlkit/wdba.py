@@ -211,24 +211,28 @@ def _refuted(aut: Automaton, lasso, accepting: list[bool], tried: set[int] = fro
                for s in range(len(accepting)) if accepting[s] and s not in tried)
 
 
-def _complete(n: int, edges, accepting: list[bool], care: Label, num_aps: int):
-    """Add a rejecting sink so that every letter of ``care`` has a successor.
+def _missing(n: int, edges, care: Label, num_aps: int | None) -> list[Label]:
+    """For each state, the letters of ``care`` that none of its edges takes (false when there are none).
 
-    Up to :data:`~ltlkit.label.MAX_TABLE_APS` propositions the missing
-    letters are found on truth tables.
+    Up to :data:`~ltlkit.label.MAX_TABLE_APS` propositions (``num_aps``
+    given) the letters are found on truth tables.
     """
-    sink = n
-    if num_aps <= MAX_TABLE_APS:
+    if num_aps is not None and num_aps <= MAX_TABLE_APS:
         full = truth_table(care, num_aps)
         out_table = [0] * n
         for s, _, lab in edges:
             out_table[s] |= truth_table(lab, num_aps)
-        extra = [(s, sink, from_truth_table(full & ~t, num_aps)) for s, t in enumerate(out_table) if full & ~t]
-    else:
-        out_label = [Label.false() for _ in range(n)]
-        for s, _, lab in edges:
-            out_label[s] = out_label[s] | lab
-        extra = [(s, sink, care & ~out_label[s]) for s in range(n) if not care.implies(out_label[s])]
+        return [from_truth_table(full & ~t, num_aps) for t in out_table]
+    out_label = [Label.false() for _ in range(n)]
+    for s, _, lab in edges:
+        out_label[s] = out_label[s] | lab
+    return [Label.false() if care.implies(out_label[s]) else care & ~out_label[s] for s in range(n)]
+
+
+def _complete(n: int, edges, accepting: list[bool], care: Label, num_aps: int):
+    """Add a rejecting sink so that every letter of ``care`` has a successor (see :func:`_missing`)."""
+    sink = n
+    extra = [(s, sink, lab) for s, lab in enumerate(_missing(n, edges, care, num_aps)) if not lab.is_false]
     extra.append((sink, sink, care))
     return edges + extra, accepting + [False]
 
@@ -238,7 +242,8 @@ def _as_automaton(aps, n, edges, accepting, name, complement=False) -> Automaton
                      edges=[(s, d, lab, {0} if accepting[s] != complement else ()) for s, d, lab in edges])
 
 
-def _normal_acceptance(n: int, edges, accepting: list[bool], care: Label) -> list[bool]:
+def _normal_acceptance(n: int, edges, accepting: list[bool], care: Label, num_aps: int | None = None
+                       ) -> list[bool]:
     """Löding's normal acceptance of a weak deterministic automaton, for minimization.
 
     Only the verdicts of SCCs with a cycle matter; a state on no cycle may
@@ -247,7 +252,8 @@ def _normal_acceptance(n: int, edges, accepting: list[bool], care: Label) -> lis
     rejecting sink as a successor), lowered by one where its parity (even:
     accepting) disagrees with the SCC's verdict; an SCC without a cycle
     keeps the least colour unchanged.  A state accepts when its colour is
-    even.  Moore minimization of this normal form gives the minimal weak
+    even (a state misses letters when :func:`_missing` finds some, on truth tables when
+    ``num_aps`` is given).  Moore minimization of this normal form gives the minimal weak
     deterministic automaton [2]_; with every transient state rejecting it
     can leave several times more states.
 
@@ -260,9 +266,7 @@ def _normal_acceptance(n: int, edges, accepting: list[bool], care: Label) -> lis
     count = max(comp) + 1 if comp else 0
     succ: list[set[int]] = [set() for _ in range(count)]
     cyclic = [False] * count
-    out_label = [Label.false() for _ in range(n)]
     for s, d, lab in edges:
-        out_label[s] = out_label[s] | lab
         if comp[s] == comp[d]:
             cyclic[comp[s]] = True
         else:
@@ -270,9 +274,10 @@ def _normal_acceptance(n: int, edges, accepting: list[bool], care: Label) -> lis
     top = 2 * (count + 1)
     least = [top] * count
     verdict = [False] * count
+    missing = _missing(n, edges, care, num_aps)
     for s in range(n):
         verdict[comp[s]] = accepting[s]
-        if not care.implies(out_label[s]):
+        if not missing[s].is_false:
             least[comp[s]] = top - 1  # the implicit rejecting sink
     # successors first: Kahn's algorithm on the reversed condensation
     pending = [len(x) for x in succ]
@@ -424,7 +429,7 @@ def minimize_wdba(aut: Automaton, *, negation: Automaton | Callable[[], Automato
         candidate = _as_automaton(aut.aps, n, edges, accepting, aut.name)
         if _meet(aut, complement) or _meet(candidate, negation() if callable(negation) else negation):
             return None
-    return _quotient(aut, n, edges, _normal_acceptance(n, edges, accepting, care), subsets)
+    return _quotient(aut, n, edges, _normal_acceptance(n, edges, accepting, care, len(aut.aps)), subsets)
 
 
 def _meet(left: Automaton, right: Automaton) -> bool:
@@ -529,7 +534,8 @@ def minimize_weak_deterministic(aut: Automaton) -> Automaton | None:
                 return None
     # states on no cycle: their acceptance does not matter; take Löding's normal form
     edges = [(e.src, e.dst, e.label) for e in aut.edges]
-    accepting = _normal_acceptance(n, edges, [status.get(comp[s], False) for s in range(n)], Label.true())
+    accepting = _normal_acceptance(n, edges, [status.get(comp[s], False) for s in range(n)], Label.true(),
+                                   len(aut.aps))
     if aut.initial != 0:
         return None  # pragma: no cover - translate() numbers the initial state 0
     return _quotient(aut, n, edges, accepting, [frozenset([s]) for s in range(n)])

@@ -302,3 +302,20 @@ def test_the_second_contradiction_check_runs_only_after_a_merge():
             else:
                 assert str(result) == verdict
                 assert set(calls[-1]) == {parse(merged), parse(texts[-1])}, calls  # the second test
+
+
+@given(AUTOMATA, labels(n=3), st.data())
+def test_missing_letters_on_tables_equal_missing_letters_on_labels(aut, care, data):
+    """``_missing`` (and so the completion and Löding's normal acceptance) finds the same missing
+    letters on truth tables as on labels."""
+    from ltlkit import wdba
+    n = aut.num_states
+    edges = [(e.src, e.dst, e.label) for e in aut.edges]
+    accepting = data.draw(st.lists(st.booleans(), min_size=n, max_size=n))
+    fast = wdba._missing(n, edges, care, len(aut.aps))
+    slow = wdba._missing(n, edges, care, None)
+    assert [letters_of(x, 3) for x in fast] == [letters_of(x, 3) for x in slow]
+    assert [letters_of(x, 3) for x in fast] == [letters_of(care, 3) - set().union(
+        *(letters_of(lab, 3) for s2, _, lab in edges if s2 == s)) for s in range(n)]
+    assert (wdba._normal_acceptance(n, edges, accepting, care, len(aut.aps))
+            == wdba._normal_acceptance(n, edges, accepting, care))
