@@ -162,6 +162,7 @@ class _Expander:
         self.index: dict[Formula, int] = {}  # formula -> bit of next/promise masks
         self.formulas: list[Formula] = []
         self.implied: dict[Formula, int] = {}  # formula -> next bits its terms already contain (nonzero only)
+        self.stronger: dict[int, int] = {}  # bit of a G formula -> bits of the G formulas that imply it
 
     def fbit(self, f: Formula) -> int:
         i = self.index.get(f)
@@ -212,6 +213,34 @@ class _Expander:
             m |= self.implied.get(g, 0)
         if m:
             self.implied[f] = m
+
+    def _note_stronger(self, f: Formula, me: int) -> None:
+        """Record the bits of the ``G`` formulas that imply ``f = G h`` (whose bit is ``me``).
+
+        A disjunct ``G y`` of ``h`` implies ``h`` at every position, so ``G y`` implies ``G h``;
+        and so does every formula that implies ``G y``.
+        """
+        h = f.children[0]
+        m = 0
+        for d in (h.children if h.kind == fm.OR else (h,)):
+            i = self.index.get(d) if d.kind == fm.ALWAYS else None
+            if i is not None:
+                m |= (1 << i) | self.stronger.get(1 << i, 0)
+        if m:
+            self.stronger[me] = m
+
+    def weakest_dropped(self, mask: int) -> int:
+        """``mask`` without the bits of ``G`` formulas that another formula of ``mask`` implies.
+
+        The conjunction of the formulas is the same; in ``G(a1 | G(a2 | ... G an))`` the next
+        obligations ``G(ai | ...) & G(aj | ...)`` are the stronger one alone, so the states stay
+        the ``n`` nested formulas instead of their ``2**n`` conjunctions.
+        """
+        out = mask
+        for b, m in self.stronger.items():
+            if mask & b and mask & m:
+                out &= ~b
+        return out
 
     def flat(self, factors: list[list[Term]]) -> list[Term]:
         r = [(0, 0, 0, 0)]
@@ -268,6 +297,7 @@ class _Expander:
             return self._conjoin([t for g in c for t in e[g]])
         me = self.fbit(f)
         if k == fm.ALWAYS:
+            self._note_stronger(f, me)
             return self._conjoin([_without(t, self.implied.get(f, 0)) for t in e[c[0]]] + [[(0, 0, me, 0)]])
         x = [self.flat(e[g]) for g in c]
         if k == fm.OR:
@@ -355,7 +385,11 @@ def ltl_to_tgba(formula: Formula, *, simplify: Callable[[Formula], Formula] | No
         for p, n, nxt, promises in expand(f):
             dst = targets.get(nxt)
             if dst is None:
-                dst = targets[nxt] = simp(fm.And(*expand.members(nxt))) if nxt else fm.TRUE
+                weak = expand.weakest_dropped(nxt)
+                dst = targets.get(weak)
+                if dst is None:
+                    dst = targets[weak] = simp(fm.And(*expand.members(weak))) if weak else fm.TRUE
+                targets[nxt] = dst
             if dst is fm.FALSE:
                 continue
             if dst not in index:

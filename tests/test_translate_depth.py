@@ -23,7 +23,7 @@ import sys
 import textwrap
 
 import pytest
-from hypothesis import given, strategies as st
+from hypothesis import example, given, strategies as st
 
 from ltlkit import formula as fm
 from ltlkit import holds, parse, translate
@@ -31,6 +31,7 @@ from ltlkit.automaton import Automaton
 from ltlkit.emptiness import accepts
 from ltlkit.formula import nnf
 from ltlkit.label import MAX_TABLE_APS, Label
+from ltlkit.lasso import Lasso
 from ltlkit.ltl2tgba import _Expander, _prune, _prune_numpy, _weight, ltl_to_tgba
 from ltlkit.postprocess import simplify_acceptance
 from ltlkit.simplify import simplify
@@ -47,6 +48,11 @@ def chain(op: str, n: int) -> str:
 
 def nested_f(n: int) -> str:
     return "".join(f"F(a{i} & " for i in range(1, n)) + f"F a{n}" + ")" * (n - 1)
+
+
+def nested_g(n: int) -> str:
+    """``G(a1 | G(a2 | ... G an))``."""
+    return "".join(f"G(a{i} | " for i in range(1, n)) + f"G a{n}" + ")" * (n - 1)
 
 
 _SCRIPT = textwrap.dedent("""
@@ -75,16 +81,19 @@ def test_deep_chains_translate_within_a_bound(n):
     # CPU at n = 40: U 0.05 s, R and nested F 0.3 s; at 300: 2-4 s each (45,000 edges over 300
     # propositions).  Before: the 32-deep U chain took over 60 s (its negation's tableau), the
     # 30-deep nested F over 100 s (simulation on cubes).  Bounds are wall clock on a loaded machine.
-    texts = [chain("U", n), chain("R", n), nested_f(n)]
+    # The nested G took 0.7 s at n = 10, 4.1 s at n = 12 and did not finish at 40 (2**n conjunctions
+    # of its G subformulas as next obligations); now 0.04 s at 40.
+    texts = [chain("U", n), chain("R", n), nested_f(n), nested_g(n)]
     results = translate_in_subprocess(texts, timeout=60 if n <= 40 else 600)
     for text, (states, edges, cpu) in zip(texts, results):
         assert cpu < (5 if n <= 40 else 60), (text[:40], cpu)
-        # the minimal automata: one state per suffix of the chain (and the final true state for F)
+        # the minimal automata: one state per suffix of the chain (and the final true state for F),
+        # one per nested G
         assert states == n + (text.startswith("F")), text[:40]
         assert edges == states * (states + 1) // 2, text[:40]
 
 
-@pytest.mark.parametrize("text", [chain("U", 40), chain("R", 40), nested_f(40)])
+@pytest.mark.parametrize("text", [chain("U", 40), chain("R", 40), nested_f(40), nested_g(40)])
 def test_deep_chain_automata_accept_what_the_formula_holds_on(text):
     # an independent check of the deep automata: LTL semantics on words that decide the chain
     f = parse(text)
@@ -116,6 +125,51 @@ def test_r_chain_terms_are_linear_with_subsumption_and_exponential_without(monke
 
 
 RELEASES = formulas(aps=("a", "b", "c"), max_leaves=7).map(lambda f: fm.G(f) if f.size % 3 == 0 else f)
+
+
+# -- next obligations implied by a stronger G ------------------------------------------------
+
+def _without_stronger(monkeypatch):
+    monkeypatch.setattr(_Expander, "weakest_dropped", lambda self, mask: mask)
+
+
+def test_nested_g_states_are_linear_with_stronger_g_and_exponential_without(monkeypatch):
+    calls = []
+
+    def counting(g):
+        calls.append(g)
+        return simplify(g)
+    f = parse(nested_g(10))
+    assert ltl_to_tgba(f, simplify=counting).num_states == 10
+    assert len(calls) <= 11  # the root and one target per nested G
+    calls.clear()
+    _without_stronger(monkeypatch)
+    assert ltl_to_tgba(f, simplify=counting).num_states == 10
+    assert len(calls) > 2 ** 10  # every conjunction of the nested G formulas
+
+
+# G(x | G y) nestings (the pattern), with random operands, and random formulas under a G
+NESTED_G = st.one_of(
+    st.tuples(formulas(aps=("a", "b", "c"), max_leaves=4), formulas(aps=("a", "b", "c"), max_leaves=4)).map(
+        lambda p: fm.G(fm.Or(p[0], fm.G(fm.Or(parse("b"), fm.G(p[1])))))),
+    formulas(aps=("a", "b", "c"), max_leaves=7).map(fm.G))
+
+
+@given(NESTED_G, st.lists(lasso_words(aps=("a", "b", "c")), min_size=8, max_size=8))
+@example(parse("G(a | G(b | G c))"), [Lasso([frozenset("a")], [frozenset("c")]),
+                                      Lasso([frozenset("b")], [frozenset("a")]),
+                                      Lasso([], [frozenset("ab"), frozenset("c")])]
+         ).via("dropping the stronger G instead of the weaker one fails here")
+def test_obligations_implied_by_a_stronger_g_keep_the_language(f, words):
+    fast = ltl_to_tgba(f, simplify=simplify)
+    mp = pytest.MonkeyPatch()
+    try:
+        _without_stronger(mp)
+        slow = ltl_to_tgba(f, simplify=simplify)
+    finally:
+        mp.undo()
+    for w in words:
+        assert accepts(fast, w) == holds(f, w) == accepts(slow, w), (str(f), w)
 
 
 @given(RELEASES, st.lists(lasso_words(aps=("a", "b", "c")), min_size=8, max_size=8))
