@@ -162,6 +162,7 @@ class _Expander:
         self.index: dict[Formula, int] = {}  # formula -> bit of next/promise masks
         self.formulas: list[Formula] = []
         self.implied: dict[Formula, int] = {}  # formula -> next bits its terms already contain (nonzero only)
+        self.stable: dict[Formula, int] = {}  # G formula -> next bits that imply it (nonzero only)
 
     def fbit(self, f: Formula) -> int:
         i = self.index.get(f)
@@ -212,6 +213,23 @@ class _Expander:
             m |= self.implied.get(g, 0)
         if m:
             self.implied[f] = m
+
+    def _stable_disjuncts(self, f: Formula) -> int:
+        """The next bits that make ``X f`` redundant, for ``f = G(... | G g | ...)``.
+
+        ``G g`` implies ``G f``'s body at every step, so ``G g`` implies ``f``; transitively, so does whatever
+        implies ``G g``.  Every term of ``G g`` owes ``X G g``.
+        """
+        body = f.children[0]
+        if body.kind != fm.OR:
+            return 0
+        m = 0
+        for d in body.children:
+            if d.kind == fm.ALWAYS:
+                m |= self.fbit(d) | self.stable.get(d, 0)
+        if m:
+            self.stable[f] = m
+        return m
 
     def flat(self, factors: list[list[Term]]) -> list[Term]:
         r = [(0, 0, 0, 0)]
@@ -268,7 +286,12 @@ class _Expander:
             return self._conjoin([t for g in c for t in e[g]])
         me = self.fbit(f)
         if k == fm.ALWAYS:
-            return self._conjoin([_without(t, self.implied.get(f, 0)) for t in e[c[0]]] + [[(0, 0, me, 0)]])
+            body = [_without(t, self.implied.get(f, 0)) for t in e[c[0]]]
+            stable = self._stable_disjuncts(f)
+            if stable and len(body) == 1:
+                # a term that owes X G g for a disjunct G g of the body already owes X G(... | G g)
+                return [_prune([(p, n, x if x & stable else x | me, q) for p, n, x, q in body[0]])]
+            return self._conjoin(body + [[(0, 0, me, 0)]])
         x = [self.flat(e[g]) for g in c]
         if k == fm.OR:
             r = _prune([t for ts in x for t in ts])

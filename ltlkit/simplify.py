@@ -246,7 +246,8 @@ def _implies(f: Formula, g: Formula) -> bool:
             return True
         if kg in (fm.ALWAYS, fm.RELEASE, fm.WEAK_UNTIL):
             target = cg[0] if kg == fm.ALWAYS else (cg[1] if kg == fm.RELEASE else fm.Or(*cg))
-            return implies(cf[0], target)
+            if implies(cf[0], target):
+                return True
     if kg == fm.ALWAYS and is_universal(f) and implies(f, cg[0]):  # f = G f implies G g
         return True
     if kf in (fm.NEXT, fm.STRONG_NEXT) and kg in (fm.NEXT, fm.STRONG_NEXT):
@@ -365,6 +366,13 @@ def _and(children) -> Formula:
     gs = [k for k in kids if k.kind == fm.ALWAYS and (not is_suspendable(k) or k.children[0].kind == fm.EVENTUALLY)]
     xs = [k for k in kids if k.kind == fm.NEXT]
     fgs = [k for k in kids if k.kind == fm.EVENTUALLY and k.children[0].kind == fm.ALWAYS]
+    if len(gs) > 1:
+        # G b -> G(a | G b): drop the implied ones first, as merging would hide the implication (and the
+        # tableau of G(a1 | G(a2 | ...)) would then grow exponentially)
+        strong = [g for i, g in enumerate(gs) if not any(j != i and implies(o, g) and not (implies(g, o) and j > i)
+                                                         for j, o in enumerate(gs))]
+        kids = [k for k in kids if k not in gs or k in strong]
+        gs = strong
     if len(gs) > 1:
         kids = [k for k in kids if k not in gs] + [fm.G(_and([g.children[0] for g in gs]))]
     if len(xs) > 1:

@@ -101,26 +101,32 @@ def _preorder(n: int, moves: list[list[tuple]], allowed, num_aps: int) -> set[tu
     return {(q, p) for q in range(n) for p in range(n) if sims[q] >> p & 1}
 
 
-def _atoms(tables: list[int], limit: int) -> list[int] | None:
-    """The coarsest partition of the letters of ``tables`` (truth tables) into
-    sets that no table splits, so that each table is a union of these
-    *atoms*; None when there are more than ``limit``."""
-    everything = 0
-    for x in tables:
-        everything |= x
-    parts = [everything] if everything else []
-    for x in set(tables):
-        split = []
-        for part in parts:
-            inside = part & x
-            if inside and inside != part:
-                split += [inside, part & ~x]
-            else:
-                split.append(part)
-        parts = split
-        if len(parts) > limit:
-            return None
-    return parts
+def _atom_bits(tables: list[int], num_aps: int, limit: int) -> np.ndarray | None:
+    """Each table (a truth table over ``2**num_aps`` letters) as a bit set of *atoms*.
+
+    The atoms are the coarsest partition of the letters some table has into
+    sets that no table splits: the letters with the same column of
+    memberships.  Returns ``bits[i, w]``, the atoms of ``tables[i]`` in
+    64-bit words, or None when there are more than ``limit`` atoms.
+    """
+    distinct = {x: i for i, x in enumerate(dict.fromkeys(tables))}
+    size = max(1, (1 << num_aps) // 8)
+    # member[l, i]: letter l satisfies distinct table i, one byte column per 8 tables
+    member = np.unpackbits(np.frombuffer(b"".join(x.to_bytes(size, "little") for x in distinct),
+                                         dtype=np.uint8).reshape(len(distinct), size),
+                           axis=1, bitorder="little")[:, :1 << num_aps].T
+    member = member[member.any(axis=1)]
+    rows = np.ascontiguousarray(np.packbits(member, axis=1, bitorder="little"))
+    # one opaque value per row: a 1-d unique, much faster than a lexicographic one on axis 0
+    columns = np.unique(rows.view(np.dtype((np.void, rows.shape[1]))).ravel()).view(np.uint8).reshape(-1, rows.shape[1])
+    if len(columns) > limit:
+        return None
+    atoms = np.unpackbits(columns, axis=1, count=len(distinct), bitorder="little").T  # [table, atom]
+    words = max(1, (len(columns) + 63) // 64)
+    padded = np.zeros((len(distinct), 64 * words), dtype=np.uint8)
+    padded[:, :len(columns)] = atoms
+    packed = np.packbits(padded, axis=1, bitorder="little").view("<u8").astype(np.uint64)
+    return packed[[distinct[x] for x in tables]]
 
 
 def _preorder_matrix(n: int, moves: list[list[tuple]], allowed: np.ndarray, num_aps: int,
@@ -129,7 +135,7 @@ def _preorder_matrix(n: int, moves: list[list[tuple]], allowed: np.ndarray, num_
 
     A move ``(label, M, t)`` leads to the *node* ``(M, t)``; node ``(M, t)``
     is below ``(M', t')`` when ``M ⊆ M'`` and ``t'`` simulates ``t``.  The
-    letters are cut into atoms (:func:`_atoms`) and each label becomes a bit
+    letters are cut into atoms (:func:`_atom_bits`) and each label becomes a bit
     set of atoms, in 64-bit words.  A round computes, for every node ``ν``
     and state ``p``, the atoms that ``p`` covers with moves to nodes above
     ``ν`` (an OR over ``p``'s moves, ``nodes x moves`` words), and keeps
@@ -157,13 +163,10 @@ def _preorder_matrix(n: int, moves: list[list[tuple]], allowed: np.ndarray, num_
     node_index: dict[tuple, int] = {}
     node_of = np.array([node_index.setdefault(key, len(node_index)) for key in zip(edge_marks, dst)])
     # the first round, the costliest, may take a quarter of the budget
-    atoms = _atoms(tables, 64 * (budget // (4 * len(node_index) * len(src))))
-    if atoms is None:
+    bits = _atom_bits(tables, num_aps, 64 * (budget // (4 * len(node_index) * len(src))))
+    if bits is None:
         return None
-    words = (len(atoms) + 63) // 64
-    distinct = {x: i for i, x in enumerate(dict.fromkeys(tables))}
-    bits = np.array([[sum(1 << (i - 64 * w) for i in range(64 * w, min(64 * w + 64, len(atoms))) if x & atoms[i])
-                      for w in range(words)] for x in distinct], dtype=np.uint64)[[distinct[x] for x in tables]]
+    words = bits.shape[1]
     node_marks = np.array([m for m, _ in node_index], dtype=np.intp)
     node_dst = np.array([t for _, t in node_index], dtype=np.intp)
     src = np.array(src)

@@ -78,7 +78,10 @@ def test_many_atoms_take_several_words():
     edges = [(m % 5, (m * 7) % 5, from_truth_table(1 << m, 8), frozenset({m % 2})) for m in range(256)]
     edges += [(3, 4, from_truth_table((1 << 256) - 1, 8), frozenset({0, 1}))]
     aut = Automaton(aps=aps, num_states=5, initial=0, edges=edges, num_sets=2)
-    assert len(simulation._atoms([t for t in (1 << m for m in range(256))], 1000)) == 256
+    bits = simulation._atom_bits([1 << m for m in range(256)], 8, 1000)
+    singles = {sum(int(w) << (64 * i) for i, w in enumerate(row)) for row in bits}
+    assert bits.shape == (256, 4) and len(singles) == 256 and all(x.bit_count() == 1 for x in singles)
+    assert simulation._atom_bits([1 << m for m in range(256)], 8, 255) is None
     _check_both_directions(aut)
 
 

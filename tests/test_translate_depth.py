@@ -7,6 +7,9 @@ hang fails instead of blocking the suite.  What made them finish:
 
 - the tableau drops ``X b`` from a term that has ``X(a R b)``, ``X(a M b)``,
   ``X(G b)`` or ``X(b & c)`` (the R chain's state had ``2**(n-1)`` terms);
+- it drops ``X G(a | G b)`` from a term that has ``X G b``, and the simplifier
+  drops ``G(a | G b)`` beside ``G b`` before merging the ``G`` conjuncts (the
+  nested ``G(a1 | G(a2 | … G an))`` had ``2**(n-1)`` terms in a state);
 - ``_prune_numpy`` takes masks wider than 63 bits (cut into words);
 - ``simplify_acceptance`` finds implied acceptance sets in one pass;
 - beyond ``MAX_TABLE_APS`` propositions the WDBA powerset has a work budget
@@ -49,6 +52,10 @@ def nested_f(n: int) -> str:
     return "".join(f"F(a{i} & " for i in range(1, n)) + f"F a{n}" + ")" * (n - 1)
 
 
+def nested_g(n: int) -> str:
+    return "".join(f"G(a{i} | " for i in range(1, n)) + f"G a{n}" + ")" * (n - 1)
+
+
 _SCRIPT = textwrap.dedent("""
     import json, sys, time
     from ltlkit import parse, translate
@@ -75,7 +82,8 @@ def test_deep_chains_translate_within_a_bound(n):
     # CPU at n = 40: U 0.05 s, R and nested F 0.3 s; at 300: 2-4 s each (45,000 edges over 300
     # propositions).  Before: the 32-deep U chain took over 60 s (its negation's tableau), the
     # 30-deep nested F over 100 s (simulation on cubes).  Bounds are wall clock on a loaded machine.
-    texts = [chain("U", n), chain("R", n), nested_f(n)]
+    # The nested G took 4 s at n = 12 and doubled with each level; now 0.04 s at 40, 2 s at 300.
+    texts = [chain("U", n), chain("R", n), nested_f(n), nested_g(n)]
     results = translate_in_subprocess(texts, timeout=60 if n <= 40 else 600)
     for text, (states, edges, cpu) in zip(texts, results):
         assert cpu < (5 if n <= 40 else 60), (text[:40], cpu)
@@ -84,7 +92,7 @@ def test_deep_chains_translate_within_a_bound(n):
         assert edges == states * (states + 1) // 2, text[:40]
 
 
-@pytest.mark.parametrize("text", [chain("U", 40), chain("R", 40), nested_f(40)])
+@pytest.mark.parametrize("text", [chain("U", 40), chain("R", 40), nested_f(40), nested_g(40)])
 def test_deep_chain_automata_accept_what_the_formula_holds_on(text):
     # an independent check of the deep automata: LTL semantics on words that decide the chain
     f = parse(text)
@@ -113,6 +121,42 @@ def test_r_chain_terms_are_linear_with_subsumption_and_exponential_without(monke
     assert len(_Expander(bit)(f)) == 12
     _without_subsumption(monkeypatch)
     assert len(_Expander(bit)(f)) == 2 ** 11
+
+
+def _obligations_per_term(f) -> list[int]:
+    expand = _Expander({f"a{i}": i for i in range(1, 11)})
+    return sorted(len(expand.members(x)) for _, _, x, _ in expand(f))
+
+
+def test_nested_g_terms_owe_one_obligation_with_stable_disjuncts(monkeypatch):
+    # the term that reaches G a10 owes X G a10 only, not also X G(a9 | G a10), ..., X G(a1 | ...)
+    f = nnf(parse(nested_g(10)))
+    assert _obligations_per_term(f) == [1] * 10
+    monkeypatch.setattr(_Expander, "_stable_disjuncts", lambda self, f: 0)
+    assert _obligations_per_term(f) == list(range(1, 11))
+
+
+def test_simplify_drops_g_conjuncts_implied_by_another():
+    assert simplify(parse("G(a | G b) & G b")) is parse("G b")
+    assert simplify(parse(f"{nested_g(5)} & G(a3 | G(a4 | G a5))")) is parse("G(a3 | G(a4 | G a5))")
+    assert simplify(parse("G(a | G b) & G c")) is parse("G((a | G b) & c)")  # no implication: merged
+
+
+NESTED_G = st.builds(lambda f, g, h, k: fm.G(fm.Or(f, fm.G(fm.Or(g, fm.G(h)))) if k else fm.Or(g, fm.G(h))),
+                     *[formulas(aps=("a", "b", "c"), max_leaves=3)] * 3, st.booleans())
+
+
+@given(NESTED_G, st.lists(lasso_words(aps=("a", "b", "c")), min_size=8, max_size=8))
+def test_stable_disjuncts_keep_the_language(f, words):
+    fast = ltl_to_tgba(f, simplify=simplify)
+    mp = pytest.MonkeyPatch()
+    try:
+        mp.setattr(_Expander, "_stable_disjuncts", lambda self, f: 0)
+        slow = ltl_to_tgba(f, simplify=simplify)
+    finally:
+        mp.undo()
+    for w in words:
+        assert accepts(fast, w) == holds(f, w) == accepts(slow, w), (str(f), w)
 
 
 RELEASES = formulas(aps=("a", "b", "c"), max_leaves=7).map(lambda f: fm.G(f) if f.size % 3 == 0 else f)
