@@ -507,13 +507,17 @@ def _rule(f: Formula, c: list, memo: dict) -> Formula:
             r = fm.rebuild(k, (x,))
     elif k == fm.EVENTUALLY:
         x = c[0]
+        if x.kind == fm.OR and any(p.kind == fm.EVENTUALLY for p in x.children):  # F(a | F b) = F(a | b)
+            x = _or([p.children[0] if p.kind == fm.EVENTUALLY else p for p in x.children])
         if is_eventual(x):
             r = x
         elif x.kind == fm.ALWAYS and x.children[0].kind == fm.EVENTUALLY:
             r = x
         else:
-            if x.kind == fm.OR and _or([fm.F(p) for p in x.children]) is fm.TRUE:
-                r = fm.TRUE  # e.g. F(a | X !a)
+            # e.g. F(a | X !a); a disjunction of literals is already TRUE when it is valid
+            if (x.kind == fm.OR and not all(map(_is_literal, x.children))
+                    and _or([fm.F(p) for p in x.children]) is fm.TRUE):
+                r = fm.TRUE
             elif x.kind == fm.UNTIL:  # F(a U b) = F b
                 while x.kind == fm.UNTIL:
                     x = x.children[1]

@@ -56,6 +56,10 @@ def nested_g(n: int) -> str:
     return "".join(f"G(a{i} | " for i in range(1, n)) + f"G a{n}" + ")" * (n - 1)
 
 
+def nested_f_or(n: int) -> str:
+    return "".join(f"F(a{i} | " for i in range(1, n)) + f"a{n}" + ")" * (n - 1)
+
+
 _SCRIPT = textwrap.dedent("""
     import json, sys, time
     from ltlkit import parse, translate
@@ -90,6 +94,9 @@ def test_deep_chains_translate_within_a_bound(n):
         # the minimal automata: one state per suffix of the chain (and the final true state for F)
         assert states == n + (text.startswith("F")), text[:40]
         assert edges == states * (states + 1) // 2, text[:40]
+    # F(a1 | F(a2 | ... a_n)) = F(a1 | ... | a_n): two states at any depth (it was n beyond 24, 9 s at 300)
+    [(states, edges, cpu)] = translate_in_subprocess([nested_f_or(n)], timeout=60 if n <= 40 else 600)
+    assert (states, edges) == (2, 3) and cpu < (5 if n <= 40 else 60)
 
 
 @pytest.mark.parametrize("text", [chain("U", 40), chain("R", 40), nested_f(40), nested_g(40)])
@@ -140,6 +147,11 @@ def test_simplify_drops_g_conjuncts_implied_by_another():
     assert simplify(parse("G(a | G b) & G b")) is parse("G b")
     assert simplify(parse(f"{nested_g(5)} & G(a3 | G(a4 | G a5))")) is parse("G(a3 | G(a4 | G a5))")
     assert simplify(parse("G(a | G b) & G c")) is parse("G((a | G b) & c)")  # no implication: merged
+
+
+def test_simplify_unwraps_f_disjuncts_under_f():
+    assert simplify(parse(nested_f_or(4))) is parse("F(a1 | a2 | a3 | a4)")
+    assert simplify(parse("F(a | (b & F c))")) is parse("F(a | (b & F c))")  # only a disjunct F g is unwrapped
 
 
 NESTED_G = st.builds(lambda f, g, h, k: fm.G(fm.Or(f, fm.G(fm.Or(g, fm.G(h)))) if k else fm.Or(g, fm.G(h))),
