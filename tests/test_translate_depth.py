@@ -7,6 +7,12 @@ hang fails instead of blocking the suite.  What made them finish:
 
 - the tableau drops ``X b`` from a term that has ``X(a R b)``, ``X(a M b)``,
   ``X(G b)`` or ``X(b & c)`` (the R chain's state had ``2**(n-1)`` terms);
+- a successor drops the obligation ``G(a | G b)`` beside ``G b`` (transitively),
+  and the simplifier drops a ``G`` conjunct implied by another before merging
+  the ``G`` conjuncts (the nested ``G(a1 | G(a2 | … G an))`` had ``2**n``
+  conjunctions as successors);
+- the simplifier rewrites ``F(a | F b)`` to ``F(a | b)`` (``F(a1 | F(a2 | …))``
+  had ``n`` states beyond 24 propositions);
 - ``_prune_numpy`` takes masks wider than 63 bits (cut into words);
 - ``simplify_acceptance`` finds implied acceptance sets in one pass;
 - beyond ``MAX_TABLE_APS`` propositions the WDBA powerset has a work budget
@@ -55,6 +61,11 @@ def nested_g(n: int) -> str:
     return "".join(f"G(a{i} | " for i in range(1, n)) + f"G a{n}" + ")" * (n - 1)
 
 
+def nested_f_or(n: int) -> str:
+    """``F(a1 | F(a2 | ... a_n))``."""
+    return "".join(f"F(a{i} | " for i in range(1, n)) + f"a{n}" + ")" * (n - 1)
+
+
 _SCRIPT = textwrap.dedent("""
     import json, sys, time
     from ltlkit import parse, translate
@@ -91,6 +102,9 @@ def test_deep_chains_translate_within_a_bound(n):
         # one per nested G
         assert states == n + (text.startswith("F")), text[:40]
         assert edges == states * (states + 1) // 2, text[:40]
+    # F(a1 | F(a2 | ... a_n)) = F(a1 | ... | a_n): two states at any depth (it was n beyond 24, 9 s at 300)
+    [(states, edges, cpu)] = translate_in_subprocess([nested_f_or(n)], timeout=60 if n <= 40 else 600)
+    assert (states, edges) == (2, 3) and cpu < (5 if n <= 40 else 60)
 
 
 @pytest.mark.parametrize("text", [chain("U", 40), chain("R", 40), nested_f(40), nested_g(40)])
@@ -122,6 +136,17 @@ def test_r_chain_terms_are_linear_with_subsumption_and_exponential_without(monke
     assert len(_Expander(bit)(f)) == 12
     _without_subsumption(monkeypatch)
     assert len(_Expander(bit)(f)) == 2 ** 11
+
+
+def test_simplify_drops_g_conjuncts_implied_by_another():
+    assert simplify(parse("G(a | G b) & G b")) is parse("G b")
+    assert simplify(parse(f"{nested_g(5)} & G(a3 | G(a4 | G a5))")) is parse("G(a3 | G(a4 | G a5))")
+    assert simplify(parse("G(a | G b) & G c")) is parse("G((a | G b) & c)")  # no implication: merged
+
+
+def test_simplify_unwraps_f_disjuncts_under_f():
+    assert simplify(parse(nested_f_or(4))) is parse("F(a1 | a2 | a3 | a4)")
+    assert simplify(parse("F(a | (b & F c))")) is parse("F(a | (b & F c))")  # only a disjunct F g is unwrapped
 
 
 RELEASES = formulas(aps=("a", "b", "c"), max_leaves=7).map(lambda f: fm.G(f) if f.size % 3 == 0 else f)
