@@ -170,7 +170,9 @@ def test_nested_g_states_are_linear_with_stronger_g_and_exponential_without(monk
     calls.clear()
     _without_stronger(monkeypatch)
     assert ltl_to_tgba(f, simplify=counting).num_states == 10
-    assert len(calls) > 2 ** 10  # every conjunction of the nested G formulas
+    # without it, each state's successors are the conjunctions G(ai | ...) & ... & G(aj | ...) for i <= j;
+    # the simplifier reduces each to the strongest (before it did, 2**n successor conjunctions were expanded)
+    assert len(calls) == 1 + 10 * 11 // 2
 
 
 # G(x | G y) nestings (the pattern), with random operands, and random formulas under a G
