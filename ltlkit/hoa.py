@@ -266,10 +266,14 @@ def _number(tok, line: int | None = None) -> int:
     return int(tok)
 
 
+def _shown(tok) -> str:
+    """A number token as a message shows it: in full up to 24 digits, else its first 12 and its length."""
+    return str(tok) if len(tok) <= 24 else f"{str(tok)[:12]}... ({len(tok)} digits)"
+
+
 def _state_number(tok, what: str = "state") -> int:
     if len(tok) > 9 or int(tok) >= MAX_HOA_STATES:
-        shown = str(tok) if len(tok) <= 24 else f"{str(tok)[:12]}... ({len(tok)} digits)"
-        raise HOALimitError(f"{what} {shown} is beyond the limit of {MAX_HOA_STATES} states "
+        raise HOALimitError(f"{what} {_shown(tok)} is beyond the limit of {MAX_HOA_STATES} states "
                             "(ltlkit.limits.MAX_HOA_STATES)", tok.line,
                             limit="MAX_HOA_STATES", maximum=MAX_HOA_STATES)
     return int(tok)
@@ -378,7 +382,7 @@ def _automaton(tree: Tree) -> Automaton:
             if len(values) != 1 or values[0].type != "INT":
                 raise HOAError("States: takes one number", line)
             if len(values[0]) > 9 or int(values[0]) > MAX_HOA_STATES:
-                raise HOALimitError(f"States: {str(values[0])[:24]} is more than the limit of {MAX_HOA_STATES} "
+                raise HOALimitError(f"States: {_shown(values[0])} is more than the limit of {MAX_HOA_STATES} "
                                     "states (ltlkit.limits.MAX_HOA_STATES)", line,
                                     limit="MAX_HOA_STATES", maximum=MAX_HOA_STATES)
             num_states = int(values[0])

@@ -115,7 +115,7 @@ def _sources(product: SystemProduct, start) -> np.ndarray:
 def _on_cycle(product: SystemProduct, comp: np.ndarray | None = None) -> np.ndarray:
     if comp is None:
         comp = strongly_connected(product.num_states, product.src, product.dst)
-    sizes = np.bincount(comp, minlength=comp.max() + 1 if len(comp) else 0)
+    sizes = np.bincount(comp)  # one count per component: the labels are 0..max
     nontrivial = sizes[comp] > 1
     loops = product.src[product.src == product.dst]
     nontrivial[loops] = True
@@ -198,11 +198,11 @@ class _Components:
     def __init__(self, metric: _Metric, comp: np.ndarray):
         self.metric = metric
         self.node_order = np.argsort(comp, kind="stable")
-        self.node_start = np.searchsorted(comp[self.node_order], np.arange(comp.max() + 2 if len(comp) else 1))
+        self.node_start = np.searchsorted(comp[self.node_order], np.arange(comp.max() + 2))
         inner = np.flatnonzero(comp[metric.src] == comp[metric.dst])
         self.edge_order = inner[np.argsort(comp[metric.src[inner]], kind="stable")]
         self.edge_start = np.searchsorted(comp[metric.src[self.edge_order]],
-                                          np.arange(comp.max() + 2 if len(comp) else 1))
+                                          np.arange(comp.max() + 2))
         self.local = np.zeros(metric.n, dtype=np.int64)
         self.cache: dict = {}
 
@@ -296,7 +296,7 @@ def _best_entry(metric: _Metric, f: int, d0: tuple, beta: float, bound: tuple | 
     else:  # the accepting-start formulation: p == f only
         tv, tc = np.full(metric.n, np.inf), np.full(metric.n, np.inf)
     # p == f: the cheapest non-empty cycle through f (d(f, f) = 0 is not a cycle)
-    loop, last = None, -1
+    loop = last = None  # last is read only when a loop was found
     for u in metric.into(f).tolist():
         if np.isfinite(dcf[u]):
             ev, ec = metric.edge(u, f)
@@ -446,7 +446,7 @@ def _zero_beta(product, metric, d0, pred0, good, sources, comp) -> OptimalLasso:
     fv, fc, fpred = metric.sssp([p])  # d(p, x)
     rv, rc, rpred = metric.sssp([p], reverse=True)  # d(x, p)
     tv, tc = fv + rv, fc + rc
-    loop, last = None, -1
+    loop = last = None  # last is read only when a loop was found
     for u in metric.into(p).tolist():  # p itself accepting: a non-empty cycle through p
         if np.isfinite(fc[u]):
             ev, ec = metric.edge(u, p)

@@ -47,14 +47,10 @@ def accepting_core(product: SystemProduct) -> np.ndarray:
     numpy.ndarray of bool
         ``F*`` as a mask over the product states.
     """
-    from ltlkit.graph import strongly_connected
+    from ltlkit.optimal import _on_cycle
 
     n = product.num_states
-    comp = strongly_connected(n, product.src, product.dst)
-    sizes = np.bincount(comp, minlength=int(comp.max()) + 1 if n else 0)
-    on_cycle = sizes[comp] > 1
-    on_cycle[product.src[product.src == product.dst]] = True
-    targets = np.flatnonzero(product.accepting & on_cycle)
+    targets = np.flatnonzero(product.accepting & _on_cycle(product))
     if not len(targets):
         return np.zeros(n, dtype=bool)
     # states with a path of length >= 1 into an accepting state on a cycle

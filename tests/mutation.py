@@ -128,13 +128,18 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "SystemProduct defines no __eq__, so != is the identity test `is not`"),
     ("planning/energy.py", "(p.system_index == i) * (p.automaton_state == automaton_state)",
      "on boolean arrays numpy's * is the logical and"),
-    ("planning/energy.py", "on_cycle = sizes[comp] != 1",
+    ("ltlkit/optimal.py", "nontrivial = sizes[comp] != 1",
      "every state is in its own component, so sizes[comp] >= 1 and != 1 is > 1"),
-    ("planning/energy.py", "minlength=int(comp.max()) | 1 if n else 0",
-     "bincount's length is max(minlength, comp.max() + 1), and max | 1 <= max + 1"),
     ("ltlkit/product.py", "((masks & p) == p) * ((masks & n) == 0)", "on boolean arrays numpy's * is the logical and"),
     ("ltlkit/optimal.py", "_on_cycle(product, comp) * np.isfinite(dc0)",
      "* binds tighter than &, and on boolean arrays numpy's * is the logical and"),
+    ("planning/energy.py", "return product.accepting * one_step",
+     "both are boolean arrays (SystemProduct.accepting has dtype bool), and on them numpy's * is the logical "
+     "and, with a boolean result"),
+    ("ltlkit/hoa.py", '+        raise HOAError(str(e).splitlines()[0], getattr(e, "line", ',
+     "the handler is unreachable (pragma: no cover): the parser is LALR with the contextual lexer, which "
+     "raises only UnexpectedCharacters and UnexpectedToken, both handled above; it is a safety net that "
+     "keeps any other lark error an HOAError"),
     ("control/rhc.py", "w = s.terminal_weight if k >= N else s.track_weight",
      "k runs over range(1, N + 1), so k >= N only at k == N"),
     ("ltlkit/simplify.py", "+    if k <= fm.NOT:", "'!' sorts before every other kind, so <= '!' is == '!'"),

@@ -38,3 +38,14 @@ def test_a_huge_state_number_is_shown_in_full_up_to_24_digits():
     assert f"{MAX_HOA_STATES} is beyond the limit of {MAX_HOA_STATES}" in message(str(MAX_HOA_STATES))
     assert hoa.loads("HOA: v1\nStates: 1\nStart: 0\nAcceptance: 0 t\n--BODY--\nState: 0\n[t] 0\n--END--\n"
                      ).initial == 0
+
+
+def test_a_huge_states_count_is_shown_as_a_state_number_is():
+    def message(count):
+        with pytest.raises(HOALimitError) as info:
+            hoa.loads(f"HOA: v1\nStates: {count}\nStart: 0\nAcceptance: 0 t\n--BODY--\n--END--\n")
+        return str(info.value)
+
+    assert f"States: {'9' * 24} is more than" in message("9" * 24)
+    assert f"States: {'9' * 12}... (25 digits) is more than" in message("9" * 25)
+    assert "States: 123456789012... (40 digits) is more than" in message("1234567890" * 4)

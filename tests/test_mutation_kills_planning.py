@@ -107,6 +107,20 @@ def test_energy_of_a_self_loop_and_of_a_dead_end():
     assert not e.core.any() and e.trimmed.all() and e.values.shape == (never.num_states,)
 
 
+def test_an_edge_back_to_an_earlier_state_is_no_cycle():
+    # a's moves number b before c, so c -> b goes back to a lower number, yet nothing lies on a cycle:
+    # no state has an accepting run
+    ts = IndexedSystem.from_edges("abc", [("a", "b", 1), ("a", "c", 1), ("c", "b", 1)],
+                                  {s: {"a"} for s in "abc"}, initial=["a"])
+    product = SystemProduct.build(ts, translate("G a"))
+    assert product.accepting.all() and (product.src > product.dst).any()
+    assert not accepting_core(product).any()
+    e = energy(product)
+    assert not e.core.any() and e.trimmed.all()
+    with pytest.raises(NoAcceptingRun):
+        optimal_lasso(product)
+
+
 @given(systems(), formulas(aps=APS, max_leaves=5), st.data())
 def test_online_planner_equals_planning_from_scratch(ts, f, data):
     aut = translate(f)
