@@ -423,7 +423,7 @@ def _automaton(tree: Tree) -> Automaton:
     for st in body.children:
         kids = st.children[1:]
         state_label = None
-        if kids and isinstance(kids[0], Tree) and kids[0].data == "label":
+        if isinstance(kids[0], Tree):  # state: "State:" label? INT ...: only a label is a tree before the INT
             state_label = _label(kids[0], len(aps), aliases)
             kids = kids[1:]
         idx_tok = kids[0]
@@ -442,7 +442,7 @@ def _automaton(tree: Tree) -> Automaton:
                 continue
             parts = k.children
             lab = None
-            if parts and isinstance(parts[0], Tree) and parts[0].data == "label":
+            if isinstance(parts[0], Tree):  # edge: label? INT ...: only a label is a tree before the INT
                 lab = _label(parts[0], len(aps), aliases)
                 parts = parts[1:]
             if lab is None:

@@ -136,6 +136,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("planning/energy.py", "return product.accepting * one_step",
      "both are boolean arrays (SystemProduct.accepting has dtype bool), and on them numpy's * is the logical "
      "and, with a boolean result"),
+    ("ltlkit/product.py", "m1 ^ {m + shift for m in m2}",
+     "m1 holds the left automaton's marks, within range(left.num_sets) (Automaton checks it), and the "
+     "right marks are shifted by shift = left.num_sets: the two sets are disjoint, so ^ is |"),
     ("ltlkit/hoa.py", '+        raise HOAError(str(e).splitlines()[0], getattr(e, "line", ',
      "the handler is unreachable (pragma: no cover): the parser is LALR with the contextual lexer, which "
      "raises only UnexpectedCharacters and UnexpectedToken, both handled above; it is a safety net that "

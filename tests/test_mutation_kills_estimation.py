@@ -127,6 +127,14 @@ def test_shrinkage_outside_zero_one_is_refused(shrinkage):
         ParticleFilter([[0, 1], [0, 1]], shrinkage=shrinkage, rng=np.random.default_rng(0))
 
 
+@pytest.mark.parametrize("ess_threshold", [0.0, -0.5, 1.5])
+def test_an_ess_threshold_outside_zero_to_one_is_refused(ess_threshold):
+    with pytest.raises(OptionError, match="ess_threshold"):
+        ParticleFilter([[0, 1], [0, 1]], ess_threshold=ess_threshold, rng=np.random.default_rng(0))
+    for ok in (1e-9, 1.0):
+        assert ParticleFilter([[0, 1], [0, 1]], n=2, ess_threshold=ok, rng=np.random.default_rng(0)).n == 2
+
+
 def test_a_reading_rules_out_the_particles_out_of_range():
     pf = ParticleFilter([[0, 10], [0, 10]], n=200, model=RSSModel(max_range=3.0), ess_threshold=1e-9,
                         rng=np.random.default_rng(2))

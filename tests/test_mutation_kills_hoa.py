@@ -1,10 +1,13 @@
 """HOA header checks at their exact boundaries (tests/mutation.py's survivors)."""
 
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
-from ltlkit import hoa
+from ltlkit import Automaton, hoa
 from ltlkit.errors import HOAError, HOALimitError
 from ltlkit.limits import MAX_HOA_APS, MAX_HOA_STATES
+from ltlkit.strategies import automata
 
 
 def _with_aps(count: int, names: int) -> str:
@@ -49,3 +52,34 @@ def test_a_huge_states_count_is_shown_as_a_state_number_is():
     assert f"States: {'9' * 24} is more than" in message("9" * 24)
     assert f"States: {'9' * 12}... (25 digits) is more than" in message("9" * 25)
     assert "States: 123456789012... (40 digits) is more than" in message("1234567890" * 4)
+
+
+@given(automata(aps=("a", "b", "c"), max_states=3, max_sets=2, max_edges=6), st.integers(0, 2))
+def test_a_round_trip_keeps_every_edge_and_its_letters(aut, initial):
+    # any initial state; labels over three propositions have conjunctions, disjunctions and negations
+    aut = Automaton(aps=aut.aps, num_states=aut.num_states, initial=initial % aut.num_states, edges=aut.edges,
+                    num_sets=aut.num_sets)
+    back = hoa.loads(hoa.dumps(aut))
+    assert (back.aps, back.num_states, back.initial, back.num_sets) == (aut.aps, aut.num_states, aut.initial,
+                                                                         aut.num_sets)
+    assert [(e.src, e.dst, e.marks) for e in back.edges] == [(e.src, e.dst, e.marks) for e in aut.edges]
+    for e, f in zip(aut.edges, back.edges):
+        assert [f.label.evaluate(x) for x in range(8)] == [e.label.evaluate(x) for x in range(8)], (e, f)
+
+
+def test_a_conjunction_in_a_label_is_read_as_one():
+    text = ('HOA: v1\nStates: 1\nStart: 0\nAP: 2 "a" "b"\nAcceptance: 0 t\n--BODY--\nState: 0\n'
+            "[0 & !1] 0\n--END--\n")
+    (edge,) = hoa.loads(text).edges
+    assert [edge.label.evaluate(x) for x in range(4)] == [False, True, False, False]  # a = bit 0, b = bit 1
+
+
+@pytest.mark.parametrize("acceptance, fragment", [("1 Inf(1)", "below the declared count"),
+                                                  ("2 Inf(0)&Inf(0)", "distinct"),
+                                                  ("2 Inf(1)&Inf(1)", "distinct")])
+def test_acceptance_sets_out_of_range_or_repeated_are_refused(acceptance, fragment):
+    text = f"HOA: v1\nStates: 1\nStart: 0\nAcceptance: {acceptance}\n--BODY--\nState: 0\n[t] 0\n--END--\n"
+    with pytest.raises(HOAError, match=fragment) as info:
+        hoa.loads(text)
+    assert info.value.line == 4
+    assert hoa.loads(text.replace(acceptance, "2 Inf(0)&Inf(1)")).num_sets == 2

@@ -121,6 +121,16 @@ def test_an_edge_back_to_an_earlier_state_is_no_cycle():
         optimal_lasso(product)
 
 
+def test_the_accepting_core_is_reachability_whatever_the_costs():
+    # x -> y -> t, t loops: x is in F* (x reaches t's accepting cycle in two steps) even though the
+    # edge y -> t costs inf (IndexedSystem accepts it): F* is a graph property, the costs only enter V
+    ts = IndexedSystem.from_edges("xyt", [("x", "y", 1), ("y", "t", math.inf), ("t", "t", 1)],
+                                  {"x": {"g"}, "t": {"g"}}, initial=["x"])
+    product = SystemProduct.build(ts, translate("G F g"))
+    assert set(np.flatnonzero(accepting_core(product)).tolist()) == _core(product)
+    assert {"x", "t"} <= {product.pair(p)[0] for p in _core(product)}
+
+
 @given(systems(), formulas(aps=APS, max_leaves=5), st.data())
 def test_online_planner_equals_planning_from_scratch(ts, f, data):
     aut = translate(f)
@@ -316,6 +326,26 @@ def test_no_run_is_explained_by_a_missing_proposition_only_when_one_is_missing(h
                                   {"x": {"a"}, "z": {"b"}}, initial=["x"])
     with pytest.raises(NoAcceptingRun, match="b never holds in a state reachable from the start"):
         optimal_lasso(getattr(SystemProduct, how)(ts, translate("G F b")))
+
+
+def test_a_missing_proposition_is_blamed_only_when_the_mission_needs_it():
+    # b never holds, but the mission does not need b: G !a alone would do, and a always holds
+    ts = IndexedSystem.from_edges("x", [("x", "x", 1)], {"x": {"a"}}, initial=["x"])
+    with pytest.raises(NoAcceptingRun) as err:
+        optimal_lasso(SystemProduct.build(ts, translate("F b | G !a")))
+    assert "never" not in str(err.value) and "no run of the system satisfies" in str(err.value)
+
+
+def test_the_search_limit_of_a_later_candidate_keeps_a_cheaper_cycle_with_fractional_costs():
+    # beta = 0.5: f1 (entered for 0.05, loop 9.9) gives 5.0 first; then f, entered through p for 0.1 + 0.7,
+    # with the cycle p -> f -> p of 9.75: 0.1 + 0.5 * 9.75 = 4.975.  The search from f must reach p at
+    # d(f, p) = 9.05, within (5.0 - 0.5 * 0.8) / 0.5 = 9.2 (the bound less min(1, beta) d(init, f))
+    ts = IndexedSystem.from_edges(["i", "f1", "p", "f"], [("i", "f1", 0.05), ("f1", "f1", 9.9), ("i", "p", 0.1),
+                                  ("p", "f", 0.7), ("f", "p", 9.05)], {"f1": {"g"}, "f": {"g"}}, initial=["i"])
+    product = SystemProduct.build(ts, translate("G F g"))
+    r = optimal_lasso(product, beta=0.5)
+    assert r.objective == pytest.approx(4.975) == product_brute_force(product, 0.5)
+    assert r.lasso == Lasso(["i"], ["p", "f"]) and lasso_cost(ts, r.lasso, 0.5) == pytest.approx((0.1, 9.75))
 
 
 @given(systems(), formulas(aps=APS, max_leaves=4))
