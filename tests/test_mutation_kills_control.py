@@ -387,3 +387,14 @@ def test_the_obstacle_model_is_chosen_by_value_not_by_identity():
     rhc = RecedingHorizonController(Unicycle(), obstacles=[Circle(1.0, 0.0, 0.3)], obstacle_cost=name)
     C = rhc._build(np.zeros(3), np.tile([2.0, 0.0], (6, 1)), None)[4]
     assert C[:6 * rhc.settings.max_obstacles].any()  # the half-plane rows, not the paper's cost
+
+
+@pytest.mark.parametrize("stall_steps", [1, 3, 5])
+def test_a_stall_needs_stall_steps_plus_one_poses_in_place(stall_steps):
+    # the robot arrives at (1, 0) and stays there: the stall is seen once its last stall_steps + 1 poses
+    # (the current one among them) lie together, so the pose it arrived from must have left the window
+    rhc = RecedingHorizonController(Unicycle(), stall_steps=stall_steps)
+    states = [np.array([0.0, 0.0, 0.0])] + [np.array([1.0, 0.0, 0.0])] * (stall_steps + 2)
+    statuses = [rhc.step(x, target=np.array([4.0, 2.0])).status for x in states]
+    assert "stalled" not in statuses[:stall_steps + 1] and statuses[stall_steps + 1] == "stalled"
+    assert rhc.stalls == 1
