@@ -83,3 +83,13 @@ def test_acceptance_sets_out_of_range_or_repeated_are_refused(acceptance, fragme
         hoa.loads(text)
     assert info.value.line == 4
     assert hoa.loads(text.replace(acceptance, "2 Inf(0)&Inf(1)")).num_sets == 2
+
+
+def test_long_numbers_in_messages_show_their_first_twelve_digits():
+    head = 'HOA: v1\nStates: 1\nStart: 0\nAP: 1 "a"\n'
+    with pytest.raises(HOAError, match=r"number 123456789012\.\.\. \(20 digits\) is too large") as info:
+        hoa.loads(head + f"Acceptance: {'1234567890' * 2} t\n--BODY--\n--END--\n")
+    assert info.value.line == 5
+    with pytest.raises(HOAError, match=r"label uses proposition 123456789012 but only 1 are declared") as info:
+        hoa.loads(head + f"Acceptance: 0 t\n--BODY--\nState: 0\n[{'1234567890' * 2}] 0\n--END--\n")
+    assert info.value.line == 8
