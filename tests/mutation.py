@@ -139,6 +139,13 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/product.py", "m1 ^ {m + shift for m in m2}",
      "m1 holds the left automaton's marks, within range(left.num_sets) (Automaton checks it), and the "
      "right marks are shifted by shift = left.num_sets: the two sets are disjoint, so ^ is |"),
+    ("ltlkit/hoa.py", "+    if k <= 0:\n         lines += [\"acc-name: all\"",
+     "k is aut.num_sets, which Automaton refuses below 0 (OptionError), so <= 0 is == 0"),
+    ("ltlkit/hoa.py", 'isinstance(p, Token) and p.type is not "INT"]',
+     "the tokens of an edge after its label are INT (AND INT)* (hoa.lark; its accsig is a tree), and lark's "
+     "token types are strings built from the grammar, not this literal's object, so `is not` holds for "
+     "every token (were it the same object, the mutant would refuse every edge and fail all the HOA tests): "
+     "an edge with one target still gives [INT], one with several gives a longer list, the same error"),
     ("ltlkit/hoa.py", '+        raise HOAError(str(e).splitlines()[0], getattr(e, "line", ',
      "the handler is unreachable (pragma: no cover): the parser is LALR with the contextual lexer, which "
      "raises only UnexpectedCharacters and UnexpectedToken, both handled above; it is a safety net that "

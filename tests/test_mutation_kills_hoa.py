@@ -93,3 +93,12 @@ def test_long_numbers_in_messages_show_their_first_twelve_digits():
     with pytest.raises(HOAError, match=r"label uses proposition 123456789012 but only 1 are declared") as info:
         hoa.loads(head + f"Acceptance: 0 t\n--BODY--\nState: 0\n[{'1234567890' * 2}] 0\n--END--\n")
     assert info.value.line == 8
+
+
+@pytest.mark.parametrize("acceptance, sets", [("1 (Inf(0))", 1), ("2 (Inf(0))&(Inf(1))", 2), ("2 (Inf(0)&Inf(1))", 2),
+                                              ("0 (t)", 0), ("2 ((Inf(1)))&Inf(0)", 2)])
+def test_parenthesised_acceptance_conditions_are_read(acceptance, sets):
+    text = (f"HOA: v1\nStates: 1\nStart: 0\nAcceptance: {acceptance}\n--BODY--\nState: 0\n"
+            f"[t] 0 {{{' '.join(map(str, range(sets)))}}}\n--END--\n")
+    aut = hoa.loads(text)
+    assert aut.num_sets == sets and aut.edges[0].marks == frozenset(range(sets))
