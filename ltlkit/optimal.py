@@ -591,7 +591,7 @@ def brute_force_lasso(system, formula, *, beta: float = 1.0, max_len: int = 8):
         return seen[key]
 
     def dfs(path, cum):
-        if beta > 0 and s * cum[-1] >= best[0]:  # every lasso extending path costs at least this
+        if s * cum[-1] >= best[0]:  # every lasso extending path costs at least this (0 when beta == 0)
             return
         for j in range(len(path)):
             back = cost.get((path[-1], path[j]))

@@ -14,7 +14,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from ltlkit import Lasso, NoAcceptingRun, accepts, holds, product, translate
+from ltlkit import Automaton, Label, Lasso, NoAcceptingRun, accepts, holds, product, translate
 from ltlkit.optimal import naive_optimal_lasso, optimal_lasso
 from ltlkit.planning import OnlinePlanner, energy
 from ltlkit.planning.energy import accepting_core
@@ -215,6 +215,32 @@ def test_a_violation_difference_far_above_the_tolerance_decides_against_a_cheape
     assert best.cycle_cost == 10000.0 and best.violation == pytest.approx(1.0, abs=1e-12)
 
 
+@pytest.mark.parametrize("cheap_first", [True, False])
+@pytest.mark.parametrize("excess, cycle_cost", [(2.5e-9, 10000.0), (1.5e-9, 2.0)])
+def test_violations_are_equal_up_to_one_part_in_a_billion_of_one_plus_their_size(cheap_first, excess, cycle_cost):
+    # the cycles through a: via b (cost 2, violation 1 + excess) and via c (cost 1e4, violation 1); the
+    # tolerance at violation 1 is 1e-9 * (1 + 1) = 2e-9: 2.5e-9 more decides for c, 1.5e-9 more is equal
+    names = ("a", "b", "c") if cheap_first else ("a", "c", "b")
+    edges = [("a", "b", 1), ("b", "a", 1), ("a", "c", 5000), ("c", "a", 5000)]
+    ts = IndexedSystem.from_edges(names, edges, {"a": {"a"}}, initial=["a"])
+    product = SystemProduct.build(ts, translate("G F a"))
+    via_b = np.array([("b" in (product.pair(u)[0], product.pair(v)[0]))
+                      for u, v in zip(product.src.tolist(), product.dst.tolist())])
+    best = optimal_lasso(product, violation=np.where(via_b, 0.5 + excess / 2, 0.5))
+    assert best.cycle_cost == cycle_cost
+
+
+def test_a_later_candidate_whose_search_limit_is_below_one_can_still_win():
+    # beta = 4: f1 (entered for 0.1, loop 0.5) gives 2.1 first; f (entered for 0.5, loop 0.3) gives 1.7,
+    # and its search may reach only (2.1 - 0.5) / 4 = 0.4 from f, which its loop needs no more than
+    ts = IndexedSystem.from_edges(["i", "f1", "f"], [("i", "f1", 0.1), ("f1", "f1", 0.5), ("i", "f", 0.5),
+                                  ("f", "f", 0.3)], {"f1": {"g"}, "f": {"g"}}, initial=["i"])
+    product = SystemProduct.build(ts, translate("G F g"))
+    r = optimal_lasso(product, beta=4.0)
+    assert r.objective == pytest.approx(1.7) == product_brute_force(product, 4.0)
+    assert r.lasso == Lasso(["i"], ["f"])
+
+
 # -- the product (tests/mutation.py's survivors in ltlkit/product.py) ----------------------------------------
 
 GFA_GFB_STATE_BASED = """HOA: v1
@@ -312,6 +338,18 @@ def test_beta_zero_enters_the_cycle_where_it_is_cheapest_and_reports_the_prefix_
         best = optimal_lasso(getattr(SystemProduct, how)(ts, translate("G F a")), beta=0.0)
     assert best.objective == 2.0 and best.lasso == Lasso(("s",), ("x", "w", "y"))
     assert (best.prefix_cost, best.cycle_cost, best.cost) == (2.0, 8.0, 2.0)
+
+
+def test_the_right_automatons_marks_are_shifted_past_the_left_ones():
+    # left: one set (G F a); right: two sets, both on its one loop; the product has the sets 0 | 1 2
+    left = translate("G F a")
+    right = Automaton(aps=("b",), num_states=1, initial=0, num_sets=2,
+                      edges=[(0, 0, Label.literal(0), {0}), (0, 0, ~Label.literal(0), {1})])
+    both = product(left, right)
+    assert both.num_sets == 3
+    assert {frozenset(m - 1 for m in e.marks if m) for e in both.edges} == {frozenset({0}), frozenset({1})}
+    always_a = [Lasso([], [frozenset({"a", "b"}), frozenset({"a"})]), Lasso([], [frozenset({"a"})])]
+    assert [accepts(both, w) for w in always_a] == [True, False]
 
 
 @pytest.mark.parametrize("how", ["build", "explore"])
