@@ -102,3 +102,20 @@ def test_parenthesised_acceptance_conditions_are_read(acceptance, sets):
             f"[t] 0 {{{' '.join(map(str, range(sets)))}}}\n--END--\n")
     aut = hoa.loads(text)
     assert aut.num_sets == sets and aut.edges[0].marks == frozenset(range(sets))
+
+
+def test_set_numbers_of_nine_digits_are_read_and_ten_are_refused():
+    text = ("HOA: v1\nStates: 1\nStart: 0\nAcceptance: 123456789 Inf(123456788)\n--BODY--\nState: 0\n"
+            "[t] 0 {123456788}\n--END--\n")
+    aut = hoa.loads(text)  # the one set used is renumbered 0
+    assert aut.num_sets == 1 and aut.edges[0].marks == frozenset({0})
+    with pytest.raises(HOAError, match=r"number 1234567890\.\.\. \(10 digits\) is too large") as info:
+        hoa.loads(text.replace("123456789 ", "1234567890 "))
+    assert info.value.line == 4
+
+
+@pytest.mark.parametrize("states", ["", "2 3", '"2"', "t"])
+def test_states_takes_exactly_one_number(states):
+    with pytest.raises(HOAError, match="States: takes one number") as info:
+        hoa.loads(f"HOA: v1\nStates: {states}\nStart: 0\nAcceptance: 0 t\n--BODY--\n--END--\n")
+    assert info.value.line == 2
