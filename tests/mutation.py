@@ -133,6 +133,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/product.py", "((masks & p) == p) * ((masks & n) == 0)", "on boolean arrays numpy's * is the logical and"),
     ("ltlkit/optimal.py", "_on_cycle(product, comp) * np.isfinite(dc0)",
      "* binds tighter than &, and on boolean arrays numpy's * is the logical and"),
+    ("planning/energy.py", "np.flatnonzero(product.accepting * _on_cycle(product))",
+     "both are boolean arrays (SystemProduct.accepting and _on_cycle's mask), and on them numpy's * is the "
+     "logical and"),
     ("planning/energy.py", "return product.accepting * one_step",
      "both are boolean arrays (SystemProduct.accepting has dtype bool), and on them numpy's * is the logical "
      "and, with a boolean result"),

@@ -114,7 +114,9 @@ def test_an_edge_back_to_an_earlier_state_is_no_cycle():
                                   {s: {"a"} for s in "abc"}, initial=["a"])
     product = SystemProduct.build(ts, translate("G a"))
     assert product.accepting.all() and (product.src > product.dst).any()
-    assert not accepting_core(product).any()
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # accepting states off every cycle: no division warnings either
+        assert not accepting_core(product).any()
     e = energy(product)
     assert not e.core.any() and e.trimmed.all()
     with pytest.raises(NoAcceptingRun):
