@@ -133,6 +133,10 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/product.py", "((masks & p) == p) * ((masks & n) == 0)", "on boolean arrays numpy's * is the logical and"),
     ("ltlkit/optimal.py", "_on_cycle(product, comp) * np.isfinite(dc0)",
      "* binds tighter than &, and on boolean arrays numpy's * is the logical and"),
+    ("ltlkit/optimal.py", "+        if s * cum[-1] == best[0]:",
+     "brute_force_lasso's pruning: == prunes a subset of the paths >= prunes, each costing at least best "
+     "(s * cum is a lower bound of every lasso extending it), and best is replaced only by a strictly smaller "
+     "total, so pruning fewer paths finds the same best, more slowly"),
     ("planning/energy.py", "np.flatnonzero(product.accepting * _on_cycle(product))",
      "both are boolean arrays (SystemProduct.accepting and _on_cycle's mask), and on them numpy's * is the "
      "logical and"),

@@ -342,6 +342,19 @@ def test_beta_zero_enters_the_cycle_where_it_is_cheapest_and_reports_the_prefix_
     assert (best.prefix_cost, best.cycle_cost, best.cost) == (2.0, 8.0, 2.0)
 
 
+def test_beta_zero_with_violations_enters_where_the_violation_is_least_before_the_cost():
+    # s -(1)-> x (loop, goal) and s -(5)-> y (loop, goal); the step into x violates by 1: with beta = 0 the
+    # objective is the prefix's (violation, cost), so y (0, 5) beats x (1, 1)
+    ts = IndexedSystem.from_edges("sxy", [("s", "x", 1), ("x", "x", 1), ("s", "y", 5), ("y", "y", 1)],
+                                  {"x": {"a"}, "y": {"a"}}, initial=["s"])
+    product = SystemProduct.build(ts, translate("G F a"))
+    into_x = np.array([product.pair(u)[0] == "s" and product.pair(v)[0] == "x"
+                       for u, v in zip(product.src.tolist(), product.dst.tolist())])
+    best = optimal_lasso(product, beta=0.0, violation=into_x.astype(float))
+    assert best.lasso == Lasso(("s",), ("y",)) and best.violation == 0.0 and best.prefix_cost == 5.0
+    assert optimal_lasso(product, beta=0.0).lasso == Lasso(("s",), ("x",))  # without violations: the cheaper x
+
+
 def test_the_right_automatons_marks_are_shifted_past_the_left_ones():
     # left: one set (G F a); right: two sets, both on its one loop; the product has the sets 0 | 1 2
     left = translate("G F a")
