@@ -480,7 +480,7 @@ def _automaton(tree: Tree) -> Automaton:
     try:
         return Automaton(aps=aps, num_states=num_states, initial=initial, edges=edges,
                          num_sets=len(sets), state_based=not edge_marks_used, name=name)
-    except ValueError as e:
+    except ValueError as e:  # pragma: no cover  (a safety net: everything Automaton checks is checked above)
         raise HOAError(str(e), _line(body) or 1) from None
 
 

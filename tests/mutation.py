@@ -153,6 +153,11 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "token types are strings built from the grammar, not this literal's object, so `is not` holds for "
      "every token (were it the same object, the mutant would refuse every edge and fail all the HOA tests): "
      "an edge with one target still gives [INT], one with several gives a longer list, the same error"),
+    ("ltlkit/hoa.py", "+        raise HOAError(str(e), _line(body) or",
+     "the handler is unreachable (pragma: no cover; no test reaches it): before Automaton() the reader checks "
+     "what it validates -- states against States: (the starts and every edge target), propositions against "
+     "AP:, marks against Acceptance: (then renumbered), duplicate names; state-based marks come from the "
+     "state alone -- so it only keeps any other ValueError an HOAError"),
     ("ltlkit/hoa.py", '+        raise HOAError(str(e).splitlines()[0], getattr(e, "line", ',
      "the handler is unreachable (pragma: no cover): the parser is LALR with the contextual lexer, which "
      "raises only UnexpectedCharacters and UnexpectedToken, both handled above; it is a safety net that "
