@@ -54,7 +54,7 @@ class ParticleFilter:
     bounds : [[xmin, xmax], [ymin, ymax]]
         The search area; particles start uniform over it and stay inside.
     n : int
-        Number of particles.
+        Number of particles (2000).
     model : RSSModel
         The measurement model.
     likelihood : {"quantized", "gaussian"}
@@ -63,16 +63,16 @@ class ParticleFilter:
         equation (6), a normal density around the quantised prediction.
     ess_threshold : float
         Resample (systematic) when the effective sample size falls below
-        this fraction of ``n``.
+        this fraction of ``n`` (0.5).
     rejuvenation : {"liu-west", "roughening", None}
         Keeps the cloud from collapsing after resampling: Liu–West shrinkage
         toward the mean with kernel noise (``shrinkage`` ``a``, kernel
         variance ``(1 - a²) Σ``), or roughening (Gaussian jitter scaled to the
         cloud's extent, ``roughening`` factor ``K``).
     shrinkage : float
-        Liu–West's ``a`` in (0, 1).
+        Liu–West's ``a`` in (0, 1) (0.98).
     roughening : float
-        Roughening's factor ``K``.
+        Roughening's factor ``K`` (0.2).
     rng : numpy.random.Generator
         Source of randomness (required: results are reproducible by seed).
     """

@@ -121,6 +121,13 @@ def test_resampling_is_systematic_with_the_documented_rejuvenation(rejuvenation)
     assert np.allclose(pf.weights, 1 / 50) and pf.resamples == 1
 
 
+def test_the_documented_defaults():
+    pf = ParticleFilter([[0, 1], [0, 1]], rng=np.random.default_rng(0))
+    assert (pf.n, pf.likelihood, pf.ess_threshold, pf.rejuvenation, pf.shrinkage, pf.roughening) == \
+        (2000, "quantized", 0.5, "liu-west", 0.98, 0.2)
+    assert pf.particles.shape == (2000, 2) and np.allclose(pf.weights, 1 / 2000)
+
+
 @pytest.mark.parametrize("shrinkage", [0.0, -0.5, 1.0])
 def test_shrinkage_outside_zero_one_is_refused(shrinkage):
     with pytest.raises(OptionError):
