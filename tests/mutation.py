@@ -162,6 +162,11 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "the handler is unreachable (pragma: no cover): the parser is LALR with the contextual lexer, which "
      "raises only UnexpectedCharacters and UnexpectedToken, both handled above; it is a safety net that "
      "keeps any other lark error an HOAError"),
+    ("control/rhc.py", "+            qp = px.dense.QP(self.n, 1, self.n_in, True)",
+     "one equality row with init(A=None, b=None): proxsuite fills it with zeros, 0 z = 0, which every z "
+     "satisfies, so the QP and its solution are the same; only rounding moves (measured: on 90 steps of "
+     "random two-obstacle problems the inputs differ by at most 4.3e-15, the iteration counts not at all), "
+     "far below the solver's eps_abs"),
     ("control/rhc.py", "w = s.terminal_weight if k >= N else s.track_weight",
      "k runs over range(1, N + 1), so k >= N only at k == N"),
     ("ltlkit/simplify.py", "+    if k <= fm.NOT:", "'!' sorts before every other kind, so <= '!' is == '!'"),

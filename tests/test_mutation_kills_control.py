@@ -398,3 +398,21 @@ def test_a_stall_needs_stall_steps_plus_one_poses_in_place(stall_steps):
     statuses = [rhc.step(x, target=np.array([4.0, 2.0])).status for x in states]
     assert "stalled" not in statuses[:stall_steps + 1] and statuses[stall_steps + 1] == "stalled"
     assert rhc.stalls == 1
+
+
+@pytest.mark.parametrize("obstacle_cost", ["halfplane", "paper"])
+def test_three_active_obstacles_each_have_their_own_slack(obstacle_cost):
+    # three discs within reach, horizon 2: the obstacle rows of step k and obstacle j use slack 2N + j
+    model = Unicycle(dt=0.5, max_speed=0.3)
+    opts = dict(horizon=2, max_obstacles=3, track_weight=1.0, terminal_weight=2.0, speed_weight=0.1,
+                turn_weight=0.2, rate_weight=0.5, heading_weight=0.3, safety_distance=0.2, slack_weight=300.0,
+                influence=2.0, linearization_speed=0.05, obstacle_cost=obstacle_cost, paper_alpha=1.0,
+                paper_beta=0.5, stall_steps=0)
+    shapes = [("circle", ((0.8, 0.3), 0.2)), ("circle", ((0.5, -0.6), 0.2)), ("circle", ((-0.7, 0.2), 0.3))]
+    state, targets = np.array([0.0, 0.0, 0.3]), np.array([[1.5, 0.0], [1.5, 0.0]])
+    rhc = controller(model, opts, shapes, None, np.zeros(2))
+    assert len(rhc._active_obstacles(state)) == 3
+    got = rhc._build(state, targets, None)
+    want = reference_qp(model, opts, shapes, state, targets, None, np.zeros(2), None)
+    for name, a, b in zip(["ubar", "xbar", "H", "g", "C", "lo", "hi", "lbox", "ubox"], got, want):
+        assert a.shape == b.shape and close(a, b, scale=1.0 + np.abs(b[np.abs(b) < 1e19]).max(initial=0.0)), name
