@@ -389,12 +389,12 @@ def test_the_obstacle_model_is_chosen_by_value_not_by_identity():
     assert C[:6 * rhc.settings.max_obstacles].any()  # the half-plane rows, not the paper's cost
 
 
-@pytest.mark.parametrize("stall_steps", [1, 3, 5])
-def test_a_stall_needs_stall_steps_plus_one_poses_in_place(stall_steps):
+@pytest.mark.parametrize("stall_steps, heading", [(1, 0.0), (3, 1.0), (5, -2.5)])
+def test_a_stall_needs_stall_steps_plus_one_poses_in_place(stall_steps, heading):
     # the robot arrives at (1, 0) and stays there: the stall is seen once its last stall_steps + 1 poses
     # (the current one among them) lie together, so the pose it arrived from must have left the window
     rhc = RecedingHorizonController(Unicycle(), stall_steps=stall_steps)
-    states = [np.array([0.0, 0.0, 0.0])] + [np.array([1.0, 0.0, 0.0])] * (stall_steps + 2)
+    states = [np.array([0.0, 0.0, heading])] + [np.array([1.0, 0.0, heading])] * (stall_steps + 2)
     statuses = [rhc.step(x, target=np.array([4.0, 2.0])).status for x in states]
     assert "stalled" not in statuses[:stall_steps + 1] and statuses[stall_steps + 1] == "stalled"
     assert rhc.stalls == 1
@@ -416,3 +416,20 @@ def test_three_active_obstacles_each_have_their_own_slack(obstacle_cost):
     want = reference_qp(model, opts, shapes, state, targets, None, np.zeros(2), None)
     for name, a, b in zip(["ubar", "xbar", "H", "g", "C", "lo", "hi", "lbox", "ubox"], got, want):
         assert a.shape == b.shape and close(a, b, scale=1.0 + np.abs(b[np.abs(b) < 1e19]).max(initial=0.0)), name
+
+
+def test_a_robot_turning_in_place_is_not_still():
+    # the same position but 0.1 rad more at every step: not still (0.05 rad), and too short to be spinning
+    rhc = RecedingHorizonController(Unicycle(), stall_steps=2)
+    statuses = [rhc.step(np.array([1.0, 0.0, 0.4 + 0.1 * k]), target=np.array([4.0, 2.0])).status for k in range(6)]
+    assert "stalled" not in statuses and rhc.stalls == 0
+
+
+def test_the_recovery_step_keeps_an_obstacle_nearer_than_the_safety_distance_at_least_as_far():
+    # a disc 0.15 m beside the robot at (1, 0) (safety distance 0.3): straight ahead the distance only grows,
+    # so the whole step is safe; measured from anywhere else, the disc would look farther and the step too near
+    model = Unicycle(dt=0.5, max_speed=0.3)
+    rhc = RecedingHorizonController(model, obstacles=[Circle(1.0, 0.25, 0.1)], safety_distance=0.3,
+                                    influence=2.0, max_obstacles=2)
+    assert rhc._safe_advance(np.array([1.0, 0.0, 0.0]), 1.0) == pytest.approx(0.15)
+    assert rhc._safe_advance(np.array([1.0, 0.0, np.pi]), 1.0) == pytest.approx(0.15)
