@@ -266,10 +266,14 @@ def _number(tok, line: int | None = None) -> int:
     return int(tok)
 
 
+def _shown(tok) -> str:
+    """A number token as a message shows it: in full up to 24 digits, else its first 12 and its length."""
+    return str(tok) if len(tok) <= 24 else f"{str(tok)[:12]}... ({len(tok)} digits)"
+
+
 def _state_number(tok, what: str = "state") -> int:
     if len(tok) > 9 or int(tok) >= MAX_HOA_STATES:
-        shown = str(tok) if len(tok) <= 24 else f"{str(tok)[:12]}... ({len(tok)} digits)"
-        raise HOALimitError(f"{what} {shown} is beyond the limit of {MAX_HOA_STATES} states "
+        raise HOALimitError(f"{what} {_shown(tok)} is beyond the limit of {MAX_HOA_STATES} states "
                             "(ltlkit.limits.MAX_HOA_STATES)", tok.line,
                             limit="MAX_HOA_STATES", maximum=MAX_HOA_STATES)
     return int(tok)
@@ -378,7 +382,7 @@ def _automaton(tree: Tree) -> Automaton:
             if len(values) != 1 or values[0].type != "INT":
                 raise HOAError("States: takes one number", line)
             if len(values[0]) > 9 or int(values[0]) > MAX_HOA_STATES:
-                raise HOALimitError(f"States: {str(values[0])[:24]} is more than the limit of {MAX_HOA_STATES} "
+                raise HOALimitError(f"States: {_shown(values[0])} is more than the limit of {MAX_HOA_STATES} "
                                     "states (ltlkit.limits.MAX_HOA_STATES)", line,
                                     limit="MAX_HOA_STATES", maximum=MAX_HOA_STATES)
             num_states = int(values[0])
@@ -419,7 +423,7 @@ def _automaton(tree: Tree) -> Automaton:
     for st in body.children:
         kids = st.children[1:]
         state_label = None
-        if kids and isinstance(kids[0], Tree) and kids[0].data == "label":
+        if isinstance(kids[0], Tree):  # state: "State:" label? INT ...: only a label is a tree before the INT
             state_label = _label(kids[0], len(aps), aliases)
             kids = kids[1:]
         idx_tok = kids[0]
@@ -438,7 +442,7 @@ def _automaton(tree: Tree) -> Automaton:
                 continue
             parts = k.children
             lab = None
-            if parts and isinstance(parts[0], Tree) and parts[0].data == "label":
+            if isinstance(parts[0], Tree):  # edge: label? INT ...: only a label is a tree before the INT
                 lab = _label(parts[0], len(aps), aliases)
                 parts = parts[1:]
             if lab is None:
@@ -476,7 +480,7 @@ def _automaton(tree: Tree) -> Automaton:
     try:
         return Automaton(aps=aps, num_states=num_states, initial=initial, edges=edges,
                          num_sets=len(sets), state_based=not edge_marks_used, name=name)
-    except ValueError as e:
+    except ValueError as e:  # pragma: no cover  (a safety net: everything Automaton checks is checked above)
         raise HOAError(str(e), _line(body) or 1) from None
 
 

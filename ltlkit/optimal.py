@@ -115,7 +115,7 @@ def _sources(product: SystemProduct, start) -> np.ndarray:
 def _on_cycle(product: SystemProduct, comp: np.ndarray | None = None) -> np.ndarray:
     if comp is None:
         comp = strongly_connected(product.num_states, product.src, product.dst)
-    sizes = np.bincount(comp, minlength=comp.max() + 1 if len(comp) else 0)
+    sizes = np.bincount(comp)  # one count per component: the labels are 0..max
     nontrivial = sizes[comp] > 1
     loops = product.src[product.src == product.dst]
     nontrivial[loops] = True
@@ -198,11 +198,11 @@ class _Components:
     def __init__(self, metric: _Metric, comp: np.ndarray):
         self.metric = metric
         self.node_order = np.argsort(comp, kind="stable")
-        self.node_start = np.searchsorted(comp[self.node_order], np.arange(comp.max() + 2 if len(comp) else 1))
+        self.node_start = np.searchsorted(comp[self.node_order], np.arange(comp.max() + 2))
         inner = np.flatnonzero(comp[metric.src] == comp[metric.dst])
         self.edge_order = inner[np.argsort(comp[metric.src[inner]], kind="stable")]
         self.edge_start = np.searchsorted(comp[metric.src[self.edge_order]],
-                                          np.arange(comp.max() + 2 if len(comp) else 1))
+                                          np.arange(comp.max() + 2))
         self.local = np.zeros(metric.n, dtype=np.int64)
         self.cache: dict = {}
 
@@ -296,7 +296,7 @@ def _best_entry(metric: _Metric, f: int, d0: tuple, beta: float, bound: tuple | 
     else:  # the accepting-start formulation: p == f only
         tv, tc = np.full(metric.n, np.inf), np.full(metric.n, np.inf)
     # p == f: the cheapest non-empty cycle through f (d(f, f) = 0 is not a cycle)
-    loop, last = None, -1
+    loop = last = None  # last is read only when a loop was found
     for u in metric.into(f).tolist():
         if np.isfinite(dcf[u]):
             ev, ec = metric.edge(u, f)
@@ -446,14 +446,15 @@ def _zero_beta(product, metric, d0, pred0, good, sources, comp) -> OptimalLasso:
     fv, fc, fpred = metric.sssp([p])  # d(p, x)
     rv, rc, rpred = metric.sssp([p], reverse=True)  # d(x, p)
     tv, tc = fv + rv, fc + rc
-    loop, last = None, -1
+    loop = last = None  # last is read only when a loop was found
     for u in metric.into(p).tolist():  # p itself accepting: a non-empty cycle through p
         if np.isfinite(fc[u]):
             ev, ec = metric.edge(u, p)
             if _better((fv[u] + ev, fc[u] + ec), loop):
                 loop, last = (fv[u] + ev, fc[u] + ec), u
     tv[p], tc[p] = loop if loop is not None else (np.inf, np.inf)
-    acc = np.flatnonzero(good & (comp == comp[p]) & np.isfinite(tc))
+    # every good state of p's SCC lies on a cycle through p (p itself, if good, on a loop): tc is finite there
+    acc = np.flatnonzero(good & (comp == comp[p]))
     f = int(acc[_lex_argmin(tv[acc], tc[acc])])
     cycle = _path(fpred, last) if f == p else _path(fpred, f)[:-1] + _walk_to(rpred, f)[:-1]
     return _result(product, metric, Lasso(_path(pred0, p)[:-1], cycle), 0.0,
@@ -591,7 +592,7 @@ def brute_force_lasso(system, formula, *, beta: float = 1.0, max_len: int = 8):
         return seen[key]
 
     def dfs(path, cum):
-        if beta > 0 and s * cum[-1] >= best[0]:  # every lasso extending path costs at least this
+        if s * cum[-1] >= best[0]:  # every lasso extending path costs at least this (0 when beta == 0)
             return
         for j in range(len(path)):
             back = cost.get((path[-1], path[j]))

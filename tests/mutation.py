@@ -128,13 +128,45 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "SystemProduct defines no __eq__, so != is the identity test `is not`"),
     ("planning/energy.py", "(p.system_index == i) * (p.automaton_state == automaton_state)",
      "on boolean arrays numpy's * is the logical and"),
-    ("planning/energy.py", "on_cycle = sizes[comp] != 1",
+    ("ltlkit/optimal.py", "nontrivial = sizes[comp] != 1",
      "every state is in its own component, so sizes[comp] >= 1 and != 1 is > 1"),
-    ("planning/energy.py", "minlength=int(comp.max()) | 1 if n else 0",
-     "bincount's length is max(minlength, comp.max() + 1), and max | 1 <= max + 1"),
     ("ltlkit/product.py", "((masks & p) == p) * ((masks & n) == 0)", "on boolean arrays numpy's * is the logical and"),
     ("ltlkit/optimal.py", "_on_cycle(product, comp) * np.isfinite(dc0)",
      "* binds tighter than &, and on boolean arrays numpy's * is the logical and"),
+    ("ltlkit/optimal.py", "+        if s * cum[-1] == best[0]:",
+     "brute_force_lasso's pruning: == prunes a subset of the paths >= prunes, each costing at least best "
+     "(s * cum is a lower bound of every lasso extending it), and best is replaced only by a strictly smaller "
+     "total, so pruning fewer paths finds the same best, more slowly"),
+    ("planning/energy.py", "np.flatnonzero(product.accepting * _on_cycle(product))",
+     "both are boolean arrays (SystemProduct.accepting and _on_cycle's mask), and on them numpy's * is the "
+     "logical and"),
+    ("planning/energy.py", "return product.accepting * one_step",
+     "both are boolean arrays (SystemProduct.accepting has dtype bool), and on them numpy's * is the logical "
+     "and, with a boolean result"),
+    ("ltlkit/product.py", "m1 ^ {m + shift for m in m2}",
+     "m1 holds the left automaton's marks, within range(left.num_sets) (Automaton checks it), and the "
+     "right marks are shifted by shift = left.num_sets: the two sets are disjoint, so ^ is |"),
+    ("ltlkit/hoa.py", "+    if k <= 0:\n         lines += [\"acc-name: all\"",
+     "k is aut.num_sets, which Automaton refuses below 0 (OptionError), so <= 0 is == 0"),
+    ("ltlkit/hoa.py", 'isinstance(p, Token) and p.type is not "INT"]',
+     "the tokens of an edge after its label are INT (AND INT)* (hoa.lark; its accsig is a tree), and lark's "
+     "token types are strings built from the grammar, not this literal's object, so `is not` holds for "
+     "every token (were it the same object, the mutant would refuse every edge and fail all the HOA tests): "
+     "an edge with one target still gives [INT], one with several gives a longer list, the same error"),
+    ("ltlkit/hoa.py", "+        raise HOAError(str(e), _line(body) or",
+     "the handler is unreachable (pragma: no cover; no test reaches it): before Automaton() the reader checks "
+     "what it validates -- states against States: (the starts and every edge target), propositions against "
+     "AP:, marks against Acceptance: (then renumbered), duplicate names; state-based marks come from the "
+     "state alone -- so it only keeps any other ValueError an HOAError"),
+    ("ltlkit/hoa.py", '+        raise HOAError(str(e).splitlines()[0], getattr(e, "line", ',
+     "the handler is unreachable (pragma: no cover): the parser is LALR with the contextual lexer, which "
+     "raises only UnexpectedCharacters and UnexpectedToken, both handled above; it is a safety net that "
+     "keeps any other lark error an HOAError"),
+    ("control/rhc.py", "+            qp = px.dense.QP(self.n, 1, self.n_in, True)",
+     "one equality row with init(A=None, b=None): proxsuite fills it with zeros, 0 z = 0, which every z "
+     "satisfies, so the QP and its solution are the same; only rounding moves (measured: on 90 steps of "
+     "random two-obstacle problems the inputs differ by at most 4.3e-15, the iteration counts not at all), "
+     "far below the solver's eps_abs"),
     ("control/rhc.py", "w = s.terminal_weight if k >= N else s.track_weight",
      "k runs over range(1, N + 1), so k >= N only at k == N"),
     ("ltlkit/simplify.py", "+    if k <= fm.NOT:", "'!' sorts before every other kind, so <= '!' is == '!'"),

@@ -121,10 +121,25 @@ def test_resampling_is_systematic_with_the_documented_rejuvenation(rejuvenation)
     assert np.allclose(pf.weights, 1 / 50) and pf.resamples == 1
 
 
+def test_the_documented_defaults():
+    pf = ParticleFilter([[0, 1], [0, 1]], rng=np.random.default_rng(0))
+    assert (pf.n, pf.likelihood, pf.ess_threshold, pf.rejuvenation, pf.shrinkage, pf.roughening) == \
+        (2000, "quantized", 0.5, "liu-west", 0.98, 0.2)
+    assert pf.particles.shape == (2000, 2) and np.allclose(pf.weights, 1 / 2000)
+
+
 @pytest.mark.parametrize("shrinkage", [0.0, -0.5, 1.0])
 def test_shrinkage_outside_zero_one_is_refused(shrinkage):
     with pytest.raises(OptionError):
         ParticleFilter([[0, 1], [0, 1]], shrinkage=shrinkage, rng=np.random.default_rng(0))
+
+
+@pytest.mark.parametrize("ess_threshold", [0.0, -0.5, 1.5])
+def test_an_ess_threshold_outside_zero_to_one_is_refused(ess_threshold):
+    with pytest.raises(OptionError, match="ess_threshold"):
+        ParticleFilter([[0, 1], [0, 1]], ess_threshold=ess_threshold, rng=np.random.default_rng(0))
+    for ok in (1e-9, 1.0):
+        assert ParticleFilter([[0, 1], [0, 1]], n=2, ess_threshold=ok, rng=np.random.default_rng(0)).n == 2
 
 
 def test_a_reading_rules_out_the_particles_out_of_range():

@@ -1,10 +1,13 @@
 """HOA header checks at their exact boundaries (tests/mutation.py's survivors)."""
 
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
-from ltlkit import hoa
+from ltlkit import Automaton, hoa
 from ltlkit.errors import HOAError, HOALimitError
 from ltlkit.limits import MAX_HOA_APS, MAX_HOA_STATES
+from ltlkit.strategies import automata
 
 
 def _with_aps(count: int, names: int) -> str:
@@ -38,3 +41,81 @@ def test_a_huge_state_number_is_shown_in_full_up_to_24_digits():
     assert f"{MAX_HOA_STATES} is beyond the limit of {MAX_HOA_STATES}" in message(str(MAX_HOA_STATES))
     assert hoa.loads("HOA: v1\nStates: 1\nStart: 0\nAcceptance: 0 t\n--BODY--\nState: 0\n[t] 0\n--END--\n"
                      ).initial == 0
+
+
+def test_a_huge_states_count_is_shown_as_a_state_number_is():
+    def message(count):
+        with pytest.raises(HOALimitError) as info:
+            hoa.loads(f"HOA: v1\nStates: {count}\nStart: 0\nAcceptance: 0 t\n--BODY--\n--END--\n")
+        return str(info.value)
+
+    assert f"States: {'9' * 24} is more than" in message("9" * 24)
+    assert f"States: {'9' * 12}... (25 digits) is more than" in message("9" * 25)
+    assert "States: 123456789012... (40 digits) is more than" in message("1234567890" * 4)
+
+
+@given(automata(aps=("a", "b", "c"), max_states=3, max_sets=2, max_edges=6), st.integers(0, 2))
+def test_a_round_trip_keeps_every_edge_and_its_letters(aut, initial):
+    # any initial state; labels over three propositions have conjunctions, disjunctions and negations
+    aut = Automaton(aps=aut.aps, num_states=aut.num_states, initial=initial % aut.num_states, edges=aut.edges,
+                    num_sets=aut.num_sets)
+    back = hoa.loads(hoa.dumps(aut))
+    assert (back.aps, back.num_states, back.initial, back.num_sets) == (aut.aps, aut.num_states, aut.initial,
+                                                                         aut.num_sets)
+    assert [(e.src, e.dst, e.marks) for e in back.edges] == [(e.src, e.dst, e.marks) for e in aut.edges]
+    for e, f in zip(aut.edges, back.edges):
+        assert [f.label.evaluate(x) for x in range(8)] == [e.label.evaluate(x) for x in range(8)], (e, f)
+
+
+def test_a_conjunction_in_a_label_is_read_as_one():
+    text = ('HOA: v1\nStates: 1\nStart: 0\nAP: 2 "a" "b"\nAcceptance: 0 t\n--BODY--\nState: 0\n'
+            "[0 & !1] 0\n--END--\n")
+    (edge,) = hoa.loads(text).edges
+    assert [edge.label.evaluate(x) for x in range(4)] == [False, True, False, False]  # a = bit 0, b = bit 1
+
+
+@pytest.mark.parametrize("acceptance, fragment", [("1 Inf(1)", "below the declared count"),
+                                                  ("2 Inf(0)&Inf(0)", "distinct"),
+                                                  ("2 Inf(1)&Inf(1)", "distinct")])
+def test_acceptance_sets_out_of_range_or_repeated_are_refused(acceptance, fragment):
+    text = f"HOA: v1\nStates: 1\nStart: 0\nAcceptance: {acceptance}\n--BODY--\nState: 0\n[t] 0\n--END--\n"
+    with pytest.raises(HOAError, match=fragment) as info:
+        hoa.loads(text)
+    assert info.value.line == 4
+    assert hoa.loads(text.replace(acceptance, "2 Inf(0)&Inf(1)")).num_sets == 2
+
+
+def test_long_numbers_in_messages_show_their_first_twelve_digits():
+    head = 'HOA: v1\nStates: 1\nStart: 0\nAP: 1 "a"\n'
+    with pytest.raises(HOAError, match=r"number 123456789012\.\.\. \(20 digits\) is too large") as info:
+        hoa.loads(head + f"Acceptance: {'1234567890' * 2} t\n--BODY--\n--END--\n")
+    assert info.value.line == 5
+    with pytest.raises(HOAError, match=r"label uses proposition 123456789012 but only 1 are declared") as info:
+        hoa.loads(head + f"Acceptance: 0 t\n--BODY--\nState: 0\n[{'1234567890' * 2}] 0\n--END--\n")
+    assert info.value.line == 8
+
+
+@pytest.mark.parametrize("acceptance, sets", [("1 (Inf(0))", 1), ("2 (Inf(0))&(Inf(1))", 2), ("2 (Inf(0)&Inf(1))", 2),
+                                              ("0 (t)", 0), ("2 ((Inf(1)))&Inf(0)", 2)])
+def test_parenthesised_acceptance_conditions_are_read(acceptance, sets):
+    text = (f"HOA: v1\nStates: 1\nStart: 0\nAcceptance: {acceptance}\n--BODY--\nState: 0\n"
+            f"[t] 0 {{{' '.join(map(str, range(sets)))}}}\n--END--\n")
+    aut = hoa.loads(text)
+    assert aut.num_sets == sets and aut.edges[0].marks == frozenset(range(sets))
+
+
+def test_set_numbers_of_nine_digits_are_read_and_ten_are_refused():
+    text = ("HOA: v1\nStates: 1\nStart: 0\nAcceptance: 123456789 Inf(123456788)\n--BODY--\nState: 0\n"
+            "[t] 0 {123456788}\n--END--\n")
+    aut = hoa.loads(text)  # the one set used is renumbered 0
+    assert aut.num_sets == 1 and aut.edges[0].marks == frozenset({0})
+    with pytest.raises(HOAError, match=r"number 1234567890\.\.\. \(10 digits\) is too large") as info:
+        hoa.loads(text.replace("123456789 ", "1234567890 "))
+    assert info.value.line == 4
+
+
+@pytest.mark.parametrize("states", ["", "2 3", '"2"', "t"])
+def test_states_takes_exactly_one_number(states):
+    with pytest.raises(HOAError, match="States: takes one number") as info:
+        hoa.loads(f"HOA: v1\nStates: {states}\nStart: 0\nAcceptance: 0 t\n--BODY--\n--END--\n")
+    assert info.value.line == 2

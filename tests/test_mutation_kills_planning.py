@@ -14,7 +14,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from ltlkit import Lasso, NoAcceptingRun, accepts, holds, product, translate
+from ltlkit import Automaton, Label, Lasso, NoAcceptingRun, accepts, holds, product, translate
 from ltlkit.optimal import naive_optimal_lasso, optimal_lasso
 from ltlkit.planning import OnlinePlanner, energy
 from ltlkit.planning.energy import accepting_core
@@ -107,6 +107,32 @@ def test_energy_of_a_self_loop_and_of_a_dead_end():
     assert not e.core.any() and e.trimmed.all() and e.values.shape == (never.num_states,)
 
 
+def test_an_edge_back_to_an_earlier_state_is_no_cycle():
+    # a's moves number b before c, so c -> b goes back to a lower number, yet nothing lies on a cycle:
+    # no state has an accepting run
+    ts = IndexedSystem.from_edges("abc", [("a", "b", 1), ("a", "c", 1), ("c", "b", 1)],
+                                  {s: {"a"} for s in "abc"}, initial=["a"])
+    product = SystemProduct.build(ts, translate("G a"))
+    assert product.accepting.all() and (product.src > product.dst).any()
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # accepting states off every cycle: no division warnings either
+        assert not accepting_core(product).any()
+    e = energy(product)
+    assert not e.core.any() and e.trimmed.all()
+    with pytest.raises(NoAcceptingRun):
+        optimal_lasso(product)
+
+
+def test_the_accepting_core_is_reachability_whatever_the_costs():
+    # x -> y -> t, t loops: x is in F* (x reaches t's accepting cycle in two steps) even though the
+    # edge y -> t costs inf (IndexedSystem accepts it): F* is a graph property, the costs only enter V
+    ts = IndexedSystem.from_edges("xyt", [("x", "y", 1), ("y", "t", math.inf), ("t", "t", 1)],
+                                  {"x": {"g"}, "t": {"g"}}, initial=["x"])
+    product = SystemProduct.build(ts, translate("G F g"))
+    assert set(np.flatnonzero(accepting_core(product)).tolist()) == _core(product)
+    assert {"x", "t"} <= {product.pair(p)[0] for p in _core(product)}
+
+
 @given(systems(), formulas(aps=APS, max_leaves=5), st.data())
 def test_online_planner_equals_planning_from_scratch(ts, f, data):
     aut = translate(f)
@@ -189,6 +215,32 @@ def test_a_violation_difference_far_above_the_tolerance_decides_against_a_cheape
     weights = np.where(via_b, 0.5 + 5e-8, 0.5)
     best = optimal_lasso(product, violation=weights)
     assert best.cycle_cost == 10000.0 and best.violation == pytest.approx(1.0, abs=1e-12)
+
+
+@pytest.mark.parametrize("cheap_first", [True, False])
+@pytest.mark.parametrize("excess, cycle_cost", [(2.5e-9, 10000.0), (1.5e-9, 2.0)])
+def test_violations_are_equal_up_to_one_part_in_a_billion_of_one_plus_their_size(cheap_first, excess, cycle_cost):
+    # the cycles through a: via b (cost 2, violation 1 + excess) and via c (cost 1e4, violation 1); the
+    # tolerance at violation 1 is 1e-9 * (1 + 1) = 2e-9: 2.5e-9 more decides for c, 1.5e-9 more is equal
+    names = ("a", "b", "c") if cheap_first else ("a", "c", "b")
+    edges = [("a", "b", 1), ("b", "a", 1), ("a", "c", 5000), ("c", "a", 5000)]
+    ts = IndexedSystem.from_edges(names, edges, {"a": {"a"}}, initial=["a"])
+    product = SystemProduct.build(ts, translate("G F a"))
+    via_b = np.array([("b" in (product.pair(u)[0], product.pair(v)[0]))
+                      for u, v in zip(product.src.tolist(), product.dst.tolist())])
+    best = optimal_lasso(product, violation=np.where(via_b, 0.5 + excess / 2, 0.5))
+    assert best.cycle_cost == cycle_cost
+
+
+def test_a_later_candidate_whose_search_limit_is_below_one_can_still_win():
+    # beta = 4: f1 (entered for 0.1, loop 0.5) gives 2.1 first; f (entered for 0.5, loop 0.3) gives 1.7,
+    # and its search may reach only (2.1 - 0.5) / 4 = 0.4 from f, which its loop needs no more than
+    ts = IndexedSystem.from_edges(["i", "f1", "f"], [("i", "f1", 0.1), ("f1", "f1", 0.5), ("i", "f", 0.5),
+                                  ("f", "f", 0.3)], {"f1": {"g"}, "f": {"g"}}, initial=["i"])
+    product = SystemProduct.build(ts, translate("G F g"))
+    r = optimal_lasso(product, beta=4.0)
+    assert r.objective == pytest.approx(1.7) == product_brute_force(product, 4.0)
+    assert r.lasso == Lasso(["i"], ["f"])
 
 
 # -- the product (tests/mutation.py's survivors in ltlkit/product.py) ----------------------------------------
@@ -290,6 +342,31 @@ def test_beta_zero_enters_the_cycle_where_it_is_cheapest_and_reports_the_prefix_
     assert (best.prefix_cost, best.cycle_cost, best.cost) == (2.0, 8.0, 2.0)
 
 
+def test_beta_zero_with_violations_enters_where_the_violation_is_least_before_the_cost():
+    # s -(1)-> x (loop, goal) and s -(5)-> y (loop, goal); the step into x violates by 1: with beta = 0 the
+    # objective is the prefix's (violation, cost), so y (0, 5) beats x (1, 1)
+    ts = IndexedSystem.from_edges("sxy", [("s", "x", 1), ("x", "x", 1), ("s", "y", 5), ("y", "y", 1)],
+                                  {"x": {"a"}, "y": {"a"}}, initial=["s"])
+    product = SystemProduct.build(ts, translate("G F a"))
+    into_x = np.array([product.pair(u)[0] == "s" and product.pair(v)[0] == "x"
+                       for u, v in zip(product.src.tolist(), product.dst.tolist())])
+    best = optimal_lasso(product, beta=0.0, violation=into_x.astype(float))
+    assert best.lasso == Lasso(("s",), ("y",)) and best.violation == 0.0 and best.prefix_cost == 5.0
+    assert optimal_lasso(product, beta=0.0).lasso == Lasso(("s",), ("x",))  # without violations: the cheaper x
+
+
+def test_the_right_automatons_marks_are_shifted_past_the_left_ones():
+    # left: one set (G F a); right: two sets, both on its one loop; the product has the sets 0 | 1 2
+    left = translate("G F a")
+    right = Automaton(aps=("b",), num_states=1, initial=0, num_sets=2,
+                      edges=[(0, 0, Label.literal(0), {0}), (0, 0, ~Label.literal(0), {1})])
+    both = product(left, right)
+    assert both.num_sets == 3
+    assert {frozenset(m - 1 for m in e.marks if m) for e in both.edges} == {frozenset({0}), frozenset({1})}
+    always_a = [Lasso([], [frozenset({"a", "b"}), frozenset({"a"})]), Lasso([], [frozenset({"a"})])]
+    assert [accepts(both, w) for w in always_a] == [True, False]
+
+
 @pytest.mark.parametrize("how", ["build", "explore"])
 def test_no_run_is_explained_by_a_missing_proposition_only_when_one_is_missing(how):
     # both a and b hold in reachable states (x, y), but every run reaches b: G !b & F a has no run here
@@ -302,6 +379,26 @@ def test_no_run_is_explained_by_a_missing_proposition_only_when_one_is_missing(h
                                   {"x": {"a"}, "z": {"b"}}, initial=["x"])
     with pytest.raises(NoAcceptingRun, match="b never holds in a state reachable from the start"):
         optimal_lasso(getattr(SystemProduct, how)(ts, translate("G F b")))
+
+
+def test_a_missing_proposition_is_blamed_only_when_the_mission_needs_it():
+    # b never holds, but the mission does not need b: G !a alone would do, and a always holds
+    ts = IndexedSystem.from_edges("x", [("x", "x", 1)], {"x": {"a"}}, initial=["x"])
+    with pytest.raises(NoAcceptingRun) as err:
+        optimal_lasso(SystemProduct.build(ts, translate("F b | G !a")))
+    assert "never" not in str(err.value) and "no run of the system satisfies" in str(err.value)
+
+
+def test_the_search_limit_of_a_later_candidate_keeps_a_cheaper_cycle_with_fractional_costs():
+    # beta = 0.5: f1 (entered for 0.05, loop 9.9) gives 5.0 first; then f, entered through p for 0.1 + 0.7,
+    # with the cycle p -> f -> p of 9.75: 0.1 + 0.5 * 9.75 = 4.975.  The search from f must reach p at
+    # d(f, p) = 9.05, within (5.0 - 0.5 * 0.8) / 0.5 = 9.2 (the bound less min(1, beta) d(init, f))
+    ts = IndexedSystem.from_edges(["i", "f1", "p", "f"], [("i", "f1", 0.05), ("f1", "f1", 9.9), ("i", "p", 0.1),
+                                  ("p", "f", 0.7), ("f", "p", 9.05)], {"f1": {"g"}, "f": {"g"}}, initial=["i"])
+    product = SystemProduct.build(ts, translate("G F g"))
+    r = optimal_lasso(product, beta=0.5)
+    assert r.objective == pytest.approx(4.975) == product_brute_force(product, 0.5)
+    assert r.lasso == Lasso(["i"], ["p", "f"]) and lasso_cost(ts, r.lasso, 0.5) == pytest.approx((0.1, 9.75))
 
 
 @given(systems(), formulas(aps=APS, max_leaves=4))
