@@ -77,14 +77,20 @@ class IndexedSystem:
         if len(self.src) and (self.src.min() < 0 or self.src.max() >= n or self.dst.min() < 0
                               or self.dst.max() >= n):
             raise OptionError("edge endpoints must be state indices")
-        if len(self.cost) and (self.cost < 0).any():
-            raise OptionError("edge costs must be non-negative")
+        bad = np.flatnonzero(~(self.cost >= 0))  # NaN is not >= 0 either
+        if len(bad):
+            e = int(bad[0])
+            raise OptionError(f"edge costs must be non-negative numbers: edge {e} "
+                              f"({int(self.src[e])} -> {int(self.dst[e])}) costs {self.cost[e]}")
         if len(self.labels) != n:
             raise OptionError("one label per state is needed")
         object.__setattr__(self, "labels", tuple(frozenset(x) for x in self.labels))
         object.__setattr__(self, "initial", tuple(int(i) for i in self.initial))
         if not self.initial:
             raise OptionError("a system needs at least one initial state")
+        outside = [i for i in self.initial if not 0 <= i < n]
+        if outside:
+            raise OptionError(f"initial state {outside[0]} is not a state index (0 .. {n - 1})")
 
     @property
     def num_states(self) -> int:

@@ -399,3 +399,22 @@ def test_fuzzed_formula_text_parses_or_raises_a_parse_error(text):
         assert e.line >= 1 and e.column >= 1
         return
     assert parse(str(f)) is f
+
+
+@pytest.mark.parametrize("cost, message", [(-1.0, r"edge 1 \(1 -> 0\) costs -1.0"),
+                                           (float("nan"), r"edge 1 \(1 -> 0\) costs nan")])
+def test_system_refuses_negative_and_nan_costs(cost, message):
+    from ltlkit.errors import OptionError
+    from ltlkit.system import IndexedSystem
+    with pytest.raises(OptionError, match="edge costs must be non-negative numbers: " + message):
+        IndexedSystem(("u", "v"), [0, 1], [1, 0], [1.0, cost], (frozenset(), frozenset()), (0,))
+    # an infinite cost is a cost (an edge never worth taking), not an error
+    assert IndexedSystem(("u", "v"), [0, 1], [1, 0], [1.0, float("inf")], (frozenset(), frozenset()), (0,))
+
+
+def test_system_refuses_initial_states_out_of_range():
+    from ltlkit.errors import OptionError
+    from ltlkit.system import IndexedSystem
+    for bad in (2, -1):
+        with pytest.raises(OptionError, match=f"initial state {bad} is not a state index \\(0 .. 1\\)"):
+            IndexedSystem(("u", "v"), [0], [1], [1.0], (frozenset(), frozenset()), (bad,))
