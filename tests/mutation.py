@@ -67,6 +67,8 @@ MODULES = {
     "ltlkit/sccreduce.py": ["tests/test_sccreduce.py", "tests/test_mutation_kills_reductions.py"],
     "ltlkit/ltl2tgba.py": ["tests/test_translate.py", "tests/test_oracles.py", "tests/test_quality.py",
                            "tests/test_fast_paths.py", "tests/test_mutation_kills_translate.py"],
+    "ltlkit/translate.py": ["tests/test_translate.py", "tests/test_quality.py", "tests/test_oracles.py",
+                            "tests/test_fast_paths.py", "tests/test_mutation_kills_translate.py"],
     "ltlkit/simulation.py": ["tests/test_quality.py", "tests/test_oracles.py", "tests/test_fast_paths.py",
                              "tests/test_mutation_kills_reductions.py"],
     "ltlkit/degeneralize.py": ["tests/test_automata.py", "tests/test_quality.py", "tests/test_oracles.py",
