@@ -93,7 +93,6 @@ class _Sample:
             last |= 1 << (i - 1)
         self.all = (1 << i) - 1
         self.inner = self.all & ~last
-        self.rounds = 2 * max(w.length for w in self.words) + 1
 
     def next(self, v: int) -> int:
         r = (v >> 1) & self.inner
@@ -104,7 +103,7 @@ class _Sample:
 
     def until(self, a: int, b: int) -> int:
         r = b
-        for _ in range(self.rounds):  # least fixpoint of b | (a & X r)
+        while True:  # least fixpoint of b | (a & X r): r only grows, within all bits, so it is reached
             nxt = b | (a & self.next(r))
             if nxt == r:
                 break

@@ -57,11 +57,6 @@ def degeneralize(aut: Automaton, *, order: tuple[int, ...] | None = None) -> Aut
     k = aut.num_sets
     if k == 1 and aut.state_based:
         return aut
-    if k == 0:
-        return Automaton(aps=aut.aps, num_states=aut.num_states, initial=aut.initial,
-                         edges=[(e.src, e.dst, e.label, {0}) for e in aut.edges], num_sets=1,
-                         state_based=True, origins=[(q, 0) for q in range(aut.num_states)],
-                         name=aut.name)
     rank = list(range(k)) if order is None else list(order)
     if sorted(rank) != list(range(k)):
         raise OptionError(f"order must be a permutation of 0..{k - 1}")

@@ -212,7 +212,7 @@ def merge_transient(aut: Automaton) -> Automaton:
             buckets[frozenset(moves[s])].append(s)
         target = list(range(result.num_states))
         for members in buckets.values():
-            if len(members) < 2 or not any(transient[s] for s in members):
+            if not any(transient[s] for s in members):  # a lone member matches no earlier one below
                 continue
             # cycle states first: a transient state joins the first state it matches
             members.sort(key=lambda s: (transient[s], s))

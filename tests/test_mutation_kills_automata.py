@@ -10,10 +10,11 @@ are worked out by hand in each docstring.
 from hypothesis import given
 from hypothesis import strategies as st
 
-from ltlkit import degeneralize
+from ltlkit import accepts, degeneralize
 from ltlkit.automaton import Automaton
 from ltlkit.degeneralize import single_mark
 from ltlkit.label import MAX_TABLE_APS, Label, from_truth_table
+from ltlkit.strategies import automata
 from ltlkit.wdba import _complete, _normal_acceptance, minimize_weak_deterministic
 
 
@@ -149,3 +150,79 @@ def test_the_powerset_ranges_over_every_letter_by_default():
     from ltlkit.wdba import powerset
     aut = translate("a U b", acceptance="generalized")
     assert powerset(aut, max_states=16) == powerset(aut, max_states=16, care=Label.true())
+
+
+# -- survivors of the unseen seed-2 sample ----------------------------------------------------------
+
+def _accepting_sccs(aut):
+    """Per state, whether its SCC (networkx's) has internal edges that together carry every set."""
+    import networkx as nx
+    g = nx.DiGraph()
+    g.add_nodes_from(range(aut.num_states))
+    g.add_edges_from((e.src, e.dst) for e in aut.edges)
+    comp = {s: i for i, scc in enumerate(nx.strongly_connected_components(g)) for s in scc}
+    seen: dict = {}
+    for e in aut.edges:
+        if comp[e.src] == comp[e.dst]:
+            seen.setdefault(comp[e.src], set()).update(e.marks)
+    return [comp[s] in seen and len(seen[comp[s]]) == aut.num_sets for s in range(aut.num_states)]
+
+
+def _lassos(aps, prefix=2, cycle=2):
+    import itertools
+    from ltlkit import Lasso
+    letters = [frozenset(a for a, bit in zip(aps, bits) if bit) for bits in itertools.product((0, 1), repeat=len(aps))]
+    return [Lasso(list(pre), list(cyc)) for p in range(prefix + 1) for c in range(1, cycle + 1)
+            for pre in itertools.product(letters, repeat=p) for cyc in itertools.product(letters, repeat=c)]
+
+
+@given(automata(aps=("a", "b"), max_states=5, max_sets=3, max_edges=12))
+def test_states_outside_accepting_sccs_keep_a_single_copy(aut):
+    """degeneralize's Notes: levels only matter inside an accepting SCC, states of other SCCs keep a
+    single copy.  (Survivor, seed 2: a state entered from its own rejecting SCC at level -1 while
+    the initial state starts at level 0: two copies of it.)"""
+    ba = degeneralize(aut)
+    if ba is aut:
+        return
+    accepting = _accepting_sccs(aut)
+    copies = [0] * aut.num_states
+    for q, _ in ba.origins:
+        copies[q] += 1
+    assert all(copies[q] <= 1 for q in range(aut.num_states) if not accepting[q]), (copies, accepting)
+    assert all(accepts(ba, w) == accepts(aut, w) for w in _lassos(aut.aps, 1, 2))
+
+
+def test_an_initial_state_on_a_rejecting_cycle_has_one_copy():
+    a = Label.literal(0)
+    aut = Automaton(aps=("a",), num_states=2, initial=0, num_sets=1,
+                    edges=[(0, 0, ~a, ()), (0, 1, a, ()), (1, 1, Label.true(), (0,))])
+    ba = degeneralize(aut)
+    assert ba.num_states == 2 and sorted(q for q, _ in ba.origins) == [0, 1]
+
+
+def test_the_label_split_spends_the_product_of_cube_counts():
+    """_split beyond MAX_TABLE_APS: each split of the regions by a label ``t`` costs (cubes of the
+    regions) x (cubes of t + cubes of !t).  Splitting 'every letter' by a, then by b: 1 x (1 + 1)
+    then 2 x (1 + 1), 6 in all: a budget of 6 suffices and is used up, one of 5 does not.
+    (Survivor, seed 2: the cost as 1 & 1.)"""
+    import pytest
+    from ltlkit.wdba import _TooLarge, _split
+    a, b = Label.literal(0), Label.literal(1)
+    work = [6]
+    regions = _split([(a, 0), (b, 1)], Label.true(), MAX_TABLE_APS + 1, work=work)
+    assert work == [0] and len(regions) == 3
+    with pytest.raises(_TooLarge):
+        _split([(a, 0), (b, 1)], Label.true(), MAX_TABLE_APS + 1, work=[5])
+
+
+@given(automata(aps=("a", "b"), max_states=3, max_edges=6), automata(aps=("a", "b"), max_states=3, max_edges=6))
+def test_the_on_the_fly_meet_on_cubes_agrees_with_the_one_on_truth_tables(left, right):
+    """Over more than MAX_TABLE_APS propositions _meet intersects labels as cubes; propositions that
+    no label mentions change nothing, so the verdict is the truth-table one (which
+    tests/test_fast_paths.py checks against the product).  (Survivor, seed 2: the cube test
+    inverted.)"""
+    from ltlkit.wdba import _meet
+    wide = Automaton(aps=right.aps + tuple(f"z{i}" for i in range(MAX_TABLE_APS)),
+                     num_states=right.num_states, initial=right.initial, num_sets=right.num_sets,
+                     edges=[(e.src, e.dst, e.label, e.marks) for e in right.edges])
+    assert _meet(left, wide) == _meet(left, right)

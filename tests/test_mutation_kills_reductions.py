@@ -179,3 +179,51 @@ def test_the_internal_edges_of_a_rejecting_scc_carry_no_mark():
     assert red.num_sets == 2 and _same_language(red, aut)
     assert [e.marks for e in red.out(1)] == [frozenset()]
     assert [e.marks for e in red.out(0) if e.dst == 1] == [frozenset()]  # transient: no mark (scc_filter)
+
+
+# -- survivors of the unseen seed-2 sample ----------------------------------------------------------
+
+def _little_brother(num_aps):
+    """The automaton of test_a_little_brother_with_its_big_brothers_letters_loses_them_all over
+    ``num_aps`` propositions (only the first is used): 4 edges, reduced to 2 states and 2 edges."""
+    a = Label.literal(0)
+    return Automaton(aps=tuple(f"p{i}" for i in range(num_aps)), num_states=3, initial=0, num_sets=1,
+                     edges=[(0, 1, a, ()), (0, 2, a, (0,)), (1, 1, a, (0,)), (2, 2, Label.true(), (0,))])
+
+
+def test_little_brothers_are_pruned_on_cubes_beyond_max_table_aps():
+    """Beyond MAX_TABLE_APS propositions labels have no truth tables (truth_table refuses them), so
+    the little brothers are pruned on cubes.  (Survivor, seed 2: the tables for n >= MAX_TABLE_APS.)"""
+    from ltlkit.label import MAX_TABLE_APS
+    for num_aps in (MAX_TABLE_APS, MAX_TABLE_APS + 1, 40):
+        red = reduce_by_simulation(_little_brother(num_aps))
+        assert (red.num_states, red.num_edges) == (2, 2), num_aps
+        assert sorted((e.src, e.dst, e.marks) for e in red.edges) == [(0, 1, frozenset({0})), (1, 1, frozenset({0}))]
+
+
+def test_the_pair_budget_is_divided_by_label_cost_only_beyond_max_table_aps():
+    """reduce_by_simulation's ``budget``: a step is skipped when num_edges ** 2 exceeds it, or
+    exceeds budget // LABEL_COST beyond MAX_TABLE_APS propositions (cubes).  With 4 edges (16):
+    at MAX_TABLE_APS a budget of 16 reduces; beyond, 16 * LABEL_COST reduces and one less does
+    not.  (Survivor, seed 2: `len(aps) is not MAX_TABLE_APS` for `<=`.)"""
+    from ltlkit.label import MAX_TABLE_APS
+    from ltlkit.simulation import LABEL_COST
+    at = _little_brother(MAX_TABLE_APS)
+    assert reduce_by_simulation(at, budget=16).num_states == 2
+    assert reduce_by_simulation(at, budget=15) is at
+    wide = _little_brother(MAX_TABLE_APS + 1)
+    assert reduce_by_simulation(wide, budget=16 * LABEL_COST).num_states == 2
+    assert reduce_by_simulation(wide, budget=16 * LABEL_COST - 1) is wide
+
+
+def test_the_first_vectorised_round_may_take_a_quarter_of_the_budget():
+    """_preorder_matrix cuts the letters into atoms, 64 to a word, and gives up before the first
+    round when that round (nodes x moves x words) would exceed a quarter of the budget.  One state
+    with 64 loops, one on each letter over 6 propositions: 64 atoms (one word), one node, 64 moves,
+    so the first round costs 64 = 256 / 4.  (Survivor, seed 2: 63 atoms to a word in the bound.)"""
+    import numpy as np
+    from ltlkit.simulation import _preorder_matrix
+    moves = [[(Label([(i, 63 & ~i)]), frozenset(), 0) for i in range(64)]]
+    allowed = np.ones((1, 1), dtype=bool)
+    assert _preorder_matrix(1, moves, allowed, 6, 256).tolist() == [[True]]
+    assert _preorder_matrix(1, moves, allowed, 6, 255) is None
