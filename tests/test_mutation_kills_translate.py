@@ -10,7 +10,7 @@ obligations kept the language and survived; it left dominated terms, and larger 
 formulas.
 """
 
-from hypothesis import given
+from hypothesis import example, given
 from hypothesis import strategies as st
 
 from conftest import bench_formulas
@@ -67,3 +67,83 @@ def test_every_state_of_the_bench_formulas_expands_into_irredundant_terms():
 def test_every_state_expands_into_irredundant_terms(f):
     for g, terms in _expansions(nnf(f)):
         assert _irredundant(terms), (str(g), terms)
+
+
+# -- survivors of the unseen samples (seeds 2 and 3) -------------------------------------------------
+
+def test_pruning_more_terms_than_one_block_of_the_vectorised_test():
+    """_prune_numpy compares the terms in blocks of 2_000_000 // n columns: with 2,250 terms, three
+    blocks.  1,500 single positive literals, none dominating another, and 750 two-literal cubes,
+    each dominated by a single literal: exactly the singles are kept.  (Survivor, seed 3: a block
+    of hi + lo columns.)"""
+    singles = [(1 << i, 0, 0, 0) for i in range(1500)]
+    pairs = [((1 << i) | (1 << (i + 1)), 0, 0, 0) for i in range(0, 1500, 2)]
+    kept = ltl2tgba._prune_numpy(pairs + singles)
+    assert kept is not None and sorted(kept) == sorted(singles)
+
+
+@st.composite
+def _terms_and_mask(draw):
+    """Terms (p, n, x, q) whose promises q are among their next bits x, and a mask of next bits."""
+    terms = []
+    for _ in range(draw(st.integers(0, 6))):
+        x = draw(st.integers(0, 15))
+        terms.append((draw(st.integers(0, 7)), 0, x, x & draw(st.integers(0, 15))))
+    return terms, draw(st.integers(0, 15))
+
+
+@given(_terms_and_mask())
+@example(([(1, 0, 2, 2)], 2))  # the mask's only bit is the term's promise: nothing to remove
+@example(([(1, 0, 6, 2), (2, 0, 1, 0)], 2))
+def test_without_removes_the_masks_next_bits_but_promises_and_returns_the_same_list_when_none(case):
+    """_without's contract: the next bits of ``mask`` are removed from every term, except a bit that
+    is the term's promise; the result is pruned; and when no term has such a bit it is the same
+    list, unpruned (the shortcut).  (Survivors, seeds 2 and 3: the shortcut's test as
+    ``x & mask ^ ~q`` and ``x << mask & ~q``, which rebuilt and pruned lists with nothing to remove.)"""
+    terms, mask = case
+    out = ltl2tgba._without(terms, mask)
+    if not mask or not any(x & mask & ~q for _, _, x, q in terms):
+        assert out is terms
+        return
+    stripped = {(p, n, x & ~(mask & ~q), q) for p, n, x, q in terms}
+    assert set(out) == _reference(list(stripped))
+    assert all(not (x & mask & ~q) for _, _, x, q in out)
+
+
+@st.composite
+def _factors(draw):
+    """Factors as the tableau makes them: short irredundant term lists (consistent cubes, promises
+    among the next bits) over a few propositions and next bits, so that they often share some."""
+    factors = []
+    for _ in range(draw(st.integers(1, 5))):
+        terms = []
+        for _ in range(draw(st.integers(1, 3))):
+            p = draw(st.integers(0, 7))
+            x = draw(st.integers(0, 7))
+            terms.append((p, draw(st.integers(0, 7)) & ~p, x, x & draw(st.integers(0, 7))))
+        factors.append(ltl2tgba._prune(terms))
+    return factors
+
+
+def _flat(factors):
+    """The product of the factors, consistent cubes only, pruned."""
+    r = [(0, 0, 0, 0)]
+    for t in factors:
+        r = ltl2tgba._product(r, t)
+    return ltl2tgba._prune(r)
+
+
+@given(_factors())
+@example([[(1, 0, 0, 0)], [(1, 0, 2, 0)], [(4, 0, 2, 0)]])  # the third shares a next bit with the second only
+def test_conjoin_groups_are_independent_and_keep_the_product(factors):
+    """_Expander's factors: term lists over pairwise disjoint propositions, obligations and promises,
+    whose product is the expansion.  _conjoin must keep both.  (Survivor, seed 3: the running union
+    of the supports took the next bits from the propositions, so a factor sharing only next bits
+    with a merged group became a group of its own.)"""
+    out = ltl2tgba._Expander({})._conjoin(factors)
+    if out == [[]]:
+        assert _flat(factors) == []
+        return
+    sups = [ltl2tgba._support(t) for t in out]
+    assert all(ltl2tgba._independent(a, b) for i, a in enumerate(sups) for b in sups[:i])
+    assert set(_flat(out)) == set(_flat(factors))
