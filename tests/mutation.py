@@ -216,8 +216,8 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/degeneralize.py", "+        base = 0 if level >= k else level",
      "levels lie in 0..k (fresh() and the counter stop at k), so level >= k is level == k"),
     ("ltlkit/degeneralize.py", "+                while nxt != k and rank[nxt] in e.marks:",
-     "nxt starts at base <= k - 1 (k >= 1 there: k == 0 returned earlier) and grows by one, so the first "
-     "value that fails < k is k itself: != k stops at the same place"),
+     "nxt starts at base, which is 0 when k == 0 (every level is k then) and at most k - 1 otherwise, and "
+     "grows by one, so the first value that fails < k is k itself: != k stops at the same place"),
     ("ltlkit/wdba.py", "+    top = 2 * (count ** 1)",
      "every colour is top or top - 1 lowered by the decrements along the condensation, so top - 2 shifts "
      "every colour by the same even amount; only parities (verdicts) and min are used, both unchanged "
@@ -242,6 +242,12 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/hoa.py", "if len(tok) > 10 or int(tok) >= MAX_HOA_STATES:",
      "no leading zeros (hoa.lark), so 10 digits are >= 10**9 > MAX_HOA_STATES: the same error either way"),
     ("ltlkit/semantics.py", "v = nexts(c[ -1], k == fm.STRONG_NEXT)", "X and X[!] have one child: c[-1] is c[0]"),
+    # from the unseen seed-3 sample (10 a module), drawn before the tests below it were written
+    ("ltlkit/translate.py", 'if backend >= "spot":',
+     "check_choice has made backend 'native' or 'spot', and 'native' < 'spot': >= is =="),
+    ("ltlkit/translate.py", 'if acceptance == "generalized" and level > "high":',
+     "check_choice has made level 'low', 'medium' or 'high', and 'low' and 'medium' sort after 'high': "
+     "> 'high' is != 'high'"),
 ]
 
 

@@ -227,3 +227,20 @@ def test_the_first_vectorised_round_may_take_a_quarter_of_the_budget():
     allowed = np.ones((1, 1), dtype=bool)
     assert _preorder_matrix(1, moves, allowed, 6, 256).tolist() == [[True]]
     assert _preorder_matrix(1, moves, allowed, 6, 255) is None
+
+
+def _ring(n):
+    t = Label.true()
+    return Automaton(aps=("a",), num_states=n, initial=0, num_sets=1,
+                     edges=[(i, (i + 1) % n, t, (0,)) for i in range(n)])
+
+
+def test_matrix_budget_governs_automata_above_64_edges_only():
+    """_relation: above _SMALL = 64 edges the vectorised relation, within ``matrix_budget``; up to
+    it the pairs algorithm, within ``budget``.  A ring of equivalent states merges into one state
+    either way, unless the budget of its algorithm is 0.  (Survivor, seed 2: _SMALL = 65.)"""
+    assert reduce_by_simulation(_ring(64), matrix_budget=0).num_states == 1
+    assert reduce_by_simulation(_ring(64), budget=0).num_states == 64
+    ring = _ring(65)
+    assert reduce_by_simulation(ring, matrix_budget=0) is ring
+    assert reduce_by_simulation(ring, budget=0).num_states == 1

@@ -147,3 +147,61 @@ def test_conjoin_groups_are_independent_and_keep_the_product(factors):
     sups = [ltl2tgba._support(t) for t in out]
     assert all(ltl2tgba._independent(a, b) for i, a in enumerate(sups) for b in sups[:i])
     assert set(_flat(out)) == set(_flat(factors))
+
+
+# -- translate()'s pipeline (ltlkit/translate.py, seed 3) --------------------------------------------
+
+def _edges(aut):
+    return (aut.num_states, aut.initial, aut.num_sets, aut.state_based,
+            sorted((e.src, e.dst, e.label.cubes, tuple(sorted(e.marks))) for e in aut.edges))
+
+
+SB = [f for family, f in bench_formulas() if family == "sb"]
+
+
+def test_the_low_and_medium_levels_are_the_documented_pipelines():
+    """translate's ``level``: "low" is the plain tableau, trimmed; "medium" simplifies the formula
+    before translation and on every state, and simplifies the acceptance (with generalized
+    acceptance that is the result).  (Survivors, seed 3: "medium" without the state simplification,
+    "low" with the acceptance simplification, and "high" without it.)"""
+    from ltlkit import translate
+    from ltlkit.ltl2tgba import ltl_to_tgba
+    from ltlkit.postprocess import simplify_acceptance, trim
+    assert len(SB) >= 20
+    for text in SB:
+        f = parse(text)
+        low = translate(f, level="low", acceptance="generalized")
+        assert _edges(low) == _edges(trim(ltl_to_tgba(f))), text
+        medium = translate(f, level="medium", acceptance="generalized")
+        assert _edges(medium) == _edges(simplify_acceptance(trim(ltl_to_tgba(f, simplify=simplify)))), text
+
+
+def test_levels_are_compared_by_value():
+    """A level read at run time (a command line, a file) is an equal string, not the literal
+    object: it must choose the same pipeline.  (Survivor, seed 3: `level is "high"`.)"""
+    from ltlkit import translate
+    # containment simplification (level "high" only) takes the first from 6 states to 2
+    contained = ["((Xp0 U p1) | !X(p0 U (p0 & p1))) & G(p0 -> Fp1)",
+                 "G((p0 & p1 & !p2 & Xp2) -> X(X!p1 | (p2 U (!p2 U (p2 U (!p1 | p3))))))"]
+    assert translate(contained[0], level="".join(["hi", "gh"])).num_states == 2
+    for text in SB[:8] + contained:
+        for level in ("low", "medium", "high"):
+            read = "".join(list(level))  # equal, but another object
+            assert read is not level
+            assert _edges(translate(text, level=read)) == _edges(translate(text, level=level)), (text, level)
+
+
+def test_partitioned_translations_have_canonical_labels():
+    """translate's ``exclusive``: the labels are canonical modulo the partition, at every level, so
+    the reductions must use it.  (Survivor, seed 3: the partition built only without groups.)"""
+    from ltlkit import translate
+    from ltlkit.partition import Partition
+    texts = ["G((A -> A U B) & (B -> B U C) & (C -> C U D) & (D -> D U A))",
+             "F A & F(B & X F C) & G !D", "G(A -> F B) & G(C -> X !D)", "(A U B) | G F C"]
+    for exhaustive in (True, False):
+        groups = [{"A", "B", "C", "D"}]
+        for text in texts:
+            for acceptance in ("buchi", "generalized"):
+                aut = translate(text, exclusive=groups, exhaustive=exhaustive, acceptance=acceptance)
+                part = Partition(aut.aps, groups, exhaustive=exhaustive)
+                assert all(part.canonical(e.label) == e.label for e in aut.edges), (text, exhaustive)
