@@ -243,6 +243,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "no leading zeros (hoa.lark), so 10 digits are >= 10**9 > MAX_HOA_STATES: the same error either way"),
     ("ltlkit/semantics.py", "v = nexts(c[ -1], k == fm.STRONG_NEXT)", "X and X[!] have one child: c[-1] is c[0]"),
     # from the unseen seed-3 sample (10 a module), drawn before the tests below it were written
+    ("ltlkit/simulation.py", "+    if root < initial:",
+     "root is rep[initial], and _classes only sets rep[q] to some p < q (else rep[q] = q), so "
+     "root <= initial and != is <"),
     ("ltlkit/translate.py", 'if backend >= "spot":',
      "check_choice has made backend 'native' or 'spot', and 'native' < 'spot': >= is =="),
     ("ltlkit/translate.py", 'if acceptance == "generalized" and level > "high":',

@@ -244,3 +244,21 @@ def test_matrix_budget_governs_automata_above_64_edges_only():
     ring = _ring(65)
     assert reduce_by_simulation(ring, matrix_budget=0) is ring
     assert reduce_by_simulation(ring, budget=0).num_states == 1
+
+
+def test_the_vectorised_relation_needs_eight_times_states_by_edges_within_matrix_budget():
+    """_relation declines the vectorised relation when states squared or eight times states x edges
+    exceed ``matrix_budget`` (its arrays).  A ring of 65: 8 x 65 x 65 = 33,800, above 65 ** 2 and
+    above the rounds' work (65 nodes x 65 moves, one round).  (Survivor, seed 3: 8 * n ^ m.)"""
+    ring = _ring(65)
+    assert reduce_by_simulation(ring, matrix_budget=8 * 65 * 65).num_states == 1
+    assert reduce_by_simulation(ring, matrix_budget=8 * 65 * 65 - 1) is ring
+
+
+def test_the_default_matrix_budget_is_two_million():
+    """reduce_by_simulation's documented default ``matrix_budget=2_000_000``: a ring of 500 needs
+    8 x 500 x 500 = 2,000,000 exactly and merges; a ring of 501 is declined.  (Survivor, seed 3:
+    a default of 1,999,999.)"""
+    assert reduce_by_simulation(_ring(500)).num_states == 1
+    ring = _ring(501)
+    assert reduce_by_simulation(ring) is ring
