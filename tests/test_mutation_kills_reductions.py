@@ -262,3 +262,24 @@ def test_the_default_matrix_budget_is_two_million():
     assert reduce_by_simulation(_ring(500)).num_states == 1
     ring = _ring(501)
     assert reduce_by_simulation(ring) is ring
+
+
+@given(automata(aps=AB, max_states=5, max_edges=12))
+def test_merge_transient_leaves_no_transient_state_with_another_states_moves(aut):
+    """merge_transient repeats the merging until no group remains: in its result no transient
+    state has the successors, on the same letters, of another state (tests/test_sccreduce.py checks
+    the language).
+    (Survivor, seed 3: the fixpoint test `target <= identity`, which stopped before merging when
+    the first merged state went to a lower-numbered one.)"""
+    from ltlkit.sccreduce import _same_moves, _successors, transient_states
+    red = merge_transient(aut)
+    transient = transient_states(red)
+    moves = [_successors(red, s) for s in range(red.num_states)]
+    assert not any(transient[q] and _same_moves(moves[q], moves[p])
+                   for q in range(red.num_states) for p in range(red.num_states) if p != q)
+
+
+def test_a_transient_initial_state_merges_into_a_lower_numbered_one():
+    t = Label.true()
+    aut = Automaton(aps=("a",), num_states=2, initial=1, num_sets=1, edges=[(1, 0, t, ()), (0, 0, t, (0,))])
+    assert merge_transient(aut).num_states == 1
