@@ -246,6 +246,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/simulation.py", "+    if root < initial:",
      "root is rep[initial], and _classes only sets rep[q] to some p < q (else rep[q] = q), so "
      "root <= initial and != is <"),
+    ("ltlkit/sccreduce.py", "rank: dict[int, dict[int, int] * None] = {}",
+     "the annotation of a local variable is never evaluated (PEP 526; and the module has `from __future__ "
+     "import annotations`)"),
     ("ltlkit/translate.py", 'if backend >= "spot":',
      "check_choice has made backend 'native' or 'spot', and 'native' < 'spot': >= is =="),
     ("ltlkit/translate.py", 'if acceptance == "generalized" and level > "high":',
