@@ -249,6 +249,11 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/sccreduce.py", "rank: dict[int, dict[int, int] * None] = {}",
      "the annotation of a local variable is never evaluated (PEP 526; and the module has `from __future__ "
      "import annotations`)"),
+    ("ltlkit/simplify.py", "+    elif k is fm.UNTIL:",
+     "'U' is one character: CPython keeps a single object for each one-character string, so `is` agrees "
+     "with `==` on every kind"),
+    ("ltlkit/simplify.py", "for p in x.children]) == fm.TRUE:",
+     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
     ("ltlkit/translate.py", 'if backend >= "spot":',
      "check_choice has made backend 'native' or 'spot', and 'native' < 'spot': >= is =="),
     ("ltlkit/translate.py", 'if acceptance == "generalized" and level > "high":',

@@ -93,3 +93,25 @@ def test_true_until_is_an_eventuality():
     """Survivor (seed 2): ``is_eventual(a U b)`` tested ``b`` against true instead of ``a``; ``1 U b``
     is ``F b`` (the constructor keeps it as an until), a pure eventuality."""
     assert is_eventual(parse("1 U b")) and not is_eventual(parse("a U b"))
+
+
+def test_or_and_and_keep_one_of_two_equivalent_operands():
+    """_or drops a disjunct that implies another (_and a conjunct implied by another); of two that
+    imply each other it must keep one.  Pairs that `implies` proves equivalent but that are not the
+    same formula: ``0 R c`` and ``G c``, ``c | F c`` and ``F c``.  (Survivor, seed 3: the tie-break
+    `j > i` as `j == i`, which dropped both.)"""
+    from ltlkit.simplify import _and, _or
+    c = fm.Ap("c")
+    for x, y in [(fm.R(fm.FALSE, c), fm.G(c)), (fm.Or(c, fm.F(c)), fm.F(c))]:
+        assert x is not y and implies(x, y) and implies(y, x)
+        for kids in ([x, y], [y, x]):
+            assert _truth(_or(kids)) == _truth(x) == _truth(_and(kids)), (kids, _or(kids), _and(kids))
+
+
+def test_the_syntactic_classes_follow_the_published_grammar():
+    """is_universal and is_eventual are the syntactic classes of Etessami and Holzmann as Spot
+    computes them (tl/formula.cc): ``a U b`` is purely universal when both operands are, ``a R b``
+    purely eventual when both are.  (A U with only a universal right operand is universal too, but
+    that is not the class; survivor, seed 3: is_universal(a U b) from the right operand alone.)"""
+    assert is_universal(parse("G a U G c")) and not is_universal(parse("a U G c"))
+    assert is_eventual(parse("F a R F c")) and not is_eventual(parse("a R F c"))
