@@ -222,15 +222,13 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "every colour is top or top - 1 lowered by the decrements along the condensation, so top - 2 shifts "
      "every colour by the same even amount; only parities (verdicts) and min are used, both unchanged "
      "(Python's % gives the parity of negative colours too)"),
-    ("ltlkit/wdba.py", "+    cls = [- 2] * n",
+    ("ltlkit/wdba.py", "+    cls = [- ",
      "the initial class is never read: states reaching a cycle get int(accepting) before refinement and "
      "their signatures read only such states (closed under successors); the others lie on no cycle "
      "(every state on one seeds the closed set), so they form a DAG that Kahn's pass assigns successors "
      "first, each before a predecessor reads it; every entry is overwritten before it is returned"),
     ("ltlkit/wdba.py", "not closed[s] and pending[s] <= 0)",
      "pending holds counts of successors, >= 0 when the queue is made"),
-    ("ltlkit/wdba.py", "accepting[e.dst] is not status[c]:",
-     "accepting holds Python bools (bool(...)) and status copies them: `is not` on the two singletons is !="),
     # from the unseen seed-2 sample (10 a module) drawn after the seed-1 tests were written
     ("ltlkit/simplify.py", "+    elif k is fm.AND:",
      "'&' is one character: CPython keeps a single object for each one-character string, so `is` agrees "
@@ -254,6 +252,11 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "with `==` on every kind"),
     ("ltlkit/simplify.py", "for p in x.children]) == fm.TRUE:",
      "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+    ("ltlkit/wdba.py", "return [status.get(comp[s], True) for s in range(n)]",
+     "only SCCs without a sample cycle take the default (lasso(s) is None only on no cycle), and their "
+     "verdict is never read: _normal_acceptance reads the verdicts of cyclic SCCs only, _refuted skips "
+     "states without a lasso, and in the Büchi automata of the exactness check (_meet) a state on no "
+     "cycle is visited at most once, so its mark decides nothing"),
     ("ltlkit/translate.py", 'if backend >= "spot":',
      "check_choice has made backend 'native' or 'spot', and 'native' < 'spot': >= is =="),
     ("ltlkit/translate.py", 'if acceptance == "generalized" and level > "high":',

@@ -226,3 +226,19 @@ def test_the_on_the_fly_meet_on_cubes_agrees_with_the_one_on_truth_tables(left, 
                      num_states=right.num_states, initial=right.initial, num_sets=right.num_sets,
                      edges=[(e.src, e.dst, e.label, e.marks) for e in right.edges])
     assert _meet(left, wide) == _meet(left, right)
+
+
+def test_completion_on_cubes_beyond_max_table_aps():
+    """_complete adds a rejecting sink for the missing letters; beyond MAX_TABLE_APS propositions on
+    labels (no truth tables).  The same edges over 2 and over MAX_TABLE_APS + 1 propositions give
+    the same sink edges.  (Survivor, seed 3: the two paths swapped; tests/test_translate_depth.py
+    compares them on random labels.)"""
+    from ltlkit.wdba import _complete
+    a, b = Label.literal(0), Label.literal(1)
+    edges = [(0, 1, a), (0, 0, ~a & b), (1, 1, Label.true())]
+    for num_aps in (2, MAX_TABLE_APS + 1):
+        full, acc = _complete(2, edges, [False, True], Label.true(), num_aps)
+        assert acc == [False, True, False]
+        extra = full[len(edges):]
+        assert [(s, d) for s, d, _ in extra] == [(0, 2), (2, 2)], num_aps
+        assert extra[0][2].equivalent(~a & ~b) and extra[1][2] == Label.true()
