@@ -242,3 +242,17 @@ def test_completion_on_cubes_beyond_max_table_aps():
         extra = full[len(edges):]
         assert [(s, d) for s, d, _ in extra] == [(0, 2), (2, 2)], num_aps
         assert extra[0][2].equivalent(~a & ~b) and extra[1][2] == Label.true()
+
+
+def test_an_edge_entering_an_accepting_scc_advances_the_level_through_its_marks():
+    """degeneralize's Notes: an edge advances the level through as many consecutive marks as it
+    carries, an edge entering an SCC included.  State 1's loops always carry set 0 (a: {0},
+    !a: {0, 1}), so inside its SCC only levels 1 and 2 occur; the entering edge 0 -> 1 carries {0},
+    so it enters at level 1: three states.  Entering at level 0 adds a fourth.  (Survivor, seed 3:
+    the entry's loop condition `nxt >= k`, which never advanced.)"""
+    a = Label.literal(0)
+    aut = Automaton(aps=("a",), num_states=2, initial=0, num_sets=2,
+                    edges=[(0, 1, Label.true(), (0,)), (1, 1, a, (0,)), (1, 1, ~a, (0, 1))])
+    ba = degeneralize(aut)
+    assert sorted(ba.origins) == [(0, 0), (1, 1), (1, 2)]
+    assert all(accepts(ba, w) == accepts(aut, w) for w in _lassos(aut.aps, 1, 2))
