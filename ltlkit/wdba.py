@@ -514,10 +514,10 @@ def minimize_weak_deterministic(aut: Automaton) -> Automaton | None:
     accepting = [bool(aut.state_marks(s)) for s in range(n)]
     comp = strongly_connected(n, [e.src for e in aut.edges], [e.dst for e in aut.edges]).tolist()
     status: dict[int, bool] = {}
-    for e in aut.edges:
+    for e in aut.edges:  # every state of a cyclic SCC is the source of one of its internal edges
         if comp[e.src] == comp[e.dst]:
             c = comp[e.src]
-            if status.setdefault(c, accepting[e.src]) != accepting[e.src] or accepting[e.dst] != status[c]:
+            if status.setdefault(c, accepting[e.src]) != accepting[e.src]:
                 return None
     # states on no cycle: their acceptance does not matter; take Löding's normal form
     edges = [(e.src, e.dst, e.label) for e in aut.edges]

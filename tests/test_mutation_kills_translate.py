@@ -14,7 +14,7 @@ from hypothesis import example, given
 from hypothesis import strategies as st
 
 from conftest import bench_formulas
-from ltlkit import ltl2tgba, parse
+from ltlkit import degeneralize, ltl2tgba, parse
 from ltlkit.formula import nnf
 from ltlkit.simplify import simplify
 from ltlkit.strategies import formulas
@@ -205,3 +205,50 @@ def test_partitioned_translations_have_canonical_labels():
                 aut = translate(text, exclusive=groups, exhaustive=exhaustive, acceptance=acceptance)
                 part = Partition(aut.aps, groups, exhaustive=exhaustive)
                 assert all(part.canonical(e.label) == e.label for e in aut.edges), (text, exhaustive)
+
+
+# -- translate()'s pipeline (ltlkit/translate.py, seed 2: the module's first sample) -----------------
+
+def test_buchi_acceptance_is_state_based_buchi_at_every_level():
+    """acceptance="buchi": state-based Büchi, one set on states, whatever the level.  (Survivors,
+    seed 2: `acceptance < "generalized"` and `... or level != "high"`, which returned the
+    generalized automaton for "low" and "medium".)"""
+    from ltlkit import translate
+    for text in SB[:10]:
+        for level in ("low", "medium", "high"):
+            aut = translate(text, level=level)
+            assert aut.state_based and aut.num_sets == 1, (text, level)
+
+
+def test_generalized_high_takes_the_buchi_automaton_when_it_is_smaller():
+    """acceptance="generalized", level="high": the smallest of the automata, the Büchi ones
+    included.  ``F p0 -> (!p1 U p0)``'s minimal WDBA has 3 states, its reduced TGBA 4.  (Survivor,
+    seed 2: generalized acceptance returned the TGBA at every level.)"""
+    from ltlkit import translate
+    text = "Fp0 -> (!p1 U p0)"
+    tgba = translate(text, level="medium", acceptance="generalized")
+    aut = translate(text, acceptance="generalized")
+    assert tgba.num_states == 4 and aut.num_states == 3 and isinstance(aut.origins[0], frozenset)
+
+
+def test_high_level_minimizes_obligations_into_a_wdba():
+    """level="high": a minimal weak deterministic automaton when the property is an obligation (its
+    origins are frozensets of formulas); "medium" never builds one.  (Survivor, seed 2: the WDBA
+    tried at every level but "high".)"""
+    from ltlkit import translate
+    for text in ["Fp0 -> (!p1 U p0)", "G(p0 -> G!p1)", "F a & F b"]:
+        assert isinstance(translate(text).origins[0], frozenset), text
+        assert not isinstance(translate(text, level="medium").origins[0], frozenset), text
+    assert translate("Fp0 -> (!p1 U p0)").num_states == 3
+
+
+def test_medium_takes_the_smaller_of_its_degeneralizations():
+    """_buchi with one try ("medium"): the smallest candidate, here the degeneralization of the
+    single-mark automaton (5 states, against 7 for the counter construction).  (Survivor, seed 2:
+    the largest candidate.)"""
+    from ltlkit import translate
+    from ltlkit.postprocess import trim
+    text = "G(p0 -> F(p1 & XFp2))"
+    tgba = translate(text, level="medium", acceptance="generalized")
+    assert tgba.num_sets > 1 and trim(degeneralize(tgba)).num_states == 7
+    assert translate(text, level="medium").num_states == 5
