@@ -244,7 +244,7 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/simulation.py", "+    if root < initial:",
      "root is rep[initial], and _classes only sets rep[q] to some p < q (else rep[q] = q), so "
      "root <= initial and != is <"),
-    ("ltlkit/sccreduce.py", "rank: dict[int, dict[int, int] * None] = {}",
+    ("ltlkit/sccreduce.py", "+    rank: dict[int, dict[int, int] ",
      "the annotation of a local variable is never evaluated (PEP 526; and the module has `from __future__ "
      "import annotations`)"),
     ("ltlkit/simplify.py", "+    elif k is fm.UNTIL:",
@@ -257,6 +257,8 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "verdict is never read: _normal_acceptance reads the verdicts of cyclic SCCs only, _refuted skips "
      "states without a lasso, and in the Büchi automata of the exactness check (_meet) a state on no "
      "cycle is visited at most once, so its mark decides nothing"),
+    ("ltlkit/translate.py", 'if acceptance >= "generalized" and tgba.num_states <= ba.num_states:',
+     "check_choice has made acceptance 'buchi' or 'generalized', and 'buchi' < 'generalized': >= is =="),
     ("ltlkit/translate.py", 'if backend >= "spot":',
      "check_choice has made backend 'native' or 'spot', and 'native' < 'spot': >= is =="),
     ("ltlkit/translate.py", 'if acceptance == "generalized" and level > "high":',
