@@ -259,6 +259,13 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "cycle is visited at most once, so its mark decides nothing"),
     ("ltlkit/translate.py", 'if acceptance >= "generalized" and tgba.num_states <= ba.num_states:',
      "check_choice has made acceptance 'buchi' or 'generalized', and 'buchi' < 'generalized': >= is =="),
+    ("ltlkit/wdba.py", "+    top = 2 >> (count + 1)",
+     "for count >= 1 the mutant's top is 0, an even shift of every colour (see `top = 2 * (count ** 1)` "
+     "above: only parities and min are read); count == 0 means no state, so no colour is read"),
+    ("ltlkit/degeneralize.py", "if comp[e.src] <= comp[e.dst] and not e.marks >= full:",
+     "strongly_connected labels components as they close (reverse topological order, Tarjan's and "
+     "scipy's alike; tests/test_mutation_kills_automata.py checks it), so an edge between components "
+     "goes from a higher label to a lower one: <= holds only when the labels are equal"),
     ("ltlkit/translate.py", 'if backend >= "spot":',
      "check_choice has made backend 'native' or 'spot', and 'native' < 'spot': >= is =="),
     ("ltlkit/translate.py", 'if acceptance == "generalized" and level > "high":',

@@ -256,3 +256,40 @@ def test_an_edge_entering_an_accepting_scc_advances_the_level_through_its_marks(
     ba = degeneralize(aut)
     assert sorted(ba.origins) == [(0, 0), (1, 1), (1, 2)]
     assert all(accepts(ba, w) == accepts(aut, w) for w in _lassos(aut.aps, 1, 2))
+
+
+def test_degeneralize_rejects_an_order_that_is_no_permutation_and_says_of_what():
+    import pytest
+    from ltlkit import OptionError
+    aut = Automaton(aps=("a",), num_states=1, initial=0, num_sets=2, edges=[(0, 0, Label.true(), {0})])
+    with pytest.raises(OptionError, match=r"order must be a permutation of 0\.\.1$"):
+        degeneralize(aut, order=(0, 0))
+
+
+def test_an_accepting_scc_numbered_above_256_is_accepting():
+    """Components are numbered as they close, so a cycle before a chain of 300 states gets a label
+    above 256, which CPython does not cache: two states' labels are equal but not the same object.
+    (Survivor, seed 2: `comp[e.src] is comp[e.dst]`, which found that SCC rejecting.)"""
+    t = Label.true()
+    chain = [(i, i + 1, t, ()) for i in range(1, 301)]
+    aut = Automaton(aps=("a",), num_states=302, initial=0, num_sets=1,
+                    edges=[(0, 1, t, (0,)), (1, 0, t, (0,))] + chain)
+    from ltlkit.graph import strongly_connected
+    comp = strongly_connected(302, [e.src for e in aut.edges], [e.dst for e in aut.edges]).tolist()
+    assert comp[0] == comp[1] > 256
+    from ltlkit import Lasso
+    assert accepts(aut, Lasso([], [frozenset()])) and accepts(degeneralize(aut), Lasso([], [frozenset()]))
+
+
+def test_components_are_numbered_in_reverse_topological_order():
+    """strongly_connected labels a component when it closes (Tarjan's order, and scipy's for large
+    graphs), so every edge between components goes from a higher label to a lower one; degeneralize
+    relies on it (EQUIVALENT in tests/mutation.py: `comp[e.src] <= comp[e.dst]`)."""
+    import numpy as np
+    from ltlkit.graph import _SMALL_GRAPH, strongly_connected
+    rng = np.random.default_rng(7)
+    for n, m in [(50, 60), (400, 500), (5000, 2 * _SMALL_GRAPH)]:  # the last goes to scipy
+        src, dst = rng.integers(0, n, m), rng.integers(0, n, m)
+        comp = strongly_connected(n, src.tolist(), dst.tolist())
+        assert len(set(comp.tolist())) > n // 2
+        assert not (comp[src] < comp[dst]).any()
