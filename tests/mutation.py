@@ -266,6 +266,13 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "strongly_connected labels components as they close (reverse topological order, Tarjan's and "
      "scipy's alike; tests/test_mutation_kills_automata.py checks it), so an edge between components "
      "goes from a higher label to a lower one: <= holds only when the labels are equal"),
+    ("ltlkit/containment.py", "if len(_signatures) >= 1_000:",
+     "only empties the memo of signatures one alphabet earlier: the same results, computed afresh"),
+    ("ltlkit/containment.py", "[letter() for _ in range(rng.randint( 2, 3))]))",
+     "the sample words only filter: a pair that a sample word refutes is not contained (the word is a "
+     "witness) and every other pair is decided by translation or left undecided by the bound, as without "
+     "the filter (tests/test_containment.py: the filtered rewrite equals plain contained()'s), so other "
+     "words change only the time"),
     ("ltlkit/translate.py", 'if backend >= "spot":',
      "check_choice has made backend 'native' or 'spot', and 'native' < 'spot': >= is =="),
     ("ltlkit/translate.py", 'if acceptance == "generalized" and level > "high":',
