@@ -273,6 +273,11 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "witness) and every other pair is decided by translation or left undecided by the bound, as without "
      "the filter (tests/test_containment.py: the filtered rewrite equals plain contained()'s), so other "
      "words change only the time"),
+    ("ltlkit/ltl2tgba.py", "+            union = (union[0] | sup[0], union[1] | sup[1], union[ 1] | sup[2])",
+     "the running union only feeds `_independent(sup, union)`; a term's promise bits are among its next "
+     "bits, so the union's promises are within its next bits and the mutant's third component lies between "
+     "the true promises and the next bits: sup[2] & it != 0 implies sup[1] & union[1] != 0, which the "
+     "second test already decides, so every independence verdict is the same"),
     ("ltlkit/translate.py", 'if backend >= "spot":',
      "check_choice has made backend 'native' or 'spot', and 'native' < 'spot': >= is =="),
     ("ltlkit/translate.py", 'if acceptance == "generalized" and level > "high":',

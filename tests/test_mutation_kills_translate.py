@@ -252,3 +252,44 @@ def test_medium_takes_the_smaller_of_its_degeneralizations():
     tgba = translate(text, level="medium", acceptance="generalized")
     assert tgba.num_sets > 1 and trim(degeneralize(tgba)).num_states == 7
     assert translate(text, level="medium").num_states == 5
+
+
+# -- seed 4 (drawn on the final code) ----------------------------------------------------------------
+
+def test_small_automata_of_non_syntactic_obligations_get_their_wdba():
+    """level="high" tries the WDBA for syntactic obligations and for automata of at most 64 edges.
+    This response formula is no syntactic obligation, its TGBA is small, and its minimal WDBA has 4
+    states (the Büchi automaton 7).  (Survivor, seed 4: `num_edges == 64`.)"""
+    from ltlkit import translate
+    from ltlkit.formula import nnf
+    from ltlkit.simplify import is_syntactic_obligation
+    text = "G((p0 & Fp1) -> (!p2 U (p1 | (!p2 & p3 & X(!p2 U p4)))))"
+    assert not is_syntactic_obligation(nnf(parse(text)))
+    assert translate(text, level="medium", acceptance="generalized").num_edges < 64
+    aut = translate(text)
+    assert aut.num_states == 4 and isinstance(aut.origins[0], frozenset)
+
+
+def test_high_tries_several_orders_and_medium_one():
+    """level="high" degeneralizes with several acceptance-set orders and reduces the two smallest by
+    simulation; "medium" takes one order, unreduced.  Figures of the two pipelines on two DAC
+    formulas.  (Survivor, seed 4: the tries of the two levels swapped.)"""
+    from ltlkit import translate
+    assert translate("G((p0 & XFp1) -> XF(p1 & Fp2))").num_states == 6
+    assert translate("G((p0 & !p1 & Fp1) -> (!p2 U (p1 | p3)))", level="medium").num_states == 4
+
+
+def test_strong_release_and_until_do_not_depend_on_which_proposition_is_first():
+    """The tableau's terms for ``M`` and ``U`` must constrain only their operands' propositions.  With
+    ``a`` first (bit 0) and the operands over ``b`` and ``c``, a word where ``a`` holds while the
+    operator waits tells a stray literal apart.  (Survivor, seed 4: M's waiting term carried ``!a``,
+    which is harmless when the left operand is ``a`` itself.)"""
+    import itertools
+    from ltlkit import Lasso, accepts, holds
+    from ltlkit.ltl2tgba import ltl_to_tgba
+    letters = [frozenset(s) for n in range(4) for s in itertools.combinations("abc", n)]
+    words = [Lasso(list(p), [c]) for p in itertools.product(letters, repeat=2) for c in letters]
+    for text in ["a & (b M c)", "a & (c M b)", "a & (b U c)", "a & (b R c)", "a & (b W c)", "X a & (b M c)"]:
+        f = parse(text)
+        aut = ltl_to_tgba(f)
+        assert all(accepts(aut, w) == holds(f, w) for w in words), text
