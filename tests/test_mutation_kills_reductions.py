@@ -283,3 +283,22 @@ def test_a_transient_initial_state_merges_into_a_lower_numbered_one():
     t = Label.true()
     aut = Automaton(aps=("a",), num_states=2, initial=1, num_sets=1, edges=[(1, 0, t, ()), (0, 0, t, (0,))])
     assert merge_transient(aut).num_states == 1
+
+
+def test_the_vectorised_relation_sees_every_atom_of_the_second_word():
+    """_preorder_matrix packs the atoms 64 to a word.  Over 7 propositions, 66 labels: the letters
+    0..64 alone and the other 63 together, so 66 atoms, two words.  State 0 moves on each label to a
+    sink of its own (all equivalent, accepting); state 1 likewise on every label but one, L: 1
+    simulates 0 for no L.  Each L in turn, so each atom is the missing one once.  (Survivor, seed 4:
+    the second word's atoms counted from 65 * w, which lost atom 64.)"""
+    t = Label.true()
+    aps = tuple(f"p{i}" for i in range(7))
+    labels = [Label([(m, 127 & ~m)]) for m in range(65)] + [Label([(m, 127 & ~m) for m in range(65, 128)])]
+    n = 2 + len(labels)
+    sinks = [(s, s, t, (0,)) for s in range(2, n)]
+    moves_of_0 = [(0, 2 + i, lab, ()) for i, lab in enumerate(labels)]
+    for missing in range(len(labels)):
+        moves_of_1 = [(1, 2 + i, lab, ()) for i, lab in enumerate(labels) if i != missing]
+        aut = Automaton(aps=aps, num_states=n, initial=0, num_sets=1, edges=moves_of_0 + moves_of_1 + sinks)
+        rel = direct_simulation(aut)
+        assert (0, 1) not in rel and (1, 0) in rel and (2, n - 1) in rel, missing
