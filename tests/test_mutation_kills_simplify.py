@@ -115,3 +115,19 @@ def test_the_syntactic_classes_follow_the_published_grammar():
     that is not the class; survivor, seed 3: is_universal(a U b) from the right operand alone.)"""
     assert is_universal(parse("G a U G c")) and not is_universal(parse("a U G c"))
     assert is_eventual(parse("F a R F c")) and not is_eventual(parse("a R F c"))
+
+
+def test_suspendable_operands_leave_a_next():
+    """X(a & GF b) = X a & GF b (a suspendable formula is its own X), and likewise under |.
+    (Survivor, seed 4: the list of operands built with ** instead of +, a TypeError no test reached.)"""
+    assert str(simplify(parse("X(a & G F b)"))) == "GFb & Xa"
+    assert str(simplify(parse("X(a | G F b)"))) == "GFb | Xa"
+    for text in ("X(a & G F c)", "X(a | G F c)"):
+        assert _truth(simplify(parse(text))) == _truth(parse(text))
+
+
+def test_always_implies_a_weak_until_of_either_operand():
+    """implies(G f, a W b) when f implies a | b: G a implies a W b (the run stays in a).  (Survivor,
+    seed 4: the W target taken as b alone, the R rule's.)"""
+    assert implies(parse("G a"), parse("a W b")) and implies(parse("G(a & c)"), parse("a W b"))
+    assert all(not x or y for x, y in zip(_truth(parse("G a")), _truth(parse("a W b"))))  # and it is true
