@@ -293,3 +293,30 @@ def test_components_are_numbered_in_reverse_topological_order():
         comp = strongly_connected(n, src.tolist(), dst.tolist())
         assert len(set(comp.tolist())) > n // 2
         assert not (comp[src] < comp[dst]).any()
+
+
+def test_a_rejecting_scc_with_a_marked_way_out_keeps_single_copies():
+    """States 0 and 1 form an SCC whose edges carry only set 0 (rejecting: set 1 is missing); the
+    edge out of it to the accepting sink 2 carries set 1.  An outgoing edge is no part of the SCC,
+    so 0 and 1 keep one copy each.  (Survivor, seed 4: `comp[e.src] >= comp[e.dst]`, which counted
+    the marks of edges leaving an SCC, labelled higher than their targets, as its own.)"""
+    t = Label.true()
+    aut = Automaton(aps=("a",), num_states=3, initial=0, num_sets=2,
+                    edges=[(0, 1, t, (0,)), (1, 0, t, (0,)), (1, 2, t, (1,)), (2, 2, t, (0, 1))])
+    ba = degeneralize(aut)
+    assert sorted(q for q, _ in ba.origins) == [0, 1, 2]
+    assert all(accepts(ba, w) == accepts(aut, w) for w in _lassos(aut.aps, 1, 2))
+
+
+def test_the_wdba_of_an_automaton_with_more_than_256_subsets_keeps_its_accepting_cycle():
+    """A chain of 300 states into an accepting sink (every word accepted): the powerset has 301
+    subsets, and the sample cycle of the sink, numbered 300, is found by comparing state numbers by
+    value (CPython caches only small ints).  (Survivor, seed 4: `v is s`, which found no cycle there
+    and gave a WDBA that accepts nothing.)"""
+    from ltlkit import Lasso
+    from ltlkit.wdba import minimize_wdba
+    t = Label.true()
+    aut = Automaton(aps=("a",), num_states=301, initial=0, num_sets=1, state_based=True,
+                    edges=[(i, i + 1, t, ()) for i in range(300)] + [(300, 300, t, (0,))])
+    wdba = minimize_wdba(aut, negation=None, obligation=True)
+    assert wdba is not None and accepts(wdba, Lasso([], [frozenset()]))
