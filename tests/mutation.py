@@ -278,6 +278,12 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "bits, so the union's promises are within its next bits and the mutant's third component lies between "
      "the true promises and the next bits: sup[2] & it != 0 implies sup[1] & union[1] != 0, which the "
      "second test already decides, so every independence verdict is the same"),
+    ("ltlkit/containment.py", "alphabet = tuple(sorted(f.aps & g.aps)) if aps is None else aps",
+     "the alphabet only shapes the sample words (a proposition outside it is false on all of them): a "
+     "refutation is still a real word satisfying f and not g, and every other pair is decided as without "
+     "the filter, so contained() answers the same; only the time differs"),
+    ("ltlkit/containment.py", "if len(_samples) > 999:",
+     "only decides when the memo of sample encodings is emptied; it is rebuilt the same (seeded) way"),
     ("ltlkit/translate.py", 'if backend >= "spot":',
      "check_choice has made backend 'native' or 'spot', and 'native' < 'spot': >= is =="),
     ("ltlkit/translate.py", 'if acceptance == "generalized" and level > "high":',
