@@ -67,6 +67,8 @@ MODULES = {
     "ltlkit/sccreduce.py": ["tests/test_sccreduce.py", "tests/test_mutation_kills_reductions.py"],
     "ltlkit/ltl2tgba.py": ["tests/test_translate.py", "tests/test_oracles.py", "tests/test_quality.py",
                            "tests/test_fast_paths.py", "tests/test_mutation_kills_translate.py"],
+    "ltlkit/translate.py": ["tests/test_translate.py", "tests/test_quality.py", "tests/test_oracles.py",
+                            "tests/test_fast_paths.py", "tests/test_mutation_kills_translate.py"],
     "ltlkit/simulation.py": ["tests/test_quality.py", "tests/test_oracles.py", "tests/test_fast_paths.py",
                              "tests/test_mutation_kills_reductions.py"],
     "ltlkit/degeneralize.py": ["tests/test_automata.py", "tests/test_quality.py", "tests/test_oracles.py",
@@ -246,21 +248,19 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/degeneralize.py", "+        base = 0 if level >= k else level",
      "levels lie in 0..k (fresh() and the counter stop at k), so level >= k is level == k"),
     ("ltlkit/degeneralize.py", "+                while nxt != k and rank[nxt] in e.marks:",
-     "nxt starts at base <= k - 1 (k >= 1 there: k == 0 returned earlier) and grows by one, so the first "
-     "value that fails < k is k itself: != k stops at the same place"),
+     "nxt starts at base, which is 0 when k == 0 (every level is k then) and at most k - 1 otherwise, and "
+     "grows by one, so the first value that fails < k is k itself: != k stops at the same place"),
     ("ltlkit/wdba.py", "+    top = 2 * (count ** 1)",
      "every colour is top or top - 1 lowered by the decrements along the condensation, so top - 2 shifts "
      "every colour by the same even amount; only parities (verdicts) and min are used, both unchanged "
      "(Python's % gives the parity of negative colours too)"),
-    ("ltlkit/wdba.py", "+    cls = [- 2] * n",
+    ("ltlkit/wdba.py", "+    cls = [- ",
      "the initial class is never read: states reaching a cycle get int(accepting) before refinement and "
      "their signatures read only such states (closed under successors); the others lie on no cycle "
      "(every state on one seeds the closed set), so they form a DAG that Kahn's pass assigns successors "
      "first, each before a predecessor reads it; every entry is overwritten before it is returned"),
     ("ltlkit/wdba.py", "not closed[s] and pending[s] <= 0)",
      "pending holds counts of successors, >= 0 when the queue is made"),
-    ("ltlkit/wdba.py", "accepting[e.dst] is not status[c]:",
-     "accepting holds Python bools (bool(...)) and status copies them: `is not` on the two singletons is !="),
     # from the unseen seed-2 sample (10 a module) drawn after the seed-1 tests were written
     ("ltlkit/simplify.py", "+    elif k is fm.AND:",
      "'&' is one character: CPython keeps a single object for each one-character string, so `is` agrees "
@@ -272,6 +272,55 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/hoa.py", "if len(tok) > 10 or int(tok) >= MAX_HOA_STATES:",
      "no leading zeros (hoa.lark), so 10 digits are >= 10**9 > MAX_HOA_STATES: the same error either way"),
     ("ltlkit/semantics.py", "v = nexts(c[ -1], k == fm.STRONG_NEXT)", "X and X[!] have one child: c[-1] is c[0]"),
+    # from the unseen seed-3 sample (10 a module), drawn before the tests below it were written
+    ("ltlkit/simulation.py", "+    if root < initial:",
+     "root is rep[initial], and _classes only sets rep[q] to some p < q (else rep[q] = q), so "
+     "root <= initial and != is <"),
+    ("ltlkit/sccreduce.py", "+    rank: dict[int, dict[int, int] ",
+     "the annotation of a local variable is never evaluated (PEP 526; and the module has `from __future__ "
+     "import annotations`)"),
+    ("ltlkit/simplify.py", "+    elif k is fm.UNTIL:",
+     "'U' is one character: CPython keeps a single object for each one-character string, so `is` agrees "
+     "with `==` on every kind"),
+    ("ltlkit/simplify.py", "for p in x.children]) == fm.TRUE:",
+     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+    ("ltlkit/wdba.py", "return [status.get(comp[s], True) for s in range(n)]",
+     "only SCCs without a sample cycle take the default (lasso(s) is None only on no cycle), and their "
+     "verdict is never read: _normal_acceptance reads the verdicts of cyclic SCCs only, _refuted skips "
+     "states without a lasso, and in the Büchi automata of the exactness check (_meet) a state on no "
+     "cycle is visited at most once, so its mark decides nothing"),
+    ("ltlkit/translate.py", 'if acceptance >= "generalized" and tgba.num_states <= ba.num_states:',
+     "check_choice has made acceptance 'buchi' or 'generalized', and 'buchi' < 'generalized': >= is =="),
+    ("ltlkit/wdba.py", "+    top = 2 >> (count + 1)",
+     "for count >= 1 the mutant's top is 0, an even shift of every colour (see `top = 2 * (count ** 1)` "
+     "above: only parities and min are read); count == 0 means no state, so no colour is read"),
+    ("ltlkit/degeneralize.py", "if comp[e.src] <= comp[e.dst] and not e.marks >= full:",
+     "strongly_connected labels components as they close (reverse topological order, Tarjan's and "
+     "scipy's alike; tests/test_mutation_kills_automata.py checks it), so an edge between components "
+     "goes from a higher label to a lower one: <= holds only when the labels are equal"),
+    ("ltlkit/containment.py", "if len(_signatures) >= 1_000:",
+     "only empties the memo of signatures one alphabet earlier: the same results, computed afresh"),
+    ("ltlkit/containment.py", "[letter() for _ in range(rng.randint( 2, 3))]))",
+     "the sample words only filter: a pair that a sample word refutes is not contained (the word is a "
+     "witness) and every other pair is decided by translation or left undecided by the bound, as without "
+     "the filter (tests/test_containment.py: the filtered rewrite equals plain contained()'s), so other "
+     "words change only the time"),
+    ("ltlkit/ltl2tgba.py", "+            union = (union[0] | sup[0], union[1] | sup[1], union[ 1] | sup[2])",
+     "the running union only feeds `_independent(sup, union)`; a term's promise bits are among its next "
+     "bits, so the union's promises are within its next bits and the mutant's third component lies between "
+     "the true promises and the next bits: sup[2] & it != 0 implies sup[1] & union[1] != 0, which the "
+     "second test already decides, so every independence verdict is the same"),
+    ("ltlkit/containment.py", "alphabet = tuple(sorted(f.aps & g.aps)) if aps is None else aps",
+     "the alphabet only shapes the sample words (a proposition outside it is false on all of them): a "
+     "refutation is still a real word satisfying f and not g, and every other pair is decided as without "
+     "the filter, so contained() answers the same; only the time differs"),
+    ("ltlkit/containment.py", "if len(_samples) > 999:",
+     "only decides when the memo of sample encodings is emptied; it is rebuilt the same (seeded) way"),
+    ("ltlkit/translate.py", 'if backend >= "spot":',
+     "check_choice has made backend 'native' or 'spot', and 'native' < 'spot': >= is =="),
+    ("ltlkit/translate.py", 'if acceptance == "generalized" and level > "high":',
+     "check_choice has made level 'low', 'medium' or 'high', and 'low' and 'medium' sort after 'high': "
+     "> 'high' is != 'high'"),
 ]
 
 

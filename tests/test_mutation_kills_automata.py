@@ -10,10 +10,11 @@ are worked out by hand in each docstring.
 from hypothesis import given
 from hypothesis import strategies as st
 
-from ltlkit import degeneralize
+from ltlkit import accepts, degeneralize
 from ltlkit.automaton import Automaton
 from ltlkit.degeneralize import single_mark
 from ltlkit.label import MAX_TABLE_APS, Label, from_truth_table
+from ltlkit.strategies import automata
 from ltlkit.wdba import _complete, _normal_acceptance, minimize_weak_deterministic
 
 
@@ -149,3 +150,173 @@ def test_the_powerset_ranges_over_every_letter_by_default():
     from ltlkit.wdba import powerset
     aut = translate("a U b", acceptance="generalized")
     assert powerset(aut, max_states=16) == powerset(aut, max_states=16, care=Label.true())
+
+
+# -- survivors of the unseen seed-2 sample ----------------------------------------------------------
+
+def _accepting_sccs(aut):
+    """Per state, whether its SCC (networkx's) has internal edges that together carry every set."""
+    import networkx as nx
+    g = nx.DiGraph()
+    g.add_nodes_from(range(aut.num_states))
+    g.add_edges_from((e.src, e.dst) for e in aut.edges)
+    comp = {s: i for i, scc in enumerate(nx.strongly_connected_components(g)) for s in scc}
+    seen: dict = {}
+    for e in aut.edges:
+        if comp[e.src] == comp[e.dst]:
+            seen.setdefault(comp[e.src], set()).update(e.marks)
+    return [comp[s] in seen and len(seen[comp[s]]) == aut.num_sets for s in range(aut.num_states)]
+
+
+def _lassos(aps, prefix=2, cycle=2):
+    import itertools
+    from ltlkit import Lasso
+    letters = [frozenset(a for a, bit in zip(aps, bits) if bit) for bits in itertools.product((0, 1), repeat=len(aps))]
+    return [Lasso(list(pre), list(cyc)) for p in range(prefix + 1) for c in range(1, cycle + 1)
+            for pre in itertools.product(letters, repeat=p) for cyc in itertools.product(letters, repeat=c)]
+
+
+@given(automata(aps=("a", "b"), max_states=5, max_sets=3, max_edges=12))
+def test_states_outside_accepting_sccs_keep_a_single_copy(aut):
+    """degeneralize's Notes: levels only matter inside an accepting SCC, states of other SCCs keep a
+    single copy.  (Survivor, seed 2: a state entered from its own rejecting SCC at level -1 while
+    the initial state starts at level 0: two copies of it.)"""
+    ba = degeneralize(aut)
+    if ba is aut:
+        return
+    accepting = _accepting_sccs(aut)
+    copies = [0] * aut.num_states
+    for q, _ in ba.origins:
+        copies[q] += 1
+    assert all(copies[q] <= 1 for q in range(aut.num_states) if not accepting[q]), (copies, accepting)
+    assert all(accepts(ba, w) == accepts(aut, w) for w in _lassos(aut.aps, 1, 2))
+
+
+def test_an_initial_state_on_a_rejecting_cycle_has_one_copy():
+    a = Label.literal(0)
+    aut = Automaton(aps=("a",), num_states=2, initial=0, num_sets=1,
+                    edges=[(0, 0, ~a, ()), (0, 1, a, ()), (1, 1, Label.true(), (0,))])
+    ba = degeneralize(aut)
+    assert ba.num_states == 2 and sorted(q for q, _ in ba.origins) == [0, 1]
+
+
+def test_the_label_split_spends_the_product_of_cube_counts():
+    """_split beyond MAX_TABLE_APS: each split of the regions by a label ``t`` costs (cubes of the
+    regions) x (cubes of t + cubes of !t).  Splitting 'every letter' by a, then by b: 1 x (1 + 1)
+    then 2 x (1 + 1), 6 in all: a budget of 6 suffices and is used up, one of 5 does not.
+    (Survivor, seed 2: the cost as 1 & 1.)"""
+    import pytest
+    from ltlkit.wdba import _TooLarge, _split
+    a, b = Label.literal(0), Label.literal(1)
+    work = [6]
+    regions = _split([(a, 0), (b, 1)], Label.true(), MAX_TABLE_APS + 1, work=work)
+    assert work == [0] and len(regions) == 3
+    with pytest.raises(_TooLarge):
+        _split([(a, 0), (b, 1)], Label.true(), MAX_TABLE_APS + 1, work=[5])
+
+
+@given(automata(aps=("a", "b"), max_states=3, max_edges=6), automata(aps=("a", "b"), max_states=3, max_edges=6))
+def test_the_on_the_fly_meet_on_cubes_agrees_with_the_one_on_truth_tables(left, right):
+    """Over more than MAX_TABLE_APS propositions _meet intersects labels as cubes; propositions that
+    no label mentions change nothing, so the verdict is the truth-table one (which
+    tests/test_fast_paths.py checks against the product).  (Survivor, seed 2: the cube test
+    inverted.)"""
+    from ltlkit.wdba import _meet
+    wide = Automaton(aps=right.aps + tuple(f"z{i}" for i in range(MAX_TABLE_APS)),
+                     num_states=right.num_states, initial=right.initial, num_sets=right.num_sets,
+                     edges=[(e.src, e.dst, e.label, e.marks) for e in right.edges])
+    assert _meet(left, wide) == _meet(left, right)
+
+
+def test_completion_on_cubes_beyond_max_table_aps():
+    """_complete adds a rejecting sink for the missing letters; beyond MAX_TABLE_APS propositions on
+    labels (no truth tables).  The same edges over 2 and over MAX_TABLE_APS + 1 propositions give
+    the same sink edges.  (Survivor, seed 3: the two paths swapped; tests/test_translate_depth.py
+    compares them on random labels.)"""
+    from ltlkit.wdba import _complete
+    a, b = Label.literal(0), Label.literal(1)
+    edges = [(0, 1, a), (0, 0, ~a & b), (1, 1, Label.true())]
+    for num_aps in (2, MAX_TABLE_APS + 1):
+        full, acc = _complete(2, edges, [False, True], Label.true(), num_aps)
+        assert acc == [False, True, False]
+        extra = full[len(edges):]
+        assert [(s, d) for s, d, _ in extra] == [(0, 2), (2, 2)], num_aps
+        assert extra[0][2].equivalent(~a & ~b) and extra[1][2] == Label.true()
+
+
+def test_an_edge_entering_an_accepting_scc_advances_the_level_through_its_marks():
+    """degeneralize's Notes: an edge advances the level through as many consecutive marks as it
+    carries, an edge entering an SCC included.  State 1's loops always carry set 0 (a: {0},
+    !a: {0, 1}), so inside its SCC only levels 1 and 2 occur; the entering edge 0 -> 1 carries {0},
+    so it enters at level 1: three states.  Entering at level 0 adds a fourth.  (Survivor, seed 3:
+    the entry's loop condition `nxt >= k`, which never advanced.)"""
+    a = Label.literal(0)
+    aut = Automaton(aps=("a",), num_states=2, initial=0, num_sets=2,
+                    edges=[(0, 1, Label.true(), (0,)), (1, 1, a, (0,)), (1, 1, ~a, (0, 1))])
+    ba = degeneralize(aut)
+    assert sorted(ba.origins) == [(0, 0), (1, 1), (1, 2)]
+    assert all(accepts(ba, w) == accepts(aut, w) for w in _lassos(aut.aps, 1, 2))
+
+
+def test_degeneralize_rejects_an_order_that_is_no_permutation_and_says_of_what():
+    import pytest
+    from ltlkit import OptionError
+    aut = Automaton(aps=("a",), num_states=1, initial=0, num_sets=2, edges=[(0, 0, Label.true(), {0})])
+    with pytest.raises(OptionError, match=r"order must be a permutation of 0\.\.1$"):
+        degeneralize(aut, order=(0, 0))
+
+
+def test_an_accepting_scc_numbered_above_256_is_accepting():
+    """Components are numbered as they close, so a cycle before a chain of 300 states gets a label
+    above 256, which CPython does not cache: two states' labels are equal but not the same object.
+    (Survivor, seed 2: `comp[e.src] is comp[e.dst]`, which found that SCC rejecting.)"""
+    t = Label.true()
+    chain = [(i, i + 1, t, ()) for i in range(1, 301)]
+    aut = Automaton(aps=("a",), num_states=302, initial=0, num_sets=1,
+                    edges=[(0, 1, t, (0,)), (1, 0, t, (0,))] + chain)
+    from ltlkit.graph import strongly_connected
+    comp = strongly_connected(302, [e.src for e in aut.edges], [e.dst for e in aut.edges]).tolist()
+    assert comp[0] == comp[1] > 256
+    from ltlkit import Lasso
+    assert accepts(aut, Lasso([], [frozenset()])) and accepts(degeneralize(aut), Lasso([], [frozenset()]))
+
+
+def test_components_are_numbered_in_reverse_topological_order():
+    """strongly_connected labels a component when it closes (Tarjan's order, and scipy's for large
+    graphs), so every edge between components goes from a higher label to a lower one; degeneralize
+    relies on it (EQUIVALENT in tests/mutation.py: `comp[e.src] <= comp[e.dst]`)."""
+    import numpy as np
+    from ltlkit.graph import _SMALL_GRAPH, strongly_connected
+    rng = np.random.default_rng(7)
+    for n, m in [(50, 60), (400, 500), (5000, 2 * _SMALL_GRAPH)]:  # the last goes to scipy
+        src, dst = rng.integers(0, n, m), rng.integers(0, n, m)
+        comp = strongly_connected(n, src.tolist(), dst.tolist())
+        assert len(set(comp.tolist())) > n // 2
+        assert not (comp[src] < comp[dst]).any()
+
+
+def test_a_rejecting_scc_with_a_marked_way_out_keeps_single_copies():
+    """States 0 and 1 form an SCC whose edges carry only set 0 (rejecting: set 1 is missing); the
+    edge out of it to the accepting sink 2 carries set 1.  An outgoing edge is no part of the SCC,
+    so 0 and 1 keep one copy each.  (Survivor, seed 4: `comp[e.src] >= comp[e.dst]`, which counted
+    the marks of edges leaving an SCC, labelled higher than their targets, as its own.)"""
+    t = Label.true()
+    aut = Automaton(aps=("a",), num_states=3, initial=0, num_sets=2,
+                    edges=[(0, 1, t, (0,)), (1, 0, t, (0,)), (1, 2, t, (1,)), (2, 2, t, (0, 1))])
+    ba = degeneralize(aut)
+    assert sorted(q for q, _ in ba.origins) == [0, 1, 2]
+    assert all(accepts(ba, w) == accepts(aut, w) for w in _lassos(aut.aps, 1, 2))
+
+
+def test_the_wdba_of_an_automaton_with_more_than_256_subsets_keeps_its_accepting_cycle():
+    """A chain of 300 states into an accepting sink (every word accepted): the powerset has 301
+    subsets, and the sample cycle of the sink, numbered 300, is found by comparing state numbers by
+    value (CPython caches only small ints).  (Survivor, seed 4: `v is s`, which found no cycle there
+    and gave a WDBA that accepts nothing.)"""
+    from ltlkit import Lasso
+    from ltlkit.wdba import minimize_wdba
+    t = Label.true()
+    aut = Automaton(aps=("a",), num_states=301, initial=0, num_sets=1, state_based=True,
+                    edges=[(i, i + 1, t, ()) for i in range(300)] + [(300, 300, t, (0,))])
+    wdba = minimize_wdba(aut, negation=None, obligation=True)
+    assert wdba is not None and accepts(wdba, Lasso([], [frozenset()]))

@@ -179,3 +179,126 @@ def test_the_internal_edges_of_a_rejecting_scc_carry_no_mark():
     assert red.num_sets == 2 and _same_language(red, aut)
     assert [e.marks for e in red.out(1)] == [frozenset()]
     assert [e.marks for e in red.out(0) if e.dst == 1] == [frozenset()]  # transient: no mark (scc_filter)
+
+
+# -- survivors of the unseen seed-2 sample ----------------------------------------------------------
+
+def _little_brother(num_aps):
+    """The automaton of test_a_little_brother_with_its_big_brothers_letters_loses_them_all over
+    ``num_aps`` propositions (only the first is used): 4 edges, reduced to 2 states and 2 edges."""
+    a = Label.literal(0)
+    return Automaton(aps=tuple(f"p{i}" for i in range(num_aps)), num_states=3, initial=0, num_sets=1,
+                     edges=[(0, 1, a, ()), (0, 2, a, (0,)), (1, 1, a, (0,)), (2, 2, Label.true(), (0,))])
+
+
+def test_little_brothers_are_pruned_on_cubes_beyond_max_table_aps():
+    """Beyond MAX_TABLE_APS propositions labels have no truth tables (truth_table refuses them), so
+    the little brothers are pruned on cubes.  (Survivor, seed 2: the tables for n >= MAX_TABLE_APS.)"""
+    from ltlkit.label import MAX_TABLE_APS
+    for num_aps in (MAX_TABLE_APS, MAX_TABLE_APS + 1, 40):
+        red = reduce_by_simulation(_little_brother(num_aps))
+        assert (red.num_states, red.num_edges) == (2, 2), num_aps
+        assert sorted((e.src, e.dst, e.marks) for e in red.edges) == [(0, 1, frozenset({0})), (1, 1, frozenset({0}))]
+
+
+def test_the_pair_budget_is_divided_by_label_cost_only_beyond_max_table_aps():
+    """reduce_by_simulation's ``budget``: a step is skipped when num_edges ** 2 exceeds it, or
+    exceeds budget // LABEL_COST beyond MAX_TABLE_APS propositions (cubes).  With 4 edges (16):
+    at MAX_TABLE_APS a budget of 16 reduces; beyond, 16 * LABEL_COST reduces and one less does
+    not.  (Survivor, seed 2: `len(aps) is not MAX_TABLE_APS` for `<=`.)"""
+    from ltlkit.label import MAX_TABLE_APS
+    from ltlkit.simulation import LABEL_COST
+    at = _little_brother(MAX_TABLE_APS)
+    assert reduce_by_simulation(at, budget=16).num_states == 2
+    assert reduce_by_simulation(at, budget=15) is at
+    wide = _little_brother(MAX_TABLE_APS + 1)
+    assert reduce_by_simulation(wide, budget=16 * LABEL_COST).num_states == 2
+    assert reduce_by_simulation(wide, budget=16 * LABEL_COST - 1) is wide
+
+
+def test_the_first_vectorised_round_may_take_a_quarter_of_the_budget():
+    """_preorder_matrix cuts the letters into atoms, 64 to a word, and gives up before the first
+    round when that round (nodes x moves x words) would exceed a quarter of the budget.  One state
+    with 64 loops, one on each letter over 6 propositions: 64 atoms (one word), one node, 64 moves,
+    so the first round costs 64 = 256 / 4.  (Survivor, seed 2: 63 atoms to a word in the bound.)"""
+    import numpy as np
+    from ltlkit.simulation import _preorder_matrix
+    moves = [[(Label([(i, 63 & ~i)]), frozenset(), 0) for i in range(64)]]
+    allowed = np.ones((1, 1), dtype=bool)
+    assert _preorder_matrix(1, moves, allowed, 6, 256).tolist() == [[True]]
+    assert _preorder_matrix(1, moves, allowed, 6, 255) is None
+
+
+def _ring(n):
+    t = Label.true()
+    return Automaton(aps=("a",), num_states=n, initial=0, num_sets=1,
+                     edges=[(i, (i + 1) % n, t, (0,)) for i in range(n)])
+
+
+def test_matrix_budget_governs_automata_above_64_edges_only():
+    """_relation: above _SMALL = 64 edges the vectorised relation, within ``matrix_budget``; up to
+    it the pairs algorithm, within ``budget``.  A ring of equivalent states merges into one state
+    either way, unless the budget of its algorithm is 0.  (Survivor, seed 2: _SMALL = 65.)"""
+    assert reduce_by_simulation(_ring(64), matrix_budget=0).num_states == 1
+    assert reduce_by_simulation(_ring(64), budget=0).num_states == 64
+    ring = _ring(65)
+    assert reduce_by_simulation(ring, matrix_budget=0) is ring
+    assert reduce_by_simulation(ring, budget=0).num_states == 1
+
+
+def test_the_vectorised_relation_needs_eight_times_states_by_edges_within_matrix_budget():
+    """_relation declines the vectorised relation when states squared or eight times states x edges
+    exceed ``matrix_budget`` (its arrays).  A ring of 65: 8 x 65 x 65 = 33,800, above 65 ** 2 and
+    above the rounds' work (65 nodes x 65 moves, one round).  (Survivor, seed 3: 8 * n ^ m.)"""
+    ring = _ring(65)
+    assert reduce_by_simulation(ring, matrix_budget=8 * 65 * 65).num_states == 1
+    assert reduce_by_simulation(ring, matrix_budget=8 * 65 * 65 - 1) is ring
+
+
+def test_the_default_matrix_budget_is_two_million():
+    """reduce_by_simulation's documented default ``matrix_budget=2_000_000``: a ring of 500 needs
+    8 x 500 x 500 = 2,000,000 exactly and merges; a ring of 501 is declined.  (Survivor, seed 3:
+    a default of 1,999,999.)"""
+    assert reduce_by_simulation(_ring(500)).num_states == 1
+    ring = _ring(501)
+    assert reduce_by_simulation(ring) is ring
+
+
+@given(automata(aps=AB, max_states=5, max_edges=12))
+def test_merge_transient_leaves_no_transient_state_with_another_states_moves(aut):
+    """merge_transient repeats the merging until no group remains: in its result no transient
+    state has the successors, on the same letters, of another state (tests/test_sccreduce.py checks
+    the language).
+    (Survivor, seed 3: the fixpoint test `target <= identity`, which stopped before merging when
+    the first merged state went to a lower-numbered one.)"""
+    from ltlkit.sccreduce import _same_moves, _successors, transient_states
+    red = merge_transient(aut)
+    transient = transient_states(red)
+    moves = [_successors(red, s) for s in range(red.num_states)]
+    assert not any(transient[q] and _same_moves(moves[q], moves[p])
+                   for q in range(red.num_states) for p in range(red.num_states) if p != q)
+
+
+def test_a_transient_initial_state_merges_into_a_lower_numbered_one():
+    t = Label.true()
+    aut = Automaton(aps=("a",), num_states=2, initial=1, num_sets=1, edges=[(1, 0, t, ()), (0, 0, t, (0,))])
+    assert merge_transient(aut).num_states == 1
+
+
+def test_the_vectorised_relation_sees_every_atom_of_the_second_word():
+    """_preorder_matrix packs the atoms 64 to a word.  Over 7 propositions, 66 labels: the letters
+    0..64 alone and the other 63 together, so 66 atoms, two words.  State 0 moves on each label to a
+    sink of its own (all equivalent, accepting); state 1 likewise on every label but one, L: 1
+    simulates 0 for no L.  Each L in turn, so each atom is the missing one once.  (Survivor, seed 4:
+    the second word's atoms counted from 65 * w, which lost atom 64.)"""
+    t = Label.true()
+    aps = tuple(f"p{i}" for i in range(7))
+    labels = [Label([(m, 127 & ~m)]) for m in range(65)] + [Label([(m, 127 & ~m) for m in range(65, 128)])]
+    n = 2 + len(labels)
+    sinks = [(s, s, t, (0,)) for s in range(2, n)]
+    moves_of_0 = [(0, 2 + i, lab, ()) for i, lab in enumerate(labels)]
+    for missing in range(len(labels)):
+        moves_of_1 = [(1, 2 + i, lab, ()) for i, lab in enumerate(labels) if i != missing]
+        aut = Automaton(aps=aps, num_states=n, initial=0, num_sets=1, edges=moves_of_0 + moves_of_1 + sinks)
+        rel = direct_simulation(aut)
+        assert (0, 1) not in rel and (1, 0) in rel and (2, n - 1) in rel, missing

@@ -93,3 +93,41 @@ def test_true_until_is_an_eventuality():
     """Survivor (seed 2): ``is_eventual(a U b)`` tested ``b`` against true instead of ``a``; ``1 U b``
     is ``F b`` (the constructor keeps it as an until), a pure eventuality."""
     assert is_eventual(parse("1 U b")) and not is_eventual(parse("a U b"))
+
+
+def test_or_and_and_keep_one_of_two_equivalent_operands():
+    """_or drops a disjunct that implies another (_and a conjunct implied by another); of two that
+    imply each other it must keep one.  Pairs that `implies` proves equivalent but that are not the
+    same formula: ``0 R c`` and ``G c``, ``c | F c`` and ``F c``.  (Survivor, seed 3: the tie-break
+    `j > i` as `j == i`, which dropped both.)"""
+    from ltlkit.simplify import _and, _or
+    c = fm.Ap("c")
+    for x, y in [(fm.R(fm.FALSE, c), fm.G(c)), (fm.Or(c, fm.F(c)), fm.F(c))]:
+        assert x is not y and implies(x, y) and implies(y, x)
+        for kids in ([x, y], [y, x]):
+            assert _truth(_or(kids)) == _truth(x) == _truth(_and(kids)), (kids, _or(kids), _and(kids))
+
+
+def test_the_syntactic_classes_follow_the_published_grammar():
+    """is_universal and is_eventual are the syntactic classes of Etessami and Holzmann as Spot
+    computes them (tl/formula.cc): ``a U b`` is purely universal when both operands are, ``a R b``
+    purely eventual when both are.  (A U with only a universal right operand is universal too, but
+    that is not the class; survivor, seed 3: is_universal(a U b) from the right operand alone.)"""
+    assert is_universal(parse("G a U G c")) and not is_universal(parse("a U G c"))
+    assert is_eventual(parse("F a R F c")) and not is_eventual(parse("a R F c"))
+
+
+def test_suspendable_operands_leave_a_next():
+    """X(a & GF b) = X a & GF b (a suspendable formula is its own X), and likewise under |.
+    (Survivor, seed 4: the list of operands built with ** instead of +, a TypeError no test reached.)"""
+    assert str(simplify(parse("X(a & G F b)"))) == "GFb & Xa"
+    assert str(simplify(parse("X(a | G F b)"))) == "GFb | Xa"
+    for text in ("X(a & G F c)", "X(a | G F c)"):
+        assert _truth(simplify(parse(text))) == _truth(parse(text))
+
+
+def test_always_implies_a_weak_until_of_either_operand():
+    """implies(G f, a W b) when f implies a | b: G a implies a W b (the run stays in a).  (Survivor,
+    seed 4: the W target taken as b alone, the R rule's.)"""
+    assert implies(parse("G a"), parse("a W b")) and implies(parse("G(a & c)"), parse("a W b"))
+    assert all(not x or y for x, y in zip(_truth(parse("G a")), _truth(parse("a W b"))))  # and it is true

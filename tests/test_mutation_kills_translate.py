@@ -10,11 +10,11 @@ obligations kept the language and survived; it left dominated terms, and larger 
 formulas.
 """
 
-from hypothesis import given
+from hypothesis import example, given
 from hypothesis import strategies as st
 
 from conftest import bench_formulas
-from ltlkit import ltl2tgba, parse
+from ltlkit import degeneralize, ltl2tgba, parse
 from ltlkit.formula import nnf
 from ltlkit.simplify import simplify
 from ltlkit.strategies import formulas
@@ -67,3 +67,229 @@ def test_every_state_of_the_bench_formulas_expands_into_irredundant_terms():
 def test_every_state_expands_into_irredundant_terms(f):
     for g, terms in _expansions(nnf(f)):
         assert _irredundant(terms), (str(g), terms)
+
+
+# -- survivors of the unseen samples (seeds 2 and 3) -------------------------------------------------
+
+def test_pruning_more_terms_than_one_block_of_the_vectorised_test():
+    """_prune_numpy compares the terms in blocks of 2_000_000 // n columns: with 2,250 terms, three
+    blocks.  1,500 single positive literals, none dominating another, and 750 two-literal cubes,
+    each dominated by a single literal: exactly the singles are kept.  (Survivor, seed 3: a block
+    of hi + lo columns.)"""
+    singles = [(1 << i, 0, 0, 0) for i in range(1500)]
+    pairs = [((1 << i) | (1 << (i + 1)), 0, 0, 0) for i in range(0, 1500, 2)]
+    kept = ltl2tgba._prune_numpy(pairs + singles)
+    assert kept is not None and sorted(kept) == sorted(singles)
+
+
+@st.composite
+def _terms_and_mask(draw):
+    """Terms (p, n, x, q) whose promises q are among their next bits x, and a mask of next bits."""
+    terms = []
+    for _ in range(draw(st.integers(0, 6))):
+        x = draw(st.integers(0, 15))
+        terms.append((draw(st.integers(0, 7)), 0, x, x & draw(st.integers(0, 15))))
+    return terms, draw(st.integers(0, 15))
+
+
+@given(_terms_and_mask())
+@example(([(1, 0, 2, 2)], 2))  # the mask's only bit is the term's promise: nothing to remove
+@example(([(1, 0, 6, 2), (2, 0, 1, 0)], 2))
+def test_without_removes_the_masks_next_bits_but_promises_and_returns_the_same_list_when_none(case):
+    """_without's contract: the next bits of ``mask`` are removed from every term, except a bit that
+    is the term's promise; the result is pruned; and when no term has such a bit it is the same
+    list, unpruned (the shortcut).  (Survivors, seeds 2 and 3: the shortcut's test as
+    ``x & mask ^ ~q`` and ``x << mask & ~q``, which rebuilt and pruned lists with nothing to remove.)"""
+    terms, mask = case
+    out = ltl2tgba._without(terms, mask)
+    if not mask or not any(x & mask & ~q for _, _, x, q in terms):
+        assert out is terms
+        return
+    stripped = {(p, n, x & ~(mask & ~q), q) for p, n, x, q in terms}
+    assert set(out) == _reference(list(stripped))
+    assert all(not (x & mask & ~q) for _, _, x, q in out)
+
+
+@st.composite
+def _factors(draw):
+    """Factors as the tableau makes them: short irredundant term lists (consistent cubes, promises
+    among the next bits) over a few propositions and next bits, so that they often share some."""
+    factors = []
+    for _ in range(draw(st.integers(1, 5))):
+        terms = []
+        for _ in range(draw(st.integers(1, 3))):
+            p = draw(st.integers(0, 7))
+            x = draw(st.integers(0, 7))
+            terms.append((p, draw(st.integers(0, 7)) & ~p, x, x & draw(st.integers(0, 7))))
+        factors.append(ltl2tgba._prune(terms))
+    return factors
+
+
+def _flat(factors):
+    """The product of the factors, consistent cubes only, pruned."""
+    r = [(0, 0, 0, 0)]
+    for t in factors:
+        r = ltl2tgba._product(r, t)
+    return ltl2tgba._prune(r)
+
+
+@given(_factors())
+@example([[(1, 0, 0, 0)], [(1, 0, 2, 0)], [(4, 0, 2, 0)]])  # the third shares a next bit with the second only
+def test_conjoin_groups_are_independent_and_keep_the_product(factors):
+    """_Expander's factors: term lists over pairwise disjoint propositions, obligations and promises,
+    whose product is the expansion.  _conjoin must keep both.  (Survivor, seed 3: the running union
+    of the supports took the next bits from the propositions, so a factor sharing only next bits
+    with a merged group became a group of its own.)"""
+    out = ltl2tgba._Expander({})._conjoin(factors)
+    if out == [[]]:
+        assert _flat(factors) == []
+        return
+    sups = [ltl2tgba._support(t) for t in out]
+    assert all(ltl2tgba._independent(a, b) for i, a in enumerate(sups) for b in sups[:i])
+    assert set(_flat(out)) == set(_flat(factors))
+
+
+# -- translate()'s pipeline (ltlkit/translate.py, seed 3) --------------------------------------------
+
+def _edges(aut):
+    return (aut.num_states, aut.initial, aut.num_sets, aut.state_based,
+            sorted((e.src, e.dst, e.label.cubes, tuple(sorted(e.marks))) for e in aut.edges))
+
+
+SB = [f for family, f in bench_formulas() if family == "sb"]
+
+
+def test_the_low_and_medium_levels_are_the_documented_pipelines():
+    """translate's ``level``: "low" is the plain tableau, trimmed; "medium" simplifies the formula
+    before translation and on every state, and simplifies the acceptance (with generalized
+    acceptance that is the result).  (Survivors, seed 3: "medium" without the state simplification,
+    "low" with the acceptance simplification, and "high" without it.)"""
+    from ltlkit import translate
+    from ltlkit.ltl2tgba import ltl_to_tgba
+    from ltlkit.postprocess import simplify_acceptance, trim
+    assert len(SB) >= 20
+    for text in SB:
+        f = parse(text)
+        low = translate(f, level="low", acceptance="generalized")
+        assert _edges(low) == _edges(trim(ltl_to_tgba(f))), text
+        medium = translate(f, level="medium", acceptance="generalized")
+        assert _edges(medium) == _edges(simplify_acceptance(trim(ltl_to_tgba(f, simplify=simplify)))), text
+
+
+def test_levels_are_compared_by_value():
+    """A level read at run time (a command line, a file) is an equal string, not the literal
+    object: it must choose the same pipeline.  (Survivor, seed 3: `level is "high"`.)"""
+    from ltlkit import translate
+    # containment simplification (level "high" only) takes the first from 6 states to 2
+    contained = ["((Xp0 U p1) | !X(p0 U (p0 & p1))) & G(p0 -> Fp1)",
+                 "G((p0 & p1 & !p2 & Xp2) -> X(X!p1 | (p2 U (!p2 U (p2 U (!p1 | p3))))))"]
+    assert translate(contained[0], level="".join(["hi", "gh"])).num_states == 2
+    for text in SB[:8] + contained:
+        for level in ("low", "medium", "high"):
+            read = "".join(list(level))  # equal, but another object
+            assert read is not level
+            assert _edges(translate(text, level=read)) == _edges(translate(text, level=level)), (text, level)
+
+
+def test_partitioned_translations_have_canonical_labels():
+    """translate's ``exclusive``: the labels are canonical modulo the partition, at every level, so
+    the reductions must use it.  (Survivor, seed 3: the partition built only without groups.)"""
+    from ltlkit import translate
+    from ltlkit.partition import Partition
+    texts = ["G((A -> A U B) & (B -> B U C) & (C -> C U D) & (D -> D U A))",
+             "F A & F(B & X F C) & G !D", "G(A -> F B) & G(C -> X !D)", "(A U B) | G F C"]
+    for exhaustive in (True, False):
+        groups = [{"A", "B", "C", "D"}]
+        for text in texts:
+            for acceptance in ("buchi", "generalized"):
+                aut = translate(text, exclusive=groups, exhaustive=exhaustive, acceptance=acceptance)
+                part = Partition(aut.aps, groups, exhaustive=exhaustive)
+                assert all(part.canonical(e.label) == e.label for e in aut.edges), (text, exhaustive)
+
+
+# -- translate()'s pipeline (ltlkit/translate.py, seed 2: the module's first sample) -----------------
+
+def test_buchi_acceptance_is_state_based_buchi_at_every_level():
+    """acceptance="buchi": state-based Büchi, one set on states, whatever the level.  (Survivors,
+    seed 2: `acceptance < "generalized"` and `... or level != "high"`, which returned the
+    generalized automaton for "low" and "medium".)"""
+    from ltlkit import translate
+    for text in SB[:10]:
+        for level in ("low", "medium", "high"):
+            aut = translate(text, level=level)
+            assert aut.state_based and aut.num_sets == 1, (text, level)
+
+
+def test_generalized_high_takes_the_buchi_automaton_when_it_is_smaller():
+    """acceptance="generalized", level="high": the smallest of the automata, the Büchi ones
+    included.  ``F p0 -> (!p1 U p0)``'s minimal WDBA has 3 states, its reduced TGBA 4.  (Survivor,
+    seed 2: generalized acceptance returned the TGBA at every level.)"""
+    from ltlkit import translate
+    text = "Fp0 -> (!p1 U p0)"
+    tgba = translate(text, level="medium", acceptance="generalized")
+    aut = translate(text, acceptance="generalized")
+    assert tgba.num_states == 4 and aut.num_states == 3 and isinstance(aut.origins[0], frozenset)
+
+
+def test_high_level_minimizes_obligations_into_a_wdba():
+    """level="high": a minimal weak deterministic automaton when the property is an obligation (its
+    origins are frozensets of formulas); "medium" never builds one.  (Survivor, seed 2: the WDBA
+    tried at every level but "high".)"""
+    from ltlkit import translate
+    for text in ["Fp0 -> (!p1 U p0)", "G(p0 -> G!p1)", "F a & F b"]:
+        assert isinstance(translate(text).origins[0], frozenset), text
+        assert not isinstance(translate(text, level="medium").origins[0], frozenset), text
+    assert translate("Fp0 -> (!p1 U p0)").num_states == 3
+
+
+def test_medium_takes_the_smaller_of_its_degeneralizations():
+    """_buchi with one try ("medium"): the smallest candidate, here the degeneralization of the
+    single-mark automaton (5 states, against 7 for the counter construction).  (Survivor, seed 2:
+    the largest candidate.)"""
+    from ltlkit import translate
+    from ltlkit.postprocess import trim
+    text = "G(p0 -> F(p1 & XFp2))"
+    tgba = translate(text, level="medium", acceptance="generalized")
+    assert tgba.num_sets > 1 and trim(degeneralize(tgba)).num_states == 7
+    assert translate(text, level="medium").num_states == 5
+
+
+# -- seed 4 (drawn on the final code) ----------------------------------------------------------------
+
+def test_small_automata_of_non_syntactic_obligations_get_their_wdba():
+    """level="high" tries the WDBA for syntactic obligations and for automata of at most 64 edges.
+    This response formula is no syntactic obligation, its TGBA is small, and its minimal WDBA has 4
+    states (the Büchi automaton 7).  (Survivor, seed 4: `num_edges == 64`.)"""
+    from ltlkit import translate
+    from ltlkit.formula import nnf
+    from ltlkit.simplify import is_syntactic_obligation
+    text = "G((p0 & Fp1) -> (!p2 U (p1 | (!p2 & p3 & X(!p2 U p4)))))"
+    assert not is_syntactic_obligation(nnf(parse(text)))
+    assert translate(text, level="medium", acceptance="generalized").num_edges < 64
+    aut = translate(text)
+    assert aut.num_states == 4 and isinstance(aut.origins[0], frozenset)
+
+
+def test_high_tries_several_orders_and_medium_one():
+    """level="high" degeneralizes with several acceptance-set orders and reduces the two smallest by
+    simulation; "medium" takes one order, unreduced.  Figures of the two pipelines on two DAC
+    formulas.  (Survivor, seed 4: the tries of the two levels swapped.)"""
+    from ltlkit import translate
+    assert translate("G((p0 & XFp1) -> XF(p1 & Fp2))").num_states == 6
+    assert translate("G((p0 & !p1 & Fp1) -> (!p2 U (p1 | p3)))", level="medium").num_states == 4
+
+
+def test_strong_release_and_until_do_not_depend_on_which_proposition_is_first():
+    """The tableau's terms for ``M`` and ``U`` must constrain only their operands' propositions.  With
+    ``a`` first (bit 0) and the operands over ``b`` and ``c``, a word where ``a`` holds while the
+    operator waits tells a stray literal apart.  (Survivor, seed 4: M's waiting term carried ``!a``,
+    which is harmless when the left operand is ``a`` itself.)"""
+    import itertools
+    from ltlkit import Lasso, accepts, holds
+    from ltlkit.ltl2tgba import ltl_to_tgba
+    letters = [frozenset(s) for n in range(4) for s in itertools.combinations("abc", n)]
+    words = [Lasso(list(p), [c]) for p in itertools.product(letters, repeat=2) for c in letters]
+    for text in ["a & (b M c)", "a & (c M b)", "a & (b U c)", "a & (b R c)", "a & (b W c)", "X a & (b M c)"]:
+        f = parse(text)
+        aut = ltl_to_tgba(f)
+        assert all(accepts(aut, w) == holds(f, w) for w in words), text
