@@ -276,7 +276,9 @@ def test_high_tries_several_orders_and_medium_one():
     formulas.  (Survivor, seed 4: the tries of the two levels swapped.)"""
     from ltlkit import translate
     assert translate("G((p0 & XFp1) -> XF(p1 & Fp2))").num_states == 6
-    assert translate("G((p0 & !p1 & Fp1) -> (!p2 U (p1 | p3)))", level="medium").num_states == 4
+    # with the tries swapped: 16 and 12
+    text = "G((p0 & Fp1) -> (((p2 & X(!p1 U p3)) -> X(!p1 U (p3 & Fp4))) U p1))"
+    assert (translate(text).num_states, translate(text, level="medium").num_states) == (12, 16)
 
 
 def test_strong_release_and_until_do_not_depend_on_which_proposition_is_first():
