@@ -202,16 +202,22 @@ def test_parallel_edges_keep_only_the_cheapest(costs):
         assert optimal_lasso(product).cycle_cost == 1 + min(costs), how
 
 
-@pytest.mark.parametrize("cheap_first", [True, False])
-def test_a_violation_difference_far_above_the_tolerance_decides_against_a_cheaper_plan(cheap_first):
-    # two cycles through a: via b (cost 2, violation 1 + 1e-7) and via c (cost 1e4, violation 1);
-    # violations are equal only up to 1e-9 relative, so the dear cycle with less violation wins
+def _two_cycles_through_a(cheap_first: bool):
+    """The product of ``G F a`` with cycles a-b-a (cost 2) and a-c-a (cost 1e4), and which edges touch b."""
     names = ("a", "b", "c") if cheap_first else ("a", "c", "b")
     edges = [("a", "b", 1), ("b", "a", 1), ("a", "c", 5000), ("c", "a", 5000)]
     ts = IndexedSystem.from_edges(names, edges, {"a": {"a"}}, initial=["a"])
     product = SystemProduct.build(ts, translate("G F a"))
     via_b = np.array([("b" in (product.pair(u)[0], product.pair(v)[0]))
                       for u, v in zip(product.src.tolist(), product.dst.tolist())])
+    return product, via_b
+
+
+@pytest.mark.parametrize("cheap_first", [True, False])
+def test_a_violation_difference_far_above_the_tolerance_decides_against_a_cheaper_plan(cheap_first):
+    # two cycles through a: via b (cost 2, violation 1 + 1e-7) and via c (cost 1e4, violation 1);
+    # violations are equal only up to 1e-9 relative, so the dear cycle with less violation wins
+    product, via_b = _two_cycles_through_a(cheap_first)
     weights = np.where(via_b, 0.5 + 5e-8, 0.5)
     best = optimal_lasso(product, violation=weights)
     assert best.cycle_cost == 10000.0 and best.violation == pytest.approx(1.0, abs=1e-12)
@@ -222,12 +228,7 @@ def test_a_violation_difference_far_above_the_tolerance_decides_against_a_cheape
 def test_violations_are_equal_up_to_one_part_in_a_billion_of_one_plus_their_size(cheap_first, excess, cycle_cost):
     # the cycles through a: via b (cost 2, violation 1 + excess) and via c (cost 1e4, violation 1); the
     # tolerance at violation 1 is 1e-9 * (1 + 1) = 2e-9: 2.5e-9 more decides for c, 1.5e-9 more is equal
-    names = ("a", "b", "c") if cheap_first else ("a", "c", "b")
-    edges = [("a", "b", 1), ("b", "a", 1), ("a", "c", 5000), ("c", "a", 5000)]
-    ts = IndexedSystem.from_edges(names, edges, {"a": {"a"}}, initial=["a"])
-    product = SystemProduct.build(ts, translate("G F a"))
-    via_b = np.array([("b" in (product.pair(u)[0], product.pair(v)[0]))
-                      for u, v in zip(product.src.tolist(), product.dst.tolist())])
+    product, via_b = _two_cycles_through_a(cheap_first)
     best = optimal_lasso(product, violation=np.where(via_b, 0.5 + excess / 2, 0.5))
     assert best.cycle_cost == cycle_cost
 

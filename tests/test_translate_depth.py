@@ -126,6 +126,19 @@ def test_deep_chain_automata_accept_what_the_formula_holds_on(text):
 
 # -- the tableau's subsumed next obligations ------------------------------------------------
 
+def _agree_with_and_without(f, words, disable):
+    """The tableau with a rule and with ``disable(monkeypatch)`` taking it away accept what ``f`` holds on."""
+    fast = ltl_to_tgba(f, simplify=simplify)
+    mp = pytest.MonkeyPatch()
+    try:
+        disable(mp)
+        slow = ltl_to_tgba(f, simplify=simplify)
+    finally:
+        mp.undo()
+    for w in words:
+        assert accepts(fast, w) == holds(f, w) == accepts(slow, w), (str(f), w)
+
+
 def _without_subsumption(monkeypatch):
     monkeypatch.setattr(_Expander, "_note_implied", lambda self, f: None)
 
@@ -188,28 +201,12 @@ NESTED_G = st.one_of(
                                       Lasso([], [frozenset("ab"), frozenset("c")])]
          ).via("dropping the stronger G instead of the weaker one fails here")
 def test_obligations_implied_by_a_stronger_g_keep_the_language(f, words):
-    fast = ltl_to_tgba(f, simplify=simplify)
-    mp = pytest.MonkeyPatch()
-    try:
-        _without_stronger(mp)
-        slow = ltl_to_tgba(f, simplify=simplify)
-    finally:
-        mp.undo()
-    for w in words:
-        assert accepts(fast, w) == holds(f, w) == accepts(slow, w), (str(f), w)
+    _agree_with_and_without(f, words, _without_stronger)
 
 
 @given(RELEASES, st.lists(lasso_words(aps=("a", "b", "c")), min_size=8, max_size=8))
 def test_subsumed_obligations_keep_the_language(f, words):
-    fast = ltl_to_tgba(f, simplify=simplify)
-    mp = pytest.MonkeyPatch()
-    try:
-        _without_subsumption(mp)
-        slow = ltl_to_tgba(f, simplify=simplify)
-    finally:
-        mp.undo()
-    for w in words:
-        assert accepts(fast, w) == holds(f, w) == accepts(slow, w), (str(f), w)
+    _agree_with_and_without(f, words, _without_subsumption)
 
 
 @given(formulas(aps=("a", "b", "c"), max_leaves=8))
