@@ -28,6 +28,7 @@ from typing import Callable, Collection, Sequence
 
 from . import formula as fm
 from .automaton import Automaton
+from .errors import OptionError
 from .formula import Formula, nnf
 from .label import Label, cover
 from .partition import Partition
@@ -355,6 +356,11 @@ def ltl_to_tgba(formula: Formula, *, simplify: Callable[[Formula], Formula] | No
         ``origins[s]`` is the formula state ``s`` stands for.  None only
         beyond ``max_states``.
 
+    Raises
+    ------
+    OptionError
+        If ``max_states`` is not a non-negative integer.
+
     Examples
     --------
     >>> from ltlkit import parse
@@ -363,8 +369,11 @@ def ltl_to_tgba(formula: Formula, *, simplify: Callable[[Formula], Formula] | No
     >>> ltl_to_tgba(parse("F(a & F(b & F c))"), max_states=3) is None
     True
     """
-    if max_states is not None and max_states < 1:
-        return None  # every automaton has a state
+    if max_states is not None:
+        if isinstance(max_states, bool) or not isinstance(max_states, int) or max_states < 0:
+            raise OptionError(f"max_states must be a non-negative integer or None, not {max_states!r}")
+        if max_states == 0:
+            return None  # every automaton has a state
     simp = simplify or (lambda g: g)
     root = simp(formula if in_nnf(formula) else nnf(formula))
     members = {a for g in exclusive for a in g}

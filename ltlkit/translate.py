@@ -146,7 +146,7 @@ def translate(formula: Formula | str, *, backend: Backend = "native",
             # check, whose verdict does not depend on the negation's size; when it grows beyond
             # the bound, the simplified translation is used instead
             plain = ltl_to_tgba(fm.Not(f), aps=tgba.aps, exclusive=groups, exhaustive=exhaustive,
-                                max_states=NEGATION_STATES + 4 * tgba.num_states)
+                                max_states=max(0, NEGATION_STATES + 4 * tgba.num_states))
             if plain is not None:
                 return trim(plain)
             return translate(fm.Not(f), acceptance="generalized", level="medium", exclusive=groups,

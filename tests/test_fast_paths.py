@@ -9,6 +9,7 @@ random input: if a fast path were wrong, they would differ.
 """
 
 import numpy as np
+import pytest
 from hypothesis import assume, example, given, strategies as st
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import connected_components
@@ -254,6 +255,14 @@ def test_the_tableau_gives_up_exactly_beyond_its_state_bound(f, bound):
         assert bounded is None
     else:
         assert bounded is not None and _structure(bounded) == _structure(full)
+
+
+@pytest.mark.parametrize("bad", [-1, 2.5, True, "3"])
+def test_the_tableau_state_bound_is_validated(bad):
+    from ltlkit.errors import OptionError
+    from ltlkit.ltl2tgba import ltl_to_tgba
+    with pytest.raises(OptionError, match="max_states must be a non-negative integer or None"):
+        ltl_to_tgba(parse("F a"), max_states=bad)
 
 
 @given(formulas(aps=("a", "b"), max_leaves=7))
