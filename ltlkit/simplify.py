@@ -564,7 +564,7 @@ def _rule(f: Formula, c: list, memo: dict) -> Formula:
             r = _nested(fm.F(b), memo)
         elif b.kind == fm.AND and a in b.children:  # a U (a & b) = b M a
             r = fm.M(_and([x for x in b.children if x is not a]), a)
-        elif b.kind == fm.UNTIL and b.children[1] is a:  # a U (b U a) = b U a
+        elif b.kind == fm.UNTIL and a in b.children:  # a U (b U a) = b U a, a U (a U b) = a U b
             r = b
         elif b.kind == fm.OR and fm.G(a) in b.children:  # a U (b | G a) = a W b
             r = _nested(fm.W(a, _or([x for x in b.children if x is not fm.G(a)])), memo)
@@ -578,7 +578,7 @@ def _rule(f: Formula, c: list, memo: dict) -> Formula:
             r = _nested(fm.G(b), memo)
         elif b.kind == fm.OR and a in b.children:  # a R (a | b) = b W a
             r = fm.W(_or([x for x in b.children if x is not a]), a)
-        elif b.kind == fm.RELEASE and b.children[1] is a:  # a R (b R a) = b R a
+        elif b.kind == fm.RELEASE and a in b.children:  # a R (b R a) = b R a, a R (a R b) = a R b
             r = b
         elif b.kind == fm.AND and fm.F(a) in b.children:  # a R (b & F a) = a M b
             r = _nested(fm.M(a, _and([x for x in b.children if x is not fm.F(a)])), memo)
@@ -592,6 +592,8 @@ def _rule(f: Formula, c: list, memo: dict) -> Formula:
             r = _nested(fm.G(a), memo)
         elif is_universal(a):  # u W b = u | b: u now holds forever
             r = _or([a, b])
+        elif b.kind == fm.WEAK_UNTIL and b.children[0] is a:  # a W (a W b) = a W b
+            r = b
         else:
             r = fm.W(a, b)
     elif k == fm.STRONG_RELEASE:
@@ -604,6 +606,8 @@ def _rule(f: Formula, c: list, memo: dict) -> Formula:
             r = _nested(fm.F(a), memo)
         elif is_eventual(a):  # e M b = e & b: e fails now only if it fails forever
             r = _and([a, b])
+        elif b.kind == fm.STRONG_RELEASE and b.children[0] is a:  # a M (a M b) = a M b
+            r = b
         else:
             r = fm.M(a, b)
     else:  # pragma: no cover

@@ -162,6 +162,24 @@ def test_simplify_unwraps_f_disjuncts_under_f():
     assert simplify(parse("F(a | (b & F c))")) is parse("F(a | (b & F c))")  # only a disjunct F g is unwrapped
 
 
+@pytest.mark.parametrize("op", ["U", "R", "W", "M"])
+def test_simplify_absorbs_a_repeated_left_operand(op):
+    # a U (a U b) = a U b, and its duals; a 5,000-deep a U (a U ... b) took minutes
+    assert simplify(parse(f"a {op} (a {op} b)")) is parse(f"a {op} b")
+    deep = parse(f"a {op} " * 5000 + "b")
+    assert simplify(nnf(deep)) is parse(f"a {op} b")
+
+
+@given(st.sampled_from([fm.U, fm.R, fm.W, fm.M]), formulas(aps=("a", "b", "c"), max_leaves=3),
+       formulas(aps=("a", "b", "c"), max_leaves=3), st.lists(lasso_words(aps=("a", "b", "c")), min_size=6,
+                                                             max_size=6))
+def test_absorbed_left_operands_keep_the_meaning(op, a, b, words):
+    f = op(a, op(a, b))
+    g = simplify(nnf(f))
+    for w in words:
+        assert holds(g, w) == holds(f, w), (str(f), str(g), w)
+
+
 RELEASES = formulas(aps=("a", "b", "c"), max_leaves=7).map(lambda f: fm.G(f) if f.size % 3 == 0 else f)
 
 
