@@ -22,7 +22,7 @@ from ltlkit.product import SystemProduct
 from ltlkit.strategies import automata, formulas, lasso_words
 from ltlkit.system import IndexedSystem
 
-from test_optimal import accepting_start_brute_force, lasso_cost, product_brute_force
+from test_optimal import lasso_cost, product_brute_force
 from test_planning import APS
 from test_planning import systems as planning_systems  # one random-system strategy for the planning tests
 
@@ -305,30 +305,6 @@ def test_state_and_enter_agree_with_the_product_edges(ts, f, how):
 
 
 # -- optimal plans (tests/mutation.py's survivors in ltlkit/optimal.py) --------------------------------------
-
-@given(systems(), formulas(aps=APS, max_leaves=6), st.one_of(st.just(0.0), st.floats(0.0, 4.0)),
-       st.sampled_from(["build", "explore"]))
-def test_optimal_lasso_is_exact_for_any_beta(ts, f, beta, how):
-    # issue 18: exact optimality against the naive reference with a random beta (beta < 1: a later candidate
-    # with a dearer cycle can win; beta > 1: the cycle dominates)
-    product = getattr(SystemProduct, how)(ts, translate(f))
-    expected = product_brute_force(product, beta)
-    if not math.isfinite(expected):
-        with pytest.raises(NoAcceptingRun):
-            optimal_lasso(product, beta=beta)
-        return
-    best = optimal_lasso(product, beta=beta)
-    assert best.objective == pytest.approx(expected, rel=1e-9, abs=1e-9)
-    assert best.cost == pytest.approx(best.prefix_cost + beta * best.cycle_cost, rel=1e-9, abs=1e-9)
-    assert best.cost <= best.objective + 1e-9
-    # the lasso is a run of the system whose word satisfies the formula, and its costs are its own
-    assert holds(f, best.lasso.map(ts.label)) and best.lasso[0] in ts.initial_states()
-    pre, cyc = lasso_cost(ts, best.lasso, beta)
-    assert (best.prefix_cost, best.cycle_cost) == (pytest.approx(pre), pytest.approx(cyc))
-    naive = naive_optimal_lasso(product, beta=beta)
-    assert naive.objective == pytest.approx(accepting_start_brute_force(product, beta), rel=1e-9, abs=1e-9)
-    assert best.objective <= naive.objective + 1e-9
-
 
 @pytest.mark.parametrize("how", ["build", "explore"])
 def test_beta_zero_enters_the_cycle_where_it_is_cheapest_and_reports_the_prefix_cost(how):

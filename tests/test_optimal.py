@@ -80,16 +80,20 @@ def best_system_lasso(ts, formula, beta: float, max_len: int) -> float:
     return brute_force_lasso(ts, formula, beta=beta, max_len=max_len)[0]
 
 
-@given(systems(), formulas(aps=APS, max_leaves=6), BETAS)
-def test_optimal_lasso_is_the_exact_product_optimum(ts, f, beta):
-    product = SystemProduct.build(ts, translate(f))
+@given(systems(6, min_states=1, max_initial=2), formulas(aps=APS, max_leaves=6),
+       st.one_of(BETAS, st.floats(0.0, 4.0)), st.sampled_from(["build", "explore"]))
+def test_optimal_lasso_is_the_exact_product_optimum(ts, f, beta, how):
+    # any beta (below 1 a later candidate with a dearer cycle can win, above 1 the cycle dominates),
+    # several initial states and one-state systems too
+    product = getattr(SystemProduct, how)(ts, translate(f))
     expected = product_brute_force(product, beta)
     if not np.isfinite(expected):
         with pytest.raises(NoAcceptingRun):
             optimal_lasso(product, beta=beta)
         return
     best = optimal_lasso(product, beta=beta)
-    assert best.objective == pytest.approx(expected)
+    assert best.objective == pytest.approx(expected, rel=1e-9, abs=1e-9)
+    assert best.cost == pytest.approx(best.prefix_cost + beta * best.cycle_cost, rel=1e-9, abs=1e-9)
     # the reported lasso is a real run of the system, its word satisfies the formula, its cost is its own
     assert holds(f, best.lasso.map(ts.label))
     pre, cyc = lasso_cost(ts, best.lasso, beta)
@@ -103,7 +107,7 @@ def test_optimal_lasso_is_the_exact_product_optimum(ts, f, beta):
     assert not best.lasso.prefix or best.lasso.prefix[-1] != c[-1]
     # the accepting-start formulation is never cheaper, and is itself exact for its objective
     naive = naive_optimal_lasso(product, beta=beta)
-    assert naive.objective == pytest.approx(accepting_start_brute_force(product, beta))
+    assert naive.objective == pytest.approx(accepting_start_brute_force(product, beta), rel=1e-9, abs=1e-9)
     assert best.objective <= naive.objective + 1e-9
 
 
