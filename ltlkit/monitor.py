@@ -141,7 +141,9 @@ def check_finite(formula, trace: Iterable[Iterable[str]], **partition) -> Finite
     ----------
     formula : Formula or str
     trace : iterable of sets of str
-        The letters read so far.
+        The letters read so far.  Reading stops at the letter that decides
+        the verdict, so the trace may be an unbounded iterator (a live
+        stream): nothing after that letter is read.
     **partition
         ``exclusive=`` and ``exhaustive=``, as for :func:`ltlkit.translate`.
 
@@ -157,6 +159,9 @@ def check_finite(formula, trace: Iterable[Iterable[str]], **partition) -> Finite
     FiniteVerdict(verdict='violated', position=1)
     >>> check_finite("F goal", [set()]).verdict
     'inconclusive'
+    >>> import itertools
+    >>> check_finite("F goal", itertools.cycle([set(), {"goal"}]))
+    FiniteVerdict(verdict='satisfied', position=1)
     """
     m = Monitor(formula, **partition)
     for letter in trace:

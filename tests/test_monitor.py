@@ -91,3 +91,17 @@ def test_cli_plan(tmp_path, capsys):
     assert main(["plan", str(bad)]) == 2
     err = capsys.readouterr().err
     assert "nowhere never holds" in err and len(err.strip().splitlines()) == 1
+
+
+def test_check_finite_stops_reading_at_the_decision():
+    # a live stream: the letters after the deciding one are never read (an endless or a bad one alike)
+    import itertools
+
+    def stream():
+        yield set()
+        yield {"goal"}
+        raise AssertionError("read past the deciding letter")
+
+    assert check_finite("F goal", stream()) == ("satisfied", 1)
+    assert check_finite("G !hazard", itertools.chain([set(), {"hazard"}], itertools.repeat("not a letter"))) \
+        == ("violated", 1)
