@@ -321,6 +321,47 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/translate.py", 'if acceptance == "generalized" and level > "high":',
      "check_choice has made level 'low', 'medium' or 'high', and 'low' and 'medium' sort after 'high': "
      "> 'high' is != 'high'"),
+    # from the unseen seed-5 and seed-6 samples
+    ("ltlkit/simplify.py", "if kf is kg or (kf == fm.UNTIL",
+     "kg is 'U' or 'W' there, one character: CPython keeps a single object for each one-character string, "
+     "so kf is kg exactly when kf == kg"),
+    ("ltlkit/simplify.py", "(cg[1] if kg <= fm.RELEASE else",
+     "kg is G, R or W on that line and G is taken by the first test, so kg is R or W, and of the two only "
+     "'R' <= 'R' ('W' sorts after 'R')"),
+    ("ltlkit/simplify.py", "not (implies(g, o) and j >= i)",
+     "the same any() requires j != i first, so j >= i is j > i"),
+    ("ltlkit/simplify.py", "+            continue\n         g = h",
+     "the loop only continues once h is g, a fixpoint: each remaining round calls _rewrite(g, memo), "
+     "which finds memo[g] (set to h, that is g, by the round before) and returns g again, so g is the "
+     "same; only up to three dictionary lookups are added"),
+    ("ltlkit/containment.py", "def check(a: Formula, b: Formula, /,",
+     "check is the closure _checker returns; its only callers (_junction and _rule, in this module) pass "
+     "a and b by position and not_a, not_b by keyword, which both signatures accept alike"),
+    ("ltlkit/containment.py", "+        elif k is fm.RELEASE:",
+     "'R' is one character: CPython keeps a single object for each one-character string, so `is` agrees "
+     "with `==` on every kind"),
+    ("ltlkit/containment.py", "if len(_rewrites) >= 10_000:",
+     "only empties the memo of rewrites one entry earlier; the rewrite is then computed afresh by the same "
+     "rules and checks, equivalent to f (the contract).  It can differ from the evicted one only when a "
+     "check undecided at this bound was decided meanwhile by a call with a larger max_temporal (contained "
+     "keeps decided verdicts whatever the bound), a dependence on the call history that the original has "
+     "for every formula not memoised yet; no contract fixes which equivalent formula, nor when the memo "
+     "is emptied"),
+    ("ltlkit/containment.py", "if rng.random() <= 0.5)",
+     "the sample words only filter (see the `rng.randint( 2, 3)` entry above): a refuted pair is not "
+     "contained, every other pair is decided by translation or left undecided by the bound as without "
+     "the filter, so other words (here a letter that differs only when random() returns exactly 0.5) "
+     "change only the time"),
+    ("ltlkit/containment.py", "if len(_words) != 1_000:",
+     "only decides when the memo of sample words is emptied; _sample rebuilds them the same way, from a "
+     "fresh random.Random(1729) and the alphabet alone"),
+    ("ltlkit/translate.py", "max_states=max(0, NEGATION_STATES + 3 * tgba.num_states)",
+     "the bound only chooses which automaton of !f the WDBA exactness check gets (the plain tableau, or "
+     "the medium translation when the tableau outgrows it); minimize_wdba uses it only in _meet, an exact "
+     "emptiness check of the product, and builds its result (_quotient) without it, so the verdict and "
+     "the automaton are the same; checked: translate with the fallback forced on every negation "
+     "(NEGATION_STATES = -10**9, 23 negations) gives identical automata on the 169 bench formulas, "
+     "Büchi and generalized, and the partitioned ones of tests/test_mutation_kills_translate.py"),
 ]
 
 

@@ -17,7 +17,7 @@ from hypothesis import given
 
 from ltlkit import Automaton, Lasso, accepts, degeneralize, nnf, parse
 from ltlkit import formula as fm
-from ltlkit.containment import contained
+from ltlkit.containment import contained, simplify_by_containment
 from ltlkit.label import Label, truth_table
 from ltlkit.sccreduce import merge_transient, reduce_marks_per_scc
 from ltlkit.simplify import implies, simplify
@@ -113,6 +113,22 @@ def test_containment_is_decided_by_translation_at_exactly_max_temporal_operators
     assert contained(f, g, max_temporal=n - 1) is False  # beyond the bound: "not contained" (sound)
     assert contained(f, g, max_temporal=n) is True
 
+
+
+def test_simplify_by_containment_bounds_its_checks_as_contained_does_by_default():
+    """simplify_by_containment's max_temporal is "the bound of contained for each check", with
+    contained's default, 12.  ``X^10(m1 M m0) ⊆ X^9(X m0 U m1)``, but the check's formula has 13
+    temporal subformulas: by default the disjunction stays, with a bound of 13 it is the right
+    disjunct.  (Survivor, seed 6: the default raised to 13.)  Propositions no other test uses, and
+    the default first: a verdict decided under a larger bound is cached."""
+    f, g = parse("XXXXXXXXXX(m1 M m0)"), parse("XXXXXXXXX(X m0 U m1)")
+    both = simplify(fm.And(nnf(f), nnf(fm.Not(g))))
+    assert len({h for h in fm.subformulas(both) if h.kind in fm.TEMPORAL}) == 13
+    h = fm.Or(f, g)
+    assert simplify_by_containment(h) == simplify(h) == fm.Or(simplify(f), simplify(g))
+    assert contained(f, g) is False  # undecided at the default bound
+    assert simplify_by_containment(h, max_temporal=13) == simplify(g)
+    assert contained(f, g, max_temporal=13) is True
 
 def _scc_reference(aut):
     """The documented result of reduce_marks_per_scc, from networkx's SCCs: its width (per accepting

@@ -117,3 +117,16 @@ def test_a_position_outside_the_trace_is_a_position_error_on_either_side():
     for position in (-1, 2, 3, 10):
         with pytest.raises(PositionError, match=f"position {position} is outside"):
             holds_finite("a", [{"a"}, set()], position=position)
+
+
+def test_a_string_letter_is_refused_quoting_its_first_forty_characters_twice():
+    """letter("goal") would read as the letters g, o, a, l: an ArgumentTypeError that quotes the
+    value, cut at 40 characters, in the diagnosis and in the suggested fix alike.  (Survivor, seed 6:
+    the diagnosis cut at 39 characters.)"""
+    from ltlkit.errors import ArgumentTypeError
+    from ltlkit.semantics import letter
+    long = "abcdefghijklmnopqrstuvwxyz" + "abcdefghijklmnopqrs"  # 45 characters
+    for name, shown in [("goal", "'goal'"), (long, "'abcdefghijklmnopqrstuvwxyzabcdefghijklmn'")]:
+        with pytest.raises(ArgumentTypeError) as info:
+            letter(name)
+        assert str(info.value) == f"a letter is a set of proposition names, not a str ({shown}); write {{{shown}}}"

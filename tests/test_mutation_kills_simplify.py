@@ -131,3 +131,32 @@ def test_always_implies_a_weak_until_of_either_operand():
     seed 4: the W target taken as b alone, the R rule's.)"""
     assert implies(parse("G a"), parse("a W b")) and implies(parse("G(a & c)"), parse("a W b"))
     assert all(not x or y for x, y in zip(_truth(parse("G a")), _truth(parse("a W b"))))  # and it is true
+
+
+def test_a_suspendable_disjunct_leaves_a_globally():
+    """G(f | s) = G f | s for a suspendable s (GF b, FG b, or a combination of them): exact results,
+    and the meaning kept on the short lassos.  (Survivor, seed 5: the operand list built with -
+    instead of +, a TypeError that no test reached.)"""
+    cases = {"G(a | G F c)": "G a | G F c", "G(a | F G c)": "G a | F G c",
+             "G(a | X a | G F c)": "G(a | X a) | G F c", "G(G F a | F G c)": "F(G F a | G c)"}
+    for text, expected in cases.items():
+        g = simplify(parse(text))
+        assert g == parse(expected), (text, str(g))
+        assert _truth(g) == _truth(parse(text)), text
+
+
+def test_a_conjunction_or_disjunction_of_more_than_256_propositions_keeps_every_one():
+    """A repeated literal keeps its first copy, and a literal's first copy is compared by value: beyond
+    index 256 ``is`` on equal ints fails (CPython caches -5..256 only).  300 distinct propositions, all
+    kept, and the meaning checked on the words that falsify one proposition at a time.  (Survivor,
+    seed 5: `first[k] is not i`, which dropped every proposition after the 257th.)"""
+    names = [f"big{i}" for i in range(300)]
+    props = [fm.Ap(n) for n in names]
+    for join in (fm.And, fm.Or):
+        f = join(*props)
+        g = simplify(f)
+        assert g is f and g.aps == frozenset(names), join
+    conj = simplify(fm.And(*props))
+    every = frozenset(names)
+    assert holds(conj, Lasso([], [every]))
+    assert not any(holds(conj, Lasso([], [every - {n}])) for n in names[250:])

@@ -10,14 +10,16 @@ obligations kept the language and survived; it left dominated terms, and larger 
 formulas.
 """
 
+import itertools
+
 from hypothesis import example, given
 from hypothesis import strategies as st
 
 from conftest import bench_formulas
-from ltlkit import degeneralize, ltl2tgba, parse
+from ltlkit import Lasso, accepts, degeneralize, ltl2tgba, parse
 from ltlkit.formula import nnf
 from ltlkit.simplify import simplify
-from ltlkit.strategies import formulas
+from ltlkit.strategies import automata, formulas
 
 TERMS = st.lists(st.tuples(*[st.integers(0, 7)] * 4), min_size=49, max_size=90)
 
@@ -295,3 +297,84 @@ def test_strong_release_and_until_do_not_depend_on_which_proposition_is_first():
         f = parse(text)
         aut = ltl_to_tgba(f)
         assert all(accepts(aut, w) == holds(f, w) for w in words), text
+
+
+# -- seeds 5 and 6 (unseen samples) ------------------------------------------------------------------
+
+def test_low_and_medium_buchi_automata_keep_a_state_for_every_tableau_state():
+    """"low" is the plain tableau, trimmed, and "medium" the simplified one; with Büchi acceptance
+    they are degeneralized and nothing more, so every tableau state stands for some state of the
+    result (origins: (formula, level)).  Here merging transient states ("high" only) would take the
+    low ``p0 | (p1 U p0)`` from 3 states to 2 and the medium ``G(p0 -> G(p1 -> Fp2))`` from 4 to 3.
+    (Survivor, seed 6: merge_transient on every level but "high".)"""
+    from ltlkit import translate
+    from ltlkit.ltl2tgba import ltl_to_tgba
+    from ltlkit.postprocess import trim
+    hkrss = [f for family, f in bench_formulas() if family == "hkrss"][:4]
+    for text in ["p0 | (p1 U p0)", "G(p0 -> G(p1 -> Fp2))", *hkrss]:
+        f = parse(text)
+        for level, rewrite in (("low", None), ("medium", simplify)):
+            aut = translate(f, level=level)
+            tableau = trim(ltl_to_tgba(f, simplify=rewrite))
+            assert {g for g, _ in aut.origins} == set(tableau.origins), (text, level)
+    assert translate("p0 | (p1 U p0)", level="low").num_states == 3
+    assert translate("G(p0 -> G(p1 -> Fp2))", level="medium").num_states == 4
+
+
+def _buchi_reference(tgba):
+    """Every degeneralization order's trimmed automaton, and the single-mark one's."""
+    from ltlkit.degeneralize import single_mark
+    from ltlkit.postprocess import trim
+    out = [trim(degeneralize(tgba, order=o)) for o in itertools.permutations(range(tgba.num_sets))]
+    one = single_mark(tgba)
+    return out + ([trim(degeneralize(one))] if one is not None else [])
+
+
+# Two states, three sets: the identity order and its reverse degeneralize into 5 states, the four
+# other orders into 4.
+THREE_SETS = [(0, 0, [(0b11, 0)], {1}), (0, 1, [(0b10, 0)], {0, 2}), (1, 0, [(0, 0)], set())]
+
+
+def _three_sets(edges=THREE_SETS, aps=("a", "b")):
+    from ltlkit import Automaton
+    from ltlkit.label import Label
+    n = 1 + max(max(s, d) for s, d, _, _ in edges)
+    return Automaton(aps=aps, num_states=n, initial=0, num_sets=3, origins=range(n),
+                     edges=[(s, d, Label(cubes), frozenset(m)) for s, d, cubes, m in edges])
+
+
+# every lasso over a, b with a prefix of at most one letter and a cycle of one or two
+_LETTERS = [frozenset(s) for n in range(3) for s in itertools.combinations(("a", "b"), n)]
+_SHORT_WORDS = [Lasso(list(p), list(c)) for k in (0, 1) for p in itertools.product(_LETTERS, repeat=k)
+                for m in (1, 2) for c in itertools.product(_LETTERS, repeat=m)]
+
+
+@given(automata(aps=("a", "b"), max_states=3, max_sets=3, max_edges=7))
+@example(_three_sets())
+def test_high_degeneralizes_three_sets_with_every_order(aut):
+    """level="high" degeneralizes with six acceptance-set orders: with at most three sets that is
+    every order (3! = 6), and the two smallest candidates are then reduced by simulation, so the
+    result is no larger than the best order's degeneralization, and accepts the same words.
+    (Survivor, seed 5: `if not k <= 3`, which tried only the identity order and its reverse for
+    three sets, 5 states against 4 here.)"""
+    import importlib
+    from ltlkit.postprocess import trim
+    pipeline = importlib.import_module("ltlkit.translate")  # the module: ltlkit.translate is the function
+    tgba = trim(aut)
+    if tgba.num_states == 0:
+        return
+    tgba = tgba._with_origins(range(tgba.num_states))  # as translate's automata have
+    ba = pipeline._buchi(tgba, tries=6)
+    assert ba.num_states <= min(a.num_states for a in _buchi_reference(tgba))
+    assert ba.state_based and ba.num_sets == 1
+    assert all(accepts(ba, w) == accepts(tgba, w) for w in _SHORT_WORDS)
+
+
+def test_three_sets_take_the_best_order_in_a_translation():
+    """The same on an HKRSS formula whose TGBA has three sets: level="high" gives 5 states, as
+    Spot's state-based Büchi automaton has; with the identity order and its reverse only, 6.
+    (Survivor, seed 5.)"""
+    from ltlkit import translate
+    text = "G((p0 & p1 & !p2 & Xp2) -> X(X!p1 | (p2 U (!p2 U (p2 U (!p1 | p3))))))"
+    assert translate(text, level="medium", acceptance="generalized").num_sets == 3
+    assert translate(text).num_states == 5
