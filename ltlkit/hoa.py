@@ -300,10 +300,8 @@ def _acceptance(node, line: int) -> list[int]:
             sets.append(_number(next(t for t in rest if isinstance(t, Token) and t.type == "INT"), line))
         elif isinstance(node, Tree) and node.data == "a_or":
             raise HOAError("disjunctive acceptance (Rabin, parity, ...) is not supported", line)
-        elif isinstance(node, Tree) and node.data == "aatom":  # parenthesised
+        else:  # aatom, parenthesised (LPAR acond RPAR): hoa.lark's acond has no other node
             stack.append(node.children[1])
-        else:  # pragma: no cover
-            raise HOAError("unsupported acceptance condition", line)
     return sets
 
 

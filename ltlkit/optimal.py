@@ -453,8 +453,9 @@ def _zero_beta(product, metric, d0, pred0, good, sources, comp) -> OptimalLasso:
             if _better((fv[u] + ev, fc[u] + ec), loop):
                 loop, last = (fv[u] + ev, fc[u] + ec), u
     tv[p], tc[p] = loop if loop is not None else (np.inf, np.inf)
-    # every good state of p's SCC lies on a cycle through p (p itself, if good, on a loop): tc is finite there
-    acc = np.flatnonzero(good & (comp == comp[p]))
+    # every good state of p's SCC lies on a cycle through p (p itself, if good, on a loop): tc is finite there;
+    # a good state outside it is unreachable from p or cannot reach p, so tv = tc = inf there and it never wins
+    acc = np.flatnonzero(good)
     f = int(acc[_lex_argmin(tv[acc], tc[acc])])
     cycle = _path(fpred, last) if f == p else _path(fpred, f)[:-1] + _walk_to(rpred, f)[:-1]
     return _result(product, metric, Lasso(_path(pred0, p)[:-1], cycle), 0.0,

@@ -262,7 +262,7 @@ class SystemProduct:
             return None
         n = int(ok[np.argmin(dist[ok])])
         states = [n]
-        while states[-1] != start and pred[states[-1]] >= 0:
+        while pred[states[-1]] >= 0:  # scipy leaves the source's predecessor negative (-9999)
             states.append(int(pred[states[-1]]))
         return float(dist[n]), states[::-1]
 

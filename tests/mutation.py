@@ -92,9 +92,6 @@ MODULES = {
 # Survivors that are equivalent to the original (no test can kill them), by a substring of their diff
 # and the module, with the reason.  Keep each reason checkable by reading the code.
 EQUIVALENT: list[tuple[str, str, str]] = [
-    ("ltlkit/monitor.py", '+        if m.step(letter) < "inconclusive":',
-     "both decided verdicts sort after 'inconclusive', so the loop never breaks early; a decided monitor's "
-     "step() changes nothing, so only the running time differs"),
     ("ltlkit/monitor.py", '+        if m.step(letter) is not "inconclusive":',
      "step() returns the interned literal, so `is not` and `!=` agree in CPython"),
     ("ltlkit/monitor.py", "u.nonzero()[ -1]", "nonzero() of a 1-D array is a 1-tuple: [-1] is [0]"),
@@ -321,6 +318,17 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/translate.py", 'if acceptance == "generalized" and level > "high":',
      "check_choice has made level 'low', 'medium' or 'high', and 'low' and 'medium' sort after 'high': "
      "> 'high' is != 'high'"),
+    # from the unseen seed-5 and seed-6 samples
+    ("ltlkit/product.py", "labels, /, system)",
+     "_from_indexed is private and its one caller, build(), passes ts, aut and labels by position and system "
+     "by keyword; with `/` the first three are positional-only and system positional-or-keyword, so that "
+     "call binds the same arguments"),
+    ("ltlkit/optimal.py", "for k in range(1, n << 1) if n % k == 0",
+     "k = n always qualifies (n % n == 0 and cyc[i] == cyc[i % n]) and n = len(run.cycle) >= 1 (Lasso refuses "
+     "an empty cycle), so next() stops at the same smallest k <= n in range(1, n + 1) and range(1, 2 n)"),
+    ("ltlkit/monitor.py", '+        if m.step(letter) > "inconclusive":',
+     "step() returns 'satisfied', 'violated' or 'inconclusive' (Verdict), and both decided verdicts sort after "
+     "'inconclusive': > is != on them, so the loop breaks at the same letter and reads the same letters"),
 ]
 
 

@@ -1,3 +1,4 @@
+import itertools
 import json
 
 import pytest
@@ -91,3 +92,24 @@ def test_cli_plan(tmp_path, capsys):
     assert main(["plan", str(bad)]) == 2
     err = capsys.readouterr().err
     assert "nowhere never holds" in err and len(err.strip().splitlines()) == 1
+
+
+@given(formulas(max_leaves=8), st.lists(letters(AB), max_size=6))
+def test_check_finite_reads_the_trace_up_to_the_deciding_letter_only(f, trace):
+    # the verdict is final once reached, so check_finite stops reading there: a trace may be a stream
+    read = []
+
+    def stream():
+        for x in trace:
+            read.append(x)
+            yield x
+
+    verdict, pos = check_finite(f, stream())
+    assert len(read) == (len(trace) if pos is None else min(len(trace), pos + 1)), (verdict, pos)
+
+
+def test_check_finite_stops_on_an_endless_stream_once_decided():
+    # the letters after the decision are never read: here they are not even letters
+    endless = itertools.chain([set(), {"a"}], itertools.repeat("not a letter"))
+    assert check_finite("F a", endless) == ("satisfied", 1)
+    assert check_finite("G !a", itertools.chain([set(), {"a"}], itertools.repeat("x"))) == ("violated", 1)

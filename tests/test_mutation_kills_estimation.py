@@ -171,3 +171,24 @@ def test_a_filter_whose_particles_are_all_ruled_out_restarts_from_the_uniform_pr
     assert (0 <= x).all() and (x <= 10).all() and (20 <= y).all() and (y <= 30).all()
     assert abs(np.corrcoef(x, y)[0, 1]) < 0.1  # independent (on the diagonal it would be 1)
     assert np.allclose(pf.weights, 1 / 2000)
+
+
+def test_the_filters_warnings_point_at_the_callers_line():
+    """Survivor (seed 5): ``_reject``'s stacklevel 3 changed to 2 pointed the warning into update();
+    every warning of update() (both rejections and the restart) names the line that called update()."""
+    import sys
+    import warnings
+
+    no_range = ParticleFilter([[0, 1], [0, 1]], n=10, rng=np.random.default_rng(0))
+    in_range = ParticleFilter([[0, 10], [20, 30]], n=50, model=RSSModel(max_range=100.0),
+                              rng=np.random.default_rng(3))
+    calls = [(no_range, float("nan"), "rejected a missing reading"), (no_range, float("inf"), "implausible"),
+             (no_range, None, "rejected a missing reading"), (in_range, float("nan"), "reinitialising")]
+    for pf, reading, fragment in calls:
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            line = sys._getframe().f_lineno + 1
+            pf.update((5.0, 25.0, 0.0), reading)
+        assert [str(w.message) for w in caught if fragment in str(w.message)], (fragment, caught)
+        assert [(w.filename, w.lineno) for w in caught] == [(__file__, line)], fragment
+    assert no_range.rejected == 3

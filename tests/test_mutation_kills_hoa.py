@@ -119,3 +119,40 @@ def test_states_takes_exactly_one_number(states):
     with pytest.raises(HOAError, match="States: takes one number") as info:
         hoa.loads(f"HOA: v1\nStates: {states}\nStart: 0\nAcceptance: 0 t\n--BODY--\n--END--\n")
     assert info.value.line == 2
+
+
+@pytest.mark.parametrize("acceptance", ["0 f", "0 (f)", "1 Inf(0)&f", "1 f&Inf(0)"])
+def test_the_acceptance_f_of_the_empty_language_is_refused(acceptance):
+    """Survivor (seed 5): ``!= "t"`` changed to ``is "t"`` (never true: str() of a token is a new string)
+    read ``f`` as ``t``, the language of every run."""
+    def text(condition):
+        return (f"HOA: v1\nStates: 1\nStart: 0\nAcceptance: {condition}\n--BODY--\nState: 0\n"
+                f"[t] 0 {{{' '.join(map(str, range(int(condition[0]))))}}}\n--END--\n")
+
+    with pytest.raises(HOAError, match="acceptance 'f'") as info:
+        hoa.loads(text(acceptance))
+    assert info.value.line == 4
+    assert hoa.loads(text(acceptance.replace("f", "t").replace("Int", "Inf"))).num_sets == int(acceptance[0])
+
+
+def test_exactly_the_limit_of_states_is_read_and_one_more_is_refused(monkeypatch):
+    """Survivor (seed 5): ``> MAX_HOA_STATES`` changed to ``>=`` refused ``States:`` at the limit, which is
+    allowed (ltlkit.limits: "states of one HOA automaton"); a small limit keeps the test cheap."""
+    monkeypatch.setattr(hoa, "MAX_HOA_STATES", 3)
+    text = "HOA: v1\nStates: {}\nStart: 0\nAcceptance: 0 t\n--BODY--\nState: 0\n[t] 0\n--END--\n"
+    assert hoa.loads(text.format(3)).num_states == 3
+    with pytest.raises(HOALimitError, match="States: 4 is more than the limit of 3") as info:
+        hoa.loads(text.format(4))
+    assert info.value.line == 2 and info.value.maximum == 3
+    monkeypatch.undo()
+    with pytest.raises(HOALimitError, match=f"States: {MAX_HOA_STATES + 1} is more than"):
+        hoa.loads(text.format(MAX_HOA_STATES + 1))
+
+
+@pytest.mark.parametrize("start", ["", "0 0", '"0"', "t", "@x"])
+def test_start_takes_exactly_one_state_number(start):
+    """Survivor (seed 6): ``len(values) != 1`` changed to ``> 1`` let an empty ``Start:`` reach
+    ``values[0]`` (an IndexError, not an HOAError with the line)."""
+    with pytest.raises(HOAError, match="Start: takes one state number") as info:
+        hoa.loads(f"HOA: v1\nStates: 1\nStart: {start}\nAcceptance: 0 t\n--BODY--\n--END--\n")
+    assert info.value.line == 3
