@@ -43,6 +43,33 @@ def strongly_connected(num_nodes: int, src, dst) -> np.ndarray:
 _SMALL_GRAPH = 4096  # edges
 
 
+def predecessor_path(pred: np.ndarray, target: int) -> list[int]:
+    """The path to ``target`` in a shortest-path tree given by predecessors.
+
+    Parameters
+    ----------
+    pred : numpy.ndarray
+        ``pred[v]`` is ``v``'s predecessor, negative at the tree's root (scipy's
+        ``dijkstra(..., return_predecessors=True)`` leaves -9999 there and on
+        unreached nodes).
+    target : int
+
+    Returns
+    -------
+    list of int
+        The nodes from the root to ``target``, both included.
+
+    Examples
+    --------
+    >>> predecessor_path(np.array([-9999, 0, 1, -9999]), 2)
+    [0, 1, 2]
+    """
+    out = [int(target)]
+    while pred[out[-1]] >= 0:
+        out.append(int(pred[out[-1]]))
+    return out[::-1]
+
+
 def _tarjan(n: int, src, dst) -> list[int]:
     """Tarjan's SCC algorithm with an explicit stack; components numbered as they close."""
     succ: list[list[int]] = [[] for _ in range(n)]

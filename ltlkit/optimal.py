@@ -35,7 +35,7 @@ from scipy.sparse.csgraph import dijkstra
 from .automaton import Automaton
 from .emptiness import is_empty
 from .errors import NoAcceptingRun, OptionError
-from .graph import strongly_connected
+from .graph import predecessor_path, strongly_connected
 from .lasso import Lasso
 from .product import SystemProduct
 
@@ -88,13 +88,6 @@ class OptimalLasso(NamedTuple):
     def automaton_states(self, product: SystemProduct) -> Lasso:
         """The automaton states along :attr:`product_lasso`."""
         return self.product_lasso.map(lambda p: int(product.automaton_state[p]))
-
-
-def _path(pred: np.ndarray, target: int) -> list[int]:
-    out = [target]
-    while pred[out[-1]] >= 0:
-        out.append(int(pred[out[-1]]))
-    return out[::-1]
 
 
 def _check(beta: float) -> float:
@@ -314,8 +307,8 @@ def _best_entry(metric: _Metric, f: int, d0: tuple, beta: float, bound: tuple | 
 
     def cycle() -> list[int]:
         if p == f:
-            return _path(predf, last)
-        return _walk_to(predr, p)[:-1] + _path(predf, p)[:-1]
+            return predecessor_path(predf, last)
+        return _walk_to(predr, p)[:-1] + predecessor_path(predf, p)[:-1]
     return (float(tv[p]), float(tc[p])), p, cycle
 
 
@@ -432,7 +425,7 @@ def optimal_lasso(product: SystemProduct, *, beta: float = 1.0, start=None, viol
     if best is None:
         raise NoAcceptingRun(explain_no_run(product, sources))
     total, p, nodes, cycle = best
-    run = Lasso(_path(pred0, p)[:-1], [int(nodes[x]) for x in cycle()])
+    run = Lasso(predecessor_path(pred0, p)[:-1], [int(nodes[x]) for x in cycle()])
     return _result(product, metric, run, beta, total)
 
 
@@ -457,8 +450,8 @@ def _zero_beta(product, metric, d0, pred0, good, sources, comp) -> OptimalLasso:
     # a good state outside it is unreachable from p or cannot reach p, so tv = tc = inf there and it never wins
     acc = np.flatnonzero(good)
     f = int(acc[_lex_argmin(tv[acc], tc[acc])])
-    cycle = _path(fpred, last) if f == p else _path(fpred, f)[:-1] + _walk_to(rpred, f)[:-1]
-    return _result(product, metric, Lasso(_path(pred0, p)[:-1], cycle), 0.0,
+    cycle = predecessor_path(fpred, last) if f == p else predecessor_path(fpred, f)[:-1] + _walk_to(rpred, f)[:-1]
+    return _result(product, metric, Lasso(predecessor_path(pred0, p)[:-1], cycle), 0.0,
                    (float(d0[0][p]), float(d0[1][p])))
 
 
@@ -496,11 +489,11 @@ def naive_optimal_lasso(product: SystemProduct, *, beta: float = 1.0, start=None
             continue
         cyc, u = min(into)
         if best is None or d0[f] + beta * cyc < best[0]:
-            best = (d0[f] + beta * cyc, f, _path(pred, u))
+            best = (d0[f] + beta * cyc, f, predecessor_path(pred, u))
     if best is None:
         raise NoAcceptingRun(explain_no_run(product, sources))
     total, f, cycle = best
-    return _result(product, metric, Lasso(_path(pred0, f)[:-1], cycle), beta, (0.0, float(total)))
+    return _result(product, metric, Lasso(predecessor_path(pred0, f)[:-1], cycle), beta, (0.0, float(total)))
 
 
 def shortest_paths(product: SystemProduct, sources, *, violation=None, reverse: bool = False):

@@ -39,6 +39,7 @@ from scipy.sparse import csr_matrix
 
 from .automaton import Automaton, letter_mask
 from .degeneralize import degeneralize
+from .graph import predecessor_path
 from .system import IndexedSystem, LabelledSystem
 from .errors import OptionError
 
@@ -261,10 +262,7 @@ class SystemProduct:
         if not len(ok):
             return None
         n = int(ok[np.argmin(dist[ok])])
-        states = [n]
-        while pred[states[-1]] >= 0:  # scipy leaves the source's predecessor negative (-9999)
-            states.append(int(pred[states[-1]]))
-        return float(dist[n]), states[::-1]
+        return float(dist[n]), predecessor_path(pred, n)
 
     @cached_property
     def _pair_index(self) -> dict:

@@ -35,8 +35,9 @@ def letter(value) -> frozenset:
     from .errors import ArgumentTypeError
 
     if isinstance(value, (str, bytes)):
+        name = value.decode("utf-8", "replace") if isinstance(value, bytes) else value  # names are str
         raise ArgumentTypeError(f"a letter is a set of proposition names, not a {type(value).__name__} "
-                             f"({value[:40]!r}); write {{{value[:40]!r}}}")
+                             f"({value[:40]!r}); write {{{name[:40]!r}}}")
     try:
         out = frozenset(value)
     except TypeError:

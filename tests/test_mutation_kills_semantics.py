@@ -130,3 +130,14 @@ def test_a_string_letter_is_refused_quoting_its_first_forty_characters_twice():
         with pytest.raises(ArgumentTypeError) as info:
             letter(name)
         assert str(info.value) == f"a letter is a set of proposition names, not a str ({shown}); write {{{shown}}}"
+
+
+def test_a_bytes_letter_is_refused_with_advice_that_works():
+    """The suggested fix for b"goal" is the set of the str name, which letter() accepts (a set of bytes
+    would be refused in turn: propositions are strings)."""
+    from ltlkit.errors import ArgumentTypeError
+    from ltlkit.semantics import letter
+    with pytest.raises(ArgumentTypeError) as info:
+        letter(b"goal")
+    assert str(info.value) == "a letter is a set of proposition names, not a bytes (b'goal'); write {'goal'}"
+    assert letter({"goal"}) == frozenset({"goal"})
