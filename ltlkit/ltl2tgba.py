@@ -77,7 +77,9 @@ def _prune_numpy(terms: list[Term]) -> list[Term] | None:
     """:func:`_prune` on distinct terms as one vectorised domination test.
 
     Masks are cut into 63-bit words (one int64 column each); None when that
-    would take more than 64 columns.
+    would take more than 64 columns.  The ``n x n`` test runs in blocks of
+    about two million pairs (``2_000_000 // n`` columns), so its memory
+    (some 20 MB) does not grow with ``n``.
     """
     masks = []
     for col in zip(*terms):

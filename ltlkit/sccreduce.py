@@ -121,6 +121,7 @@ def reduce_marks_per_scc(aut: Automaton) -> Automaton:
         accepting SCC the needed marks are renumbered ``0, 1, ...`` in their
         original order and the other sets are on every internal edge;
         internal edges of other SCCs and transient edges carry no mark.
+        ``aut`` itself when that changes no mark and not ``num_sets``.
 
     Examples
     --------

@@ -447,7 +447,9 @@ def reduce_by_simulation(aut: Automaton, *, reverse: bool = True, max_rounds: in
     -------
     Automaton
         Same language and kind of acceptance; ``origins`` keep the origin of
-        each class representative.
+        each class representative.  An edge that loses no letter and merges
+        with no other keeps its label, and a trimmed automaton that nothing
+        reduces is returned as it is.
     """
     size = (aut.num_states, aut.num_edges)
     start = aut

@@ -263,7 +263,7 @@ def _normal_acceptance(n: int, edges, accepting: list[bool], care: Label, num_ap
        ω-automata", Information Processing Letters 79(3), 2001.
     """
     comp = strongly_connected(n, [e[0] for e in edges], [e[1] for e in edges]).tolist()
-    count = max(comp) + 1 if comp else 0
+    count = max(comp) + 1  # n >= 1: every automaton has a state
     succ: list[set[int]] = [set() for _ in range(count)]
     cyclic = [False] * count
     for s, d, lab in edges:
@@ -429,7 +429,8 @@ def minimize_wdba(aut: Automaton, *, negation: Automaton | Callable[[], Automato
         candidate = _as_automaton(aut.aps, n, edges, accepting, aut.name)
         if _meet(aut, complement) or _meet(candidate, negation() if callable(negation) else negation):
             return None
-    return _quotient(aut, n, edges, _normal_acceptance(n, edges, accepting, care, len(aut.aps)), subsets)
+    # the powerset numbers the initial subset 0
+    return _quotient(aut, n, edges, _normal_acceptance(n, edges, accepting, care, len(aut.aps)), subsets, 0)
 
 
 def _meet(left: Automaton, right: Automaton) -> bool:
@@ -469,8 +470,10 @@ def _meet(left: Automaton, right: Automaton) -> bool:
                            left.num_sets + right.num_sets) is not None
 
 
-def _quotient(aut: Automaton, n: int, edges, accepting: list[bool], subsets: list[frozenset]) -> Automaton:
-    """Merge the states of a deterministic automaton that no finite word tells apart."""
+def _quotient(aut: Automaton, n: int, edges, accepting: list[bool], subsets: list[frozenset],
+              initial: int) -> Automaton:
+    """Merge the states of a deterministic automaton (initial state ``initial``) that no finite word
+    tells apart."""
     classes = _moore(n, edges, accepting, len(aut.aps))
     k = max(classes) + 1
     rep_edges = {}
@@ -480,7 +483,7 @@ def _quotient(aut: Automaton, n: int, edges, accepting: list[bool], subsets: lis
     acc = [False] * k
     for s in range(n):
         acc[classes[s]] = accepting[s]
-    init = classes[0]
+    init = classes[initial]
     order = [init] + [c for c in range(k) if c != init]  # initial state first
     num = {c: i for i, c in enumerate(order)}
     member = {}
@@ -536,6 +539,4 @@ def minimize_weak_deterministic(aut: Automaton) -> Automaton | None:
     edges = [(e.src, e.dst, e.label) for e in aut.edges]
     accepting = _normal_acceptance(n, edges, [status.get(comp[s], False) for s in range(n)], Label.true(),
                                    len(aut.aps))
-    if aut.initial != 0:
-        return None  # pragma: no cover - translate() numbers the initial state 0
-    return _quotient(aut, n, edges, accepting, [frozenset([s]) for s in range(n)])
+    return _quotient(aut, n, edges, accepting, [frozenset([s]) for s in range(n)], aut.initial)

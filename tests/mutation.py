@@ -321,6 +321,26 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/translate.py", 'if acceptance == "generalized" and level > "high":',
      "check_choice has made level 'low', 'medium' or 'high', and 'low' and 'medium' sort after 'high': "
      "> 'high' is != 'high'"),
+    # from the unseen seed-5 and seed-6 samples (q5b: sccreduce, ltl2tgba, simulation, degeneralize, wdba)
+    ("ltlkit/simulation.py", "+            out = 1\n             for x in sets:",
+     "join (on truth tables) only makes `enabled`, which only filters _preorder's initial relation: the "
+     "extra letter 0 is in every state's set, so within() ignores it and the initial relation only gains "
+     "pairs. Every initial pair is in the first dirty list, a pair is dropped when a move of q is not "
+     "covered, and a dropped pair re-queues its predecessors' pairs, so the rounds reach the greatest "
+     "simulation within the initial relation; a simulation holds no pair the filter drops (p covers every "
+     "letter of q's moves), so the relation is the same. Checked: identical direct and reverse relations "
+     "on 3,000 random automata and the bench tableaux"),
+    ("ltlkit/degeneralize.py", "+        if comp[e.src] <= comp[e.dst]:\n             seen.setdefault(comp[e.src]",
+     "strongly_connected labels components as they close (reverse topological order; "
+     "tests/test_mutation_kills_automata.py checks it), so an edge between components goes from a higher "
+     "label to a lower one: <= holds only when the labels are equal"),
+    ("ltlkit/degeneralize.py", "bad.update(i for i in rest if sub[edges[i].src] <= sub[edges[i].dst])",
+     "sub labels the components of the graph of the `rest` edges with strongly_connected, in reverse "
+     "topological order, so each of those edges goes from a higher label to a lower one or stays in its "
+     "component: <= holds only when the labels are equal"),
+    ("ltlkit/degeneralize.py", "+        while nxt != k and rank[nxt] in marks:",
+     "nxt starts at 0 and grows by one, so the first value that fails < k is k itself (0 when k == 0): "
+     "!= k stops at the same place"),
 ]
 
 

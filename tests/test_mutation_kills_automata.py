@@ -320,3 +320,52 @@ def test_the_wdba_of_an_automaton_with_more_than_256_subsets_keeps_its_accepting
                     edges=[(i, i + 1, t, ()) for i in range(300)] + [(300, 300, t, (0,))])
     wdba = minimize_wdba(aut, negation=None, obligation=True)
     assert wdba is not None and accepts(wdba, Lasso([], [frozenset()]))
+
+
+# -- survivors of the unseen seed-5 and seed-6 samples ----------------------------------------------
+
+def test_single_mark_sees_an_accepting_scc_numbered_above_256():
+    """single_mark on a two-state cycle before a chain of 300 states: the cycle's component closes
+    last, so its label is above 256 (not a cached small int).  Its edges 0 -a/{0}-> 1 and
+    1 -true/{1}-> 0 are both on every cycle, so one of them carries the single set, and (a x)^ω stays
+    accepted.  (Survivor, seed 6: `comp[e.src] is comp[e.dst]`, which found no internal edge there
+    and marked nothing, an automaton with an empty language.)"""
+    from ltlkit import Lasso
+    from ltlkit.graph import strongly_connected
+    a, t = Label.literal(0), Label.true()
+    chain = [(i, i + 1, t, ()) for i in range(1, 301)]
+    aut = Automaton(aps=("a",), num_states=302, initial=0, num_sets=2,
+                    edges=[(0, 1, a, (0,)), (1, 0, t, (1,))] + chain)
+    comp = strongly_connected(302, [e.src for e in aut.edges], [e.dst for e in aut.edges]).tolist()
+    assert comp[0] == comp[1] > 256
+    one = single_mark(aut)
+    assert one is not None and one.num_sets == 1
+    assert sum(1 for e in one.edges if e.marks) == 1
+    for w, verdict in [(Lasso([], [{"a"}, set()]), True), (Lasso([], [{"a"}]), True), (Lasso([], [set()]), False),
+                       (Lasso([{"a"}], [set()]), False)]:
+        assert accepts(aut, w) == accepts(one, w) == verdict, w
+
+
+def test_a_weak_deterministic_automaton_with_any_initial_state_is_minimized():
+    """minimize_weak_deterministic returns None only when its input is no weak deterministic
+    automaton: the diamond with its states numbered backwards (initial state 4) has the same
+    minimal automaton, 4 states with the initial class first, and the same language.  (Survivor,
+    seed 5: the `aut.initial != 0` guard, unreachable from translate(), which numbers the initial
+    state 0, returned None for any other initial state; it is gone, the quotient starts from the
+    initial state's class.)"""
+    import itertools
+    from ltlkit import Lasso
+    aut = _diamond(3)
+    n = aut.num_states
+    back = Automaton(aps=aut.aps, num_states=n, initial=n - 1 - aut.initial, num_sets=1, state_based=True,
+                     edges=[(n - 1 - e.src, n - 1 - e.dst, e.label, e.marks) for e in aut.edges])
+    small, other = minimize_weak_deterministic(aut), minimize_weak_deterministic(back)
+    assert other is not None and other.initial == 0 and other.num_states == small.num_states == 4
+    assert other.origins[0] == frozenset({4})
+    letters = [frozenset(s) for k in range(4) for s in itertools.combinations(aut.aps, k)]
+    verdicts = set()
+    for pre in itertools.product(letters, repeat=2):
+        w = Lasso(list(pre), [frozenset()])
+        assert accepts(other, w) == accepts(back, w) == accepts(aut, w), w
+        verdicts.add(accepts(aut, w))
+    assert verdicts == {True, False}

@@ -302,3 +302,75 @@ def test_the_vectorised_relation_sees_every_atom_of_the_second_word():
         aut = Automaton(aps=aps, num_states=n, initial=0, num_sets=1, edges=moves_of_0 + moves_of_1 + sinks)
         rel = direct_simulation(aut)
         assert (0, 1) not in rel and (1, 0) in rel and (2, n - 1) in rel, missing
+
+
+# -- survivors of the unseen seed-5 and seed-6 samples ----------------------------------------------
+
+def test_marks_on_transient_edges_are_removed_even_when_every_edge_changes():
+    """reduce_marks_per_scc: transient edges carry no mark.  A chain 0 -> 1 -> 2 whose two edges
+    carry the only set: no SCC is accepting, the width is 1 (= num_sets), and every edge loses its
+    mark.  (Survivors, seed 5: the "every edge keeps its marks" shortcut tested with `!=` and `<`,
+    which returned the input, marks and all, when every edge changed.)"""
+    t = Label.true()
+    aut = Automaton(aps=("a",), num_states=3, initial=0, num_sets=1, edges=[(0, 1, t, (0,)), (1, 2, t, (0,))])
+    red = reduce_marks_per_scc(aut)
+    assert red.num_sets == 1 and [e.marks for e in red.edges] == [frozenset(), frozenset()]
+    assert _same_language(red, aut)
+
+
+@given(automata(aps=AB, max_states=4, max_sets=2, max_edges=10))
+def test_reduce_marks_per_scc_returns_its_input_when_every_edge_keeps_its_marks(aut):
+    """The documented shortcut: ``aut`` itself when the reduction changes no mark and no width, and a
+    new automaton otherwise.  Reducing twice reaches that point (the reduction is idempotent), so the
+    second call returns its input.  (Survivor, seed 5: the shortcut tested with `>`, which never holds
+    for every edge, so an unchanged automaton was rebuilt.)"""
+    red = reduce_marks_per_scc(aut)
+    def key(a):
+        return a.num_sets, sorted((e.src, e.dst, e.label.cubes, sorted(e.marks)) for e in a.edges)
+    assert (red is aut) == (key(red) == key(aut))
+    again = reduce_marks_per_scc(red)
+    assert again is red
+
+
+def test_simulation_rounds_go_on_while_the_automaton_shrinks():
+    """reduce_by_simulation alternates the direct and reverse steps until the automaton stops
+    shrinking.  The tableau of ``!G(p0 | (X!p1 & Xp1))`` (4 states, 6 edges) takes two rounds: 3 states
+    and 4 edges after the first, 2 and 3 after the second, where a third changes nothing.  (Survivor,
+    seed 5: the loop stopped when the size did not grow, that is after one round.)"""
+    from ltlkit.ltl2tgba import ltl_to_tgba
+    raw = ltl_to_tgba(parse("!G(p0 | (X!p1 & Xp1))"))
+    assert (raw.num_states, raw.num_edges) == (4, 6)
+    one = reduce_by_simulation(raw, max_rounds=1)
+    red = reduce_by_simulation(raw)
+    assert (one.num_states, one.num_edges, red.num_states, red.num_edges) == (3, 4, 2, 3)
+    assert _same_language(red, raw)
+    again = reduce_by_simulation(red)
+    assert (again.num_states, again.num_edges) == (2, 3)
+
+
+def test_an_initial_state_taking_over_its_class_leaves_the_other_classes_alone():
+    """The initial state 2 is simulation-equivalent to state 0 (the same moves), so it represents
+    their class; state 1 (true, accepting) is a class of its own, numbered between them.  The
+    language is a^ω | a* b Σ^ω.  (Survivor, seed 5: `r >= root`, which merged every class whose
+    representative is at least 0's, state 1's included, into the initial state's.)"""
+    a, b, t = Label.literal(0), Label.literal(1), Label.true()
+    aut = Automaton(aps=AB, num_states=3, initial=2, num_sets=1, edges=[
+        (0, 0, a, (0,)), (0, 1, b, ()), (1, 1, t, (0,)), (2, 2, a, (0,)), (2, 1, b, ())])
+    red = reduce_by_simulation(aut)
+    assert _same_language(red, aut)
+    assert accepts(red, Lasso([{"b"}], [set()])) and not accepts(red, Lasso([{"a"}], [set()]))
+    assert (red.num_states, red.num_edges) == (2, 3)
+
+
+def test_an_automaton_that_nothing_reduces_is_returned_with_its_labels():
+    """reduce_by_simulation returns a trimmed automaton that no simulation reduces as it is: an edge
+    that loses no letter keeps its label's cubes (here ``a | !a & b``, whose canonical cover would be
+    ``a | b``).  (Survivor, seed 6: the little-brother pruning on truth tables rewrote every label
+    from its table, `t1 <= tables[j]` holding for an unchanged table too.)"""
+    lab = Label([(1, 0), (2, 1)])
+    for aut in (Automaton(aps=AB, num_states=1, initial=0, num_sets=1, edges=[(0, 0, lab, (0,))]),
+                Automaton(aps=AB, num_states=2, initial=0, num_sets=1,
+                          edges=[(0, 0, lab, (0,)), (0, 1, ~lab, ()), (1, 1, Label.literal(0), (0,))])):
+        red = reduce_by_simulation(aut)
+        assert red is aut
+        assert sorted(red.edges[0].label.cubes) == [(1, 0), (2, 1)]

@@ -135,11 +135,13 @@ def _flat(factors):
 
 @given(_factors())
 @example([[(1, 0, 0, 0)], [(1, 0, 2, 0)], [(4, 0, 2, 0)]])  # the third shares a next bit with the second only
+@example([[(1, 0, 2, 0)], [(1, 0, 0, 0)], [(4, 0, 2, 0)]])  # ... with the first only, which the second joined
 def test_conjoin_groups_are_independent_and_keep_the_product(factors):
     """_Expander's factors: term lists over pairwise disjoint propositions, obligations and promises,
     whose product is the expansion.  _conjoin must keep both.  (Survivor, seed 3: the running union
     of the supports took the next bits from the propositions, so a factor sharing only next bits
-    with a merged group became a group of its own.)"""
+    with a merged group became a group of its own.  Seed 6: the merged group's next bits taken from
+    the promises of the group it absorbed, which lost that group's other next bits.)"""
     out = ltl2tgba._Expander({})._conjoin(factors)
     if out == [[]]:
         assert _flat(factors) == []
@@ -295,3 +297,26 @@ def test_strong_release_and_until_do_not_depend_on_which_proposition_is_first():
         f = parse(text)
         aut = ltl_to_tgba(f)
         assert all(accepts(aut, w) == holds(f, w) for w in words), text
+
+
+# -- survivors of the unseen samples (seeds 5 and 6) -------------------------------------------------
+
+def test_the_vectorised_pruning_works_in_blocks_of_bounded_memory():
+    """_prune_numpy's blocks of ``2_000_000 // n`` columns keep its memory bounded: 3,300 terms take
+    some 20 MB (an int64 block of two million pairs and its boolean result), where the whole 3,300 x
+    3,300 test at once takes over 100 MB.  Measured with tracemalloc, which sees numpy's buffers.
+    3,000 distinct cubes of one positive and one negative literal, none dominating another, and 300
+    of them with a next obligation, each dominated by its plain cube: exactly the plain ones are
+    kept.  (Survivors, seeds 5 and 6: the block width ``2_000_000 + n`` and ``2_000_000 << n``, one
+    block of every column: the same terms, in memory that grows with the square of n.)"""
+    import tracemalloc
+    plain = [(1 << (i % 60), 1 << (i // 60), 0, 0) for i in range(3000)]
+    terms = plain + [(p, n, 1, 0) for p, n, _, _ in plain[::10]]
+    tracemalloc.start()
+    try:
+        kept = ltl2tgba._prune_numpy(terms)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak < 40e6, peak  # 20 MB measured; over 100 MB in one block
+    assert kept is not None and sorted(kept) == sorted(plain)
