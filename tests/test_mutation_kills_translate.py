@@ -403,3 +403,78 @@ def test_the_vectorised_pruning_works_in_blocks_of_bounded_memory():
         tracemalloc.stop()
     assert peak < 40e6, peak  # 20 MB measured; over 100 MB in one block
     assert kept is not None and sorted(kept) == sorted(plain)
+
+
+# -- seeds 7 and 8, and the full run of translate.py (unseen) ---------------------------------------
+
+def _high_tgba(text):
+    """The automaton whose edges translate's level="high" compares with its WDBA bound: the
+    containment-simplified tableau, with its acceptance simplified and reduced by simulation."""
+    from ltlkit.containment import simplify_by_containment
+    from ltlkit.ltl2tgba import ltl_to_tgba, natural_aps
+    from ltlkit.postprocess import simplify_acceptance, trim
+    from ltlkit.sccreduce import reduce_marks_per_scc
+    from ltlkit.simulation import reduce_by_simulation
+    f = parse(text)
+    tgba = trim(ltl_to_tgba(simplify_by_containment(nnf(f)), simplify=simplify, aps=natural_aps(f.aps)))
+    return reduce_marks_per_scc(reduce_by_simulation(reduce_marks_per_scc(simplify_acceptance(tgba))))
+
+
+# every lasso over p0, p1, p2 with a prefix of at most one letter and a cycle of one or two
+_LETTERS3 = [frozenset(s) for n in range(4) for s in itertools.combinations(("p0", "p1", "p2"), n)]
+_WORDS3 = [Lasso(list(p), list(c)) for k in (0, 1) for p in itertools.product(_LETTERS3, repeat=k)
+           for m in (1, 2) for c in itertools.product(_LETTERS3, repeat=m)]
+
+
+def test_an_automaton_of_exactly_64_edges_gets_its_wdba():
+    """The WDBA is tried for automata of at most 64 edges (translate's bound): this conjunction of
+    a DAC response (no syntactic obligation) and a negated HKRSS formula is an obligation whose
+    automaton has exactly 64 edges; its minimal WDBA has 10 states, the Büchi automaton 16 (14 with
+    generalized acceptance).  Both accept exactly the words that satisfy the formula (`holds` on
+    648 short lassos).  (Survivor, seed 7: `num_edges <= 63`.)"""
+    from ltlkit import holds, translate
+    from ltlkit.simplify import is_syntactic_obligation
+    text = "(G((p0 & !p1 & Fp1) -> (!p2 U p1))) & (!(Gp0 | Gp2 | (G(p0 | FGp1) & G(p2 | FG!p1))))"
+    f = parse(text)
+    assert not is_syntactic_obligation(nnf(f))
+    assert _high_tgba(text).num_edges == 64
+    truth = [holds(f, w) for w in _WORDS3]
+    for acceptance in ("buchi", "generalized"):
+        aut = translate(f, acceptance=acceptance)
+        assert aut.num_states == 10 and isinstance(aut.origins[0], frozenset), acceptance
+        assert [accepts(aut, w) for w in _WORDS3] == truth, acceptance
+    assert translate(f, level="medium").num_states > 10
+
+
+def test_low_and_medium_buchi_automata_are_never_minimized_weak_automata():
+    """Only level="high" minimizes weak deterministic automata: "low" and "medium" Büchi automata
+    are degeneralized tableaux, whose origins are pairs (formula, degeneralization level), even when
+    the tableau is already weak and deterministic, as these are.  (Survivor, full run:
+    `minimize_weak_deterministic(ba) if level is not "high"`.)"""
+    from ltlkit import translate
+    from ltlkit.wdba import minimize_weak_deterministic
+    for text in ["X X a", "G a", "(p0 U (p1 U p2)) | (p1 U (p2 U p0)) | (p2 U (p0 U p1))"]:
+        for level in ("low", "medium"):
+            aut = translate(text, level=level)
+            assert minimize_weak_deterministic(aut) is not None, (text, level)
+            assert all(isinstance(o, tuple) and len(o) == 2 for o in aut.origins), (text, level)
+        assert isinstance(translate(text).origins[0], frozenset), text
+
+
+def test_levels_read_at_run_time_get_the_wdba_too():
+    """A level equal to "high" but another object (read from a command line) takes the WDBA
+    branches as the literal does: the seed-4 response formula's WDBA of 4 states (7 without it),
+    and ``F p0 -> (!p1 U p0)``'s of 3.  (Survivor, full run: `elif level is "high"`.)"""
+    from ltlkit import translate
+    texts = ["G((p0 & Fp1) -> (!p2 U (p1 | (!p2 & p3 & X(!p2 U p4)))))", "Fp0 -> (!p1 U p0)", "X X a"]
+    literal = "high"
+    read = "".join(["hi", "gh"])
+    assert read == literal and read is not literal  # equal, not the same object
+    for text in texts:
+        aut = translate(text, level=read)
+        assert isinstance(aut.origins[0], frozenset), text
+        assert _edges(aut) == _edges(translate(text)), text
+    assert translate(texts[0], level=read).num_states == 4
+    for text in SB[:10] + texts:  # the generalized automata: reduced by simulation before
+        assert (_edges(translate(text, level=read, acceptance="generalized"))
+                == _edges(translate(text, acceptance="generalized"))), text
