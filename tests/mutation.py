@@ -389,6 +389,34 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/degeneralize.py", "+        while nxt != k and rank[nxt] in marks:",
      "nxt starts at 0 and grows by one, so the first value that fails < k is k itself (0 when k == 0): "
      "!= k stops at the same place"),
+    # from the unseen seed-7 and seed-8 samples and the full run of translate.py (q6d)
+    ("ltlkit/translate.py", "max_states=max(0, NEGATION_STATES ** 4 * tgba.num_states)",
+     "the bound only chooses which automaton of !f the WDBA exactness check gets, as in the "
+     "`NEGATION_STATES + 3 *` entry above (any bound, 0 included, still gives a correct automaton of !f: "
+     "the plain tableau within it, else the medium translation), and minimize_wdba reads it only in _meet,"
+     " an exact emptiness check; checked: the 169 bench formulas, Büchi and generalized, and the "
+     "partitioned ones, give identical automata (origins included) with NEGATION_STATES = 10**9 (the plain"
+     " tableau on all 46 negations) and -10**9 (the fallback on all 46)"),
+    ("ltlkit/translate.py", "max_states=max(0, NEGATION_STATES + 4 % tgba.num_states)",
+     "the same bound as in the `NEGATION_STATES ** 4` entry, with the same reason; tgba.num_states >= 1 "
+     "(trim keeps one state even for an empty language), so there is no division by 0"),
+    ("ltlkit/translate.py", "max_states=max(0, NEGATION_STATES + 4 ^ tgba.num_states)",
+     "the same bound as in the `NEGATION_STATES ** 4` entry, with the same reason; the mutant's bound is "
+     "(16 + 4) ^ n, 0 when n == 20 (then the fallback is built)"),
+    ("ltlkit/translate.py", "+NEGATION_STATES = 15",
+     "NEGATION_STATES is read only in the bound of the `NEGATION_STATES ** 4` entry, with the same reason"),
+    ("ltlkit/translate.py", 'simplify_by_containment(normal) if level <= "high" else f',
+     "check_choice has made level 'low', 'medium' or 'high', and 'low' and 'medium' sort after 'high': "
+     "<= 'high' is == 'high'"),
+    ("ltlkit/translate.py", 'ba = _buchi(tgba, tries=6 if level <= "high" else 1',
+     "check_choice has made level 'low', 'medium' or 'high', and 'low' and 'medium' sort after 'high': "
+     "<= 'high' is == 'high'"),
+    ("ltlkit/translate.py", 'if acceptance == "generalized" and level < "high":',
+     "no level sorts before 'high', so low and medium generalized translations go on to the Büchi steps, "
+     "which at those levels only make ba = _buchi(tgba, tries=1), a trimmed degeneralization of the "
+     "trimmed tgba (or of single_mark's, on the same states): every state q of tgba is reachable and "
+     "useful, so some copy (q, l) is too, ba has at least tgba.num_states states, and the last test "
+     "returns the same tgba"),
 ]
 
 
