@@ -478,3 +478,21 @@ def test_levels_read_at_run_time_get_the_wdba_too():
     for text in SB[:10] + texts:  # the generalized automata: reduced by simulation before
         assert (_edges(translate(text, level=read, acceptance="generalized"))
                 == _edges(translate(text, acceptance="generalized"))), text
+
+
+def test_a_weak_deterministic_automaton_that_minimization_shrinks_becomes_the_minimized_one():
+    """When the Büchi automaton is already weak and deterministic, level="high" minimizes it
+    directly and returns the minimized automaton, whose origins are its powerset states
+    (frozensets, translate's Returns): here 3 states become 2, which accept exactly the words that
+    satisfy the formula (`holds` on 648 short lassos).  (Survivor, full run:
+    `weak.num_states >= ba.num_states`, which kept the 3 states; merging transient states then took
+    them to 2, with the degeneralization's origins.)"""
+    from ltlkit import holds, translate
+    from ltlkit.wdba import minimize_weak_deterministic
+    text = "(!p0 U G!(p1 & p2)) & G(p0 | XGp1) & G(p2 | XG!p1)"
+    f = parse(text)
+    aut = translate(f)
+    assert aut.num_states == 2 and aut.is_deterministic()
+    assert all(isinstance(o, frozenset) for o in aut.origins)
+    assert minimize_weak_deterministic(aut).num_states == 2
+    assert [accepts(aut, w) for w in _WORDS3] == [holds(f, w) for w in _WORDS3]
