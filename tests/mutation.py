@@ -403,6 +403,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/translate.py", "max_states=max(0, NEGATION_STATES + 4 ^ tgba.num_states)",
      "the same bound as in the `NEGATION_STATES ** 4` entry, with the same reason; the mutant's bound is "
      "(16 + 4) ^ n, 0 when n == 20 (then the fallback is built)"),
+    ("ltlkit/translate.py", "max_states=max(0, NEGATION_STATES + 4 << tgba.num_states)",
+     "the same bound as in the `NEGATION_STATES ** 4` entry, with the same reason; the mutant's bound is "
+     "(16 + 4) << n, larger (the plain tableau more often)"),
     ("ltlkit/translate.py", "+NEGATION_STATES = 15",
      "NEGATION_STATES is read only in the bound of the `NEGATION_STATES ** 4` entry, with the same reason"),
     ("ltlkit/translate.py", 'simplify_by_containment(normal) if level <= "high" else f',

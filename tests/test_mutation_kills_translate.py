@@ -496,3 +496,40 @@ def test_a_weak_deterministic_automaton_that_minimization_shrinks_becomes_the_mi
     assert all(isinstance(o, frozenset) for o in aut.origins)
     assert minimize_weak_deterministic(aut).num_states == 2
     assert [accepts(aut, w) for w in _WORDS3] == [holds(f, w) for w in _WORDS3]
+
+
+def test_translations_are_named_after_the_formula_as_given():
+    """translate's result is named after the formula as parsed, not as simplified, at every level:
+    ``G a & G b`` is simplified to ``G(a & b)``, whose text sorts before the original's.
+    (Survivor, full run: `if tgba.name >= str(f)`, which renamed only names sorting after.)"""
+    from ltlkit import translate
+    for text in ["G a & G b", "F a | F b", "a U (b U a)", *SB[:2]]:
+        f = parse(text)
+        for level in ("low", "medium", "high"):
+            for acceptance in ("buchi", "generalized"):
+                assert translate(f, level=level, acceptance=acceptance).name == str(f), (text, level)
+    assert str(parse("G a & G b")) == "Ga & Gb"
+
+
+def test_exclusive_groups_must_be_collections_of_names():
+    """Each exclusive group is a collection of proposition names: a string (which iterates over its
+    characters) or a number is refused with the group named, not read as letters or left to fail
+    in tuple().  (Survivor, full run: `isinstance(g, (str, bytes)) and not hasattr(g, "__iter__")`.)"""
+    import pytest
+    from ltlkit import OptionError, translate
+    for group in ["AB", b"AB", 5]:
+        with pytest.raises(OptionError, match="each exclusive group must be a collection of names"):
+            translate("F A", exclusive=[group])
+
+
+def test_spot_generalized_translations_are_transition_based():
+    """backend="spot", acceptance="generalized": Spot's TGBA, transition-based, two sets and one
+    state for ``G F a & G F b``; acceptance="buchi": state-based Büchi.  (Survivor, full run:
+    `acceptance >= "buchi"` in _spot_translate, which gave Büchi automata for both.)"""
+    import pytest
+    pytest.importorskip("spot")
+    from ltlkit import translate
+    aut = translate("G F a & G F b", backend="spot", acceptance="generalized")
+    assert (aut.num_states, aut.num_sets, aut.state_based) == (1, 2, False)
+    ba = translate("G F a & G F b", backend="spot")
+    assert ba.state_based and ba.num_sets == 1
