@@ -406,6 +406,15 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/translate.py", "max_states=max(0, NEGATION_STATES + 4 << tgba.num_states)",
      "the same bound as in the `NEGATION_STATES ** 4` entry, with the same reason; the mutant's bound is "
      "(16 + 4) << n, larger (the plain tableau more often)"),
+    ("ltlkit/translate.py", "max_states=max(0, NEGATION_STATES >> 4 * tgba.num_states)",
+     "the same bound as in the `NEGATION_STATES ** 4` entry, with the same reason; the mutant's bound is "
+     "16 >> 4 n, 0 for every n >= 1 (the fallback always, the -10**9 case checked there)"),
+    ("ltlkit/translate.py", "max_states=max(0, NEGATION_STATES + 4 // tgba.num_states)",
+     "the same bound as in the `NEGATION_STATES ** 4` entry, with the same reason; tgba.num_states >= 1, "
+     "so the mutant's bound is 16 to 20"),
+    ("ltlkit/translate.py", "max_states=max(0, NEGATION_STATES + 4 & tgba.num_states)",
+     "the same bound as in the `NEGATION_STATES ** 4` entry, with the same reason; the mutant's bound is "
+     "(16 + 4) & n, 0 to 20"),
     ("ltlkit/translate.py", "+NEGATION_STATES = 15",
      "NEGATION_STATES is read only in the bound of the `NEGATION_STATES ** 4` entry, with the same reason"),
     ("ltlkit/translate.py", 'simplify_by_containment(normal) if level <= "high" else f',

@@ -10,6 +10,7 @@ obligations kept the language and survived; it left dominated terms, and larger 
 formulas.
 """
 
+import functools
 import itertools
 
 from hypothesis import example, given
@@ -19,7 +20,7 @@ from conftest import bench_formulas
 from ltlkit import Lasso, accepts, degeneralize, ltl2tgba, parse
 from ltlkit.formula import nnf
 from ltlkit.simplify import simplify
-from ltlkit.strategies import automata, formulas
+from ltlkit.strategies import automata, formulas, lasso_words
 
 TERMS = st.lists(st.tuples(*[st.integers(0, 7)] * 4), min_size=49, max_size=90)
 
@@ -533,3 +534,28 @@ def test_spot_generalized_translations_are_transition_based():
     assert (aut.num_states, aut.num_sets, aut.state_based) == (1, 2, False)
     ba = translate("G F a & G F b", backend="spot")
     assert ba.state_based and ba.num_sets == 1
+
+
+_FOUR_SETS = "(p1 U G F p3) & G(p0 -> F p2) & (p3 U G F p1) & (p0 U G F p4)"
+
+
+def test_four_sets_take_the_reversed_order():
+    """With more than three acceptance sets level="high" tries the identity order and its reverse
+    (not the first permutations): this formula's TGBA has four sets, the reverse order wins, and
+    the result has 8 states; the first six permutations give 9 at best.  (Survivor, full run:
+    `if k >= 3`, which took the permutations for four sets too.)"""
+    from ltlkit import translate
+    assert translate(_FOUR_SETS, level="medium", acceptance="generalized").num_sets == 4
+    assert translate(_FOUR_SETS).num_states == 8
+
+
+@functools.cache
+def _four_sets():
+    from ltlkit import translate
+    return translate(_FOUR_SETS)
+
+
+@given(lasso_words(aps=("p0", "p1", "p2", "p3", "p4"), max_prefix=1, max_cycle=2))
+def test_four_sets_translation_agrees_with_semantics(w):
+    from ltlkit import holds
+    assert accepts(_four_sets(), w) == holds(parse(_FOUR_SETS), w)
