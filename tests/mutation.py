@@ -423,6 +423,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/translate.py", 'ba = _buchi(tgba, tries=6 if level <= "high" else 1',
      "check_choice has made level 'low', 'medium' or 'high', and 'low' and 'medium' sort after 'high': "
      "<= 'high' is == 'high'"),
+    ("ltlkit/translate.py", 'ba = _buchi(tgba, tries= 7 if level == "high" else 1',
+     "_buchi reads tries only in `islice(permutations(range(k)), tries)`, at most 3! = 6 orders (k <= 3), "
+     "in `[identity, reverse][:tries]` (k > 3) and in `tries == 1`: 7 takes the same orders as 6"),
     ("ltlkit/translate.py", 'if acceptance == "generalized" and level < "high":',
      "no level sorts before 'high', so low and medium generalized translations go on to the Büchi steps, "
      "which at those levels only make ba = _buchi(tgba, tries=1), a trimmed degeneralization of the "

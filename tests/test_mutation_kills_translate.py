@@ -10,7 +10,6 @@ obligations kept the language and survived; it left dominated terms, and larger 
 formulas.
 """
 
-import functools
 import itertools
 
 from hypothesis import example, given
@@ -20,7 +19,7 @@ from conftest import bench_formulas
 from ltlkit import Lasso, accepts, degeneralize, ltl2tgba, parse
 from ltlkit.formula import nnf
 from ltlkit.simplify import simplify
-from ltlkit.strategies import automata, formulas, lasso_words
+from ltlkit.strategies import automata, formulas
 
 TERMS = st.lists(st.tuples(*[st.integers(0, 7)] * 4), min_size=49, max_size=90)
 
@@ -549,13 +548,22 @@ def test_four_sets_take_the_reversed_order():
     assert translate(_FOUR_SETS).num_states == 8
 
 
-@functools.cache
-def _four_sets():
+_TWO_SMALLEST = "(p3 U G F p4) & G(p4 -> F(p0 & X F p2)) & G F p1"
+
+
+def test_high_reduces_the_two_smallest_degeneralizations():
+    """level="high" reduces the two smallest degeneralizations by simulation, not the smallest
+    alone: here the second reduces to 5 states, the first only to 13.  (Survivor, full run:
+    `candidates[: 1]`.)"""
     from ltlkit import translate
-    return translate(_FOUR_SETS)
+    assert translate(_TWO_SMALLEST).num_states == 5
 
 
-@given(lasso_words(aps=("p0", "p1", "p2", "p3", "p4"), max_prefix=1, max_cycle=2))
-def test_four_sets_translation_agrees_with_semantics(w):
-    from ltlkit import holds
-    assert accepts(_four_sets(), w) == holds(parse(_FOUR_SETS), w)
+def test_the_figures_of_the_order_tests_are_exact_for_spot():
+    """The automata of the two tests above accept exactly their formulas' words (Spot's
+    equivalence check)."""
+    import pytest
+    spot = pytest.importorskip("spot")
+    from ltlkit import hoa, translate
+    for text in (_FOUR_SETS, _TWO_SMALLEST):
+        assert spot.are_equivalent(spot.automaton(hoa.dumps(translate(text))), spot.formula(text)), text
