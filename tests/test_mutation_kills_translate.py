@@ -426,6 +426,11 @@ _WORDS3 = [Lasso(list(p), list(c)) for k in (0, 1) for p in itertools.product(_L
            for m in (1, 2) for c in itertools.product(_LETTERS3, repeat=m)]
 
 
+_EDGES_64 = "(G((p0 & !p1 & Fp1) -> (!p2 U p1))) & (!(Gp0 | Gp2 | (G(p0 | FGp1) & G(p2 | FG!p1))))"
+_LARGE_WEAK = ("(Fp0 -> (!p0 U (p0 & (!p1 W (p1 W (!p1 W (p1 W G!p1))))))) & "
+               "(!(p0 U (p1 & X(p2 & F(p3 & XF(p4 & XF(p5 & XFp6)))))))")
+
+
 def test_an_automaton_of_exactly_64_edges_gets_its_wdba():
     """The WDBA is tried for automata of at most 64 edges (translate's bound): this conjunction of
     a DAC response (no syntactic obligation) and a negated HKRSS formula is an obligation whose
@@ -434,7 +439,7 @@ def test_an_automaton_of_exactly_64_edges_gets_its_wdba():
     648 short lassos).  (Survivor, seed 7: `num_edges <= 63`.)"""
     from ltlkit import holds, translate
     from ltlkit.simplify import is_syntactic_obligation
-    text = "(G((p0 & !p1 & Fp1) -> (!p2 U p1))) & (!(Gp0 | Gp2 | (G(p0 | FGp1) & G(p2 | FG!p1))))"
+    text = _EDGES_64
     f = parse(text)
     assert not is_syntactic_obligation(nnf(f))
     assert _high_tgba(text).num_edges == 64
@@ -560,10 +565,27 @@ def test_high_reduces_the_two_smallest_degeneralizations():
 
 
 def test_the_figures_of_the_order_tests_are_exact_for_spot():
-    """The automata of the two tests above accept exactly their formulas' words (Spot's
-    equivalence check)."""
+    """The automata of the tests above with exact figures accept exactly their formulas' words
+    (Spot's equivalence check)."""
     import pytest
     spot = pytest.importorskip("spot")
     from ltlkit import hoa, translate
-    for text in (_FOUR_SETS, _TWO_SMALLEST):
+    for text in (_FOUR_SETS, _TWO_SMALLEST, _LARGE_WEAK, _EDGES_64):
         assert spot.are_equivalent(spot.automaton(hoa.dumps(translate(text))), spot.formula(text)), text
+
+
+def test_a_large_weak_deterministic_automaton_is_minimized_directly():
+    """A Büchi automaton that is already weak and deterministic is minimized directly, whatever its
+    size: this formula is no syntactic obligation and its automaton has over 64 edges (so the WDBA
+    construction from the TGBA is not tried), yet the result is the minimized weak deterministic
+    automaton, 38 states whose origins are powerset states (frozensets, translate's Returns); the
+    medium level gives 44.  (Survivor, full run: `minimize_weak_deterministic(ba) if level < "high"`,
+    never minimizing: 38 states too, but the degeneralization's, with (formula, level) origins.)"""
+    from ltlkit import translate
+    from ltlkit.simplify import is_syntactic_obligation
+    text = _LARGE_WEAK
+    assert not is_syntactic_obligation(nnf(parse(text))) and _high_tgba(text).num_edges > 64
+    aut = translate(text)
+    assert aut.num_states == 38 and aut.is_deterministic()
+    assert all(isinstance(o, frozenset) for o in aut.origins)
+    assert translate(text, level="medium").num_states == 44
