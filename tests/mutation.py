@@ -426,6 +426,14 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/translate.py", 'ba = _buchi(tgba, tries= 7 if level == "high" else 1',
      "_buchi reads tries only in `islice(permutations(range(k)), tries)`, at most 3! = 6 orders (k <= 3), "
      "in `[identity, reverse][:tries]` (k > 3) and in `tries == 1`: 7 takes the same orders as 6"),
+    ("ltlkit/translate.py", "tries)) if k == 3 else",
+     "for k <= 2 the orders [identity, reverse] are the permutations of range(k), in the same order, except that for k <= 1 the reverse repeats the identity: a repeated order only adds an equal "
+     "candidate (there is no single-mark candidate below two sets), and min() over the reductions of "
+     "two equal automata gives the same one; with tries=1 both take the identity alone"),
+    ("ltlkit/translate.py", "tries)) if k is 3 else",
+     "CPython caches the small ints (-5 to 256), so `k is 3` is `k == 3`, and " + "for k <= 2 the orders [identity, reverse] are the permutations of range(k), in the same order, except that for k <= 1 the reverse repeats the identity: a repeated order only adds an equal "
+     "candidate (there is no single-mark candidate below two sets), and min() over the reductions of "
+     "two equal automata gives the same one; with tries=1 both take the identity alone"),
     ("ltlkit/translate.py", 'if acceptance == "generalized" and level < "high":',
      "no level sorts before 'high', so low and medium generalized translations go on to the Büchi steps, "
      "which at those levels only make ba = _buchi(tgba, tries=1), a trimmed degeneralization of the "
