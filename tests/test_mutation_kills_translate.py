@@ -589,3 +589,44 @@ def test_a_large_weak_deterministic_automaton_is_minimized_directly():
     assert aut.num_states == 38 and aut.is_deterministic()
     assert all(isinstance(o, frozenset) for o in aut.origins)
     assert translate(text, level="medium").num_states == 44
+
+
+def test_acceptance_and_backend_read_at_run_time_are_compared_by_value(monkeypatch):
+    """An acceptance or backend equal to the literal but another object (read from a command line)
+    chooses the same pipeline: with generalized acceptance at level "high" the TGBA when it is the
+    smaller (``G F a & G F b``: one state, two sets), and "spot" the Spot backend (here missing, so
+    the error that says what to install).  (Survivors, full run: `acceptance == "generalized"`
+    made `is` in the last test, `backend is "spot"`.)"""
+    import builtins
+    import pytest
+    from ltlkit import BackendUnavailable, translate
+    literal = "generalized"
+    read = "".join(["gener", "alized"])
+    assert read == literal and read is not literal
+    for text in ["G F a & G F b", "a U b", "Fp0 -> (!p1 U p0)", *SB[:4]]:
+        for level in ("low", "medium", "high"):
+            assert (_edges(translate(text, acceptance=read, level=level))
+                    == _edges(translate(text, acceptance=literal, level=level))), (text, level)
+    aut = translate("G F a & G F b", acceptance=read)
+    assert (aut.num_states, aut.num_sets, aut.state_based) == (1, 2, False)
+    real = builtins.__import__
+
+    def fake(name, *args, **kwargs):
+        if name == "spot":
+            raise ImportError("no spot")
+        return real(name, *args, **kwargs)
+
+    monkeypatch.setattr(builtins, "__import__", fake)
+    with pytest.raises(BackendUnavailable, match=r"pip install ltlkit\[spot\]"):
+        translate("a", backend="".join(["sp", "ot"]))
+
+
+def test_exclusive_must_be_a_sequence_of_groups():
+    """exclusive itself must be a sequence of groups: a string is refused as such (with an example
+    of the expected form), not read as groups of one character each.  (Survivor, full run: the
+    check's `or` made `and`, which let "AB" through to the per-group check.)"""
+    import pytest
+    from ltlkit import OptionError, translate
+    for bad in ["AB", b"AB", 5]:
+        with pytest.raises(OptionError, match="exclusive must be a sequence of groups"):
+            translate("F A", exclusive=bad)
