@@ -469,7 +469,9 @@ def test_low_and_medium_buchi_automata_are_never_minimized_weak_automata():
 def test_levels_read_at_run_time_get_the_wdba_too():
     """A level equal to "high" but another object (read from a command line) takes the WDBA
     branches as the literal does: the seed-4 response formula's WDBA of 4 states (7 without it),
-    and ``F p0 -> (!p1 U p0)``'s of 3.  (Survivor, full run: `elif level is "high"`.)"""
+    and ``F p0 -> (!p1 U p0)``'s of 3, the direct minimization of a weak deterministic automaton,
+    transient states merged.  (Survivors, full run: `elif level is "high"`, and `is` in the tests
+    before minimize_weak_deterministic and merge_transient.)"""
     from ltlkit import translate
     texts = ["G((p0 & Fp1) -> (!p2 U (p1 | (!p2 & p3 & X(!p2 U p4)))))", "Fp0 -> (!p1 U p0)", "X X a"]
     literal = "high"
@@ -480,6 +482,12 @@ def test_levels_read_at_run_time_get_the_wdba_too():
         assert isinstance(aut.origins[0], frozenset), text
         assert _edges(aut) == _edges(translate(text)), text
     assert translate(texts[0], level=read).num_states == 4
+    # a weak deterministic automaton minimized directly (no WDBA try: over 64 edges), and one where
+    # merging transient states takes 7 states to 6
+    for text, states in ((_LARGE_WEAK, 38), ("!(G(p0 -> (!p1 U (p1 U (!p1 & (p2 R !p1))))))", 6)):
+        aut = translate(text, level=read)
+        assert _edges(aut) == _edges(translate(text)) and aut.num_states == states, text
+    assert isinstance(translate(_LARGE_WEAK, level=read).origins[0], frozenset)
     for text in SB[:10] + texts:  # the generalized automata: reduced by simulation before
         assert (_edges(translate(text, level=read, acceptance="generalized"))
                 == _edges(translate(text, acceptance="generalized"))), text
