@@ -496,6 +496,13 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "steps and returns the same tgba, as in the `level < \"high\"` entry below"),
     ("ltlkit/translate.py", 'if acceptance >= "generalized" and level != "high":',
      "check_choice has made acceptance 'buchi' or 'generalized', and 'buchi' < 'generalized': >= is =="),
+    ("ltlkit/translate.py", 'normal = nnf(f) if level <= "high" else None',
+     "check_choice has made level 'low', 'medium' or 'high', and 'low' and 'medium' sort after 'high': "
+     "<= 'high' is == 'high'"),
+    ("ltlkit/translate.py", "def _buchi(tgba: Automaton, /, tries: int, partition=None)",
+     "_buchi is private and its callers (translate, and test_mutation_kills_translate's "
+     "`pipeline._buchi(tgba, tries=6)`) pass tgba by position and tries, partition by keyword, which "
+     "both signatures bind alike"),
     ("ltlkit/translate.py", 'if acceptance == "generalized" and level < "high":',
      "no level sorts before 'high', so low and medium generalized translations go on to the Büchi steps, "
      "which at those levels only make ba = _buchi(tgba, tries=1), a trimmed degeneralization of the "
