@@ -113,6 +113,9 @@ class RSSModel:
         if not np.isfinite(reading):
             return False
         hi = 10 * (np.log10(self.c) - self.alpha * np.log10(1e-6)) + 10 * self.sigma
-        lo = 10 * (np.log10(self.c) - self.alpha * np.log10(1e6) + np.log10(
-            np.cos(self.lam * np.deg2rad(self.beam)) ** 2 + 1e-300)) - 10 * self.sigma
+        # the weakest gain: cos²(lambda phi) falls over |phi| <= varphi to cos²(lambda varphi), unless
+        # lambda varphi reaches 90 degrees, where the beam holds a null (gain 0)
+        edge = self.lam * np.deg2rad(self.beam)
+        weakest = np.cos(edge) ** 2 if edge < np.pi / 2 else 0.0
+        lo = 10 * (np.log10(self.c) - self.alpha * np.log10(1e6) + np.log10(weakest + 1e-300)) - 10 * self.sigma
         return bool(lo <= reading <= hi) and float(reading).is_integer()

@@ -128,7 +128,7 @@ class _Metric:
 
     def __init__(self, n: int, src, dst, cost, viol):
         self.n, self.src, self.dst, self.cost, self.viol = n, src, dst, cost, viol
-        self.keys = src * max(n, 1) + dst  # sorted: product edges are sorted by (src, dst)
+        self.keys = src * n + dst  # sorted: product edges are sorted by (src, dst), and dst < n
         self._graphs: dict = {}
 
     @classmethod
@@ -177,7 +177,7 @@ class _Metric:
 
     def edge(self, u: int, w: int) -> tuple[float, float]:
         """``(violation, cost)`` of the edge ``u -> w``."""
-        k = int(np.searchsorted(self.keys, u * max(self.n, 1) + w))
+        k = int(np.searchsorted(self.keys, u * self.n + w))
         return (0.0 if self.viol is None else float(self.viol[k])), float(self.cost[k])
 
 

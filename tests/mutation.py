@@ -389,6 +389,15 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/degeneralize.py", "+        while nxt != k and rank[nxt] in marks:",
      "nxt starts at 0 and grows by one, so the first value that fails < k is k itself (0 when k == 0): "
      "!= k stops at the same place"),
+    # from the unseen seed-7 and seed-8 samples (q6c: hoa, optimal, rss, rhc)
+    ("ltlkit/hoa.py", "-    return 0\n+    return 1",
+     "_line's 0 (a node without tokens) is read only by `_line(body) or 1` (an empty body), which turns 0 into 1 "
+     "anyway; every other caller passes a node holding a token with its line: a header item (its keyword, "
+     "`key = str(item.children[0])`), the header (`HOA:`), an edge (its target INT), a label (its atoms)"),
+    ("ltlkit/hoa.py", "+    return values[ -1]",
+     "each node of the label pushes exactly one value (an atom one; an operator pops its operands and pushes "
+     "their result) and the stack starts with the one root, so values holds exactly one label at the end: "
+     "[-1] is [0]"),
 ]
 
 

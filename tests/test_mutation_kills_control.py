@@ -433,3 +433,13 @@ def test_the_recovery_step_keeps_an_obstacle_nearer_than_the_safety_distance_at_
                                     influence=2.0, max_obstacles=2)
     assert rhc._safe_advance(np.array([1.0, 0.0, 0.0]), 1.0) == pytest.approx(0.15)
     assert rhc._safe_advance(np.array([1.0, 0.0, np.pi]), 1.0) == pytest.approx(0.15)
+
+
+@pytest.mark.parametrize("target, stalls", [((1.05, 0.0), False), ((1.0, 1.0), True), ((0.0, 0.0), True)])
+def test_a_stall_is_judged_by_the_distance_to_the_target_in_the_plane(target, stalls):
+    """Survivor (seed 8): ``state[:2]`` changed to ``state[:1]`` measured the target from (x, x), not (x, y).
+    The robot stands at (1, 0): a target 5 cm away is reached (never a stall), one 1 m away is not."""
+    rhc = RecedingHorizonController(Unicycle(), stall_steps=2)
+    statuses = [rhc.step(np.array([1.0, 0.0, 0.0]), target=np.array(target)).status for _ in range(4)]
+    assert statuses[:2] == ["solved"] * 2
+    assert (statuses[2] == "stalled") == stalls and rhc.stalls == int(stalls)

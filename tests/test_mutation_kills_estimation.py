@@ -192,3 +192,33 @@ def test_the_filters_warnings_point_at_the_callers_line():
         assert [str(w.message) for w in caught if fragment in str(w.message)], (fragment, caught)
         assert [(w.filename, w.lineno) for w in caught] == [(__file__, line)], fragment
     assert no_range.rejected == 3
+
+
+def test_a_reading_exactly_at_the_lowest_plausible_value_is_plausible():
+    """Survivor (seed 7): ``log10(1e6)`` changed to ``log10(999999.0)`` raised the lowest plausible reading by
+    alpha * 4.3e-6 dB.  Here c puts that bound 1e-7 dB below -70, so the integer -70 is plausible and -71 is
+    not; the bound is computed from expected() (a source 1e6 m away, behind the robot, where the gain is the
+    beam edge's cos²(lambda varphi)) less 10 sigma."""
+    base = RSSModel()
+    behind = np.array([[-1e6, 0.0]])
+    offset = float(base.expected((0.0, 0.0, 0.0), behind)[0]) - 10 * base.sigma - 10 * math.log10(base.c)
+    model = RSSModel(c=10 ** ((-70.0 - 1e-7 - offset) / 10))
+    lo = float(model.expected((0.0, 0.0, 0.0), behind)[0]) - 10 * model.sigma
+    assert -70.0 - 1e-6 < lo < -70.0
+    assert model.plausible(-70.0) and not model.plausible(-71.0)
+
+
+@pytest.mark.parametrize("lam, beam", [(3.0, 40.0), (2.0, 45.0), (1.0, 180.0), (2.5, 90.0)])
+def test_every_noiseless_reading_is_plausible_even_with_a_null_inside_the_beam(lam, beam):
+    """Bug found with the seed-7 survivor: plausible() took cos²(lambda varphi) as the weakest gain, which
+    holds only while lambda varphi < 90 degrees.  Beyond, cos²(lambda phi) has a null inside the beam and
+    the model reads far lower there: the filter threw those readings away as implausible."""
+    model = RSSModel(lam=lam, beam=beam)
+    bearings = np.deg2rad(np.linspace(-180.0, 180.0, 721))
+    null = np.pi / 2 / lam  # lambda phi = 90 degrees: the null, where the beam reaches it
+    bearings = np.concatenate([bearings, [null, -null, np.nextafter(null, 0.0)]])
+    for d in (0.5, 3.0, 1e3, 1e6):
+        sources = np.stack([d * np.cos(bearings), d * np.sin(bearings)], axis=1)
+        readings = np.floor(model.expected((0.0, 0.0, 0.0), sources))
+        assert np.isfinite(readings).all()
+        assert all(model.plausible(float(r)) for r in readings), (d, readings.min())

@@ -4,7 +4,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from ltlkit import Automaton, hoa
+from ltlkit import Automaton, Label, hoa
 from ltlkit.errors import HOAError, HOALimitError
 from ltlkit.limits import MAX_HOA_APS, MAX_HOA_STATES
 from ltlkit.strategies import automata
@@ -156,3 +156,40 @@ def test_start_takes_exactly_one_state_number(start):
     with pytest.raises(HOAError, match="Start: takes one state number") as info:
         hoa.loads(f"HOA: v1\nStates: 1\nStart: {start}\nAcceptance: 0 t\n--BODY--\n--END--\n")
     assert info.value.line == 3
+
+
+@given(automata(aps=("a", "b"), max_states=4, max_sets=2, max_edges=6), st.integers(0, 3))
+def test_without_a_states_header_the_states_are_counted_from_the_body(aut, initial):
+    """Survivors (seeds 7, 8): ``max_state + 1`` changed to ``max_state ** 1`` and ``max_state + 0``.
+    States: is optional in HOA; without it the states are 0 up to the largest number the text names
+    (dumps writes a State: line for each), so the automaton reads back the same, with any initial state."""
+    aut = Automaton(aps=aut.aps, num_states=aut.num_states, initial=initial % aut.num_states, edges=aut.edges,
+                    num_sets=aut.num_sets)
+    text = hoa.dumps(aut)
+    assert f"States: {aut.num_states}\n" in text
+    back = hoa.loads(text.replace(f"States: {aut.num_states}\n", ""))
+    assert (back.num_states, back.initial, back.num_sets) == (aut.num_states, aut.initial, aut.num_sets)
+    assert [(e.src, e.dst, e.marks) for e in back.edges] == [(e.src, e.dst, e.marks) for e in aut.edges]
+
+
+def test_without_a_states_header_an_edge_target_counts_too():
+    text = "HOA: v1\nStart: 1\nAcceptance: 0 t\n--BODY--\nState: 0\n[t] 3\n--END--\n"
+    aut = hoa.loads(text)
+    assert (aut.num_states, aut.initial) == (4, 1)
+    assert [(e.src, e.dst) for e in aut.edges] == [(0, 3)]
+
+
+@pytest.mark.parametrize("num_sets, lines", [
+    (0, ["acc-name: all", "Acceptance: 0 t"]),
+    (1, ["acc-name: Buchi", "Acceptance: 1 Inf(0)"]),
+    (2, ["acc-name: generalized-Buchi 2", "Acceptance: 2 Inf(0)&Inf(1)"]),
+    (3, ["acc-name: generalized-Buchi 3", "Acceptance: 3 Inf(0)&Inf(1)&Inf(2)"])])
+def test_the_acceptance_is_named_as_the_hoa_format_names_it(num_sets, lines):
+    """Survivor (seed 7): ``k == 1`` changed to ``k == 0`` named one Inf set "generalized-Buchi 1".  The HOA
+    format's acc-name for ``1 Inf(0)`` is Buchi (its list of names; Spot writes the same)."""
+    aut = Automaton(aps=["a"], num_states=1, initial=0, edges=[(0, 0, Label.true(), range(num_sets))],
+                    num_sets=num_sets)
+    text = hoa.dumps(aut).splitlines()
+    i = text.index(lines[1])
+    assert text[i - 1:i + 1] == lines
+    assert hoa.loads("\n".join(text)).num_sets == num_sets

@@ -15,6 +15,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from ltlkit import Automaton, Label, Lasso, NoAcceptingRun, accepts, holds, product, translate
+from ltlkit.errors import OptionError
 from ltlkit.optimal import naive_optimal_lasso, optimal_lasso
 from ltlkit.planning import OnlinePlanner, energy
 from ltlkit.planning.energy import accepting_core
@@ -396,3 +397,16 @@ def test_the_product_of_two_automata_accepts_their_intersection(left, right, wor
     assert both.num_sets == left.num_sets + right.num_sets
     for w in words:
         assert accepts(both, w) == (accepts(left, w) and accepts(right, w)), w
+
+
+@pytest.mark.parametrize("search", [optimal_lasso, naive_optimal_lasso])
+def test_a_start_beyond_the_product_states_is_refused(search):
+    """Survivor (seed 8): ``start.max() >= product.num_states`` changed to ``is`` (never true for a numpy
+    integer) let a start one past the last state through, to an IndexError."""
+    ts = IndexedSystem.from_edges("ab", [("a", "b", 1), ("b", "a", 1)], {"b": {"a"}}, initial=["a"])
+    p = SystemProduct.build(ts, translate("G F a"))
+    last = p.num_states - 1
+    assert search(p, start=last).cost >= 0
+    for start in (p.num_states, [0, p.num_states], 10 * p.num_states, -1):
+        with pytest.raises(OptionError, match="start must be product state numbers"):
+            search(p, start=start)
