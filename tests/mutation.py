@@ -389,7 +389,39 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/degeneralize.py", "+        while nxt != k and rank[nxt] in marks:",
      "nxt starts at 0 and grows by one, so the first value that fails < k is k itself (0 when k == 0): "
      "!= k stops at the same place"),
+    # from the unseen seed-7 and seed-8 samples (q6a: simplify, semantics, containment)
+    ("ltlkit/simplify.py", "k.children[0].kind is fm.EVENTUALLY)]",
+     "'F' is one character: CPython keeps a single object for each one-character string, so `is` agrees "
+     "with `==` on every kind"),
+    ("ltlkit/simplify.py", "if _nesting[ -1] >= _MAX_NESTING:",
+     "_nesting is the one-element list [0] (only _nesting[0] is ever read or written, nothing appends): "
+     "[-1] is [0]"),
+    ("ltlkit/simplify.py", "r = _gf(x.children[0].children[ -1])",
+     "the elif tests x.children[0].kind == F, and F has one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "x.children[0] if x.kind is fm.EVENTUALLY else x",
+     "'F' is one character: CPython keeps a single object for each one-character string, so `is` agrees "
+     "with `==` on every kind"),
+    ("ltlkit/simplify.py", "join = _and if x.kind is fm.AND else _or",
+     "'&' is one character: CPython keeps a single object for each one-character string, so `is` agrees "
+     "with `==` on every kind"),
+    ("ltlkit/simplify.py", "if implies(cf[ -1], target):",
+     "that branch is inside `if kf == fm.ALWAYS`, and G has one child: cf[-1] is cf[0]"),
+    ("ltlkit/simplify.py", "p.kind in (fm.NEXT, fm.STRONG_NEXT) and p.children[ -1].kind",
+     "the `and` reads p.children only when p is X or X[!], which have one child: children[-1] is "
+     "children[0]"),
+    ("ltlkit/semantics.py", "+    if k is fm.NOT:",
+     "'!' is one character: CPython keeps a single object for each one-character string, so `is` agrees "
+     "with `==` on every kind"),
+    ("ltlkit/containment.py", "+        elif k is fm.UNTIL:",
+     "'U' is one character: CPython keeps a single object for each one-character string, so `is` agrees "
+     "with `==` on every kind"),
+    ("ltlkit/containment.py", "+    for _ in range( 25):",
+     "one more random sample word; the sample words only filter (see the `rng.randint( 2, 3)` entry above; "
+     "_sample and _signature have no caller outside contained and _checker in this module): a refuted "
+     "pair is not contained (the word is a witness), every other pair is decided by translation or left "
+     "undecided by the bound as without the filter, so the verdicts are the same; only the time differs"),
 ]
+
 
 
 PYTEST = ["-m", "pytest", "-x", "-q", "-p", "no:cacheprovider", "-p", "no:randomly"]

@@ -160,3 +160,38 @@ def test_a_conjunction_or_disjunction_of_more_than_256_propositions_keeps_every_
     every = frozenset(names)
     assert holds(conj, Lasso([], [every]))
     assert not any(holds(conj, Lasso([], [every - {n}])) for n in names[250:])
+
+
+# every lasso over {a, b, c} with a prefix of at most one letter and a cycle of one or two letters
+_ABC = [frozenset(s) for s in itertools.chain.from_iterable(itertools.combinations("abc", n) for n in range(4))]
+_ABC_WORDS = ([Lasso(p, [c]) for p in [[]] + [[x] for x in _ABC] for c in _ABC]
+              + [Lasso([], [x, y]) for x, y in itertools.product(_ABC, _ABC) if x != y])
+
+
+def _same_meaning(f, g):
+    return all(holds(f, w) == holds(g, w) for w in _ABC_WORDS)
+
+
+def test_eventually_of_an_until_is_eventually_of_its_goal():
+    """F(a U b) = F b, through nested untils on the right too: exact results, and the meaning kept on
+    the lassos over {a, b, c}.  (Survivor, seed 7: `while not x.kind == fm.UNTIL`, which left
+    F(a U b) as it was.)"""
+    cases = {"F(a U b)": "F b", "F(a U (c U b))": "F b", "F(a U b) | c": "c | F b",
+             "F((a U b) U (c U b))": "F b"}
+    for text, expected in cases.items():
+        g = simplify(parse(text))
+        assert g == parse(expected), (text, str(g))
+        assert _same_meaning(g, parse(text)), text
+
+
+def test_each_until_with_the_globally_of_its_left_operand_becomes_a_weak_until():
+    """(a U b) | G a = a W b, for each such until of a disjunction: with two of them, the G of the
+    second's left operand stays for it.  Exact results, and the meaning kept on the lassos over
+    {a, b, c}.  (Survivor, seed 8: the G of the right operand, children[-1], removed instead, which
+    left (b U a) without its G b.)"""
+    cases = {"(a U b) | G a": "a W b", "(a U b) | (b U a) | G a | G b": "(a W b) | (b W a)",
+             "(a U b) | (c U a) | G a | G c": "(a W b) | (c W a)"}
+    for text, expected in cases.items():
+        g = simplify(parse(text))
+        assert g == parse(expected), (text, str(g))
+        assert _same_meaning(g, parse(text)), text
