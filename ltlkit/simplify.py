@@ -458,9 +458,7 @@ def _gf(body: Formula) -> Formula:
         parts = [p if is_suspendable(p) else _gf(p.children[0] if p.kind == fm.EVENTUALLY
                                                    else p.children[0].children[0]) for p in pulled]
         return _and(parts + ([_gf(fm.And(*rest))] if rest else []))
-    if is_suspendable(body):
-        return body
-    return fm.G(fm.F(body))
+    return fm.G(fm.F(body))  # not suspendable here: a suspendable body (or each of its conjuncts) is pulled
 
 
 def _under_g(s: Formula) -> Formula:
@@ -512,9 +510,7 @@ def _rule(f: Formula, c: list, memo: dict) -> Formula:
         x = c[0]
         if x.kind == fm.OR and any(p.kind == fm.EVENTUALLY for p in x.children):  # F(a | F b) = F(a | b)
             x = _or([p.children[0] if p.kind == fm.EVENTUALLY else p for p in x.children])
-        if is_eventual(x):
-            r = x
-        elif x.kind == fm.ALWAYS and x.children[0].kind == fm.EVENTUALLY:
+        if is_eventual(x):  # GF b included: G of an eventual formula is eventual
             r = x
         else:
             # e.g. F(a | X !a); a disjunction of literals is already TRUE when it is valid
@@ -598,9 +594,7 @@ def _rule(f: Formula, c: list, memo: dict) -> Formula:
             r = fm.W(a, b)
     elif k == fm.STRONG_RELEASE:
         a, b = c
-        if implies(b, a):
-            r = b
-        elif a is fm.TRUE:
+        if implies(b, a):  # true M b = b included: everything implies true
             r = b
         elif b is fm.TRUE:
             r = _nested(fm.F(a), memo)

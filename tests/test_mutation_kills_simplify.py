@@ -195,3 +195,20 @@ def test_each_until_with_the_globally_of_its_left_operand_becomes_a_weak_until()
         g = simplify(parse(text))
         assert g == parse(expected), (text, str(g))
         assert _same_meaning(g, parse(text)), text
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("F(a | F b)", "F(a | b)"), ("F(c & (a | F b))", "F(c & (a | F b))"),
+    ("a R (b R a)", "b R a"), ("a R (a R b)", "a R b"), ("a W (a W b)", "a W b"), ("a M (a M b)", "a M b"),
+    ("G(a & F G b)", "G(a & F G b)"), ("G(a & X F G b)", "G(a & F G b)"),
+    ("F G F a", "G F a"), ("F(c & G F a)", "F(c & G F a)"), ("G F G F a", "G F a"), ("G F F G a", "F G a"),
+    ("true M b", "b"), ("(b | c) M b", "b"),
+])
+def test_the_rules_no_other_test_reaches(text, expected):
+    """Each rewrite rule of _rule and _gf that the rest of the suite leaves unexercised: F(a | F b) =
+    F(a | b); a R (b R a) = b R a; a W (a W b) = a W b; a M (a M b) = a M b; G(a & s) = G(a & h) for a
+    suspendable s = G h (here h = s = FG b); and GF, F G F, true M b: exact results, and the meaning
+    kept on the lassos over {a, b, c}."""
+    g = simplify(parse(text))
+    assert g == parse(expected), (text, str(g))
+    assert _same_meaning(g, parse(text)), text
