@@ -383,14 +383,9 @@ def _and(children) -> Formula:
     # drop operands implied by others; detect contradictions
     kept: list[Formula] = []
     others = _partners(kids)
-    first = {}
-    for i, k in enumerate(kids):
-        first.setdefault(k, i)
-    for i, k in enumerate(kids):
+    for i, k in enumerate(kids):  # a repeated literal (not its own partner) stays: And/Or keep one copy
         if any(j != i and (o is k or implies(o, k)) and not (implies(k, o) and j > i) for j, o in others(k)):
             continue
-        if _is_literal(k) and first[k] < i:
-            continue  # a repeated literal: the first copy stays
         kept.append(k)
     # operands kept from the checked ones were checked already (a subset has fewer pairs)
     if kids != checked and _complementary(kept, implies):
@@ -426,14 +421,9 @@ def _or(children) -> Formula:
                                                              for x in fs]))]
     kept: list[Formula] = []
     others = _partners(kids)
-    first = {}
-    for i, k in enumerate(kids):
-        first.setdefault(k, i)
-    for i, k in enumerate(kids):
+    for i, k in enumerate(kids):  # a repeated literal (not its own partner) stays: And/Or keep one copy
         if any(j != i and (o is k or implies(k, o)) and not (implies(o, k) and j > i) for j, o in others(k)):
             continue
-        if _is_literal(k) and first[k] < i:
-            continue  # a repeated literal: the first copy stays
         kept.append(k)
     if kids != checked and _complementary(kept, lambda o, nk: implies(nk, o)):
         return fm.TRUE

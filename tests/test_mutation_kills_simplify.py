@@ -212,3 +212,17 @@ def test_the_rules_no_other_test_reaches(text, expected):
     g = simplify(parse(text))
     assert g == parse(expected), (text, str(g))
     assert _same_meaning(g, parse(text)), text
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("(a U b) & (!a U b) & !b", "false"), ("(a U b) & (!a U b) & b", "b"), ("(a U b) & (!a U b) & c", "b & c"),
+    ("(a R b) | (!a R b) | !b", "true"), ("(a R b) | (!a R b) | b", "b"), ("(a R b) | (!a R b) | c", "b | c"),
+])
+def test_a_merge_that_yields_a_literal_meets_the_other_literals(text, expected):
+    """(a U b) & (!a U b) = (a & !a) U b = b, and dually (a R b) | (!a R b) = b: the literal a merge
+    builds is compared with the literals already there, a contradiction (b & !b), a tautology
+    (b | !b), or a repeated literal kept once.  Exact results, and the meaning kept on the lassos over
+    {a, b, c}."""
+    g = simplify(parse(text))
+    assert g == parse(expected), (text, str(g))
+    assert _same_meaning(g, parse(text)), text
