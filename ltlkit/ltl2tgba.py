@@ -104,13 +104,19 @@ def _prune_numpy(terms: list[Term]) -> list[Term] | None:
 _WORD = (1 << 63) - 1
 
 
-def _support(terms: list[Term]) -> tuple[int, int, int]:
-    lits = xs = qs = 0
-    for p, n, x, q in terms:
+def _support(terms: list[Term]) -> tuple[int, int]:
+    """The propositions and the next bits that ``terms`` use.
+
+    Promises need no component of their own: a term's promises are among
+    its next bits (a promise is made only by ``(0, 0, me, me)``, and products
+    and :func:`_without` keep it so), so operands that share a promise
+    share a next bit.
+    """
+    lits = xs = 0
+    for p, n, x, _ in terms:
         lits |= p | n
         xs |= x
-        qs |= q
-    return lits, xs, qs
+    return lits, xs
 
 
 def _product(a: list[Term], b: list[Term], ok=None) -> list[Term]:
@@ -120,9 +126,7 @@ def _product(a: list[Term], b: list[Term], ok=None) -> list[Term]:
             p, n = p1 | p2, n1 | n2
             if not p & n and (ok is None or ok(p, n)):
                 out.append((p, n, x1 | x2, q1 | q2))
-    la, xa, qa = _support(a)
-    lb, xb, qb = _support(b)
-    if not (la & lb or xa & xb or qa & qb):
+    if _independent(_support(a), _support(b)):
         # Independent irredundant operands: a product term can only be
         # dominated by the product of two dominating terms, so none is.
         return out
@@ -145,7 +149,7 @@ def _without(terms: list[Term], mask: int) -> list[Term]:
 
 
 def _independent(a: tuple, b: tuple) -> bool:
-    return not (a[0] & b[0] or a[1] & b[1] or a[2] & b[2])
+    return not (a[0] & b[0] or a[1] & b[1])
 
 
 class _Expander:
@@ -254,22 +258,22 @@ class _Expander:
 
     def _conjoin(self, factors: list[list[Term]]) -> list[list[Term]]:
         groups: list[tuple[tuple, list]] = []  # (support, factors sharing it)
-        union = (0, 0, 0)
+        union = (0, 0)
         for t in factors:
             if not t:
                 return [[]]
             sup, members = _support(t), [t]
             if _independent(sup, union):  # the common case: nothing to merge with
                 groups.append((sup, members))
-                union = (union[0] | sup[0], union[1] | sup[1], union[2] | sup[2])
+                union = (union[0] | sup[0], union[1] | sup[1])
                 continue
-            union = (union[0] | sup[0], union[1] | sup[1], union[2] | sup[2])
+            union = (union[0] | sup[0], union[1] | sup[1])
             rest = []
             for gs, gm in groups:
                 if _independent(sup, gs):
                     rest.append((gs, gm))
                 else:
-                    sup = (sup[0] | gs[0], sup[1] | gs[1], sup[2] | gs[2])
+                    sup = (sup[0] | gs[0], sup[1] | gs[1])
                     members += gm
             groups = rest + [(sup, members)]
         out = []

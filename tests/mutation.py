@@ -302,11 +302,6 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "witness) and every other pair is decided by translation or left undecided by the bound, as without "
      "the filter (tests/test_containment.py: the filtered rewrite equals plain contained()'s), so other "
      "words change only the time"),
-    ("ltlkit/ltl2tgba.py", "+            union = (union[0] | sup[0], union[1] | sup[1], union[ 1] | sup[2])",
-     "the running union only feeds `_independent(sup, union)`; a term's promise bits are among its next "
-     "bits, so the union's promises are within its next bits and the mutant's third component lies between "
-     "the true promises and the next bits: sup[2] & it != 0 implies sup[1] & union[1] != 0, which the "
-     "second test already decides, so every independence verdict is the same"),
     ("ltlkit/containment.py", "alphabet = tuple(sorted(f.aps & g.aps)) if aps is None else aps",
      "the alphabet only shapes the sample words (a proposition outside it is false on all of them): a "
      "refutation is still a real word satisfying f and not g, and every other pair is decided as without "
@@ -389,6 +384,23 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/degeneralize.py", "+        while nxt != k and rank[nxt] in marks:",
      "nxt starts at 0 and grows by one, so the first value that fails < k is k itself (0 when k == 0): "
      "!= k stops at the same place"),
+    # from the unseen seed-7 and seed-8 samples (q6b: ltl2tgba, simulation, degeneralize, wdba)
+    ("ltlkit/degeneralize.py", "+        if comp[s] <= comp[d]:\n             seen.setdefault(comp[s]",
+     "_accepting_cycle labels the components of the graph of `edges` with strongly_connected, in reverse "
+     "topological order (tests/test_mutation_kills_automata.py checks it), so an edge between components "
+     "goes from a higher label to a lower one: <= holds only when the labels are equal"),
+    ("ltlkit/degeneralize.py", "+        if comp[e.src] <= comp[e.dst]:\n             by_comp.setdefault",
+     "single_mark's comp is strongly_connected's, in reverse topological order, so an edge between "
+     "components goes from a higher label to a lower one: <= holds only when the labels are equal"),
+    ("ltlkit/wdba.py", "+        if comp[e.src] >= comp[e.dst]:\n             c = comp[e.src]",
+     ">= adds the edges that leave an SCC (reverse topological labels).  Their source is in comp[e.src]: "
+     "in a cyclic SCC it is also the source of an internal edge (the comment), so it is checked against "
+     "the same status either way and None is returned exactly when the SCC's states disagree; a state on "
+     "no cycle is its own SCC, compared only with itself, and gets status accepting[s] instead of the "
+     "default False, but _normal_acceptance reads the verdict of cyclic SCCs only (`if cyclic[c] and`)"),
+    ("ltlkit/wdba.py", "+    top = 2 * (count | 1)",
+     "count | 1 is count or count + 1, so top is 2 * (count + 1) or 2 less: an even shift of every colour "
+     "(see `top = 2 * (count ** 1)` above: only parities and min are read)"),
 ]
 
 

@@ -369,3 +369,44 @@ def test_a_weak_deterministic_automaton_with_any_initial_state_is_minimized():
         assert accepts(other, w) == accepts(back, w) == accepts(aut, w), w
         verdicts.add(accepts(aut, w))
     assert verdicts == {True, False}
+
+
+# -- survivors of the unseen seed-7 and seed-8 samples ----------------------------------------------
+
+def test_a_state_based_automaton_with_two_sets_is_degeneralized():
+    """degeneralize returns one acceptance set whatever it gets; only a state-based automaton that
+    already has exactly one is returned as it is.  State 0 (set 0) and state 1 (set 1), 0 -a-> 1,
+    0 -!a-> 0, 1 -> 0: both sets infinitely often is G F a, checked directly on the result (a lasso
+    satisfies it when its cycle has a letter with a); the origins are (state, level) pairs.
+    (Survivor, seed 7: the shortcut tested `k == 2`, which returned the two-set automaton.)"""
+    a, t = Label.literal(0), Label.true()
+    aut = Automaton(aps=("a",), num_states=2, initial=0, num_sets=2, state_based=True,
+                    edges=[(0, 1, a, {0}), (0, 0, ~a, {0}), (1, 0, t, {1})])
+    ba = degeneralize(aut)
+    assert ba is not aut and ba.num_sets == 1 and ba.state_based
+    assert all(isinstance(o, tuple) and len(o) == 2 for o in ba.origins)
+    words = _lassos(aut.aps, 2, 3)
+    assert all(accepts(ba, w) == any("a" in x for x in w.cycle) for w in words)
+    one = Automaton(aps=("a",), num_states=1, initial=0, num_sets=1, state_based=True,
+                    edges=[(0, 0, a, {0})])
+    assert degeneralize(one) is one
+
+
+def test_moore_merges_destinations_of_one_class_beyond_max_table_aps():
+    """Beyond MAX_TABLE_APS propositions the signatures keep labels (cubes), and a state with two
+    edges into one class joins their labels with ``|``.  Over 15 propositions: 0 -p0-> 1,
+    0 -(!p0 & p1)-> 2, 0 -(!p0 & !p1)-> 0, where 1 and 2 are accepting true-sinks (one class): the
+    minimal WDBA of F(p0 | p1) has two states.  (Survivor, seed 8: the join written `+`, which
+    labels do not define: a TypeError.)"""
+    t = Label.true()
+    p0, p1 = Label.literal(0), Label.literal(1)
+    aps = tuple(f"p{i}" for i in range(MAX_TABLE_APS + 1))
+    aut = Automaton(aps=aps, num_states=3, initial=0, num_sets=1, state_based=True, edges=[
+        (0, 1, p0, ()), (0, 2, ~p0 & p1, ()), (0, 0, ~p0 & ~p1, ()), (1, 1, t, {0}), (2, 2, t, {0})])
+    small = minimize_weak_deterministic(aut)
+    assert small.num_states == 2
+    assert sorted(min(o) for o in small.origins) == [0, 1]  # one class for the two sinks
+    from ltlkit import Lasso
+    for pre, cyc, want in (([], [set()], False), ([set()], [{"p1"}], True), ([{"p0"}], [set()], True),
+                           ([{"p2"}, {"p14"}], [{"p3"}], False), ([], [{"p1", "p14"}], True)):
+        assert accepts(small, Lasso(pre, cyc)) == want == accepts(aut, Lasso(pre, cyc)), (pre, cyc)

@@ -390,3 +390,36 @@ def test_an_automaton_that_nothing_reduces_is_returned_with_its_labels():
         red = reduce_by_simulation(aut)
         assert red is aut
         assert sorted(red.edges[0].label.cubes) == [(1, 0), (2, 1)]
+
+
+# -- survivors of the unseen seed-7 and seed-8 samples ----------------------------------------------
+
+def test_an_initial_state_taking_over_its_class_leaves_lower_classes_alone():
+    """The mirror of the test above: state 0 (true, accepting) is a class of its own, numbered below
+    the class of states 1 and 2 (the same moves: a-loop accepting, b to 0), whose representative is 1
+    until the initial state 2 takes it over.  The language is a^ω | a* b Σ^ω, two states, three
+    edges.  (Survivor, seed 8: `r <= root`, which merged every class whose representative is at most
+    1's, state 0's included, into the initial state's: Σ^ω.)"""
+    a, b, t = Label.literal(0), Label.literal(1), Label.true()
+    aut = Automaton(aps=AB, num_states=3, initial=2, num_sets=1, edges=[
+        (0, 0, t, (0,)), (1, 1, a, (0,)), (1, 0, b, ()), (2, 2, a, (0,)), (2, 0, b, ())])
+    red = reduce_by_simulation(aut)
+    assert _same_language(red, aut)
+    assert accepts(red, Lasso([{"b"}], [set()])) and not accepts(red, Lasso([{"a"}], [set()]))
+    assert (red.num_states, red.num_edges) == (2, 3)
+
+
+def test_atoms_are_packed_in_as_many_64_bit_words_as_they_need():
+    """_atom_bits: ``bits[i, w]``, the atoms of table i in 64-bit words, ceil(atoms / 64) of them (the
+    matrix relation's work, which its budget bounds, is counted per word).  Over 7 propositions, the
+    letters 0 .. k-2 alone and the others together: k atoms, each table exactly one of them, all
+    different.  (Survivor, seed 8: the word count divided by 63, an extra zero word at 63 and 64
+    atoms.)"""
+    from ltlkit.simulation import _atom_bits
+    for k in (1, 2, 63, 64, 65, 127, 128):
+        tables = [1 << m for m in range(k - 1)] + [((1 << 128) - 1) & ~((1 << (k - 1)) - 1)]
+        bits = _atom_bits(tables, 7, 1 << 20)
+        assert bits.shape == (k, -(-k // 64)), k
+        atoms = [[w * 64 + j for w in range(bits.shape[1]) for j in range(64) if int(bits[i, w]) >> j & 1]
+                 for i in range(k)]
+        assert all(len(x) == 1 for x in atoms) and sorted(x[0] for x in atoms) == list(range(k)), k
