@@ -410,3 +410,26 @@ def test_moore_merges_destinations_of_one_class_beyond_max_table_aps():
     for pre, cyc, want in (([], [set()], False), ([set()], [{"p1"}], True), ([{"p0"}], [set()], True),
                            ([{"p2"}, {"p14"}], [{"p3"}], False), ([], [{"p1", "p14"}], True)):
         assert accepts(small, Lasso(pre, cyc)) == want == accepts(aut, Lasso(pre, cyc)), (pre, cyc)
+
+
+# -- branches no test reached (q6b, seeds 7 and 8) ---------------------------------------------------
+
+def test_minimize_wdba_checks_its_options_and_gives_up_beyond_max_states():
+    """minimize_wdba refuses a non-bool ``obligation`` and a missing negation (unless obligation=True),
+    naming the option; the powerset of ``a U b`` has more than one subset, so max_states=1 gives None
+    (powerset likewise), and the default bound builds its two-state WDBA, checked on lassos."""
+    import pytest
+    from ltlkit import translate
+    from ltlkit.errors import OptionError
+    from ltlkit.wdba import minimize_wdba, powerset
+    aut = translate("a U b", acceptance="generalized")
+    neg = translate("!(a U b)", acceptance="generalized")
+    with pytest.raises(OptionError, match="obligation must be True or False, not 'yes'"):
+        minimize_wdba(aut, negation=neg, obligation="yes")
+    with pytest.raises(OptionError, match="needs the negation's automaton unless obligation=True"):
+        minimize_wdba(aut, negation=None)
+    assert powerset(aut, max_states=1) is None
+    assert minimize_wdba(aut, negation=neg, max_states=1) is None
+    small = minimize_wdba(aut, negation=neg)
+    assert small.num_states == 2  # waiting (a & !b) and the accepting true-sink after b
+    assert all(accepts(small, w) == accepts(aut, w) for w in _lassos(aut.aps, 1, 2))

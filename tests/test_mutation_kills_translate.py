@@ -403,3 +403,28 @@ def test_the_vectorised_pruning_works_in_blocks_of_bounded_memory():
         tracemalloc.stop()
     assert peak < 40e6, peak  # 20 MB measured; over 100 MB in one block
     assert kept is not None and sorted(kept) == sorted(plain)
+
+
+# -- branches no test reached (q6b, seeds 7 and 8) ---------------------------------------------------
+
+@given(st.lists(st.tuples(st.integers(0, 7), st.integers(0, 7), st.integers(0, 7), st.integers(0, 3)),
+                min_size=49, max_size=70))
+def test_pruning_masks_wider_than_64_words_falls_back_to_the_pairwise_test(small):
+    """_prune on more than 48 terms tries the vectorised test, which gives up (None) beyond 64 words
+    of 63 bits; the pairwise test must then give the same undominated terms.  Next bits at 4100 and
+    up (66 words) force the fallback; the result is checked against a brute-force domination test
+    (t dominates u when t's cube, obligations and promises are all within u's), on the same terms
+    with the high bits shifted down to where the vectorised test runs."""
+    from ltlkit.ltl2tgba import _prune
+
+    def brute(terms):
+        terms = list(dict.fromkeys(terms))
+        def within(t, u):
+            return all(a & ~b == 0 for a, b in zip(t, u))
+        return {u for u in terms if not any(t != u and within(t, u) for t in terms)}
+
+    high = 4100
+    terms = [(p, n & ~p, x << high, (q & x) << high) for p, n, x, q in small]
+    assert set(_prune(terms)) == brute(terms)
+    low = [(p, n, x >> (high - 8), q >> (high - 8)) for p, n, x, q in terms]
+    assert set(_prune(low)) == brute(low)
