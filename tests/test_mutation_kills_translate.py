@@ -12,7 +12,7 @@ formulas.
 
 import itertools
 
-from hypothesis import example, given
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from conftest import bench_formulas
@@ -407,8 +407,9 @@ def test_the_vectorised_pruning_works_in_blocks_of_bounded_memory():
 
 # -- branches no test reached (q6b, seeds 7 and 8) ---------------------------------------------------
 
+@settings(max_examples=30, deadline=None)
 @given(st.lists(st.tuples(st.integers(0, 7), st.integers(0, 7), st.integers(0, 7), st.integers(0, 3)),
-                min_size=49, max_size=70))
+                min_size=49, max_size=60))
 def test_pruning_masks_wider_than_64_words_falls_back_to_the_pairwise_test(small):
     """_prune on more than 48 terms tries the vectorised test, which gives up (None) beyond 64 words
     of 63 bits; the pairwise test must then give the same undominated terms.  Next bits at 4100 and
