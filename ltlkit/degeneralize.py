@@ -35,7 +35,9 @@ def degeneralize(aut: Automaton, *, order: tuple[int, ...] | None = None) -> Aut
     Returns
     -------
     Automaton
-        ``origins[s]`` is the pair ``(original state, level)``.
+        ``origins[s]`` is the pair ``(original state, level)``; an automaton
+        that is already state-based with one set is returned as it is, with
+        its own origins.
 
     Notes
     -----

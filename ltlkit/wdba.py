@@ -403,7 +403,8 @@ def minimize_wdba(aut: Automaton, *, negation: Automaton | Callable[[], Automato
         A deterministic, state-based Büchi automaton with the same language,
         or None if the property has no WDBA or the construction is too large.
         ``origins[s]`` is the set of origins of ``aut``'s states in the
-        powerset state that ``s`` represents.
+        powerset state that represents ``s``'s class (its first member, in
+        the powerset's numbering).
     """
     if not isinstance(obligation, bool):
         raise OptionError(f"obligation must be True or False, not {obligation!r}")
@@ -513,7 +514,7 @@ def minimize_weak_deterministic(aut: Automaton) -> Automaton | None:
     -------
     Automaton or None
         As :func:`minimize_wdba` returns (``origins[s]`` is a frozenset of
-        origins), or None when ``aut`` is not a weak deterministic automaton.
+        the origin of the class's first member), or None when ``aut`` is not a weak deterministic automaton.
 
     Examples
     --------
