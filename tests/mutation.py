@@ -432,6 +432,10 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "_sample and _signature have no caller outside contained and _checker in this module): a refuted "
      "pair is not contained (the word is a witness), every other pair is decided by translation or left "
      "undecided by the bound as without the filter, so the verdicts are the same; only the time differs"),
+    # from the seed-5 redraw of semantics.py (its code changed after the draw)
+    ("ltlkit/semantics.py", "+    if k >= fm.XOR:",
+     "the kinds that sort at or after 'xor' are 'xor' and '|', and _propositional returns on '|' the line "
+     "before, so >= 'xor' is == 'xor' there"),
 ]
 
 

@@ -141,3 +141,13 @@ def test_a_bytes_letter_is_refused_with_advice_that_works():
         letter(b"goal")
     assert str(info.value) == "a letter is a set of proposition names, not a bytes (b'goal'); write {'goal'}"
     assert letter({"goal"}) == frozenset({"goal"})
+
+
+def test_a_letter_of_other_than_strings_is_refused_naming_the_types():
+    """letter({1, "a", 2.0}) names the offending types, once each, in order.  (Survivor of the seed-5
+    redraw: the message built with ``>>`` raised a TypeError instead.)"""
+    from ltlkit.errors import ArgumentTypeError
+    from ltlkit.semantics import letter
+    with pytest.raises(ArgumentTypeError) as info:
+        letter({1, "a", 2.0, 3})
+    assert str(info.value) == "a letter's propositions must be strings, got float, int"
