@@ -383,14 +383,9 @@ def _and(children) -> Formula:
     # drop operands implied by others; detect contradictions
     kept: list[Formula] = []
     others = _partners(kids)
-    first = {}
-    for i, k in enumerate(kids):
-        first.setdefault(k, i)
-    for i, k in enumerate(kids):
+    for i, k in enumerate(kids):  # a repeated literal (not its own partner) stays: And/Or keep one copy
         if any(j != i and (o is k or implies(o, k)) and not (implies(k, o) and j > i) for j, o in others(k)):
             continue
-        if _is_literal(k) and first[k] < i:
-            continue  # a repeated literal: the first copy stays
         kept.append(k)
     # operands kept from the checked ones were checked already (a subset has fewer pairs)
     if kids != checked and _complementary(kept, implies):
@@ -426,14 +421,9 @@ def _or(children) -> Formula:
                                                              for x in fs]))]
     kept: list[Formula] = []
     others = _partners(kids)
-    first = {}
-    for i, k in enumerate(kids):
-        first.setdefault(k, i)
-    for i, k in enumerate(kids):
+    for i, k in enumerate(kids):  # a repeated literal (not its own partner) stays: And/Or keep one copy
         if any(j != i and (o is k or implies(k, o)) and not (implies(o, k) and j > i) for j, o in others(k)):
             continue
-        if _is_literal(k) and first[k] < i:
-            continue  # a repeated literal: the first copy stays
         kept.append(k)
     if kids != checked and _complementary(kept, lambda o, nk: implies(nk, o)):
         return fm.TRUE
@@ -458,9 +448,7 @@ def _gf(body: Formula) -> Formula:
         parts = [p if is_suspendable(p) else _gf(p.children[0] if p.kind == fm.EVENTUALLY
                                                    else p.children[0].children[0]) for p in pulled]
         return _and(parts + ([_gf(fm.And(*rest))] if rest else []))
-    if is_suspendable(body):
-        return body
-    return fm.G(fm.F(body))
+    return fm.G(fm.F(body))  # not suspendable here: a suspendable body (or each of its conjuncts) is pulled
 
 
 def _under_g(s: Formula) -> Formula:
@@ -512,9 +500,7 @@ def _rule(f: Formula, c: list, memo: dict) -> Formula:
         x = c[0]
         if x.kind == fm.OR and any(p.kind == fm.EVENTUALLY for p in x.children):  # F(a | F b) = F(a | b)
             x = _or([p.children[0] if p.kind == fm.EVENTUALLY else p for p in x.children])
-        if is_eventual(x):
-            r = x
-        elif x.kind == fm.ALWAYS and x.children[0].kind == fm.EVENTUALLY:
+        if is_eventual(x):  # GF b included: G of an eventual formula is eventual
             r = x
         else:
             # e.g. F(a | X !a); a disjunction of literals is already TRUE when it is valid
@@ -598,9 +584,7 @@ def _rule(f: Formula, c: list, memo: dict) -> Formula:
             r = fm.W(a, b)
     elif k == fm.STRONG_RELEASE:
         a, b = c
-        if implies(b, a):
-            r = b
-        elif a is fm.TRUE:
+        if implies(b, a):  # true M b = b included: everything implies true
             r = b
         elif b is fm.TRUE:
             r = _nested(fm.F(a), memo)
