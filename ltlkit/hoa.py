@@ -359,6 +359,7 @@ def _automaton(tree: Tree) -> Automaton:
         raise HOAError(f"unsupported HOA version {version}", version.line)
     num_states = None
     starts: list[int] = []
+    start_lines: list[int] = []
     aps: list[str] | None = None
     sets: list[int] | None = None
     declared_sets = 0
@@ -390,6 +391,7 @@ def _automaton(tree: Tree) -> Automaton:
             if len(values) != 1 or values[0].type != "INT":
                 raise HOAError("Start: takes one state number", line)
             starts.append(_state_number(values[0], "initial state"))
+            start_lines.append(line)
         elif key == "AP":
             if not values or values[0].type != "INT" or any(v.type != "STRING" for v in values[1:]):
                 raise HOAError("AP: takes a count and that many quoted names", line)
@@ -417,7 +419,8 @@ def _automaton(tree: Tree) -> Automaton:
     edges: list[tuple] = []
     edge_marks_used = False
     defined: set[int] = set()
-    max_state = max(starts)
+    # the largest state number met and its line, for the range error
+    max_state, max_line = max(zip(starts, start_lines), key=lambda x: x[0])
     for st in body.children:
         kids = st.children[1:]
         state_label = None
@@ -429,7 +432,8 @@ def _automaton(tree: Tree) -> Automaton:
         if s in defined:
             raise HOAError(f"state {s} is defined twice", idx_tok.line)
         defined.add(s)
-        max_state = max(max_state, s)
+        if s > max_state:
+            max_state, max_line = s, idx_tok.line
         state_marks: frozenset = frozenset()
         for k in kids[1:]:
             if isinstance(k, Tree) and k.data == "accsig":
@@ -459,7 +463,8 @@ def _automaton(tree: Tree) -> Automaton:
                     marks = marks | frozenset(remap[int(t)] for t in p.children if int(t) in remap)
                     edge_marks_used = True
             dst = _state_number(targets[0], "edge target")
-            max_state = max(max_state, dst)
+            if dst > max_state:
+                max_state, max_line = dst, targets[0].line
             if len(edges) >= MAX_HOA_EDGES:
                 raise HOALimitError(f"more than the limit of {MAX_HOA_EDGES} edges "
                                     "(ltlkit.limits.MAX_HOA_EDGES)", targets[0].line,
@@ -468,7 +473,7 @@ def _automaton(tree: Tree) -> Automaton:
     if num_states is None:
         num_states = max_state + 1
     elif max_state >= num_states:
-        raise HOAError(f"state {max_state} is out of range: States: is {num_states}", _line(body) or 1)
+        raise HOAError(f"state {max_state} is out of range: States: is {num_states}", max_line)
     initial = starts[0]
     if len(starts) > 1:  # a fresh initial state that can start like any of them
         initial = num_states

@@ -102,7 +102,15 @@ BAD_HOA = [
     ("HOA: v1\nStates: 1\nStart: 0\nAP: 1 \"a\"\nAcceptance: 0 t\n--BODY--\nState: 0\n[3] 0\n--END--\n", 8,
      "proposition 3"),
     ("HOA: v1\nStates: 1\nStart: 0\nAP: 2 \"a\"\nAcceptance: 0 t\n--BODY--\n--END--\n", 4, "declares 2"),
-    ("HOA: v1\nStates: 1\nStart: 0\nAcceptance: 0 t\n--BODY--\nState: 0\n[t] 5\n--END--\n", 6, "out of range"),
+    # the range error names the line where the largest state number first appears
+    ("HOA: v1\nStates: 1\nStart: 0\nAcceptance: 0 t\n--BODY--\nState: 0\n[t] 5\n--END--\n", 7,
+     "state 5 is out of range"),
+    ("HOA: v1\nStates: 2\nStart: 0\nAcceptance: 0 t\n--BODY--\nState: 0\n[t] 1\nState: 1\n[t] 0\n[t] 4\n"
+     "State: 3\n[t] 4\n--END--\n", 10, "state 4 is out of range"),
+    ("HOA: v1\nStates: 2\nStart: 0\nAcceptance: 0 t\n--BODY--\nState: 0\n[t] 1\nState: 3\n[t] 0\n--END--\n",
+     8, "state 3 is out of range"),
+    ("HOA: v1\nStates: 2\nStart: 0\nStart: 6\nAcceptance: 0 t\n--BODY--\nState: 0\n[t] 1\n--END--\n", 4,
+     "state 6 is out of range"),
     ("HOA: v1\nStates: 1\nStart: 0\nAcceptance: 1 Inf(0)\n--BODY--\nState: 0\n[t] 0 {3}\n--END--\n", 7,
      "not declared"),
     ("HOA: v1\nStates: 1\nStart: 0\nAcceptance: 0 t\n--BODY--\nState: 0\n[t] 0\n", 7, "--END--"),
