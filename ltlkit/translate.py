@@ -92,8 +92,10 @@ def translate(formula: Formula | str, *, backend: Backend = "native",
         Named after the formula.  Native automata keep provenance in
         ``origins``: the formula each state stands for; for Büchi automata
         the pair (formula, degeneralization level), or, when the result is a
-        minimized weak deterministic automaton, the frozenset of formulas of
-        the powerset state.
+        minimized weak deterministic automaton, the frozenset of the origins
+        of one member of its class: formulas when it is built from the
+        TGBA's powerset, (formula, level) pairs when the Büchi automaton was
+        already weak and deterministic and is minimized directly.
 
     Raises
     ------
