@@ -222,3 +222,13 @@ def test_every_noiseless_reading_is_plausible_even_with_a_null_inside_the_beam(l
         readings = np.floor(model.expected((0.0, 0.0, 0.0), sources))
         assert np.isfinite(readings).all()
         assert all(model.plausible(float(r)) for r in readings), (d, readings.min())
+
+
+def test_a_max_range_that_is_not_positive_is_refused():
+    """max_range is a distance beyond which no reading arrives: 0, a negative number or NaN is refused
+    (OptionError), any positive distance and None are accepted.  (Survivor, seed 10: ``> -1``.)"""
+    for bad in (0, 0.0, -0.5, -1, float("nan")):
+        with pytest.raises(OptionError, match="max_range must be positive"):
+            RSSModel(max_range=bad)
+    for good in (1e-9, 0.5, 3.0, None):
+        assert RSSModel(max_range=good).max_range == good
