@@ -443,3 +443,15 @@ def test_a_stall_is_judged_by_the_distance_to_the_target_in_the_plane(target, st
     statuses = [rhc.step(np.array([1.0, 0.0, 0.0]), target=np.array(target)).status for _ in range(4)]
     assert statuses[:2] == ["solved"] * 2
     assert (statuses[2] == "stalled") == stalls and rhc.stalls == int(stalls)
+
+
+def test_a_recovery_step_plans_the_recovery_input_then_a_stop_over_the_horizon():
+    # StepResult.inputs is (N, 2) whatever the status: after a stall, the recovery input then zeros, and
+    # the prediction (N + 1 poses) follows those inputs.  (Survivor, seed 10: N * 1 rows of zeros.)
+    rhc = RecedingHorizonController(Unicycle(), stall_steps=1)
+    for x in [np.array([0.0, 0.0, 0.0])] + [np.array([1.0, 0.0, 0.0])] * 2:
+        res = rhc.step(x, target=np.array([4.0, 2.0]))
+    N = rhc.settings.horizon
+    assert res.status == "stalled"
+    assert res.inputs.shape == (N, 2) and res.predicted.shape == (N + 1, 3)
+    assert np.array_equal(res.inputs[1:], np.zeros((N - 1, 2))) and np.array_equal(res.u, res.inputs[0])
