@@ -410,3 +410,20 @@ def test_a_start_beyond_the_product_states_is_refused(search):
     for start in (p.num_states, [0, p.num_states], 10 * p.num_states, -1):
         with pytest.raises(OptionError, match="start must be product state numbers"):
             search(p, start=start)
+
+
+def test_a_state_based_automaton_without_acceptance_sets_accepts_every_run_in_the_product():
+    """Acceptance ``0 t`` (every run accepting) on states: the product degeneralizes it to one set on
+    every state, so every product state is accepting and a plan exists.  (Survivor, seed 10: kept as it
+    is when it has at most one set, so no state was accepting.)"""
+    from ltlkit import hoa
+    from ltlkit.optimal import optimal_lasso
+    from ltlkit.product import SystemProduct
+    from ltlkit.system import IndexedSystem
+    aut = hoa.loads('HOA: v1\nStates: 1\nStart: 0\nAP: 1 "a"\nacc-name: all\nAcceptance: 0 t\n'
+                    'properties: state-acc\n--BODY--\nState: 0\n[0] 0\n--END--\n')
+    assert aut.num_sets == 0 and aut.state_based
+    ts = IndexedSystem.from_edges("xy", [("x", "y", 1), ("y", "x", 2)], {"x": {"a"}, "y": {"a"}}, initial=["x"])
+    p = SystemProduct.build(ts, aut)
+    assert p.accepting.all() and len(p.accepting) == 2
+    assert optimal_lasso(p).cycle_cost == 3.0
