@@ -109,6 +109,10 @@ def test_optimal_lasso_is_the_exact_product_optimum(ts, f, beta, how):
     naive = naive_optimal_lasso(product, beta=beta)
     assert naive.objective == pytest.approx(accepting_start_brute_force(product, beta), rel=1e-9, abs=1e-9)
     assert best.objective <= naive.objective + 1e-9
+    # entry="accepting" is that formulation too, with the pruning of the exact search (any beta, 0 included)
+    at_accepting = optimal_lasso(product, beta=beta, entry="accepting")
+    assert at_accepting.objective == pytest.approx(naive.objective, rel=1e-9, abs=1e-9)
+    assert holds(f, at_accepting.lasso.map(ts.label))
 
 
 @given(systems(max_states=4), formulas(aps=APS, max_leaves=5), st.sampled_from([0.5, 1.0, 2.0]))
@@ -482,3 +486,16 @@ def test_simulate_routes_least_violating_paths():
     dry = route_in_product(soft, start(soft, 0), key)
     assert any(wet(hard, fast)) and not any(wet(soft, dry))
     assert len(dry.points) > len(fast.points)
+
+
+@pytest.mark.parametrize("beta", [0.0, 0.5, 1.0])
+def test_an_accepting_entry_pays_the_way_to_the_accepting_state_for_any_beta(beta):
+    # x -> y -> z -> y, "c" at z only: the cycle y z y may be entered at y (prefix x y, cost 1), but an
+    # accepting-start lasso must reach z first (prefix x y z, cost 3); beta = 0 takes its own branch
+    ts = IndexedSystem.from_edges("xyz", [("x", "y", 1), ("y", "z", 2), ("z", "y", 4)], {"z": {"c"}},
+                                  initial=["x"])
+    product = SystemProduct.build(ts, translate("G F c"))
+    naive = naive_optimal_lasso(product, beta=beta)
+    assert optimal_lasso(product, beta=beta).objective == pytest.approx(1 + beta * 6)
+    assert optimal_lasso(product, beta=beta, entry="accepting").objective == pytest.approx(3 + beta * 6)
+    assert naive.objective == pytest.approx(3 + beta * 6)
