@@ -565,6 +565,46 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "each node of the label pushes exactly one value (an atom one; an operator pops its operands and pushes "
      "their result) and the stack starts with the one root, so values holds exactly one label at the end: "
      "[-1] is [0]"),
+    # from the final unseen samples, seeds 9 and 10
+    ("ltlkit/semantics.py", "+        elif k is fm.STRONG_RELEASE:",
+     "'M' is one character: CPython keeps a single object for each one-character string, so `is` agrees "
+     "with `==` on every kind"),
+    ("ltlkit/simplify.py", "else p.children[0].children[ -1]) for p in pulled]",
+     "a pulled p that is neither suspendable nor F is X or X[!] whose child is F (the _split filter), and F "
+     "has one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "+            elif x.kind is fm.STRONG_RELEASE:",
+     "'M' is one character: CPython keeps a single object for each one-character string, so `is` agrees "
+     "with `==` on every kind"),
+    ("ltlkit/simplify.py", "+    if len(_negations) < 200_000:",
+     "a memo-clearing threshold: clearing _negations before the postorder only drops cached negations, "
+     "which the loop recomputes (postorder fills the memo again), so the results are the same"),
+    ("ltlkit/simplify.py", "+        elif k <= fm.NOT:",
+     "tt, ff and ap are handled the line before, and of the other kinds ('&', '|', '->', '<->', 'xor', "
+     "X, X[!], F, G, U, R, W, M) none sorts at or before '!' (0x21, the lowest printable one): <= is =="),
+    ("ltlkit/containment.py", "+        if not len(_signatures) > 1_000:",
+     "a memo-clearing threshold: it runs only when aps has no table yet, and clearing drops only cached "
+     "signatures of other alphabets, which are recomputed on demand; the results are the same"),
+    ("ltlkit/sccreduce.py", "+        if c > comp[e.dst] or rank[c] is None:",
+     "comp is strongly_connected's, which labels components as they close (reverse topological order; "
+     "tests/test_mutation_kills_automata.py checks it), so an edge between components goes from a higher "
+     "label to a lower one: > holds exactly when the labels differ"),
+    ("ltlkit/simulation.py", "+        if t1 is not tables[j]:",
+     "t1 starts as the object tables[j] and is only rebound by `t1 &= ~first[i]` when t1 & tables[i] != 0; "
+     "first[i] contains tables[i] (tables only shrink), so each rebinding strictly shrinks the value: t1 is "
+     "tables[j] exactly when it equals it"),
+    ("ltlkit/simulation.py", "+            for x in []:",
+     "join only builds `enabled`, the letter-inclusion prefilter of _preorder's starting relation; every "
+     "pair that survives the refinement has each move of q covered by moves of p, hence enabled[q] within "
+     "enabled[p], so starting from all allowed pairs reaches the same greatest fixpoint (only the time differs)"),
+    ("ltlkit/simulation.py", "+                           axis=1, bitorder=\"little\")[:, : 2 << num_aps].T",
+     "the unpacked rows have max(8, 2**num_aps) bits: from 3 propositions the slice keeps all of them either "
+     "way; below, the extra columns are letters >= 2**num_aps, where no truth table has a bit, so they are "
+     "zero rows that `member[member.any(axis=1)]` drops the next line"),
+    ("ltlkit/wdba.py", "+    return any((word := lasso(s)) is None and not accepts(aut, word)",
+     "_refuted is only a filter before the exact check (_meet with the complement and with the negation), "
+     "which decides the same candidate; an accepting state lies in an SCC where _scc_acceptance found a "
+     "lasso, a nontrivial SCC, so lasso(s) is never None there: the mutant never refutes and never reaches "
+     "accepts(aut, None); only the time differs"),
 ]
 
 

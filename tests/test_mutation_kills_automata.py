@@ -7,6 +7,7 @@ truth-table signatures at exactly :data:`~ltlkit.label.MAX_TABLE_APS` propositio
 are worked out by hand in each docstring.
 """
 
+import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
@@ -433,3 +434,14 @@ def test_minimize_wdba_checks_its_options_and_gives_up_beyond_max_states():
     small = minimize_wdba(aut, negation=neg)
     assert small.num_states == 2  # waiting (a & !b) and the accepting true-sink after b
     assert all(accepts(small, w) == accepts(aut, w) for w in _lassos(aut.aps, 1, 2))
+
+
+def test_an_order_that_sorts_above_the_marks_is_not_a_permutation():
+    from ltlkit.errors import OptionError
+
+    t = Label.true()
+    aut = Automaton(aps=("a",), num_states=1, initial=0, num_sets=2, edges=[(0, 0, t, (0, 1))])
+    assert degeneralize(aut, order=(1, 0)).num_states == 1
+    for order in ((1, 2), (0, 2), (2, 1)):
+        with pytest.raises(OptionError, match="order must be a permutation of 0..1"):
+            degeneralize(aut, order=order)

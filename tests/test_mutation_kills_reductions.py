@@ -423,3 +423,37 @@ def test_atoms_are_packed_in_as_many_64_bit_words_as_they_need():
         atoms = [[w * 64 + j for w in range(bits.shape[1]) for j in range(64) if int(bits[i, w]) >> j & 1]
                  for i in range(k)]
         assert all(len(x) == 1 for x in atoms) and sorted(x[0] for x in atoms) == list(range(k)), k
+
+
+def test_states_numbered_above_256_compare_by_value():
+    # 299 is not a cached small int: the numbers CPython builds at run time (int("299"), range's)
+    # are other objects than the ones an edge holds, so states must be compared with ==.
+    from ltlkit.sccreduce import transient_states
+
+    n, t = 300, Label.true()
+    edges = [(i, i + 1, t, ()) for i in range(n - 1)] + [(int("299"), int("299"), t, (0,))]
+    aut = Automaton(aps=("a",), num_states=n, initial=0, num_sets=1, edges=edges)
+    assert transient_states(aut) == [True] * (n - 1) + [False]
+    # 297 and 298 have the same moves: merge_transient sends 298 to 297 and keeps the other edges
+    a = Label.literal(0)
+    edges = [(i, i - 1, t, ()) for i in range(1, 298)] + [(298, 296, t, ()), (299, 298, t, ()), (0, 0, a, (0,))]
+    aut = Automaton(aps=("a",), num_states=n, initial=299, num_sets=1, edges=edges)
+    red = merge_transient(aut)
+    assert red.num_states == n - 1 and accepts(red, Lasso([], [{"a"}])) and not accepts(red, Lasso([], [set()]))
+
+
+def test_the_sample_signatures_are_the_semantics_on_the_sample_words():
+    # _signature lays the sample words end to end, one bit per (word, position); each bit must be
+    # holds() there (a wrong bit refutes a containment that holds: contained() then answers False).
+    from ltlkit import holds
+    from ltlkit.containment import _sample, _signature
+
+    aps = ("a", "b")
+    words = _sample(aps)
+    for text in ("a", "b", "X a", "F a", "G a", "a U b", "a R b", "G F b", "F G a"):
+        f = nnf(parse(text))
+        sig, i = _signature(f, aps), 0
+        for w in words:
+            for j in range(w.length):
+                assert (sig >> i & 1) == holds(f, w, j), (text, w, j)
+                i += 1

@@ -151,3 +151,13 @@ def test_a_letter_of_other_than_strings_is_refused_naming_the_types():
     with pytest.raises(ArgumentTypeError) as info:
         letter({1, "a", 2.0, 3})
     assert str(info.value) == "a letter's propositions must be strings, got float, int"
+
+
+def test_the_position_after_the_last_is_outside_the_lasso():
+    from ltlkit import Lasso
+    from ltlkit.errors import PositionError
+
+    word = Lasso([{"a"}], [set()])
+    assert holds("a", word, word.length - 1) is False
+    with pytest.raises(PositionError, match="position 2 is outside the lasso's 2 positions"):
+        holds("a", word, word.length)

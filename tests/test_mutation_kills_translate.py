@@ -664,3 +664,18 @@ def test_pruning_masks_wider_than_64_words_falls_back_to_the_pairwise_test(small
     assert set(_prune(terms)) == brute(terms)
     low = [(p, n, x >> (high - 8), q >> (high - 8)) for p, n, x, q in terms]
     assert set(_prune(low)) == brute(low)
+
+
+def test_options_built_at_run_time_select_the_same_translation():
+    # The options arrive from the CLI or a scenario file as strings built at run time, which are
+    # other objects than the literals in translate.py: they must be compared by value.
+    from ltlkit import translate
+
+    high, generalized = "".join(["hi", "gh"]), "".join(["general", "ized"])
+    literals = ("high", "generalized")
+    assert (high, generalized) == literals and high is not literals[0] and generalized is not literals[1]
+    f = "Fp0 -> (p1 U p0)"  # its minimal WDBA (3 states) is smaller than the degeneralization
+    assert translate(f, level=high).num_states == translate(f, level="high").num_states == 3
+    tgba = translate("G F a & G F b", acceptance=generalized)
+    assert (tgba.num_states, tgba.num_sets) == (1, 2)  # not the 3-state Büchi automaton
+
