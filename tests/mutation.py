@@ -605,6 +605,8 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "which decides the same candidate; an accepting state lies in an SCC where _scc_acceptance found a "
      "lasso, a nontrivial SCC, so lasso(s) is never None there: the mutant never refutes and never reaches "
      "accepts(aut, None); only the time differs"),
+    ("ltlkit/hoa.py", "if len(values[0]) > 8 or int(values[0]) > MAX_HOA_APS",
+     "no leading zeros (hoa.lark), so 9 digits are >= 10**8 > MAX_HOA_APS (10**4): the same error either way"),
 ]
 
 
