@@ -599,13 +599,12 @@ def test_a_large_weak_deterministic_automaton_is_minimized_directly():
     assert translate(text, level="medium").num_states == 44
 
 
-def test_acceptance_and_backend_read_at_run_time_are_compared_by_value(monkeypatch):
+def test_acceptance_and_backend_read_at_run_time_are_compared_by_value(spot_hidden):
     """An acceptance or backend equal to the literal but another object (read from a command line)
     chooses the same pipeline: with generalized acceptance at level "high" the TGBA when it is the
     smaller (``G F a & G F b``: one state, two sets), and "spot" the Spot backend (here missing, so
     the error that says what to install).  (Survivors, full run: `acceptance == "generalized"`
     made `is` in the last test, `backend is "spot"`.)"""
-    import builtins
     import pytest
     from ltlkit import BackendUnavailable, translate
     literal = "generalized"
@@ -617,14 +616,6 @@ def test_acceptance_and_backend_read_at_run_time_are_compared_by_value(monkeypat
                     == _edges(translate(text, acceptance=literal, level=level))), (text, level)
     aut = translate("G F a & G F b", acceptance=read)
     assert (aut.num_states, aut.num_sets, aut.state_based) == (1, 2, False)
-    real = builtins.__import__
-
-    def fake(name, *args, **kwargs):
-        if name == "spot":
-            raise ImportError("no spot")
-        return real(name, *args, **kwargs)
-
-    monkeypatch.setattr(builtins, "__import__", fake)
     with pytest.raises(BackendUnavailable, match=r"pip install ltlkit\[spot\]"):
         translate("a", backend="".join(["sp", "ot"]))
 

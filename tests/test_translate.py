@@ -65,16 +65,7 @@ def test_options_are_validated():
         translate("a", "spot")
 
 
-def test_missing_spot_says_what_to_install(monkeypatch):
-    import builtins
-    real = builtins.__import__
-
-    def fake(name, *args, **kwargs):
-        if name == "spot":
-            raise ImportError("no spot")
-        return real(name, *args, **kwargs)
-
-    monkeypatch.setattr(builtins, "__import__", fake)
+def test_missing_spot_says_what_to_install(spot_hidden):
     with pytest.raises(BackendUnavailable, match=r"pip install ltlkit\[spot\]"):
         translate("a", backend="spot")
 
