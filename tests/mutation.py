@@ -89,6 +89,17 @@ MODULES = {
     "control/rhc.py": ["tests/test_control.py", "tests/test_mutation_kills_control.py"],
 }
 
+# Reasons that several entries below share.
+_LEVEL_AT_MOST_HIGH = ("check_choice has made level 'low', 'medium' or 'high', and 'low' and 'medium' sort after "
+                       "'high': <= 'high' is == 'high'")
+_NEGATION_BOUND = "the same bound as in the `NEGATION_STATES ** 4` entry, with the same reason"
+_TWO_ORDERS = ("for k <= 2 the orders [identity, reverse] are the permutations of range(k), in the same order, "
+               "except that for k <= 1 the reverse repeats the identity: a repeated order only adds an equal "
+               "candidate (there is no single-mark candidate below two sets), and min() over the reductions of "
+               "two equal automata gives the same one; with tries=1 both take the identity alone")
+_SKIPPED_RETURN = ("a generalized translation at level low or medium that skips this return goes on to the Büchi "
+                   "steps and returns the same tgba, as in the `level < \"high\"` entry below")
+
 # Survivors that are equivalent to the original (no test can kill them), by a substring of their diff
 # and the module, with the reason.  Keep each reason checkable by reading the code.
 EQUIVALENT: list[tuple[str, str, str]] = [
@@ -393,51 +404,51 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "partitioned ones, give identical automata (origins included) with NEGATION_STATES = 10**9 (the plain"
      " tableau on all 46 negations) and -10**9 (the fallback on all 46)"),
     ("ltlkit/translate.py", "max_states=max(0, NEGATION_STATES + 4 % tgba.num_states)",
-     "the same bound as in the `NEGATION_STATES ** 4` entry, with the same reason; tgba.num_states >= 1 "
+     _NEGATION_BOUND + "; tgba.num_states >= 1 "
      "(trim keeps one state even for an empty language), so there is no division by 0"),
     ("ltlkit/translate.py", "max_states=max(0, NEGATION_STATES + 4 ^ tgba.num_states)",
-     "the same bound as in the `NEGATION_STATES ** 4` entry, with the same reason; the mutant's bound is "
+     _NEGATION_BOUND + "; the mutant's bound is "
      "(16 + 4) ^ n, 0 when n == 20 (then the fallback is built)"),
     ("ltlkit/translate.py", "max_states=max(0, NEGATION_STATES + 4 << tgba.num_states)",
-     "the same bound as in the `NEGATION_STATES ** 4` entry, with the same reason; the mutant's bound is "
+     _NEGATION_BOUND + "; the mutant's bound is "
      "(16 + 4) << n, larger (the plain tableau more often)"),
     ("ltlkit/translate.py", "max_states=max(0, NEGATION_STATES >> 4 * tgba.num_states)",
-     "the same bound as in the `NEGATION_STATES ** 4` entry, with the same reason; the mutant's bound is "
+     _NEGATION_BOUND + "; the mutant's bound is "
      "16 >> 4 n, 0 for every n >= 1 (the fallback always, the -10**9 case checked there)"),
     ("ltlkit/translate.py", "max_states=max(0, NEGATION_STATES + 4 // tgba.num_states)",
-     "the same bound as in the `NEGATION_STATES ** 4` entry, with the same reason; tgba.num_states >= 1, "
+     _NEGATION_BOUND + "; tgba.num_states >= 1, "
      "so the mutant's bound is 16 to 20"),
     ("ltlkit/translate.py", "max_states=max(0, NEGATION_STATES + 4 & tgba.num_states)",
-     "the same bound as in the `NEGATION_STATES ** 4` entry, with the same reason; the mutant's bound is "
+     _NEGATION_BOUND + "; the mutant's bound is "
      "(16 + 4) & n, 0 to 20"),
     ("ltlkit/translate.py", "NEGATION_STATES & 4 * tgba.num_states",
-     "the same bound as in the `NEGATION_STATES ** 4` entry, with the same reason; the mutant's bound is 16 & 4 n, 0 or 16"),
+     _NEGATION_BOUND + "; the mutant's bound is 16 & 4 n, 0 or 16"),
     ("ltlkit/translate.py", "NEGATION_STATES | 4 * tgba.num_states",
-     "the same bound as in the `NEGATION_STATES ** 4` entry, with the same reason; the mutant's bound is 16 | 4 n"),
+     _NEGATION_BOUND + "; the mutant's bound is 16 | 4 n"),
     ("ltlkit/translate.py", "NEGATION_STATES ^ 4 * tgba.num_states",
-     "the same bound as in the `NEGATION_STATES ** 4` entry, with the same reason; the mutant's bound is 16 ^ 4 n"),
+     _NEGATION_BOUND + "; the mutant's bound is 16 ^ 4 n"),
     ("ltlkit/translate.py", "NEGATION_STATES // 4 * tgba.num_states",
-     "the same bound as in the `NEGATION_STATES ** 4` entry, with the same reason; the mutant's bound is (16 // 4) n = 4 n"),
+     _NEGATION_BOUND + "; the mutant's bound is (16 // 4) n = 4 n"),
     ("ltlkit/translate.py", "NEGATION_STATES << 4 * tgba.num_states",
-     "the same bound as in the `NEGATION_STATES ** 4` entry, with the same reason; the mutant's bound is 16 << 4 n"),
+     _NEGATION_BOUND + "; the mutant's bound is 16 << 4 n"),
     ("ltlkit/translate.py", "NEGATION_STATES % 4 * tgba.num_states",
-     "the same bound as in the `NEGATION_STATES ** 4` entry, with the same reason; the mutant's bound is (16 % 4) n = 0: the fallback always"),
+     _NEGATION_BOUND + "; the mutant's bound is (16 % 4) n = 0: the fallback always"),
     ("ltlkit/translate.py", "NEGATION_STATES * 4 * tgba.num_states",
-     "the same bound as in the `NEGATION_STATES ** 4` entry, with the same reason; the mutant's bound is 64 n"),
+     _NEGATION_BOUND + "; the mutant's bound is 64 n"),
     ("ltlkit/translate.py", "NEGATION_STATES - 4 * tgba.num_states",
-     "the same bound as in the `NEGATION_STATES ** 4` entry, with the same reason; the mutant's bound is 16 - 4 n, 0 from n = 4 on (max)"),
+     _NEGATION_BOUND + "; the mutant's bound is 16 - 4 n, 0 from n = 4 on (max)"),
     ("ltlkit/translate.py", "NEGATION_STATES + 4 + tgba.num_states",
-     "the same bound as in the `NEGATION_STATES ** 4` entry, with the same reason; the mutant's bound is 20 + n"),
+     _NEGATION_BOUND + "; the mutant's bound is 20 + n"),
     ("ltlkit/translate.py", "NEGATION_STATES + 4 | tgba.num_states",
-     "the same bound as in the `NEGATION_STATES ** 4` entry, with the same reason; the mutant's bound is 16 + (4 | n)"),
+     _NEGATION_BOUND + "; the mutant's bound is 16 + (4 | n)"),
     ("ltlkit/translate.py", "NEGATION_STATES + 4 ** tgba.num_states",
-     "the same bound as in the `NEGATION_STATES ** 4` entry, with the same reason; the mutant's bound is 16 + 4 ** n"),
+     _NEGATION_BOUND + "; the mutant's bound is 16 + 4 ** n"),
     ("ltlkit/translate.py", "NEGATION_STATES + 4 >> tgba.num_states",
-     "the same bound as in the `NEGATION_STATES ** 4` entry, with the same reason; the mutant's bound is 20 >> n"),
+     _NEGATION_BOUND + "; the mutant's bound is 20 >> n"),
     ("ltlkit/translate.py", "NEGATION_STATES + 4 - tgba.num_states",
-     "the same bound as in the `NEGATION_STATES ** 4` entry, with the same reason; the mutant's bound is 20 - n, 0 from n = 20 on (max)"),
+     _NEGATION_BOUND + "; the mutant's bound is 20 - n, 0 from n = 20 on (max)"),
     ("ltlkit/translate.py", "NEGATION_STATES + 5 * tgba.num_states",
-     "the same bound as in the `NEGATION_STATES ** 4` entry, with the same reason; the mutant's bound is 16 + 5 n"),
+     _NEGATION_BOUND + "; the mutant's bound is 16 + 5 n"),
     ("ltlkit/translate.py", "1, NEGATION_STATES + 4 * tgba.num_states))",
      "max(1, x) or max(-1, x) (both NumberReplacer mutants of the 0) with x = 16 + 4 n >= 20: the same number"),
     ("ltlkit/translate.py", "+NEGATION_STATES = 17",
@@ -445,30 +456,24 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/translate.py", "+NEGATION_STATES = 15",
      "NEGATION_STATES is read only in the bound of the `NEGATION_STATES ** 4` entry, with the same reason"),
     ("ltlkit/translate.py", 'simplify_by_containment(normal) if level <= "high" else f',
-     "check_choice has made level 'low', 'medium' or 'high', and 'low' and 'medium' sort after 'high': "
-     "<= 'high' is == 'high'"),
+     _LEVEL_AT_MOST_HIGH),
     ("ltlkit/translate.py", 'ba = _buchi(tgba, tries=6 if level <= "high" else 1',
-     "check_choice has made level 'low', 'medium' or 'high', and 'low' and 'medium' sort after 'high': "
-     "<= 'high' is == 'high'"),
+     _LEVEL_AT_MOST_HIGH),
     ("ltlkit/translate.py", 'ba = _buchi(tgba, tries= 7 if level == "high" else 1',
      "_buchi reads tries only in `islice(permutations(range(k)), tries)`, at most 3! = 6 orders (k <= 3), "
      "in `[identity, reverse][:tries]` (k > 3) and in `tries == 1`: 7 takes the same orders as 6"),
     ("ltlkit/translate.py", "tries)) if k == 3 else",
-     "for k <= 2 the orders [identity, reverse] are the permutations of range(k), in the same order, except that for k <= 1 the reverse repeats the identity: a repeated order only adds an equal "
-     "candidate (there is no single-mark candidate below two sets), and min() over the reductions of "
-     "two equal automata gives the same one; with tries=1 both take the identity alone"),
+     _TWO_ORDERS),
     ("ltlkit/translate.py", "tries)) if k is 3 else",
-     "CPython caches the small ints (-5 to 256), so `k is 3` is `k == 3`, and " + "for k <= 2 the orders [identity, reverse] are the permutations of range(k), in the same order, except that for k <= 1 the reverse repeats the identity: a repeated order only adds an equal "
-     "candidate (there is no single-mark candidate below two sets), and min() over the reductions of "
-     "two equal automata gives the same one; with tries=1 both take the identity alone"),
+     "CPython caches the small ints (-5 to 256), so `k is 3` is `k == 3`, and " + _TWO_ORDERS),
     ('ltlkit/translate.py', 'weak = minimize_weak_deterministic(ba) if level <= "high" else None',
-     "check_choice has made level 'low', 'medium' or 'high', and 'low' and 'medium' sort after 'high': <= 'high' is == 'high'"),
+     _LEVEL_AT_MOST_HIGH),
     ('ltlkit/translate.py', 'elif level <= "high" and ((obligation',
-     "check_choice has made level 'low', 'medium' or 'high', and 'low' and 'medium' sort after 'high': <= 'high' is == 'high'"),
+     _LEVEL_AT_MOST_HIGH),
     ('ltlkit/translate.py', 'if level <= "high":  # marks off',
-     "check_choice has made level 'low', 'medium' or 'high', and 'low' and 'medium' sort after 'high': <= 'high' is == 'high'"),
+     _LEVEL_AT_MOST_HIGH),
     ('ltlkit/translate.py', '+    if level <= "high":\n         ba = merge_transient(ba)',
-     "check_choice has made level 'low', 'medium' or 'high', and 'low' and 'medium' sort after 'high': <= 'high' is == 'high'"),
+     _LEVEL_AT_MOST_HIGH),
     ("ltlkit/translate.py", "if tries <= 1:",
      "_buchi's callers pass tries=6 or tries=1 (translate, and the tests' tries=6): <= 1 is == 1"),
     ("ltlkit/translate.py", 'if acceptance <= "buchi":',
@@ -484,16 +489,13 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "medium levels, where it is never read: only the level-'high' branches read it (the containment "
      "rewrite and is_syntactic_obligation in the WDBA test)"),
     ("ltlkit/translate.py", 'if acceptance > "generalized" and level != "high":',
-     "> 'generalized' never holds; a generalized translation at level low or medium that skips this return goes on to the Büchi "
-     "steps and returns the same tgba, as in the `level < \"high\"` entry below"),
+     "> 'generalized' never holds; " + _SKIPPED_RETURN),
     ("ltlkit/translate.py", 'if acceptance is "generalized" and level != "high":',
-     "`is` holds for the literal (as ==) and not for an equal string read at run time; a generalized translation at level low or medium that skips this return goes on to the Büchi "
-     "steps and returns the same tgba, as in the `level < \"high\"` entry below"),
+     "`is` holds for the literal (as ==) and not for an equal string read at run time; " + _SKIPPED_RETURN),
     ("ltlkit/translate.py", 'if acceptance >= "generalized" and level != "high":',
      "check_choice has made acceptance 'buchi' or 'generalized', and 'buchi' < 'generalized': >= is =="),
     ("ltlkit/translate.py", 'normal = nnf(f) if level <= "high" else None',
-     "check_choice has made level 'low', 'medium' or 'high', and 'low' and 'medium' sort after 'high': "
-     "<= 'high' is == 'high'"),
+     _LEVEL_AT_MOST_HIGH),
     ("ltlkit/translate.py", "def _buchi(tgba: Automaton, /, tries: int, partition=None)",
      "_buchi is private and its callers (translate, and test_mutation_kills_translate's "
      "`pipeline._buchi(tgba, tries=6)`) pass tgba by position and tries, partition by keyword, which "

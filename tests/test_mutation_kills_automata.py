@@ -206,7 +206,6 @@ def test_the_label_split_spends_the_product_of_cube_counts():
     regions) x (cubes of t + cubes of !t).  Splitting 'every letter' by a, then by b: 1 x (1 + 1)
     then 2 x (1 + 1), 6 in all: a budget of 6 suffices and is used up, one of 5 does not.
     (Survivor, seed 2: the cost as 1 & 1.)"""
-    import pytest
     from ltlkit.wdba import _TooLarge, _split
     a, b = Label.literal(0), Label.literal(1)
     work = [6]
@@ -260,7 +259,6 @@ def test_an_edge_entering_an_accepting_scc_advances_the_level_through_its_marks(
 
 
 def test_degeneralize_rejects_an_order_that_is_no_permutation_and_says_of_what():
-    import pytest
     from ltlkit import OptionError
     aut = Automaton(aps=("a",), num_states=1, initial=0, num_sets=2, edges=[(0, 0, Label.true(), {0})])
     with pytest.raises(OptionError, match=r"order must be a permutation of 0\.\.1$"):
@@ -419,7 +417,6 @@ def test_minimize_wdba_checks_its_options_and_gives_up_beyond_max_states():
     """minimize_wdba refuses a non-bool ``obligation`` and a missing negation (unless obligation=True),
     naming the option; the powerset of ``a U b`` has more than one subset, so max_states=1 gives None
     (powerset likewise), and the default bound builds its two-state WDBA, checked on lassos."""
-    import pytest
     from ltlkit import translate
     from ltlkit.errors import OptionError
     from ltlkit.wdba import minimize_wdba, powerset

@@ -12,6 +12,7 @@ formulas.
 
 import itertools
 
+import pytest
 from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
@@ -528,7 +529,6 @@ def test_exclusive_groups_must_be_collections_of_names():
     """Each exclusive group is a collection of proposition names: a string (which iterates over its
     characters) or a number is refused with the group named, not read as letters or left to fail
     in tuple().  (Survivor, full run: `isinstance(g, (str, bytes)) and not hasattr(g, "__iter__")`.)"""
-    import pytest
     from ltlkit import OptionError, translate
     for group in ["AB", b"AB", 5]:
         with pytest.raises(OptionError, match="each exclusive group must be a collection of names"):
@@ -539,7 +539,6 @@ def test_spot_generalized_translations_are_transition_based():
     """backend="spot", acceptance="generalized": Spot's TGBA, transition-based, two sets and one
     state for ``G F a & G F b``; acceptance="buchi": state-based Büchi.  (Survivor, full run:
     `acceptance >= "buchi"` in _spot_translate, which gave Büchi automata for both.)"""
-    import pytest
     pytest.importorskip("spot")
     from ltlkit import translate
     aut = translate("G F a & G F b", backend="spot", acceptance="generalized")
@@ -575,7 +574,6 @@ def test_high_reduces_the_two_smallest_degeneralizations():
 def test_the_figures_of_the_order_tests_are_exact_for_spot():
     """The automata of the tests above with exact figures accept exactly their formulas' words
     (Spot's equivalence check)."""
-    import pytest
     spot = pytest.importorskip("spot")
     from ltlkit import hoa, translate
     for text in (_FOUR_SETS, _TWO_SMALLEST, _LARGE_WEAK, _EDGES_64):
@@ -605,7 +603,6 @@ def test_acceptance_and_backend_read_at_run_time_are_compared_by_value(spot_hidd
     smaller (``G F a & G F b``: one state, two sets), and "spot" the Spot backend (here missing, so
     the error that says what to install).  (Survivors, full run: `acceptance == "generalized"`
     made `is` in the last test, `backend is "spot"`.)"""
-    import pytest
     from ltlkit import BackendUnavailable, translate
     literal = "generalized"
     read = "".join(["gener", "alized"])
@@ -624,7 +621,6 @@ def test_exclusive_must_be_a_sequence_of_groups():
     """exclusive itself must be a sequence of groups: a string is refused as such (with an example
     of the expected form), not read as groups of one character each.  (Survivor, full run: the
     check's `or` made `and`, which let "AB" through to the per-group check.)"""
-    import pytest
     from ltlkit import OptionError, translate
     for bad in ["AB", b"AB", 5]:
         with pytest.raises(OptionError, match="exclusive must be a sequence of groups"):
