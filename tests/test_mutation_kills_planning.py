@@ -427,3 +427,42 @@ def test_a_state_based_automaton_without_acceptance_sets_accepts_every_run_in_th
     p = SystemProduct.build(ts, aut)
     assert p.accepting.all() and len(p.accepting) == 2
     assert optimal_lasso(p).cycle_cost == 3.0
+
+
+@pytest.mark.parametrize("beta, edges, goals, expected, lasso", [
+    # beta = 1: the start i (accepting, loop 0.9) gives 0.9; f, entered for 0.05 with a loop of 0.1, gives
+    # 0.15.  Its lower bound is 1 * 0.05 < 0.9; `s - dc0[f]` made it 1 - 0.05 = 0.95 >= 0.9 and stopped
+    (1.0, [("i", "i", 0.9), ("i", "f", 0.05), ("f", "f", 0.1)], {"i", "f"}, 0.15, Lasso(["i"], ["f"])),
+    # beta = 0.5: f1 (entered for 0.1, loop 0.78) gives 0.49; f, entered for 0.8, closes the cycle i -> f -> i
+    # of 0.9 from the start: 0.45.  Its lower bound is 0.5 * 0.8 = 0.4 < 0.49; `s % dc0[f]` made it
+    # 0.5 % 0.8 = 0.5 >= 0.49 and stopped
+    (0.5, [("i", "f1", 0.1), ("f1", "f1", 0.78), ("i", "f", 0.8), ("f", "i", 0.1)], {"f1", "f"}, 0.45,
+     Lasso([], ["i", "f"])),
+])
+def test_the_early_stop_bound_of_a_later_candidate_is_min_one_beta_times_its_entry_cost(beta, edges, goals,
+                                                                                         expected, lasso):
+    """Survivors (seeds 9/10): the early stop of optimal_lasso's candidate loop with the lower bound
+    ``s - dc0[f]`` or ``s % dc0[f]`` for ``s * dc0[f]`` (s = min(1, beta)).  Both are above the true bound
+    ``min(1, beta) d(init, f)`` (module Notes) for entry costs below 1, so they stopped before a cheaper
+    later candidate; the optimum is checked against the Floyd-Warshall product reference."""
+    states = sorted({e[0] for e in edges} | {e[1] for e in edges})
+    ts = IndexedSystem.from_edges(states, edges, {x: {"g"} for x in states if x in goals}, initial=["i"])
+    product = SystemProduct.build(ts, translate("G F g"))
+    r = optimal_lasso(product, beta=beta)
+    assert r.objective == pytest.approx(expected) == product_brute_force(product, beta)
+    assert r.lasso == lasso
+
+
+def test_the_reverse_search_limit_of_a_later_candidate_divides_by_beta():
+    """Survivor (seeds 9/10): the reverse search's limit ``(bound - min(d0 + beta d(f, .))) / beta`` with
+    ``* beta``.  The limit is the largest ``d(p, f)`` whose total ``d0(p) + beta (d(p, f) + d(f, p))`` can
+    still beat the bound; below beta = 1 the product is smaller, and pruned the optimum (above 1 it is
+    larger: a longer search, the same totals under the bound).  beta = 0.5: f1 (entered for 1, loop 2)
+    gives 2; f is entered from the start i for 2 and goes back for 0.2: 0.5 * 2.2 = 1.1 from i, which the
+    search from f must reach at d(i, f) = 2 <= (2 - 0.5 * 0.2) / 0.5 = 3.8 (not 1.9 * 0.5 = 0.95)."""
+    ts = IndexedSystem.from_edges(["i", "f1", "f"], [("i", "f1", 1.0), ("f1", "f1", 2.0), ("i", "f", 2.0),
+                                  ("f", "i", 0.2)], {"f1": {"g"}, "f": {"g"}}, initial=["i"])
+    product = SystemProduct.build(ts, translate("G F g"))
+    r = optimal_lasso(product, beta=0.5)
+    assert r.objective == pytest.approx(1.1) == product_brute_force(product, 0.5)
+    assert r.lasso == Lasso([], ["i", "f"]) and lasso_cost(ts, r.lasso, 0.5) == pytest.approx((0.0, 2.2))
