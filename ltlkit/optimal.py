@@ -80,10 +80,10 @@ class OptimalLasso(NamedTuple):
     prefix_cost: float
     cycle_cost: float
     cost: float
-    objective: float = 0.0
-    violation: float = 0.0
-    steps: tuple = ()
-    objective_violation: float = 0.0
+    objective: float
+    violation: float
+    steps: tuple
+    objective_violation: float
 
     def automaton_states(self, product: SystemProduct) -> Lasso:
         """The automaton states along :attr:`product_lasso`."""
