@@ -455,3 +455,17 @@ def test_a_recovery_step_plans_the_recovery_input_then_a_stop_over_the_horizon()
     assert res.status == "stalled"
     assert res.inputs.shape == (N, 2) and res.predicted.shape == (N + 1, 3)
     assert np.array_equal(res.inputs[1:], np.zeros((N - 1, 2))) and np.array_equal(res.u, res.inputs[0])
+
+
+@pytest.mark.parametrize("side", [1.0, -1.0])
+def test_by_default_a_robot_at_rest_facing_away_turns_toward_its_target_without_the_heading_term(side):
+    """Survivor (seeds 9/10): ``linearization_speed``'s default 0.05 changed to -0.95.  The nominal speed is
+    ``max(linearization_speed, min_speed)``, 0 for the mutant (the model's min_speed is 0); the setting's
+    documented purpose is that turning still moves the predicted position.  At rest and cold, linearised at
+    speed 0, a turn moves no predicted position, so without the heading term the QP asks for none (the
+    stall of tests/test_control.py's ``_stalling_controller``); linearised at the default minimum speed the
+    turn toward a target behind on the left (right) is positive (negative) and large."""
+    rhc = RecedingHorizonController(Unicycle(), heading_weight=0.0)
+    res = rhc.step(np.array([0.0, 0.0, 0.0]), target=np.array([-1.0, side]))
+    assert res.status == "solved"
+    assert side * res.u[1] > 0.5 and (side * res.inputs[:, 1] > 0).all()
