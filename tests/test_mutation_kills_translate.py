@@ -666,3 +666,19 @@ def test_options_built_at_run_time_select_the_same_translation():
     tgba = translate("G F a & G F b", acceptance=generalized)
     assert (tgba.num_states, tgba.num_sets) == (1, 2)  # not the 3-state Büchi automaton
 
+
+
+# -- survivors of seeds 9 and 10 ---------------------------------------------------------------------
+
+def test_only_a_g_disjunct_implies_its_g_formula():
+    """_note_stronger: ``G y`` implies ``G h`` when it is a *disjunct* of ``h``; a conjunct does not
+    (``G b`` does not imply ``G(a & G b)``).  The state ``G(a & G b) & G b`` must not be weakened to
+    ``G b``: the word ``{a,b} {b}^ω`` breaks ``G(a & b)`` at its second letter.  Checked against
+    ``holds`` on short lassos.  (Survivor, seed 9: the test of ``h``'s kind negated, which took the
+    children of a non-disjunction.)"""
+    from ltlkit import holds
+    from ltlkit.ltl2tgba import ltl_to_tgba
+    for text in ["G b & G(a & G b)", "G b & X G(a & G b)", "G(a | G(b | G a)) & G(b | G a)"]:
+        f = parse(text)
+        aut = ltl_to_tgba(f)
+        assert all(accepts(aut, w) == holds(f, w) for w in _SHORT_WORDS), text
