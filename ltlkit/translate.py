@@ -75,8 +75,8 @@ def translate(formula: Formula | str, *, backend: Backend = "native",
         after degeneralization with several acceptance-set orders, a minimal
         weak deterministic automaton when the property is an obligation
         (:mod:`ltlkit.wdba`; tried for syntactic obligations and for small
-        automata) and smaller, and for generalized acceptance the smallest of
-        these automata.
+        automata) and no larger (at equal size the deterministic one), and
+        for generalized acceptance the smallest of these automata.
     exclusive : sequence of sets of str
         Region partitions: at most one proposition of each group holds at any
         instant (workspace regions, say).  The translator drops letters that
@@ -139,9 +139,8 @@ def translate(formula: Formula | str, *, backend: Backend = "native",
         return tgba
     ba = _buchi(tgba, tries=6 if level == "high" else 1, partition=part)
     weak = minimize_weak_deterministic(ba) if level == "high" else None
-    if weak is not None:  # already a weak deterministic automaton: minimize it directly
-        if weak.num_states <= ba.num_states:
-            ba = weak
+    if weak is not None:  # already a weak deterministic automaton: minimize it directly (a quotient
+        ba = weak  # of ba's states, so never larger)
     elif level == "high" and ((obligation := is_syntactic_obligation(normal)) or tgba.num_edges <= 64):
         def negation():
             # the plain tableau costs about half the simplified one and only serves the exactness

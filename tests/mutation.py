@@ -607,6 +607,11 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "which decides the same candidate; an accepting state lies in an SCC where _scc_acceptance found a "
      "lasso, a nontrivial SCC, so lasso(s) is never None there: the mutant never refutes and never reaches "
      "accepts(aut, None); only the time differs"),
+    # seeds 9 and 10 (h1)
+    ("ltlkit/translate.py", "one = single_mark(tgba) if k >= 1 else None",
+     "single_mark returns None when num_sets < 2 (its first test), so for k of 0 or 1 the guard gives None either way"),
+    ("ltlkit/translate.py", "one = single_mark(tgba) if k > 0 else None",
+     "single_mark returns None when num_sets < 2 (its first test), so for k of 0 or 1 the guard gives None either way"),
     ("ltlkit/hoa.py", "if len(values[0]) > 8 or int(values[0]) > MAX_HOA_APS",
      "no leading zeros (hoa.lark), so 9 digits are >= 10**8 > MAX_HOA_APS (10**4): the same error either way"),
 ]

@@ -682,3 +682,21 @@ def test_only_a_g_disjunct_implies_its_g_formula():
         f = parse(text)
         aut = ltl_to_tgba(f)
         assert all(accepts(aut, w) == holds(f, w) for w in _SHORT_WORDS), text
+
+
+def test_at_equal_size_the_weak_deterministic_automaton_is_preferred():
+    """translate's level="high": the minimal WDBA of an obligation when it is no larger than the
+    Büchi automaton, at equal size the deterministic one.  Each formula's minimal WDBA (translate's
+    result, deterministic, origins frozensets) has as many states as the nondeterministic Büchi
+    automaton of the simplified tableau, and accepts the formula's words (`holds` on short lassos
+    over p0, p1, p2).  (Survivor, seed 9: `wdba.num_states < ba.num_states`, which kept the
+    nondeterministic automaton at a tie.)"""
+    from ltlkit import holds, translate
+    letters = [frozenset(s) for n in range(4) for s in itertools.combinations(("p0", "p1", "p2"), n)]
+    words = [Lasso([a, b], [c]) for a in letters for b in letters for c in letters]
+    for text in ["F(p0 & X(p1 U p2))", "G((p0 & !p1 & Fp1) -> (!p2 U p1))"]:
+        f = parse(text)
+        aut, medium = translate(f), translate(f, level="medium")
+        assert not medium.is_deterministic() and aut.num_states == medium.num_states, text
+        assert aut.is_deterministic() and all(isinstance(o, frozenset) for o in aut.origins), text
+        assert all(accepts(aut, w) == holds(f, w) for w in words), text
