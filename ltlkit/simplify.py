@@ -489,7 +489,7 @@ def _rule(f: Formula, c: list, memo: dict) -> Formula:
             r = x
         elif x.kind in (fm.AND, fm.OR):
             rest, susp = _split(x, x.kind, is_suspendable)
-            if susp and rest:
+            if susp:  # then rest too: x, not suspendable, has a part that is not (& and | of suspendables are)
                 join = _and if x.kind == fm.AND else _or
                 r = join([fm.rebuild(k, (join(rest),))] + susp)
             else:
