@@ -13,7 +13,7 @@ marks to one destination.
 import itertools
 
 import networkx as nx
-from hypothesis import given
+from hypothesis import example, given
 
 from ltlkit import Automaton, Lasso, accepts, degeneralize, nnf, parse
 from ltlkit import formula as fm
@@ -22,7 +22,7 @@ from ltlkit.label import Label, truth_table
 from ltlkit.sccreduce import merge_transient, reduce_marks_per_scc
 from ltlkit.simplify import implies, simplify
 from ltlkit.simulation import direct_simulation, reduce_by_simulation, reverse_simulation
-from ltlkit.strategies import automata
+from ltlkit.strategies import automata, formulas
 
 AB = ("a", "b")
 
@@ -457,3 +457,16 @@ def test_the_sample_signatures_are_the_semantics_on_the_sample_words():
             for j in range(w.length):
                 assert (sig >> i & 1) == holds(f, w, j), (text, w, j)
                 i += 1
+
+
+# -- survivors of seeds 9 and 10 ---------------------------------------------------------------------
+
+@given(formulas(aps=("a", "b"), max_leaves=6), formulas(aps=("a", "b"), max_leaves=6))
+@example(parse("G a & b"), parse("!(b -> F !a)"))
+def test_containment_does_not_depend_on_the_operands_being_written_in_nnf(f, g):
+    """contained() reads ``f`` and ``g`` in negation normal form (nnf of an NNF formula is the same
+    formula), so its verdict is the same for a formula and its NNF, also with ``max_temporal=0``,
+    where only the syntactic test :func:`implies` decides a temporal pair: ``b & G a`` implies
+    ``b & G a``, written ``!(b -> F !a)``.  (Survivor, seed 9: ``g`` kept as given when not in NNF,
+    where implies() does not see through the negation.)"""
+    assert contained(f, g, max_temporal=0) == contained(nnf(f), nnf(g), max_temporal=0)
