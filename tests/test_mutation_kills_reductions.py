@@ -470,3 +470,20 @@ def test_containment_does_not_depend_on_the_operands_being_written_in_nnf(f, g):
     ``b & G a``, written ``!(b -> F !a)``.  (Survivor, seed 9: ``g`` kept as given when not in NNF,
     where implies() does not see through the negation.)"""
     assert contained(f, g, max_temporal=0) == contained(nnf(f), nnf(g), max_temporal=0)
+
+
+def test_a_partitioned_automaton_that_nothing_reduces_is_returned_as_it_is():
+    """reduce_by_simulation's Returns: a trimmed automaton that nothing reduces is returned as it is.
+    With a region partition the little-brother pruning works on labels: the edge ``A`` to state 1 has
+    a big brother, ``B`` to state 2 (which simulates 1: a true loop against an ``A`` loop, both
+    accepting), and the cubes ``A`` and ``B`` intersect, so it is pruned to ``A & !B``, whose
+    canonical form modulo the partition is ``A`` again: an equal label, another object.  Nothing
+    changed.  (Survivor, seed 9: `e[2] is not b`, which took the new object for a pruned label and
+    rebuilt the automaton.)"""
+    from ltlkit.partition import Partition
+    part = Partition(("A", "B"), [("A", "B")], exhaustive=False)
+    a, b, t = (part.canonical(x) for x in (Label.literal(0), Label.literal(1), Label.true()))
+    aut = Automaton(aps=("A", "B"), num_states=3, initial=0, num_sets=1,
+                    edges=[(0, 1, a, ()), (0, 2, b, ()), (1, 1, a, (0,)), (2, 2, t, (0,))])
+    assert part.canonical(Label.literal(0) & ~Label.literal(1)) == a
+    assert reduce_by_simulation(aut, partition=part) is aut
