@@ -487,3 +487,36 @@ def test_a_partitioned_automaton_that_nothing_reduces_is_returned_as_it_is():
                     edges=[(0, 1, a, ()), (0, 2, b, ()), (1, 1, a, (0,)), (2, 2, t, (0,))])
     assert part.canonical(Label.literal(0) & ~Label.literal(1)) == a
     assert reduce_by_simulation(aut, partition=part) is aut
+
+
+def test_the_vectorised_simulation_work_counts_the_words_of_atoms(monkeypatch):
+    """_preorder_matrix returns None when its work, ``nodes x moves x words`` summed over the rounds,
+    exceeds the budget (its docstring).  The same automaton with every atom bit set padded by a
+    zero word (atoms that no label has, so the rounds, and the relation, are the same) takes twice
+    the work, so the least budget that gives the relation doubles.  The automaton: a chain of 8
+    states on true ending in an accepting ``a`` loop, so that a state's pairs are lost one round
+    after its successor's (several rounds).  (Survivor, seed 9: the work divided by the words.)"""
+    import numpy as np
+    from ltlkit import simulation
+    t = Label.true()
+    edges = [(i, i + 1, t, ()) for i in range(8)] + [(8, 8, Label.literal(0), (0,)), (0, 0, Label.literal(1), ())]
+    aut = Automaton(aps=AB, num_states=9, initial=0, num_sets=1, edges=edges)
+    moves, allowed = simulation._direct_moves(aut), simulation._allowed(aut, reverse=False)
+
+    def least_budget():
+        lo, hi = 1, 1 << 20
+        while lo < hi:
+            mid = (lo + hi) // 2
+            if simulation._preorder_matrix(9, moves, allowed, 2, mid) is None:
+                lo = mid + 1
+            else:
+                hi = mid
+        return lo
+
+    plain = least_budget()
+    relation = simulation._preorder_matrix(9, moves, allowed, 2, plain)
+    atom_bits = simulation._atom_bits
+    monkeypatch.setattr(simulation, "_atom_bits", lambda *args: None if (bits := atom_bits(*args)) is None
+                        else np.hstack([bits, np.zeros_like(bits)]))
+    assert least_budget() == 2 * plain
+    assert (simulation._preorder_matrix(9, moves, allowed, 2, 2 * plain) == relation).all()
