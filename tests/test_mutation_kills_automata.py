@@ -442,3 +442,27 @@ def test_an_order_that_sorts_above_the_marks_is_not_a_permutation():
     for order in ((1, 2), (0, 2), (2, 1)):
         with pytest.raises(OptionError, match="order must be a permutation of 0..1"):
             degeneralize(aut, order=order)
+
+
+# -- survivors of seeds 9 and 10 ---------------------------------------------------------------------
+
+def test_the_powerset_label_work_budget_is_spent_up_to_exactly_label_work():
+    """powerset returns None beyond LABEL_WORK (25,000) cube pairs over more than MAX_TABLE_APS
+    propositions, so a construction that needs exactly 25,000 succeeds and one that needs 25,001 does
+    not.  A chain over 100 propositions: state i goes to i + 1 on one cube of w_i positive literals,
+    the last state loops on true.  Each subset is one state with one edge, so _split conjoins the
+    care region (true, one cube) with the label (one cube) and its complement (w_i cubes): w_i + 1
+    pairs; the last state 1 (true's complement has no cube).  247 cubes of 100 literals and one of
+    51: 247 * 101 + 52 + 1 = 25,000.  (Survivors, seed 9: LABEL_WORK 24_999, and 25_001.)"""
+    from ltlkit import wdba
+    aps = tuple(f"p{i}" for i in range(100))
+    assert len(aps) > MAX_TABLE_APS
+
+    def chain(widths):
+        edges = [(i, i + 1, Label.cube((1 << w) - 1, 0), ()) for i, w in enumerate(widths)]
+        edges.append((len(widths), len(widths), Label.true(), ()))
+        return Automaton(aps=aps, num_states=len(widths) + 1, initial=0, num_sets=1, edges=edges)
+
+    exact = wdba.powerset(chain([100] * 247 + [51]), max_states=1000)
+    assert exact is not None and len(exact[0]) == 249
+    assert wdba.powerset(chain([100] * 247 + [52]), max_states=1000) is None
