@@ -576,7 +576,7 @@ def test_the_figures_of_the_order_tests_are_exact_for_spot():
     (Spot's equivalence check)."""
     spot = pytest.importorskip("spot")
     from ltlkit import hoa, translate
-    for text in (_FOUR_SETS, _TWO_SMALLEST, _LARGE_WEAK, _EDGES_64):
+    for text in (_FOUR_SETS, _TWO_SMALLEST, _LARGE_WEAK, _EDGES_64, _REVERSED_THREE):
         assert spot.are_equivalent(spot.automaton(hoa.dumps(translate(text))), spot.formula(text)), text
 
 
@@ -700,3 +700,28 @@ def test_at_equal_size_the_weak_deterministic_automaton_is_preferred():
         assert not medium.is_deterministic() and aut.num_states == medium.num_states, text
         assert aut.is_deterministic() and all(isinstance(o, frozenset) for o in aut.origins), text
         assert all(accepts(aut, w) == holds(f, w) for w in words), text
+
+
+_REVERSED_THREE = "GF(G!b & Xc) & GF((!a <-> d) & XFc)"
+
+
+def test_three_sets_take_the_last_permutation_when_it_is_the_best():
+    """level="high" degeneralizes with all six orders of three acceptance sets (3! = 6 tries) and
+    reduces the smallest candidates by simulation.  Here the last permutation, (2, 1, 0), alone gives
+    the smallest degeneralization (6 states, the others 7 to 9), which simulation and the merging of
+    transient states reduce to 4 (as many as Spot's state-based Büchi automaton): the translation has
+    no more.  (Survivor,
+    seed 9: five tries at level "high", which miss that order and give 5.)"""
+    import importlib
+    from ltlkit import translate
+    from ltlkit.postprocess import trim
+    from ltlkit.sccreduce import merge_transient
+    from ltlkit.simulation import reduce_by_simulation
+    pipeline = importlib.import_module("ltlkit.translate")
+    tgba = _high_tgba(_REVERSED_THREE)
+    assert tgba.num_sets == 3
+    sizes = {o: trim(degeneralize(tgba, order=o)).num_states for o in itertools.permutations(range(3))}
+    best = min(sizes, key=sizes.get)
+    assert best == (2, 1, 0) and sorted(sizes.values())[:2] == [6, 7]
+    reduced = merge_transient(reduce_by_simulation(pipeline._with_levels(tgba, degeneralize(tgba, order=best))))
+    assert translate(_REVERSED_THREE).num_states <= reduced.num_states == 4
