@@ -725,3 +725,50 @@ def test_three_sets_take_the_last_permutation_when_it_is_the_best():
     assert best == (2, 1, 0) and sorted(sizes.values())[:2] == [6, 7]
     reduced = merge_transient(reduce_by_simulation(pipeline._with_levels(tgba, degeneralize(tgba, order=best))))
     assert translate(_REVERSED_THREE).num_states <= reduced.num_states == 4
+
+
+def test_the_vectorised_pruning_takes_up_to_64_columns_of_63_bits():
+    """_prune_numpy's docstring: masks are cut into 63-bit words, one column each, and it returns
+    None when that would take more than 64 columns.  Masks of 1,008 bits are 16 words each, so the
+    four components take exactly 64 columns, and one more bit in one component takes 65.  The terms:
+    single positive literals (none dominates another), and one term with wide masks that
+    two of them dominate.  (Survivor, seed 9: the words counted as ``(bits + 62) // 62``, 17 words of
+    1,008 bits, which gave up on 64 columns.)"""
+    wide = 1 << 1007
+    terms = [(1 << i, 0, 0, 0) for i in range(50)] + [(wide | 3, wide, wide, wide)]
+    kept = ltl2tgba._prune_numpy(terms)
+    assert kept is not None and sorted(kept) == sorted(terms[:50])
+    assert ltl2tgba._prune_numpy(terms[:50] + [(wide | 3, wide, wide, wide << 1)]) is None
+
+
+def _sharing_components(factors):
+    """The number of classes of factors linked by sharing a proposition or a next bit (union-find)."""
+    from functools import reduce
+    from operator import or_
+    parent = list(range(len(factors)))
+
+    def root(i):
+        while parent[i] != i:
+            i = parent[i]
+        return i
+    sups = [(reduce(or_, (p | n for p, n, _, _ in t), 0), reduce(or_, (x for _, _, x, _ in t), 0)) for t in factors]
+    for i, (li, xi) in enumerate(sups):
+        for j, (lj, xj) in enumerate(sups[:i]):
+            if li & lj or xi & xj:
+                parent[root(i)] = root(j)
+    return len({root(i) for i in range(len(factors))})
+
+
+@given(_factors())
+@example([[(1, 0, 2, 0)], [(2, 0, 4, 0)]])  # other propositions, other next bits: two factors
+def test_conjoin_multiplies_only_the_factors_that_share_something(factors):
+    """_Expander's docstring: conjunctions multiply (and prune) only the factors that share
+    something, so factors over other propositions and other next obligations stay apart: the
+    factors of a conjunction are its operands' factors joined along sharing, as many as the classes
+    of the operands linked by a shared proposition or next bit.  (Survivor, seed 9: _independent
+    with ``a[1] | b[1]``, which took any two factors with next obligations as dependent, merging
+    them.)"""
+    out = ltl2tgba._Expander({})._conjoin(factors)
+    if out == [[]]:
+        return
+    assert len(out) == _sharing_components(factors)
