@@ -13,7 +13,7 @@ marks to one destination.
 import itertools
 
 import networkx as nx
-from hypothesis import given
+from hypothesis import example, given
 
 from ltlkit import Automaton, Lasso, accepts, degeneralize, nnf, parse
 from ltlkit import formula as fm
@@ -22,7 +22,7 @@ from ltlkit.label import Label, truth_table
 from ltlkit.sccreduce import merge_transient, reduce_marks_per_scc
 from ltlkit.simplify import implies, simplify
 from ltlkit.simulation import direct_simulation, reduce_by_simulation, reverse_simulation
-from ltlkit.strategies import automata
+from ltlkit.strategies import automata, formulas
 
 AB = ("a", "b")
 
@@ -457,3 +457,66 @@ def test_the_sample_signatures_are_the_semantics_on_the_sample_words():
             for j in range(w.length):
                 assert (sig >> i & 1) == holds(f, w, j), (text, w, j)
                 i += 1
+
+
+# -- survivors of seeds 9 and 10 ---------------------------------------------------------------------
+
+@given(formulas(aps=("a", "b"), max_leaves=6), formulas(aps=("a", "b"), max_leaves=6))
+@example(parse("G a & b"), parse("!(b -> F !a)"))
+def test_containment_does_not_depend_on_the_operands_being_written_in_nnf(f, g):
+    """contained() reads ``f`` and ``g`` in negation normal form (nnf of an NNF formula is the same
+    formula), so its verdict is the same for a formula and its NNF, also with ``max_temporal=0``,
+    where only the syntactic test :func:`implies` decides a temporal pair: ``b & G a`` implies
+    ``b & G a``, written ``!(b -> F !a)``.  (Survivor, seed 9: ``g`` kept as given when not in NNF,
+    where implies() does not see through the negation.)"""
+    assert contained(f, g, max_temporal=0) == contained(nnf(f), nnf(g), max_temporal=0)
+
+
+def test_a_partitioned_automaton_that_nothing_reduces_is_returned_as_it_is():
+    """reduce_by_simulation's Returns: a trimmed automaton that nothing reduces is returned as it is.
+    With a region partition the little-brother pruning works on labels: the edge ``A`` to state 1 has
+    a big brother, ``B`` to state 2 (which simulates 1: a true loop against an ``A`` loop, both
+    accepting), and the cubes ``A`` and ``B`` intersect, so it is pruned to ``A & !B``, whose
+    canonical form modulo the partition is ``A`` again: an equal label, another object.  Nothing
+    changed.  (Survivor, seed 9: `e[2] is not b`, which took the new object for a pruned label and
+    rebuilt the automaton.)"""
+    from ltlkit.partition import Partition
+    part = Partition(("A", "B"), [("A", "B")], exhaustive=False)
+    a, b, t = (part.canonical(x) for x in (Label.literal(0), Label.literal(1), Label.true()))
+    aut = Automaton(aps=("A", "B"), num_states=3, initial=0, num_sets=1,
+                    edges=[(0, 1, a, ()), (0, 2, b, ()), (1, 1, a, (0,)), (2, 2, t, (0,))])
+    assert part.canonical(Label.literal(0) & ~Label.literal(1)) == a
+    assert reduce_by_simulation(aut, partition=part) is aut
+
+
+def test_the_vectorised_simulation_work_counts_the_words_of_atoms(monkeypatch):
+    """_preorder_matrix returns None when its work, ``nodes x moves x words`` summed over the rounds,
+    exceeds the budget (its docstring).  The same automaton with every atom bit set padded by a
+    zero word (atoms that no label has, so the rounds, and the relation, are the same) takes twice
+    the work, so the least budget that gives the relation doubles.  The automaton: a chain of 8
+    states on true ending in an accepting ``a`` loop, so that a state's pairs are lost one round
+    after its successor's (several rounds).  (Survivor, seed 9: the work divided by the words.)"""
+    import numpy as np
+    from ltlkit import simulation
+    t = Label.true()
+    edges = [(i, i + 1, t, ()) for i in range(8)] + [(8, 8, Label.literal(0), (0,)), (0, 0, Label.literal(1), ())]
+    aut = Automaton(aps=AB, num_states=9, initial=0, num_sets=1, edges=edges)
+    moves, allowed = simulation._direct_moves(aut), simulation._allowed(aut, reverse=False)
+
+    def least_budget():
+        lo, hi = 1, 1 << 20
+        while lo < hi:
+            mid = (lo + hi) // 2
+            if simulation._preorder_matrix(9, moves, allowed, 2, mid) is None:
+                lo = mid + 1
+            else:
+                hi = mid
+        return lo
+
+    plain = least_budget()
+    relation = simulation._preorder_matrix(9, moves, allowed, 2, plain)
+    atom_bits = simulation._atom_bits
+    monkeypatch.setattr(simulation, "_atom_bits", lambda *args: None if (bits := atom_bits(*args)) is None
+                        else np.hstack([bits, np.zeros_like(bits)]))
+    assert least_budget() == 2 * plain
+    assert (simulation._preorder_matrix(9, moves, allowed, 2, 2 * plain) == relation).all()

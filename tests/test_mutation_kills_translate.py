@@ -576,7 +576,7 @@ def test_the_figures_of_the_order_tests_are_exact_for_spot():
     (Spot's equivalence check)."""
     spot = pytest.importorskip("spot")
     from ltlkit import hoa, translate
-    for text in (_FOUR_SETS, _TWO_SMALLEST, _LARGE_WEAK, _EDGES_64):
+    for text in (_FOUR_SETS, _TWO_SMALLEST, _LARGE_WEAK, _EDGES_64, _REVERSED_THREE):
         assert spot.are_equivalent(spot.automaton(hoa.dumps(translate(text))), spot.formula(text)), text
 
 
@@ -666,3 +666,109 @@ def test_options_built_at_run_time_select_the_same_translation():
     tgba = translate("G F a & G F b", acceptance=generalized)
     assert (tgba.num_states, tgba.num_sets) == (1, 2)  # not the 3-state Büchi automaton
 
+
+
+# -- survivors of seeds 9 and 10 ---------------------------------------------------------------------
+
+def test_only_a_g_disjunct_implies_its_g_formula():
+    """_note_stronger: ``G y`` implies ``G h`` when it is a *disjunct* of ``h``; a conjunct does not
+    (``G b`` does not imply ``G(a & G b)``).  The state ``G(a & G b) & G b`` must not be weakened to
+    ``G b``: the word ``{a,b} {b}^ω`` breaks ``G(a & b)`` at its second letter.  Checked against
+    ``holds`` on short lassos.  (Survivor, seed 9: the test of ``h``'s kind negated, which took the
+    children of a non-disjunction.)"""
+    from ltlkit import holds
+    from ltlkit.ltl2tgba import ltl_to_tgba
+    for text in ["G b & G(a & G b)", "G b & X G(a & G b)", "G(a | G(b | G a)) & G(b | G a)"]:
+        f = parse(text)
+        aut = ltl_to_tgba(f)
+        assert all(accepts(aut, w) == holds(f, w) for w in _SHORT_WORDS), text
+
+
+def test_at_equal_size_the_weak_deterministic_automaton_is_preferred():
+    """translate's level="high": the minimal WDBA of an obligation when it is no larger than the
+    Büchi automaton, at equal size the deterministic one.  Each formula's minimal WDBA (translate's
+    result, deterministic, origins frozensets) has as many states as the nondeterministic Büchi
+    automaton of the simplified tableau, and accepts the formula's words (`holds` on short lassos
+    over p0, p1, p2).  (Survivor, seed 9: `wdba.num_states < ba.num_states`, which kept the
+    nondeterministic automaton at a tie.)"""
+    from ltlkit import holds, translate
+    letters = [frozenset(s) for n in range(4) for s in itertools.combinations(("p0", "p1", "p2"), n)]
+    words = [Lasso([a, b], [c]) for a in letters for b in letters for c in letters]
+    for text in ["F(p0 & X(p1 U p2))", "G((p0 & !p1 & Fp1) -> (!p2 U p1))"]:
+        f = parse(text)
+        aut, medium = translate(f), translate(f, level="medium")
+        assert not medium.is_deterministic() and aut.num_states == medium.num_states, text
+        assert aut.is_deterministic() and all(isinstance(o, frozenset) for o in aut.origins), text
+        assert all(accepts(aut, w) == holds(f, w) for w in words), text
+
+
+_REVERSED_THREE = "GF(G!b & Xc) & GF((!a <-> d) & XFc)"
+
+
+def test_three_sets_take_the_last_permutation_when_it_is_the_best():
+    """level="high" degeneralizes with all six orders of three acceptance sets (3! = 6 tries) and
+    reduces the smallest candidates by simulation.  Here the last permutation, (2, 1, 0), alone gives
+    the smallest degeneralization (6 states, the others 7 to 9), which simulation and the merging of
+    transient states reduce to 4 (as many as Spot's state-based Büchi automaton): the translation has
+    no more.  (Survivor,
+    seed 9: five tries at level "high", which miss that order and give 5.)"""
+    import importlib
+    from ltlkit import translate
+    from ltlkit.postprocess import trim
+    from ltlkit.sccreduce import merge_transient
+    from ltlkit.simulation import reduce_by_simulation
+    pipeline = importlib.import_module("ltlkit.translate")
+    tgba = _high_tgba(_REVERSED_THREE)
+    assert tgba.num_sets == 3
+    sizes = {o: trim(degeneralize(tgba, order=o)).num_states for o in itertools.permutations(range(3))}
+    best = min(sizes, key=sizes.get)
+    assert best == (2, 1, 0) and sorted(sizes.values())[:2] == [6, 7]
+    reduced = merge_transient(reduce_by_simulation(pipeline._with_levels(tgba, degeneralize(tgba, order=best))))
+    assert translate(_REVERSED_THREE).num_states <= reduced.num_states == 4
+
+
+def test_the_vectorised_pruning_takes_up_to_64_columns_of_63_bits():
+    """_prune_numpy's docstring: masks are cut into 63-bit words, one column each, and it returns
+    None when that would take more than 64 columns.  Masks of 1,008 bits are 16 words each, so the
+    four components take exactly 64 columns, and one more bit in one component takes 65.  The terms:
+    single positive literals (none dominates another), and one term with wide masks that
+    two of them dominate.  (Survivor, seed 9: the words counted as ``(bits + 62) // 62``, 17 words of
+    1,008 bits, which gave up on 64 columns.)"""
+    wide = 1 << 1007
+    terms = [(1 << i, 0, 0, 0) for i in range(50)] + [(wide | 3, wide, wide, wide)]
+    kept = ltl2tgba._prune_numpy(terms)
+    assert kept is not None and sorted(kept) == sorted(terms[:50])
+    assert ltl2tgba._prune_numpy(terms[:50] + [(wide | 3, wide, wide, wide << 1)]) is None
+
+
+def _sharing_components(factors):
+    """The number of classes of factors linked by sharing a proposition or a next bit (union-find)."""
+    from functools import reduce
+    from operator import or_
+    parent = list(range(len(factors)))
+
+    def root(i):
+        while parent[i] != i:
+            i = parent[i]
+        return i
+    sups = [(reduce(or_, (p | n for p, n, _, _ in t), 0), reduce(or_, (x for _, _, x, _ in t), 0)) for t in factors]
+    for i, (li, xi) in enumerate(sups):
+        for j, (lj, xj) in enumerate(sups[:i]):
+            if li & lj or xi & xj:
+                parent[root(i)] = root(j)
+    return len({root(i) for i in range(len(factors))})
+
+
+@given(_factors())
+@example([[(1, 0, 2, 0)], [(2, 0, 4, 0)]])  # other propositions, other next bits: two factors
+def test_conjoin_multiplies_only_the_factors_that_share_something(factors):
+    """_Expander's docstring: conjunctions multiply (and prune) only the factors that share
+    something, so factors over other propositions and other next obligations stay apart: the
+    factors of a conjunction are its operands' factors joined along sharing, as many as the classes
+    of the operands linked by a shared proposition or next bit.  (Survivor, seed 9: _independent
+    with ``a[1] | b[1]``, which took any two factors with next obligations as dependent, merging
+    them.)"""
+    out = ltl2tgba._Expander({})._conjoin(factors)
+    if out == [[]]:
+        return
+    assert len(out) == _sharing_components(factors)
