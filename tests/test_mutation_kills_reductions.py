@@ -13,7 +13,7 @@ marks to one destination.
 import itertools
 
 import networkx as nx
-from hypothesis import given
+from hypothesis import example, given
 
 from ltlkit import Automaton, Lasso, accepts, degeneralize, nnf, parse
 from ltlkit import formula as fm
@@ -23,6 +23,7 @@ from ltlkit.sccreduce import merge_transient, reduce_marks_per_scc
 from ltlkit.simplify import implies, simplify
 from ltlkit.simulation import direct_simulation, reduce_by_simulation, reverse_simulation
 from ltlkit.strategies import automata
+from test_fast_paths import labels, letters_of  # one random-label strategy (4 propositions)
 
 AB = ("a", "b")
 
@@ -199,12 +200,14 @@ def test_the_internal_edges_of_a_rejecting_scc_carry_no_mark():
 
 # -- survivors of the unseen seed-2 sample ----------------------------------------------------------
 
-def _little_brother(num_aps):
+def _little_brother(num_aps, little=Label.literal(0), big=Label.literal(0)):
     """The automaton of test_a_little_brother_with_its_big_brothers_letters_loses_them_all over
-    ``num_aps`` propositions (only the first is used): 4 edges, reduced to 2 states and 2 edges."""
+    ``num_aps`` propositions: 4 edges, reduced to 2 states and 2 edges.  State 2 (true, accepting)
+    simulates state 1 (``p0``, accepting), not conversely, so the edge 0 -> 1 (``little``, no mark)
+    is a little brother of 0 -> 2 (``big``, marked) where they share a letter."""
     a = Label.literal(0)
     return Automaton(aps=tuple(f"p{i}" for i in range(num_aps)), num_states=3, initial=0, num_sets=1,
-                     edges=[(0, 1, a, ()), (0, 2, a, (0,)), (1, 1, a, (0,)), (2, 2, Label.true(), (0,))])
+                     edges=[(0, 1, little, ()), (0, 2, big, (0,)), (1, 1, a, (0,)), (2, 2, Label.true(), (0,))])
 
 
 def test_little_brothers_are_pruned_on_cubes_beyond_max_table_aps():
@@ -245,9 +248,10 @@ def test_the_first_vectorised_round_may_take_a_quarter_of_the_budget():
     assert _preorder_matrix(1, moves, allowed, 6, 255) is None
 
 
-def _ring(n):
+def _ring(n, aps=("a",)):
+    """n states in a ring of accepting true edges: all simulation-equivalent, one state reduced."""
     t = Label.true()
-    return Automaton(aps=("a",), num_states=n, initial=0, num_sets=1,
+    return Automaton(aps=aps, num_states=n, initial=0, num_sets=1,
                      edges=[(i, (i + 1) % n, t, (0,)) for i in range(n)])
 
 
@@ -457,3 +461,48 @@ def test_the_sample_signatures_are_the_semantics_on_the_sample_words():
             for j in range(w.length):
                 assert (sig >> i & 1) == holds(f, w, j), (text, w, j)
                 i += 1
+
+
+# -- survivors of the seed-11 and seed-12 samples -----------------------------------------------
+
+@given(labels(), labels())
+@example(Label.cube(4, 2), Label.literal(1, False)).via("p2 & !p1 and !p1 meet: (4 | 0) & (2 * 2) != 0")
+@example(Label.literal(0), Label.literal(0, False)).via("p0 and !p0 do not: (1 | 0) & (0 * 1) == 0")
+def test_two_labels_intersect_when_some_letter_satisfies_both(a, b):
+    """_intersect(a, b) against the letters, enumerated: two cubes meet unless one's positive
+    literals hit the other's negative ones, ``(p1 | p2) & (n1 | n2)``.  (Survivor, seed 11: ``n1 * n2``,
+    which says p0 and !p0 meet and p2 & !p1 and !p1 do not.)"""
+    from ltlkit.simulation import _intersect
+    assert _intersect(a, b) == bool(letters_of(a) & letters_of(b))
+
+
+def test_little_brothers_on_cubes_lose_the_letters_they_share_and_only_those():
+    """Beyond MAX_TABLE_APS propositions (and with a partition) little brothers are pruned on cubes,
+    where _intersect decides which big brothers to subtract.  Little ``p2 & !p1`` within big ``!p1``
+    loses everything: 2 states, 2 edges.  Little ``p0 & p1 & !p2 | !p0 & p1`` disjoint from big
+    ``p0 & p1 & p2`` loses nothing, and nothing else reduces, so the automaton is returned as it is
+    (reduce_by_simulation's Returns: an edge that loses no letter keeps its label).  (Survivor, seed 11:
+    ``n1 * n2`` in _intersect kept the first little brother and rewrote the second's cubes as
+    ``!p0 & p1 | p1 & !p2``, the same letters.)"""
+    from ltlkit.label import MAX_TABLE_APS
+    inside = _little_brother(MAX_TABLE_APS + 1, Label.cube(4, 2), Label.literal(1, False))
+    red = reduce_by_simulation(inside)
+    assert (red.num_states, red.num_edges) == (2, 2)
+    assert all(e.marks == frozenset({0}) for e in red.edges)
+    disjoint = _little_brother(MAX_TABLE_APS + 1, Label([(3, 4), (2, 1)]), Label.cube(7, 0))
+    assert reduce_by_simulation(disjoint) is disjoint
+
+
+def test_the_vectorised_relation_takes_labels_up_to_max_table_aps_propositions():
+    """_preorder_matrix works on truth tables, so it returns None (its docstring) for labels over more
+    than MAX_TABLE_APS propositions, and computes the relation up to them: a ring of 65 true edges
+    (above _SMALL, so the vectorised relation) over MAX_TABLE_APS propositions merges into one state.
+    (Survivor, seed 12: ``num_aps is MAX_TABLE_APS`` for ``>``, which declined exactly MAX_TABLE_APS.)"""
+    import numpy as np
+    from ltlkit.label import MAX_TABLE_APS
+    from ltlkit.simulation import _direct_moves, _preorder_matrix
+    ring = _ring(65, tuple(f"p{i}" for i in range(MAX_TABLE_APS)))
+    assert reduce_by_simulation(ring).num_states == 1
+    wide = _ring(65, tuple(f"p{i}" for i in range(MAX_TABLE_APS + 1)))
+    assert _preorder_matrix(65, _direct_moves(wide), np.ones((65, 65), dtype=bool), MAX_TABLE_APS + 1,
+                            1 << 40) is None
