@@ -229,6 +229,13 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/simulation.py", "if q0 != p0 and row | p0 & 1)",
      "only adds pairs to the next round's dirty list; the loop skips a pair whose bit is clear, so the "
      "extra pairs change nothing but the work"),
+    ("ltlkit/simulation.py", "if q0 is not p0 and row >> p0 & 1)",
+     "q0 and p0 are entries of back, which holds only the loop variable s of `for s in range(n)`, each value "
+     "added in its own iteration: equal entries are one int object, so `is not` agrees with `!=` (a pair "
+     "(q, q) would only be extra work: the diagonal never dies, each move of q covering itself)"),
+    ("ltlkit/simulation.py", "kept = rel[states] * ~np.logical_or.reduceat(",
+     "rel (a copy of _allowed's boolean array) and the reduced `missed` are boolean arrays, and on them "
+     "numpy's * is the logical and"),
     ("ltlkit/simulation.py", "+        if n == MAX_TABLE_APS and care is None:",
      "below MAX_TABLE_APS the mutant prunes little brothers with _little_brothers (cubes) instead of "
      "_little_brothers_tables: the same rule, and tests/test_fast_paths.py checks that both leave the same "
