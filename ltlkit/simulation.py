@@ -403,8 +403,7 @@ def _identity(rep: list[int]) -> bool:
     return all(r == q for q, r in enumerate(rep))
 
 
-def _reverse_step(aut: Automaton, budget: int, matrix_budget: int, trimmed: bool = False
-                  ) -> Automaton | None:
+def _reverse_step(aut: Automaton, budget: int, matrix_budget: int, trimmed: bool) -> Automaton | None:
     """One reverse-simulation step: merge equivalent states, trim (None over budget; ``trimmed`` as
     for :func:`_direct_step`)."""
     rel = _relation(aut, reverse=True, budget=budget, matrix_budget=matrix_budget)
