@@ -222,10 +222,19 @@ def subformulas(f: Formula) -> tuple:
     return tuple(order)
 
 
+#: Each kind constant by itself: a kind read from a pickle is mapped to the constant, so every formula's
+#: ``kind`` is one of these objects (``kind is NOT`` agrees with ``kind == NOT``), even for a kind of
+#: several characters unpickled in a process where no such formula exists yet.
+_KINDS = {k: k for k in (TT, FF, AP, *UNARY, *NARY, *BINARY)}
+
+
 def _unpickle(nodes: tuple) -> Formula:
     built: list[Formula] = []
     for kind, kids, name in nodes:
-        built.append(_intern(kind, tuple(built[i] for i in kids), name))
+        constant = _KINDS.get(kind) if isinstance(kind, str) else None
+        if constant is None:
+            raise ArgumentTypeError(f"not a formula kind in a pickled formula: {kind!r}")
+        built.append(_intern(constant, tuple(built[i] for i in kids), name))
     return built[-1]
 
 

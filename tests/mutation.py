@@ -48,6 +48,7 @@ import hashlib
 import json
 import os
 import random
+import re
 import signal
 import subprocess
 import sys
@@ -112,9 +113,6 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("estimation/rss.py", "m = self.expected(pose, src)[ -1]", "src holds one source: [-1] is [0]"),
     ("estimation/particle_filter.py", "if np.isfinite(top) else np.inf",
      "total is only read by np.isfinite(total) on that branch, which is False for -inf and inf alike"),
-    ("ltlkit/semantics.py", "+    if k is fm.AND:",
-     "'&' is one character: CPython keeps a single object for each one-character string, so every kind "
-     "'&' (the constant, or unpickled) is that object and `is` agrees with `==`"),
     ("ltlkit/semantics.py", "neg(until([True] * n, neg(c[ -1])))", "G has one child: c[-1] is c[0]"),
     ("ltlkit/semantics.py", "+    if k <= fm.IMPLIES:",
      "the kinds left at that test are '->' and the temporal X, X[!], F, G, U, R, W, M, which all sort after "
@@ -193,9 +191,6 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "from _conjoin's independent groups), so n1 & n2 == 0 and n1 ^ n2 == n1 | n2"),
     ("ltlkit/ltl2tgba.py", "+            r = [(p1 ^ p2, n1 | n2, x1 | x2, q1 | q2)",
      "the same reason for the positive literals: flat()'s factors have disjoint supports, so p1 & p2 == 0"),
-    ("ltlkit/ltl2tgba.py", "+        elif k is fm.EVENTUALLY:",
-     "'F' is one character: CPython keeps a single object for each one-character string, so `is` agrees "
-     "with `==` on every kind"),
     ("ltlkit/ltl2tgba.py", "+    step = max( 0, 2_000_000 // n)",
      "2_000_000 // n >= 1 unless one call prunes more than two million distinct terms; only there does "
      "the mutant differ (range() with step 0 raises), and the original would then need n passes over "
@@ -270,9 +265,6 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/wdba.py", "not closed[s] and pending[s] <= 0)",
      "pending holds counts of successors, >= 0 when the queue is made"),
     # from the unseen seed-2 sample (10 a module) drawn after the seed-1 tests were written
-    ("ltlkit/simplify.py", "+    elif k is fm.AND:",
-     "'&' is one character: CPython keeps a single object for each one-character string, so `is` agrees "
-     "with `==` on every kind"),
     ("ltlkit/simplify.py", "b.children[1] == a:",
      "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
     ("ltlkit/containment.py", "if len(_signatures) > 999:",
@@ -287,9 +279,6 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/sccreduce.py", "+    rank: dict[int, dict[int, int] ",
      "the annotation of a local variable is never evaluated (PEP 526; and the module has `from __future__ "
      "import annotations`)"),
-    ("ltlkit/simplify.py", "+    elif k is fm.UNTIL:",
-     "'U' is one character: CPython keeps a single object for each one-character string, so `is` agrees "
-     "with `==` on every kind"),
     ("ltlkit/simplify.py", "for p in x.children]) == fm.TRUE:",
      "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
     ("ltlkit/wdba.py", "return [status.get(comp[s], True) for s in range(n)]",
@@ -340,9 +329,6 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/containment.py", "def check(a: Formula, b: Formula, /,",
      "check is the closure _checker returns; its only callers (_junction and _rule, in this module) pass "
      "a and b by position and not_a, not_b by keyword, which both signatures accept alike"),
-    ("ltlkit/containment.py", "+        elif k is fm.RELEASE:",
-     "'R' is one character: CPython keeps a single object for each one-character string, so `is` agrees "
-     "with `==` on every kind"),
     ("ltlkit/containment.py", "if len(_rewrites) >= 10_000:",
      "only empties the memo of rewrites one entry earlier; the rewrite is then computed afresh by the same "
      "rules and checks, equivalent to f (the contract).  It can differ from the evicted one only when a "
@@ -524,31 +510,16 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "count | 1 is count or count + 1, so top is 2 * (count + 1) or 2 less: an even shift of every colour "
      "(see `top = 2 * (count ** 1)` above: only parities and min are read)"),
     # from the unseen seed-7 and seed-8 samples (q6a: simplify, semantics, containment)
-    ("ltlkit/simplify.py", "k.children[0].kind is fm.EVENTUALLY)]",
-     "'F' is one character: CPython keeps a single object for each one-character string, so `is` agrees "
-     "with `==` on every kind"),
     ("ltlkit/simplify.py", "if _nesting[ -1] >= _MAX_NESTING:",
      "_nesting is the one-element list [0] (only _nesting[0] is ever read or written, nothing appends): "
      "[-1] is [0]"),
     ("ltlkit/simplify.py", "r = _gf(x.children[0].children[ -1])",
      "the elif tests x.children[0].kind == F, and F has one child: children[-1] is children[0]"),
-    ("ltlkit/simplify.py", "x.children[0] if x.kind is fm.EVENTUALLY else x",
-     "'F' is one character: CPython keeps a single object for each one-character string, so `is` agrees "
-     "with `==` on every kind"),
-    ("ltlkit/simplify.py", "join = _and if x.kind is fm.AND else _or",
-     "'&' is one character: CPython keeps a single object for each one-character string, so `is` agrees "
-     "with `==` on every kind"),
     ("ltlkit/simplify.py", "if implies(cf[ -1], target):",
      "that branch is inside `if kf == fm.ALWAYS`, and G has one child: cf[-1] is cf[0]"),
     ("ltlkit/simplify.py", "p.kind in (fm.NEXT, fm.STRONG_NEXT) and p.children[ -1].kind",
      "the `and` reads p.children only when p is X or X[!], which have one child: children[-1] is "
      "children[0]"),
-    ("ltlkit/semantics.py", "+    if k is fm.NOT:",
-     "'!' is one character: CPython keeps a single object for each one-character string, so `is` agrees "
-     "with `==` on every kind"),
-    ("ltlkit/containment.py", "+        elif k is fm.UNTIL:",
-     "'U' is one character: CPython keeps a single object for each one-character string, so `is` agrees "
-     "with `==` on every kind"),
     ("ltlkit/containment.py", "+    for _ in range( 25):",
      "one more random sample word; the sample words only filter (see the `rng.randint( 2, 3)` entry above; "
      "_sample and _signature have no caller outside contained and _checker in this module): a refuted "
@@ -568,15 +539,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "their result) and the stack starts with the one root, so values holds exactly one label at the end: "
      "[-1] is [0]"),
     # from the final unseen samples, seeds 9 and 10
-    ("ltlkit/semantics.py", "+        elif k is fm.STRONG_RELEASE:",
-     "'M' is one character: CPython keeps a single object for each one-character string, so `is` agrees "
-     "with `==` on every kind"),
     ("ltlkit/simplify.py", "else p.children[0].children[ -1]) for p in pulled]",
      "a pulled p that is neither suspendable nor F is X or X[!] whose child is F (the _split filter), and F "
      "has one child: children[-1] is children[0]"),
-    ("ltlkit/simplify.py", "+            elif x.kind is fm.STRONG_RELEASE:",
-     "'M' is one character: CPython keeps a single object for each one-character string, so `is` agrees "
-     "with `==` on every kind"),
     ("ltlkit/simplify.py", "+    if len(_negations) < 200_000:",
      "a memo-clearing threshold: clearing _negations before the postorder only drops cached negations, "
      "which the loop recomputes (postorder fills the memo again), so the results are the same"),
@@ -956,10 +921,51 @@ def _results(session: Path):
             yield item, result
 
 
+# The kind constants of ltlkit/formula.py (tests/test_mutation_job.py checks the list against the module),
+# and the names that hold a formula's kind where the core modules compare one with a constant.
+KIND_CONSTANTS = ("TT", "FF", "AP", "NOT", "NEXT", "STRONG_NEXT", "EVENTUALLY", "ALWAYS", "AND", "OR", "XOR",
+                  "IMPLIES", "EQUIV", "UNTIL", "RELEASE", "WEAK_UNTIL", "STRONG_RELEASE")
+_KIND_HOLDERS = ("k", "kf", "kg", "kind", "parent")
+KIND_IDENTITY = ("every formula's kind is one of formula.py's kind constants, the object itself (the "
+                 "constructors pass them, and _unpickle maps a pickled kind to its constant: "
+                 "test_every_kind_is_a_kind_constant_even_unpickled_where_no_equal_formula_exists), so "
+                 "`is` / `is not` against a kind constant agrees with `==` / `!=`")
+_OPERAND = r"(?:[A-Za-z_][A-Za-z_0-9]*(?:\[\d+\])?\.)*[A-Za-z_][A-Za-z_0-9]*"
+
+
+def _kind_identity(module: str, diff: str) -> bool:
+    """Whether the mutant only turns one ``==`` into ``is`` (or ``!=`` into ``is not``) between a formula's
+    kind (``<expr>.kind`` or a name of _KIND_HOLDERS) and a kind constant (``fm.NAME``; a bare ``NAME``
+    inside ltlkit/formula.py)."""
+    removed = [line[1:] for line in diff.splitlines() if line.startswith("-") and not line.startswith("---")]
+    added = [line[1:] for line in diff.splitlines() if line.startswith("+") and not line.startswith("+++")]
+    if len(removed) != 1 or len(added) != 1:
+        return False
+    before, after = removed[0], added[0]
+    constant = "(?:fm\\.)?" if module == "ltlkit/formula.py" else "fm\\."
+    for old, new in ((" == ", " is "), (" != ", " is not ")):
+        for m in re.finditer(re.escape(old), before):
+            left, right = before[:m.start()], before[m.end():]
+            if left + new + right != after:
+                continue
+            a = re.search(f"({_OPERAND})$", left)
+            b = re.match(_OPERAND, right)
+            if not a or not b:
+                continue
+            for x, y in ((a.group(1), b.group(0)), (b.group(0), a.group(1))):
+                named = re.fullmatch(constant + "([A-Z_]+)", x)
+                holder = y.endswith(".kind") or y in _KIND_HOLDERS
+                if named and named.group(1) in KIND_CONSTANTS and holder:
+                    return True
+    return False
+
+
 def _equivalent(module: str, diff: str) -> str | None:
     for mod, fragment, reason in EQUIVALENT:
         if mod == module and fragment in diff:
             return reason
+    if _kind_identity(module, diff):
+        return KIND_IDENTITY
     return None
 
 

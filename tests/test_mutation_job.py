@@ -121,6 +121,30 @@ def _pytest_selected(target: Path, selection, *, timeout=None) -> subprocess.Com
                           cwd=target.parent, env=env, capture_output=True, text=True, timeout=timeout)
 
 
+def test_the_kind_constants_are_formula_pys():
+    from ltlkit import formula as fm
+    assert {getattr(fm, name) for name in job.KIND_CONSTANTS} == set(fm._KINDS)
+    assert len(set(job.KIND_CONSTANTS)) == len(fm._KINDS)
+
+
+@pytest.mark.parametrize("module, before, after, equivalent", [
+    ("ltlkit/semantics.py", "    if k == fm.XOR:", "    if k is fm.XOR:", True),
+    ("ltlkit/simplify.py", "        elif x.kind in (fm.NEXT, fm.STRONG_NEXT) and x.children[0].kind == fm.EVENTUALLY:",
+     "        elif x.kind in (fm.NEXT, fm.STRONG_NEXT) and x.children[0].kind is fm.EVENTUALLY:", True),
+    ("ltlkit/simplify.py", "    if kf != fm.UNTIL or kg == fm.F:", "    if kf is not fm.UNTIL or kg == fm.F:", True),
+    ("ltlkit/formula.py", "    if kind == AP:", "    if kind is AP:", True),
+    ("ltlkit/semantics.py", "    if k == AP:", "    if k is AP:", False),  # a bare name outside formula.py
+    ("ltlkit/semantics.py", "    if k == fm.TRUE:", "    if k is fm.TRUE:", False),  # a formula, not a kind
+    ("ltlkit/parser.py", "    if tok == fm.XOR:", "    if tok is fm.XOR:", False),  # not known to hold a kind
+    ("ltlkit/semantics.py", "    if k == fm.XOR:", "    if k <= fm.XOR:", False),
+    ("ltlkit/semantics.py", "    if k == fm.XOR and n == 1:", "    if k is fm.XOR and n is 1:", False),
+])
+def test_only_is_for_equals_between_a_kind_and_a_kind_constant_is_equivalent_by_rule(module, before, after,
+                                                                                    equivalent):
+    diff = f"--- a/{module}\n+++ b/{module}\n@@ -1,1 +1,1 @@\n-{before}\n+{after}\n"
+    assert (job._equivalent(module, diff) == job.KIND_IDENTITY) is equivalent
+
+
 def test_the_selection_variable_runs_exactly_the_listed_tests_in_order(tmp_path):
     target = tmp_path / "test_pick.py"
     target.write_text("def test_a():\n    pass\n\ndef test_b():\n    pass\n\ndef test_c():\n    assert False\n")

@@ -6,11 +6,13 @@ On a lasso the walk from any position revisits a position within ``length`` step
 far ahead decides every operator.  (tests/mutation.py's survivors: EQUIV read as implication.)
 """
 
+import itertools
+
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from ltlkit import holds
+from ltlkit import Lasso, holds, parse
 from ltlkit import formula as fm
 from ltlkit.semantics import holds_finite
 from ltlkit.strategies import formulas, lasso_words, letters
@@ -99,7 +101,6 @@ def test_holds_finite_agrees_with_the_ltlf_definitions(f, trace):
 
 
 def test_each_binary_connective_on_its_four_rows():
-    from ltlkit import Lasso, parse
     rows = [(x, y) for x in (False, True) for y in (False, True)]
     table = {"a <-> b": [True, False, False, True], "a -> b": [True, True, False, True],
              "a xor b": [False, True, True, False], "a & b": [False, False, False, True],
@@ -154,10 +155,75 @@ def test_a_letter_of_other_than_strings_is_refused_naming_the_types():
 
 
 def test_the_position_after_the_last_is_outside_the_lasso():
-    from ltlkit import Lasso
     from ltlkit.errors import PositionError
 
     word = Lasso([{"a"}], [set()])
     assert holds("a", word, word.length - 1) is False
     with pytest.raises(PositionError, match="position 2 is outside the lasso's 2 positions"):
         holds("a", word, word.length)
+
+
+# Every formula's kind is one of formula.py's kind constants (the object, not only an equal string), so
+# `kind is fm.KIND` agrees with `kind == fm.KIND` (tests/mutation.py's _KIND_IDENTITY rule relies on it).
+_KIND_CONSTANTS = (fm.TT, fm.FF, fm.AP, *fm.UNARY, *fm.NARY, *fm.BINARY)
+_fresh = itertools.count()
+
+
+def _kinds_are_constants(f):
+    return all(any(g.kind is k for k in _KIND_CONSTANTS) for g in fm.subformulas(f))
+
+
+def _renamed(f, suffix):
+    """f with every proposition p renamed p + suffix, built with the constructors."""
+    built = {}
+    for g in fm.subformulas(f):
+        built[g] = (fm.Ap(g.name + suffix) if g.kind == fm.AP else g if not g.children
+                    else fm.rebuild(g.kind, tuple(built[c] for c in g.children)))
+    return built[f]
+
+
+@given(formulas(aps=APS, max_leaves=6, strong_next=True))
+def test_every_kind_is_a_kind_constant_even_unpickled_where_no_equal_formula_exists(f):
+    """Built (strategies, constructors), printed and parsed back, or unpickled after the pickled formula
+    is gone: every subformula's kind is a constant of formula.py.  The last case is a dask worker's: a
+    multi-character kind ("xor", "X[!]", "->", "<->", "ap") read from a pickle is a new str object, which
+    _intern kept as the kind when no equal formula was interned yet; _unpickle maps it to the constant.
+    Makes `is` and `==` on kinds agree (the seed-12 `k is fm.XOR` ... survivors, see tests/mutation.py)."""
+    import pickle
+
+    assert _kinds_are_constants(f) and _kinds_are_constants(parse(str(f)))
+    suffix = f"_gone{next(_fresh)}"
+    data = pickle.dumps(_renamed(f, suffix))  # the renamed formula is freed here: no node of it is interned
+    assert all(fm._table.get((fm.AP, (), p + suffix)) is None for p in f.aps)
+    g = pickle.loads(data)
+    assert _kinds_are_constants(g)
+    assert g is _renamed(f, suffix) and g.aps == {p + suffix for p in f.aps}
+
+
+def test_unpickling_a_formula_in_a_fresh_process_keeps_its_meaning():
+    """A formula pickled here and evaluated by holds in a new interpreter (where no xor formula was built
+    before) gets the same verdict as here."""
+    import pickle
+    import subprocess
+    import sys
+
+    f = fm.Xor(fm.Ap("a"), fm.Implies(fm.Ap("b"), fm.Equiv(fm.Ap("a"), fm.StrongX(fm.Ap("b")))))
+    word = Lasso([{"a"}], [{"b"}, set()])
+    code = ("import pickle, sys; from ltlkit import holds; f, w = pickle.loads(sys.stdin.buffer.read()); "
+            "print(holds(f, w, 0), holds(f, w, 1))")
+    out = subprocess.run([sys.executable, "-c", code], input=pickle.dumps((f, word)), capture_output=True,
+                         check=True, timeout=60).stdout.decode().split()
+    assert out == [str(holds(f, word, 0)), str(holds(f, word, 1))]
+
+
+def test_a_pickled_formula_with_an_unknown_kind_is_refused():
+    import pickle
+
+    from ltlkit.errors import ArgumentTypeError
+
+    class Forged:
+        def __reduce__(self):
+            return fm._unpickle, ((("ap", (), "a"), ("nand", (0, 0), None)),)
+
+    with pytest.raises(ArgumentTypeError, match="not a formula kind in a pickled formula: 'nand'"):
+        pickle.loads(pickle.dumps(Forged()))
