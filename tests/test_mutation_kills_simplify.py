@@ -226,3 +226,21 @@ def test_a_merge_that_yields_a_literal_meets_the_other_literals(text, expected):
     g = simplify(parse(text))
     assert g == parse(expected), (text, str(g))
     assert _same_meaning(g, parse(text)), text
+
+
+def test_an_operand_implying_another_leaves_a_disjunction_in_either_order():
+    """The module's documented rule: "an operand of ``|`` implying another is dropped" (of ``&``, one
+    implied by another), so ``_or`` of ``x`` and ``y`` with ``x ⊢ y`` is ``y`` and ``_and`` is ``x``,
+    whichever comes first; of two operands that imply each other exactly one is kept.  (Survivor, seed 11:
+    the tie-break ``not (implies(o, k) and j > i)`` of _or as ``not (implies(o, k) or j > i)``, which kept
+    ``k`` when the operand it implies comes later, and both of two equivalent operands.)"""
+    from ltlkit.simplify import _and, _or
+    c = fm.Ap("c")
+    for x, y in [(c, fm.F(c)), (fm.G(c), c), (fm.U(fm.Ap("a"), c), fm.F(c))]:  # x ⊢ y, not y ⊢ x
+        assert implies(x, y) and not implies(y, x) and _truth(x) != _truth(y)
+        for kids in ([x, y], [y, x]):
+            assert _or(kids) is y and _and(kids) is x, (kids, _or(kids), _and(kids))
+    for x, y in [(fm.R(fm.FALSE, c), fm.G(c)), (fm.Or(c, fm.F(c)), fm.F(c))]:
+        assert x is not y and implies(x, y) and implies(y, x)
+        for kids in ([x, y], [y, x]):
+            assert _or(kids) in (x, y) and _and(kids) in (x, y), (kids, _or(kids), _and(kids))
