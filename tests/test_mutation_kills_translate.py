@@ -17,7 +17,7 @@ from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from conftest import bench_formulas
-from ltlkit import Lasso, accepts, degeneralize, ltl2tgba, parse
+from ltlkit import Lasso, accepts, degeneralize, holds, ltl2tgba, parse
 from ltlkit.formula import nnf
 from ltlkit.simplify import simplify
 from ltlkit.strategies import automata, formulas
@@ -666,3 +666,19 @@ def test_options_built_at_run_time_select_the_same_translation():
     tgba = translate("G F a & G F b", acceptance=generalized)
     assert (tgba.num_states, tgba.num_sets) == (1, 2)  # not the 3-state Büchi automaton
 
+
+
+@pytest.mark.parametrize("text, successor", [("G(a | G(b | G c)) & X G c", "G c"),
+                                             ("G(a | G(b | G(c | G d))) & X G d", "G d")])
+def test_a_successor_drops_the_g_obligations_a_nested_g_implies_transitively(text, successor):
+    """G c implies G(b | G c), which implies G(a | G(b | G c)): the next obligations of the first
+    state, the outer G and G c, are G c alone ("and so does every formula that implies G y":
+    _note_stronger's docstring; weakest_dropped drops every G that another obligation implies), so the
+    tableau has the two states, not a third ``G(a | ...) & G c``.  (Survivor, seed 11: the lookup
+    ``stronger.get(1 << i)`` as ``stronger.get(1 * i)``, which read another formula's entry and lost
+    the transitivity.)"""
+    f = parse(text)
+    aut = ltl2tgba.ltl_to_tgba(f)
+    assert list(aut.origins) == [f, parse(successor)]
+    word = Lasso([{"a"}], [{"c", "d"}])  # a, then c (and d) forever: the successor holds
+    assert accepts(aut, word) and holds(f, word)
