@@ -574,6 +574,26 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "accepts(aut, None); only the time differs"),
     ("ltlkit/hoa.py", "if len(values[0]) > 8 or int(values[0]) > MAX_HOA_APS",
      "no leading zeros (hoa.lark), so 9 digits are >= 10**8 > MAX_HOA_APS (10**4): the same error either way"),
+    # seeds 11 and 12
+    ("ltlkit/semantics.py", "+    if n <= 0:", "n is len(trace), never negative, so <= 0 is == 0"),
+    ("ltlkit/simplify.py", "target = cg[0] if kg <= fm.ALWAYS else",
+     "kg is G, R or W on that line (the `kg in` test above), and of the three only 'G' <= 'G' ('R', 'W' sort "
+     "after it)"),
+    ("ltlkit/simplify.py", "target = cf[0] if kf <= fm.EVENTUALLY else",
+     "kf is F, U or M on that line (the `kf in` test above), and of the three only 'F' <= 'F' ('M', 'U' sort "
+     "after it)"),
+    ("ltlkit/simplify.py", "+    elif k <= fm.STRONG_RELEASE:",
+     "_rule sees negation normal form only (simplify() applies nnf first, and the rules build only NNF "
+     "formulas), and every NNF kind but M is taken by an earlier branch, so k is 'M' there: the kinds that "
+     "also sort at or below 'M' ('->', '<->', 'F', 'G') never reach it"),
+    ("ltlkit/simplify.py", "+    if len(gs) != 1:\n         # G b -> G(a | G b)",
+     "for len(gs) == 0 (the one case besides > 1) the body computes strong = [], leaves kids as it is "
+     "(no k is in gs) and sets gs = [] again"),
+    ("ltlkit/simplify.py", "+    if len(gs) != 1:\n         kids = [k for k in kids if k not in gs] + [fm.G(",
+     "for len(gs) == 0 the body appends G(_and([])) = G(true) = true to kids; implies(true, k) holds only for "
+     "k = true (the constructors fold true out of every operator implies decomposes), which kids never holds, "
+     "so no operand is dropped for it, and the appended true (last, implied by every operand) is dropped "
+     "itself; kept is the same, and the _complementary recheck of kept, a subset of checked, finds nothing"),
 ]
 
 
