@@ -942,7 +942,8 @@ def _results(session: Path):
 
 
 # The kind constants of ltlkit/formula.py (tests/test_mutation_job.py checks the list against the module),
-# and the names that hold a formula's kind where the core modules compare one with a constant.
+# and the names that hold a formula's kind where the core modules compare one with a constant (parser.py's
+# `kind`, a token's name, is never compared with a kind constant).
 KIND_CONSTANTS = ("TT", "FF", "AP", "NOT", "NEXT", "STRONG_NEXT", "EVENTUALLY", "ALWAYS", "AND", "OR", "XOR",
                   "IMPLIES", "EQUIV", "UNTIL", "RELEASE", "WEAK_UNTIL", "STRONG_RELEASE")
 _KIND_HOLDERS = ("k", "kf", "kg", "kind", "parent")
