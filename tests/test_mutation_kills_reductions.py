@@ -13,6 +13,7 @@ marks to one destination.
 import itertools
 
 import networkx as nx
+import pytest
 from hypothesis import given
 
 from ltlkit import Automaton, Lasso, accepts, degeneralize, nnf, parse
@@ -442,12 +443,18 @@ def test_states_numbered_above_256_compare_by_value():
     assert red.num_states == n - 1 and accepts(red, Lasso([], [{"a"}])) and not accepts(red, Lasso([], [set()]))
 
 
-def test_the_sample_signatures_are_the_semantics_on_the_sample_words():
-    # _signature lays the sample words end to end, one bit per (word, position); each bit must be
-    # holds() there (a wrong bit refutes a containment that holds: contained() then answers False).
-    from ltlkit import holds
+def test_the_sample_signatures_are_the_semantics_on_the_sample_words(monkeypatch):
+    """_signature lays the sample words end to end, one bit per (word, position); each bit must be
+    holds() there (a wrong bit refutes a containment that holds: contained() then answers False).
+    The memos start empty, so that this test builds the sample's encoding itself: with the memos of
+    earlier tests it would never run ``_Sample.__init__``, and tests/mutation.py would not select it
+    for a mutant there.  (Survivor, seed 11: ``last |= 1 + (i - 1)``, which left most last positions
+    of a word reading X from the first position of the next word.)"""
+    from ltlkit import containment, holds
     from ltlkit.containment import _sample, _signature
 
+    for memo in ("_words", "_samples", "_signatures"):
+        monkeypatch.setattr(containment, memo, {})
     aps = ("a", "b")
     words = _sample(aps)
     for text in ("a", "b", "X a", "F a", "G a", "a U b", "a R b", "G F b", "F G a"):
@@ -457,3 +464,31 @@ def test_the_sample_signatures_are_the_semantics_on_the_sample_words():
             for j in range(w.length):
                 assert (sig >> i & 1) == holds(f, w, j), (text, w, j)
                 i += 1
+
+
+# -- survivors of the seed-11 and seed-12 samples ---------------------------------------------------
+
+def test_containment_is_decided_by_translation_up_to_12_temporal_operators_by_default():
+    """contained's documented default bound is 12: ``X^9(n1 M n0) ⊆ X^8(X n0 U n1)``, whose check
+    formula has exactly 12 temporal subformulas, is decided (True) by default and not with a bound of
+    11 (beyond the bound: False, and not cached).  Propositions no other test uses, so that no cached
+    verdict answers.  (Survivor, seed 12: the default lowered to 11.)"""
+    f, g = parse("XXXXXXXXX(n1 M n0)"), parse("XXXXXXXX(X n0 U n1)")
+    both = simplify(fm.And(nnf(f), nnf(fm.Not(g))))
+    assert len({h for h in fm.subformulas(both) if h.kind in fm.TEMPORAL}) == 12
+    assert not implies(nnf(f), nnf(g))  # only the translation decides it
+    assert contained(f, g, max_temporal=11) is False
+    assert contained(f, g) is True
+
+
+def test_the_containment_options_are_keyword_only():
+    """``contained(f, g, *, max_temporal, aps)`` and ``simplify_by_containment(f, *, max_temporal)``:
+    options are keyword-only, as everywhere in ltlkit, so a bound passed by position is a TypeError
+    (and the formula may be passed by keyword).  (Survivor, seed 12: ``simplify_by_containment(f, /,
+    max_temporal=12)``, which took the bound by position and refused ``f=``.)"""
+    f, g = parse("G a"), parse("a W b")
+    with pytest.raises(TypeError):
+        simplify_by_containment(f, 12)
+    with pytest.raises(TypeError):
+        contained(f, g, 12)
+    assert simplify_by_containment(f=f, max_temporal=12) == simplify_by_containment(f)
