@@ -66,8 +66,12 @@ def test_a_noise_variance_below_one_is_a_valid_model():
 
 
 @pytest.mark.parametrize("bad", [dict(c=0.0), dict(antenna_length=-0.5), dict(beam=0.0), dict(beam=180.5),
-                                 dict(noise_variance=0.0), dict(lam=0.0), dict(alpha=0.0)])
+                                 dict(noise_variance=0.0), dict(lam=0.0), dict(alpha=0.0),
+                                 dict(c=-0.001), dict(alpha=-1.96), dict(beam=-40.0), dict(lam=-2.0),
+                                 dict(noise_variance=-5.0), dict(noise_variance=float("nan"))])
 def test_bad_models_are_refused(bad):
+    """The parameters "must be positive": zero, negative and NaN values are refused.  (Survivor, seed 12:
+    ``noise_variance != 0``, which let a negative variance through, and sigma be NaN.)"""
     with pytest.raises(OptionError):
         RSSModel(**bad)
 
