@@ -362,7 +362,7 @@ def _automaton(tree: Tree) -> Automaton:
     start_lines: list[int] = []
     aps: list[str] | None = None
     sets: list[int] | None = None
-    declared_sets = 0
+    declared_sets: int  # set with sets by Acceptance:; without one the header is refused before the body
     aliases: dict[str, Label] = {}
     name = None
     for item in header.children[2:]:

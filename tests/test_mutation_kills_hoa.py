@@ -30,6 +30,30 @@ def test_an_ap_count_that_is_not_a_number_is_an_hoa_error(count):
     assert info.value.line == 4
 
 
+@pytest.mark.parametrize("names", ['"a" 3', "b", "t", '"a" @x', '"a" (', '"a" !'])
+def test_an_ap_name_that_is_not_quoted_is_an_hoa_error(names):
+    """The HOA format's ``AP: INT STRING*``: every name after the count is a quoted string, so ``AP: 2 "a" 3``
+    (an unquoted 3, of the right count) is refused with its line.  (Survivor, seed 11: the token types
+    compared with ``is "STRING"``, never true for lark's types, which read ``3`` as a proposition named ``""``.)"""
+    count = len(names.split())
+    text = f'HOA: v1\nStates: 1\nStart: 0\nAP: {count} {names}\nAcceptance: 0 t\n--BODY--\nState: 0\n[t] 0\n--END--\n'
+    with pytest.raises(HOAError, match="AP: takes a count and that many quoted names") as info:
+        hoa.loads(text)
+    assert info.value.line == 4
+    assert hoa.loads(text.replace(f"AP: {count} {names}", f"AP: {count} " + " ".join(f'"p{i}"' for i in range(count)))
+                     ).aps == tuple(f"p{i}" for i in range(count))
+
+
+@pytest.mark.parametrize("state, edge", [(" {0}", ""), ("", " {0}")])
+def test_a_mark_under_acceptance_0_t_is_not_declared(state, edge):
+    """``Acceptance: 0 t`` declares no set, so a mark 0 on a state or an edge is refused with its line (the
+    count of declared sets comes from that header; without one the header is refused, tests/test_automata.py)."""
+    text = f"HOA: v1\nStates: 1\nStart: 0\nAcceptance: 0 t\n--BODY--\nState: 0{state}\n[t] 0{edge}\n--END--\n"
+    with pytest.raises(HOAError, match=r"acceptance set 0 is not declared \(Acceptance: has 0\)") as info:
+        hoa.loads(text)
+    assert info.value.line == (6 if state else 7)
+
+
 def test_a_huge_state_number_is_shown_in_full_up_to_24_digits():
     def message(start):
         with pytest.raises(HOALimitError) as info:
