@@ -469,3 +469,26 @@ def test_by_default_a_robot_at_rest_facing_away_turns_toward_its_target_without_
     res = rhc.step(np.array([0.0, 0.0, 0.0]), target=np.array([-1.0, side]))
     assert res.status == "solved"
     assert side * res.u[1] > 0.5 and (side * res.inputs[:, 1] > 0).all()
+
+
+def test_the_heading_error_of_each_step_is_judged_against_that_steps_target():
+    """The heading term of step k asks whether the prediction has passed *its* target ``targets[k - 1]``
+    (seen from the robot), as the reference's heading_error does.  Horizon 3, a nominal turning left at
+    1 rad/s: step 3's target lies behind-right of its prediction and not passed, so its error is taken
+    within π of the turn so far (4.0 rad); step 2's target (1, 1) is one the prediction of step 3 has
+    passed, so judged against it the error would be wrapped (4.0 - 2π).  (Survivor, seed 12:
+    ``targets[k >> 1]``, the same target for k = 1, 2 and the previous one's from k = 3.)"""
+    model = Unicycle(dt=0.5, max_speed=0.3)
+    opts = dict(horizon=3, max_obstacles=0, track_weight=1.0, terminal_weight=2.0, speed_weight=0.1,
+                turn_weight=0.2, rate_weight=0.5, heading_weight=1.0, safety_distance=0.2, slack_weight=300.0,
+                influence=2.0, linearization_speed=0.05, obstacle_cost="halfplane", paper_alpha=1.0,
+                paper_beta=0.5, stall_steps=0)
+    state, prev = np.zeros(3), np.tile([0.3, 1.0], (3, 1))
+    p3 = rollout(model, state, prev)[3, :2]
+    targets = np.array([[1.0, 1.0], [1.0, 1.0], p3 + 0.5 * np.array([math.cos(-2.5), math.sin(-2.5)])])
+    assert np.dot(p3 - targets[2], targets[2]) <= 0 < np.dot(p3 - targets[2], targets[1])  # the two branches
+    rhc = controller(model, opts, [], prev, np.zeros(2))
+    got = rhc._build(state, targets, None)
+    want = reference_qp(model, opts, [], state, targets, prev, np.zeros(2), None)
+    for name, a, b in zip(["ubar", "xbar", "H", "g", "C", "lo", "hi", "lbox", "ubox"], got, want):
+        assert a.shape == b.shape and close(a, b, scale=1.0 + np.abs(b[np.abs(b) < 1e19]).max(initial=0.0)), name
