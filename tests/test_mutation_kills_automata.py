@@ -442,3 +442,23 @@ def test_an_order_that_sorts_above_the_marks_is_not_a_permutation():
     for order in ((1, 2), (0, 2), (2, 1)):
         with pytest.raises(OptionError, match="order must be a permutation of 0..1"):
             degeneralize(aut, order=order)
+
+
+# -- survivors of the seed-11 and seed-12 samples ----------------------------------------------------
+
+def test_an_accepting_cycle_without_self_loops_is_found_in_the_powerset():
+    """``a & G(a <-> X !a)``: its powerset is the two subsets {0} -a-> {1} -!a-> {0}, one SCC without a
+    self-loop, so its sample cycle is found only by a search that goes through the other state.  The
+    minimal WDBA is that 2-cycle, accepting: (a !a)^ω is accepted, with or without the exactness check.
+    (Survivor, seed 12: ``not v not in back``, which searched only self-loops: the SCC got no sample word,
+    so it was rejecting, the check failed and minimize_wdba gave None, or with obligation=True a 2-cycle
+    that accepts nothing.)"""
+    from ltlkit import Lasso, translate
+    from ltlkit.wdba import minimize_wdba
+    f = "a & G(a <-> X !a)"
+    aut = translate(f, acceptance="generalized")
+    for wdba in (minimize_wdba(aut, negation=translate(f"!({f})", acceptance="generalized")),
+                 minimize_wdba(aut, negation=None, obligation=True)):
+        assert wdba is not None and wdba.num_states == 2
+        assert accepts(wdba, Lasso([], [{"a"}, set()]))
+        assert all(accepts(wdba, w) == accepts(aut, w) for w in _lassos(aut.aps, 1, 2))
