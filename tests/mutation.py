@@ -609,6 +609,26 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "accepts(aut, None); only the time differs"),
     ("ltlkit/hoa.py", "if len(values[0]) > 8 or int(values[0]) > MAX_HOA_APS",
      "no leading zeros (hoa.lark), so 9 digits are >= 10**8 > MAX_HOA_APS (10**4): the same error either way"),
+    # from the seed-11 and seed-12 samples
+    ("ltlkit/optimal.py", 'entry >= "any")',
+     "optimal_lasso has refused every entry but 'any' and 'accepting' (OptionError), and 'accepting' < 'any' "
+     "('c' < 'n'): >= 'any' is == 'any'"),
+    ("ltlkit/sccreduce.py", "+    if k <= 0 or aut.state_based:",
+     "k is aut.num_sets, which Automaton refuses below 0 (OptionError): <= 0 is == 0"),
+    ("ltlkit/wdba.py", "+                if comp[v] > c:",
+     "the mutant also walks into other SCCs, but a state outside s's SCC reaches no state of it (else it "
+     "would be in the SCC), so the states of the SCC are discovered from the same states in the same order "
+     "(the same back pointers), and the same first edge into s closes the same cycle, or none for a trivial "
+     "SCC; only the time differs"),
+    ("ltlkit/wdba.py", "+                    continue\n                 if v not in back:",
+     "_lassos gets the powerset's edges, one per (subset, destination subset): _split merges its regions by "
+     "destination set and index numbers each set once, so s occurs once in out[u]; after the cycle is found "
+     "the mutant only adds back entries and queue items, and the loop stops on `cycle is None` without "
+     "reading them"),
+    ("ltlkit/wdba.py", "{0} if accepting[s] is not complement else ()",
+     "accepting holds Python bools (accepts() returns `... is not None`, _scc_acceptance's default and "
+     "_complete's sink are the literal False) and complement is the literal True or False: for two bools, "
+     "which are singletons, `is not` is `!=`"),
 ]
 
 
