@@ -167,7 +167,7 @@ def _successors(aut: Automaton, s: int) -> dict:
 
 
 def _same_moves(a: dict, b: dict) -> bool:
-    return a.keys() == b.keys() and all(a[d] == b[d] or a[d].equivalent(b[d]) for d in a)
+    return a.keys() == b.keys() and all(a[d].equivalent(b[d]) for d in a)  # equivalent() tries == first
 
 
 def merge_transient(aut: Automaton) -> Automaton:
@@ -217,15 +217,15 @@ def merge_transient(aut: Automaton) -> Automaton:
         for members in buckets.values():
             if not any(transient[s] for s in members):  # a lone member matches no earlier one below
                 continue
-            # cycle states first: a transient state joins the first state it matches
+            # cycle states first: a transient state joins the first kept state it matches, else it is kept
             members.sort(key=lambda s: (transient[s], s))
-            for i, q in enumerate(members):
-                if not transient[q] or target[q] != q:
-                    continue
-                for p in members[:i]:
-                    if target[p] == p and _same_moves(moves[q], moves[p]):
-                        target[q] = p
-                        break
+            kept: list[int] = []
+            for q in members:
+                p = next((r for r in kept if _same_moves(moves[q], moves[r])), None) if transient[q] else None
+                if p is None:
+                    kept.append(q)
+                else:
+                    target[q] = p
         if target == list(range(result.num_states)):
             return result
         edges = [(target[e.src], target[e.dst], e.label, e.marks) for e in result.edges
