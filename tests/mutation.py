@@ -586,7 +586,7 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "single_mark returns None when num_sets < 2 (its first test), so for k of 0 or 1 the guard gives None either way"),
     ("ltlkit/hoa.py", "if len(values[0]) > 8 or int(values[0]) > MAX_HOA_APS",
      "no leading zeros (hoa.lark), so 9 digits are >= 10**8 > MAX_HOA_APS (10**4): the same error either way"),
-    # seeds 11 and 12
+    # from the seed-11 and seed-12 samples
     ("ltlkit/semantics.py", "+    if n <= 0:", "n is len(trace), never negative, so <= 0 is == 0"),
     ("ltlkit/simplify.py", "target = cg[0] if kg <= fm.ALWAYS else",
      "kg is G, R or W on that line (the `kg in` test above), and of the three only 'G' <= 'G' ('R', 'W' sort "
@@ -606,6 +606,25 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "k = true (the constructors fold true out of every operator implies decomposes), which kids never holds, "
      "so no operand is dropped for it, and the appended true (last, implied by every operand) is dropped "
      "itself; kept is the same, and the _complementary recheck of kept, a subset of checked, finds nothing"),
+    ("ltlkit/optimal.py", 'entry >= "any")',
+     "optimal_lasso has refused every entry but 'any' and 'accepting' (OptionError), and 'accepting' < 'any' "
+     "('c' < 'n'): >= 'any' is == 'any'"),
+    ("ltlkit/sccreduce.py", "+    if k <= 0 or aut.state_based:",
+     "k is aut.num_sets, which Automaton refuses below 0 (OptionError): <= 0 is == 0"),
+    ("ltlkit/wdba.py", "+                if comp[v] > c:",
+     "the mutant also walks into other SCCs, but a state outside s's SCC reaches no state of it (else it "
+     "would be in the SCC), so the states of the SCC are discovered from the same states in the same order "
+     "(the same back pointers), and the same first edge into s closes the same cycle, or none for a trivial "
+     "SCC; only the time differs"),
+    ("ltlkit/wdba.py", "+                    continue\n                 if v not in back:",
+     "_lassos gets the powerset's edges, one per (subset, destination subset): _split merges its regions by "
+     "destination set and index numbers each set once, so s occurs once in out[u]; after the cycle is found "
+     "the mutant only adds back entries and queue items, and the loop stops on `cycle is None` without "
+     "reading them"),
+    ("ltlkit/wdba.py", "{0} if accepting[s] is not complement else ()",
+     "accepting holds Python bools (accepts() returns `... is not None`, _scc_acceptance's default and "
+     "_complete's sink are the literal False) and complement is the literal True or False: for two bools, "
+     "which are singletons, `is not` is `!=`"),
 ]
 
 
