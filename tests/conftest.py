@@ -14,6 +14,10 @@ name a JSON object from node id to a time limit in seconds: then a test that
 runs (setup, call and teardown) longer than its limit ends the whole run with
 exit status 124 (TIMEOUT_EXIT), so that one hung test does not use up the
 judge's budget for all of them.
+
+Under the ``mutation`` profile the memo tables of the mutated modules (``MEMOS``) are emptied before each
+test: a test whose answers an earlier test had cached would otherwise not execute the code that computes
+them, so the coverage map would not pick it for that code's mutants.
 """
 
 import json
@@ -63,6 +67,22 @@ def bench_formulas() -> list[tuple[str, str]]:
     for path in sorted(folder.glob("*.ltl")):
         out += [(path.stem, line.strip()) for line in path.read_text().splitlines() if line.strip()]
     return out
+
+
+# The module-level memo tables of tests/mutation.py's modules (tests/test_mutation_job.py checks the list
+# against the modules' code): a dict is cleared, an lru_cache function has its cache cleared.
+MEMOS = {"ltlkit.containment": ("_verdicts", "_rewrites", "_words", "_signatures", "_samples"),
+         "ltlkit.simplify": ("implies", "_negations", "_cache", "_memo")}
+
+
+@pytest.fixture(autouse=_profile == "mutation")
+def _fresh_memos():
+    """Each test computes what it asks for (the ``mutation`` profile only: elsewhere the memos are kept)."""
+    import importlib
+    for module, names in MEMOS.items():
+        for name in names:
+            memo = getattr(importlib.import_module(module), name)
+            (memo.cache_clear if hasattr(memo, "cache_clear") else memo.clear)()
 
 
 TIMEOUT_EXIT = 124  # the exit status of a run stopped by a per-test time limit (tests/mutation.py)

@@ -110,11 +110,48 @@ def test_every_configured_module_and_test_file_exists():
     assert {m for m, _, _ in job.EQUIVALENT} <= set(job.MODULES)
 
 
-def _pytest_selected(target: Path, selection, *, timeout=None) -> subprocess.CompletedProcess:
+def _module_memos(path: Path) -> set[str]:
+    """The module-level names of ``path`` bound to an empty dict or to an ``lru_cache`` / ``cache`` function."""
+    import ast
+    names = set()
+    for node in ast.parse(path.read_text()).body:
+        if isinstance(node, (ast.Assign, ast.AnnAssign)) and isinstance(node.value, ast.Dict) \
+                and not node.value.keys:
+            targets = node.targets if isinstance(node, ast.Assign) else [node.target]
+            names.update(t.id for t in targets if isinstance(t, ast.Name))
+        elif isinstance(node, ast.FunctionDef) and any(
+                "cache" in ast.unparse(d.func if isinstance(d, ast.Call) else d) for d in node.decorator_list):
+            names.add(node.name)
+    return names
+
+
+def test_the_memos_emptied_before_each_mutation_test_are_every_memo_of_the_mutated_modules():
+    import conftest
+    found = {}
+    for module in job.MODULES:
+        memos = _module_memos(ROOT / module)
+        if memos:
+            found["ltlkit." + module[:-3].replace("/", ".").removeprefix("ltlkit.")] = memos
+    assert found == {m: set(names) for m, names in conftest.MEMOS.items()}
+
+
+def test_under_the_mutation_profile_a_test_finds_the_memos_empty(tmp_path):
+    target = tmp_path / "test_memo.py"
+    target.write_text("from ltlkit import parse\nfrom ltlkit.simplify import _cache, implies, simplify\n\n"
+                      "def test_fill():\n    simplify(parse('F F a'))\n    assert _cache\n\n"
+                      "def test_empty():\n    assert not _cache and implies.cache_info().currsize == 0\n")
+    order = [f"{target.name}::test_fill", f"{target.name}::test_empty"]
+    assert _pytest_selected(target, order, profile="mutation").returncode == 0
+    assert _pytest_selected(target, order, profile="ci").returncode == 1  # elsewhere the memos are kept
+
+
+def _pytest_selected(target: Path, selection, *, timeout=None, profile=None) -> subprocess.CompletedProcess:
     """pytest -v on ``target`` with tests/conftest.py and LTLKIT_MUTATION_SELECT naming ``selection``."""
     listed = target.parent / "select.json"
     listed.write_text(json.dumps(selection))
     env = dict(os.environ, LTLKIT_MUTATION_SELECT=str(listed), PYTHONPATH=str(ROOT / "tests"))
+    if profile:
+        env["LTLKIT_PROFILE"] = profile
     return subprocess.run([sys.executable, "-m", "pytest", "-v", "-p", "no:cacheprovider",
                            "--rootdir", str(target.parent), "-c", os.devnull, "--confcutdir", str(ROOT / "tests"),
                            "-p", "conftest", str(target)],
