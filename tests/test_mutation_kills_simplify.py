@@ -226,3 +226,20 @@ def test_a_merge_that_yields_a_literal_meets_the_other_literals(text, expected):
     g = simplify(parse(text))
     assert g == parse(expected), (text, str(g))
     assert _same_meaning(g, parse(text)), text
+
+
+_WITH_A = ["!a", "X a", "F a", "G a", "a & b", "a | b"] + [f"({x}) {op} ({y})" for op in "URWM"
+                                                           for x, y in (("a", "b"), ("b", "a"))]
+
+
+@pytest.mark.parametrize("op", ["U", "R", "W", "M"])
+def test_binary_rules_keep_the_meaning_when_the_left_operand_is_in_the_right_one(op):
+    """``a OP g`` for every operator g over ``a`` (and b): the rules that look for ``a`` among the
+    children of the right operand (``a U (b U a) = b U a``, ``a U (a & b) = b M a``, ``a R (a | b) =
+    b W a``, ...) must test its kind too: ``a U !a`` is ``F !a``, not ``!a``, and ``a U (a M b)`` or
+    ``a U (a R b)`` is not its right operand (a word where b first holds after a !b position).  The
+    meaning is kept on the lassos over {a, b, c}.  (Survivor, seed 101: ``b.kind <= fm.UNTIL``, which
+    took a negation, an R or an M over ``a`` for the ``b U a`` of the rule.)"""
+    for g in _WITH_A:
+        f = parse(f"a {op} ({g})")
+        assert _same_meaning(simplify(f), f), (str(f), str(simplify(f)))
