@@ -139,12 +139,15 @@ def _flat(factors):
 @given(_factors())
 @example([[(1, 0, 0, 0)], [(1, 0, 2, 0)], [(4, 0, 2, 0)]])  # the third shares a next bit with the second only
 @example([[(1, 0, 2, 0)], [(1, 0, 0, 0)], [(4, 0, 2, 0)]])  # ... with the first only, which the second joined
+@example([[(1, 0, 2, 0)], [(2, 0, 2, 0)], [(4, 0, 2, 0)]])  # all three share next bit 2: the union of 2 and 2 is 2
 def test_conjoin_groups_are_independent_and_keep_the_product(factors):
     """_Expander's factors: term lists over pairwise disjoint propositions, obligations and promises,
     whose product is the expansion.  _conjoin must keep both.  (Survivor, seed 3: the running union
     of the supports took the next bits from the propositions, so a factor sharing only next bits
     with a merged group became a group of its own.  Seed 6: the merged group's next bits taken from
-    the promises of the group it absorbed, which lost that group's other next bits.)"""
+    the promises of the group it absorbed, which lost that group's other next bits.  Seed 101: the
+    merged next bits as a sum, ``sup[1] + gs[1]``, which carries shared bits away: 2 + 2 = 4, so the
+    third factor of the last example, on next bit 2, no longer met the group.)"""
     out = ltl2tgba._Expander({})._conjoin(factors)
     if out == [[]]:
         assert _flat(factors) == []
