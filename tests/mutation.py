@@ -614,6 +614,12 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "single_mark returns None when num_sets < 2 (its first test), so for k of 0 or 1 the guard gives None either way"),
     ("ltlkit/hoa.py", "if len(values[0]) > 8 or int(values[0]) > MAX_HOA_APS",
      "no leading zeros (hoa.lark), so 9 digits are >= 10**8 > MAX_HOA_APS (10**4): the same error either way"),
+    # seed 101 (h1, a training draw)
+    ("ltlkit/ltl2tgba.py", "if mask ^ b and mask & m:",
+     "b is the bit of one G formula (fbit: a power of two) and m holds only bits of its proper subformulas "
+     "(_note_stronger: its G disjuncts and the formulas that imply them), so b & m == 0. When mask lacks b, "
+     "so does out, and out &= ~b changes nothing; when mask has b, mask ^ b is 0 only for mask == b, where "
+     "mask & m is b & m == 0: the two tests drop the same bits"),
 ]
 
 
