@@ -494,9 +494,11 @@ def _check_sets(sig: Tree, declared: int) -> None:
 
 
 def _unquote(s: str) -> str:
+    """The text of a STRING token: hoa.lark's STRING is a run of characters other than a quote or a
+    backslash and of escapes (a backslash and the character it escapes), so a backslash is never last."""
     body, out, i = s[1:-1], [], 0
     while i < len(body):
-        if body[i] == "\\" and i + 1 < len(body):
+        if body[i] == "\\":
             i += 1
         out.append(body[i])
         i += 1

@@ -193,3 +193,35 @@ def test_the_acceptance_is_named_as_the_hoa_format_names_it(num_sets, lines):
     i = text.index(lines[1])
     assert text[i - 1:i + 1] == lines
     assert hoa.loads("\n".join(text)).num_sets == num_sets
+
+
+_GF_A = ('HOA: v1\nStates: 2\nStart: 0\nAP: 1 "a"\nAcceptance: 1 Inf(0)\n--BODY--\n'
+         "State: 0{name} {{0}}\n[0] 0\n[!0] 1\nState: 1{name}\n[0] 0\n[!0] 1\n--END--\n")
+
+
+@pytest.mark.parametrize("name", ["", ' "s"'])
+def test_state_based_acceptance_is_read_with_or_without_a_state_name(name):
+    """``State: 0 {0}``: the acceptance signature follows the state number, or its name when it has
+    one (hoa.lark: ``STATE_KW label? INT STRING? accsig? edge*``).  The automaton is entered at
+    state 0 on every ``a`` and is accepting there: its language is GF a, checked against `holds` on
+    the lassos over {a} of a prefix and a cycle of at most two letters.  (Survivor, seed 101: the
+    signature looked for from ``kids[2:]``, past an unnamed state's signature, which dropped it.)"""
+    import itertools
+
+    from ltlkit import Lasso, accepts, holds, parse
+
+    aut = hoa.loads(_GF_A.format(name=name))
+    assert aut.state_based and aut.num_sets == 1
+    letters = [frozenset(), frozenset("a")]
+    words = [Lasso(list(p), list(c)) for n in range(3) for p in itertools.product(letters, repeat=n)
+             for m in (1, 2) for c in itertools.product(letters, repeat=m)]
+    gfa = parse("G F a")
+    assert [accepts(aut, w) for w in words] == [holds(gfa, w) for w in words]
+
+
+@pytest.mark.parametrize("names", [("a\\",), ('q"', "\\\\"), ('\\"x\\',)])
+def test_proposition_names_with_escapes_round_trip(names):
+    """A backslash or a quote in a name is written escaped and read back, also as the name's last
+    character (hoa.lark's STRING: a backslash always escapes a next character)."""
+    aut = Automaton(aps=names, num_states=1, initial=0, edges=[(0, 0, Label.true(), ())], num_sets=0)
+    assert hoa.loads(hoa.dumps(aut)).aps == names
