@@ -30,9 +30,11 @@ rewritings [3]_:
   a union the tableau would not split.)
 * **Syntactic implication** ``f ⊢ g`` (a sound, incomplete test): an
   operand of ``&`` implied by another is dropped, as is an operand of ``|``
-  implying another; ``f & g = 0`` when ``f ⊢ !g``; ``f | g = 1`` when
-  ``!f ⊢ g``; ``f U g = g`` and ``f W g = g`` when ``f ⊢ g``;
-  ``f R g = g`` and ``f M g = g`` when ``g ⊢ f``.
+  implying another; of two that imply each other the first in the operands'
+  order is kept, and Boolean operands come before temporal ones, so
+  ``(a | b) & (b | (b U a))`` is ``a | b``; ``f & g = 0`` when ``f ⊢ !g``;
+  ``f | g = 1`` when ``!f ⊢ g``; ``f U g = g`` and ``f W g = g`` when
+  ``f ⊢ g``; ``f R g = g`` and ``f M g = g`` when ``g ⊢ f``.
 
 Every rule is checked against the direct semantics on lasso words by the
 property tests.

@@ -243,3 +243,21 @@ def test_binary_rules_keep_the_meaning_when_the_left_operand_is_in_the_right_one
     for g in _WITH_A:
         f = parse(f"a {op} ({g})")
         assert _same_meaning(simplify(f), f), (str(f), str(simplify(f)))
+
+
+@pytest.mark.parametrize("text, boolean, temporal", [
+    ("(a | b) & (b | (b U a))", "a | b", "b | (b U a)"), ("(a | b) & (b | (b W a))", "a | b", "b | (b W a)"),
+    ("(a & b) | (b & (b R a))", "a & b", "b & (b R a)"), ("(a & b) | (b & (b M a))", "a & b", "b & (b M a)"),
+])
+def test_of_two_operands_that_imply_each_other_a_boolean_one_is_kept(text, boolean, temporal):
+    """The module docstring: of two operands of ``&`` (or ``|``) that imply each other, the first in
+    the operands' order is kept, and Boolean operands come before temporal ones.  ``b | (b U a)`` is
+    ``a | b`` (if b fails now, b U a needs a now) and ``implies`` proves both directions, so the
+    conjunction is the Boolean ``a | b``; dually for ``|``.  The meaning is kept on the lassos over
+    {a, b, c}.  (Survivor, seed 101: _and's tie-break ``j > i`` as ``j <= i``, which kept the last
+    of them, the temporal one.)"""
+    x, y = parse(boolean), parse(temporal)
+    assert x.is_boolean and not y.is_boolean and implies(x, y) and implies(y, x) and _same_meaning(x, y)
+    g = simplify(parse(text))
+    assert g == x, (text, str(g))
+    assert _same_meaning(g, parse(text))
