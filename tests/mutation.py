@@ -625,6 +625,12 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "accepting holds Python bools (accepts() returns `... is not None`, _scc_acceptance's default and "
      "_complete's sink are the literal False) and complement is the literal True or False: for two bools, "
      "which are singletons, `is not` is `!=`"),
+    # seed 101 (h1, a training draw)
+    ("ltlkit/ltl2tgba.py", "if mask ^ b and mask & m:",
+     "b is the bit of one G formula (fbit: a power of two) and m holds only bits of its proper subformulas "
+     "(_note_stronger: its G disjuncts and the formulas that imply them), so b & m == 0. When mask lacks b, "
+     "so does out, and out &= ~b changes nothing; when mask has b, mask ^ b is 0 only for mask == b, where "
+     "mask & m is b & m == 0: the two tests drop the same bits"),
 ]
 
 

@@ -244,3 +244,38 @@ def test_an_operand_implying_another_leaves_a_disjunction_in_either_order():
         assert x is not y and implies(x, y) and implies(y, x)
         for kids in ([x, y], [y, x]):
             assert _or(kids) in (x, y) and _and(kids) in (x, y), (kids, _or(kids), _and(kids))
+
+
+_WITH_A = ["!a", "X a", "F a", "G a", "a & b", "a | b"] + [f"({x}) {op} ({y})" for op in "URWM"
+                                                           for x, y in (("a", "b"), ("b", "a"))]
+
+
+@pytest.mark.parametrize("op", ["U", "R", "W", "M"])
+def test_binary_rules_keep_the_meaning_when_the_left_operand_is_in_the_right_one(op):
+    """``a OP g`` for every operator g over ``a`` (and b): the rules that look for ``a`` among the
+    children of the right operand (``a U (b U a) = b U a``, ``a U (a & b) = b M a``, ``a R (a | b) =
+    b W a``, ...) must test its kind too: ``a U !a`` is ``F !a``, not ``!a``, and ``a U (a M b)`` or
+    ``a U (a R b)`` is not its right operand (a word where b first holds after a !b position).  The
+    meaning is kept on the lassos over {a, b, c}.  (Survivor, seed 101: ``b.kind <= fm.UNTIL``, which
+    took a negation, an R or an M over ``a`` for the ``b U a`` of the rule.)"""
+    for g in _WITH_A:
+        f = parse(f"a {op} ({g})")
+        assert _same_meaning(simplify(f), f), (str(f), str(simplify(f)))
+
+
+@pytest.mark.parametrize("text, boolean, temporal", [
+    ("(a | b) & (b | (b U a))", "a | b", "b | (b U a)"), ("(a | b) & (b | (b W a))", "a | b", "b | (b W a)"),
+    ("(a & b) | (b & (b R a))", "a & b", "b & (b R a)"), ("(a & b) | (b & (b M a))", "a & b", "b & (b M a)"),
+])
+def test_of_two_operands_that_imply_each_other_a_boolean_one_is_kept(text, boolean, temporal):
+    """The module docstring: of two operands of ``&`` (or ``|``) that imply each other, the first in
+    the operands' order is kept, and Boolean operands come before temporal ones.  ``b | (b U a)`` is
+    ``a | b`` (if b fails now, b U a needs a now) and ``implies`` proves both directions, so the
+    conjunction is the Boolean ``a | b``; dually for ``|``.  The meaning is kept on the lassos over
+    {a, b, c}.  (Survivor, seed 101: _and's tie-break ``j > i`` as ``j <= i``, which kept the last
+    of them, the temporal one.)"""
+    x, y = parse(boolean), parse(temporal)
+    assert x.is_boolean and not y.is_boolean and implies(x, y) and implies(y, x) and _same_meaning(x, y)
+    g = simplify(parse(text))
+    assert g == x, (text, str(g))
+    assert _same_meaning(g, parse(text))
