@@ -14,6 +14,7 @@ import itertools
 
 import networkx as nx
 from hypothesis import example, given
+from hypothesis import strategies as st
 
 from ltlkit import Automaton, Lasso, accepts, degeneralize, nnf, parse
 from ltlkit import formula as fm
@@ -446,21 +447,23 @@ def test_states_numbered_above_256_compare_by_value():
     assert red.num_states == n - 1 and accepts(red, Lasso([], [{"a"}])) and not accepts(red, Lasso([], [set()]))
 
 
-def test_the_sample_signatures_are_the_semantics_on_the_sample_words():
-    # _signature lays the sample words end to end, one bit per (word, position); each bit must be
-    # holds() there (a wrong bit refutes a containment that holds: contained() then answers False).
+def _assert_signature_is_the_semantics(text, aps=AB):
+    """_signature lays the sample words end to end, one bit per (word, position); each bit must be
+    holds() there (a wrong bit refutes a containment that holds: contained() then answers False)."""
     from ltlkit import holds
     from ltlkit.containment import _sample, _signature
 
-    aps = ("a", "b")
-    words = _sample(aps)
+    f = nnf(parse(text))
+    sig, i = _signature(f, aps), 0
+    for w in _sample(aps):
+        for j in range(w.length):
+            assert (sig >> i & 1) == holds(f, w, j), (text, w, j)
+            i += 1
+
+
+def test_the_sample_signatures_are_the_semantics_on_the_sample_words():
     for text in ("a", "b", "X a", "F a", "G a", "a U b", "a R b", "G F b", "F G a"):
-        f = nnf(parse(text))
-        sig, i = _signature(f, aps), 0
-        for w in words:
-            for j in range(w.length):
-                assert (sig >> i & 1) == holds(f, w, j), (text, w, j)
-                i += 1
+        _assert_signature_is_the_semantics(text)
 
 
 # -- survivors of seeds 9 and 10 ---------------------------------------------------------------------
@@ -569,3 +572,45 @@ def test_the_vectorised_relation_takes_labels_up_to_max_table_aps_propositions()
     wide = _ring(65, tuple(f"p{i}" for i in range(MAX_TABLE_APS + 1)))
     assert _preorder_matrix(65, _direct_moves(wide), np.ones((65, 65), dtype=bool), MAX_TABLE_APS + 1,
                             1 << 40) is None
+
+
+# -- survivors of the seed-102 training sample ---------------------------------------------------
+
+def test_signatures_of_operands_true_on_every_constant_word():
+    """The first sample words are constant (∅, every letter, each proposition alone), each one
+    position looping on itself, where a changed left operand of U (or of the U inside R, W, G)
+    changes nothing; ``a -> X a`` holds on all of them and fails on the random lassos only where
+    ``a`` is followed by ``!a``.  The signatures of R, W, G, U and -> over it must still be holds()
+    on every position.  (Survivor, seed 102: ``every + ~c[0]`` for ``every & ~c[0]`` in R, which is
+    ``(every & ~c[0]) - 1``: it moves the lowest bit of ``!(a -> X a)``, the second position of the
+    lasso ``({b} {a})^ω``, to every bit below it, and ``(a -> X a) R b`` loses the first position of
+    that lasso, where it holds.)"""
+    for text in ("(a -> X a) R b", "b R (a -> X a)", "(a -> X a) W b", "b W (a -> X a)",
+                 "(a -> X a) U b", "G (a -> X a)", "(a -> X a) -> b", "(a -> X a) M b"):
+        _assert_signature_is_the_semantics(text)
+
+
+@st.composite
+def _graphs(draw, max_states=6):
+    """An automaton whose edges (all labelled true, unmarked) form a random directed graph."""
+    n = draw(st.integers(1, max_states))
+    pairs = draw(st.lists(st.tuples(st.integers(0, n - 1), st.integers(0, n - 1)), max_size=2 * n))
+    return Automaton(aps=("a",), num_states=n, initial=0, num_sets=1,
+                     edges=[(s, d, Label.true(), ()) for s, d in pairs])
+
+
+@given(_graphs())
+@example(Automaton(aps=("a",), num_states=2, initial=0, num_sets=1,
+                   edges=[(0, 1, Label.true(), (0,)), (1, 0, Label.true(), ())]))
+def test_transient_states_are_the_states_on_no_cycle(aut):
+    """transient_states against networkx: a state is transient when no path leads from it back to
+    itself (only the graph of the edges counts, so the labels are all true).  (Survivor, seed 102:
+    ``size[c] >= 1`` for ``size[c] == 1``, which called every state without a self-loop transient,
+    the two states of a 2-cycle too.)"""
+    from ltlkit.sccreduce import transient_states
+    g = nx.DiGraph()
+    g.add_nodes_from(range(aut.num_states))
+    g.add_edges_from((e.src, e.dst) for e in aut.edges)
+    expected = [not (g.has_edge(s, s) or any(nx.has_path(g, d, s) for d in g.successors(s)))
+                for s in range(aut.num_states)]
+    assert transient_states(aut) == expected
