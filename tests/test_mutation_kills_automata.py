@@ -8,7 +8,7 @@ are worked out by hand in each docstring.
 """
 
 import pytest
-from hypothesis import given
+from hypothesis import example, given
 from hypothesis import strategies as st
 
 from ltlkit import accepts, degeneralize
@@ -128,11 +128,15 @@ def _weak_parts(draw):
 
 
 @given(_weak_parts())
+@example((2, [(0, 1, from_truth_table(1, 2)), (1, 1, from_truth_table(15, 2))], [False, True]))
 def test_normal_acceptance_treats_missing_letters_as_an_explicit_rejecting_sink(parts):
     """A state missing a letter has the implicit rejecting sink as successor: adding that sink
     explicitly (a rejecting state looping on every letter) leaves every state's verdict unchanged.
     (The survivor gave the implicit sink an even colour, an accepting one: a transient state whose
-    only way out is a missing letter then accepted.)"""
+    only way out is a missing letter then accepted.  Survivor, seed 102: ``top | 1`` for ``top - 1``,
+    an odd colour above the accepting sinks' ``top``: the example's transient state 0, which misses
+    three letters and goes to the accepting sink 1 on the fourth, took ``min(top + 1, top)``, even,
+    where the explicit sink gives ``min(top, top - 1)``, odd.)"""
     n, edges, accepting = parts
     care = Label.true()
     implicit = _normal_acceptance(n, edges, accepting, care)
