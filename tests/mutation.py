@@ -606,6 +606,16 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "k = true (the constructors fold true out of every operator implies decomposes), which kids never holds, "
      "so no operand is dropped for it, and the appended true (last, implied by every operand) is dropped "
      "itself; kept is the same, and the _complementary recheck of kept, a subset of checked, finds nothing"),
+    # training seed 102 (h4)
+    ("ltlkit/simulation.py", "+            if rep[p] >= p:",
+     "rep starts as the identity and the loop only sets rep[q] to some p < q (earlier[q] holds p < q), so "
+     "rep[p] <= p for every p when it is read (the root swap comes after the loop): >= p is == p"),
+    ("ltlkit/containment.py", "+    if len(_rewrites) > 10001:",
+     "only empties the memo of rewrites one entry later: the same reason as the `len(_rewrites) >= 10_000` "
+     "entry above (a rewrite computed afresh is equivalent to f by the same rules and checks)"),
+    ("ltlkit/sccreduce.py", "frozenset(r[j] for j in e.marks if j in r) ^ frozenset(range(len(r), width))",
+     "r numbers the needed marks 0 .. len(r) - 1 (enumerate), so the renumbered marks and range(len(r), "
+     "width) are disjoint and ^ is |"),
 ]
 
 
