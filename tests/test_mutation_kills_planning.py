@@ -16,7 +16,7 @@ from hypothesis import strategies as st
 
 from ltlkit import Automaton, Label, Lasso, NoAcceptingRun, accepts, holds, product, translate
 from ltlkit.errors import OptionError
-from ltlkit.optimal import naive_optimal_lasso, optimal_lasso
+from ltlkit.optimal import brute_force_lasso, naive_optimal_lasso, optimal_lasso
 from ltlkit.planning import OnlinePlanner, energy
 from ltlkit.planning.energy import accepting_core
 from ltlkit.product import SystemProduct
@@ -380,11 +380,18 @@ def test_the_search_limit_of_a_later_candidate_keeps_a_cheaper_cycle_with_fracti
 
 
 @given(systems(), formulas(aps=APS, max_leaves=4))
-def test_states_at_lists_the_product_states_over_each_system_state(ts, f):
-    """Survivor (seed 2): ``(i + 1) ** m`` for ``(i + 1) * m`` in the full product's range."""
+def test_states_at_and_initial_at_list_the_product_states_over_each_system_state(ts, f):
+    """``states_at(x)`` and ``initial_at(x)``: the product states, and the initial ones, over the system
+    state ``x`` (their docstrings), for every ``x``; together all of them.  (Survivors: seed 2, ``(i + 1)
+    ** m`` for ``(i + 1) * m`` in the full product's range; seed 103, ``system_index[initial] <= i``,
+    which also listed the initial states over the system states numbered before ``x``.)"""
     p = SystemProduct.build(ts, translate(f))
+    initial = []
     for i, s in enumerate(p.system_states):
         assert p.states_at(s).tolist() == np.flatnonzero(p.system_index == i).tolist()
+        assert p.initial_at(s).tolist() == [q for q in p.initial.tolist() if p.system_index[q] == i], s
+        initial += p.initial_at(s).tolist()
+    assert sorted(initial) == p.initial.tolist()
 
 
 @given(automata(aps=("a", "b"), max_states=3, max_sets=3, max_edges=8),
@@ -466,3 +473,36 @@ def test_the_reverse_search_limit_of_a_later_candidate_divides_by_beta():
     r = optimal_lasso(product, beta=0.5)
     assert r.objective == pytest.approx(1.1) == product_brute_force(product, 0.5)
     assert r.lasso == Lasso([], ["i", "f"]) and lasso_cost(ts, r.lasso, 0.5) == pytest.approx((0.0, 2.2))
+
+
+def test_a_later_candidate_whose_reverse_search_limit_would_be_negative_is_given_up():
+    """Survivor (seed 103): the give-up test ``lim < 0`` before the reverse search of a later candidate
+    as ``lim < -1``.  scipy's dijkstra refuses a negative limit, so a limit in [-1, 0) must be given up
+    before it: beta = 0.5, f1 (entered for 1, loop 10) gives 6; f, entered for 6.2 (its lower bound
+    0.5 * 6.2 = 3.1 < 6, so it is searched), leaves (6 - 6.2) / 0.5 = -0.4 for the reverse search, and
+    cannot beat 6 (every run through it costs at least 6.2).  The optimum is checked against the
+    Floyd-Warshall product reference and the brute force over system lassos."""
+    edges = [("i", "f1", 1.0), ("f1", "f1", 10.0), ("i", "f", 6.2), ("f", "f", 1.0)]
+    ts = IndexedSystem.from_edges(["i", "f1", "f"], edges, {"f1": {"g"}, "f": {"g"}}, initial=["i"])
+    product = SystemProduct.build(ts, translate("G F g"))
+    r = optimal_lasso(product, beta=0.5)
+    assert r.objective == pytest.approx(6.0) == product_brute_force(product, 0.5)
+    assert (r.cost, r.lasso) == brute_force_lasso(ts, "G F g", beta=0.5) == (6.0, Lasso(["i"], ["f1"]))
+
+
+def test_the_product_reads_every_edge_of_the_right_state_after_an_incompatible_one():
+    """The product pairs each edge of the left state with every compatible edge of the right one, also
+    when an incompatible edge comes first: left accepts G a (a loop on a), right accepts the words that
+    leave its state 0 on an a and then see a forever; its state 0 lists the incompatible loop on !a before
+    the edge on a.  Both accept a^ω, so the product does.  (Survivor, seed 103: the ``continue`` past an
+    empty conjunction made ``break``, which skipped the right state's remaining edges.)"""
+    a, not_a = Label.literal(0), Label.literal(0, False)
+    left = Automaton(aps=["a"], num_states=1, initial=0, num_sets=1, edges=[(0, 0, a, (0,))])
+    right = Automaton(aps=["a"], num_states=2, initial=0, num_sets=1,
+                      edges=[(0, 0, not_a, ()), (0, 1, a, ()), (1, 1, a, (0,))])
+    assert [e.label for e in right.out(0)] == [not_a, a]  # the incompatible edge first
+    word = Lasso([], [{"a"}])
+    assert accepts(left, word) and accepts(right, word) and holds("G a", word)
+    both = product(left, right)
+    assert accepts(both, word)
+    assert {(both.origins[e.src], both.origins[e.dst]) for e in both.edges} == {((0, 0), (0, 1)), ((0, 1), (0, 1))}
