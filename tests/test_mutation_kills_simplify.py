@@ -162,6 +162,23 @@ def test_a_conjunction_or_disjunction_of_more_than_256_propositions_keeps_every_
     assert not any(holds(conj, Lasso([], [every - {n}])) for n in names[250:])
 
 
+def test_a_conjunction_or_disjunction_keeps_a_temporal_operand_past_index_256():
+    """An operand is not its own partner in the implication tests (``j != i``), compared by value: past
+    index 256 ``is`` on equal ints fails, and a temporal operand (paired with every operand, itself
+    included) was dropped as implied by itself.  ``F x`` after 300 propositions (sorted after them),
+    kept, and the meaning checked on the words that falsify it.  (Survivor, seed 103: `j is not i` in
+    _and's pass that drops implied operands.)"""
+    props = [fm.Ap(f"big{i}") for i in range(300)]
+    fx = fm.F(fm.Ap("x"))
+    every = frozenset(p.name for p in props)
+    for join in (fm.And, fm.Or):
+        f = join(*props, fx)
+        assert f.children.index(fx) == 300
+        assert simplify(f) is f, join
+    assert not holds(simplify(fm.And(*props, fx)), Lasso([], [every]))
+    assert holds(simplify(fm.Or(*props, fx)), Lasso([], [frozenset({"x"})]))
+
+
 # every lasso over {a, b, c} with a prefix of at most one letter and a cycle of one or two letters
 _ABC = [frozenset(s) for s in itertools.chain.from_iterable(itertools.combinations("abc", n) for n in range(4))]
 _ABC_WORDS = ([Lasso(p, [c]) for p in [[]] + [[x] for x in _ABC] for c in _ABC]
@@ -203,12 +220,14 @@ def test_each_until_with_the_globally_of_its_left_operand_becomes_a_weak_until()
     ("G(a & F G b)", "G(a & F G b)"), ("G(a & X F G b)", "G(a & F G b)"),
     ("F G F a", "G F a"), ("F(c & G F a)", "F(c & G F a)"), ("G F G F a", "G F a"), ("G F F G a", "F G a"),
     ("true M b", "b"), ("(b | c) M b", "b"),
+    ("a R G b", "G b"), ("a R (a & b)", "a & b"), ("(a | c) R (a & b)", "a & b"),
 ])
 def test_the_rules_no_other_test_reaches(text, expected):
     """Each rewrite rule of _rule and _gf that the rest of the suite leaves unexercised: F(a | F b) =
     F(a | b); a R (b R a) = b R a; a W (a W b) = a W b; a M (a M b) = a M b; G(a & s) = G(a & h) for a
-    suspendable s = G h (here h = s = FG b); and GF, F G F, true M b: exact results, and the meaning
-    kept on the lassos over {a, b, c}."""
+    suspendable s = G h (here h = s = FG b); and GF, F G F, true M b; f R u = u for a purely universal
+    u, and f R g = g when g ⊢ f (the module's docstring; survivor, seed 103: their `or` made `and`,
+    which needed both): exact results, and the meaning kept on the lassos over {a, b, c}."""
     g = simplify(parse(text))
     assert g == parse(expected), (text, str(g))
     assert _same_meaning(g, parse(text)), text
