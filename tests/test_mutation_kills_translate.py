@@ -788,3 +788,29 @@ def test_a_successor_drops_the_g_obligations_a_nested_g_implies_transitively(tex
     assert list(aut.origins) == [f, parse(successor)]
     word = Lasso([{"a"}], [{"c", "d"}])  # a, then c (and d) forever: the successor holds
     assert accepts(aut, word) and holds(f, word)
+
+
+def test_a_spot_acceptance_read_at_run_time_is_compared_by_value(monkeypatch):
+    """backend="spot" with an acceptance equal to the literal but another object (read from a command
+    line) asks Spot for the same automaton as the literal does, and "generalized" for another one.
+    Spot is replaced by a stand-in that records what it is asked (so the test runs without Spot too)
+    and answers with the native translation.  (Survivor, seed 103: `acceptance is "buchi"` in
+    _spot_translate, which asked for a TGBA when the string was not the literal's object.)"""
+    import sys
+    import types
+
+    from ltlkit import hoa, translate
+    calls = []
+
+    def spot_translate(sf, *options):
+        calls.append(options)
+        return types.SimpleNamespace(to_str=lambda kind: hoa.dumps(translate(sf)))
+
+    fake = types.SimpleNamespace(formula=str, translate=spot_translate)
+    monkeypatch.setattr(sys.modules["ltlkit.translate"], "import_spot", lambda: fake)
+    literal = "buchi"
+    read = "".join(["bu", "chi"])
+    assert read == literal and read is not literal
+    for acceptance in (literal, read, "generalized"):
+        translate("G F a", backend="spot", acceptance=acceptance)  # the stand-in's answer: not the point
+    assert calls[0] == calls[1] != calls[2], calls
