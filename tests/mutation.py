@@ -625,6 +625,11 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "accepting holds Python bools (accepts() returns `... is not None`, _scc_acceptance's default and "
      "_complete's sink are the literal False) and complement is the literal True or False: for two bools, "
      "which are singletons, `is not` is `!=`"),
+    # from the training draw of seed 103 (h3)
+    ("ltlkit/simplify.py", "target = cf[ -1] if kf == fm.EVENTUALLY",
+     "kf is F on that branch, and F has one child: cf[-1] is cf[0]"),
+    ("ltlkit/simplify.py", "fm.F(fm.G(_and([x.children[ -1].children[0] for x in fgs",
+     "every x in fgs is an F, which has one child: children[-1] is children[0]"),
 ]
 
 
