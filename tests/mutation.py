@@ -641,6 +641,11 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/sccreduce.py", "frozenset(r[j] for j in e.marks if j in r) ^ frozenset(range(len(r), width))",
      "r numbers the needed marks 0 .. len(r) - 1 (enumerate), so the renumbered marks and range(len(r), "
      "width) are disjoint and ^ is |"),
+    # from the training draw of seed 103 (h3)
+    ("ltlkit/simplify.py", "target = cf[ -1] if kf == fm.EVENTUALLY",
+     "kf is F on that branch, and F has one child: cf[-1] is cf[0]"),
+    ("ltlkit/simplify.py", "fm.F(fm.G(_and([x.children[ -1].children[0] for x in fgs",
+     "every x in fgs is an F, which has one child: children[-1] is children[0]"),
 ]
 
 
