@@ -490,3 +490,63 @@ def test_an_accepting_cycle_without_self_loops_is_found_in_the_powerset():
         assert wdba is not None and wdba.num_states == 2
         assert accepts(wdba, Lasso([], [{"a"}, set()]))
         assert all(accepts(wdba, w) == accepts(aut, w) for w in _lassos(aut.aps, 1, 2))
+
+
+# -- survivors of the seed-13 and seed-14 samples ----------------------------------------------------
+
+def test_single_mark_budget_counts_only_the_edges_inside_the_scc():
+    """The ring of :func:`test_single_mark_budget_is_inclusive` (200 edges with both sets, exactly the
+    default budget) plus one unmarked edge that leaves it: the docstring's budget is ``|E|`` times the
+    number of edges *of the SCC*, so the leaving edge does not count, the ring is still shrunk to one
+    marked edge, and the leaving edge (on no cycle) gets no mark.  (Survivor, seed 14:
+    ``comp[e.src] >= comp[e.dst]``, which also put the edges leaving an SCC among its members:
+    201 * 201 > 40,000, so every ring edge stayed marked, and so did the leaving one.)"""
+    t = Label.true()
+    ring = [(i, (i + 1) % 200, t, {0, 1}) for i in range(200)]
+    aut = Automaton(aps=("a",), num_states=201, initial=0, num_sets=2, edges=ring + [(0, 200, t, ())])
+    red = single_mark(aut)
+    assert [(e.src, e.dst) for e in red.edges if e.marks] == [(199, 0)]
+
+
+def test_the_order_error_names_the_last_mark():
+    """``order`` must be a permutation of ``0 .. k-1`` (k = 3 sets here: the message ends in 2).
+    (Survivor, seed 14: ``k >> 1`` in the message, which said 0..1.)"""
+    from ltlkit.errors import OptionError
+    aut = Automaton(aps=("a",), num_states=1, initial=0, num_sets=3, edges=[(0, 0, Label.true(), {0, 1, 2})])
+    with pytest.raises(OptionError, match=r"permutation of 0\.\.2$"):
+        degeneralize(aut, order=(0, 1, 1))
+
+
+def test_minimize_wdba_gives_up_beyond_eight_subsets_per_state_by_default():
+    """The default ``max_states`` is ``max(64, 8 * aut.num_states)`` (docstring).  ``F(a & X^6 true)``
+    as an NFA of 8 states (0 loops and guesses the ``a``, then a chain of 6 to an accepting sink) has a
+    powerset of 2^7 = 128 subsets; with 7 unused states, 15 in all, the default is 120 < 128, so
+    minimize_wdba gives up, while 135 = 9 * 15 subsets are enough for the 2-state WDBA of ``F a``.
+    (Survivor, seed 13: ``9 * aut.num_states``.)"""
+    from ltlkit import Lasso
+    from ltlkit.wdba import minimize_wdba, powerset
+    t, a = Label.true(), Label.literal(0)
+    edges = [(0, 0, t, ()), (0, 1, a, ())] + [(i, i + 1, t, ()) for i in range(1, 7)] + [(7, 7, t, {0})]
+    aut = Automaton(aps=("a",), num_states=15, initial=0, num_sets=1, edges=edges)
+    assert len(powerset(aut, max_states=1000)[0]) == 128
+    assert minimize_wdba(aut, negation=None, obligation=True) is None
+    wdba = minimize_wdba(aut, negation=None, obligation=True, max_states=9 * 15)
+    assert wdba is not None and wdba.num_states == 2
+    assert accepts(wdba, Lasso([set(), {"a"}], [set()])) and not accepts(wdba, Lasso([], [set()]))
+
+
+def test_moore_refinement_stops_with_more_than_256_classes():
+    """A ring of 300 states whose edge from 0 needs ``a`` and the others ``!a``, all accepting: from
+    state i, ``a`` holds exactly at the positions k with (i + k) % 300 == 0, so the 300 states have 300
+    different languages and the minimal WDBA keeps them all.  (Survivor, seed 14: ``len(table) is
+    len(...)``, where two equal counts above 256 are different int objects: the refinement never saw
+    that it was stable and looped for ever; the job's time limit kills it.)"""
+    from ltlkit import Lasso
+    from ltlkit.wdba import minimize_wdba
+    n, a = 300, Label.literal(0)
+    edges = [(i, (i + 1) % n, a if i == 0 else ~a, {0}) for i in range(n)]
+    aut = Automaton(aps=("a",), num_states=n, initial=0, num_sets=1, edges=edges)
+    wdba = minimize_wdba(aut, negation=None, obligation=True)
+    assert wdba is not None and wdba.num_states == n
+    assert accepts(wdba, Lasso([], [{"a"}] + [set()] * (n - 1)))
+    assert not accepts(wdba, Lasso([], [{"a"}] + [set()] * (n - 2)))

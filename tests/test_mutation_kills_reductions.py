@@ -644,3 +644,20 @@ def test_transient_states_are_the_states_on_no_cycle(aut):
     expected = [not (g.has_edge(s, s) or any(nx.has_path(g, d, s) for d in g.successors(s)))
                 for s in range(aut.num_states)]
     assert transient_states(aut) == expected
+
+
+def test_an_accepting_scc_numbered_above_256_keeps_its_marks():
+    """An accepting 2-cycle 0 <-> 1 (both sets on each edge) at the initial state, before a chain of 298
+    states: strongly_connected numbers components as they close, so the cycle's is 298, not a cached
+    small int, and ``comp[0]``, ``comp[1]`` are two int objects.  The cycle keeps a mark, so ``(∅)^ω``
+    (accepted only by staying on it) is still accepted.  (Survivor, seeds 13 and 14:
+    ``c is not comp[e.dst]``, which took the cycle's edges for transient ones: no mark, and the word was
+    rejected.)"""
+    from ltlkit.sccreduce import _components
+
+    n, t = 300, Label.true()
+    edges = [(0, 1, t, (0, 1)), (1, 0, t, (0, 1))] + [(i, i + 1, t, ()) for i in range(1, n - 1)]
+    aut = Automaton(aps=("a",), num_states=n, initial=0, num_sets=2, edges=edges)
+    assert _components(aut).tolist()[0] > 256
+    word = Lasso([], [set()])
+    assert accepts(aut, word) and accepts(reduce_marks_per_scc(aut), word)
