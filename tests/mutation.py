@@ -646,6 +646,18 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "kf is F on that branch, and F has one child: cf[-1] is cf[0]"),
     ("ltlkit/simplify.py", "fm.F(fm.G(_and([x.children[ -1].children[0] for x in fgs",
      "every x in fgs is an F, which has one child: children[-1] is children[0]"),
+    # from the seed-13 and seed-14 samples drawn at 8d4399e (h4)
+    ("ltlkit/sccreduce.py", "+            if any(i is not j and all(j in m for m in marks if i in m) for i in need):",
+     "i and j are both taken from the one list need (the outer loop restarts after need is rebuilt), whose "
+     "values are distinct: i is j exactly when they are the same entry, that is when i == j"),
+    ("ltlkit/simulation.py", "if q0 != p0 and row >> p0 ** 1)",
+     "** binds tighter than >>, so the test is row >> p0, true whenever bit p0 is (and for more pairs): it "
+     "only adds pairs to the next round's dirty list, checked by the same covering rule, which never drops a "
+     "pair of the greatest simulation (sims stays above it); the pairs the original re-queues are re-queued "
+     "too, so both end at the greatest simulation within the initial relation: only the work changes"),
+    ("ltlkit/simulation.py", "+        if t1 < tables[j]:",
+     "t1 starts as tables[j], a truth table (a non-negative int), and changes only by t1 &= ~x, which keeps "
+     "a submask of t1: t1 <= tables[j] always, so t1 < tables[j] exactly when t1 != tables[j]"),
 ]
 
 
