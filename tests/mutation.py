@@ -646,6 +646,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "kf is F on that branch, and F has one child: cf[-1] is cf[0]"),
     ("ltlkit/simplify.py", "fm.F(fm.G(_and([x.children[ -1].children[0] for x in fgs",
      "every x in fgs is an F, which has one child: children[-1] is children[0]"),
+    # seed 13 (h2)
+    ("ltlkit/optimal.py", "if n % k <= 0 and all(cyc[i] == cyc[i % k]",
+     "n and k are positive ints (k in range(1, n + 1)), so n % k >= 0 and <= 0 is == 0"),
 ]
 
 

@@ -249,3 +249,14 @@ def test_proposition_names_with_escapes_round_trip(names):
     character (hoa.lark's STRING: a backslash always escapes a next character)."""
     aut = Automaton(aps=names, num_states=1, initial=0, edges=[(0, 0, Label.true(), ())], num_sets=0)
     assert hoa.loads(hoa.dumps(aut)).aps == names
+
+
+@pytest.mark.parametrize("count, names", [(MAX_HOA_APS + 1, 1), (1, MAX_HOA_APS + 1)])
+def test_a_count_or_a_list_of_names_over_the_limit_is_refused_as_a_limit(count, names):
+    """Either side of ``AP:`` over MAX_HOA_APS is refused as the limit (HOALimitError naming it), before
+    the names are unquoted and counted: a count of 10 001 with one name, one with 10 001 names.
+    (Survivor, seed 13: the ``or`` of the two tests made ``and``, which let either through to the
+    plain count mismatch, an HOAError that is no limit error.)"""
+    with pytest.raises(HOALimitError, match="MAX_HOA_APS") as info:
+        hoa.loads(_with_aps(count, names))
+    assert info.value.limit == "MAX_HOA_APS" and info.value.line == 4

@@ -506,3 +506,65 @@ def test_the_product_reads_every_edge_of_the_right_state_after_an_incompatible_o
     both = product(left, right)
     assert accepts(both, word)
     assert {(both.origins[e.src], both.origins[e.dst]) for e in both.edges} == {((0, 0), (0, 1)), ((0, 1), (0, 1))}
+
+
+# -- round 3 (seeds 13/14): optimal.py -----------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("search", [optimal_lasso, naive_optimal_lasso])
+@pytest.mark.parametrize("beta", [math.inf, math.nan, -1.0, True, "1"])
+def test_beta_must_be_a_finite_number_at_least_zero(search, beta):
+    """``_check``'s message promises "a finite number >= 0": infinity is refused like nan and -1.
+    (Survivor, seeds 13/14: ``beta == float("inf")`` as ``beta > float("inf")``, never true, let inf
+    through to the search.)"""
+    ts = IndexedSystem.from_edges(["a"], [("a", "a", 1)], {"a": {"g"}}, initial=["a"])
+    with pytest.raises(OptionError, match="beta must be a finite number >= 0"):
+        search(SystemProduct.build(ts, translate("G F g")), beta=beta)
+    with pytest.raises(OptionError, match="beta must be a finite number >= 0"):
+        brute_force_lasso(ts, "G F g", beta=beta)
+
+
+def test_the_search_from_a_later_candidate_reaches_only_distances_that_can_still_beat_the_best(monkeypatch):
+    """The module Notes: "the two Dijkstras of a candidate are limited to the distances that could still
+    beat it".  beta = 4: f1 (entered for 0.1, loop 0.5) gives 2.1 first; every run through f (entered for
+    0.5) costs at least min(1, beta) * 0.5 + 4 d(f, x) for each x on its cycle, so the search from f may
+    reach only d(f, x) <= (2.1 - 0.5) / 4 = 0.4: its loop (0.3), not x (0.45).  (Survivor, seed 14: the
+    limit ``(bound + s * dc0[f]) / beta``, 0.65, searched further than any improving run goes; the optimum
+    stays the same, checked against the Floyd-Warshall product reference.)"""
+    from ltlkit import optimal
+
+    ts = IndexedSystem.from_edges(["i", "f1", "f", "x"], [("i", "f1", 0.1), ("f1", "f1", 0.5), ("i", "f", 0.5),
+                                  ("f", "f", 0.3), ("f", "x", 0.45), ("x", "f", 1.0)],
+                                  {"f1": {"g"}, "f": {"g"}}, initial=["i"])
+    product = SystemProduct.build(ts, translate("G F g"))
+    searches, sssp = [], optimal._Metric.sssp
+
+    def spy(self, sources, *, reverse=False, limit=np.inf):
+        out = sssp(self, sources, reverse=reverse, limit=limit)
+        if not reverse and np.isfinite(limit):
+            searches.append(out[1])
+        return out
+
+    monkeypatch.setattr(optimal._Metric, "sssp", spy)
+    r = optimal_lasso(product, beta=4.0)
+    assert r.objective == pytest.approx(1.7) == product_brute_force(product, 4.0)
+    assert r.lasso == Lasso(["i"], ["f"])
+    assert searches  # the search from f is limited
+    for dc in searches:
+        assert 0.5 + 4.0 * dc[np.isfinite(dc)].max() <= 2.1 + 1e-12
+
+
+def test_violations_exactly_the_tolerance_apart_are_equal_and_the_cheaper_cycle_stays():
+    """``_better``'s "violations equal up to a relative 1e-9" includes the bound, as ``_lex_argmin``'s
+    ``v <= vmin + 1e-9 (1 + |vmin|)`` does: through a, the cycle via b (cost 2, violation 1) is found first
+    and the one via c (cost 1e4) has a violation exactly 1e-9 * (1 + 1) less, so both are equally violating
+    and the cheaper stays.  (Survivor, seed 14: ``a[0] < b[0] - tol`` as ``<=`` made the dearer cycle
+    strictly less violating; the weight is computed as _better computes its bound, so it is the bound to the bit.)"""
+    product, via_b = _two_cycles_through_a(True)
+    less = 1.0 - 1e-9 * (1.0 + 1.0)  # the incumbent's violation less its tolerance, as _better computes it
+    into_b = np.array([product.pair(v)[0] == "b" for v in product.dst.tolist()])
+    into_c = np.array([product.pair(u)[0] == "a" and product.pair(v)[0] == "c"
+                       for u, v in zip(product.src.tolist(), product.dst.tolist())])
+    weights = np.where(into_b, 1.0, np.where(into_c, less, 0.0))  # one weighted edge on each cycle
+    best = optimal_lasso(product, violation=weights)
+    assert (best.cycle_cost, best.violation) == (2.0, 1.0)
