@@ -658,6 +658,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/simulation.py", "+        if t1 < tables[j]:",
      "t1 starts as tables[j], a truth table (a non-negative int), and changes only by t1 &= ~x, which keeps "
      "a submask of t1: t1 <= tables[j] always, so t1 < tables[j] exactly when t1 != tables[j]"),
+    # seed 13 (h2)
+    ("ltlkit/optimal.py", "if n % k <= 0 and all(cyc[i] == cyc[i % k]",
+     "n and k are positive ints (k in range(1, n + 1)), so n % k >= 0 and <= 0 is == 0"),
 ]
 
 
