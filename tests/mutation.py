@@ -646,6 +646,26 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "kf is F on that branch, and F has one child: cf[-1] is cf[0]"),
     ("ltlkit/simplify.py", "fm.F(fm.G(_and([x.children[ -1].children[0] for x in fgs",
      "every x in fgs is an F, which has one child: children[-1] is children[0]"),
+    # round 3, seeds 13 and 14 (h1)
+    ("ltlkit/simplify.py", "r = _gf(x.children[ -1].children[0])  # G X F f = GF f",
+     "x is X or X[!] on that branch, which has one child: children[-1] is children[0]"),
+    ("ltlkit/semantics.py", "+    if k <= fm.AND:",
+     "tt, ff, ap and '!' are handled the lines before, and of the other kinds ('&', '|', 'xor', '->', "
+     "'<->', X, X[!], F, G, U, R, W, M) only '&' sorts at or before '&' (0x26; '-' is 0x2d): <= is =="),
+    ("ltlkit/semantics.py", "for i in range(n - 1, start - 2, -1):",
+     "the extra index start - 1: when start > 0, r[start - 1] is read by no cycle position (their successors "
+     "are >= start) and the prefix loop then sets it from the same r[start]; when start == 0 it is -1, and "
+     "r[-1] = b or (a and r[succ[-1]]) repeats position n - 1's own update, a monotone step from below that "
+     "stays under the least fixpoint the two passes reach anyway"),
+    ("ltlkit/containment.py", "+        elif k <= fm.ALWAYS:",
+     "the kinds left at that test are G, U, R, W, M (tt, ff, ap, '!', '&', '|', 'xor', '<->', '->', X, "
+     "X[!], F are handled before), and only 'G' sorts at or before 'G': <= is =="),
+    ("ltlkit/containment.py", "+        if len(_signatures) <= 1_000:",
+     "a memo-clearing threshold: it runs only when aps has no table yet, and clearing drops only cached "
+     "signatures of other alphabets, which are recomputed on demand; the results are the same"),
+    ("ltlkit/containment.py", "if len(_words) >= 1_000:",
+     "only empties the memo of sample words one alphabet earlier; _sample rebuilds them the same way, from "
+     "a fresh random.Random(1729) and the alphabet alone"),
 ]
 
 
