@@ -798,7 +798,9 @@ def test_a_spot_acceptance_read_at_run_time_is_compared_by_value(monkeypatch):
     line) asks Spot for the same automaton as the literal does, and "generalized" for another one.
     Spot is replaced by a stand-in that records what it is asked (so the test runs without Spot too)
     and answers with the native translation.  (Survivor, seed 103: `acceptance is "buchi"` in
-    _spot_translate, which asked for a TGBA when the string was not the literal's object.)"""
+    _spot_translate, which asked for a TGBA when the string was not the literal's object; seed 13:
+    `acceptance > "buchi"`, which asked for a TGBA for "buchi" and a Büchi automaton for "generalized":
+    the docstring's "buchi" is a state-based Büchi automaton, Spot's "BA" with "sbacc".)"""
     import sys
     import types
 
@@ -817,3 +819,4 @@ def test_a_spot_acceptance_read_at_run_time_is_compared_by_value(monkeypatch):
     for acceptance in (literal, read, "generalized"):
         translate("G F a", backend="spot", acceptance=acceptance)  # the stand-in's answer: not the point
     assert calls[0] == calls[1] != calls[2], calls
+    assert "BA" in calls[0] and "sbacc" in calls[0] and "BA" not in calls[2], calls
