@@ -644,3 +644,15 @@ def test_transient_states_are_the_states_on_no_cycle(aut):
     expected = [not (g.has_edge(s, s) or any(nx.has_path(g, d, s) for d in g.successors(s)))
                 for s in range(aut.num_states)]
     assert transient_states(aut) == expected
+
+
+def test_a_conjunct_implied_by_an_earlier_one_leaves_the_later_conjuncts_in():
+    """``!(X p0 U p1)`` implies ``!X(p1 M p0)`` (as ``X(p1 M p0) ⊆ X p0 U p1``, the module's example),
+    so _junction skips the second conjunct, and the third, ``X[!] y``, which sorts after it, must be
+    kept: the rewrite is equivalent to the formula (checked with ``holds`` on every short lasso, among
+    them one where ``y`` is false at position 1).  (Survivor, seed 13: `break` for `continue` in
+    _junction, which dropped every operand after a redundant one and returned ``X!p0 R !p1``.)"""
+    from ltlkit import holds
+    f = parse("!(X p0 U p1) & !X(p1 M p0) & X[!] y")
+    g = simplify_by_containment(f)
+    assert all(holds(g, w) == holds(f, w) for w in short_lassos(("p0", "p1", "y"), prefix=1, cycle=1))
