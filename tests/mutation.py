@@ -579,7 +579,7 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "which decides the same candidate; an accepting state lies in an SCC where _scc_acceptance found a "
      "lasso, a nontrivial SCC, so lasso(s) is never None there: the mutant never refutes and never reaches "
      "accepts(aut, None); only the time differs"),
-    # seeds 9 and 10 (h1)
+    # from the seed-9 and seed-10 samples (after their first run)
     ("ltlkit/translate.py", "one = single_mark(tgba) if k >= 1 else None",
      "single_mark returns None when num_sets < 2 (its first test), so for k of 0 or 1 the guard gives None either way"),
     ("ltlkit/translate.py", "one = single_mark(tgba) if k > 0 else None",
@@ -625,13 +625,13 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "accepting holds Python bools (accepts() returns `... is not None`, _scc_acceptance's default and "
      "_complete's sink are the literal False) and complement is the literal True or False: for two bools, "
      "which are singletons, `is not` is `!=`"),
-    # seed 101 (h1, a training draw)
+    # from the seed-101 training draw
     ("ltlkit/ltl2tgba.py", "if mask ^ b and mask & m:",
      "b is the bit of one G formula (fbit: a power of two) and m holds only bits of its proper subformulas "
      "(_note_stronger: its G disjuncts and the formulas that imply them), so b & m == 0. When mask lacks b, "
      "so does out, and out &= ~b changes nothing; when mask has b, mask ^ b is 0 only for mask == b, where "
      "mask & m is b & m == 0: the two tests drop the same bits"),
-    # training seed 102 (h4)
+    # from the seed-102 training draw
     ("ltlkit/simulation.py", "+            if rep[p] >= p:",
      "rep starts as the identity and the loop only sets rep[q] to some p < q (earlier[q] holds p < q), so "
      "rep[p] <= p for every p when it is read (the root swap comes after the loop): >= p is == p"),
@@ -641,12 +641,12 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/sccreduce.py", "frozenset(r[j] for j in e.marks if j in r) ^ frozenset(range(len(r), width))",
      "r numbers the needed marks 0 .. len(r) - 1 (enumerate), so the renumbered marks and range(len(r), "
      "width) are disjoint and ^ is |"),
-    # from the training draw of seed 103 (h3)
+    # from the seed-103 training draw
     ("ltlkit/simplify.py", "target = cf[ -1] if kf == fm.EVENTUALLY",
      "kf is F on that branch, and F has one child: cf[-1] is cf[0]"),
     ("ltlkit/simplify.py", "fm.F(fm.G(_and([x.children[ -1].children[0] for x in fgs",
      "every x in fgs is an F, which has one child: children[-1] is children[0]"),
-    # from the seed-13 and seed-14 samples drawn at 8d4399e (h4)
+    # from the seed-13 and seed-14 samples
     ("ltlkit/sccreduce.py", "+            if any(i is not j and all(j in m for m in marks if i in m) for i in need):",
      "i and j are both taken from the one list need (the outer loop restarts after need is rebuilt), whose "
      "values are distinct: i is j exactly when they are the same entry, that is when i == j"),
@@ -658,10 +658,8 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/simulation.py", "+        if t1 < tables[j]:",
      "t1 starts as tables[j], a truth table (a non-negative int), and changes only by t1 &= ~x, which keeps "
      "a submask of t1: t1 <= tables[j] always, so t1 < tables[j] exactly when t1 != tables[j]"),
-    # seed 13 (h2)
     ("ltlkit/optimal.py", "if n % k <= 0 and all(cyc[i] == cyc[i % k]",
      "n and k are positive ints (k in range(1, n + 1)), so n % k >= 0 and <= 0 is == 0"),
-    # round 3, seeds 13 and 14 (h1)
     ("ltlkit/simplify.py", "r = _gf(x.children[ -1].children[0])  # G X F f = GF f",
      "x is X or X[!] on that branch, which has one child: children[-1] is children[0]"),
     ("ltlkit/semantics.py", "+    if k <= fm.AND:",

@@ -508,7 +508,7 @@ def test_the_product_reads_every_edge_of_the_right_state_after_an_incompatible_o
     assert {(both.origins[e.src], both.origins[e.dst]) for e in both.edges} == {((0, 0), (0, 1)), ((0, 1), (0, 1))}
 
 
-# -- round 3 (seeds 13/14): optimal.py -----------------------------------------------------------------------
+# -- survivors of the seed-13 and seed-14 samples ----------------------------------------------------
 
 
 @pytest.mark.parametrize("search", [optimal_lasso, naive_optimal_lasso])

@@ -646,6 +646,8 @@ def test_transient_states_are_the_states_on_no_cycle(aut):
     assert transient_states(aut) == expected
 
 
+# -- survivors of the seed-13 and seed-14 samples -----------------------------------------------
+
 def test_an_accepting_scc_numbered_above_256_keeps_its_marks():
     """An accepting 2-cycle 0 <-> 1 (both sets on each edge) at the initial state, before a chain of 298
     states: strongly_connected numbers components as they close, so the cycle's is 298, not a cached
