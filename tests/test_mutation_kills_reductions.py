@@ -675,3 +675,86 @@ def test_a_conjunct_implied_by_an_earlier_one_leaves_the_later_conjuncts_in():
     f = parse("!(X p0 U p1) & !X(p1 M p0) & X[!] y")
     g = simplify_by_containment(f)
     assert all(holds(g, w) == holds(f, w) for w in short_lassos(("p0", "p1", "y"), prefix=1, cycle=1))
+
+
+# -- survivors of the full run of ltlkit/sccreduce.py (every mutant) ------------------------------
+
+def test_edges_leaving_an_scc_do_not_count_for_its_acceptance():
+    """State 0's loop carries set 0 only, so its SCC is rejecting; its edge to state 1 carries set 1,
+    but that edge is transient and says nothing about the SCC.  _scc_reference (networkx) gives width 1
+    and calls the loop rejecting (no mark).  (Survivor: ``comp[e.src] >= comp[e.dst]`` when collecting
+    the internal edges, which, components being numbered in reverse topological order, counted every
+    edge leaving an SCC as internal: set 1 made the SCC look accepting, width 2, the loop kept set 0.)"""
+    t = Label.true()
+    aut = Automaton(aps=("a",), num_states=2, initial=0, num_sets=2,
+                    edges=[(0, 0, t, (0,)), (0, 1, t, (1,)), (1, 1, t, (0, 1))])
+    red = reduce_marks_per_scc(aut)
+    width, kind = _scc_reference(aut)
+    assert kind[(0, 0, t)] == "rejecting" and red.num_sets == width == 1
+    assert [e.marks for e in red.out(0) if e.dst == 0] == [frozenset()]
+    assert _same_language(red, aut)
+
+
+def test_a_mark_equal_to_two_others_leaves_one_of_the_three():
+    """Sets 0, 1 and 2 are on the same edges of the only SCC (the a-loop; the !a-loop has none): each
+    is implied by the others, so one suffices (_scc_reference: width 1).  (Survivor: ``changed = False``
+    after a drop in _needed, which stopped after dropping one of the three: width 2.)"""
+    a = Label.literal(0)
+    aut = Automaton(aps=("a",), num_states=1, initial=0, num_sets=3,
+                    edges=[(0, 0, a, (0, 1, 2)), (0, 0, ~a, ())])
+    red = reduce_marks_per_scc(aut)
+    assert red.num_sets == _scc_reference(aut)[0] == 1
+    assert sorted((str(e.label), sorted(e.marks)) for e in red.edges) == sorted([(str(a), [0]), (str(~a), [])])
+    assert _same_language(red, aut)
+
+
+def test_an_scc_needing_fewer_marks_gets_the_other_sets_on_every_internal_edge():
+    """The documented form: inside an accepting SCC the needed marks are renumbered from 0 "and the
+    other sets are on every internal edge".  State 0's SCC needs both sets (width 2 = num_sets); in
+    state 1's, every edge with set 0 has set 1, so only set 0 is needed and set 1 goes on every internal
+    edge, the unmarked !a & !b loop too: the marks grow there and shrink nowhere.  (Survivor: the
+    "every edge keeps its marks" shortcut tested with ``m >= e.marks``, which returned ``aut`` itself.)"""
+    a, b, t = Label.literal(0), Label.literal(1), Label.true()
+    aut = Automaton(aps=AB, num_states=2, initial=0, num_sets=2, edges=[
+        (0, 0, a, (0,)), (0, 0, ~a, (1,)), (0, 1, t, ()),
+        (1, 1, a, (0, 1)), (1, 1, ~a & b, (1,)), (1, 1, ~a & ~b, ())])
+    red = reduce_marks_per_scc(aut)
+    assert red is not aut and red.num_sets == 2
+    assert all(1 in e.marks for e in red.out(1))
+    assert _same_language(red, aut)
+
+
+def test_the_input_comes_back_with_more_than_256_sets_when_no_mark_changes():
+    """The documented shortcut (``aut`` itself when no mark and not ``num_sets`` changes) with 257
+    sets, above CPython's cached small ints: one state, 11 loops, set j on the loops of the j-th
+    5-subset of them.  No two of these subsets contain each other and none is all 11, so every set is
+    needed, renumbered to itself.  (Survivor: ``width is k``: ``len`` builds a new 257, another object
+    than ``aut.num_sets``, so a copy came back.)"""
+    subsets = list(itertools.combinations(range(11), 5))[:257]
+    loops = [(0, 0, Label.true(), [j for j, s in enumerate(subsets) if i in s]) for i in range(11)]
+    aut = Automaton(aps=("a",), num_states=1, initial=0, num_sets=257, edges=loops)
+    assert reduce_marks_per_scc(aut) is aut
+
+
+def test_a_merged_transient_state_takes_none_of_its_own_edges_along():
+    """State 1 (initial, transient) moves as state 0 does (everything to 0), so it merges into 0, and
+    only 0's own edges remain: its unmarked loop, so the language is empty, as the input's (its only
+    cycle is that loop).  (Survivor: ``target[e.src] <= e.src`` when keeping edges, which also kept the
+    merged state's edges, redirected: a marked loop on 0, accepting every word.)"""
+    t = Label.true()
+    aut = Automaton(aps=("a",), num_states=2, initial=1, num_sets=1, edges=[(0, 0, t, ()), (1, 0, t, (0,))])
+    red = merge_transient(aut)
+    assert red.num_states == 1 and not any(e.marks for e in red.edges)
+    assert _same_language(red, aut) and not any(accepts(red, w) for w in short_lassos(("a",)))
+
+
+def test_moves_to_other_destinations_are_not_the_same_moves():
+    """_same_moves (the oracle of test_merge_transient_leaves_no_transient_state_with_another_states_moves)
+    compares destination sets first: moves to {0, 1} and to {0} differ, either way round.  (Survivor:
+    ``a.keys() >= b.keys()``, which looked up the missing destination and raised KeyError; within
+    merge_transient it cannot differ, as only states of one bucket, keyed by the destination set, are
+    compared.)"""
+    from ltlkit.sccreduce import _same_moves
+    t = Label.true()
+    assert not _same_moves({0: t, 1: t}, {0: t}) and not _same_moves({0: t}, {0: t, 1: t})
+    assert _same_moves({0: t, 1: t}, {1: t, 0: t})
