@@ -679,6 +679,27 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/containment.py", "if len(_words) >= 1_000:",
      "only empties the memo of sample words one alphabet earlier; _sample rebuilds them the same way, from "
      "a fresh random.Random(1729) and the alphabet alone"),
+    # from the full run of ltlkit/sccreduce.py (every mutant)
+    ("ltlkit/sccreduce.py", "+    return [size[c] <= 1 and not loop[s]",
+     "size[c] counts the states whose component is c, and c is state s's own component, so size[c] >= 1 "
+     "and <= 1 is == 1"),
+    ("ltlkit/sccreduce.py", "+        if comp[e.src] <= comp[e.dst]:",
+     "strongly_connected labels components in reverse topological order (see the `c > comp[e.dst]` entry), "
+     "so an edge between components goes from a higher label to a lower one: <= holds exactly when the "
+     "labels are equal"),
+    ("ltlkit/sccreduce.py", "+    if width >= k and all(m == e.marks",
+     "k >= 1 there (k == 0 returned), and width is the largest of 1 and the sizes of the rank dicts, whose "
+     "keys are marks in range(k): width <= k, so >= is =="),
+    ("ltlkit/sccreduce.py", "+                need = [x for x in need if x is not j]",
+     "x and j both come from the one list need (the for loop walks need and breaks right after it is "
+     "rebuilt; the rebuilt list keeps the same objects), whose values are distinct: x is j exactly when "
+     "x == j"),
+    ("ltlkit/sccreduce.py", "+                continue\n     return need",
+     "both scan need in ascending order, dropping a mark when another remaining one is on all its edges, "
+     "until a pass drops nothing; either way a mark stays exactly when no mark's edge set is strictly "
+     "inside its own and no later mark has the same edge set (the last of such a class can be dropped "
+     "only by an earlier member, which an ascending scan drops first; every other mark is dropped when "
+     "checked while that one remains), and the list keeps its order: continue only drops more per pass"),
 ]
 
 
