@@ -675,3 +675,25 @@ def test_a_conjunct_implied_by_an_earlier_one_leaves_the_later_conjuncts_in():
     f = parse("!(X p0 U p1) & !X(p1 M p0) & X[!] y")
     g = simplify_by_containment(f)
     assert all(holds(g, w) == holds(f, w) for w in short_lassos(("p0", "p1", "y"), prefix=1, cycle=1))
+
+
+# -- survivors of the seed-15 and seed-16 samples ---------------------------------------------------
+
+def test_the_sample_words_refute_pairs_that_only_a_varying_word_refutes(monkeypatch):
+    """_sample's words are the constant ones "and seeded random lassos" (its docstring), and the
+    filter refutes a pair that a sample word satisfies f and not g before any translation (the
+    comment in contained()).  ``F a ⊆ G a``, ``a ⊆ X a`` and ``X a ⊆ a`` fail, but only on a word whose
+    letters vary (each constant word satisfies both sides or neither): the random lassos refute them,
+    so contained() answers False with the translator replaced by one that fails.  Fresh memos, so the
+    sample is built here.  (Survivor, seed 15: ``for _ in []``, no random lasso: every pair above went
+    to the translator.)"""
+    from ltlkit import containment
+
+    def no_translation(*args, **kwargs):
+        raise AssertionError("translated a pair that the sample words refute")
+
+    for memo in ("_verdicts", "_words", "_signatures", "_samples"):
+        monkeypatch.setattr(containment, memo, {})
+    monkeypatch.setattr(containment, "ltl_to_tgba", no_translation)
+    for f, g in [("F a", "G a"), ("a", "X a"), ("X a", "a")]:
+        assert not contained(parse(f), parse(g)), (f, g)

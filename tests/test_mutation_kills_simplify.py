@@ -298,3 +298,18 @@ def test_of_two_operands_that_imply_each_other_a_boolean_one_is_kept(text, boole
     g = simplify(parse(text))
     assert g == x, (text, str(g))
     assert _same_meaning(g, parse(text))
+
+
+# -- survivors of the seed-15 and seed-16 samples ---------------------------------------------------
+
+def test_globally_of_a_release_is_globally_of_its_right_operand():
+    """G(a R b) = G b, through nested releases on the right (a R b holds wherever G b does, and implies
+    b now), and G(a W b) = G(a | b) (a W b implies a | b now, and G(a | b) makes each a W b hold): the
+    rules of _rule's G branch, exact results, the meaning kept on the lassos over {a, b, c}.
+    (Survivor, seed 16: ``elif x.kind is not fm.RELEASE``, which left G(a R b) as it was and took G(a W b)
+    into the release branch instead of the weak-until one.)"""
+    cases = {"G(a R b)": "G b", "G(a R (c R b))": "G b", "G(a W b)": "G(a | b)"}
+    for text, expected in cases.items():
+        g = simplify(parse(text))
+        assert g == parse(expected), (text, str(g))
+        assert _same_meaning(g, parse(text)), text

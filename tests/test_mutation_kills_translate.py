@@ -820,3 +820,21 @@ def test_a_spot_acceptance_read_at_run_time_is_compared_by_value(monkeypatch):
         translate("G F a", backend="spot", acceptance=acceptance)  # the stand-in's answer: not the point
     assert calls[0] == calls[1] != calls[2], calls
     assert "BA" in calls[0] and "sbacc" in calls[0] and "BA" not in calls[2], calls
+
+
+# -- survivors of the seed-15 and seed-16 samples ---------------------------------------------------
+
+def test_the_formulas_implying_a_nested_g_are_a_union_of_bits():
+    """_note_stronger: ``G h`` is implied by each ``G`` disjunct of ``h`` and by every formula that
+    implies that disjunct, a union of their bits.  In ``G(a | G(b | G c)) & X(b | G c)`` the next
+    obligations ``G(a | G(b | G c))`` and ``b | G c`` meet, and ``b | G c`` does not imply the former: it
+    must stay (the word ``({a} {b})^ω`` satisfies ``b | G c`` at position 1 and breaks ``G(b | G c)``
+    there, where a fails too).  Checked against ``holds`` on short lassos.  (Survivor, seed 16:
+    ``(1 << i) - stronger[...]``, which for ``G(b | G c)`` (bit 2, implied by ``G c``, bit 0) recorded
+    bits 0 and 1, the latter ``b | G c``'s, and dropped the outer G from that state.)"""
+    from ltlkit import holds
+    from ltlkit.ltl2tgba import ltl_to_tgba
+    f = parse("G(a | G(b | G c)) & X(b | G c)")
+    aut = ltl_to_tgba(f)
+    assert all(accepts(aut, w) == holds(f, w) for w in _SHORT_WORDS)
+    assert not holds(f, Lasso([], [{"a"}, {"b"}])) and not accepts(aut, Lasso([], [{"a"}, {"b"}]))
