@@ -679,6 +679,30 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/containment.py", "if len(_words) >= 1_000:",
      "only empties the memo of sample words one alphabet earlier; _sample rebuilds them the same way, from "
      "a fresh random.Random(1729) and the alphabet alone"),
+    # from the seed-15 and seed-16 samples
+    ("ltlkit/simplify.py", "+        if len(cache) > 500001:",
+     "only decides when a classifier's memo is emptied, after cache[f] is read: classify returns that "
+     "value either way, and the rule is a pure bottom-up function of the formula (no bound, no history), "
+     "so the entries are recomputed the same"),
+    ("ltlkit/simplify.py", "+    if len(_cache) > 99999:",
+     "only empties the memo of simplify's results one entry earlier, after g is computed (g is returned "
+     "and cached either way); an evicted formula is recomputed by the same rules, equivalent to f (the "
+     "contract).  It can differ from the evicted result only if the rewrite memo _memo was emptied "
+     "meanwhile and a nested rewrite hit its depth bound, a call-history dependence the original has for "
+     "every formula not cached yet; no contract fixes which equivalent formula, nor when memos are emptied"),
+    ("ltlkit/containment.py", "+        words.append(Lasso([letter() for _ in range(rng.randint(0, 2))],",
+     "the sample words only filter (see the `rng.randint( 2, 3)` entry above): a refuted pair is not "
+     "contained (the word is a witness), every other pair is decided by translation or left undecided by "
+     "the bound as without the filter, so other random prefixes (at most two letters instead of three, "
+     "and the seeded stream shifted) change only the time"),
+    ("ltlkit/ltl2tgba.py", "+    step = max(1, 1999999 // n)",
+     "the block width only: each block sets dominated[lo:hi] from all n rows and its own columns, "
+     "independently of the other blocks, so any width >= 1 gives the same list (the docstring's 'about "
+     "two million pairs'); the memory differs by one column at most"),
+    ("ltlkit/ltl2tgba.py", "if self.ok is None or self.ok(p1 + p2, n1 | n2)]",
+     "flat() folds factors whose supports are disjoint (see the `n1 ^ n2` entry above: lists of more than "
+     "one factor come only from _conjoin's independent groups, whose supports include the positive "
+     "literals), so p1 & p2 == 0 and p1 + p2 == p1 | p2"),
 ]
 
 
