@@ -492,3 +492,30 @@ def test_the_heading_error_of_each_step_is_judged_against_that_steps_target():
     want = reference_qp(model, opts, [], state, targets, prev, np.zeros(2), None)
     for name, a, b in zip(["ubar", "xbar", "H", "g", "C", "lo", "hi", "lbox", "ubox"], got, want):
         assert a.shape == b.shape and close(a, b, scale=1.0 + np.abs(b[np.abs(b) < 1e19]).max(initial=0.0)), name
+
+
+# -- survivors of the seed-15 and seed-16 samples ----------------------------------------------------
+
+
+def test_the_heading_error_asks_whether_the_target_is_passed_as_seen_from_the_robots_position():
+    """"Passed" is judged with the target seen from the robot's current *position* (x, y), as the
+    reference's heading_error does.  The robot stands at (0, 1) facing +x, its nominal turns left at
+    1 rad/s; the target lies behind the prediction (bearing about -2.9 from it), not passed as seen from
+    (0, 1), so the error is taken within π of the turn so far (about 0.5 + 2.9).  Seen from (0, 0) the
+    prediction would have passed it, and the error would be wrapped (by -2π).  (Survivor, seed 15:
+    ``here = xbar[0, :1]``, which broadcast x for both coordinates.)"""
+    model = Unicycle(dt=0.5, max_speed=0.3)
+    opts = dict(horizon=1, max_obstacles=0, track_weight=1.0, terminal_weight=2.0, speed_weight=0.1,
+                turn_weight=0.2, rate_weight=0.5, heading_weight=1.0, safety_distance=0.2, slack_weight=300.0,
+                influence=2.0, linearization_speed=0.05, obstacle_cost="halfplane", paper_alpha=1.0,
+                paper_beta=0.5, stall_steps=0)
+    state, prev = np.array([0.0, 1.0, 0.0]), np.array([[0.08, 1.0]])
+    p1 = rollout(model, state, prev)[1, :2]
+    target = p1 + 0.05 * np.array([math.cos(-2.9), math.sin(-2.9)])
+    here = state[:2]
+    assert np.dot(p1 - target, target - here) <= 0 < np.dot(p1 - target, target - here[0])  # the two branches
+    rhc = controller(model, opts, [], prev, np.zeros(2))
+    got = rhc._build(state, target[None], None)
+    want = reference_qp(model, opts, [], state, target[None], prev, np.zeros(2), None)
+    for name, a, b in zip(["ubar", "xbar", "H", "g", "C", "lo", "hi", "lbox", "ubox"], got, want):
+        assert a.shape == b.shape and close(a, b, scale=1.0 + np.abs(b[np.abs(b) < 1e19]).max(initial=0.0)), name
