@@ -519,3 +519,16 @@ def test_the_heading_error_asks_whether_the_target_is_passed_as_seen_from_the_ro
     want = reference_qp(model, opts, [], state, target[None], prev, np.zeros(2), None)
     for name, a, b in zip(["ubar", "xbar", "H", "g", "C", "lo", "hi", "lbox", "ubox"], got, want):
         assert a.shape == b.shape and close(a, b, scale=1.0 + np.abs(b[np.abs(b) < 1e19]).max(initial=0.0)), name
+
+
+def test_the_documented_default_settings():
+    """The defaults are documented: ``RHCSettings``'s docstring lists each field's ``default`` (built by
+    ``ltlkit.fields.documented``), and the controller without options uses them.  (Survivors, seed 15:
+    ``rate_weight``'s default 0.1 changed to 1.1, ``max_iter``'s 200 to 201.)"""
+    s = RecedingHorizonController(Unicycle()).settings
+    assert (s.horizon, s.track_weight, s.terminal_weight, s.speed_weight, s.turn_weight, s.rate_weight,
+            s.heading_weight, s.safety_distance, s.slack_weight, s.max_obstacles, s.influence,
+            s.linearization_speed, s.obstacle_cost, s.paper_alpha, s.paper_beta, s.stall_steps,
+            s.stall_distance, s.max_iter, s.eps_abs) == \
+        (6, 1.0, 8.0, 0.02, 0.02, 0.1, 0.3, 0.3, 2e3, 8, 2.0, 0.05, "halfplane", 2.0, 1.0, 4, 0.1, 200, 1e-6)
+    assert "rate_weight : float, default 0.1" in type(s).__doc__ and "max_iter : int, default 200" in type(s).__doc__

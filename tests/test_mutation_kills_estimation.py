@@ -132,6 +132,16 @@ def test_the_documented_defaults():
     assert pf.particles.shape == (2000, 2) and np.allclose(pf.weights, 1 / 2000)
 
 
+def test_the_documented_rss_model_defaults():
+    """``RSSModel`` documents its defaults as the paper's ("paper defaults"; no range limit, "as in the
+    paper"), and the sensor model's sigma is the square root of R.  (Survivor, seed 15: the default
+    ``noise_variance`` 5.0 changed to 4.0.)"""
+    m = RSSModel()
+    assert (m.c, m.alpha, m.antenna_length, m.beam, m.lam, m.noise_variance, m.max_range) == \
+        (0.001, 1.96, 0.2, 40.0, 2.0, 5.0, None)
+    assert m.sigma == math.sqrt(5.0)
+
+
 @pytest.mark.parametrize("shrinkage", [0.0, -0.5, 1.0])
 def test_shrinkage_outside_zero_one_is_refused(shrinkage):
     with pytest.raises(OptionError):
