@@ -144,6 +144,9 @@ class SystemProduct:
     accepting : numpy.ndarray of bool
         Accepting product states.
 
+    The arrays (``system_index``, ``automaton_state``, ``src``, ``dst``,
+    ``cost``, ``initial``, ``accepting``) are read-only.
+
     Examples
     --------
     >>> from ltlkit import translate, optimal_lasso

@@ -568,3 +568,44 @@ def test_violations_exactly_the_tolerance_apart_are_equal_and_the_cheaper_cycle_
     weights = np.where(into_b, 1.0, np.where(into_c, less, 0.0))  # one weighted edge on each cycle
     best = optimal_lasso(product, violation=weights)
     assert (best.cycle_cost, best.violation) == (2.0, 1.0)
+
+
+# -- survivors of the seed-15 and seed-16 samples ----------------------------------------------------
+
+
+def test_an_accepting_cycle_out_of_reach_is_explained_as_no_run_from_the_start():
+    """``explain_no_run`` blames unreachable or unrepeatable accepting states only when no accepting product
+    state lies on a cycle; when one does (here, in the full product, over the unreachable system state c,
+    which loops with goal and x), the explanation is that no run *from the start* satisfies the mission.
+    From a, every run reaches b for ever, where goal holds and x never follows.  The premise is checked on
+    the product's edge lists by Floyd-Warshall.  (Survivor, seed 16: ``accepting % _on_cycle(...)``, zero
+    for booleans, which always gave the first explanation.)"""
+    ts = IndexedSystem.from_edges("abc", [("a", "b", 1), ("b", "b", 1), ("c", "c", 1)],
+                                  {"a": {"x"}, "b": {"goal"}, "c": {"goal", "x"}}, initial=["a"])
+    product = SystemProduct.build(ts, translate("G F goal & G (goal -> X x)"))
+    d = _distances(product)
+    on_cycle = [p for p in np.flatnonzero(product.accepting).tolist()
+                if any(v == p and math.isfinite(d[p][u]) for u, v in zip(product.src.tolist(), product.dst.tolist()))]
+    assert on_cycle and all(product.pair(p)[0] == "c" for p in on_cycle)
+    assert not any(math.isfinite(d[i][p]) for i in product.initial.tolist() for p in on_cycle)
+    with pytest.raises(NoAcceptingRun) as err:
+        optimal_lasso(product)
+    assert str(err.value).endswith("from the start") and "cannot be repeated" not in str(err.value)
+    # goal holds in x only, which no cycle visits: then the accepting states cannot be repeated
+    ts = IndexedSystem.from_edges("xy", [("x", "y", 1), ("y", "y", 1)], {"x": {"goal"}}, initial=["x"])
+    with pytest.raises(NoAcceptingRun, match="accepting product states are unreachable or cannot be repeated"):
+        optimal_lasso(SystemProduct.build(ts, translate("G F goal")))
+
+
+@pytest.mark.parametrize("how", ["build", "explore"])
+def test_the_products_arrays_are_read_only(how):
+    """``SystemProduct``'s docstring: its arrays are read-only (a plan's searches and the energy read
+    them; nobody may change a product under them).  (Survivor, seed 15: the loop that sets the flags made
+    to run over no array.)"""
+    ts = IndexedSystem.from_edges("ab", [("a", "b", 1), ("b", "a", 1)], {"b": {"goal"}}, initial=["a"])
+    p = getattr(SystemProduct, how)(ts, translate("G F goal"))
+    arrays = [p.system_index, p.automaton_state, p.src, p.dst, p.cost, p.initial, p.accepting]
+    assert all(len(a) for a in arrays)
+    for a in arrays:
+        with pytest.raises(ValueError, match="read-only"):
+            a[0] = a[0]
