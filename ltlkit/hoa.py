@@ -456,18 +456,19 @@ def _automaton(tree: Tree) -> Automaton:
             targets = [p for p in parts if isinstance(p, Token) and p.type == "INT"]
             if len(targets) != 1:
                 raise HOAError("universal branching (alternating automata) is not supported", _line(k))
+            (target,) = targets
             marks = state_marks
             for p in parts:
                 if isinstance(p, Tree) and p.data == "accsig":
                     _check_sets(p, declared_sets)
                     marks = marks | frozenset(remap[int(t)] for t in p.children if int(t) in remap)
                     edge_marks_used = True
-            dst = _state_number(targets[0], "edge target")
+            dst = _state_number(target, "edge target")
             if dst > max_state:
-                max_state, max_line = dst, targets[0].line
+                max_state, max_line = dst, target.line
             if len(edges) >= MAX_HOA_EDGES:
                 raise HOALimitError(f"more than the limit of {MAX_HOA_EDGES} edges "
-                                    "(ltlkit.limits.MAX_HOA_EDGES)", targets[0].line,
+                                    "(ltlkit.limits.MAX_HOA_EDGES)", target.line,
                                     limit="MAX_HOA_EDGES", maximum=MAX_HOA_EDGES)
             edges.append((s, dst, lab, marks))
     if num_states is None:

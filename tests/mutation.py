@@ -679,6 +679,10 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/containment.py", "if len(_words) >= 1_000:",
      "only empties the memo of sample words one alphabet earlier; _sample rebuilds them the same way, from "
      "a fresh random.Random(1729) and the alphabet alone"),
+    # from the seed-15 and seed-16 samples
+    ("ltlkit/hoa.py", 'isinstance(p, Token) and p.type >= "INT"]',
+     "the tokens of an edge after its label are INT (AND INT)* (hoa.lark; its accsig is a tree), and 'AND' "
+     "sorts before 'INT', so >= \"INT\" keeps the INT tokens alone, as == does"),
 ]
 
 
