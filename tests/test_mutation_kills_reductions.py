@@ -675,3 +675,80 @@ def test_a_conjunct_implied_by_an_earlier_one_leaves_the_later_conjuncts_in():
     f = parse("!(X p0 U p1) & !X(p1 M p0) & X[!] y")
     g = simplify_by_containment(f)
     assert all(holds(g, w) == holds(f, w) for w in short_lassos(("p0", "p1", "y"), prefix=1, cycle=1))
+
+
+# -- survivors of the seed-15 and seed-16 samples -----------------------------------------------
+
+def test_marks_per_scc_returns_the_automaton_itself_when_its_257_marks_are_all_needed():
+    """One state, 12 self-loops; mark ``j`` sits on the loops of the j-th 6-subset of the 12 (Sperner:
+    no mark's loops contain another's), so no mark implies another and every one is needed, renumbered
+    to itself: the docstring promises ``aut`` itself then.  (Survivor, seed 16: ``width is k``, false for
+    two equal ints above 256, which rebuilt an equal automaton.)"""
+    k = 257
+    subsets = list(itertools.combinations(range(12), 6))[:k]
+    edges = [(0, 0, Label.true(), [j for j in range(k) if e in subsets[j]]) for e in range(12)]
+    aut = Automaton(aps=("a",), num_states=1, initial=0, num_sets=k, edges=edges)
+    assert reduce_marks_per_scc(aut) is aut
+
+
+def test_a_simulation_step_is_skipped_when_the_states_squared_exceed_the_matrix_budget():
+    """600 states, 65 edges (a star 0 -> 1..32 with self-loops): above _SMALL edges the vectorised
+    relation is used, and its documented bound counts the states squared (360 000) as well as eight
+    times states x edges (312 000).  With ``matrix_budget`` one below n * n no step runs, so the
+    automaton (567 unreachable states, which any step would trim) comes back as it is.  (Survivor,
+    seed 16: ``n // n`` for ``n * n``, which ran the step.)"""
+    n, t = 600, Label.true()
+    edges = [(0, 0, t, (0,))] + [(0, i, t, (0,)) for i in range(1, 33)] + [(i, i, t, (0,)) for i in range(1, 33)]
+    aut = Automaton(aps=("a",), num_states=n, initial=0, num_sets=1, edges=edges)
+    assert aut.num_edges > 64 and 8 * n * aut.num_edges < n * n - 1
+    assert reduce_by_simulation(aut, reverse=False, matrix_budget=n * n - 1) is aut
+
+
+def test_an_initial_state_numbered_above_256_merges_with_its_lower_numbered_equivalent():
+    """States 300 and 301 (initial) go to 300 on ``a`` and to 301 on ``!a``, all marks on each edge:
+    they simulate each other, so the first direct step merges them and gives the one-state universal
+    automaton (the padding states 0..299, a self-loop each with its own mark, are unreachable; one
+    round, as trimming renumbers the states 0 and 1, where `is` and `==` agree).  (Survivor,
+    seed 16: ``r is root`` in _classes: the representative 300 taken from the relation is not the int
+    object in ``rep[300]``, so state 300 kept its own class and nothing was merged.)"""
+    a, n, k = Label.literal(0), 302, 300
+    full = tuple(range(k))
+    edges = [(301, 300, a, full), (301, 301, ~a, full), (300, 300, a, full), (300, 301, ~a, full)]
+    aut = Automaton(aps=("a",), num_states=n, initial=301, num_sets=k,
+                    edges=edges + [(i, i, a, (i,)) for i in range(k)])
+    assert {(300, 301), (301, 300)} <= direct_simulation(aut)
+    red = reduce_by_simulation(aut, reverse=False, max_rounds=1)
+    assert (red.num_states, red.num_edges) == (1, 1) and red.out(0)[0].label.is_true
+
+
+def _brute_reverse_simulation(aut) -> set[tuple[int, int]]:
+    """The greatest reverse simulation by its definition, letter by letter: (q, p) survives while every
+    in-edge of q on a letter is matched by an in-edge of p on it with at least its marks from a state
+    that reverse-simulates q's source; the initial state only by itself, and on state-based automata
+    p carries at least q's own marks."""
+    n, num = aut.num_states, len(aut.aps)
+    into = [[(truth_table(e.label, num), e.marks, e.src) for e in aut.edges if e.dst == s] for s in range(n)]
+    rel = {(q, p) for q in range(n) for p in range(n)
+           if q == p or (q != aut.initial
+                         and (not aut.state_based or aut.state_marks(q) <= aut.state_marks(p)))}
+    changed = True
+    while changed:
+        changed = False
+        for q, p in sorted(rel):
+            if not all(any(y >> x & 1 and m <= m2 and (s, s2) in rel for y, m2, s2 in into[p])
+                       for t, m, s in into[q] for x in range(1 << num) if t >> x & 1):
+                rel.discard((q, p))
+                changed = True
+    return rel
+
+
+def test_reverse_simulation_lets_a_state_with_more_own_marks_simulate():
+    """0 -a-> 1 and 0 -a-> 2, state 1 (no mark) and 2 (mark 0) each with a true self-loop: 2 reverse-
+    simulates 1 (the same in-edges, and its own marks include 1's), not the converse, as the brute force
+    says.  (Survivor, seed 16: ``a == b`` for ``a <= b`` in _allowed, which kept only pairs with equal
+    own marks; random automata rarely have such a pair, so the case is explicit.)"""
+    a, t = Label.literal(0), Label.true()
+    sba = Automaton(aps=("a",), num_states=3, initial=0, num_sets=1, state_based=True,
+                    edges=[(0, 1, a, ()), (0, 2, a, ()), (1, 1, t, ()), (2, 2, t, (0,))])
+    rel = reverse_simulation(sba)
+    assert rel == _brute_reverse_simulation(sba) and (1, 2) in rel and (2, 1) not in rel
