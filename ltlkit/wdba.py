@@ -286,7 +286,7 @@ def _normal_acceptance(n: int, edges, accepting: list[bool], care: Label, num_ap
         for d in succ[c]:
             preds[d].append(c)
     ready = deque(c for c in range(count) if pending[c] == 0)
-    colour = [0] * count
+    colour: dict[int, int] = {}  # filled successors first: every SCC's before a predecessor reads it
     while ready:
         c = ready.popleft()
         m = min([least[c]] + [colour[d] for d in succ[c]])
