@@ -679,6 +679,18 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/containment.py", "if len(_words) >= 1_000:",
      "only empties the memo of sample words one alphabet earlier; _sample rebuilds them the same way, from "
      "a fresh random.Random(1729) and the alphabet alone"),
+    # from the seed-15 and seed-16 samples
+    ("ltlkit/wdba.py", "+            if work[ -1] < 0:",
+     "work is the one-element list [LABEL_WORK] that _powerset makes (the only caller passing one), so "
+     "work[-1] is work[0]"),
+    ("ltlkit/wdba.py", "+            if pending[p] <= 0:",
+     "pending[p] starts at len(succ[p]) and preds lists p once per successor SCC (succ holds sets), so it "
+     "is decremented exactly len(succ[p]) times: it never goes below 0, and <= 0 is == 0"),
+    ("ltlkit/simulation.py", "step = _reverse_step(aut, budget, matrix_budget, trimmed=False)",
+     "aut there is a _direct_step result, by induction a trim() result, and trim returns such an automaton "
+     "as it is (reachable useful states in breadth-first order), except an empty one, which it copies "
+     "equal (one state, no edge, the same aps, sets, origins, name): trimmed=False returns trim(aut), an "
+     "equal automaton, where True returns aut; the caller holds no other reference to tell them apart"),
 ]
 
 
