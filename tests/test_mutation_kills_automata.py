@@ -550,3 +550,39 @@ def test_moore_refinement_stops_with_more_than_256_classes():
     assert wdba is not None and wdba.num_states == n
     assert accepts(wdba, Lasso([], [{"a"}] + [set()] * (n - 1)))
     assert not accepts(wdba, Lasso([], [{"a"}] + [set()] * (n - 2)))
+
+
+# -- survivors of the full run of ltlkit/degeneralize.py (h3) --
+
+
+def test_the_accepting_level_above_256_is_recognized():
+    """With k = 257 sets, state 0 enters state 1 by an edge carrying every set, and 1 returns by an
+    unmarked edge: both in one accepting SCC, the word ``a^omega`` is accepted (every set on every
+    second step).  The counter reaches level 257 by ``nxt += 1``, an int equal to ``k`` but not the
+    same object (CPython caches only -5..256), and state ``(1, 257)`` must still be accepting.
+    (Survivor, full run: ``{0} if level is k``, whose automaton accepted nothing.)"""
+    from ltlkit import Lasso
+    k, t = 257, Label.true()
+    aut = Automaton(aps=("a",), num_states=2, initial=0, num_sets=k,
+                    edges=[(0, 1, t, range(k)), (1, 0, t, ())])
+    word = Lasso([], [{"a"}])
+    assert accepts(aut, word)
+    ba = degeneralize(aut)
+    assert sorted(ba.origins) == [(0, 0), (1, k)]
+    assert accepts(ba, word)
+
+
+def test_single_mark_does_not_shrink_one_over_the_default_budget():
+    """single_mark's docstring: ``E`` is shrunk only when ``|E|`` times the SCC's edge count is at
+    most ``max_work`` (default 40_000).  A ring of 181 edges (the first carrying set 0, the second
+    set 1) plus 40 unmarked self-loops: the self-loops lie on cycles missing set 0, so ``E`` is the
+    181 ring edges, the SCC has 221 edges, and 181 * 221 = 40_001 is one over the budget: every ring
+    edge stays marked (a shrink would keep one).  (Survivor, full run: ``max_work: int = 40001``.)"""
+    assert 181 * 221 == 40_001
+    n, t = 181, Label.true()
+    ring = [(i, (i + 1) % n, t, {0} if i == 0 else {1} if i == 1 else ()) for i in range(n)]
+    loops = [(i, i, t, ()) for i in range(40)]
+    aut = Automaton(aps=("a",), num_states=n, initial=0, num_sets=2, edges=ring + loops)
+    red = single_mark(aut)
+    assert sorted((e.src, e.dst) for e in red.edges if e.marks) == sorted((s, d) for s, d, _, _ in ring)
+    assert sum(1 for e in single_mark(aut, max_work=40_001).edges if e.marks) == 1
