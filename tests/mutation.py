@@ -738,6 +738,16 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "as it is (reachable useful states in breadth-first order), except an empty one, which it copies "
      "equal (one state, no edge, the same aps, sets, origins, name): trimmed=False returns trim(aut), an "
      "equal automaton, where True returns aut; the caller holds no other reference to tell them apart"),
+    # from the full run of ltlkit/degeneralize.py (h3)
+    ("ltlkit/degeneralize.py", "{0} if level >= k else ()",
+     "levels lie in 0..k (fresh() returns k or a count that stops at k, the entry level is 0 or fresh(), and the "
+     "in-SCC counter stops at k), so level >= k is level == k"),
+    ("ltlkit/degeneralize.py", "+            elif comp[d] < comp[q]:",
+     "strongly_connected labels components in reverse topological order, so an edge q -> d between two "
+     "components has comp[d] < comp[q] (test_components_are_numbered_in_reverse_topological_order): != is <"),
+    ("ltlkit/degeneralize.py", "+    accepting = {c for c, m in seen.items() if m == full}",
+     "m is a union of edge marks, which Automaton keeps within range(num_sets) = full, so m <= full and "
+     ">= full is == full"),
 ]
 
 
