@@ -550,3 +550,48 @@ def test_moore_refinement_stops_with_more_than_256_classes():
     assert wdba is not None and wdba.num_states == n
     assert accepts(wdba, Lasso([], [{"a"}] + [set()] * (n - 1)))
     assert not accepts(wdba, Lasso([], [{"a"}] + [set()] * (n - 2)))
+
+
+# -- survivors of the full run of ltlkit/degeneralize.py (h4) --
+
+
+def _two_state_cycle_after_300_isolated_states():
+    """States 0..299 unreachable and edgeless, then the cycle ``300 -{0}-> 301 -{1}-> 300`` (initial
+    300, labels true): it accepts every word, and the SCC of the cycle gets the label 300 (Tarjan
+    numbers the 300 isolated states first), an int above 256, so two equal labels read from the list
+    of labels at different positions are different objects."""
+    from ltlkit.graph import strongly_connected
+    t = Label.true()
+    aut = Automaton(aps=("a",), num_states=302, initial=300, num_sets=2,
+                    edges=[(300, 301, t, {0}), (301, 300, t, {1})])
+    comp = strongly_connected(302, [e.src for e in aut.edges], [e.dst for e in aut.edges]).tolist()
+    assert comp[300] == comp[301] > 256 and comp[300] is not comp[301]
+    return aut
+
+
+def test_single_mark_finds_accepting_cycle_in_scc_labelled_above_256():
+    """Both edges of the cycle are needed for both sets, so single_mark must keep an accepting
+    cycle: the result accepts the word it accepted before.  (Survivor, full run: ``comp[s] is
+    comp[d]`` in ``_accepting_cycle`` drops the two edges between distinct states, sees no accepting
+    cycle, marks nothing, and the result accepts nothing.)"""
+    from ltlkit import Lasso
+    aut = _two_state_cycle_after_300_isolated_states()
+    word = Lasso([], [set()])
+    assert accepts(aut, word)
+    one = single_mark(aut)
+    assert one is not None and one.num_sets == 1
+    assert accepts(one, word)
+
+
+def test_degeneralize_advances_level_inside_scc_labelled_above_256():
+    """The counter goes (300, 0) -> (301, 1) -> (300, 2), accepting, so the Büchi automaton accepts the
+    word the TGBA accepts.  (Survivor, full run: ``comp[d] is not comp[q]`` takes the edges between
+    the two states for SCC entries and restarts the level each time, at 1 after the {0} edge and at
+    0 after the {1} edge: level 2 is never reached and the result accepts nothing.)"""
+    from ltlkit import Lasso
+    aut = _two_state_cycle_after_300_isolated_states()
+    word = Lasso([], [set()])
+    assert accepts(aut, word)
+    ba = degeneralize(aut)
+    assert ba.num_sets == 1 and ba.state_based
+    assert accepts(ba, word)
