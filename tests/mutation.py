@@ -738,6 +738,13 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "as it is (reachable useful states in breadth-first order), except an empty one, which it copies "
      "equal (one state, no edge, the same aps, sets, origins, name): trimmed=False returns trim(aut), an "
      "equal automaton, where True returns aut; the caller holds no other reference to tell them apart"),
+    # from the full run of ltlkit/degeneralize.py (h4)
+    ("ltlkit/degeneralize.py", "+    return any(len(m) >= k for m in seen.values())",
+     "m is a union of edge marks, which Automaton checks to lie in 0..num_sets-1, and single_mark passes "
+     "k = aut.num_sets: len(m) <= k always, so >= k is == k"),
+    ("ltlkit/degeneralize.py", "+        if comp[e.src] == comp[e.dst] and not e.marks == full:",
+     "full is frozenset(range(k)) and Automaton checks every edge's marks (a frozenset) to lie in 0..k-1, "
+     "so e.marks >= full holds exactly when e.marks == full"),
 ]
 
 
