@@ -748,6 +748,13 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/degeneralize.py", "+    accepting = {c for c, m in seen.items() if m == full}",
      "m is a union of edge marks, which Automaton keeps within range(num_sets) = full, so m <= full and "
      ">= full is == full"),
+    # from the full run of ltlkit/degeneralize.py (h4)
+    ("ltlkit/degeneralize.py", "+    return any(len(m) >= k for m in seen.values())",
+     "m is a union of edge marks, which Automaton checks to lie in 0..num_sets-1, and single_mark passes "
+     "k = aut.num_sets: len(m) <= k always, so >= k is == k"),
+    ("ltlkit/degeneralize.py", "+        if comp[e.src] == comp[e.dst] and not e.marks == full:",
+     "full is frozenset(range(k)) and Automaton checks every edge's marks (a frozenset) to lie in 0..k-1, "
+     "so e.marks >= full holds exactly when e.marks == full"),
 ]
 
 
