@@ -550,3 +550,75 @@ def test_moore_refinement_stops_with_more_than_256_classes():
     assert wdba is not None and wdba.num_states == n
     assert accepts(wdba, Lasso([], [{"a"}] + [set()] * (n - 1)))
     assert not accepts(wdba, Lasso([], [{"a"}] + [set()] * (n - 2)))
+
+
+# -- survivors of the full run of ltlkit/degeneralize.py (h1) --
+
+def test_degeneralize_takes_aut_by_keyword_and_order_only_by_keyword():
+    """The signature ``degeneralize(aut, *, order=None)``: ``aut`` may be passed by name and ``order``
+    only by name.  (Survivor: ``/`` for ``*``, which made ``aut`` positional-only and ``order``
+    positional.)"""
+    aut = Automaton(aps=("a",), num_states=1, initial=0, num_sets=2, edges=[(0, 0, Label.true(), {0, 1})])
+    assert degeneralize(aut=aut).num_sets == 1
+    with pytest.raises(TypeError):
+        degeneralize(aut, (1, 0))
+
+
+def test_degeneralize_enters_an_scc_numbered_above_256_at_its_fresh_level():
+    """0 enters the SCC {1, 2} (1 -{0}-> 2, 2 -> 1 unmarked, 2 -{1}-> 2) of k = 2 sets, and 1 has 300
+    dead-end successors, which the SCC numbering (sinks first) puts before the SCC: its id is 300.
+    1 is re-entered from inside its SCC by an unmarked edge, so it is not always full and the entry
+    takes the level of the entering marks, 0; inside, (1, 2) is unreachable (the only edge into 1
+    carries no mark), so the SCC has the five copies (1, 0), (1, 1), (2, 0), (2, 1), (2, 2).
+    (Survivor: ``comp[e.src] is comp[e.dst]`` in the always-full pass: two equal ids above 256 are
+    different objects, 1 looked always full, was entered at level 2 and got a sixth copy (1, 2).)"""
+    t = Label.true()
+    edges = [(0, 1, t, ()), (1, 2, t, {0}), (2, 1, t, ()), (2, 2, t, {1})] + [(1, 3 + i, t, ()) for i in range(300)]
+    aut = Automaton(aps=("a",), num_states=303, initial=0, num_sets=2, edges=edges)
+    ba = degeneralize(aut)
+    assert sorted(o for o in ba.origins if o[0] in (1, 2)) == [(1, 0), (1, 1), (2, 0), (2, 1), (2, 2)]
+    assert ba.num_states == 1 + 5 + 300
+
+
+def test_single_mark_with_300_sets_marks_the_loop_that_carries_them_all():
+    """One state, one self-loop carrying all of k = 300 sets: the loop is an accepting cycle, so
+    single_mark marks it and the result accepts ``true^ω`` like the input.  (Survivor:
+    ``len(m) is k`` in ``_accepting_cycle``: 300 is not cached, so no cycle looked accepting and
+    nothing was marked.)"""
+    from ltlkit import Lasso
+    aut = Automaton(aps=("a",), num_states=1, initial=0, num_sets=300,
+                    edges=[(0, 0, Label.true(), set(range(300)))])
+    red = single_mark(aut)
+    assert [e.marks for e in red.edges] == [frozenset({0})]
+    assert accepts(red, Lasso([], [set()])) and accepts(aut, Lasso([], [set()]))
+
+
+def test_degeneralize_enters_at_level_k_when_the_entering_edge_carries_all_300_sets():
+    """0 enters 1 by an edge carrying all of k = 300 sets; 1 loops with all sets and without any,
+    so it is not always full and ``fresh`` counts the entering marks up to level k = 300 (accepting).
+    The result is (0, 0), (1, 300), (1, 0) and accepts ``true^ω``.  (Survivor: ``nxt is not k`` in
+    ``fresh``: the counted 300 is a new int object, so the loop ran past k and raised IndexError.)"""
+    from ltlkit import Lasso
+    t, every = Label.true(), set(range(300))
+    aut = Automaton(aps=("a",), num_states=2, initial=0, num_sets=300,
+                    edges=[(0, 1, t, every), (1, 1, t, every), (1, 1, t, ())])
+    ba = degeneralize(aut)
+    assert sorted(ba.origins) == [(0, 0), (1, 0), (1, 300)]
+    assert accepts(ba, Lasso([], [set()]))
+
+
+def test_single_mark_without_shrinking_still_checks_every_set():
+    """One state with loops ``a`` -{0, 1}-> and ``!a`` -{0}->: the language is ``G F a``.  Set 0 is on
+    every edge, set 1 is missed by the ``!a`` loop, so that loop is on a cycle missing a set and must
+    not be marked; with ``max_work=0`` nothing is shrunk, so only this check keeps it out.
+    (Survivor: ``break`` for ``continue`` when no edge misses set 0: set 1 was never checked, the
+    ``!a`` loop was marked and ``(!a)^ω`` accepted.)"""
+    from ltlkit import Lasso
+    a = Label.literal(0)
+    aut = Automaton(aps=("a",), num_states=1, initial=0, num_sets=2,
+                    edges=[(0, 0, a, {0, 1}), (0, 0, ~a, {0})])
+    red = single_mark(aut, max_work=0)
+    assert sorted((e.label == a, e.marks) for e in red.edges) == [(False, frozenset()), (True, frozenset({0}))]
+    word = Lasso([], [set()])
+    assert not accepts(aut, word) and not accepts(red, word)
+    assert accepts(red, Lasso([], [{"a"}]))
