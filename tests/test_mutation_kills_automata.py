@@ -550,3 +550,62 @@ def test_moore_refinement_stops_with_more_than_256_classes():
     assert wdba is not None and wdba.num_states == n
     assert accepts(wdba, Lasso([], [{"a"}] + [set()] * (n - 1)))
     assert not accepts(wdba, Lasso([], [{"a"}] + [set()] * (n - 2)))
+
+
+# -- survivors of the full run of ltlkit/degeneralize.py (h2) --
+
+def test_single_mark_takes_max_work_by_keyword_only_and_aut_by_either():
+    """The signature ``single_mark(aut, *, max_work=...)``: ``max_work`` is keyword-only and ``aut``
+    may be passed by name.  (Survivor, full run: ``*`` -> ``/``, which made ``aut`` positional-only
+    and ``max_work`` positional.)"""
+    aut = Automaton(aps=("a",), num_states=1, initial=0, num_sets=2, edges=[(0, 0, Label.true(), (0, 1))])
+    assert single_mark(aut=aut, max_work=10).num_sets == 1
+    with pytest.raises(TypeError):
+        single_mark(aut, 10)
+
+
+def test_degeneralize_counts_through_257_sets():
+    """One state with loops ``a``/all 257 sets and ``!a``/none: the language is ``G F a``.  The level
+    reaches k = 257 by ``nxt += 1``, an int equal to ``k`` but (above 256) not the same object.
+    (Survivors, full run: ``nxt is not k`` in the edge loop, which read ``rank[257]``, and
+    ``level is k`` for the base, which never restarted the count and so accepted ``a (!a)^ω``.)"""
+    from ltlkit import Lasso
+    a, k = Label.literal(0), 257
+    aut = Automaton(aps=("a",), num_states=1, initial=0, num_sets=k,
+                    edges=[(0, 0, a, tuple(range(k))), (0, 0, ~a, ())])
+    ba = degeneralize(aut)
+    for w, verdict in [(Lasso([], [{"a"}]), True), (Lasso([], [set()]), False),
+                       (Lasso([{"a"}], [set()]), False), (Lasso([], [{"a"}, set()]), True)]:
+        assert accepts(aut, w) == accepts(ba, w) == verdict, w
+
+
+def test_single_mark_finds_no_set_in_an_scc_labelled_above_256():
+    """A chain 0 -> ... -> 299 into the 2-cycle 299 <-> 300, each way once by ``a``/{0} and once by
+    ``!a``/{1}: the ``a`` edges and the ``!a`` edges each form a cycle missing the other set, so no
+    edge set E works and single_mark returns None (its Returns).  In the SCC decompositions without
+    set j's edges, the 299 chain states close first, so the 2-cycle is labelled above 256, an int that
+    ``tolist()`` makes anew for each state.  (Survivor, full run: ``sub[src] is sub[dst]``, which
+    found no edge on a cycle missing a set and so returned an automaton with a smaller language.)"""
+    from ltlkit.graph import strongly_connected
+    a, t, n = Label.literal(0), Label.true(), 301
+    loops = [(299, 300, a, (0,)), (300, 299, a, (0,)), (299, 300, ~a, (1,)), (300, 299, ~a, (1,))]
+    aut = Automaton(aps=("a",), num_states=n, initial=0, num_sets=2,
+                    edges=[(i, i + 1, t, ()) for i in range(n - 2)] + loops)
+    sub = strongly_connected(n, [299, 300], [300, 299]).tolist()
+    assert sub[299] == sub[300] > 256
+    assert single_mark(aut) is None
+
+
+def test_an_edge_entering_with_every_mark_enters_at_level_k():
+    """k = 1, transition-based: 0 -true/{0}-> 1, where 1 loops ``a``/{0} and ``!a``/none (so not
+    always re-entered full).  The entering edge carries the one mark, so it enters at level 1 = k;
+    the language is ``X G F a``.  (Survivor, full run: ``nxt += 2`` in ``fresh``, which entered at
+    level 2 > k, from which the count never reaches k: an empty language.)"""
+    from ltlkit import Lasso
+    a, t = Label.literal(0), Label.true()
+    aut = Automaton(aps=("a",), num_states=2, initial=0, num_sets=1,
+                    edges=[(0, 1, t, (0,)), (1, 1, a, (0,)), (1, 1, ~a, ())])
+    ba = degeneralize(aut)
+    assert sorted(ba.origins) == [(0, 0), (1, 0), (1, 1)]
+    for w, verdict in [(Lasso([], [{"a"}]), True), (Lasso([], [set()]), False), (Lasso([], [{"a"}, set()]), True)]:
+        assert accepts(aut, w) == accepts(ba, w) == verdict, w
