@@ -152,7 +152,9 @@ def single_mark(aut: Automaton, *, max_work: int = 40_000) -> Automaton | None:
     Returns
     -------
     Automaton or None
-        One acceptance set, or None when some accepting SCC has no such set.
+        One acceptance set, or None when ``aut`` has fewer than two
+        acceptance sets (nothing to merge) or some accepting SCC has no such
+        set.
 
     Notes
     -----

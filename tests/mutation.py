@@ -738,7 +738,7 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "as it is (reachable useful states in breadth-first order), except an empty one, which it copies "
      "equal (one state, no edge, the same aps, sets, origins, name): trimmed=False returns trim(aut), an "
      "equal automaton, where True returns aut; the caller holds no other reference to tell them apart"),
-    # from the full run of ltlkit/degeneralize.py (h3)
+    # from the full run of ltlkit/degeneralize.py
     ("ltlkit/degeneralize.py", "{0} if level >= k else ()",
      "levels lie in 0..k (fresh() returns k or a count that stops at k, the entry level is 0 or fresh(), and the "
      "in-SCC counter stops at k), so level >= k is level == k"),
@@ -748,7 +748,6 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/degeneralize.py", "+    accepting = {c for c, m in seen.items() if m == full}",
      "m is a union of edge marks, which Automaton keeps within range(num_sets) = full, so m <= full and "
      ">= full is == full"),
-    # from the full run of ltlkit/degeneralize.py (h4)
     ("ltlkit/degeneralize.py", "+    return any(len(m) >= k for m in seen.values())",
      "m is a union of edge marks, which Automaton checks to lie in 0..num_sets-1, and single_mark passes "
      "k = aut.num_sets: len(m) <= k always, so >= k is == k"),

@@ -11,7 +11,7 @@ import pytest
 from hypothesis import example, given
 from hypothesis import strategies as st
 
-from ltlkit import accepts, degeneralize
+from ltlkit import accepts, degeneralize, translate
 from ltlkit.automaton import Automaton
 from ltlkit.degeneralize import single_mark
 from ltlkit.label import MAX_TABLE_APS, Label, from_truth_table
@@ -151,7 +151,6 @@ def test_normal_acceptance_of_a_state_with_no_way_out_is_rejecting():
 
 def test_the_powerset_ranges_over_every_letter_by_default():
     """Survivor (seed 2): the default ``care`` (every letter) inverted into None."""
-    from ltlkit import translate
     from ltlkit.wdba import powerset
     aut = translate("a U b", acceptance="generalized")
     assert powerset(aut, max_states=16) == powerset(aut, max_states=16, care=Label.true())
@@ -421,7 +420,6 @@ def test_minimize_wdba_checks_its_options_and_gives_up_beyond_max_states():
     """minimize_wdba refuses a non-bool ``obligation`` and a missing negation (unless obligation=True),
     naming the option; the powerset of ``a U b`` has more than one subset, so max_states=1 gives None
     (powerset likewise), and the default bound builds its two-state WDBA, checked on lassos."""
-    from ltlkit import translate
     from ltlkit.errors import OptionError
     from ltlkit.wdba import minimize_wdba, powerset
     aut = translate("a U b", acceptance="generalized")
@@ -552,7 +550,7 @@ def test_moore_refinement_stops_with_more_than_256_classes():
     assert not accepts(wdba, Lasso([], [{"a"}] + [set()] * (n - 2)))
 
 
-# -- survivors of the full run of ltlkit/degeneralize.py (h3) --
+# -- survivors of the full run of ltlkit/degeneralize.py ----------------------------------------------
 
 
 def test_the_accepting_level_above_256_is_recognized():
@@ -586,9 +584,6 @@ def test_single_mark_does_not_shrink_one_over_the_default_budget():
     red = single_mark(aut)
     assert sorted((e.src, e.dst) for e in red.edges if e.marks) == sorted((s, d) for s, d, _, _ in ring)
     assert sum(1 for e in single_mark(aut, max_work=40_001).edges if e.marks) == 1
-
-
-# -- survivors of the full run of ltlkit/degeneralize.py (h4) --
 
 
 def _two_state_cycle_after_300_isolated_states():
@@ -632,8 +627,6 @@ def test_degeneralize_advances_level_inside_scc_labelled_above_256():
     assert ba.num_sets == 1 and ba.state_based
     assert accepts(ba, word)
 
-
-# -- survivors of the full run of ltlkit/degeneralize.py (h1) --
 
 def test_degeneralize_takes_aut_by_keyword_and_order_only_by_keyword():
     """The signature ``degeneralize(aut, *, order=None)``: ``aut`` may be passed by name and ``order``
@@ -705,8 +698,6 @@ def test_single_mark_without_shrinking_still_checks_every_set():
     assert accepts(red, Lasso([], [{"a"}]))
 
 
-# -- survivors of the full run of ltlkit/degeneralize.py (h2) --
-
 def test_single_mark_takes_max_work_by_keyword_only_and_aut_by_either():
     """The signature ``single_mark(aut, *, max_work=...)``: ``max_work`` is keyword-only and ``aut``
     may be passed by name.  (Survivor, full run: ``*`` -> ``/``, which made ``aut`` positional-only
@@ -762,3 +753,14 @@ def test_an_edge_entering_with_every_mark_enters_at_level_k():
     assert sorted(ba.origins) == [(0, 0), (1, 0), (1, 1)]
     for w, verdict in [(Lasso([], [{"a"}]), True), (Lasso([], [set()]), False), (Lasso([], [{"a"}, set()]), True)]:
         assert accepts(aut, w) == accepts(ba, w) == verdict, w
+
+
+def test_single_mark_leaves_an_automaton_of_fewer_than_two_sets_alone():
+    """single_mark's Returns: None when ``aut`` has fewer than two acceptance sets (nothing to merge),
+    also where a set for ``E`` exists, as for a one-set ``G F a``.  (Survivor, the full run: the guard
+    ``k < 2`` as ``k < 1``, which rebuilt a one-set automaton.)"""
+    one = translate("G F a", acceptance="generalized")
+    assert one.num_sets == 1 and single_mark(one) is None
+    none = Automaton(aps=("a",), num_states=1, initial=0, num_sets=0, edges=[(0, 0, Label.true(), ())])
+    assert single_mark(none) is None
+
