@@ -20,8 +20,8 @@ test: a test whose answers an earlier test had cached would otherwise not execut
 them, so the coverage map would not pick it for that code's mutants.
 """
 
+import importlib
 import json
-
 import os
 import signal
 import sys
@@ -78,7 +78,6 @@ MEMOS = {"ltlkit.containment": ("_verdicts", "_rewrites", "_words", "_signatures
 @pytest.fixture(autouse=_profile == "mutation")
 def _fresh_memos():
     """Each test computes what it asks for (the ``mutation`` profile only: elsewhere the memos are kept)."""
-    import importlib
     for module, names in MEMOS.items():
         for name in names:
             memo = getattr(importlib.import_module(module), name)

@@ -11,7 +11,7 @@ import pytest
 from hypothesis import example, given
 from hypothesis import strategies as st
 
-from ltlkit import accepts, degeneralize, translate
+from ltlkit import Lasso, accepts, degeneralize, translate
 from ltlkit.automaton import Automaton
 from ltlkit.degeneralize import single_mark
 from ltlkit.label import MAX_TABLE_APS, Label, from_truth_table
@@ -174,7 +174,6 @@ def _accepting_sccs(aut):
 
 def _lassos(aps, prefix=2, cycle=2):
     import itertools
-    from ltlkit import Lasso
     letters = [frozenset(a for a, bit in zip(aps, bits) if bit) for bits in itertools.product((0, 1), repeat=len(aps))]
     return [Lasso(list(pre), list(cyc)) for p in range(prefix + 1) for c in range(1, cycle + 1)
             for pre in itertools.product(letters, repeat=p) for cyc in itertools.product(letters, repeat=c)]
@@ -279,7 +278,6 @@ def test_an_accepting_scc_numbered_above_256_is_accepting():
     from ltlkit.graph import strongly_connected
     comp = strongly_connected(302, [e.src for e in aut.edges], [e.dst for e in aut.edges]).tolist()
     assert comp[0] == comp[1] > 256
-    from ltlkit import Lasso
     assert accepts(aut, Lasso([], [frozenset()])) and accepts(degeneralize(aut), Lasso([], [frozenset()]))
 
 
@@ -315,7 +313,6 @@ def test_the_wdba_of_an_automaton_with_more_than_256_subsets_keeps_its_accepting
     subsets, and the sample cycle of the sink, numbered 300, is found by comparing state numbers by
     value (CPython caches only small ints).  (Survivor, seed 4: `v is s`, which found no cycle there
     and gave a WDBA that accepts nothing.)"""
-    from ltlkit import Lasso
     from ltlkit.wdba import minimize_wdba
     t = Label.true()
     aut = Automaton(aps=("a",), num_states=301, initial=0, num_sets=1, state_based=True,
@@ -332,7 +329,6 @@ def test_single_mark_sees_an_accepting_scc_numbered_above_256():
     1 -true/{1}-> 0 are both on every cycle, so one of them carries the single set, and (a x)^ω stays
     accepted.  (Survivor, seed 6: `comp[e.src] is comp[e.dst]`, which found no internal edge there
     and marked nothing, an automaton with an empty language.)"""
-    from ltlkit import Lasso
     from ltlkit.graph import strongly_connected
     a, t = Label.literal(0), Label.true()
     chain = [(i, i + 1, t, ()) for i in range(1, 301)]
@@ -356,7 +352,6 @@ def test_a_weak_deterministic_automaton_with_any_initial_state_is_minimized():
     state 0, returned None for any other initial state; it is gone, the quotient starts from the
     initial state's class.)"""
     import itertools
-    from ltlkit import Lasso
     aut = _diamond(3)
     n = aut.num_states
     back = Automaton(aps=aut.aps, num_states=n, initial=n - 1 - aut.initial, num_sets=1, state_based=True,
@@ -408,7 +403,6 @@ def test_moore_merges_destinations_of_one_class_beyond_max_table_aps():
     small = minimize_weak_deterministic(aut)
     assert small.num_states == 2
     assert sorted(min(o) for o in small.origins) == [0, 1]  # one class for the two sinks
-    from ltlkit import Lasso
     for pre, cyc, want in (([], [set()], False), ([set()], [{"p1"}], True), ([{"p0"}], [set()], True),
                            ([{"p2"}, {"p14"}], [{"p3"}], False), ([], [{"p1", "p14"}], True)):
         assert accepts(small, Lasso(pre, cyc)) == want == accepts(aut, Lasso(pre, cyc)), (pre, cyc)
@@ -479,7 +473,6 @@ def test_an_accepting_cycle_without_self_loops_is_found_in_the_powerset():
     (Survivor, seed 12: ``not v not in back``, which searched only self-loops: the SCC got no sample word,
     so it was rejecting, the check failed and minimize_wdba gave None, or with obligation=True a 2-cycle
     that accepts nothing.)"""
-    from ltlkit import Lasso, translate
     from ltlkit.wdba import minimize_wdba
     f = "a & G(a <-> X !a)"
     aut = translate(f, acceptance="generalized")
@@ -521,7 +514,6 @@ def test_minimize_wdba_gives_up_beyond_eight_subsets_per_state_by_default():
     powerset of 2^7 = 128 subsets; with 7 unused states, 15 in all, the default is 120 < 128, so
     minimize_wdba gives up, while 135 = 9 * 15 subsets are enough for the 2-state WDBA of ``F a``.
     (Survivor, seed 13: ``9 * aut.num_states``.)"""
-    from ltlkit import Lasso
     from ltlkit.wdba import minimize_wdba, powerset
     t, a = Label.true(), Label.literal(0)
     edges = [(0, 0, t, ()), (0, 1, a, ())] + [(i, i + 1, t, ()) for i in range(1, 7)] + [(7, 7, t, {0})]
@@ -539,7 +531,6 @@ def test_moore_refinement_stops_with_more_than_256_classes():
     different languages and the minimal WDBA keeps them all.  (Survivor, seed 14: ``len(table) is
     len(...)``, where two equal counts above 256 are different int objects: the refinement never saw
     that it was stable and looped for ever; the job's time limit kills it.)"""
-    from ltlkit import Lasso
     from ltlkit.wdba import minimize_wdba
     n, a = 300, Label.literal(0)
     edges = [(i, (i + 1) % n, a if i == 0 else ~a, {0}) for i in range(n)]
@@ -559,7 +550,6 @@ def test_the_accepting_level_above_256_is_recognized():
     second step).  The counter reaches level 257 by ``nxt += 1``, an int equal to ``k`` but not the
     same object (CPython caches only -5..256), and state ``(1, 257)`` must still be accepting.
     (Survivor, full run: ``{0} if level is k``, whose automaton accepted nothing.)"""
-    from ltlkit import Lasso
     k, t = 257, Label.true()
     aut = Automaton(aps=("a",), num_states=2, initial=0, num_sets=k,
                     edges=[(0, 1, t, range(k)), (1, 0, t, ())])
@@ -605,7 +595,6 @@ def test_single_mark_finds_accepting_cycle_in_scc_labelled_above_256():
     cycle: the result accepts the word it accepted before.  (Survivor, full run: ``comp[s] is
     comp[d]`` in ``_accepting_cycle`` drops the two edges between distinct states, sees no accepting
     cycle, marks nothing, and the result accepts nothing.)"""
-    from ltlkit import Lasso
     aut = _two_state_cycle_after_300_isolated_states()
     word = Lasso([], [set()])
     assert accepts(aut, word)
@@ -619,7 +608,6 @@ def test_degeneralize_advances_level_inside_scc_labelled_above_256():
     word the TGBA accepts.  (Survivor, full run: ``comp[d] is not comp[q]`` takes the edges between
     the two states for SCC entries and restarts the level each time, at 1 after the {0} edge and at
     0 after the {1} edge: level 2 is never reached and the result accepts nothing.)"""
-    from ltlkit import Lasso
     aut = _two_state_cycle_after_300_isolated_states()
     word = Lasso([], [set()])
     assert accepts(aut, word)
@@ -659,7 +647,6 @@ def test_single_mark_with_300_sets_marks_the_loop_that_carries_them_all():
     single_mark marks it and the result accepts ``true^ω`` like the input.  (Survivor:
     ``len(m) is k`` in ``_accepting_cycle``: 300 is not cached, so no cycle looked accepting and
     nothing was marked.)"""
-    from ltlkit import Lasso
     aut = Automaton(aps=("a",), num_states=1, initial=0, num_sets=300,
                     edges=[(0, 0, Label.true(), set(range(300)))])
     red = single_mark(aut)
@@ -672,7 +659,6 @@ def test_degeneralize_enters_at_level_k_when_the_entering_edge_carries_all_300_s
     so it is not always full and ``fresh`` counts the entering marks up to level k = 300 (accepting).
     The result is (0, 0), (1, 300), (1, 0) and accepts ``true^ω``.  (Survivor: ``nxt is not k`` in
     ``fresh``: the counted 300 is a new int object, so the loop ran past k and raised IndexError.)"""
-    from ltlkit import Lasso
     t, every = Label.true(), set(range(300))
     aut = Automaton(aps=("a",), num_states=2, initial=0, num_sets=300,
                     edges=[(0, 1, t, every), (1, 1, t, every), (1, 1, t, ())])
@@ -687,7 +673,6 @@ def test_single_mark_without_shrinking_still_checks_every_set():
     not be marked; with ``max_work=0`` nothing is shrunk, so only this check keeps it out.
     (Survivor: ``break`` for ``continue`` when no edge misses set 0: set 1 was never checked, the
     ``!a`` loop was marked and ``(!a)^ω`` accepted.)"""
-    from ltlkit import Lasso
     a = Label.literal(0)
     aut = Automaton(aps=("a",), num_states=1, initial=0, num_sets=2,
                     edges=[(0, 0, a, {0, 1}), (0, 0, ~a, {0})])
@@ -713,7 +698,6 @@ def test_degeneralize_counts_through_257_sets():
     reaches k = 257 by ``nxt += 1``, an int equal to ``k`` but (above 256) not the same object.
     (Survivors, full run: ``nxt is not k`` in the edge loop, which read ``rank[257]``, and
     ``level is k`` for the base, which never restarted the count and so accepted ``a (!a)^ω``.)"""
-    from ltlkit import Lasso
     a, k = Label.literal(0), 257
     aut = Automaton(aps=("a",), num_states=1, initial=0, num_sets=k,
                     edges=[(0, 0, a, tuple(range(k))), (0, 0, ~a, ())])
@@ -745,7 +729,6 @@ def test_an_edge_entering_with_every_mark_enters_at_level_k():
     always re-entered full).  The entering edge carries the one mark, so it enters at level 1 = k;
     the language is ``X G F a``.  (Survivor, full run: ``nxt += 2`` in ``fresh``, which entered at
     level 2 > k, from which the count never reaches k: an empty language.)"""
-    from ltlkit import Lasso
     a, t = Label.literal(0), Label.true()
     aut = Automaton(aps=("a",), num_states=2, initial=0, num_sets=1,
                     edges=[(0, 1, t, (0,)), (1, 1, a, (0,)), (1, 1, ~a, ())])

@@ -244,6 +244,21 @@ def close(a, b, scale=1.0):
     return np.allclose(a, b, rtol=1e-5, atol=1e-6 * scale)
 
 
+def _assert_same_qp(got, want):
+    """The QP that ``_build`` made is the reference's, array by array (up to rounding)."""
+    for name, a, b in zip(["ubar", "xbar", "H", "g", "C", "lo", "hi", "lbox", "ubox"], got, want):
+        assert a.shape == b.shape, name
+        assert close(a, b, scale=1.0 + np.abs(b[np.abs(b) < 1e19]).max(initial=0.0)), (name, a, b)
+
+
+def _fixed_opts(*, horizon, max_obstacles, heading_weight, obstacle_cost="halfplane"):
+    """The fixed settings of the hand-made QP cases, but for the four that the cases vary."""
+    return dict(horizon=horizon, max_obstacles=max_obstacles, track_weight=1.0, terminal_weight=2.0,
+                speed_weight=0.1, turn_weight=0.2, rate_weight=0.5, heading_weight=heading_weight,
+                safety_distance=0.2, slack_weight=300.0, influence=2.0, linearization_speed=0.05,
+                obstacle_cost=obstacle_cost, paper_alpha=1.0, paper_beta=0.5, stall_steps=0)
+
+
 @settings(max_examples=40, deadline=None)
 @given(problems())
 def test_the_qp_is_the_gauss_newton_model_of_the_documented_cost_and_constraints(problem):
@@ -251,10 +266,7 @@ def test_the_qp_is_the_gauss_newton_model_of_the_documented_cost_and_constraints
     rhc = controller(model, opts, shapes, prev, last_u)
     got = rhc._build(state, targets, boxes)
     want = reference_qp(model, opts, shapes, state, targets, prev, last_u, boxes)
-    names = ["ubar", "xbar", "H", "g", "C", "lo", "hi", "lbox", "ubox"]
-    for name, a, b in zip(names, got, want):
-        assert a.shape == b.shape, name
-        assert close(a, b, scale=1.0 + np.abs(b[np.abs(b) < 1e19]).max(initial=0.0)), (name, a, b)
+    _assert_same_qp(got, want)
 
 
 @settings(max_examples=40, deadline=None)
@@ -404,18 +416,14 @@ def test_a_stall_needs_stall_steps_plus_one_poses_in_place(stall_steps, heading)
 def test_three_active_obstacles_each_have_their_own_slack(obstacle_cost):
     # three discs within reach, horizon 2: the obstacle rows of step k and obstacle j use slack 2N + j
     model = Unicycle(dt=0.5, max_speed=0.3)
-    opts = dict(horizon=2, max_obstacles=3, track_weight=1.0, terminal_weight=2.0, speed_weight=0.1,
-                turn_weight=0.2, rate_weight=0.5, heading_weight=0.3, safety_distance=0.2, slack_weight=300.0,
-                influence=2.0, linearization_speed=0.05, obstacle_cost=obstacle_cost, paper_alpha=1.0,
-                paper_beta=0.5, stall_steps=0)
+    opts = _fixed_opts(horizon=2, max_obstacles=3, heading_weight=0.3, obstacle_cost=obstacle_cost)
     shapes = [("circle", ((0.8, 0.3), 0.2)), ("circle", ((0.5, -0.6), 0.2)), ("circle", ((-0.7, 0.2), 0.3))]
     state, targets = np.array([0.0, 0.0, 0.3]), np.array([[1.5, 0.0], [1.5, 0.0]])
     rhc = controller(model, opts, shapes, None, np.zeros(2))
     assert len(rhc._active_obstacles(state)) == 3
     got = rhc._build(state, targets, None)
     want = reference_qp(model, opts, shapes, state, targets, None, np.zeros(2), None)
-    for name, a, b in zip(["ubar", "xbar", "H", "g", "C", "lo", "hi", "lbox", "ubox"], got, want):
-        assert a.shape == b.shape and close(a, b, scale=1.0 + np.abs(b[np.abs(b) < 1e19]).max(initial=0.0)), name
+    _assert_same_qp(got, want)
 
 
 def test_a_robot_turning_in_place_is_not_still():
@@ -479,10 +487,7 @@ def test_the_heading_error_of_each_step_is_judged_against_that_steps_target():
     passed, so judged against it the error would be wrapped (4.0 - 2π).  (Survivor, seed 12:
     ``targets[k >> 1]``, the same target for k = 1, 2 and the previous one's from k = 3.)"""
     model = Unicycle(dt=0.5, max_speed=0.3)
-    opts = dict(horizon=3, max_obstacles=0, track_weight=1.0, terminal_weight=2.0, speed_weight=0.1,
-                turn_weight=0.2, rate_weight=0.5, heading_weight=1.0, safety_distance=0.2, slack_weight=300.0,
-                influence=2.0, linearization_speed=0.05, obstacle_cost="halfplane", paper_alpha=1.0,
-                paper_beta=0.5, stall_steps=0)
+    opts = _fixed_opts(horizon=3, max_obstacles=0, heading_weight=1.0)
     state, prev = np.zeros(3), np.tile([0.3, 1.0], (3, 1))
     p3 = rollout(model, state, prev)[3, :2]
     targets = np.array([[1.0, 1.0], [1.0, 1.0], p3 + 0.5 * np.array([math.cos(-2.5), math.sin(-2.5)])])
@@ -490,8 +495,7 @@ def test_the_heading_error_of_each_step_is_judged_against_that_steps_target():
     rhc = controller(model, opts, [], prev, np.zeros(2))
     got = rhc._build(state, targets, None)
     want = reference_qp(model, opts, [], state, targets, prev, np.zeros(2), None)
-    for name, a, b in zip(["ubar", "xbar", "H", "g", "C", "lo", "hi", "lbox", "ubox"], got, want):
-        assert a.shape == b.shape and close(a, b, scale=1.0 + np.abs(b[np.abs(b) < 1e19]).max(initial=0.0)), name
+    _assert_same_qp(got, want)
 
 
 # -- survivors of the seed-15 and seed-16 samples ----------------------------------------------------
@@ -505,10 +509,7 @@ def test_the_heading_error_asks_whether_the_target_is_passed_as_seen_from_the_ro
     prediction would have passed it, and the error would be wrapped (by -2π).  (Survivor, seed 15:
     ``here = xbar[0, :1]``, which broadcast x for both coordinates.)"""
     model = Unicycle(dt=0.5, max_speed=0.3)
-    opts = dict(horizon=1, max_obstacles=0, track_weight=1.0, terminal_weight=2.0, speed_weight=0.1,
-                turn_weight=0.2, rate_weight=0.5, heading_weight=1.0, safety_distance=0.2, slack_weight=300.0,
-                influence=2.0, linearization_speed=0.05, obstacle_cost="halfplane", paper_alpha=1.0,
-                paper_beta=0.5, stall_steps=0)
+    opts = _fixed_opts(horizon=1, max_obstacles=0, heading_weight=1.0)
     state, prev = np.array([0.0, 1.0, 0.0]), np.array([[0.08, 1.0]])
     p1 = rollout(model, state, prev)[1, :2]
     target = p1 + 0.05 * np.array([math.cos(-2.9), math.sin(-2.9)])
@@ -517,8 +518,7 @@ def test_the_heading_error_asks_whether_the_target_is_passed_as_seen_from_the_ro
     rhc = controller(model, opts, [], prev, np.zeros(2))
     got = rhc._build(state, target[None], None)
     want = reference_qp(model, opts, [], state, target[None], prev, np.zeros(2), None)
-    for name, a, b in zip(["ubar", "xbar", "H", "g", "C", "lo", "hi", "lbox", "ubox"], got, want):
-        assert a.shape == b.shape and close(a, b, scale=1.0 + np.abs(b[np.abs(b) < 1e19]).max(initial=0.0)), name
+    _assert_same_qp(got, want)
 
 
 def test_the_documented_default_settings():

@@ -17,7 +17,7 @@ import pytest
 from hypothesis import example, given
 from hypothesis import strategies as st
 
-from ltlkit import Automaton, Lasso, accepts, degeneralize, nnf, parse
+from ltlkit import Automaton, Lasso, accepts, degeneralize, holds, nnf, parse
 from ltlkit import formula as fm
 from ltlkit.containment import contained, simplify_by_containment
 from ltlkit.label import Label, truth_table
@@ -451,7 +451,6 @@ def test_states_numbered_above_256_compare_by_value():
 def _assert_signature_is_the_semantics(text, aps=AB):
     """_signature lays the sample words end to end, one bit per (word, position); each bit must be
     holds() there (a wrong bit refutes a containment that holds: contained() then answers False)."""
-    from ltlkit import holds
     from ltlkit.containment import _sample, _signature
 
     f = nnf(parse(text))
@@ -671,7 +670,6 @@ def test_a_conjunct_implied_by_an_earlier_one_leaves_the_later_conjuncts_in():
     kept: the rewrite is equivalent to the formula (checked with ``holds`` on every short lasso, among
     them one where ``y`` is false at position 1).  (Survivor, seed 13: `break` for `continue` in
     _junction, which dropped every operand after a redundant one and returned ``X!p0 R !p1``.)"""
-    from ltlkit import holds
     f = parse("!(X p0 U p1) & !X(p1 M p0) & X[!] y")
     g = simplify_by_containment(f)
     assert all(holds(g, w) == holds(f, w) for w in short_lassos(("p0", "p1", "y"), prefix=1, cycle=1))

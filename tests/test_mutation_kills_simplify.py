@@ -189,16 +189,21 @@ def _same_meaning(f, g):
     return all(holds(f, w) == holds(g, w) for w in _ABC_WORDS)
 
 
+def _assert_simplifies_to(cases: dict):
+    """simplify() turns each formula (text) into the expected one exactly, and keeps its meaning."""
+    for text, expected in cases.items():
+        g = simplify(parse(text))
+        assert g == parse(expected), (text, str(g))
+        assert _same_meaning(g, parse(text)), text
+
+
 def test_eventually_of_an_until_is_eventually_of_its_goal():
     """F(a U b) = F b, through nested untils on the right too: exact results, and the meaning kept on
     the lassos over {a, b, c}.  (Survivor, seed 7: `while not x.kind == fm.UNTIL`, which left
     F(a U b) as it was.)"""
     cases = {"F(a U b)": "F b", "F(a U (c U b))": "F b", "F(a U b) | c": "c | F b",
              "F((a U b) U (c U b))": "F b"}
-    for text, expected in cases.items():
-        g = simplify(parse(text))
-        assert g == parse(expected), (text, str(g))
-        assert _same_meaning(g, parse(text)), text
+    _assert_simplifies_to(cases)
 
 
 def test_each_until_with_the_globally_of_its_left_operand_becomes_a_weak_until():
@@ -208,10 +213,7 @@ def test_each_until_with_the_globally_of_its_left_operand_becomes_a_weak_until()
     left (b U a) without its G b.)"""
     cases = {"(a U b) | G a": "a W b", "(a U b) | (b U a) | G a | G b": "(a W b) | (b W a)",
              "(a U b) | (c U a) | G a | G c": "(a W b) | (c W a)"}
-    for text, expected in cases.items():
-        g = simplify(parse(text))
-        assert g == parse(expected), (text, str(g))
-        assert _same_meaning(g, parse(text)), text
+    _assert_simplifies_to(cases)
 
 
 @pytest.mark.parametrize("text, expected", [
@@ -309,7 +311,4 @@ def test_globally_of_a_release_is_globally_of_its_right_operand():
     (Survivor, seed 16: ``elif x.kind is not fm.RELEASE``, which left G(a R b) as it was and took G(a W b)
     into the release branch instead of the weak-until one.)"""
     cases = {"G(a R b)": "G b", "G(a R (c R b))": "G b", "G(a W b)": "G(a | b)"}
-    for text, expected in cases.items():
-        g = simplify(parse(text))
-        assert g == parse(expected), (text, str(g))
-        assert _same_meaning(g, parse(text)), text
+    _assert_simplifies_to(cases)

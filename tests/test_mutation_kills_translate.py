@@ -17,8 +17,9 @@ from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from conftest import bench_formulas
-from ltlkit import Lasso, accepts, degeneralize, holds, ltl2tgba, parse
+from ltlkit import Lasso, accepts, degeneralize, holds, ltl2tgba, parse, translate
 from ltlkit.formula import nnf
+from ltlkit.ltl2tgba import ltl_to_tgba, natural_aps
 from ltlkit.simplify import simplify
 from ltlkit.strategies import automata, formulas
 
@@ -172,8 +173,6 @@ def test_the_low_and_medium_levels_are_the_documented_pipelines():
     before translation and on every state, and simplifies the acceptance (with generalized
     acceptance that is the result).  (Survivors, seed 3: "medium" without the state simplification,
     "low" with the acceptance simplification, and "high" without it.)"""
-    from ltlkit import translate
-    from ltlkit.ltl2tgba import ltl_to_tgba
     from ltlkit.postprocess import simplify_acceptance, trim
     assert len(SB) >= 20
     for text in SB:
@@ -187,7 +186,6 @@ def test_the_low_and_medium_levels_are_the_documented_pipelines():
 def test_levels_are_compared_by_value():
     """A level read at run time (a command line, a file) is an equal string, not the literal
     object: it must choose the same pipeline.  (Survivor, seed 3: `level is "high"`.)"""
-    from ltlkit import translate
     # containment simplification (level "high" only) takes the first from 6 states to 2
     contained = ["((Xp0 U p1) | !X(p0 U (p0 & p1))) & G(p0 -> Fp1)",
                  "G((p0 & p1 & !p2 & Xp2) -> X(X!p1 | (p2 U (!p2 U (p2 U (!p1 | p3))))))"]
@@ -202,7 +200,6 @@ def test_levels_are_compared_by_value():
 def test_partitioned_translations_have_canonical_labels():
     """translate's ``exclusive``: the labels are canonical modulo the partition, at every level, so
     the reductions must use it.  (Survivor, seed 3: the partition built only without groups.)"""
-    from ltlkit import translate
     from ltlkit.partition import Partition
     texts = ["G((A -> A U B) & (B -> B U C) & (C -> C U D) & (D -> D U A))",
              "F A & F(B & X F C) & G !D", "G(A -> F B) & G(C -> X !D)", "(A U B) | G F C"]
@@ -221,7 +218,6 @@ def test_buchi_acceptance_is_state_based_buchi_at_every_level():
     """acceptance="buchi": state-based Büchi, one set on states, whatever the level.  (Survivors,
     seed 2: `acceptance < "generalized"` and `... or level != "high"`, which returned the
     generalized automaton for "low" and "medium".)"""
-    from ltlkit import translate
     for text in SB[:10]:
         for level in ("low", "medium", "high"):
             aut = translate(text, level=level)
@@ -232,7 +228,6 @@ def test_generalized_high_takes_the_buchi_automaton_when_it_is_smaller():
     """acceptance="generalized", level="high": the smallest of the automata, the Büchi ones
     included.  ``F p0 -> (!p1 U p0)``'s minimal WDBA has 3 states, its reduced TGBA 4.  (Survivor,
     seed 2: generalized acceptance returned the TGBA at every level.)"""
-    from ltlkit import translate
     text = "Fp0 -> (!p1 U p0)"
     tgba = translate(text, level="medium", acceptance="generalized")
     aut = translate(text, acceptance="generalized")
@@ -243,7 +238,6 @@ def test_high_level_minimizes_obligations_into_a_wdba():
     """level="high": a minimal weak deterministic automaton when the property is an obligation (its
     origins are frozensets of formulas); "medium" never builds one.  (Survivor, seed 2: the WDBA
     tried at every level but "high".)"""
-    from ltlkit import translate
     for text in ["Fp0 -> (!p1 U p0)", "G(p0 -> G!p1)", "F a & F b"]:
         assert isinstance(translate(text).origins[0], frozenset), text
         assert not isinstance(translate(text, level="medium").origins[0], frozenset), text
@@ -254,7 +248,6 @@ def test_medium_takes_the_smaller_of_its_degeneralizations():
     """_buchi with one try ("medium"): the smallest candidate, here the degeneralization of the
     single-mark automaton (5 states, against 7 for the counter construction).  (Survivor, seed 2:
     the largest candidate.)"""
-    from ltlkit import translate
     from ltlkit.postprocess import trim
     text = "G(p0 -> F(p1 & XFp2))"
     tgba = translate(text, level="medium", acceptance="generalized")
@@ -268,7 +261,6 @@ def test_small_automata_of_non_syntactic_obligations_get_their_wdba():
     """level="high" tries the WDBA for syntactic obligations and for automata of at most 64 edges.
     This response formula is no syntactic obligation, its TGBA is small, and its minimal WDBA has 4
     states (the Büchi automaton 7).  (Survivor, seed 4: `num_edges == 64`.)"""
-    from ltlkit import translate
     from ltlkit.formula import nnf
     from ltlkit.simplify import is_syntactic_obligation
     text = "G((p0 & Fp1) -> (!p2 U (p1 | (!p2 & p3 & X(!p2 U p4)))))"
@@ -282,7 +274,6 @@ def test_high_tries_several_orders_and_medium_one():
     """level="high" degeneralizes with several acceptance-set orders and reduces the two smallest by
     simulation; "medium" takes one order, unreduced.  Figures of the two pipelines on two DAC
     formulas.  (Survivor, seed 4: the tries of the two levels swapped.)"""
-    from ltlkit import translate
     assert translate("G((p0 & XFp1) -> XF(p1 & Fp2))").num_states == 6
     # with the tries swapped: 16 and 12
     text = "G((p0 & Fp1) -> (((p2 & X(!p1 U p3)) -> X(!p1 U (p3 & Fp4))) U p1))"
@@ -295,8 +286,6 @@ def test_strong_release_and_until_do_not_depend_on_which_proposition_is_first():
     operator waits tells a stray literal apart.  (Survivor, seed 4: M's waiting term carried ``!a``,
     which is harmless when the left operand is ``a`` itself.)"""
     import itertools
-    from ltlkit import Lasso, accepts, holds
-    from ltlkit.ltl2tgba import ltl_to_tgba
     letters = [frozenset(s) for n in range(4) for s in itertools.combinations("abc", n)]
     words = [Lasso(list(p), [c]) for p in itertools.product(letters, repeat=2) for c in letters]
     for text in ["a & (b M c)", "a & (c M b)", "a & (b U c)", "a & (b R c)", "a & (b W c)", "X a & (b M c)"]:
@@ -313,8 +302,6 @@ def test_low_and_medium_buchi_automata_keep_a_state_for_every_tableau_state():
     result (origins: (formula, level)).  Here merging transient states ("high" only) would take the
     low ``p0 | (p1 U p0)`` from 3 states to 2 and the medium ``G(p0 -> G(p1 -> Fp2))`` from 4 to 3.
     (Survivor, seed 6: merge_transient on every level but "high".)"""
-    from ltlkit import translate
-    from ltlkit.ltl2tgba import ltl_to_tgba
     from ltlkit.postprocess import trim
     hkrss = [f for family, f in bench_formulas() if family == "hkrss"][:4]
     for text in ["p0 | (p1 U p0)", "G(p0 -> G(p1 -> Fp2))", *hkrss]:
@@ -380,7 +367,6 @@ def test_three_sets_take_the_best_order_in_a_translation():
     """The same on an HKRSS formula whose TGBA has three sets: level="high" gives 5 states, as
     Spot's state-based Büchi automaton has; with the identity order and its reverse only, 6.
     (Survivor, seed 5.)"""
-    from ltlkit import translate
     text = "G((p0 & p1 & !p2 & Xp2) -> X(X!p1 | (p2 U (!p2 U (p2 U (!p1 | p3))))))"
     assert translate(text, level="medium", acceptance="generalized").num_sets == 3
     assert translate(text).num_states == 5
@@ -415,7 +401,6 @@ def _high_tgba(text):
     """The automaton whose edges translate's level="high" compares with its WDBA bound: the
     containment-simplified tableau, with its acceptance simplified and reduced by simulation."""
     from ltlkit.containment import simplify_by_containment
-    from ltlkit.ltl2tgba import ltl_to_tgba, natural_aps
     from ltlkit.postprocess import simplify_acceptance, trim
     from ltlkit.sccreduce import reduce_marks_per_scc
     from ltlkit.simulation import reduce_by_simulation
@@ -441,7 +426,6 @@ def test_an_automaton_of_exactly_64_edges_gets_its_wdba():
     automaton has exactly 64 edges; its minimal WDBA has 10 states, the Büchi automaton 16 (14 with
     generalized acceptance).  Both accept exactly the words that satisfy the formula (`holds` on
     648 short lassos).  (Survivor, seed 7: `num_edges <= 63`.)"""
-    from ltlkit import holds, translate
     from ltlkit.simplify import is_syntactic_obligation
     text = _EDGES_64
     f = parse(text)
@@ -460,7 +444,6 @@ def test_low_and_medium_buchi_automata_are_never_minimized_weak_automata():
     are degeneralized tableaux, whose origins are pairs (formula, degeneralization level), even when
     the tableau is already weak and deterministic, as these are.  (Survivor, full run:
     `minimize_weak_deterministic(ba) if level is not "high"`.)"""
-    from ltlkit import translate
     from ltlkit.wdba import minimize_weak_deterministic
     for text in ["X X a", "G a", "(p0 U (p1 U p2)) | (p1 U (p2 U p0)) | (p2 U (p0 U p1))"]:
         for level in ("low", "medium"):
@@ -476,7 +459,6 @@ def test_levels_read_at_run_time_get_the_wdba_too():
     and ``F p0 -> (!p1 U p0)``'s of 3, the direct minimization of a weak deterministic automaton,
     transient states merged.  (Survivors, full run: `elif level is "high"`, and `is` in the tests
     before minimize_weak_deterministic and merge_transient.)"""
-    from ltlkit import translate
     texts = ["G((p0 & Fp1) -> (!p2 U (p1 | (!p2 & p3 & X(!p2 U p4)))))", "Fp0 -> (!p1 U p0)", "X X a"]
     literal = "high"
     read = "".join(["hi", "gh"])
@@ -504,7 +486,6 @@ def test_a_weak_deterministic_automaton_that_minimization_shrinks_becomes_the_mi
     satisfy the formula (`holds` on 648 short lassos).  (Survivor, full run:
     `weak.num_states >= ba.num_states`, which kept the 3 states; merging transient states then took
     them to 2, with the degeneralization's origins.)"""
-    from ltlkit import holds, translate
     from ltlkit.wdba import minimize_weak_deterministic
     text = "(!p0 U G!(p1 & p2)) & G(p0 | XGp1) & G(p2 | XG!p1)"
     f = parse(text)
@@ -519,7 +500,6 @@ def test_translations_are_named_after_the_formula_as_given():
     """translate's result is named after the formula as parsed, not as simplified, at every level:
     ``G a & G b`` is simplified to ``G(a & b)``, whose text sorts before the original's.
     (Survivor, full run: `if tgba.name >= str(f)`, which renamed only names sorting after.)"""
-    from ltlkit import translate
     for text in ["G a & G b", "F a | F b", "a U (b U a)", *SB[:2]]:
         f = parse(text)
         for level in ("low", "medium", "high"):
@@ -532,7 +512,7 @@ def test_exclusive_groups_must_be_collections_of_names():
     """Each exclusive group is a collection of proposition names: a string (which iterates over its
     characters) or a number is refused with the group named, not read as letters or left to fail
     in tuple().  (Survivor, full run: `isinstance(g, (str, bytes)) and not hasattr(g, "__iter__")`.)"""
-    from ltlkit import OptionError, translate
+    from ltlkit import OptionError
     for group in ["AB", b"AB", 5]:
         with pytest.raises(OptionError, match="each exclusive group must be a collection of names"):
             translate("F A", exclusive=[group])
@@ -543,7 +523,6 @@ def test_spot_generalized_translations_are_transition_based():
     state for ``G F a & G F b``; acceptance="buchi": state-based Büchi.  (Survivor, full run:
     `acceptance >= "buchi"` in _spot_translate, which gave Büchi automata for both.)"""
     pytest.importorskip("spot")
-    from ltlkit import translate
     aut = translate("G F a & G F b", backend="spot", acceptance="generalized")
     assert (aut.num_states, aut.num_sets, aut.state_based) == (1, 2, False)
     ba = translate("G F a & G F b", backend="spot")
@@ -558,7 +537,6 @@ def test_four_sets_take_the_reversed_order():
     (not the first permutations): this formula's TGBA has four sets, the reverse order wins, and
     the result has 8 states; the first six permutations give 9 at best.  (Survivor, full run:
     `if k >= 3`, which took the permutations for four sets too.)"""
-    from ltlkit import translate
     assert translate(_FOUR_SETS, level="medium", acceptance="generalized").num_sets == 4
     assert translate(_FOUR_SETS).num_states == 8
 
@@ -570,7 +548,6 @@ def test_high_reduces_the_two_smallest_degeneralizations():
     """level="high" reduces the two smallest degeneralizations by simulation, not the smallest
     alone: here the second reduces to 5 states, the first only to 13.  (Survivor, full run:
     `candidates[: 1]`.)"""
-    from ltlkit import translate
     assert translate(_TWO_SMALLEST).num_states == 5
 
 
@@ -578,7 +555,7 @@ def test_the_figures_of_the_order_tests_are_exact_for_spot():
     """The automata of the tests above with exact figures accept exactly their formulas' words
     (Spot's equivalence check)."""
     spot = pytest.importorskip("spot")
-    from ltlkit import hoa, translate
+    from ltlkit import hoa
     for text in (_FOUR_SETS, _TWO_SMALLEST, _LARGE_WEAK, _EDGES_64, _REVERSED_THREE):
         assert spot.are_equivalent(spot.automaton(hoa.dumps(translate(text))), spot.formula(text)), text
 
@@ -590,7 +567,6 @@ def test_a_large_weak_deterministic_automaton_is_minimized_directly():
     automaton, 38 states whose origins are powerset states (frozensets, translate's Returns); the
     medium level gives 44.  (Survivor, full run: `minimize_weak_deterministic(ba) if level < "high"`,
     never minimizing: 38 states too, but the degeneralization's, with (formula, level) origins.)"""
-    from ltlkit import translate
     from ltlkit.simplify import is_syntactic_obligation
     text = _LARGE_WEAK
     assert not is_syntactic_obligation(nnf(parse(text))) and _high_tgba(text).num_edges > 64
@@ -606,7 +582,7 @@ def test_acceptance_and_backend_read_at_run_time_are_compared_by_value(spot_hidd
     smaller (``G F a & G F b``: one state, two sets), and "spot" the Spot backend (here missing, so
     the error that says what to install).  (Survivors, full run: `acceptance == "generalized"`
     made `is` in the last test, `backend is "spot"`.)"""
-    from ltlkit import BackendUnavailable, translate
+    from ltlkit import BackendUnavailable
     literal = "generalized"
     read = "".join(["gener", "alized"])
     assert read == literal and read is not literal
@@ -624,7 +600,7 @@ def test_exclusive_must_be_a_sequence_of_groups():
     """exclusive itself must be a sequence of groups: a string is refused as such (with an example
     of the expected form), not read as groups of one character each.  (Survivor, full run: the
     check's `or` made `and`, which let "AB" through to the per-group check.)"""
-    from ltlkit import OptionError, translate
+    from ltlkit import OptionError
     for bad in ["AB", b"AB", 5]:
         with pytest.raises(OptionError, match="exclusive must be a sequence of groups"):
             translate("F A", exclusive=bad)
@@ -659,7 +635,6 @@ def test_pruning_masks_wider_than_64_words_falls_back_to_the_pairwise_test(small
 def test_options_built_at_run_time_select_the_same_translation():
     # The options arrive from the CLI or a scenario file as strings built at run time, which are
     # other objects than the literals in translate.py: they must be compared by value.
-    from ltlkit import translate
 
     high, generalized = "".join(["hi", "gh"]), "".join(["general", "ized"])
     literals = ("high", "generalized")
@@ -679,8 +654,6 @@ def test_only_a_g_disjunct_implies_its_g_formula():
     ``G b``: the word ``{a,b} {b}^ω`` breaks ``G(a & b)`` at its second letter.  Checked against
     ``holds`` on short lassos.  (Survivor, seed 9: the test of ``h``'s kind negated, which took the
     children of a non-disjunction.)"""
-    from ltlkit import holds
-    from ltlkit.ltl2tgba import ltl_to_tgba
     for text in ["G b & G(a & G b)", "G b & X G(a & G b)", "G(a | G(b | G a)) & G(b | G a)"]:
         f = parse(text)
         aut = ltl_to_tgba(f)
@@ -694,7 +667,6 @@ def test_at_equal_size_the_weak_deterministic_automaton_is_preferred():
     automaton of the simplified tableau, and accepts the formula's words (`holds` on short lassos
     over p0, p1, p2).  (Survivor, seed 9: `wdba.num_states < ba.num_states`, which kept the
     nondeterministic automaton at a tie.)"""
-    from ltlkit import holds, translate
     letters = [frozenset(s) for n in range(4) for s in itertools.combinations(("p0", "p1", "p2"), n)]
     words = [Lasso([a, b], [c]) for a in letters for b in letters for c in letters]
     for text in ["F(p0 & X(p1 U p2))", "G((p0 & !p1 & Fp1) -> (!p2 U p1))"]:
@@ -716,7 +688,6 @@ def test_three_sets_take_the_last_permutation_when_it_is_the_best():
     no more.  (Survivor,
     seed 9: five tries at level "high", which miss that order and give 5.)"""
     import importlib
-    from ltlkit import translate
     from ltlkit.postprocess import trim
     from ltlkit.sccreduce import merge_transient
     from ltlkit.simulation import reduce_by_simulation
@@ -804,7 +775,7 @@ def test_a_spot_acceptance_read_at_run_time_is_compared_by_value(monkeypatch):
     import sys
     import types
 
-    from ltlkit import hoa, translate
+    from ltlkit import hoa
     calls = []
 
     def spot_translate(sf, *options):
@@ -832,8 +803,6 @@ def test_the_formulas_implying_a_nested_g_are_a_union_of_bits():
     there, where a fails too).  Checked against ``holds`` on short lassos.  (Survivor, seed 16:
     ``(1 << i) - stronger[...]``, which for ``G(b | G c)`` (bit 2, implied by ``G c``, bit 0) recorded
     bits 0 and 1, the latter ``b | G c``'s, and dropped the outer G from that state.)"""
-    from ltlkit import holds
-    from ltlkit.ltl2tgba import ltl_to_tgba
     f = parse("G(a | G(b | G c)) & X(b | G c)")
     aut = ltl_to_tgba(f)
     assert all(accepts(aut, w) == holds(f, w) for w in _SHORT_WORDS)
