@@ -131,7 +131,7 @@ def translate(formula: Formula | str, *, backend: Backend = "native",
     if tgba.name != str(f):
         tgba = _renamed(tgba, str(f))
     part = Partition(tgba.aps, groups, exhaustive=exhaustive) if groups else None
-    if level != "low":
+    if level == "medium":  # at high, reduce_marks_per_scc drops these sets too, SCC by SCC
         tgba = simplify_acceptance(tgba)
     if level == "high":  # marks off transient edges first: they would keep states apart
         tgba = reduce_marks_per_scc(reduce_by_simulation(reduce_marks_per_scc(tgba), partition=part))
@@ -202,7 +202,11 @@ def _with_levels(tgba: Automaton, ba: Automaton) -> Automaton:
 
 
 def _buchi(tgba: Automaton, *, tries: int, partition=None) -> Automaton:
-    """The smallest degeneralization over up to ``tries`` acceptance-set orders."""
+    """The smallest degeneralization over up to ``tries`` acceptance-set orders.
+
+    With more than one try, the two smallest candidates (by states, then edges) are reduced by
+    simulation, the costly step, and the smaller result is returned.
+    """
     k = tgba.num_sets
     orders = list(itertools.islice(itertools.permutations(range(k)), tries)) if k <= 3 else \
         [tuple(range(k)), tuple(reversed(range(k)))][:tries]

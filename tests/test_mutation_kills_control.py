@@ -532,3 +532,14 @@ def test_the_documented_default_settings():
             s.stall_distance, s.max_iter, s.eps_abs) == \
         (6, 1.0, 8.0, 0.02, 0.02, 0.1, 0.3, 0.3, 2e3, 8, 2.0, 0.05, "halfplane", 2.0, 1.0, 4, 0.1, 200, 1e-6)
     assert "rate_weight : float, default 0.1" in type(s).__doc__ and "max_iter : int, default 200" in type(s).__doc__
+
+
+@pytest.mark.parametrize("shape", [(7, 2), (5, 2), (6, 3), (6, 1), (12,)])
+def test_targets_must_have_one_waypoint_per_predicted_step(shape):
+    """``targets`` is ``(N, 2)``, N the horizon (6 by default): more rows, fewer, or another width is refused.
+    (Survivor, seed 17: ``tg.shape < (N, 2)``, which let more rows through.)"""
+    from ltlkit.errors import OptionError
+    rhc = RecedingHorizonController(Unicycle())
+    with pytest.raises(OptionError, match=r"shape \(6, 2\)"):
+        rhc.step(np.zeros(3), targets=np.ones(shape))
+    assert rhc.step(np.zeros(3), targets=np.ones((6, 2))) is not None

@@ -260,3 +260,33 @@ def test_a_count_or_a_list_of_names_over_the_limit_is_refused_as_a_limit(count, 
     with pytest.raises(HOALimitError, match="MAX_HOA_APS") as info:
         hoa.loads(_with_aps(count, names))
     assert info.value.limit == "MAX_HOA_APS" and info.value.line == 4
+
+
+# -- survivors of the unseen seed-17 and seed-18 samples ----------------------------------------------
+
+_ONE_STATE = 'HOA: v1\n{headers}States: 1\nStart: 0\nAcceptance: {acceptance}\n--BODY--\nState: 0\n[t] 0 {{0}}\n--END--\n'
+
+
+def test_a_negated_acceptance_set_is_refused_with_its_line():
+    """``Inf(!0)`` is co-Büchi-like, not Büchi: refused, not read as ``Inf(0)``.  (Survivor, seed 18: the token
+    type compared with ``is "NOT"``, never true for lark's types.)"""
+    with pytest.raises(HOAError, match="negated acceptance sets") as info:
+        hoa.loads(_ONE_STATE.format(headers="", acceptance="1 Inf(!0)"))
+    assert info.value.line == 4
+
+
+@pytest.mark.parametrize("names", [(), ("abcdefghij",), ("p" * 40, "q")])
+def test_no_propositions_and_long_names_are_read(names):
+    """``AP: 0`` declares no proposition, and a name's length has no limit (only the count has).
+    (Survivor, seed 18: the limit tested on ``len(values[1])``, the first name, not the count.)"""
+    quoted = "".join(f' "{n}"' for n in names)
+    aut = hoa.loads(_ONE_STATE.format(headers=f"AP: {len(names)}{quoted}\n", acceptance="1 Inf(0)"))
+    assert aut.aps == names
+
+
+@pytest.mark.parametrize("header, name", [('name: "x"\n', "x"), ('name: "x" 1\n', "x"), ('name: 1 "y"\n', None),
+                                          ("name:\n", None), ("", None)])
+def test_the_name_is_the_first_value_when_it_is_a_string(header, name):
+    """``name:`` is optional and its value a quoted string; another first value names nothing (the header is
+    not an error, as other optional headers are not).  (Survivor, seed 18: the type read from ``values[-1]``.)"""
+    assert hoa.loads(_ONE_STATE.format(headers=header, acceptance="1 Inf(0)")).name == name

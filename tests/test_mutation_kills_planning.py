@@ -24,7 +24,7 @@ from ltlkit.strategies import automata, formulas, lasso_words
 from ltlkit.system import IndexedSystem
 
 from test_optimal import lasso_cost, product_brute_force
-from test_planning import APS
+from test_planning import APS, _edge_set
 from test_planning import systems as planning_systems  # one random-system strategy for the planning tests
 
 
@@ -609,3 +609,31 @@ def test_the_products_arrays_are_read_only(how):
     for a in arrays:
         with pytest.raises(ValueError, match="read-only"):
             a[0] = a[0]
+
+
+# -- survivors of the unseen seed-17 and seed-18 samples ----------------------------------------------
+
+@pytest.mark.parametrize("how", ["build", "explore"])
+@pytest.mark.parametrize("cheap_first", [True, False])
+def test_beta_zero_from_an_accepting_entry_takes_its_cheapest_loop(how, cheap_first):
+    # p (goal, initial) lies on two cycles, p -(1)-> q -(5)-> p (6) and p -(10)-> r -(10)-> p (20): with
+    # beta = 0 the entry is p itself and its cycle the cheaper one, in either order of the edges.
+    # (Survivor, seed 18: fc[u] // ec in the comparison; the same in the kept loop's value.)
+    cheap, dear = [("p", "q", 1), ("q", "p", 5)], [("p", "r", 10), ("r", "p", 10)]
+    ts = IndexedSystem.from_edges("pqr", cheap + dear if cheap_first else dear + cheap, {"p": {"a"}},
+                                  initial=["p"])
+    best = optimal_lasso(getattr(SystemProduct, how)(ts, translate("G F a")), beta=0.0)
+    assert best.lasso == Lasso((), ("p", "q")) and (best.prefix_cost, best.cycle_cost) == (0.0, 6.0)
+
+
+def test_relabelling_recomputes_the_edges_into_a_changed_state_to_the_right_states():
+    # X a has three states, so a product state is 3 * system state + automaton state; the edge x -> y is
+    # re-read when y loses a.  (Survivor, seed 17: 3 * tdst ^ dst for 3 * tdst + dst, which tests drawing
+    # few examples missed.)
+    ts = IndexedSystem.from_edges("xy", [("x", "y", 1)], {"y": {"a"}}, initial=["x"])
+    aut = translate("X a")
+    assert aut.num_states == 3
+    relabelled = SystemProduct.build(ts, aut).relabel({"y": frozenset()})
+    rebuilt = SystemProduct.build(ts.with_labels([frozenset(), frozenset()]), aut)
+    assert _edge_set(relabelled) == _edge_set(rebuilt)
+    assert sorted(map(relabelled.pair, relabelled.initial)) == sorted(map(rebuilt.pair, rebuilt.initial))

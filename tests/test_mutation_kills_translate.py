@@ -807,3 +807,48 @@ def test_the_formulas_implying_a_nested_g_are_a_union_of_bits():
     aut = ltl_to_tgba(f)
     assert all(accepts(aut, w) == holds(f, w) for w in _SHORT_WORDS)
     assert not holds(f, Lasso([], [{"a"}, {"b"}])) and not accepts(aut, Lasso([], [{"a"}, {"b"}]))
+
+
+# -- survivors of the seed-17 and seed-18 samples ---------------------------------------------------
+
+def test_the_default_propositions_are_the_formulas_even_those_simplify_drops_or_adds():
+    """ltl_to_tgba's ``aps`` default is the formula's (and the partition's): a proposition that ``simplify``
+    drops stays, and one that a meaning-preserving ``simplify`` adds is there too.  (Survivor, seed 17:
+    ``root.aps & formula.aps``, the simplified formula's only.)"""
+    assert ltl_to_tgba(parse("a & (a | b)"), simplify=simplify).aps == ("a", "b")
+    tautology = parse("F c | G !c")  # true, but not folded to true when built
+    aut = ltl_to_tgba(parse("F a"), simplify=lambda g: g & tautology if g.aps else g)
+    assert aut.aps == ("a", "c")
+    assert accepts(aut, Lasso([{"c"}], [{"a"}])) and not accepts(aut, Lasso([], [{"c"}]))
+
+
+@pytest.mark.parametrize("tries, reduced", [(1, 0), (2, 2), (6, 2)])
+def test_simulation_reduces_the_two_smallest_degeneralizations_only(monkeypatch, tries, reduced):
+    """_buchi's documented cost: with several tries, of its candidates (here seven: six orders of three sets
+    and the single-mark automaton's) only the two smallest are reduced by simulation, the costly step; with
+    one try none is.  (Survivor, seed 16: ``candidates[:3]``.)"""
+    import importlib
+    pipeline = importlib.import_module("ltlkit.translate")
+    calls = []
+    reduce = pipeline.reduce_by_simulation
+    monkeypatch.setattr(pipeline, "reduce_by_simulation", lambda a, **kw: calls.append(a) or reduce(a, **kw))
+    tgba = _three_sets()
+    ba = pipeline._buchi(tgba, tries=tries)
+    assert len(calls) == reduced
+    if tries == 6:  # every order: the reduced two are the smallest of all
+        smallest = sorted((a.num_states, a.num_edges) for a in _buchi_reference(tgba))
+        assert sorted((a.num_states, a.num_edges) for a in calls) == smallest[:2]
+    assert all(accepts(ba, w) == accepts(tgba, w) for w in _SHORT_WORDS)
+
+
+@pytest.mark.parametrize("level", ["low", "medium", "high"])
+@pytest.mark.parametrize("acceptance", ["buchi", "generalized"])
+def test_options_read_at_run_time_are_compared_by_value(level, acceptance):
+    """A level or acceptance read from a scenario file or the command line is an equal string, not the
+    interned literal: the translation is the same.  (Mutants compared the level with ``is``.)"""
+    from ltlkit import hoa
+    fresh = "".join(list(level)), "".join(list(acceptance))
+    assert fresh[0] is not level and fresh[1] is not acceptance
+    for text in ["G F a & G F (a & b)", "G(a -> F b) & F G c", "a U (b & X c)"]:
+        assert hoa.dumps(translate(text, level=fresh[0], acceptance=fresh[1])) == \
+            hoa.dumps(translate(text, level=level, acceptance=acceptance)), text

@@ -8,6 +8,8 @@ edges) and checked for language equivalence: on words, natively by emptiness
 against the plain tableau of the negation, and by Spot when it is installed.
 """
 
+import warnings
+
 import numpy as np
 import pytest
 from hypothesis import given, strategies as st
@@ -28,8 +30,10 @@ AUTOMATA = automata(aps=ABC, max_states=7, max_sets=3, max_edges=30)
 
 def _relations(aut: Automaton, moves, allowed) -> tuple[set, set]:
     n = aut.num_states
-    fast = _preorder_matrix(n, moves, allowed, len(aut.aps), 1 << 40)
-    assert fast is not None
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # quietly: no numpy warning on the way (a mutant divided booleans)
+        fast = _preorder_matrix(n, moves, allowed, len(aut.aps), 1 << 40)
+    assert fast is not None and fast.dtype == bool
     slow = _preorder(n, moves, lambda q, p: bool(allowed[q, p]), len(aut.aps))
     return set(zip(*(a.tolist() for a in np.nonzero(fast)))), slow
 
