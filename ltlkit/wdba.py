@@ -57,7 +57,8 @@ def _split(edges, care: Label, num_aps: int, max_regions: int = 256, work: list 
     truth tables (one integer operation per split); beyond, labels, and each
     conjunction of a region with a label (or its complement) spends the
     product of their cube counts from ``work[0]``: :class:`_TooLarge` when
-    it runs out.
+    it runs out.  More than ``max_regions`` regions before a split raise
+    :class:`_TooLarge` too.
     """
     tables = num_aps <= MAX_TABLE_APS
     regions: list[tuple] = [(truth_table(care, num_aps) if tables else care, frozenset())]
@@ -94,8 +95,9 @@ def powerset(aut: Automaton, *, max_states: int, care: Label | None = None
              ) -> tuple[list[frozenset], list[tuple]] | None:
     """Subset construction (acceptance ignored) over the letters of ``care``.
 
-    Returns None beyond ``max_states`` subsets, or beyond :data:`LABEL_WORK` (labels over more than
-    :data:`~ltlkit.label.MAX_TABLE_APS` propositions).
+    Returns None beyond ``max_states`` subsets, when the letters of one subset fall into more than 256
+    regions before its next destination splits them, or beyond :data:`LABEL_WORK` (labels over more
+    than :data:`~ltlkit.label.MAX_TABLE_APS` propositions).
     """
     care = Label.true() if care is None else care
     try:

@@ -758,6 +758,13 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/degeneralize.py", "+        if comp[e.src] == comp[e.dst] and not e.marks == full:",
      "full is frozenset(range(k)) and Automaton checks every edge's marks (a frozenset) to lie in 0..k-1, "
      "so e.marks >= full holds exactly when e.marks == full"),
+    # from the seed-201 and seed-202 training draws
+    ("ltlkit/wdba.py", "+    top = 2 * (count ^ 1)",
+     "count ^ 1 is count + 1 (count even) or count - 1 (odd), so top is 2 * (count + 1) or 4 less: an even "
+     "shift of every colour (see `top = 2 * (count ** 1)` above: only parities and min are read)"),
+    ("ltlkit/hoa.py", "+    if len(starts) != 1:",
+     "a few lines above, `if not starts:` raises HOAError (no initial state) and nothing removes a start "
+     "after it, so len(starts) >= 1 there and != 1 is > 1"),
 ]
 
 

@@ -747,3 +747,48 @@ def test_single_mark_leaves_an_automaton_of_fewer_than_two_sets_alone():
     none = Automaton(aps=("a",), num_states=1, initial=0, num_sets=0, edges=[(0, 0, Label.true(), ())])
     assert single_mark(none) is None
 
+
+
+def _fan(num_aps: int, labels) -> Automaton:
+    """State 0 with an edge to a fresh dead-end state per label of ``labels``, over ``num_aps`` propositions."""
+    aps = tuple(f"p{i}" for i in range(num_aps))
+    return Automaton(aps=aps, num_states=len(labels) + 1, initial=0, num_sets=0,
+                     edges=[(0, i + 1, lab, ()) for i, lab in enumerate(labels)])
+
+
+def test_the_powerset_splits_a_subset_into_256_regions_but_not_257():
+    """powerset's Returns: None when the letters of one subset fall into more than 256 regions before its
+    next destination splits them.  Edges ``0 -p_i-> i+1`` for 8 propositions cut the letters into the 256
+    regions of (p0, ..., p7); a ninth edge (true) may still split them, which gives 256 successor subsets
+    (257 with {0}); one more region (p0 & ... & p8 cuts one in two) before that edge is one too many.
+    (Survivor, seed 202: the default ``max_regions: int = 255``, which gave up at 256.)"""
+    from ltlkit.wdba import powerset
+    lits = [Label.literal(i) for i in range(9)]
+    every = lits[0]
+    for lit in lits[1:]:
+        every = every & lit
+    built = powerset(_fan(9, lits[:8] + [Label.true()]), max_states=1000)
+    assert built is not None and len(built[0]) == 257
+    assert powerset(_fan(9, lits[:8] + [every, Label.true()]), max_states=1000) is None
+
+
+def test_moore_classes_a_cycle_numbered_above_256_by_its_futures():
+    """A weak deterministic automaton: the rejecting cycle 0 -a-> 1 -a-> 0, whose ``!a`` edges lead from 0
+    into a chain of 300 states to the accepting sink 302 and from 1 to the rejecting sink 303.  ``a^k !a``
+    then anything is accepted exactly for even k, so 0 and 1 stay apart.  The cycle's SCC closes last, so
+    its label is above 256 and its two states' labels are equal ints but different objects.  (Survivor,
+    seed 202: ``comp[s] is comp[d]`` in _moore, which did not see the cycle and left both states in the
+    class -1, so that the quotient failed with an OptionError.)"""
+    from ltlkit.graph import strongly_connected
+    a, t = Label.literal(0), Label.true()
+    edges = ([(0, 1, a, ()), (0, 2, ~a, ()), (1, 0, a, ()), (1, 303, ~a, ())]
+             + [(i, i + 1, t, ()) for i in range(2, 302)] + [(302, 302, t, {0}), (303, 303, t, ())])
+    aut = Automaton(aps=("a",), num_states=304, initial=0, num_sets=1, state_based=True, edges=edges)
+    comp = strongly_connected(304, [e.src for e in aut.edges], [e.dst for e in aut.edges]).tolist()
+    assert comp[0] == comp[1] > 256 and comp[0] is not comp[1]
+    wdba = minimize_weak_deterministic(aut)
+    assert wdba is not None and wdba.is_deterministic()
+    for k, verdict in [(0, True), (1, False), (2, True), (3, False)]:
+        word = Lasso([{"a"}] * k + [set()], [set()])
+        assert accepts(aut, word) == accepts(wdba, word) == verdict, k
+    assert not accepts(wdba, Lasso([], [{"a"}]))

@@ -290,3 +290,35 @@ def test_the_name_is_the_first_value_when_it_is_a_string(header, name):
     """``name:`` is optional and its value a quoted string; another first value names nothing (the header is
     not an error, as other optional headers are not).  (Survivor, seed 18: the type read from ``values[-1]``.)"""
     assert hoa.loads(_ONE_STATE.format(headers=header, acceptance="1 Inf(0)")).name == name
+
+
+@pytest.mark.parametrize("state_based", [True, False])
+def test_the_properties_line_says_where_the_acceptance_is(state_based):
+    """The HOA format's ``properties:`` ``state-acc`` (marks on states) and ``trans-acc`` (on edges): the
+    written line names the automaton's own kind and not the other, as a reader that trusts the properties
+    (Spot's) needs.  (Survivor, seed 201: ``state-acc if not aut.state_based``, which swapped them.)"""
+    a = Label.literal(0)
+    aut = Automaton(aps=("a",), num_states=2, initial=0, num_sets=1, state_based=state_based,
+                    edges=[(0, 1, a, {0}), (1, 0, Label.true(), {0} if state_based else ())])
+    (props,) = [line.split()[1:] for line in hoa.dumps(aut).splitlines() if line.startswith("properties:")]
+    kind, other = ("state-acc", "trans-acc") if state_based else ("trans-acc", "state-acc")
+    assert kind in props and other not in props
+    assert hoa.loads(hoa.dumps(aut)).state_based == state_based
+
+
+def test_a_stream_that_is_not_utf8_is_an_hoa_error_naming_it(tmp_path):
+    """load and load_all read a text stream; one whose bytes are not UTF-8 raises HOAError naming the stream
+    (its ``name``, or "the stream" without one), not the UnicodeDecodeError of ``read()``.  hoa.read(path)
+    decodes through ltlkit.textfile and never reaches this handler.  (Survivor, seed 201: the ``except
+    UnicodeDecodeError`` replaced, which let the decoding error through.)"""
+    import io
+    data = _ONE_STATE.format(headers='name: "\xe9"\n', acceptance="1 Inf(0)").encode("latin-1")
+    path = tmp_path / "latin1.hoa"
+    path.write_bytes(data)
+    for read in (hoa.load, hoa.load_all):
+        with open(path, encoding="utf-8") as stream, pytest.raises(HOAError) as info:
+            read(stream)
+        assert str(info.value).startswith(f"{path}: not UTF-8 text (invalid continuation byte)")
+        with pytest.raises(HOAError, match="^the stream: not UTF-8 text .*HOA files are UTF-8"):
+            read(io.TextIOWrapper(io.BytesIO(data), encoding="utf-8"))
+    assert hoa.load(io.StringIO(data.decode("latin-1"))).name == "\xe9"
