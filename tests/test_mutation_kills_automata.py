@@ -761,7 +761,7 @@ def test_the_powerset_splits_a_subset_into_256_regions_but_not_257():
     next destination splits them.  Edges ``0 -p_i-> i+1`` for 8 propositions cut the letters into the 256
     regions of (p0, ..., p7); a ninth edge (true) may still split them, which gives 256 successor subsets
     (257 with {0}); one more region (p0 & ... & p8 cuts one in two) before that edge is one too many.
-    (Survivor, seed 202: the default ``max_regions: int = 255``, which gave up at 256.)"""
+    (Survivor, seed 201: the default ``max_regions: int = 255``, which gave up at 256.)"""
     from ltlkit.wdba import powerset
     lits = [Label.literal(i) for i in range(9)]
     every = lits[0]
@@ -777,7 +777,7 @@ def test_moore_classes_a_cycle_numbered_above_256_by_its_futures():
     into a chain of 300 states to the accepting sink 302 and from 1 to the rejecting sink 303.  ``a^k !a``
     then anything is accepted exactly for even k, so 0 and 1 stay apart.  The cycle's SCC closes last, so
     its label is above 256 and its two states' labels are equal ints but different objects.  (Survivor,
-    seed 202: ``comp[s] is comp[d]`` in _moore, which did not see the cycle and left both states in the
+    seed 201: ``comp[s] is comp[d]`` in _moore, which did not see the cycle and left both states in the
     class -1, so that the quotient failed with an OptionError.)"""
     from ltlkit.graph import strongly_connected
     a, t = Label.literal(0), Label.true()
