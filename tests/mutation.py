@@ -758,6 +758,16 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/degeneralize.py", "+        if comp[e.src] == comp[e.dst] and not e.marks == full:",
      "full is frozenset(range(k)) and Automaton checks every edge's marks (a frozenset) to lie in 0..k-1, "
      "so e.marks >= full holds exactly when e.marks == full"),
+    # from the seed-201 and seed-202 training draws
+    ("ltlkit/simulation.py", "if q != p and sims[q] | p & 1]",
+     "& binds tighter than |, so the test is sims[q] | (p & 1), nonzero since sims[q] has bit q (q == p in "
+     "its definition): every pair (q, p), q != p, is dirty at the start, as in the `sims[q] >> p | 1` entry "
+     "above; the loop skips a pair whose bit is clear, so the extra pairs change nothing but the work"),
+    ("ltlkit/simulation.py", "size = max(1, (1 << num_aps) + 8)",
+     "a table x < 2 ** 2 ** num_aps only gets more zero high bytes from x.to_bytes(size, \"little\"), and "
+     "unpackbits gives 8 * size >= 2 ** num_aps bit columns either way; the slice [:, :1 << num_aps] keeps "
+     "the first 2 ** num_aps of them, the same bits, so `member` is the same matrix and only the memory and "
+     "time of the unpacking grow (no limit or budget reads size)"),
 ]
 
 

@@ -841,3 +841,99 @@ def test_reverse_simulation_lets_a_state_with_more_own_marks_simulate():
                     edges=[(0, 1, a, ()), (0, 2, a, ()), (1, 1, t, ()), (2, 2, t, (0,))])
     rel = reverse_simulation(sba)
     assert rel == _brute_reverse_simulation(sba) and (1, 2) in rel and (2, 1) not in rel
+
+
+# -- survivors of the seed-201 and seed-202 training samples ----------------------------------------
+
+_LIVENESS = [("G(a -> F b)", "G F b | F G !a"), ("G(b -> F a)", "G F a | F G !b")]  # translation decides them
+
+
+def _count_calls(monkeypatch, module, name) -> list:
+    """Replace ``module.name`` by a wrapper that appends its first argument to the returned list."""
+    calls: list = []
+    original = getattr(module, name)
+
+    def counted(*args, **kwargs):
+        calls.append(args[0])
+        return original(*args, **kwargs)
+    monkeypatch.setattr(module, name, counted)
+    return calls
+
+
+def test_contained_answers_a_repeated_question_from_its_memo(monkeypatch):
+    """contained() keeps its decided verdicts (the memo ``_verdicts``): two liveness pairs that only the
+    translation decides are translated once each, and asked again (in any order) not at all.  The memo
+    is emptied once it holds more than 100 000 verdicts: over the bound, a new verdict leaves it with that
+    one.  (Survivor, seed 201: ``len(_verdicts) < 100_000``, which emptied the memo on every translation,
+    so a repeated pair was translated again.)"""
+    from ltlkit import containment
+    monkeypatch.setattr(containment, "_verdicts", {})
+    calls = _count_calls(monkeypatch, containment, "ltl_to_tgba")
+    pairs = [(parse(f), parse(g)) for f, g in _LIVENESS]
+    for f, g in pairs + pairs[::-1]:
+        assert contained(f, g)
+    assert len(calls) == 2 and len(containment._verdicts) == 2
+    full = {("filler", i): True for i in range(100_001)}
+    monkeypatch.setattr(containment, "_verdicts", full)
+    assert contained(*pairs[0]) and len(calls) == 3
+    assert list(full.values()) == [True]
+
+
+def test_simplify_by_containment_answers_a_repeated_formula_from_its_memo(monkeypatch):
+    """simplify_by_containment() keeps its rewrites (the memo ``_rewrites``, by formula and bound): two
+    formulas are rewritten once each, and asked again (in any order) not at all; the memo is emptied once
+    it holds more than 10 000 rewrites.  (Survivor, seed 202: ``len(_rewrites) < 10_000``, which emptied
+    the memo on every rewrite, so a repeated formula was rewritten again.)"""
+    from ltlkit import containment
+    monkeypatch.setattr(containment, "_rewrites", {})
+    calls = _count_calls(monkeypatch, containment, "_rewritten")
+    fs = [parse("(X p0 U p1) | G F q | X(p1 M p0)"), parse("a U (a & b) | G a")]
+    first = [simplify_by_containment(f) for f in fs]
+    assert [simplify_by_containment(f) for f in fs[::-1]] == first[::-1]
+    assert calls == fs and len(containment._rewrites) == 2
+    full = {("filler", i): fm.TRUE for i in range(10_001)}
+    monkeypatch.setattr(containment, "_rewrites", full)
+    assert simplify_by_containment(fs[0]) is first[0] and len(calls) == 3
+    assert list(full) == [(fs[0], 12)]
+
+
+@st.composite
+def _preorders(draw, max_states=7):
+    """``(rel, n, initial)``: a random preorder on ``n`` states (the reflexive transitive closure of
+    random pairs), as _relation returns it."""
+    n = draw(st.integers(1, max_states))
+    pairs = draw(st.lists(st.tuples(st.integers(0, n - 1), st.integers(0, n - 1)), max_size=3 * n))
+    g = nx.DiGraph(pairs)
+    g.add_nodes_from(range(n))
+    rel = {(q, p) for q in range(n) for p in nx.descendants(g, q) | {q}}
+    return rel, n, draw(st.integers(0, n - 1))
+
+
+@given(_preorders())
+@example(({(q, p) for q in range(4) for p in range(4) if (q == 0) == (p == 0)}, 4, 0))
+def test_each_class_is_represented_by_its_first_state_or_the_initial_one(case):
+    """_classes: each state's representative is the first (lowest-numbered) state simulation-equivalent
+    to it, except that the initial state represents its own class.  With 1, 2, 3 equivalent and 0 the
+    initial state alone, all three go to 1.  (Survivor, seed 202: ``p is not q`` for ``p < q``, which
+    also took later equivalent states: 1 went to 2 and 2 to 3, a chain of representatives.)"""
+    from ltlkit.simulation import _classes
+    rel, n, initial = case
+    rep = _classes(rel, n, initial)
+    for q in range(n):
+        cls = {p for p in range(n) if (q, p) in rel and (p, q) in rel}
+        assert rep[q] == (initial if initial in cls else min(cls))
+
+
+def test_beyond_max_table_aps_propositions_the_pairs_algorithm_runs_above_64_edges():
+    """_relation: labels over more than MAX_TABLE_APS propositions have no truth tables, so the pairs
+    algorithm on cubes computes the relation, above _SMALL edges too, within ``budget // LABEL_COST``:
+    a ring of 65 true edges over MAX_TABLE_APS + 1 propositions merges into one state when the budget
+    allows 65 ** 2 cube pairs, and direct_simulation relates every pair.  (Survivor, seed 201:
+    ``len(aut.aps) is not MAX_TABLE_APS``, which sent such automata to _preorder_matrix, which declines
+    them: no step ran and direct_simulation returned None.)"""
+    from ltlkit.label import MAX_TABLE_APS
+    from ltlkit.simulation import LABEL_COST
+    ring = _ring(65, tuple(f"p{i}" for i in range(MAX_TABLE_APS + 1)))
+    assert direct_simulation(ring) == {(q, p) for q in range(65) for p in range(65)}
+    assert reduce_by_simulation(ring, budget=65 ** 2 * LABEL_COST).num_states == 1
+    assert reduce_by_simulation(ring, budget=65 ** 2 * LABEL_COST - 1).num_states == 65
