@@ -758,7 +758,7 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/degeneralize.py", "+        if comp[e.src] == comp[e.dst] and not e.marks == full:",
      "full is frozenset(range(k)) and Automaton checks every edge's marks (a frozenset) to lie in 0..k-1, "
      "so e.marks >= full holds exactly when e.marks == full"),
-    # from the seed-201 and seed-202 training draws
+    # from the seed-201 (the dirty list) and seed-202 (_atom_bits) training draws
     ("ltlkit/simulation.py", "if q != p and sims[q] | p & 1]",
      "& binds tighter than |, so the test is sims[q] | (p & 1), nonzero since sims[q] has bit q (q == p in "
      "its definition): every pair (q, p), q != p, is dirty at the start, as in the `sims[q] >> p | 1` entry "

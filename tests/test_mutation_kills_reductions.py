@@ -882,7 +882,7 @@ def test_contained_answers_a_repeated_question_from_its_memo(monkeypatch):
 def test_simplify_by_containment_answers_a_repeated_formula_from_its_memo(monkeypatch):
     """simplify_by_containment() keeps its rewrites (the memo ``_rewrites``, by formula and bound): two
     formulas are rewritten once each, and asked again (in any order) not at all; the memo is emptied once
-    it holds more than 10 000 rewrites.  (Survivor, seed 202: ``len(_rewrites) < 10_000``, which emptied
+    it holds more than 10 000 rewrites.  (Survivor, seed 201: ``len(_rewrites) < 10_000``, which emptied
     the memo on every rewrite, so a repeated formula was rewritten again.)"""
     from ltlkit import containment
     monkeypatch.setattr(containment, "_rewrites", {})
@@ -928,7 +928,7 @@ def test_beyond_max_table_aps_propositions_the_pairs_algorithm_runs_above_64_edg
     """_relation: labels over more than MAX_TABLE_APS propositions have no truth tables, so the pairs
     algorithm on cubes computes the relation, above _SMALL edges too, within ``budget // LABEL_COST``:
     a ring of 65 true edges over MAX_TABLE_APS + 1 propositions merges into one state when the budget
-    allows 65 ** 2 cube pairs, and direct_simulation relates every pair.  (Survivor, seed 201:
+    allows 65 ** 2 cube pairs, and direct_simulation relates every pair.  (Survivor, seed 202:
     ``len(aut.aps) is not MAX_TABLE_APS``, which sent such automata to _preorder_matrix, which declines
     them: no step ran and direct_simulation returned None.)"""
     from ltlkit.label import MAX_TABLE_APS
