@@ -142,6 +142,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/product.py", "((masks & p) == p) * ((masks & n) == 0)", "on boolean arrays numpy's * is the logical and"),
     ("ltlkit/optimal.py", "_on_cycle(product, comp) * np.isfinite(dc0)",
      "* binds tighter than &, and on boolean arrays numpy's * is the logical and"),
+    ("ltlkit/optimal.py", "np.isfinite(d0[1]) * _on_cycle(product, comp)",
+     "_zero_beta's mask: * binds tighter than &, and np.isfinite and _on_cycle both give boolean arrays, on "
+     "which numpy's * is the logical and (a boolean result)"),
     ("ltlkit/optimal.py", "+        if s * cum[-1] == best[0]:",
      "brute_force_lasso's pruning: == prunes a subset of the paths >= prunes, each costing at least best "
      "(s * cum is a lower bound of every lasso extending it), and best is replaced only by a strictly smaller "

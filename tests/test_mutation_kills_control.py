@@ -543,3 +543,41 @@ def test_targets_must_have_one_waypoint_per_predicted_step(shape):
     with pytest.raises(OptionError, match=r"shape \(6, 2\)"):
         rhc.step(np.zeros(3), targets=np.ones(shape))
     assert rhc.step(np.zeros(3), targets=np.ones((6, 2))) is not None
+
+
+# -- survivors of the training seeds 201 and 202 -----------------------------------------------------------
+
+@pytest.mark.parametrize("target", [(1.5, 0.1), (1.3, -0.05), (1.5, 0.2)])
+def test_after_a_recovery_step_the_qp_starts_cold(target):
+    """After a recovery's straight step the QP takes over "from a cold start" (module docstring): it is
+    linearised as a fresh controller's, not about the recovery's plan.  With horizon 1 the shifted plan
+    would be the recovery input itself (with more steps it is all zeros, the cold start anyway); with
+    rate_weight 0 the applied input, which the controller keeps, leaves the cost.  (Survivor, seed 201:
+    ``status > "stalled"`` for ``==``, true for no status: the recovery's plan was kept.)"""
+    model = Unicycle()
+    rhc = RecedingHorizonController(model, horizon=1, rate_weight=0.0, stall_steps=1)
+    here = np.array([1.0, 0.0, 0.0])
+    steps = [rhc.step(here, target=np.array([3.0, 0.0])) for _ in range(2)]
+    assert [r.status for r in steps] == ["solved", "stalled"] and steps[1].u[0] > 0  # the straight step
+    after = steps[1].predicted[1]
+    got = rhc.step(after, target=np.array(target))
+    fresh = RecedingHorizonController(model, horizon=1, rate_weight=0.0, stall_steps=1)
+    want = fresh.step(after, target=np.array(target))
+    assert got.status == want.status == "solved"
+    np.testing.assert_allclose(got.inputs, want.inputs, atol=1e-9)
+
+
+@pytest.mark.parametrize("pose, aim", [((1.0, 0.0, 0.0), (1.12, 0.0)),
+                                       ((2.0, 1.0, math.pi / 2), (2.0, 1.13)),
+                                       ((-1.0, 3.0, math.pi), (-1.11, 3.0))])
+def test_the_recovery_steps_straight_no_farther_than_its_aim(pose, aim):
+    """The straight recovery step goes "at most its distance" toward the aim: an aim nearer than a full-speed
+    step (0.3 m/s for 0.5 s) is reached at speed distance / dt.  The robot stands away from the origin and
+    faces its aim, so the straight step comes right at the stall.  (Survivor, seed 202: ``aim +
+    state[:2]`` for ``aim - state[:2]`` in the step's length.)"""
+    model = Unicycle()
+    rhc = RecedingHorizonController(model, stall_steps=1)
+    res = [rhc.step(np.array(pose), target=np.array(aim)) for _ in range(2)][-1]
+    dist = math.hypot(aim[0] - pose[0], aim[1] - pose[1])
+    assert res.status == "stalled" and 0.1 < dist < model.max_speed * model.dt
+    np.testing.assert_allclose(res.u, [dist / model.dt, 0.0], rtol=1e-12, atol=1e-12)

@@ -637,3 +637,54 @@ def test_relabelling_recomputes_the_edges_into_a_changed_state_to_the_right_stat
     rebuilt = SystemProduct.build(ts.with_labels([frozenset(), frozenset()]), aut)
     assert _edge_set(relabelled) == _edge_set(rebuilt)
     assert sorted(map(relabelled.pair, relabelled.initial)) == sorted(map(rebuilt.pair, rebuilt.initial))
+
+
+# -- survivors of the training seeds 201 and 202 -----------------------------------------------------------
+
+@pytest.mark.parametrize("how", ["build", "explore"])
+def test_the_prefix_rolls_back_over_more_letters_than_the_cycle_has(how):
+    # X X X X p on a one-state loop: the product run waits four automaton steps in "a" before its cycle
+    # (a), so the canonical form rolls all four prefix letters into the cycle; the letter before the cycle
+    # is found modulo the period, however far back the prefix goes.  (Survivor, seed 201: the index
+    # `(cut - 1 - len(pre)) + period` for `% period`, out of range past n + period letters.)
+    ts = IndexedSystem.from_edges("a", [("a", "a", 1)], {"a": {"p"}}, initial=["a"])
+    best = optimal_lasso(getattr(SystemProduct, how)(ts, translate("X X X X p")))
+    assert len(best.product_lasso.prefix) == 4 and len(best.product_lasso.cycle) == 1
+    assert best.lasso == Lasso((), ("a",))
+    assert (best.prefix_cost, best.cycle_cost, best.cost, best.steps) == (0.0, 1.0, 1.0, (1.0,))
+
+
+def test_beta_zero_enters_an_scc_with_an_accepting_cycle_not_a_cheaper_plain_cycle():
+    # a loops (cost 1) at the start but never sees goal; the accepting cycle is b's loop, entered for 2.
+    # With beta = 0 the entry must lie in an SCC holding an accepting cycle: a's loop, free to reach, is
+    # on a cycle but not one of those.  (Survivor, seed 202: `+` for the first `&` of _zero_beta's mask,
+    # i.e. in-a-good-SCC *or* reachable, and on a cycle.)
+    ts = IndexedSystem.from_edges("ab", [("a", "a", 1), ("a", "b", 2), ("b", "b", 1)], {"b": {"goal"}},
+                                  initial=["a"])
+    best = optimal_lasso(SystemProduct.build(ts, translate("G F goal")), beta=0.0)
+    assert best.lasso == Lasso(("a",), ("b",)) and holds("G F goal", best.lasso.map(ts.label))
+    assert (best.objective, best.cost, best.prefix_cost, best.cycle_cost) == (2.0, 2.0, 2.0, 1.0)
+    assert brute_force_lasso(ts, "G F goal", beta=0.0) == (2.0, Lasso(("a",), ("b",)))
+
+
+def test_brute_force_lasso_bounds_the_length_above_the_small_integer_cache():
+    # max_len is the largest lasso tried, also above 256 (CPython caches small ints only up to there).
+    # With beta = 0 nothing prunes (the bound s * cost is 0), so only max_len stops the walk a b b b ...
+    # (Survivor, seed 201: `len(path) is not max_len`, which never holds above 256: unbounded recursion.)
+    ts = IndexedSystem.from_edges("ab", [("a", "b", 1), ("b", "b", 1)], {"b": {"goal"}}, initial=["a"])
+    assert brute_force_lasso(ts, "F goal", beta=0.0, max_len=260) == (1.0, Lasso(("a",), ("b",)))
+
+
+def test_brute_force_lasso_prunes_a_path_whose_bound_ties_the_best_and_keeps_the_cheaper_lasso():
+    # The loop at i costs 12.1 and is found first.  i (3.2) u (5.3) v (1.9) w (1.7) z (0) -> u costs more
+    # in exact arithmetic, but its path's cumulative 12.1 less 3.2 plus 3.2 rounds to 12.099999999999998.
+    # A path whose lower bound s * cum already equals the best is pruned (in exact arithmetic nothing it
+    # leads to is cheaper), so that rounding never swaps in the dearer lasso at an under-reported cost.
+    # (Survivor, seed 201: `s * cum[-1] > best[0]` for `>=` in the pruning.)
+    from fractions import Fraction
+
+    ts = IndexedSystem.from_edges("iuvwz", [("i", "i", 12.1), ("i", "u", 3.2), ("u", "v", 5.3), ("v", "w", 1.9),
+                                            ("w", "z", 1.7), ("z", "u", 0.0)], {}, initial=["i"])
+    assert 3.2 + 5.3 + 1.9 + 1.7 == 12.1 > 3.2 + (12.1 - 3.2)
+    assert sum(map(Fraction, (3.2, 5.3, 1.9, 1.7))) > Fraction(12.1)
+    assert brute_force_lasso(ts, "true") == (12.1, Lasso((), ("i",)))
