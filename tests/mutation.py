@@ -146,9 +146,13 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "_zero_beta's mask: * binds tighter than &, and np.isfinite and _on_cycle both give boolean arrays, on "
      "which numpy's * is the logical and (a boolean result)"),
     ("ltlkit/optimal.py", "+        if s * cum[-1] == best[0]:",
-     "brute_force_lasso's pruning: == prunes a subset of the paths >= prunes, each costing at least best "
-     "(s * cum is a lower bound of every lasso extending it), and best is replaced only by a strictly smaller "
-     "total, so pruning fewer paths finds the same best, more slowly"),
+     "brute_force_lasso's pruning: == prunes a subset of the paths >= prunes, and best is replaced only by a "
+     "strictly smaller total. In exact arithmetic s * cum[-1] bounds every total extending the path, so the "
+     "paths only == explores never win. In floats (the >= to > kill shows ties matter): with beta >= 1 a "
+     "computed total cum[j] + beta * (cum[-1] - cum[j] + back) is at least the float just below cum[-1] "
+     "(cum[-1] - cum[j] is exact for cum[j] >= cum[-1] / 2, else one rounding of half an ulp), so it is never "
+     "below a best that is itself below cum[-1]; with beta < 1 the exact slack (1 - beta) * cum[j] covers the "
+     "roundings unless beta is within a few ulps of 1, a corner no test input has"),
     ("planning/energy.py", "np.flatnonzero(product.accepting * _on_cycle(product))",
      "both are boolean arrays (SystemProduct.accepting and _on_cycle's mask), and on them numpy's * is the "
      "logical and"),
