@@ -765,6 +765,13 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/degeneralize.py", "+        if comp[e.src] == comp[e.dst] and not e.marks == full:",
      "full is frozenset(range(k)) and Automaton checks every edge's marks (a frozenset) to lie in 0..k-1, "
      "so e.marks >= full holds exactly when e.marks == full"),
+    # from the seed-19 and seed-20 samples
+    ("ltlkit/simplify.py", "r = fm.X(_nested(fm.rebuild(k, (c[0].children[ -1], c[1].children[0])), memo))",
+     "c[0] is an X formula (the branch's condition), which has exactly one child: children[-1] is children[0]"),
+    ("ltlkit/product.py", "keep[1:] = (src[1:] != src[:-1]) | (dst[1:] > dst[:-1])",
+     "the edges were just sorted by np.lexsort((cost, dst, src)), src first, then dst: where src[1:] == "
+     "src[:-1], dst[1:] >= dst[:-1], so there dst[1:] != dst[:-1] is dst[1:] > dst[:-1] (and where src "
+     "differs the first term keeps the edge either way)"),
     # from the seed-201 and seed-202 training draws
     ("ltlkit/wdba.py", "+    top = 2 * (count ^ 1)",
      "count ^ 1 is count + 1 (count even) or count - 1 (odd), so top is 2 * (count + 1) or 4 less: an even "

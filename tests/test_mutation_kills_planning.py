@@ -379,19 +379,21 @@ def test_the_search_limit_of_a_later_candidate_keeps_a_cheaper_cycle_with_fracti
     assert r.lasso == Lasso(["i"], ["p", "f"]) and lasso_cost(ts, r.lasso, 0.5) == pytest.approx((0.1, 9.75))
 
 
-@given(systems(), formulas(aps=APS, max_leaves=4))
-def test_states_at_and_initial_at_list_the_product_states_over_each_system_state(ts, f):
+@given(systems(), formulas(aps=APS, max_leaves=4), st.sampled_from(["build", "explore"]))
+def test_states_at_and_initial_at_list_the_product_states_over_each_system_state(ts, f, how):
     """``states_at(x)`` and ``initial_at(x)``: the product states, and the initial ones, over the system
-    state ``x`` (their docstrings), for every ``x``; together all of them.  (Survivors: seed 2, ``(i + 1)
-    ** m`` for ``(i + 1) * m`` in the full product's range; seed 103, ``system_index[initial] <= i``,
-    which also listed the initial states over the system states numbered before ``x``.)"""
-    p = SystemProduct.build(ts, translate(f))
-    initial = []
+    state ``x`` (their docstrings), for every ``x``; together all of them, in a built or an explored
+    product.  (Survivors: seed 2, ``(i + 1) ** m`` for ``(i + 1) * m`` in the full product's range; seed
+    103, ``system_index[initial] <= i``, which also listed the initial states over the system states
+    numbered before ``x``; seed 19, ``system_index is i`` in an explored product, which listed none.)"""
+    p = getattr(SystemProduct, how)(ts, translate(f))
+    initial, every = [], []
     for i, s in enumerate(p.system_states):
-        assert p.states_at(s).tolist() == np.flatnonzero(p.system_index == i).tolist()
+        assert p.states_at(s).tolist() == [q for q in range(p.num_states) if p.system_index[q] == i], s
         assert p.initial_at(s).tolist() == [q for q in p.initial.tolist() if p.system_index[q] == i], s
         initial += p.initial_at(s).tolist()
-    assert sorted(initial) == p.initial.tolist()
+        every += p.states_at(s).tolist()
+    assert sorted(initial) == p.initial.tolist() and sorted(every) == list(range(p.num_states))
 
 
 @given(automata(aps=("a", "b"), max_states=3, max_sets=3, max_edges=8),

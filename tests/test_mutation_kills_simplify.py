@@ -312,3 +312,29 @@ def test_globally_of_a_release_is_globally_of_its_right_operand():
     into the release branch instead of the weak-until one.)"""
     cases = {"G(a R b)": "G b", "G(a R (c R b))": "G b", "G(a W b)": "G(a | b)"}
     _assert_simplifies_to(cases)
+
+
+# -- survivors of the seed-19 and seed-20 samples ---------------------------------------------------
+
+def test_a_lone_fg_operand_keeps_its_place_in_the_tie_break():
+    """The module docstring's tie-break: of two operands of ``&`` that imply each other, the first in the
+    operands' order is kept.  ``FG a`` and ``GFG a`` (in this order) imply each other, so ``_and`` keeps
+    ``FG a``; the FG merging (``FG a & FG b = FG(a & b)``) applies to two or more FG operands only, and a
+    lone one stays where it is.  (Survivor, seed 19: ``len(fgs) > 0``, which rebuilt a lone ``FG a`` at the
+    end of the operands, so ``GFG a`` was kept.)"""
+    from ltlkit.simplify import _and
+    fg = fm.F(fm.G(fm.Ap("a")))
+    kids = fm.And(fg, fm.G(fg)).children
+    assert kids == (fg, fm.G(fg)) and implies(fg, fm.G(fg)) and implies(fm.G(fg), fg)
+    assert _and(kids) is fg
+
+
+def test_a_g_operand_implied_by_an_earlier_one_is_dropped_before_merging():
+    """``G x & G y`` with ``G x ⊢ G y``: the implied ``G y`` is dropped before the G operands merge, whichever
+    comes first in the operands' order (``G!a`` before ``GX!a``, ``G(a | Gb)`` before ``Gb``): the result is
+    the stronger operand alone, not ``G(x & y)``.  (Survivor, seed 19: ``j > i`` for ``j != i``, which only
+    let a later operand drop an earlier one: ``G(!a & X!a)``.)"""
+    assert [str(k) for k in parse("G !a & G X !a").children] == ["G!a", "GX!a"]
+    assert [str(k) for k in parse("G b & G(a | G b)").children] == ["G(a | Gb)", "Gb"]
+    _assert_simplifies_to({"G !a & G X !a": "G !a", "G b & G(a | G b)": "G b",
+                           "G(a | G(b | G c)) & G(b | G c) & G c": "G c"})
