@@ -100,7 +100,7 @@ def _preorder(n: int, moves: list[list[tuple]], allowed, num_aps: int) -> set[tu
     for s in range(n):
         for _, _, t in moves[s]:
             back[t].add(s)
-    dirty = [(q, p) for q in range(n) for p in range(n) if q != p and sims[q] >> p & 1]
+    dirty = [(q, p) for q in range(n) for p in range(n) if q != p]  # the loop skips a pair not in sims
     while dirty:
         again: set[tuple[int, int]] = set()
         for q, p in dirty:

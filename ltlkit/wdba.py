@@ -273,7 +273,9 @@ def _normal_acceptance(n: int, edges, accepting: list[bool], care: Label, num_ap
             cyclic[comp[s]] = True
         else:
             succ[comp[s]].add(comp[d])
-    top = 2 * (count + 1)
+    # colours count down from an even top; only their order and parities are read (and Python's % 2
+    # takes negative colours too), so every even top gives the same verdicts
+    top = 0
     least = [top] * count
     verdict = [False] * count
     missing = _missing(n, edges, care, num_aps)

@@ -226,9 +226,6 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "multiplies a group's first factor by itself first: t x t = t, and t x u for t != u is dominated by t; "
      "the self-product shares its support, so _prune keeps exactly the factor's terms (it is irredundant), "
      "sorted by weight: the same terms, then the same products (identical automata on the 1,838 formulas)"),
-    ("ltlkit/simulation.py", "if q != p and sims[q] >> p | 1]",
-     "only makes every pair (q, p), q != p, dirty at the start; the loop skips a pair whose bit is clear "
-     "(`if not sims[q] >> p & 1: continue`), so the extra pairs change nothing but the work"),
     ("ltlkit/simulation.py", "if q0 != p0 and row | p0 & 1)",
      "only adds pairs to the next round's dirty list; the loop skips a pair whose bit is clear, so the "
      "extra pairs change nothing but the work"),
@@ -268,10 +265,6 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/degeneralize.py", "+                while nxt != k and rank[nxt] in e.marks:",
      "nxt starts at base, which is 0 when k == 0 (every level is k then) and at most k - 1 otherwise, and "
      "grows by one, so the first value that fails < k is k itself: != k stops at the same place"),
-    ("ltlkit/wdba.py", "+    top = 2 * (count ** 1)",
-     "every colour is top or top - 1 lowered by the decrements along the condensation, so top - 2 shifts "
-     "every colour by the same even amount; only parities (verdicts) and min are used, both unchanged "
-     "(Python's % gives the parity of negative colours too)"),
     ("ltlkit/wdba.py", "+    cls = [- ",
      "the initial class is never read: states reaching a cycle get int(accepting) before refinement and "
      "their signatures read only such states (closed under successors); the others lie on no cycle "
@@ -303,9 +296,6 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "cycle is visited at most once, so its mark decides nothing"),
     ("ltlkit/translate.py", 'if acceptance >= "generalized" and tgba.num_states <= ba.num_states:',
      "check_choice has made acceptance 'buchi' or 'generalized', and 'buchi' < 'generalized': >= is =="),
-    ("ltlkit/wdba.py", "+    top = 2 >> (count + 1)",
-     "for count >= 1 the mutant's top is 0, an even shift of every colour (see `top = 2 * (count ** 1)` "
-     "above: only parities and min are read); count == 0 means no state, so no colour is read"),
     ("ltlkit/degeneralize.py", "if comp[e.src] <= comp[e.dst] and not e.marks >= full:",
      "strongly_connected labels components as they close (reverse topological order, Tarjan's and "
      "scipy's alike; tests/test_mutation_kills_automata.py checks it), so an edge between components "
@@ -524,9 +514,6 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "the same status either way and None is returned exactly when the SCC's states disagree; a state on "
      "no cycle is its own SCC, compared only with itself, and gets status accepting[s] instead of the "
      "default False, but _normal_acceptance reads the verdict of cyclic SCCs only (`if cyclic[c] and`)"),
-    ("ltlkit/wdba.py", "+    top = 2 * (count | 1)",
-     "count | 1 is count or count + 1, so top is 2 * (count + 1) or 2 less: an even shift of every colour "
-     "(see `top = 2 * (count ** 1)` above: only parities and min are read)"),
     # from the unseen seed-7 and seed-8 samples (q6a: simplify, semantics, containment)
     ("ltlkit/simplify.py", "if _nesting[ -1] >= _MAX_NESTING:",
      "_nesting is the one-element list [0] (only _nesting[0] is ever read or written, nothing appends): "
@@ -772,17 +759,18 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "the edges were just sorted by np.lexsort((cost, dst, src)), src first, then dst: where src[1:] == "
      "src[:-1], dst[1:] >= dst[:-1], so there dst[1:] != dst[:-1] is dst[1:] > dst[:-1] (and where src "
      "differs the first term keeps the edge either way)"),
+    ("ltlkit/hoa.py", "values.append(Label.true() if str(c[ -1]) == \"t\" else Label.false())",
+     "hoa.lark's l_bool is the single token BOOL (`| BOOL -> l_bool`): c has one element, c[-1] is c[0]"),
+    ("ltlkit/hoa.py", 'any(v.type < "STRING" for v in values[1:])',
+     "a header value is one of hoa.lark's `?value` tokens INT, STRING, IDENT, BOOL, ANAME, LPAR, RPAR, AND, "
+     "OR, NOT, and every type but STRING sorts before 'STRING': < is !="),
+    ("ltlkit/containment.py", "elif k >= fm.WEAK_UNTIL:",
+     "the branches above take every kind of formula._KINDS but W and M, so k is 'W' or 'M' here, and 'M' < "
+     "'W': >= is =="),
     # from the seed-201 and seed-202 training draws
-    ("ltlkit/wdba.py", "+    top = 2 * (count ^ 1)",
-     "count ^ 1 is count + 1 (count even) or count - 1 (odd), so top is 2 * (count + 1) or 4 less: an even "
-     "shift of every colour (see `top = 2 * (count ** 1)` above: only parities and min are read)"),
     ("ltlkit/hoa.py", "+    if len(starts) != 1:",
      "a few lines above, `if not starts:` raises HOAError (no initial state) and nothing removes a start "
      "after it, so len(starts) >= 1 there and != 1 is > 1"),
-    ("ltlkit/simulation.py", "if q != p and sims[q] | p & 1]",
-     "& binds tighter than |, so the test is sims[q] | (p & 1), nonzero since sims[q] has bit q (q == p in "
-     "its definition): every pair (q, p), q != p, is dirty at the start, as in the `sims[q] >> p | 1` entry "
-     "above; the loop skips a pair whose bit is clear, so the extra pairs change nothing but the work"),
     ("ltlkit/simulation.py", "size = max(1, (1 << num_aps) + 8)",
      "a table x < 2 ** 2 ** num_aps only gets more zero high bytes from x.to_bytes(size, \"little\"), and "
      "unpackbits gives 8 * size >= 2 ** num_aps bit columns either way; the slice [:, :1 << num_aps] keeps "
