@@ -581,3 +581,24 @@ def test_the_recovery_steps_straight_no_farther_than_its_aim(pose, aim):
     dist = math.hypot(aim[0] - pose[0], aim[1] - pose[1])
     assert res.status == "stalled" and 0.1 < dist < model.max_speed * model.dt
     np.testing.assert_allclose(res.u, [dist / model.dt, 0.0], rtol=1e-12, atol=1e-12)
+
+
+# -- survivors of the seed-19 and seed-20 samples ----------------------------------------------------
+
+def test_the_heading_term_is_left_out_within_a_millimetre_of_the_target():
+    """A step whose prediction lies within 1e-3 m of its target has no heading term (the bearing is
+    meaningless there), as in the reference; farther steps keep theirs.  Horizon 2, a nominal turning left:
+    step 1's target is 0.9 mm from its prediction (where the term, weighted ``dist / 0.3``, would still be
+    visible), step 2's lies 0.2 m ahead.  (Survivor, seed 20: ``heading_weight or dist > 1e-3``, which
+    kept the term within the millimetre; with heading_weight 0 its terms are exactly zero.)"""
+    model = Unicycle(dt=0.5, max_speed=0.3)
+    opts = _fixed_opts(horizon=2, max_obstacles=0, heading_weight=1.7)
+    state, prev = np.zeros(3), np.tile([0.2, 0.8], (2, 1))
+    nominal = rollout(model, state, prev)
+    targets = np.array([nominal[1, :2] + 9e-4 * np.array([math.cos(2.0), math.sin(2.0)]),
+                        nominal[2, :2] + 0.2 * np.array([math.cos(0.5), math.sin(0.5)])])
+    rhc = controller(model, opts, [], prev, np.zeros(2))
+    got = rhc._build(state, targets, None)
+    want = reference_qp(model, opts, [], state, targets, prev, np.zeros(2), None)
+    assert np.allclose(got[1], nominal) and 0 < np.hypot(*(got[1][1, :2] - targets[0])) <= 1e-3
+    _assert_same_qp(got, want)

@@ -537,10 +537,14 @@ def test_the_vectorised_simulation_work_counts_the_words_of_atoms(monkeypatch):
 @given(labels(), labels())
 @example(Label.cube(4, 2), Label.literal(1, False)).via("p2 & !p1 and !p1 meet: (4 | 0) & (2 * 2) != 0")
 @example(Label.literal(0), Label.literal(0, False)).via("p0 and !p0 do not: (1 | 0) & (0 * 1) == 0")
+@example(Label.literal(1, False), Label.literal(0)).via("!p1 and p0 meet: (0 - 1) & (2 | 0) != 0")
+@example(Label.literal(1), Label.cube(1, 2)).via("p1 and p0 & !p1 do not: (2 - 1) & (0 | 2) == 0")
 def test_two_labels_intersect_when_some_letter_satisfies_both(a, b):
     """_intersect(a, b) against the letters, enumerated: two cubes meet unless one's positive
     literals hit the other's negative ones, ``(p1 | p2) & (n1 | n2)``.  (Survivor, seed 11: ``n1 * n2``,
-    which says p0 and !p0 meet and p2 & !p1 and !p1 do not.)"""
+    which says p0 and !p0 meet and p2 & !p1 and !p1 do not.)  (Survivor, seed 19: ``p1 - p2``, which
+    says !p1 and p0 do not meet and p1 and p0 & !p1 do; the 60 derandomized examples of the
+    ``mutation`` profile missed it, the explicit examples do not.)"""
     from ltlkit.simulation import _intersect
     assert _intersect(a, b) == bool(letters_of(a) & letters_of(b))
 
