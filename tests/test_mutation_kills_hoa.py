@@ -99,6 +99,8 @@ def test_a_conjunction_in_a_label_is_read_as_one():
 
 
 @pytest.mark.parametrize("acceptance, fragment", [("1 Inf(1)", "below the declared count"),
+                                                  ("1 Inf(2)", "below the declared count"),  # seed 20: `is`
+                                                  ("2 Inf(0)&Inf(5)", "below the declared count"),
                                                   ("2 Inf(0)&Inf(0)", "distinct"),
                                                   ("2 Inf(1)&Inf(1)", "distinct")])
 def test_acceptance_sets_out_of_range_or_repeated_are_refused(acceptance, fragment):
