@@ -106,7 +106,8 @@ class RHCSettings:
     rate_weight: float = described("Weight of the squared change of the inputs between steps (smoothness).",
                                    default=0.1)
     heading_weight: float = described("Weight of the squared heading error toward the target (keeps the robot "
-                                      "from stalling while it faces away).", default=0.3, unit="1/rad²")
+                                      "from stalling while it faces away), scaled down linearly within 0.3 m of "
+                                      "the target and left out within 1 mm.", default=0.3, unit="1/rad²")
     safety_distance: float = described("Distance the robot keeps from every obstacle (a soft constraint with "
                                        "slack). Planning on the grid ignores it: only the controller keeps it.",
                                        default=0.3, unit="m")
