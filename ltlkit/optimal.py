@@ -545,9 +545,9 @@ def brute_force_lasso(system, formula, *, beta: float = 1.0, max_len: int = 8):
     system : IndexedSystem
         Anything with ``indexed()``.
     formula : Formula or str
-    beta : float
+    beta : float, default 1.0
         Weight of the cycle cost.
-    max_len : int
+    max_len : int, default 8
         Largest ``len(prefix) + len(cycle)`` tried.
 
     Returns

@@ -16,7 +16,8 @@ from hypothesis import strategies as st
 
 from ltlkit import Automaton, Label, Lasso, NoAcceptingRun, accepts, holds, product, translate
 from ltlkit.errors import OptionError
-from ltlkit.optimal import brute_force_lasso, naive_optimal_lasso, optimal_lasso
+from ltlkit.optimal import brute_force_lasso, explain_no_run, naive_optimal_lasso, optimal_lasso
+from ltlkit.parser import parse
 from ltlkit.planning import OnlinePlanner, energy
 from ltlkit.planning.energy import accepting_core
 from ltlkit.product import SystemProduct
@@ -690,3 +691,79 @@ def test_brute_force_lasso_prunes_a_path_whose_bound_ties_the_best_and_keeps_the
     assert 3.2 + 5.3 + 1.9 + 1.7 == 12.1 > 3.2 + (12.1 - 3.2)
     assert sum(map(Fraction, (3.2, 5.3, 1.9, 1.7))) > Fraction(12.1)
     assert brute_force_lasso(ts, "true") == (12.1, Lasso((), ("i",)))
+
+
+# -- survivors of the seed-19 and seed-20 samples ----------------------------------------------------
+
+def _chain(n):
+    """s0 -> s1 -> ... -> s{n-1}, which loops and alone holds goal: the only lasso has n states."""
+    names = [f"s{i}" for i in range(n)]
+    edges = [(u, w, 1) for u, w in zip(names, names[1:])] + [(names[-1], names[-1], 1)]
+    return IndexedSystem.from_edges(names, edges, {names[-1]: {"goal"}}, initial=[names[0]])
+
+
+def test_brute_force_lasso_tries_eight_states_by_default():
+    """``brute_force_lasso``'s documented default ``max_len`` is 8: the only satisfying lasso of a chain of
+    8 states is found by default, that of a chain of 9 only with ``max_len=9``.  (Survivor, seed 19:
+    the default ``max_len`` 9.)"""
+    assert brute_force_lasso(_chain(8), "F goal") == (8.0, Lasso([f"s{i}" for i in range(7)], ["s7"]))
+    assert brute_force_lasso(_chain(9), "F goal") == (math.inf, None)
+    assert brute_force_lasso(_chain(9), "F goal", max_len=9) == (9.0, Lasso([f"s{i}" for i in range(8)], ["s8"]))
+
+
+def test_explaining_unrepeatable_accepting_states_warns_nothing():
+    """``explain_no_run`` tests its masks without arithmetic warnings: goal holds in x only, which no cycle
+    visits, so no accepting product state is on a cycle, and some product states are neither accepting nor
+    on a cycle (the premise is checked by Floyd-Warshall).  (Survivor, seed 20: ``accepting //
+    _on_cycle(...)``, the same truth values with divide-by-zero warnings.)"""
+    ts = IndexedSystem.from_edges("sxy", [("s", "x", 1), ("x", "y", 1), ("y", "y", 1)], {"x": {"goal"}},
+                                  initial=["s"])
+    product = SystemProduct.build(ts, translate("G F goal"))
+    d = _distances(product)
+    edges = list(zip(product.src.tolist(), product.dst.tolist()))
+    on_cycle = [any(v == p and math.isfinite(d[p][u]) for u, v in edges) for p in range(product.num_states)]
+    accepting = product.accepting.tolist()
+    assert any(accepting) and not any(a and c for a, c in zip(accepting, on_cycle))
+    assert any(not a and not c for a, c in zip(accepting, on_cycle))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(NoAcceptingRun, match="accepting product states are unreachable or cannot be repeated"):
+            optimal_lasso(product)
+
+
+def test_explain_no_run_blames_the_start_label_only_without_given_sources():
+    """The start state's label is blamed when no sources are given (None or empty) and the product has no
+    initial state; given sources are explained by what follows them.  (Survivor, seed 20:
+    ``sources is None or len(sources)``, which blamed the label for given sources and not for empty ones.)"""
+    aut = translate("G a")
+    assert aut.name
+    violated = f"the start state's label already violates the mission {aut.name}"
+    # s has no a: the full product has the states (s, q) and (b, q) but no initial one
+    ts = IndexedSystem.from_edges("sb", [("s", "b", 1), ("b", "b", 1)], {"b": {"a"}}, initial=["s"])
+    product = SystemProduct.build(ts, aut)
+    assert not len(product.initial) and product.num_states
+    assert explain_no_run(product) == violated
+    assert explain_no_run(product, []) == violated
+    assert explain_no_run(product, np.zeros(0, dtype=np.int64)) == violated
+    assert explain_no_run(product, [0]) == f"no run of the system satisfies the mission {aut.name} from the start"
+    # both satisfy a, and b does not loop: an initial state, and the accepting states cannot be repeated
+    ts = IndexedSystem.from_edges("sb", [("s", "b", 1)], {"s": {"a"}, "b": {"a"}}, initial=["s"])
+    product = SystemProduct.build(ts, aut)
+    assert len(product.initial)
+    repeated = (f"no run of the system satisfies the mission {aut.name}: accepting product states are "
+                "unreachable or cannot be repeated")
+    assert explain_no_run(product) == explain_no_run(product, []) == explain_no_run(product, product.initial) \
+        == repeated
+
+
+def test_explain_no_run_names_the_mission_when_it_has_a_name():
+    """The explanation names the mission by its automaton's name (``translate`` names it by the formula),
+    and says just "the mission" for a nameless automaton.  (Survivor, seed 20: the condition negated,
+    which dropped the name and wrote "the mission None".)"""
+    ts = IndexedSystem.from_edges("ab", [("a", "b", 1), ("b", "b", 1)], {"b": {"a"}}, initial=["a"])
+    named = translate("G a")
+    assert named.name == str(parse("G a"))
+    nameless = Automaton(aps=["a"], num_states=1, initial=0, num_sets=1, state_based=True,
+                         edges=[(0, 0, Label.literal(0), {0})], name=None)
+    for aut, name in [(named, f"the mission {named.name}"), (nameless, "the mission")]:
+        assert explain_no_run(SystemProduct.build(ts, aut)) == f"the start state's label already violates {name}"
