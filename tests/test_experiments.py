@@ -206,7 +206,16 @@ def test_sigint_with_two_workers_stops_quickly_keeps_runs_and_resumes_to_the_sam
     assert final == ref and final["partial"] is False and math.isfinite(final["oracle"]["time_s"])
 
 
-def test_ctrl_c_on_dask_cancels_the_pending_runs_at_once(tmp_path):
+@pytest.fixture
+def python_ctrl_c():
+    """Python's own Ctrl-C handler during the test, also when the suite was started in the background with
+    SIGINT ignored (a shell's ``cmd &`` without job control), a disposition Python keeps."""
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    yield
+    signal.signal(signal.SIGINT, previous)
+
+
+def test_ctrl_c_on_dask_cancels_the_pending_runs_at_once(tmp_path, python_ctrl_c):
     import os
     import threading
 
