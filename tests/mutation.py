@@ -767,6 +767,25 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/containment.py", "elif k >= fm.WEAK_UNTIL:",
      "the branches above take every kind of formula._KINDS but W and M, so k is 'W' or 'M' here, and 'M' < "
      "'W': >= is =="),
+    # from the seed-21 and seed-22 samples (drawn on the final code)
+    ("ltlkit/simplify.py", "if kids is not checked and _complementary(kept, ",
+     "(in _and and _or) kept is a subset of kids; when kids is a new list equal to checked, kept is a subset "
+     "of checked, whose pairs _complementary (pairwise: literal pairs, then implies between two operands) "
+     "refused above, so the extra call returns False: only the work changes"),
+    ("ltlkit/optimal.py", "where = np.flatnonzero(np.isfinite(tc) * np.isfinite(tv))",
+     "both operands are boolean arrays, and numpy's * of booleans is the logical and (a boolean array)"),
+    ("ltlkit/hoa.py", "or len(set(sets)) < len(sets):",
+     "a set of the list is never longer than the list: != is <"),
+    ("ltlkit/hoa.py", "if len(values[0]) > 8 or int(values[0]) > MAX_HOA_STATES:",
+     "hoa.lark's INT has no leading zeros (0|[1-9][0-9]*), so a count of 9 digits is at least 10 ** 8, above "
+     "MAX_HOA_STATES (10 ** 6): refused by the second test with the same error; the length test only keeps "
+     "int() from huge texts"),
+    ("ltlkit/simplify.py", "        x = c[ -1]",
+     "each `x = c[0]` of _rule is in the branch of a unary operator (X and X[!], F, G), whose one child is "
+     "both c[0] and c[-1]"),
+    ("ltlkit/containment.py", "elif k <= fm.EVENTUALLY:",
+     "the branches above take every kind of formula._KINDS but F, G, U, R, W and M, and of these only 'F' "
+     "sorts at or before 'F': <= is =="),
     # from the seed-201 and seed-202 training draws
     ("ltlkit/hoa.py", "+    if len(starts) != 1:",
      "a few lines above, `if not starts:` raises HOAError (no initial state) and nothing removes a start "

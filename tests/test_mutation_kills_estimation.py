@@ -77,7 +77,13 @@ def test_bad_models_are_refused(bad):
 
 
 def test_the_edges_of_the_valid_models_are_accepted():
+    """The beam's half-width lies in (0, 180] degrees, so a narrow beam of a degree or less is valid.
+    (Survivor, seed 22: ``1 < self.beam``, which refused beams up to 1 degree.)"""
     assert RSSModel(beam=180.0).beam == 180.0 and RSSModel(antenna_length=0.0).antenna_length == 0.0
+    for narrow in (1.0, 0.5, 1e-3):
+        model = RSSModel(beam=narrow)
+        assert model.beam == narrow and np.isfinite(model.expected(np.array([0.0, 0.0, 0.0]),
+                                                                   np.array([[1.0, 0.0]]))).all()
 
 
 # -- the particle filter --------------------------------------------------------------------------------

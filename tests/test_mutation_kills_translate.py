@@ -852,3 +852,13 @@ def test_options_read_at_run_time_are_compared_by_value(level, acceptance):
     for text in ["G F a & G F (a & b)", "G(a -> F b) & F G c", "a U (b & X c)"]:
         assert hoa.dumps(translate(text, level=fresh[0], acceptance=fresh[1])) == \
             hoa.dumps(translate(text, level=level, acceptance=acceptance)), text
+
+
+def test_the_default_propositions_include_the_partitions_members():
+    """ltl_to_tgba's ``aps`` default: the formula's and the partition's, so a region the formula does not
+    mention is still a proposition.  (Survivor, seed 21: ``formula.aps - members``, which dropped the
+    members, even those the formula mentions.)"""
+    aut = ltl_to_tgba(parse("F a"), exclusive=[{"a", "b", "c"}])
+    assert aut.aps == ("a", "b", "c")
+    assert accepts(aut, Lasso([{"b"}], [{"a"}])) and accepts(aut, Lasso([{"a"}], [{"c"}]))
+    assert not accepts(aut, Lasso([], [{"b"}]))
