@@ -731,6 +731,12 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/wdba.py", "+            if pending[p] <= 0:",
      "pending[p] starts at len(succ[p]) and preds lists p once per successor SCC (succ holds sets), so it "
      "is decremented exactly len(succ[p]) times: it never goes below 0, and <= 0 is == 0"),
+    ("ltlkit/wdba.py", "_as_automaton(aut.aps, n + 2, full_edges, full_acc",
+     "the complement's edges (_complete: the powerset's n states and the sink n) all lie within 0..n, so "
+     "the extra state n + 1 has no edge in or out: Automaton accepts it (it checks only that edges and the "
+     "initial 0 lie within num_states, no origins are given, and an edgeless state is trivially "
+     "state-based), _as_automaton reads accepting[] only at edge sources, and _meet explores from the "
+     "initial pair alone, so the state is never reached and the automaton is local to the check"),
     ("ltlkit/simulation.py", "step = _reverse_step(aut, budget, matrix_budget, trimmed=False)",
      "aut there is a _direct_step result, by induction a trim() result, and trim returns such an automaton "
      "as it is (reachable useful states in breadth-first order), except an empty one, which it copies "

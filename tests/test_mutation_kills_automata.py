@@ -792,3 +792,24 @@ def test_moore_classes_a_cycle_numbered_above_256_by_its_futures():
         word = Lasso([{"a"}] * k + [set()], [set()])
         assert accepts(aut, word) == accepts(wdba, word) == verdict, k
     assert not accepts(wdba, Lasso([], [{"a"}]))
+
+
+def test_the_powerset_label_work_budget_binds_only_beyond_max_table_aps():
+    """powerset's Returns: None beyond LABEL_WORK only for labels over more than MAX_TABLE_APS
+    propositions; up to MAX_TABLE_APS (here 13, not only exactly 14) _split uses truth tables and spends
+    no work.  A chain of 200 states, each going on with the two cubes of 13 literals (all positive, all
+    negative), costs 158 cube pairs per subset as labels, above 25,000 in all.
+    (Survivor, seed 21: truth tables only when ``num_aps is MAX_TABLE_APS``.)"""
+    from ltlkit import wdba
+    full = (1 << 13) - 1
+
+    def chain(num_aps):
+        edges = [(i, i + 1, lab, ()) for i in range(200) for lab in (Label.cube(full, 0), Label.cube(0, full))]
+        edges.append((200, 200, Label.true(), ()))
+        return Automaton(aps=tuple(f"p{i}" for i in range(num_aps)), num_states=201, initial=0, num_sets=0,
+                         edges=edges)
+
+    assert MAX_TABLE_APS == 14
+    built = wdba.powerset(chain(13), max_states=1000)
+    assert built is not None and len(built[0]) == 201
+    assert wdba.powerset(chain(15), max_states=1000) is None  # the same splits on labels exceed LABEL_WORK

@@ -250,6 +250,19 @@ def test_the_first_vectorised_round_may_take_a_quarter_of_the_budget():
     assert _preorder_matrix(1, moves, allowed, 6, 255) is None
 
 
+def test_the_first_vectorised_round_counts_nodes_times_moves_times_words():
+    """The quarter-budget bound on the first round of _preorder_matrix multiplies nodes by moves (and
+    words).  One state with 64 loops, one on each letter over 6 propositions, half of them marked:
+    two nodes, 64 moves, one word, so 4 x 2 x 64 = 512 is the least budget.
+    (Survivor, seed 22: 4 / nodes * moves in the bound.)"""
+    import numpy as np
+    from ltlkit.simulation import _preorder_matrix
+    moves = [[(Label([(i, 63 & ~i)]), frozenset() if i < 32 else frozenset({0}), 0) for i in range(64)]]
+    allowed = np.ones((1, 1), dtype=bool)
+    assert _preorder_matrix(1, moves, allowed, 6, 512).tolist() == [[True]]
+    assert _preorder_matrix(1, moves, allowed, 6, 511) is None
+
+
 def _ring(n, aps=("a",)):
     """n states in a ring of accepting true edges: all simulation-equivalent, one state reduced."""
     t = Label.true()
