@@ -395,7 +395,11 @@ def optimal_lasso(product: SystemProduct, *, beta: float = 1.0, start=None, viol
     ``violation`` weights the same argument holds for the pairs
     ``(violation, cost)`` in lexicographic order, which is compatible with
     addition and with scaling by ``beta``; the bound then only prunes
-    candidates, and the searches are not limited.
+    candidates, and the searches are not limited.  Violations are equal up
+    to a relative 1e-9, so a candidate whose bound ties the best violation
+    but not its cost is skipped, and the search stops only at a bound
+    violation above the best one beyond that tolerance: a later candidate,
+    a little more violating but cheaper, can still win.
     """
     beta = _check(beta)
     if entry not in ("any", "accepting"):
@@ -414,8 +418,13 @@ def optimal_lasso(product: SystemProduct, *, beta: float = 1.0, start=None, viol
     s = min(1.0, beta)
     best, sccs = None, metric.components(comp)
     for f in cand.tolist():
-        if best is not None and not _better((s * dv0[f], s * dc0[f]), best[0]):
-            break
+        bound = (s * dv0[f], s * dc0[f])
+        if best is not None and not _better(bound, best[0]):
+            # (v, -inf) beats best iff v is within _better's tolerance above best's violation; beyond it, stop
+            # (so is every later v); within it, a later candidate, more violating but cheaper, can still win
+            if not _better((bound[0], -np.inf), best[0]):
+                break
+            continue
         nodes, sub = sccs.get(int(comp[f]))  # a cycle through f never leaves f's SCC: search inside it
         d0 = (dv0[nodes], dc0[nodes])
         found = _best_entry(sub, int(np.searchsorted(nodes, f)), d0, beta, None if best is None else best[0],

@@ -137,6 +137,15 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "SystemProduct defines no __eq__, so != is the identity test `is not`"),
     ("planning/energy.py", "(p.system_index == i) * (p.automaton_state == automaton_state)",
      "on boolean arrays numpy's * is the logical and"),
+    ("ltlkit/containment.py", "if rng.random() >= 0.5)",
+     "each random letter of the sample becomes its complement (the same seeded calls, the same lengths, a fair "
+     "coin either way); the sample only refutes pairs early, a refutation is a real counterexample word, and an "
+     "unrefuted pair is decided exactly or, beyond max_temporal, reads False all the same: no verdict or rewrite "
+     "depends on the words drawn, only how many pairs are translated"),
+    ("ltlkit/optimal.py", "+                continue\n             continue\n",
+     "optimal_lasso breaks once the bound's violation is above best's beyond the tolerance, with best then fixed; "
+     "every later candidate's bound violation is at least as large (sorted by violation), so _better(bound, best) "
+     "is False and each is skipped by the continue: only work is added"),
     ("ltlkit/optimal.py", "nontrivial = sizes[comp] != 1",
      "every state is in its own component, so sizes[comp] >= 1 and != 1 is > 1"),
     ("ltlkit/product.py", "((masks & p) == p) * ((masks & n) == 0)", "on boolean arrays numpy's * is the logical and"),

@@ -573,6 +573,41 @@ def test_violations_exactly_the_tolerance_apart_are_equal_and_the_cheaper_cycle_
     assert (best.cycle_cost, best.violation) == (2.0, 1.0)
 
 
+
+def _star_of_goals(entries: dict):
+    """``G F g`` over a start i and goal states each entered from i (cost, violation) and looping for cost 1."""
+    names = ["i", *entries]
+    edges = [("i", x, c) for x, (c, _) in entries.items()] + [(x, x, 1) for x in entries]
+    ts = IndexedSystem.from_edges(names, edges, {x: {"g"} for x in entries}, initial=["i"])
+    product = SystemProduct.build(ts, translate("G F g"))
+    weights = np.array([entries[product.pair(v)[0]][1] if product.pair(u)[0] == "i" else 0.0
+                        for u, v in zip(product.src.tolist(), product.dst.tolist())])
+    return product, weights
+
+
+def test_a_later_candidate_a_little_more_violating_but_cheaper_is_not_hidden_by_a_tie_before_it():
+    """Violations equal up to a relative 1e-9, then least cost: the runs i f1^w (violation 0, cost 11),
+    i f2^w (1e-10, 12) and i f3^w (5e-10, 3) are equally violating, so f3's is the optimum, by the
+    reference (the least cost among the runs within the tolerance of the least violation) and as without
+    f2.  Candidates are taken by (violation, cost) exactly: after f1, f2's bound (1e-10, 11) ties f1's
+    total (0, 11), and stopping there hid f3, whose bound (5e-10, 2) is better.  (Survivor, seed 22:
+    ``break`` as ``continue``, which found f3; the original returned f1's run -- a bug, now fixed: the
+    search stops only at a bound violation above the best one beyond the tolerance.)"""
+    entries = {"f1": (10, 0.0), "f2": (11, 1e-10), "f3": (2, 5e-10)}
+    runs = {x: (v, c + 1.0) for x, (c, v) in entries.items()}  # prefix i -> x, cycle x -> x
+    vmin = min(v for v, _ in runs.values())
+    expected = min((x for x, (v, _) in runs.items() if v <= vmin + 1e-9 * (1 + vmin)), key=lambda x: runs[x][1])
+    assert expected == "f3"
+    for present in (entries, {x: entries[x] for x in ("f1", "f3")}):
+        product, weights = _star_of_goals(present)
+        best = optimal_lasso(product, violation=weights)
+        assert best.lasso == Lasso(["i"], ["f3"])
+        assert (best.objective_violation, best.objective) == (pytest.approx(5e-10, rel=1e-12), 3.0)
+    # a bound violation beyond the tolerance still ends the search: f4's run is cheaper but more violating
+    product, weights = _star_of_goals({"f1": (10, 0.0), "f4": (1, 3e-9)})
+    assert optimal_lasso(product, violation=weights).lasso == Lasso(["i"], ["f1"])
+
+
 # -- survivors of the seed-15 and seed-16 samples ----------------------------------------------------
 
 
