@@ -442,8 +442,8 @@ def _gf(body: Formula) -> Formula:
     """Simplified ``G F body``."""
     while body.kind in (fm.NEXT, fm.STRONG_NEXT, fm.EVENTUALLY):  # GF X f = GF f
         body = body.children[0]
-    if body.kind == fm.OR:  # GF(a | b) = GF a | GF b: merge back into one GF
-        return fm.G(fm.F(body))
+    # body is never suspendable (G's rule keeps a universal F f as it is, and the calls below pass
+    # parts that are not), so a disjunction, a single conjunct, is not pulled: GF(a | b) stays one GF.
     rest, pulled = _split(body, fm.AND, lambda p: p.kind == fm.EVENTUALLY or (
         p.kind in (fm.NEXT, fm.STRONG_NEXT) and p.children[0].kind == fm.EVENTUALLY) or is_suspendable(p))
     if pulled:  # GF(f & F g) = GF f & GF g ; GF(f & s) = GF f & s

@@ -852,3 +852,21 @@ def test_options_read_at_run_time_are_compared_by_value(level, acceptance):
     for text in ["G F a & G F (a & b)", "G(a -> F b) & F G c", "a U (b & X c)"]:
         assert hoa.dumps(translate(text, level=fresh[0], acceptance=fresh[1])) == \
             hoa.dumps(translate(text, level=level, acceptance=acceptance)), text
+
+
+# -- survivors of the seed-21 sample ----------------------------------------------------------------
+
+def test_only_globally_releases_and_conjunctions_make_next_obligations_redundant():
+    """_note_implied: every term of ``b`` is a factor of every term of ``G b``, ``a R b``, ``a M b`` and of
+    a conjunction with ``b``, so their ``X b`` adds nothing; of no other formula.  ``G(a R b)`` is then
+    the one state of its tableau (``X(a R b)`` next to ``X G(a R b)`` is dropped), and in
+    ``b M (b | G a)`` the ``X G a`` of the disjunct ``G a`` must stay: a disjunction does not contain
+    its disjuncts' terms.  Languages checked against ``holds`` on short lassos.  (Survivor, seed 21:
+    ``k > fm.ALWAYS`` for ``k == fm.ALWAYS``, which skipped G, giving ``G(a R b)`` a second state, and
+    took the kinds sorting after "G", |, U, W, X among them, which lost ``X G a``.)"""
+    f = parse("G(a R b)")
+    assert list(ltl_to_tgba(f).origins) == [f]
+    for text in ["G(a R b)", "b M (b | G a)", "b R (G a U b)"]:
+        f = parse(text)
+        aut = ltl_to_tgba(f)
+        assert all(accepts(aut, w) == holds(f, w) for w in _SHORT_WORDS), text
