@@ -801,6 +801,20 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/containment.py", "elif k <= fm.EVENTUALLY:",
      "the branches above take every kind of formula._KINDS but F, G, U, R, W and M, and of these only 'F' "
      "sorts at or before 'F': <= is =="),
+    # from the seed-23 and seed-24 samples (drawn on the final code)
+    ("ltlkit/semantics.py", "+        r = [True] * n\n         nxt = False",
+     "LTLf's until: the loop assigns every r[i], from n - 1 down to 0, reading only nxt, never r, so the "
+     "initial values are never read"),
+    ("ltlkit/wdba.py", "+        if comp[s] <= comp[d]:\n             cyclic[comp[s]] = True",
+     "strongly_connected labels components in reverse topological order (tests/test_mutation_kills_automata.py "
+     "checks it), so an edge between components goes from a higher label to a lower one: <= holds only when "
+     "the labels are equal (as in degeneralize's `comp[e.src] <= comp[e.dst]` entry)"),
+    ("ltlkit/hoa.py", '+        raise HOAError(str(e).splitlines()[ 1], getattr(e, "line", ',
+     "the same unreachable handler as the `splitlines()[0]` entry above (pragma: no cover): the LALR parser "
+     "with the contextual lexer raises only the two errors handled before it"),
+    ("ltlkit/optimal.py", "+    plain = plain and beta != 0",
+     "_check has made beta a finite number >= 0 (optimal_lasso's first line; _best_entry is only called from "
+     "there), so beta > 0 is beta != 0"),
     # from the seed-201 and seed-202 training draws
     ("ltlkit/hoa.py", "+    if len(starts) != 1:",
      "a few lines above, `if not starts:` raises HOAError (no initial state) and nothing removes a start "

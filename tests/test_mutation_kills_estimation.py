@@ -244,6 +244,17 @@ def test_every_noiseless_reading_is_plausible_even_with_a_null_inside_the_beam(l
         assert all(model.plausible(float(r)) for r in readings), (d, readings.min())
 
 
+@pytest.mark.parametrize("lam, beam", [(2.0, 45.0), (1.0, 90.0)])
+def test_a_beam_that_reaches_the_null_exactly_takes_the_null_as_its_weakest_gain(lam, beam):
+    """``lambda varphi`` exactly 90 degrees: the beam reaches the null of cos², so the weakest gain is 0, as in
+    exact arithmetic, not the float cos(pi / 2) ** 2 = 3.7e-33: a reading of -1000 dB is plausible, as it is
+    just past the null.  (Survivor, seed 24: ``edge <= np.pi / 2``, which took 3.7e-33 and refused it.)"""
+    assert lam * np.deg2rad(beam) == np.pi / 2
+    assert RSSModel(lam=lam, beam=beam).plausible(-1000.0)
+    assert RSSModel(lam=lam, beam=np.nextafter(beam, 180.0)).plausible(-1000.0)
+    assert not RSSModel(lam=lam, beam=beam * 0.9).plausible(-1000.0)
+
+
 def test_a_max_range_that_is_not_positive_is_refused():
     """max_range is a distance beyond which no reading arrives: 0, a negative number or NaN is refused
     (OptionError), any positive distance and None are accepted.  (Survivor, seed 10: ``> -1``.)"""

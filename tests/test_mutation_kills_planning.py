@@ -802,3 +802,13 @@ def test_explain_no_run_names_the_mission_when_it_has_a_name():
                          edges=[(0, 0, Label.literal(0), {0})], name=None)
     for aut, name in [(named, f"the mission {named.name}"), (nameless, "the mission")]:
         assert explain_no_run(SystemProduct.build(ts, aut)) == f"the start state's label already violates {name}"
+
+
+def test_a_missing_proposition_is_it_and_several_are_them():
+    """The explanation's grammar: one missing proposition "never holds ... needs it", several "never hold ...
+    needs them".  (Survivor, seed 24: ``len(missing) < 1`` for ``== 1``, which said "them" for one.)"""
+    ts = IndexedSystem.from_edges("x", [("x", "x", 1)], {"x": {"a"}}, initial=["x"])
+    with pytest.raises(NoAcceptingRun, match=r"^b never holds in a state .* needs it$"):
+        optimal_lasso(SystemProduct.build(ts, translate("G F b")))
+    with pytest.raises(NoAcceptingRun, match=r"^b, c never hold in a state .* needs them$"):
+        optimal_lasso(SystemProduct.build(ts, translate("G F b & F c")))

@@ -338,3 +338,15 @@ def test_a_g_operand_implied_by_an_earlier_one_is_dropped_before_merging():
     assert [str(k) for k in parse("G b & G(a | G b)").children] == ["G(a | Gb)", "Gb"]
     _assert_simplifies_to({"G !a & G X !a": "G !a", "G b & G(a | G b)": "G b",
                            "G(a | G(b | G c)) & G(b | G c) & G c": "G c"})
+
+
+@pytest.mark.parametrize("left, right", [("a", "b"), ("G c", "b"), ("G F b", "X a"), ("G F b", "G b")])
+def test_an_until_or_globally_of_its_left_operand_is_one_weak_until(left, right):
+    """_or's rule ``(a U b) | G a = a W b`` replaces both operands by the one W, also when ``implies`` cannot
+    see that ``G a`` implies ``a W b`` (``G a`` a G formula itself, as here).  (Survivor, seed 24: ``x is not
+    k or x is not G a``, which kept both operands next to the W: ``Gc | (Gc W b)``.)"""
+    from ltlkit.simplify import _or
+    a, b = parse(left), parse(right)
+    kids = fm.Or(fm.U(a, b), fm.G(a)).children
+    assert set(kids) == {fm.U(a, b), fm.G(a)}
+    assert _or(kids) is fm.W(a, b)
