@@ -545,6 +545,21 @@ def test_the_vectorised_simulation_work_counts_the_words_of_atoms(monkeypatch):
     assert (simulation._preorder_matrix(9, moves, allowed, 2, 2 * plain) == relation).all()
 
 
+def test_the_rounds_work_is_nodes_times_moves_times_words_summed_exactly():
+    """_preorder_matrix's work is ``nodes x moves x words`` summed over the rounds, and it returns None
+    only above the budget.  A chain 0 -> 1 -> ... -> 8 on true, state 8 dead: ``p`` simulates ``q`` iff
+    ``p <= q``; (q, p) is lost in round 9 - p, so round r recomputes the nodes 1 .. 9 - r (8, 7, ..., 1
+    nodes), each over 8 moves, one word: W = 8 x 36 = 288.  Budgets 287 and 288 both pass the first
+    round's atom bound (a quarter: 4 x 8 x 8 = 256).  (Survivor, seed 24: nodes * moves << words.)"""
+    import numpy as np
+    from ltlkit.simulation import _preorder_matrix
+    t = Label.true()
+    moves = [[(t, frozenset(), i + 1)] for i in range(8)] + [[]]
+    allowed = np.ones((9, 9), dtype=bool)
+    assert _preorder_matrix(9, moves, allowed, 1, 288).tolist() == np.tril(np.ones((9, 9), dtype=bool)).tolist()
+    assert _preorder_matrix(9, moves, allowed, 1, 287) is None
+
+
 # -- survivors of the seed-11 and seed-12 samples -----------------------------------------------
 
 @given(labels(), labels())
