@@ -802,3 +802,16 @@ def test_explain_no_run_names_the_mission_when_it_has_a_name():
                          edges=[(0, 0, Label.literal(0), {0})], name=None)
     for aut, name in [(named, f"the mission {named.name}"), (nameless, "the mission")]:
         assert explain_no_run(SystemProduct.build(ts, aut)) == f"the start state's label already violates {name}"
+
+
+@pytest.mark.parametrize("how", ["build", "explore"])
+def test_beta_zero_takes_the_cheapest_cycle_through_the_entry_not_the_nearest_accepting_states(how):
+    # i -(1)-> a, then a -(1)-> g -(10)-> a (11) and a -(2)-> h -(1)-> a (3), goal at g and h: with beta = 0
+    # the entry is a (prefix 1) and the cycle through it the cheapest accepting one, via h, although g is
+    # nearer the start (the general search, taking accepting states by distance, would keep g's cycle at the
+    # tie of the objective).  (Survivor, seed 23: `beta == -1` for `beta == 0`, skipping the beta = 0 path.)
+    ts = IndexedSystem.from_edges("iagh", [("i", "a", 1), ("a", "g", 1), ("g", "a", 10), ("a", "h", 2),
+                                           ("h", "a", 1)], {"g": {"goal"}, "h": {"goal"}}, initial=["i"])
+    best = optimal_lasso(getattr(SystemProduct, how)(ts, translate("G F goal")), beta=0.0)
+    assert best.lasso == Lasso(("i",), ("a", "h")) and best.objective == 1.0
+    assert (best.prefix_cost, best.cycle_cost, best.cost, best.violation) == (1.0, 3.0, 1.0, 0.0)
