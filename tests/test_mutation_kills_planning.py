@@ -812,3 +812,16 @@ def test_a_missing_proposition_is_it_and_several_are_them():
         optimal_lasso(SystemProduct.build(ts, translate("G F b")))
     with pytest.raises(NoAcceptingRun, match=r"^b, c never hold in a state .* needs them$"):
         optimal_lasso(SystemProduct.build(ts, translate("G F b & F c")))
+
+
+@pytest.mark.parametrize("how", ["build", "explore"])
+def test_beta_zero_takes_the_cheapest_cycle_through_the_entry_not_the_nearest_accepting_states(how):
+    # i -(1)-> a, then a -(1)-> g -(10)-> a (11) and a -(2)-> h -(1)-> a (3), goal at g and h: with beta = 0
+    # the entry is a (prefix 1) and the cycle through it the cheapest accepting one, via h, although g is
+    # nearer the start (the general search, taking accepting states by distance, would keep g's cycle at the
+    # tie of the objective).  (Survivor, seed 23: `beta == -1` for `beta == 0`, skipping the beta = 0 path.)
+    ts = IndexedSystem.from_edges("iagh", [("i", "a", 1), ("a", "g", 1), ("g", "a", 10), ("a", "h", 2),
+                                           ("h", "a", 1)], {"g": {"goal"}, "h": {"goal"}}, initial=["i"])
+    best = optimal_lasso(getattr(SystemProduct, how)(ts, translate("G F goal")), beta=0.0)
+    assert best.lasso == Lasso(("i",), ("a", "h")) and best.objective == 1.0
+    assert (best.prefix_cost, best.cycle_cost, best.cost, best.violation) == (1.0, 3.0, 1.0, 0.0)
