@@ -731,6 +731,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "flat() folds factors whose supports are disjoint (see the `n1 ^ n2` entry above: lists of more than "
      "one factor come only from _conjoin's independent groups, whose supports include the positive "
      "literals), so p1 & p2 == 0 and p1 + p2 == p1 | p2"),
+    ("ltlkit/ltl2tgba.py", "+            r = [(p1 | p2, n1 + n2, x1 | x2, q1 | q2)",
+     "flat() folds factors whose supports are disjoint (see the `n1 ^ n2` entry above), so n1 & n2 == 0 "
+     "and n1 + n2 == n1 | n2"),
     ("ltlkit/hoa.py", 'isinstance(p, Token) and p.type >= "INT"]',
      "the tokens of an edge after its label are INT (AND INT)* (hoa.lark; its accsig is a tree), and 'AND' "
      "sorts before 'INT', so >= \"INT\" keeps the INT tokens alone, as == does"),
