@@ -75,6 +75,16 @@ class ParticleFilter:
         Roughening's factor ``K`` (0.2).
     rng : numpy.random.Generator
         Source of randomness (required: results are reproducible by seed).
+
+    Attributes
+    ----------
+    updates : int
+        Readings that reweighed the particles (a reinitialisation, after
+        every particle was ruled out, is not one).
+    resamples : int
+        Resampling steps so far.
+    rejected : int
+        Readings rejected as infinite or implausible (see :meth:`update`).
     """
 
     def __init__(self, bounds, *, n: int = 2000, model: RSSModel | None = None,

@@ -818,6 +818,19 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/optimal.py", "+    plain = plain and beta != 0",
      "_check has made beta a finite number >= 0 (optimal_lasso's first line; _best_entry is only called from "
      "there), so beta > 0 is beta != 0"),
+    # from the seed-25 and seed-26 samples (drawn on the final code)
+    ("ltlkit/simplify.py", "if kf == fm.AND and kg >= fm.OR:",
+     "'|' sorts after every other kind (the letters of 'tt', 'ff', 'ap', 'xor' and the operators are all "
+     "below '|', 0x7c): >= '|' is == '|'"),
+    ("ltlkit/simplify.py", "or (kf <= fm.STRONG_RELEASE and kg == fm.RELEASE):",
+     "inside `if kf in (fm.RELEASE, fm.STRONG_RELEASE)`: kf is 'R' or 'M', and only 'M' is <= 'M'"),
+    ("ltlkit/simulation.py", "size = max(1, (1 << num_aps) - 8)",
+     "for num_aps >= 4, 2 ** num_aps - 8 >= 2 ** num_aps // 8 bytes, and for fewer max(1, ...) is 1 byte, "
+     "enough for 2 ** num_aps <= 8 bits: each table fits, with zero high bytes only, and the slice "
+     "[:, :1 << num_aps] keeps the same bits (as in the `+ 8` entry)"),
+    ("ltlkit/hoa.py", 'if body[i] is "\\\\":',
+     "body[i] is a one-character string: CPython keeps a single object for each one-character string up to "
+     "U+00FF, so it is the literal backslash exactly when it equals it (other characters differ either way)"),
     # from the seed-201 and seed-202 training draws
     ("ltlkit/hoa.py", "+    if len(starts) != 1:",
      "a few lines above, `if not starts:` raises HOAError (no initial state) and nothing removes a start "

@@ -602,3 +602,16 @@ def test_the_heading_term_is_left_out_within_a_millimetre_of_the_target():
     want = reference_qp(model, opts, [], state, targets, prev, np.zeros(2), None)
     assert np.allclose(got[1], nominal) and 0 < np.hypot(*(got[1][1, :2] - targets[0])) <= 1e-3
     _assert_same_qp(got, want)
+
+
+def test_a_step_reports_the_seconds_its_qp_took():
+    """``StepResult.solve_seconds`` is the wall time of the QP's update and solve: at least 0 and at most the
+    time the whole ``step`` call took.  (Survivor, seed 26: ``perf_counter() / t0``, a ratio near 1, not a
+    duration.)"""
+    import time
+    rhc = RecedingHorizonController(Unicycle())
+    for target in ([1.0, 0.5], [0.2, -0.3]):
+        t0 = time.perf_counter()
+        res = rhc.step(np.zeros(3), target=np.array(target))
+        elapsed = time.perf_counter() - t0
+        assert 0.0 <= res.solve_seconds <= elapsed and res.status == "solved"

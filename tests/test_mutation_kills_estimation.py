@@ -263,3 +263,31 @@ def test_a_max_range_that_is_not_positive_is_refused():
             RSSModel(max_range=bad)
     for good in (1e-9, 0.5, 3.0, None):
         assert RSSModel(max_range=good).max_range == good
+
+
+# -- survivors of the seed-25 and seed-26 samples ---------------------------------------------------
+
+def test_the_counters_count_updates_resamples_and_rejections_from_zero():
+    """The documented counters: ``updates`` (readings that reweighed the particles), ``resamples`` and
+    ``rejected`` start at 0 and go up by one each.  (Survivors, seeds 25 and 26: ``updates = -1`` at the start
+    and ``updates += 2``.)"""
+    model = RSSModel(max_range=50.0)
+    pf = ParticleFilter([[0, 10], [0, 10]], n=100, model=model, rng=np.random.default_rng(3))
+    assert (pf.updates, pf.resamples, pf.rejected) == (0, 0, 0)
+    source = np.array([[6.0, 4.0]])
+    for k in range(1, 4):
+        reading = float(np.floor(model.expected((1.0, 1.0, 0.0), source)[0]))
+        assert pf.update((1.0, 1.0, 0.0), reading)
+        assert pf.updates == k
+    with pytest.warns(RuntimeWarning, match="rejected"):
+        assert not pf.update((1.0, 1.0, 0.0), float("inf"))
+    assert pf.updates == 3 and pf.rejected == 1
+
+
+def test_the_highest_plausible_reading_is_plausible():
+    """``plausible`` accepts readings up to and including the highest the model makes plus 10 sigma: with c = 1,
+    alpha = 1 and sigma = 1 that is exactly 10 * (0 + 6) + 10 = 70 dB (a source 1 micrometre away).
+    (Survivor, seed 25: ``reading < hi``, which refused 70.)"""
+    model = RSSModel(c=1.0, alpha=1.0, noise_variance=1.0)
+    assert float(model.expected((0.0, 0.0, 0.0), np.array([[1e-6, 0.0]]))[0]) + 10 * model.sigma == 70.0
+    assert model.plausible(70.0) and not model.plausible(71.0)

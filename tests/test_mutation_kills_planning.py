@@ -825,3 +825,15 @@ def test_beta_zero_takes_the_cheapest_cycle_through_the_entry_not_the_nearest_ac
     best = optimal_lasso(getattr(SystemProduct, how)(ts, translate("G F goal")), beta=0.0)
     assert best.lasso == Lasso(("i",), ("a", "h")) and best.objective == 1.0
     assert (best.prefix_cost, best.cycle_cost, best.cost, best.violation) == (1.0, 3.0, 1.0, 0.0)
+
+
+def test_shortest_paths_options_are_keyword_only():
+    """``violation`` and ``reverse`` are keyword-only, as every option of the library's searches: a third
+    positional argument is a TypeError, not a violation array.  (Survivor, seed 26: ``/`` for ``*``.)"""
+    from ltlkit.optimal import shortest_paths
+    ts = IndexedSystem.from_edges("ab", [("a", "b", 1), ("b", "a", 2)], {"b": {"a"}}, initial=["a"])
+    p = SystemProduct.build(ts, translate("G F a"))
+    with pytest.raises(TypeError):
+        shortest_paths(p, p.initial, np.zeros(p.num_edges))
+    dv, dc, _ = shortest_paths(p, p.initial, violation=np.zeros(p.num_edges), reverse=False)
+    assert np.isfinite(dc).any() and (dv[np.isfinite(dc)] == 0).all()
