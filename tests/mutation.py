@@ -523,6 +523,10 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "the same status either way and None is returned exactly when the SCC's states disagree; a state on "
      "no cycle is its own SCC, compared only with itself, and gets status accepting[s] instead of the "
      "default False, but _normal_acceptance reads the verdict of cyclic SCCs only (`if cyclic[c] and`)"),
+    ("ltlkit/wdba.py", "[status.get(comp[s], True) for s in range(n)]",
+     "status gets an entry for every SCC with an internal edge, so the default is taken only by states of "
+     "SCCs without one; _normal_acceptance recomputes the same SCCs from the same edges and marks cyclic "
+     "exactly those with an internal edge, and reads verdict[c] only under `if cyclic[c] and`"),
     # from the unseen seed-7 and seed-8 samples (q6a: simplify, semantics, containment)
     ("ltlkit/simplify.py", "if _nesting[ -1] >= _MAX_NESTING:",
      "_nesting is the one-element list [0] (only _nesting[0] is ever read or written, nothing appends): "

@@ -677,6 +677,21 @@ def test_relabelling_recomputes_the_edges_into_a_changed_state_to_the_right_stat
     assert sorted(map(relabelled.pair, relabelled.initial)) == sorted(map(rebuilt.pair, rebuilt.initial))
 
 
+def test_a_relabelled_built_product_stays_full():
+    # relabelling a built product gives a full product again, so a second relabel still updates every
+    # (system state, automaton state) pair, the unreachable ones over z too, rather than exploring from
+    # the initial states.  (Survivor, seed 25: relabel returning full=False.)
+    ts = IndexedSystem.from_edges("xyz", [("x", "y", 1), ("y", "x", 1), ("z", "x", 2)], {"y": {"a"}},
+                                  initial=["x"])
+    aut = translate("G F a")
+    twice = SystemProduct.build(ts, aut).relabel({"y": frozenset()}).relabel({"x": frozenset({"a"})})
+    rebuilt = SystemProduct.build(ts.with_labels([frozenset({"a"}), frozenset(), frozenset()]), aut)
+    assert twice.full
+    assert _edge_set(twice) == _edge_set(rebuilt)
+    assert any(twice.pair(s)[0] == "z" for s in twice.src.tolist())
+    assert len(twice.states_at("z")) == aut.num_states
+
+
 # -- survivors of the training seeds 201 and 202 -----------------------------------------------------------
 
 @pytest.mark.parametrize("how", ["build", "explore"])
