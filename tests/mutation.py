@@ -562,9 +562,6 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/simplify.py", "+        elif k <= fm.NOT:",
      "tt, ff and ap are handled the line before, and of the other kinds ('&', '|', '->', '<->', 'xor', "
      "X, X[!], F, G, U, R, W, M) none sorts at or before '!' (0x21, the lowest printable one): <= is =="),
-    ("ltlkit/containment.py", "+        if not len(_signatures) > 1_000:",
-     "a memo-clearing threshold: it runs only when aps has no table yet, and clearing drops only cached "
-     "signatures of other alphabets, which are recomputed on demand; the results are the same"),
     ("ltlkit/sccreduce.py", "+        if c > comp[e.dst] or rank[c] is None:",
      "comp is strongly_connected's, which labels components as they close (reverse topological order; "
      "tests/test_mutation_kills_automata.py checks it), so an edge between components goes from a higher "
@@ -680,9 +677,6 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/containment.py", "+        elif k <= fm.ALWAYS:",
      "the kinds left at that test are G, U, R, W, M (tt, ff, ap, '!', '&', '|', 'xor', '<->', '->', X, "
      "X[!], F are handled before), and only 'G' sorts at or before 'G': <= is =="),
-    ("ltlkit/containment.py", "+        if len(_signatures) <= 1_000:",
-     "a memo-clearing threshold: it runs only when aps has no table yet, and clearing drops only cached "
-     "signatures of other alphabets, which are recomputed on demand; the results are the same"),
     ("ltlkit/containment.py", "if len(_words) >= 1_000:",
      "only empties the memo of sample words one alphabet earlier; _sample rebuilds them the same way, from "
      "a fresh random.Random(1729) and the alphabet alone"),
@@ -827,6 +821,11 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "unpackbits gives 8 * size >= 2 ** num_aps bit columns either way; the slice [:, :1 << num_aps] keeps "
      "the first 2 ** num_aps of them, the same bits, so `member` is the same matrix and only the memory and "
      "time of the unpacking grow (no limit or budget reads size)"),
+    # from the seed-25 and seed-26 draws
+    ("ltlkit/optimal.py", "pos = [run[i] for i in range(cut + period << 1)]",
+     "run is a Lasso, whose __getitem__ is defined at every i >= 0 (the cycle repeats), so no IndexError; "
+     "period >= 1 makes 2 * (cut + period) >= cut + period + 1 entries, and only pos[0 .. cut + period] are "
+     "read (steps, and system_run[:cut + period] for the lasso): the extra entries are never used"),
 ]
 
 

@@ -825,3 +825,20 @@ def test_beta_zero_takes_the_cheapest_cycle_through_the_entry_not_the_nearest_ac
     best = optimal_lasso(getattr(SystemProduct, how)(ts, translate("G F goal")), beta=0.0)
     assert best.lasso == Lasso(("i",), ("a", "h")) and best.objective == 1.0
     assert (best.prefix_cost, best.cycle_cost, best.cost, best.violation) == (1.0, 3.0, 1.0, 0.0)
+
+
+def test_the_least_violating_prefix_is_kept_when_a_cheaper_one_violates_more():
+    """Lexicographic (violation, cost) shortest paths: the sub-search of least cost may use only *tight*
+    edges (``dv[u] + v(u, w) == dv[w]`` up to a relative 1e-9).  Into m, s -> m costs 1 and violates by 2,
+    s -> x -> m costs 10 and violates by 1: the prefix goes through x, violation 1 before cost.
+    (Survivor, seed 26: ``dv[b] / 1e-9 * ...`` for ``dv[b] + 1e-9 * ...``, a tolerance so wide that every
+    edge into a violated state was tight, so the cheaper s -> m was taken.)"""
+    ts = IndexedSystem.from_edges("sxmg", [("s", "m", 1), ("s", "x", 5), ("x", "m", 5), ("m", "g", 1),
+                                           ("g", "g", 1)], {"g": {"a"}}, initial=["s"])
+    product = SystemProduct.build(ts, translate("G F a"))
+    viol = {("s", "m"): 2.0, ("s", "x"): 1.0}
+    weights = np.array([viol.get((product.pair(u)[0], product.pair(v)[0]), 0.0)
+                        for u, v in zip(product.src.tolist(), product.dst.tolist())])
+    best = optimal_lasso(product, violation=weights)
+    assert best.lasso == Lasso(("s", "x", "m"), ("g",))
+    assert (best.violation, best.objective_violation, best.prefix_cost) == (1.0, 1.0, 11.0)

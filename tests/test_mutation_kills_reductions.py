@@ -969,3 +969,23 @@ def test_beyond_max_table_aps_propositions_the_pairs_algorithm_runs_above_64_edg
     assert direct_simulation(ring) == {(q, p) for q in range(65) for p in range(65)}
     assert reduce_by_simulation(ring, budget=65 ** 2 * LABEL_COST).num_states == 1
     assert reduce_by_simulation(ring, budget=65 ** 2 * LABEL_COST - 1).num_states == 65
+
+
+def test_the_signature_memo_keeps_each_alphabets_table_up_to_its_bound(monkeypatch):
+    """_signature memoises per alphabet (``_signatures``: alphabet -> formula -> bits): a formula asked
+    again is answered from its table without the sample, and a second alphabet's table is added beside
+    the first; the memo is emptied only once it holds more than 1 000 alphabets.  (Survivor, seed 26:
+    ``len(_signatures) < 1_000``, which emptied the memo on every new alphabet.)"""
+    from ltlkit import containment
+    monkeypatch.setattr(containment, "_signatures", {})
+    monkeypatch.setattr(containment, "_samples", {})
+    f = parse("a U b")
+    ab, abc = ("a", "b"), ("a", "b", "c")
+    first = containment._signature(f, ab)
+    containment._signature(f, abc)
+    assert set(containment._signatures) == {ab, abc} and f in containment._signatures[ab]
+    containment._samples.clear()  # answered from the memo: the sample is not built again
+    assert containment._signature(f, ab) == first and not containment._samples
+    full = {("filler", i): {} for i in range(1_001)}
+    monkeypatch.setattr(containment, "_signatures", full)
+    assert containment._signature(f, ab) == first and list(full) == [ab]
