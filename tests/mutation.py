@@ -734,6 +734,16 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/ltl2tgba.py", "+            r = [(p1 | p2, n1 + n2, x1 | x2, q1 | q2)",
      "flat() folds factors whose supports are disjoint (see the `n1 ^ n2` entry above), so n1 & n2 == 0 "
      "and n1 + n2 == n1 | n2"),
+    # from the seed-25 sample
+    ("ltlkit/ltl2tgba.py", "+        lits |= p ^ n",
+     "p ^ n == p | n unless p & n != 0, and no term is contradictory: literals are (b, 0) or (0, b), "
+     "_product drops p & n terms, _prune, _without and the unions of OR, U, F keep the cubes, and flat() "
+     "only folds factors of disjoint supports (see the `n1 ^ n2` entry above); by induction the supports, "
+     "hence the groups and independence tests, are the same. _support is private, used only on these"),
+    ("ltlkit/ltl2tgba.py", "+    step = max( 2, 2_000_000 // n)",
+     "the block width only (see the `1999999 // n` entry above): each block sets dominated[lo:hi] from "
+     "all n rows and its own columns, the diagonal indexed relative to lo, so width 2 gives the same list "
+     "as 1; it differs only past a million distinct terms in one prune (over 1e12 comparisons)"),
     ("ltlkit/hoa.py", 'isinstance(p, Token) and p.type >= "INT"]',
      "the tokens of an edge after its label are INT (AND INT)* (hoa.lark; its accsig is a tree), and 'AND' "
      "sorts before 'INT', so >= \"INT\" keeps the INT tokens alone, as == does"),
