@@ -839,6 +839,16 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/hoa.py", 'if body[i] is "\\\\":',
      "body[i] is a one-character string: CPython keeps a single object for each one-character string up to "
      "U+00FF, so it is the literal backslash exactly when it equals it (other characters differ either way)"),
+    # from the seed-301 and seed-302 draws (the final code)
+    ("ltlkit/hoa.py", 'if isinstance(k, Tree) and k.data <= "accsig":',
+     "hoa.lark's state is `STATE_KW label? INT STRING? accsig? edge*`: the trees after the keyword are 'label', "
+     "'accsig' and 'edge', and 'label' and 'edge' sort after 'accsig': <= is =="),
+    ("ltlkit/simulation.py", "+                    continue\n         dirty = sorted(again)",
+     "_preorder: once the first uncovered move has cleared bit p of sims[q], the remaining moves of q can only "
+     "clear it again and add to `again` (a set) the pairs already added, read from the same rows (only bit p "
+     "of sims[q] changed, before the first addition): the same relation, more work"),
+    ("ltlkit/simulation.py", ".view(np.uint8).reshape(- 2, rows.shape[1])",
+     "numpy (2.4 here) reads any negative size in reshape as the one unknown dimension, so -2 is -1"),
     # from the seed-201 and seed-202 training draws
     ("ltlkit/hoa.py", "+    if len(starts) != 1:",
      "a few lines above, `if not starts:` raises HOAError (no initial state) and nothing removes a start "

@@ -324,3 +324,26 @@ def test_a_stream_that_is_not_utf8_is_an_hoa_error_naming_it(tmp_path):
         with pytest.raises(HOAError, match="^the stream: not UTF-8 text .*HOA files are UTF-8"):
             read(io.TextIOWrapper(io.BytesIO(data), encoding="utf-8"))
     assert hoa.load(io.StringIO(data.decode("latin-1"))).name == "\xe9"
+
+
+# -- survivors of the seed-301 and seed-302 draws (the final code) -----------------------------------
+
+def test_the_boolean_labels_t_and_f_are_true_and_false():
+    """``[t]`` is the true label and ``[f]`` the false one, whose edge no letter takes (the reader drops it).
+    (Survivor, seed 302: ``str(c[0]) is not "t"``, which read ``[f]`` as true.)"""
+    text = ('HOA: v1\nStates: 2\nStart: 0\nAP: 1 "a"\nAcceptance: 1 Inf(0)\n--BODY--\n'
+            "State: 0\n[{}] 1 {{0}}\nState: 1\n[t] 1 {{0}}\n--END--\n")
+    assert [(e.src, e.dst, e.label.is_true) for e in hoa.loads(text.format("t")).edges] == [(0, 1, True), (1, 1, True)]
+    assert [(e.src, e.dst) for e in hoa.loads(text.format("f")).edges] == [(1, 1)]
+    assert [(e.src, e.dst) for e in hoa.loads(text.format("t & f")).edges] == [(1, 1)]
+
+
+@pytest.mark.parametrize("text", [
+    "HOA: v1\nStart: {}\nAcceptance: 0 t\n--BODY--\nState: 0\n[t] 0\n--END--\n",
+    "HOA: v1\nStates: 1\nStart: 0\nAcceptance: 0 t\n--BODY--\nState: {}\n[t] 0\n--END--\n"])
+def test_a_state_number_above_the_limit_is_a_limit_error(text):
+    """A state number (initial, or of a ``State:``) at or above ``MAX_HOA_STATES`` is refused as over the limit,
+    not only the limit itself.  (Survivor, seed 302: ``int(tok) == MAX_HOA_STATES`` in _state_number.)"""
+    for number in (MAX_HOA_STATES, MAX_HOA_STATES + 1, 10 * MAX_HOA_STATES):
+        with pytest.raises(HOALimitError, match="beyond the limit"):
+            hoa.loads(text.format(number))
