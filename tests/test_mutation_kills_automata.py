@@ -14,6 +14,7 @@ from hypothesis import strategies as st
 from ltlkit import Lasso, accepts, degeneralize, translate
 from ltlkit.automaton import Automaton
 from ltlkit.degeneralize import single_mark
+from ltlkit.errors import OptionError
 from ltlkit.label import MAX_TABLE_APS, Label, from_truth_table
 from ltlkit.strategies import automata
 from ltlkit.wdba import _complete, _normal_acceptance, minimize_weak_deterministic
@@ -261,7 +262,6 @@ def test_an_edge_entering_an_accepting_scc_advances_the_level_through_its_marks(
 
 
 def test_degeneralize_rejects_an_order_that_is_no_permutation_and_says_of_what():
-    from ltlkit import OptionError
     aut = Automaton(aps=("a",), num_states=1, initial=0, num_sets=2, edges=[(0, 0, Label.true(), {0})])
     with pytest.raises(OptionError, match=r"order must be a permutation of 0\.\.1$"):
         degeneralize(aut, order=(0, 0))
@@ -414,7 +414,6 @@ def test_minimize_wdba_checks_its_options_and_gives_up_beyond_max_states():
     """minimize_wdba refuses a non-bool ``obligation`` and a missing negation (unless obligation=True),
     naming the option; the powerset of ``a U b`` has more than one subset, so max_states=1 gives None
     (powerset likewise), and the default bound builds its two-state WDBA, checked on lassos."""
-    from ltlkit.errors import OptionError
     from ltlkit.wdba import minimize_wdba, powerset
     aut = translate("a U b", acceptance="generalized")
     neg = translate("!(a U b)", acceptance="generalized")
@@ -430,7 +429,6 @@ def test_minimize_wdba_checks_its_options_and_gives_up_beyond_max_states():
 
 
 def test_an_order_that_sorts_above_the_marks_is_not_a_permutation():
-    from ltlkit.errors import OptionError
 
     t = Label.true()
     aut = Automaton(aps=("a",), num_states=1, initial=0, num_sets=2, edges=[(0, 0, t, (0, 1))])
@@ -502,7 +500,6 @@ def test_single_mark_budget_counts_only_the_edges_inside_the_scc():
 def test_the_order_error_names_the_last_mark():
     """``order`` must be a permutation of ``0 .. k-1`` (k = 3 sets here: the message ends in 2).
     (Survivor, seed 14: ``k >> 1`` in the message, which said 0..1.)"""
-    from ltlkit.errors import OptionError
     aut = Automaton(aps=("a",), num_states=1, initial=0, num_sets=3, edges=[(0, 0, Label.true(), {0, 1, 2})])
     with pytest.raises(OptionError, match=r"permutation of 0\.\.2$"):
         degeneralize(aut, order=(0, 1, 1))

@@ -13,17 +13,19 @@ marks to one destination.
 import itertools
 
 import networkx as nx
+import numpy as np
 import pytest
 from hypothesis import example, given
 from hypothesis import strategies as st
 
 from ltlkit import Automaton, Lasso, accepts, degeneralize, holds, nnf, parse
+from ltlkit import containment
 from ltlkit import formula as fm
 from ltlkit.containment import contained, simplify_by_containment
 from ltlkit.label import Label, truth_table
 from ltlkit.sccreduce import merge_transient, reduce_marks_per_scc
 from ltlkit.simplify import implies, simplify
-from ltlkit.simulation import direct_simulation, reduce_by_simulation, reverse_simulation
+from ltlkit.simulation import _preorder_matrix, direct_simulation, reduce_by_simulation, reverse_simulation
 from ltlkit.strategies import automata, formulas
 from test_fast_paths import labels, letters_of  # one random-label strategy (4 propositions)
 
@@ -242,8 +244,6 @@ def test_the_first_vectorised_round_may_take_a_quarter_of_the_budget():
     round when that round (nodes x moves x words) would exceed a quarter of the budget.  One state
     with 64 loops, one on each letter over 6 propositions: 64 atoms (one word), one node, 64 moves,
     so the first round costs 64 = 256 / 4.  (Survivor, seed 2: 63 atoms to a word in the bound.)"""
-    import numpy as np
-    from ltlkit.simulation import _preorder_matrix
     moves = [[(Label([(i, 63 & ~i)]), frozenset(), 0) for i in range(64)]]
     allowed = np.ones((1, 1), dtype=bool)
     assert _preorder_matrix(1, moves, allowed, 6, 256).tolist() == [[True]]
@@ -255,8 +255,6 @@ def test_the_first_vectorised_round_counts_nodes_times_moves_times_words():
     words).  One state with 64 loops, one on each letter over 6 propositions, half of them marked:
     two nodes, 64 moves, one word, so 4 x 2 x 64 = 512 is the least budget.
     (Survivor, seed 22: 4 / nodes * moves in the bound.)"""
-    import numpy as np
-    from ltlkit.simulation import _preorder_matrix
     moves = [[(Label([(i, 63 & ~i)]), frozenset() if i < 32 else frozenset({0}), 0) for i in range(64)]]
     allowed = np.ones((1, 1), dtype=bool)
     assert _preorder_matrix(1, moves, allowed, 6, 512).tolist() == [[True]]
@@ -519,7 +517,6 @@ def test_the_vectorised_simulation_work_counts_the_words_of_atoms(monkeypatch):
     the work, so the least budget that gives the relation doubles.  The automaton: a chain of 8
     states on true ending in an accepting ``a`` loop, so that a state's pairs are lost one round
     after its successor's (several rounds).  (Survivor, seed 9: the work divided by the words.)"""
-    import numpy as np
     from ltlkit import simulation
     t = Label.true()
     edges = [(i, i + 1, t, ()) for i in range(8)] + [(8, 8, Label.literal(0), (0,)), (0, 0, Label.literal(1), ())]
@@ -551,8 +548,6 @@ def test_the_rounds_work_is_nodes_times_moves_times_words_summed_exactly():
     ``p <= q``; (q, p) is lost in round 9 - p, so round r recomputes the nodes 1 .. 9 - r (8, 7, ..., 1
     nodes), each over 8 moves, one word: W = 8 x 36 = 288.  Budgets 287 and 288 both pass the first
     round's atom bound (a quarter: 4 x 8 x 8 = 256).  (Survivor, seed 24: nodes * moves << words.)"""
-    import numpy as np
-    from ltlkit.simulation import _preorder_matrix
     t = Label.true()
     moves = [[(t, frozenset(), i + 1)] for i in range(8)] + [[]]
     allowed = np.ones((9, 9), dtype=bool)
@@ -599,7 +594,6 @@ def test_the_vectorised_relation_takes_labels_up_to_max_table_aps_propositions()
     than MAX_TABLE_APS propositions, and computes the relation up to them: a ring of 65 true edges
     (above _SMALL, so the vectorised relation) over MAX_TABLE_APS propositions merges into one state.
     (Survivor, seed 12: ``num_aps is MAX_TABLE_APS`` for ``>``, which declined exactly MAX_TABLE_APS.)"""
-    import numpy as np
     from ltlkit.label import MAX_TABLE_APS
     from ltlkit.simulation import _direct_moves, _preorder_matrix
     ring = _ring(65, tuple(f"p{i}" for i in range(MAX_TABLE_APS)))
@@ -800,7 +794,6 @@ def test_the_sample_words_refute_pairs_that_only_a_varying_word_refutes(monkeypa
     so contained() answers False with the translator replaced by one that fails.  Fresh memos, so the
     sample is built here.  (Survivor, seed 15: ``for _ in []``, no random lasso: every pair above went
     to the translator.)"""
-    from ltlkit import containment
 
     def no_translation(*args, **kwargs):
         raise AssertionError("translated a pair that the sample words refute")
@@ -898,7 +891,6 @@ def test_contained_answers_a_repeated_question_from_its_memo(monkeypatch):
     is emptied once it holds more than 100 000 verdicts: over the bound, a new verdict leaves it with that
     one.  (Survivor, seed 201: ``len(_verdicts) < 100_000``, which emptied the memo on every translation,
     so a repeated pair was translated again.)"""
-    from ltlkit import containment
     monkeypatch.setattr(containment, "_verdicts", {})
     calls = _count_calls(monkeypatch, containment, "ltl_to_tgba")
     pairs = [(parse(f), parse(g)) for f, g in _LIVENESS]
@@ -916,7 +908,6 @@ def test_simplify_by_containment_answers_a_repeated_formula_from_its_memo(monkey
     formulas are rewritten once each, and asked again (in any order) not at all; the memo is emptied once
     it holds more than 10 000 rewrites.  (Survivor, seed 201: ``len(_rewrites) < 10_000``, which emptied
     the memo on every rewrite, so a repeated formula was rewritten again.)"""
-    from ltlkit import containment
     monkeypatch.setattr(containment, "_rewrites", {})
     calls = _count_calls(monkeypatch, containment, "_rewritten")
     fs = [parse("(X p0 U p1) | G F q | X(p1 M p0)"), parse("a U (a & b) | G a")]
@@ -976,7 +967,6 @@ def test_the_signature_memo_keeps_each_alphabets_table_up_to_its_bound(monkeypat
     again is answered from its table without the sample, and a second alphabet's table is added beside
     the first; the memo is emptied only once it holds more than 1 000 alphabets.  (Survivor, seed 26:
     ``len(_signatures) < 1_000``, which emptied the memo on every new alphabet.)"""
-    from ltlkit import containment
     monkeypatch.setattr(containment, "_signatures", {})
     monkeypatch.setattr(containment, "_samples", {})
     f = parse("a U b")
