@@ -420,9 +420,10 @@ def optimal_lasso(product: SystemProduct, *, beta: float = 1.0, start=None, viol
     for f in cand.tolist():
         bound = (s * dv0[f], s * dc0[f])
         if best is not None and not _better(bound, best[0]):
-            # (v, -inf) beats best iff v is within _better's tolerance above best's violation; beyond it, stop
-            # (so is every later v); within it, a later candidate, more violating but cheaper, can still win
-            if not _better((bound[0], -np.inf), best[0]):
+            # without violations the order is _better's, so no later candidate wins; with them, (v, -inf)
+            # beats best iff v is within _better's tolerance above best's violation, and a later candidate,
+            # more violating but cheaper, can still win: stop only beyond it (so is every later v)
+            if metric.viol is None or not _better((bound[0], -np.inf), best[0]):
                 break
             continue
         nodes, sub = sccs.get(int(comp[f]))  # a cycle through f never leaves f's SCC: search inside it
