@@ -4,6 +4,8 @@
     python tests/mutation.py                      # every module, every mutant (hours)
     python tests/mutation.py ltlkit/monitor.py    # one module, every mutant
     python tests/mutation.py --sample 40 --seed 1 # a seeded random sample per module (an estimate)
+    python tests/mutation.py ltlkit/optimal.py --shard 1/2   # half of the mutants; --shard 2/2 in a
+                                                  # second checkout judges the other half
     python tests/mutation.py control/rhc.py --functions _build,_tracking_cost --sample 30 --seed 1
                                                   # a sample of the mutants inside those functions only
     LTLKIT_NO_SPOT=1 python tests/mutation.py ... # judge the native tests alone (Spot tests skip)
@@ -1117,12 +1119,16 @@ def _run(*argv: str, env=None) -> subprocess.CompletedProcess:
     return subprocess.run(argv, cwd=ROOT, env=env, capture_output=True, text=True)
 
 
-def drawn(items: list, size: int | None, seed: int, lines: set[int] | None = None) -> set:
+def drawn(items: list, size: int | None, seed: int, lines: set[int] | None = None,
+          shard: tuple[int, int] | None = None) -> set:
     """The job ids of a seeded sample of ``size`` work items (all of them if there are no more, or
     without ``size``), drawn by operator and occurrence; with ``lines``, only from the mutants that
-    start on one of those lines."""
+    start on one of those lines; with ``shard`` ``(k, n)``, only from the k-th of n disjoint parts
+    (every n-th mutant in that order), so that n checkouts share a full run."""
     items = sorted(items, key=lambda w: [(m.operator_name, m.occurrence, str(m.module_path)) for m in w.mutations])
     pool = items if lines is None else [w for w in items if all(m.start_pos[0] in lines for m in w.mutations)]
+    if shard is not None:
+        pool = pool[shard[0] - 1::shard[1]]
     if size is None or len(pool) <= size:
         return {w.job_id for w in pool}
     return {w.job_id for w in random.Random(seed).sample(pool, size)}
@@ -1154,7 +1160,8 @@ def function_lines(source: str, names: list[str]) -> set[int]:
     return {line for n in names for first, last in spans[n] for line in range(first, last + 1)}
 
 
-def _sample(session: Path, size: int | None, seed: int, lines: set[int] | None = None) -> int:
+def _sample(session: Path, size: int | None, seed: int, lines: set[int] | None = None,
+            shard: tuple[int, int] | None = None) -> int:
     """Mark all but a seeded random sample of the mutants as skipped (see :func:`drawn`).
 
     Returns how many mutants the module has in all.
@@ -1163,14 +1170,15 @@ def _sample(session: Path, size: int | None, seed: int, lines: set[int] | None =
     from cosmic_ray.work_item import WorkerOutcome, WorkResult
     with use_db(str(session), WorkDB.Mode.open) as db:
         items = db.pending_work_items
-        keep = drawn(items, size, seed, lines)
+        keep = drawn(items, size, seed, lines, shard)
         if len(keep) < len(items):
             db.set_multiple_results([w.job_id for w in items if w.job_id not in keep],
                                     WorkResult(worker_outcome=WorkerOutcome.SKIPPED))
         return len(items)
 
 
-def _grow(session: Path, old: int, size: int, seed: int, lines: set[int] | None = None) -> bool:
+def _grow(session: Path, old: int, size: int, seed: int, lines: set[int] | None = None,
+          shard: tuple[int, int] | None = None) -> bool:
     """Extend a session's seeded sample of ``old`` mutants to ``size``, keeping the judged ones.
 
     The mutants the larger sample adds lose their "skipped" mark and are judged next.  False (nothing
@@ -1182,7 +1190,7 @@ def _grow(session: Path, old: int, size: int, seed: int, lines: set[int] | None 
     from cosmic_ray.work_db import WorkDB, use_db
     with use_db(str(session), WorkDB.Mode.open) as db:
         items = db.work_items
-    before, after = drawn(items, old, seed, lines), drawn(items, size, seed, lines)
+    before, after = drawn(items, old, seed, lines, shard), drawn(items, size, seed, lines, shard)
     if not before <= after:
         return False
     with sqlite3.connect(session) as con:
@@ -1281,7 +1289,8 @@ def _restore_stale(module: str, out: Path) -> None:
 
 
 def mutate(module: str, *, sample: int | None, seed: int, factor: float, out: Path,
-           rejudge: bool = False, functions: list[str] | None = None) -> dict:
+           rejudge: bool = False, functions: list[str] | None = None,
+           shard: tuple[int, int] | None = None) -> dict:
     stem = _stem(module)
     config, session, backup = out / f"{stem}.toml", out / f"{stem}.sqlite", out / f"{stem}.orig"
     source_key = out / f"{stem}.source"
@@ -1291,11 +1300,12 @@ def mutate(module: str, *, sample: int | None, seed: int, factor: float, out: Pa
     config.write_text(_config(module, out, factor, full=rejudge))
     want = f"{_digest(module)} sample={sample} seed={seed}"
     want += f" functions={','.join(functions)}" if functions else ""
+    want += f" shard={shard[0]}/{shard[1]}" if shard else ""
     lines = function_lines(original, functions) if functions else None
     had, asked = (source_key.read_text().split() if source_key.exists() else []), want.split()
     if (session.exists() and sample and had[:1] + had[2:] == asked[:1] + asked[2:]
             and had[1].startswith("sample=") and had[1][7:].isdigit() and int(had[1][7:]) < sample
-            and _grow(session, int(had[1][7:]), sample, seed, lines)):
+            and _grow(session, int(had[1][7:]), sample, seed, lines, shard)):
         source_key.write_text(want)  # a larger sample of the same code, seed and functions: the judged mutants stay
         print(f"{module}: sample grown from {had[1][7:]} to {sample} mutants (seed {seed})", flush=True)
     if session.exists() and (not source_key.exists() or source_key.read_text() != want):
@@ -1304,8 +1314,8 @@ def mutate(module: str, *, sample: int | None, seed: int, factor: float, out: Pa
         init = _run("cosmic-ray", "init", str(config), str(session))
         if init.returncode:
             raise SystemExit(f"cosmic-ray init failed for {module}: {init.stderr.strip()}")
-        if sample or functions:
-            total = _sample(session, sample, seed, lines)
+        if sample or functions or shard:
+            total = _sample(session, sample, seed, lines, shard)
             print(f"{module}: {total} mutants in all", flush=True)
         source_key.write_text(want)
     elif rejudge:
@@ -1371,6 +1381,13 @@ def mutate(module: str, *, sample: int | None, seed: int, factor: float, out: Pa
     return row
 
 
+def _shard(text: str) -> tuple[int, int]:
+    k, sep, n = text.partition("/")
+    if not (sep and k.isdigit() and n.isdigit() and 1 <= int(k) <= int(n)):
+        raise argparse.ArgumentTypeError(f"expected K/N with 1 <= K <= N, got {text!r}")
+    return int(k), int(n)
+
+
 def main(argv=None) -> int:
     argv = sys.argv[1:] if argv is None else argv
     if argv[:1] == ["--_trace"]:
@@ -1383,6 +1400,9 @@ def main(argv=None) -> int:
     ap.add_argument("--functions", type=lambda v: [n for n in v.split(",") if n],
                     help="only mutants that start inside these functions (comma-separated names, or "
                          "Class.method); with --sample, the sample is drawn from those")
+    ap.add_argument("--shard", type=_shard, metavar="K/N",
+                    help="only the K-th of N disjoint parts of each module's mutants (N checkouts, one "
+                         "part each, make a full run between them)")
     ap.add_argument("--timeout-factor", type=float, default=5.0,
                     help="a mutant whose tests run longer than this times their mapped time (+30 s) is killed")
     ap.add_argument("--out", type=Path, default=ROOT / "out" / "mutation")
@@ -1406,13 +1426,14 @@ def main(argv=None) -> int:
     rows = []
     for m in modules:
         rows.append(mutate(m, sample=args.sample, seed=args.seed, factor=args.timeout_factor, out=args.out,
-                           rejudge=args.rejudge, functions=args.functions))
+                           rejudge=args.rejudge, functions=args.functions, shard=args.shard))
         r = rows[-1]
         print(f"{m}: {r['killed']} killed ({r['timeouts']} by timeout), {r['survived']} survived, "
               f"{r['equivalent']} equivalent, {r['errors']} errors"
               + (f", {r['seconds_per_mutant']:.1f} s per mutant" if r["seconds_per_mutant"] else ""), flush=True)
     what = f"seeded sample of {args.sample} per module, seed {args.seed}" if args.sample else "every mutant"
     what += f" of {', '.join(args.functions)}" if args.functions else ""
+    what += f", part {args.shard[0]} of {args.shard[1]}" if args.shard else ""
     print(f"\n{what}; profile {_profile()}; Spot {'absent' if os.environ.get('LTLKIT_NO_SPOT') else 'present'}")
     print(f"{'module':32} {'mutants':>8} {'killed':>7} {'survived':>9} {'equivalent':>11} {'score':>7}")
     for r in rows:

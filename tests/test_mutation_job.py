@@ -1,5 +1,6 @@
 """The mutation job's own logic: which tests judge a mutant, and what counts as annotation-only."""
 
+import argparse
 import importlib.util
 import json
 import os
@@ -235,6 +236,23 @@ def test_the_same_seed_draws_nested_samples_except_where_random_sample_switches_
     assert job.drawn(items, 20, 1) <= job.drawn(items, 30, 1)  # the ltl2tgba samples of this session
     small = items[:100]
     assert not job.drawn(small, 20, 1) <= job.drawn(small, 25, 1)  # why _grow checks the inclusion
+
+
+def test_the_shards_of_a_full_run_are_disjoint_and_cover_every_mutant():
+    class Item:
+        def __init__(self, i):
+            self.job_id, self.mutations = str(i), [type("M", (), {"operator_name": f"op{i % 3}", "occurrence": i,
+                                                                   "module_path": "m.py"})()]
+    items = [Item(i) for i in range(101)]
+    parts = [job.drawn(items, None, 0, shard=(k, 3)) for k in (1, 2, 3)]
+    assert sorted(len(p) for p in parts) == [33, 34, 34]
+    assert set().union(*parts) == {w.job_id for w in items} and sum(map(len, parts)) == 101
+    assert job.drawn(items[::-1], None, 0, shard=(2, 3)) == parts[1]  # by operator and occurrence, not order
+    assert job.drawn(items, 5, 1, shard=(2, 3)) <= parts[1]
+    assert job._shard("2/3") == (2, 3)
+    for bad in ("0/2", "3/2", "2", "a/b", "1/"):
+        with pytest.raises(argparse.ArgumentTypeError, match="K/N"):
+            job._shard(bad)
 
 
 def test_a_mutant_that_does_not_parse_is_an_error_not_a_kill(tmp_path, capsys):
