@@ -271,9 +271,8 @@ def _best_entry(metric: _Metric, f: int, d0: tuple, beta: float, bound: tuple | 
     plain = metric.viol is None
     s = min(1.0, beta)
     plain = plain and beta > 0
+    # > 0: optimal_lasso calls this only for an f whose bound s * d(init, f) is below the best cost
     lim = np.inf if (bound is None or not plain) else (bound[1] - s * dc0[f]) / beta
-    if lim < 0:
-        return None
     dvf, dcf, predf = metric.sssp([f], limit=lim)  # d(f, x)
     if plain and bound is not None:
         reach = np.isfinite(dcf) & np.isfinite(dc0)

@@ -860,6 +860,12 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "unpackbits gives 8 * size >= 2 ** num_aps bit columns either way; the slice [:, :1 << num_aps] keeps "
      "the first 2 ** num_aps of them, the same bits, so `member` is the same matrix and only the memory and "
      "time of the unpacking grow (no limit or budget reads size)"),
+    # from the full run of optimal (--shard 1/2 and 2/2)
+    ("ltlkit/optimal.py", "(dc0[reach] // beta * dcf[reach]).min()",
+     "_best_entry's second limit: f itself is in reach with dcf[f] = 0, and dc0 // beta >= 0 (finite unless "
+     "dc0 / beta overflows a float) and dcf >= 0 "
+     "elsewhere, so the mutated minimum is 0 <= the true one; the limit of the reverse search only grows, "
+     "and the entries it then adds total at least the bound, so they never win (less pruning, same result)"),
     # from the seed-25 and seed-26 draws
     ("ltlkit/optimal.py", "pos = [run[i] for i in range(cut + period << 1)]",
      "run is a Lasso, whose __getitem__ is defined at every i >= 0 (the cycle repeats), so no IndexError; "

@@ -869,3 +869,42 @@ def test_the_least_violating_prefix_is_kept_when_a_cheaper_one_violates_more():
     best = optimal_lasso(product, violation=weights)
     assert best.lasso == Lasso(("s", "x", "m"), ("g",))
     assert (best.violation, best.objective_violation, best.prefix_cost) == (1.0, 1.0, 11.0)
+
+
+def test_violation_weights_are_checked_one_per_edge_finite_and_not_negative():
+    # s -> x, x -> x: a negative weight on the step out of s (on no cycle, where Dijkstra would not hang)
+    product = SystemProduct.build(IndexedSystem.from_edges("sx", [("s", "x", 1), ("x", "x", 1)], {"x": {"a"}},
+                                                          initial=["s"]), translate("G F a"))
+    n = len(product.src)
+    out_of_s = np.array([product.pair(u)[0] == "s" for u in product.src.tolist()])
+    assert out_of_s.any() and not out_of_s.all()
+    for bad in (np.where(out_of_s, -0.5, 0.0), np.where(out_of_s, -1e-12, 0.0), np.full(n, np.nan),
+                np.full(n, np.inf), np.zeros(n + 1)):
+        with pytest.raises(OptionError, match="violation must be one finite weight >= 0 per product edge"):
+            optimal_lasso(product, violation=bad)
+    assert optimal_lasso(product, violation=np.zeros(n)).lasso == optimal_lasso(product).lasso
+
+
+def test_beta_zero_cycles_through_an_accepting_entry_by_its_cheapest_loop():
+    # s -(1)-> p, goal at p; two cycles through p: p -(2)-> a -(1)-> p (3) and p -(1)-> b -(3)-> p (4)
+    ts = IndexedSystem.from_edges("spab", [("s", "p", 1), ("p", "a", 2), ("a", "p", 1), ("p", "b", 1), ("b", "p", 3)],
+                                  {"p": {"g"}}, initial=["s"])
+    best = optimal_lasso(SystemProduct.build(ts, translate("G F g")), beta=0.0)
+    assert best.lasso == Lasso(("s",), ("p", "a")) and (best.prefix_cost, best.cycle_cost) == (1.0, 3.0)
+
+
+def test_why_no_run_does_not_depend_on_indexed_returning_the_same_object():
+    # g is reachable only through b, and the mission forbids b: the system reaches g, the mission blocks it
+    ts = IndexedSystem.from_edges("sbg", [("s", "b", 1), ("b", "g", 1), ("g", "g", 1), ("s", "s", 1)],
+                                  {"b": {"b"}, "g": {"g"}}, initial=["s"])
+
+    class Fresh:
+        """A system whose indexed() builds a new IndexedSystem (and a new states tuple) at every call."""
+
+        def indexed(self):
+            return IndexedSystem(tuple(list(ts.states)), ts.src, ts.dst, ts.cost, ts.labels, ts.initial)
+
+    mission = translate("G !b & F g")
+    want = explain_no_run(SystemProduct.build(ts, mission))
+    assert explain_no_run(SystemProduct.build(Fresh(), mission)) == want
+    assert want == "no run of the system satisfies the mission Fg & G!b from the start"
