@@ -261,11 +261,12 @@ def _walk_to(pred_rev: np.ndarray, p: int) -> list[int]:
     return out
 
 
-def _best_entry(metric: _Metric, f: int, d0: tuple, beta: float, bound: tuple | None, anywhere: bool = True):
+def _best_entry(metric: _Metric, f: int, d0: tuple, beta: float, bound: tuple | None, anywhere: bool):
     """For accepting ``f`` (a node of ``metric``, f's SCC): the best entry ``p`` and the run's total.
 
     Returns ``(total, p, cycle)`` with ``cycle`` a callable building the cycle's nodes ``p ..``
-    (built only for the winner), or None when no entry beats ``bound``.
+    (built only for the winner), or None when no entry beats ``bound``.  With ``anywhere`` false
+    the entry is ``f`` itself (``entry="accepting"``).
     """
     dv0, dc0 = d0
     plain = metric.viol is None

@@ -866,6 +866,45 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "dc0 / beta overflows a float) and dcf >= 0 "
      "elsewhere, so the mutated minimum is 0 <= the true one; the limit of the reverse search only grows, "
      "and the entries it then adds total at least the bound, so they never win (less pruning, same result)"),
+    # full run, lines 263..466
+    ("ltlkit/optimal.py", "(dc0[reach] - beta * dcf[reach]).min()",
+     "_best_entry's second limit: dc0 - beta * dcf <= dc0 + beta * dcf elementwise (beta > 0, dcf >= 0), so the "
+     "mutated minimum is <= the true one and the limit only grows (and the `lim < 0` exit is taken less): the "
+     "entries it adds have d(x, f) beyond the true limit, so they total at least the bound and never win (less "
+     "pruning, same result, as the `//` entry above)"),
+    ("ltlkit/optimal.py", "lim = (bound[1] + float((dc0[reach] + beta * dcf[reach]).min())) / beta",
+     "_best_entry's second limit: the minimum m is >= 0 (dc0, dcf >= 0), so (bound + m) / beta >= (bound - m) / "
+     "beta and the `lim < 0` exit is never taken (where it was, m > bound, and every entry totals >= m, so "
+     "optimal_lasso rejects it): less pruning only, same result, as the `-` entry above"),
+    ("ltlkit/optimal.py", "+        if lim <= 0:",
+     "_best_entry's second limit check: lim == 0 means the bound equals m = min(dc0 + beta * dcf) over reach; "
+     "every entry's total dc0[p] + beta * (dcr[p] + dcf[p]) (f's: dc0[f] + beta * loop) is then >= m (float "
+     "sums of terms >= 0 round monotonically), and optimal_lasso keeps a found run only if strictly below the "
+     "bound: returning None at 0 changes nothing"),
+    ("ltlkit/optimal.py", "reach = np.isfinite(dcf) * np.isfinite(dc0)",
+     "* on numpy bool arrays is the logical and (a bool array, the same mask)"),
+    ("ltlkit/optimal.py", "reach = np.isfinite(dcf) + np.isfinite(dc0)",
+     "+ on numpy bool arrays is the logical or; the states it adds to reach have dc0 or dcf infinite, so "
+     "dc0 + beta * dcf is inf there (beta > 0, no inf - inf) and the minimum is the same; reach.any() holds "
+     "either way, f itself being in it (dcf[f] = 0, and optimal_lasso's candidates have dc0 finite)"),
+    ("ltlkit/optimal.py", "good = product.accepting * _on_cycle(product, comp) & np.isfinite(dc0)",
+     "* binds tighter than &, and * on numpy bool arrays (product.accepting and _on_cycle's mask are bool) is "
+     "the logical and: (a * b) & c is (a & b) & c"),
+    ("ltlkit/optimal.py", 'entry >= "any"',
+     "entry has been checked to be \"any\" or \"accepting\" (OptionError otherwise), and \"accepting\" < "
+     "\"any\" ('c' < 'n'): >= \"any\" is == \"any\""),
+    ("ltlkit/optimal.py", 'if beta <= 0 and entry == "any":',
+     "_check has made beta a float >= 0 (optimal_lasso's first line), so beta <= 0 is beta == 0"),
+    ("ltlkit/optimal.py", "if metric.viol is None and not _better((bound[0], -np.inf), best[0])",
+     "it never breaks, but the candidates after the original's break are all skipped by `continue`: they are "
+     "sorted by (dv0, dc0) and bound = min(1, beta) * (dv0, dc0); without weights dv0 = 0 and a later bound's "
+     "cost is >= the one that could not beat best's, with weights a later bound's violation is >= the one "
+     "above best's + tol; so none passes _better(bound, best) and best never changes (only time)"),
+    ("ltlkit/optimal.py", "_better((bound[0], not np.inf), best[0])",
+     "(v, False) compares as (v, 0): it differs from (v, -inf) only if best's cost is <= 0, i.e. 0 (costs >= 0), "
+     "and then it stops (where the original skips on) only at a bound whose violation is >= best's - tol; every "
+     "later run has a violation >= its bound's >= that, and a cost >= 0, so none can beat best: the stop loses "
+     "nothing"),
     # from the seed-25 and seed-26 draws
     ("ltlkit/optimal.py", "pos = [run[i] for i in range(cut + period << 1)]",
      "run is a Lasso, whose __getitem__ is defined at every i >= 0 (the cycle repeats), so no IndexError; "

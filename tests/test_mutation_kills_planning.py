@@ -908,3 +908,175 @@ def test_why_no_run_does_not_depend_on_indexed_returning_the_same_object():
     want = explain_no_run(SystemProduct.build(ts, mission))
     assert explain_no_run(SystemProduct.build(Fresh(), mission)) == want
     assert want == "no run of the system satisfies the mission Fg & G!b from the start"
+
+
+# ---- full run of optimal, lines 263..466 ----
+
+def _goal_product(states, edges, goals, how="build", violation=None):
+    """The product of a system (initial state ``states[0]``, ``goals`` labelled goal) with G F goal, and the
+    ``violation`` weights ``{(u, v): w}`` of its system edges as one weight per product edge."""
+    ts = IndexedSystem.from_edges(states, edges, {g: {"goal"} for g in goals}, initial=[states[0]])
+    p = getattr(SystemProduct, how)(ts, translate("G F goal"))
+    if violation is None:
+        return p, None
+    return p, np.array([violation.get((p.pair(u)[0], p.pair(v)[0]), 0.0)
+                        for u, v in zip(p.src.tolist(), p.dst.tolist())])
+
+
+def _summary(best):
+    """The lasso, its prefix, cycle and total costs, the objective (its cost, then violation) and the violation."""
+    return (best.lasso, best.prefix_cost, best.cycle_cost, best.cost, best.objective, best.objective_violation,
+            best.violation)
+
+
+@pytest.mark.parametrize("how", ["build", "explore"])
+def test_accepting_entry_with_beta_zero_takes_the_nearest_accepting_cycle(how):
+    """``entry="accepting"`` with ``beta == 0`` (the general search, not the beta = 0 shortcut): the cost is
+    d(init, f) alone, so the nearest accepting state on a cycle wins, F (1) over G (2), with a second candidate
+    searched against the first's total and no division by beta.  (Survivor, full run: ``beta > -1`` for
+    ``beta > 0``, which limits the searches by ``... / beta`` at beta = 0: ZeroDivisionError.)"""
+    p, _ = _goal_product("iFG", [("i", "F", 1), ("F", "F", 5), ("i", "G", 2), ("G", "G", 1)], "FG", how)
+    best = optimal_lasso(p, beta=0.0, entry="accepting")
+    assert _summary(best) == (Lasso(("i",), ("F",)), 1.0, 5.0, 1.0, 1.0, 0.0, 0.0)
+    assert best.lasso == naive_optimal_lasso(p, beta=0.0).lasso
+
+
+@pytest.mark.parametrize("how", ["build", "explore"])
+@pytest.mark.parametrize("states, edges, beta, want", [
+    # F first (d(init, F) = 1/8, total 10 + 1/8); then G at 1/4, whose cycle G -> y -> G (6) needs the forward
+    # search from G to reach y at 3, beyond (10 + 1/8) * 1/4
+    ("iFGy", [("i", "F", 0.125), ("F", "F", 10), ("i", "G", 0.25), ("G", "y", 3), ("y", "G", 3)], 1.0,
+     (Lasso(("i",), ("G", "y")), 0.25, 6.0, 6.25, 6.25, 0.0, 0.0)),
+    # F first (total 20 + 1/8); then G (d(init, G) = 10 + 1/8), best entered at x (1/8 + 10 + 1/8): the reverse
+    # search to G must reach x at 10, beyond (20 + 1/8) ** (1/4)
+    ("iFxG", [("i", "F", 0.125), ("F", "F", 20), ("i", "x", 0.125), ("x", "G", 10), ("G", "x", 0.125)], 1.0,
+     (Lasso(("i",), ("x", "G")), 0.125, 10.125, 10.25, 10.25, 0.0, 0.0)),
+    # beta = 2: F first (1.5 + 2 * 4 = 9.5); then G (d(init, G) = 2), best entered at x (1 + 2 * (1 + 3) = 9):
+    # the forward search from G must reach x at 3 = (9.5 - 1 * 2) / 2 - 0.75, beyond (9.5 - 2 * 2) / 2
+    ("iFxG", [("i", "F", 1.5), ("F", "F", 4), ("i", "x", 1), ("x", "G", 1), ("G", "x", 3)], 2.0,
+     (Lasso(("i",), ("x", "G")), 1.0, 4.0, 9.0, 9.0, 0.0, 0.0)),
+])
+def test_a_later_candidate_beats_the_first_when_its_cycle_lies_within_the_limits(how, states, edges, beta, want):
+    """The searches of a later accepting candidate f are limited to the distances that could still beat the best
+    total B so far: d(f, x) <= (B - min(1, beta) d(init, f)) / beta forwards, d(x, f) <= (B - min over x of
+    d(init, x) + beta d(f, x)) / beta backwards; a winning cycle lies within both.  (Survivor, full run:
+    ``bound[1] / s * dc0[f]`` for ``bound[1] - s * dc0[f]``; ``min(2.0, beta)`` for ``min(1.0, beta)`` there;
+    ``bound[1] ** min(...)`` for ``bound[1] - min(...)`` in the second limit.)"""
+    p, _ = _goal_product(states, edges, "FG", how)
+    assert _summary(optimal_lasso(p, beta=beta)) == want
+    assert optimal_lasso(p, beta=beta).objective == product_brute_force(p, beta)
+
+
+def test_optimal_lasso_options_are_keyword_only():
+    """``beta`` and every other option of :func:`optimal_lasso` are keyword-only (its signature has ``*``):
+    a second positional argument is a TypeError.  (Survivor, full run: ``/`` for ``*`` in the signature.)"""
+    p, _ = _goal_product("ab", [("a", "b", 1), ("b", "a", 2)], "b")
+    with pytest.raises(TypeError):
+        optimal_lasso(p, 2.0)
+    assert optimal_lasso(p, beta=2.0).cost == 6.0
+
+
+@pytest.mark.parametrize("how", ["build", "explore"])
+def test_beta_zero_takes_the_accepting_state_of_the_cheapest_cycle_through_the_entry(how):
+    """With beta = 0 the cycle through the entry p is the cheapest one through an accepting state, d(p, f) +
+    d(f, p): via b (4 + 4) rather than a (1 + 10).  (Survivor, full run: ``fc * rc`` for ``fc + rc``, which
+    prefers a's 1 * 10 to b's 4 * 4.)"""
+    p, _ = _goal_product("ipab", [("i", "p", 1), ("p", "a", 1), ("a", "p", 10), ("p", "b", 4), ("b", "p", 4)],
+                         "ab", how)
+    assert _summary(optimal_lasso(p, beta=0.0)) == (Lasso(("i",), ("p", "b")), 1.0, 8.0, 1.0, 1.0, 0.0, 0.0)
+
+
+@pytest.mark.parametrize("how", ["build", "explore"])
+def test_beta_zero_takes_the_cheapest_loop_through_an_accepting_entry_by_its_sum(how):
+    """With beta = 0 and an accepting entry p, the cycle is p's cheapest loop, cost d(p, u) + c(u, p) summed:
+    via b (2 + 3) rather than via a (1 + 5); a, lower numbered, is looked at first.  (Survivor, full run:
+    ``fc[u] * ec`` for ``fc[u] + ec`` in the loop's comparison, and in the loop kept.)"""
+    p, _ = _goal_product("ipab", [("i", "p", 1), ("p", "a", 1), ("a", "p", 5), ("p", "b", 2), ("b", "p", 3)],
+                         "p", how)
+    assert _summary(optimal_lasso(p, beta=0.0)) == (Lasso(("i",), ("p", "b")), 1.0, 5.0, 1.0, 1.0, 0.0, 0.0)
+
+
+@pytest.mark.parametrize("how", ["build", "explore"])
+@pytest.mark.parametrize("violated", [("p", "a"), ("a", "p")])
+def test_beta_zero_takes_the_least_violating_loop_through_an_accepting_entry(how, violated):
+    """With beta = 0 and violation weights, p's loop is the lexicographic minimum of (violation, cost), each
+    summed along the loop: via a costs 2 but violates 1 (on one of its two edges), via b costs 5 and violates
+    0, so b (in the built product b, numbered lower, is looked at first).  The objective is the prefix's,
+    violation 0.5 then cost 1.  (Survivor, full run: ``fv[u] * ev`` and ``fv[u] - ev`` for ``fv[u] + ev``, which
+    make a's violation 0 or -1; ``d0[-1][p]`` for ``d0[0][p]``, the prefix cost as the objective's violation.)"""
+    p, viol = _goal_product("ipba", [("i", "p", 1), ("p", "a", 1), ("a", "p", 1), ("p", "b", 2), ("b", "p", 3)],
+                            "p", how, violation={violated: 1.0, ("i", "p"): 0.5})
+    assert _summary(optimal_lasso(p, beta=0.0, violation=viol)) == (Lasso(("i",), ("p", "b")), 1.0, 5.0, 1.0,
+                                                                     1.0, 0.5, 0.5)
+
+
+@pytest.mark.parametrize("how", ["build", "explore"])
+def test_beta_zero_cycle_passes_its_accepting_state_not_the_cheapest_loop_of_the_entry(how):
+    """With beta = 0 and an entry p that is not accepting, the cycle goes through the accepting h (p -> h -> p,
+    4), not p's cheapest loop p -> c -> p (2), which no accepting state is on; h is numbered after p.
+    (Survivor, full run: ``f >= p`` for ``f == p``, taking p's loop for any later-numbered f.)"""
+    p, _ = _goal_product("ipch", [("i", "p", 1), ("p", "c", 1), ("c", "p", 1), ("p", "h", 2), ("h", "p", 2)],
+                         "h", how)
+    best = optimal_lasso(p, beta=0.0)
+    assert _summary(best) == (Lasso(("i",), ("p", "h")), 1.0, 4.0, 1.0, 1.0, 0.0, 0.0)
+    assert best.product_lasso.map(lambda q: bool(p.accepting[q])).cycle.count(True) >= 1
+
+
+@pytest.mark.parametrize("how", ["build", "explore"])
+def test_beta_zero_enters_at_the_cheapest_state_not_the_lowest_numbered(how):
+    """With beta = 0 the entry is the cheapest-to-reach state of an accepting SCC (ties by violation, then
+    cost): b at 1, not a at 5, which is numbered first.  (Survivor, full run: ``_lex_argmin(d0[0], d0[0])``
+    for ``_lex_argmin(d0[0], d0[1])``, ignoring the cost.)"""
+    p, _ = _goal_product("iab", [("i", "a", 5), ("i", "b", 1), ("a", "b", 1), ("b", "a", 1)], "a", how)
+    assert _summary(optimal_lasso(p, beta=0.0)) == (Lasso(("i",), ("b", "a")), 1.0, 2.0, 1.0, 1.0, 0.0, 0.0)
+
+
+@pytest.mark.parametrize("how", ["build", "explore"])
+def test_a_run_whose_weighted_violation_overflows_loses_to_a_finite_one(how):
+    """A run whose weighted violation overflows to inf (F's loop violates by 1e308, counted beta = 2 times) is
+    worse than any finite one: the plan takes G's (violation 0, cost 7), not F's (cost 3), although F comes
+    first among the candidates.  (Survivor, full run: ``isfinite(tc) << isfinite(tv)``, ``... + ...``,
+    ``... | ...`` and ``... ** ...`` for ``... & ...``, which keep entries of infinite violation, so F's run
+    won on cost.)"""
+    p, viol = _goal_product("iFG", [("i", "F", 1), ("F", "F", 1), ("i", "G", 5), ("G", "G", 1)], "FG", how,
+                            violation={("F", "F"): 1e308})
+    with np.errstate(over="ignore"):
+        best = optimal_lasso(p, beta=2.0, violation=viol)
+    assert _summary(best) == (Lasso(("i",), ("G",)), 5.0, 1.0, 7.0, 7.0, 0.0, 0.0)
+
+
+def test_accepting_entry_on_a_large_cycle():
+    """``entry="accepting"`` on a ring of 300 states with goal on the last: the cycle starts at the accepting
+    state (the prefix s0 .. s298 then rolls back into it), whose number in its component is above 256, where
+    CPython no longer shares int objects.  (Survivor, full run: ``p is f`` for ``p == f`` in _best_entry.)"""
+    n = 300
+    states = [f"s{i}" for i in range(n)]
+    ring = [(states[i], states[(i + 1) % n], 1) for i in range(n)]
+    p, _ = _goal_product(states, ring, [states[-1]])
+    best = optimal_lasso(p, beta=2.0, entry="accepting")
+    assert best.lasso == Lasso((), tuple(states))
+    assert (best.prefix_cost, best.cycle_cost, best.cost, best.objective) == (0.0, 300.0, 600.0, 299.0 + 600.0)
+    assert best.lasso == naive_optimal_lasso(p, beta=2.0).lasso
+
+
+def test_entry_any_is_compared_by_value():
+    """``entry`` is compared by value: an ``"any"`` built at run time (not the interned literal) gives the
+    exact optimum of the module example (objective 3), not the accepting-start formulation's (5).  (Survivor, full run:
+    ``entry is "any"`` for ``entry == "any"``.)"""
+    p, _ = _goal_product("abc", [("a", "b", 1), ("b", "c", 1), ("c", "a", 1), ("b", "a", 5)], "c")
+    import sys
+    entry = "".join(["an", "y"])
+    assert entry == "any" and entry is not sys.intern("any")  # a new string object, as a user's may be
+    assert optimal_lasso(p, entry=entry).objective == 3.0
+    assert optimal_lasso(p, entry="accepting").objective == 5.0
+
+
+@pytest.mark.parametrize("how", ["build", "explore"])
+def test_candidates_whose_bound_cannot_win_are_not_searched(how):
+    """Candidates are taken by d(init, f) and the search stops at the first whose bound min(1, beta) d(init, f)
+    reaches the best total: F's run costs 2, so G (d(init, G) = 5) is never searched, and its search limit
+    (2 - 5) / beta, negative, never reaches Dijkstra.  (Survivor, full run: ``s = min(0.0, beta)``, a bound of
+    0 that searched G with that limit: ValueError.)"""
+    p, _ = _goal_product("iFG", [("i", "F", 1), ("F", "F", 1), ("i", "G", 5), ("G", "G", 1)], "FG", how)
+    assert _summary(optimal_lasso(p, beta=1.0)) == (Lasso(("i",), ("F",)), 1.0, 1.0, 2.0, 2.0, 0.0, 0.0)
+    assert _summary(optimal_lasso(p, beta=0.5)) == (Lasso(("i",), ("F",)), 1.0, 1.0, 1.5, 1.5, 0.0, 0.0)
