@@ -441,7 +441,8 @@ def optimal_lasso(product: SystemProduct, *, beta: float = 1.0, start=None, viol
 
 def _zero_beta(product, metric, d0, pred0, good, sources, comp) -> OptimalLasso:
     """``beta == 0``: the cheapest entry ``p`` into an SCC with an accepting cycle; then its cheapest cycle."""
-    ok = np.isin(comp, np.unique(comp[good])) & np.isfinite(d0[1]) & _on_cycle(product, comp)
+    # every state of a good state's SCC is on a cycle (the SCC is nontrivial, or that state alone with its loop)
+    ok = np.isin(comp, np.unique(comp[good])) & np.isfinite(d0[1])
     if not ok.any():
         raise NoAcceptingRun(explain_no_run(product, sources))
     where = np.flatnonzero(ok)

@@ -153,9 +153,6 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/product.py", "((masks & p) == p) * ((masks & n) == 0)", "on boolean arrays numpy's * is the logical and"),
     ("ltlkit/optimal.py", "_on_cycle(product, comp) * np.isfinite(dc0)",
      "* binds tighter than &, and on boolean arrays numpy's * is the logical and"),
-    ("ltlkit/optimal.py", "np.isfinite(d0[1]) * _on_cycle(product, comp)",
-     "_zero_beta's mask: * binds tighter than &, and np.isfinite and _on_cycle both give boolean arrays, on "
-     "which numpy's * is the logical and (a boolean result)"),
     ("ltlkit/optimal.py", "+        if s * cum[-1] == best[0]:",
      "brute_force_lasso's pruning: == prunes a subset of the paths >= prunes, and best is replaced only by a "
      "strictly smaller total. In exact arithmetic s * cum[-1] bounds every total extending the path, so the "
@@ -876,6 +873,13 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "_best_entry's second limit: the minimum m is >= 0 (dc0, dcf >= 0), so (bound + m) / beta >= (bound - m) / "
      "beta and the `lim < 0` exit is never taken (where it was, m > bound, and every entry totals >= m, so "
      "optimal_lasso rejects it): less pruning only, same result, as the `-` entry above"),
+    ("ltlkit/optimal.py", "(dc0[reach] % beta * dcf[reach]).min()",
+     "_best_entry's second limit: dc0 and dcf are finite on reach, so (dc0 % beta) * dcf is finite and >= 0, "
+     "and 0 at f (dcf[f] = 0): the mutated minimum is 0 <= the true one, as in the `//` entry above (less "
+     "pruning, same result)"),
+    ("ltlkit/optimal.py", "ok = np.isin(comp, np.unique(comp[good])) * np.isfinite(d0[1])",
+     "_zero_beta's mask: * binds tighter than &, and on numpy bool arrays (np.isin's and np.isfinite's) * is "
+     "the logical and"),
     ("ltlkit/optimal.py", "+        if lim <= 0:",
      "_best_entry's second limit check: lim == 0 means the bound equals m = min(dc0 + beta * dcf) over reach; "
      "every entry's total dc0[p] + beta * (dcr[p] + dcf[p]) (f's: dc0[f] + beta * loop) is then >= m (float "

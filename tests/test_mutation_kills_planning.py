@@ -1080,3 +1080,28 @@ def test_candidates_whose_bound_cannot_win_are_not_searched(how):
     p, _ = _goal_product("iFG", [("i", "F", 1), ("F", "F", 1), ("i", "G", 5), ("G", "G", 1)], "FG", how)
     assert _summary(optimal_lasso(p, beta=1.0)) == (Lasso(("i",), ("F",)), 1.0, 1.0, 2.0, 2.0, 0.0, 0.0)
     assert _summary(optimal_lasso(p, beta=0.5)) == (Lasso(("i",), ("F",)), 1.0, 1.0, 1.5, 1.5, 0.0, 0.0)
+
+
+@pytest.mark.parametrize("how", ["build", "explore"])
+@pytest.mark.parametrize("beta", [0.0, 1.0])
+def test_an_accepting_state_on_no_cycle_is_no_candidate(how, beta):
+    """Only accepting states on a cycle are candidates: d (goal, 1 from the start) leads only into x's loop,
+    so the run cycles through a (goal, 5 away), and with beta = 0 enters at a, not at the nearer d.
+    (Survivor, full run: ``accepting & on_cycle + isfinite(dc0)`` for ``... & isfinite(dc0)``, i.e.
+    accepting & (on_cycle | reachable), which makes d a candidate and, with beta = 0, d's one-state SCC an
+    entry.)"""
+    p, _ = _goal_product("iadbx", [("i", "d", 1), ("d", "x", 1), ("x", "x", 1), ("i", "a", 5), ("a", "b", 1),
+                                   ("b", "a", 1)], "ad", how)
+    best = optimal_lasso(p, beta=beta)
+    assert best.lasso == Lasso(("i",), ("a", "b"))
+    assert (best.prefix_cost, best.cycle_cost, best.cost) == (5.0, 2.0, 5.0 + beta * 2.0)
+
+
+@pytest.mark.parametrize("how", ["build", "explore"])
+def test_beta_zero_cycle_comes_back_from_its_accepting_state_along_the_whole_path(how):
+    """With beta = 0 and an entry p that is not accepting, the cycle is p -> .. -> h, then h's whole path
+    back to p: p -> h -> c -> p, all three states.  (Survivor, full run: ``_walk_to(rpred, f)[:1]`` for
+    ``[:-1]``, which kept only h of the way back.)"""
+    p, _ = _goal_product("ipch", [("i", "p", 1), ("p", "h", 1), ("h", "c", 1), ("c", "p", 1)], "h", how)
+    best = optimal_lasso(p, beta=0.0)
+    assert _summary(best) == (Lasso(("i",), ("p", "h", "c")), 1.0, 3.0, 1.0, 1.0, 0.0, 0.0)
