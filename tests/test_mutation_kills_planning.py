@@ -955,13 +955,18 @@ def test_accepting_entry_with_beta_zero_takes_the_nearest_accepting_cycle(how):
     # the forward search from G must reach x at 3 = (9.5 - 1 * 2) / 2 - 0.75, beyond (9.5 - 2 * 2) / 2
     ("iFxG", [("i", "F", 1.5), ("F", "F", 4), ("i", "x", 1), ("x", "G", 1), ("G", "x", 3)], 2.0,
      (Lasso(("i",), ("x", "G")), 1.0, 4.0, 9.0, 9.0, 0.0, 0.0)),
+    # beta = 1/2: F first (1/8 + 20 / 2); then G (d(init, G) = 15 + 1/8), best entered at x (1/8 + (15 + 1/8) / 2):
+    # the reverse search to G must reach x at 15 <= (10 + 1/8 - 3/16) / (1/2), beyond (10 + 1/8 - 3/16) + 1/2
+    ("iFxG", [("i", "F", 0.125), ("F", "F", 20), ("i", "x", 0.125), ("x", "G", 15), ("G", "x", 0.125)], 0.5,
+     (Lasso(("i",), ("x", "G")), 0.125, 15.125, 7.6875, 7.6875, 0.0, 0.0)),
 ])
 def test_a_later_candidate_beats_the_first_when_its_cycle_lies_within_the_limits(how, states, edges, beta, want):
     """The searches of a later accepting candidate f are limited to the distances that could still beat the best
     total B so far: d(f, x) <= (B - min(1, beta) d(init, f)) / beta forwards, d(x, f) <= (B - min over x of
     d(init, x) + beta d(f, x)) / beta backwards; a winning cycle lies within both.  (Survivor, full run:
     ``bound[1] / s * dc0[f]`` for ``bound[1] - s * dc0[f]``; ``min(2.0, beta)`` for ``min(1.0, beta)`` there;
-    ``bound[1] ** min(...)`` for ``bound[1] - min(...)`` in the second limit.)"""
+    ``bound[1] ** min(...)`` for ``bound[1] - min(...)`` and ``(...) + beta`` for ``(...) / beta`` in the second
+    limit.)"""
     p, _ = _goal_product(states, edges, "FG", how)
     assert _summary(optimal_lasso(p, beta=beta)) == want
     assert optimal_lasso(p, beta=beta).objective == product_brute_force(p, beta)
