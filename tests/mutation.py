@@ -858,25 +858,20 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "the first 2 ** num_aps of them, the same bits, so `member` is the same matrix and only the memory and "
      "time of the unpacking grow (no limit or budget reads size)"),
     # from the full run of optimal (--shard 1/2 and 2/2)
-    ("ltlkit/optimal.py", "(dc0[reach] // beta * dcf[reach]).min()",
-     "_best_entry's second limit: f itself is in reach with dcf[f] = 0, and dc0 // beta >= 0 (finite unless "
-     "dc0 / beta overflows a float) and dcf >= 0 "
-     "elsewhere, so the mutated minimum is 0 <= the true one; the limit of the reverse search only grows, "
-     "and the entries it then adds total at least the bound, so they never win (less pruning, same result)"),
     # full run, lines 263..466
     ("ltlkit/optimal.py", "(dc0[reach] - beta * dcf[reach]).min()",
      "_best_entry's second limit: dc0 - beta * dcf <= dc0 + beta * dcf elementwise (beta > 0, dcf >= 0), so the "
      "mutated minimum is <= the true one and the limit only grows (and the `lim < 0` exit is taken less): the "
      "entries it adds have d(x, f) beyond the true limit, so they total at least the bound and never win (less "
-     "pruning, same result, as the `//` entry above)"),
+     "pruning, same result)"),
     ("ltlkit/optimal.py", "lim = (bound[1] + float((dc0[reach] + beta * dcf[reach]).min())) / beta",
      "_best_entry's second limit: the minimum m is >= 0 (dc0, dcf >= 0), so (bound + m) / beta >= (bound - m) / "
      "beta and the `lim < 0` exit is never taken (where it was, m > bound, and every entry totals >= m, so "
      "optimal_lasso rejects it): less pruning only, same result, as the `-` entry above"),
     ("ltlkit/optimal.py", "(dc0[reach] % beta * dcf[reach]).min()",
      "_best_entry's second limit: dc0 and dcf are finite on reach, so (dc0 % beta) * dcf is finite and >= 0, "
-     "and 0 at f (dcf[f] = 0): the mutated minimum is 0 <= the true one, as in the `//` entry above (less "
-     "pruning, same result)"),
+     "and 0 at f (dcf[f] = 0): the mutated minimum is 0 <= the true one and the limit only grows, as in the "
+     "`-` entry above (unlike `/` and `//`, no overflow: dc0 % beta < beta)"),
     ("ltlkit/optimal.py", "ok = np.isin(comp, np.unique(comp[good])) * np.isfinite(d0[1])",
      "_zero_beta's mask: * binds tighter than &, and on numpy bool arrays (np.isin's and np.isfinite's) * is "
      "the logical and"),

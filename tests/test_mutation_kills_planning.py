@@ -1066,14 +1066,19 @@ def test_accepting_entry_on_a_large_cycle():
 
 def test_entry_any_is_compared_by_value():
     """``entry`` is compared by value: an ``"any"`` built at run time (not the interned literal) gives the
-    exact optimum of the module example (objective 3), not the accepting-start formulation's (5).  (Survivor, full run:
-    ``entry is "any"`` for ``entry == "any"``.)"""
-    p, _ = _goal_product("abc", [("a", "b", 1), ("b", "c", 1), ("c", "a", 1), ("b", "a", 5)], "c")
+    exact optimum of the module example (objective 3), not the accepting-start formulation's (5), and with
+    beta = 0 takes the beta = 0 rule (the cheapest cycle through the entry a, via h, not g's nearer one).
+    (Survivor, full run: ``entry is "any"`` for ``entry == "any"``, in the call of _best_entry and in the
+    beta = 0 test.)"""
     import sys
     entry = "".join(["an", "y"])
     assert entry == "any" and entry is not sys.intern("any")  # a new string object, as a user's may be
+    p, _ = _goal_product("abc", [("a", "b", 1), ("b", "c", 1), ("c", "a", 1), ("b", "a", 5)], "c")
     assert optimal_lasso(p, entry=entry).objective == 3.0
     assert optimal_lasso(p, entry="accepting").objective == 5.0
+    p, _ = _goal_product("iagh", [("i", "a", 1), ("a", "g", 1), ("g", "a", 10), ("a", "h", 2), ("h", "a", 1)],
+                         "gh")
+    assert optimal_lasso(p, beta=0.0, entry=entry).lasso == Lasso(("i",), ("a", "h"))
 
 
 @pytest.mark.parametrize("how", ["build", "explore"])
@@ -1110,3 +1115,17 @@ def test_beta_zero_cycle_comes_back_from_its_accepting_state_along_the_whole_pat
     p, _ = _goal_product("ipch", [("i", "p", 1), ("p", "h", 1), ("h", "c", 1), ("c", "p", 1)], "h", how)
     best = optimal_lasso(p, beta=0.0)
     assert _summary(best) == (Lasso(("i",), ("p", "h", "c")), 1.0, 3.0, 1.0, 1.0, 0.0, 0.0)
+
+
+@pytest.mark.parametrize("how", ["build", "explore"])
+def test_a_later_candidate_wins_with_a_tiny_beta(how):
+    """A tiny beta (1e-300, finite and > 0) makes the search limits (B - ...) / beta overflow to inf, which only
+    disables the pruning: F comes first (2e10), then G's cycle entered at x (1e10) wins, the cycle's 6e10 counting
+    for nothing.  (Survivor, full run: ``dc0[reach] / beta * dcf[reach]`` for ``dc0[reach] + beta * ...`` in the
+    second limit: at f, dc0 / beta overflows and inf * 0 is NaN, a NaN limit that cut the reverse search; the
+    same with ``//``, listed as equivalent before.)"""
+    p, _ = _goal_product("iFxG", [("i", "F", 2e10), ("F", "F", 1e10), ("i", "x", 1e10), ("x", "G", 5e10),
+                                  ("G", "x", 1e10)], "FG", how)
+    with np.errstate(over="ignore", invalid="ignore"):
+        best = optimal_lasso(p, beta=1e-300)
+    assert _summary(best) == (Lasso(("i",), ("x", "G")), 1e10, 6e10, 1e10, 1e10, 0.0, 0.0)
