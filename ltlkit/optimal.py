@@ -441,8 +441,9 @@ def optimal_lasso(product: SystemProduct, *, beta: float = 1.0, start=None, viol
 
 def _zero_beta(product, metric, d0, pred0, good, sources, comp) -> OptimalLasso:
     """``beta == 0``: the cheapest entry ``p`` into an SCC with an accepting cycle; then its cheapest cycle."""
-    # every state of a good state's SCC is on a cycle (the SCC is nontrivial, or that state alone with its loop)
-    ok = np.isin(comp, np.unique(comp[good])) & np.isfinite(d0[1])
+    # the SCCs of the good states: each of their states is reachable (d0 finite, as a good state is) and on a
+    # cycle (the SCC is nontrivial, or the good state alone with its loop)
+    ok = np.isin(comp, np.unique(comp[good]))
     if not ok.any():
         raise NoAcceptingRun(explain_no_run(product, sources))
     where = np.flatnonzero(ok)

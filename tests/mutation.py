@@ -872,9 +872,6 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "_best_entry's second limit: dc0 and dcf are finite on reach, so (dc0 % beta) * dcf is finite and >= 0, "
      "and 0 at f (dcf[f] = 0): the mutated minimum is 0 <= the true one and the limit only grows, as in the "
      "`-` entry above (unlike `/` and `//`, no overflow: dc0 % beta < beta)"),
-    ("ltlkit/optimal.py", "ok = np.isin(comp, np.unique(comp[good])) * np.isfinite(d0[1])",
-     "_zero_beta's mask: * binds tighter than &, and on numpy bool arrays (np.isin's and np.isfinite's) * is "
-     "the logical and"),
     ("ltlkit/optimal.py", "+        if lim <= 0:",
      "_best_entry's second limit check: lim == 0 means the bound equals m = min(dc0 + beta * dcf) over reach; "
      "every entry's total dc0[p] + beta * (dcr[p] + dcf[p]) (f's: dc0[f] + beta * loop) is then >= m (float "

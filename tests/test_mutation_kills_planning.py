@@ -1002,15 +1002,18 @@ def test_beta_zero_takes_the_cheapest_loop_through_an_accepting_entry_by_its_sum
 
 
 @pytest.mark.parametrize("how", ["build", "explore"])
-@pytest.mark.parametrize("violated", [("p", "a"), ("a", "p")])
-def test_beta_zero_takes_the_least_violating_loop_through_an_accepting_entry(how, violated):
+@pytest.mark.parametrize("states, violated", [
+    ("ipba", {("p", "a"): 1.0}), ("ipba", {("a", "p"): 1.0}),  # b's loop is looked at first (built product)
+    ("ipab", {("p", "a"): 1.0, ("b", "p"): 0.5}),  # a's first, then b's, less violating (0.5) but violating
+])
+def test_beta_zero_takes_the_least_violating_loop_through_an_accepting_entry(how, states, violated):
     """With beta = 0 and violation weights, p's loop is the lexicographic minimum of (violation, cost), each
     summed along the loop: via a costs 2 but violates 1 (on one of its two edges), via b costs 5 and violates
-    0, so b (in the built product b, numbered lower, is looked at first).  The objective is the prefix's,
-    violation 0.5 then cost 1.  (Survivor, full run: ``fv[u] * ev`` and ``fv[u] - ev`` for ``fv[u] + ev``, which
-    make a's violation 0 or -1; ``d0[-1][p]`` for ``d0[0][p]``, the prefix cost as the objective's violation.)"""
-    p, viol = _goal_product("ipba", [("i", "p", 1), ("p", "a", 1), ("a", "p", 1), ("p", "b", 2), ("b", "p", 3)],
-                            "p", how, violation={violated: 1.0, ("i", "p"): 0.5})
+    less, so b.  The objective is the prefix's, violation 0.5 then cost 1.  (Survivor, full run: ``fv[u] * ev``
+    and ``fv[u] - ev`` for ``fv[u] + ev``, in the comparison or in the loop kept, which make a's violation 0 or
+    -1; ``d0[-1][p]`` and ``d0[1][p]`` for ``d0[0][p]``, the prefix cost as the objective's violation.)"""
+    p, viol = _goal_product(states, [("i", "p", 1), ("p", "a", 1), ("a", "p", 1), ("p", "b", 2), ("b", "p", 3)],
+                            "p", how, violation={**violated, ("i", "p"): 0.5})
     assert _summary(optimal_lasso(p, beta=0.0, violation=viol)) == (Lasso(("i",), ("p", "b")), 1.0, 5.0, 1.0,
                                                                      1.0, 0.5, 0.5)
 
@@ -1129,3 +1132,30 @@ def test_a_later_candidate_wins_with_a_tiny_beta(how):
     with np.errstate(over="ignore", invalid="ignore"):
         best = optimal_lasso(p, beta=1e-300)
     assert _summary(best) == (Lasso(("i",), ("x", "G")), 1e10, 6e10, 1e10, 1e10, 0.0, 0.0)
+
+
+@pytest.mark.parametrize("how", ["build", "explore"])
+def test_a_later_candidate_wins_with_a_huge_beta(how):
+    """beta = 400: F comes first (1 + 400 * 2), then G (d(init, G) = 10.75), whose cycle x -> G -> x (1.5) is
+    best entered at x (10 + 400 * 1.5 = 610), not at G (610.75).  (Survivor, full run: ``dc0[reach] ** beta *
+    dcf[reach]`` for ``dc0[reach] + beta * ...`` in the second limit: 10.75 ** 400 overflows, inf * 0 at f is
+    NaN, and the NaN limit cut the reverse search to G alone.)"""
+    p, _ = _goal_product("iFxG", [("i", "F", 1), ("F", "F", 2), ("i", "x", 10), ("x", "G", 0.75), ("G", "x", 0.75)],
+                         "FG", how)
+    with np.errstate(over="ignore", invalid="ignore"):
+        best = optimal_lasso(p, beta=400.0)
+    assert _summary(best) == (Lasso(("i",), ("x", "G")), 10.0, 1.5, 610.0, 610.0, 0.0, 0.0)
+
+
+def test_beta_zero_at_the_end_of_a_long_chain():
+    """With beta = 0 at the end of a chain of 300 states, goal on the last one's loop: the entry p is that
+    accepting state, numbered above 256 (where CPython no longer shares int objects), so the cycle is its own
+    loop.  (Survivor, full run: ``f is p`` for ``f == p`` in _zero_beta, an empty cycle.)"""
+    n = 300
+    states = [f"s{i}" for i in range(n)]
+    chain = [(states[i], states[i + 1], 1) for i in range(n - 1)] + [(states[-1], states[-1], 1)]
+    p, _ = _goal_product(states, chain, [states[-1]])
+    best = optimal_lasso(p, beta=0.0)
+    assert best.lasso == Lasso(tuple(states[:-1]), (states[-1],))
+    assert (best.prefix_cost, best.cycle_cost, best.cost, best.objective) == (299.0, 1.0, 299.0, 299.0)
+    assert min(best.product_lasso.cycle) > 256
