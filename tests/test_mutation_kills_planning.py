@@ -1159,3 +1159,17 @@ def test_beta_zero_at_the_end_of_a_long_chain():
     assert best.lasso == Lasso(tuple(states[:-1]), (states[-1],))
     assert (best.prefix_cost, best.cycle_cost, best.cost, best.objective) == (299.0, 1.0, 299.0, 299.0)
     assert min(best.product_lasso.cycle) > 256
+
+
+@pytest.mark.parametrize("entry", ["any", "accepting"])
+def test_a_plan_on_finite_costs_emits_no_warning(entry):
+    """Planning on ordinary costs emits no warning (numpy's divide, overflow or invalid included): a caller that
+    turns warnings into errors still gets its plan.  With ``entry="accepting"`` every entry but f has an infinite
+    total.  (Survivor, full run: ``isfinite(tc) // isfinite(tv)`` for ``... & ...``, the same mask but a
+    "divide by zero" RuntimeWarning wherever tv is infinite.)"""
+    p, viol = _goal_product("abc", [("a", "b", 1), ("b", "c", 1), ("c", "a", 1), ("b", "a", 5)], "c",
+                            violation={("b", "a"): 1.0})
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert optimal_lasso(p, entry=entry).lasso == Lasso((), ("a", "b", "c"))
+        assert optimal_lasso(p, entry=entry, violation=viol).lasso == Lasso((), ("a", "b", "c"))
