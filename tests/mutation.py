@@ -872,6 +872,10 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "_best_entry's second limit: dc0 and dcf are finite on reach, so (dc0 % beta) * dcf is finite and >= 0, "
      "and 0 at f (dcf[f] = 0): the mutated minimum is 0 <= the true one and the limit only grows, as in the "
      "`-` entry above (unlike `/` and `//`, no overflow: dc0 % beta < beta)"),
+    ("ltlkit/optimal.py", "+    plain = plain and beta > 1",
+     "plain only switches _best_entry's search limits on (beta > 0 and no violation weights): with beta <= 1 "
+     "the mutant searches unlimited, as with weights, finding every entry the limits keep plus ones that "
+     "total at least the bound, which never win (less pruning, same result); beta > 1 is unchanged"),
     ("ltlkit/optimal.py", "+        if lim <= 0:",
      "_best_entry's second limit check: lim == 0 means the bound equals m = min(dc0 + beta * dcf) over reach; "
      "every entry's total dc0[p] + beta * (dcr[p] + dcf[p]) (f's: dc0[f] + beta * loop) is then >= m (float "

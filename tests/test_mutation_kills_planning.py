@@ -1005,6 +1005,7 @@ def test_beta_zero_takes_the_cheapest_loop_through_an_accepting_entry_by_its_sum
 @pytest.mark.parametrize("states, violated", [
     ("ipba", {("p", "a"): 1.0}), ("ipba", {("a", "p"): 1.0}),  # b's loop is looked at first (built product)
     ("ipab", {("p", "a"): 1.0, ("b", "p"): 0.5}),  # a's first, then b's, less violating (0.5) but violating
+    ("ipab", {("a", "p"): 1.0, ("b", "p"): 0.5}),
 ])
 def test_beta_zero_takes_the_least_violating_loop_through_an_accepting_entry(how, states, violated):
     """With beta = 0 and violation weights, p's loop is the lexicographic minimum of (violation, cost), each
@@ -1019,11 +1020,12 @@ def test_beta_zero_takes_the_least_violating_loop_through_an_accepting_entry(how
 
 
 @pytest.mark.parametrize("how", ["build", "explore"])
-def test_beta_zero_cycle_passes_its_accepting_state_not_the_cheapest_loop_of_the_entry(how):
+@pytest.mark.parametrize("states", ["ipch", "ihpc"])
+def test_beta_zero_cycle_passes_its_accepting_state_not_the_cheapest_loop_of_the_entry(how, states):
     """With beta = 0 and an entry p that is not accepting, the cycle goes through the accepting h (p -> h -> p,
-    4), not p's cheapest loop p -> c -> p (2), which no accepting state is on; h is numbered after p.
-    (Survivor, full run: ``f >= p`` for ``f == p``, taking p's loop for any later-numbered f.)"""
-    p, _ = _goal_product("ipch", [("i", "p", 1), ("p", "c", 1), ("c", "p", 1), ("p", "h", 2), ("h", "p", 2)],
+    4), not p's cheapest loop p -> c -> p (2), which no accepting state is on; h numbered after p, or before.
+    (Survivor, full run: ``f >= p`` and ``f <= p`` for ``f == p``, taking p's loop for such an f.)"""
+    p, _ = _goal_product(states, [("i", "p", 1), ("p", "c", 1), ("c", "p", 1), ("p", "h", 2), ("h", "p", 2)],
                          "h", how)
     best = optimal_lasso(p, beta=0.0)
     assert _summary(best) == (Lasso(("i",), ("p", "h")), 1.0, 4.0, 1.0, 1.0, 0.0, 0.0)
@@ -1173,3 +1175,30 @@ def test_a_plan_on_finite_costs_emits_no_warning(entry):
         warnings.simplefilter("error")
         assert optimal_lasso(p, entry=entry).lasso == Lasso((), ("a", "b", "c"))
         assert optimal_lasso(p, entry=entry, violation=viol).lasso == Lasso((), ("a", "b", "c"))
+
+
+@pytest.mark.parametrize("how", ["build", "explore"])
+def test_a_later_candidate_wins_with_costs_near_the_float_maximum(how):
+    """Costs of order 1e307 (finite, their totals below the float maximum, ~1.8e308), beta = 2: F comes first
+    (8.5e307 + 2 * 2e307), then G (d(init, G) = 9e307), whose cycle x -> G -> x is best entered at x (8e307 +
+    2 * 2e307 = 1.2e308), not at G (1.3e308).  (Survivor, full run: ``dc0[reach] * beta * dcf[reach]`` for
+    ``dc0[reach] + beta * ...`` in the second limit: 9e307 * 2 overflows, inf * 0 at f is NaN, and the NaN
+    limit cut the reverse search to G alone.)"""
+    u = 1e307
+    p, _ = _goal_product("iFxG", [("i", "F", 8.5 * u), ("F", "F", 2 * u), ("i", "x", 8 * u), ("x", "G", u),
+                                  ("G", "x", u)], "FG", how)
+    with np.errstate(over="ignore", invalid="ignore"):
+        best = optimal_lasso(p, beta=2.0)
+        want = product_brute_force(p, 2.0)
+    assert best.lasso == Lasso(("i",), ("x", "G")) and best.objective == want
+    assert want == pytest.approx(1.2e308, rel=1e-12)
+
+
+@pytest.mark.parametrize("how", ["build", "explore"])
+def test_beta_zero_ignores_an_accepting_state_that_cannot_come_back(how):
+    """With beta = 0 the cycle goes through an accepting state of the entry's SCC (b), not through d, accepting
+    and on its own loop but unable to come back to the entry a (d(d, a) = inf).  (Survivor, full run: ``fv ** rv``
+    for ``fv + rv``, where 0 ** inf = 0 made d's violation the least.)"""
+    p, _ = _goal_product("iabd", [("i", "a", 1), ("a", "b", 1), ("b", "a", 1), ("a", "d", 10), ("d", "d", 1)],
+                         "bd", how)
+    assert _summary(optimal_lasso(p, beta=0.0)) == (Lasso(("i",), ("a", "b")), 1.0, 2.0, 1.0, 1.0, 0.0, 0.0)
