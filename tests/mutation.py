@@ -887,6 +887,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "+ on numpy bool arrays is the logical or; the states it adds to reach have dc0 or dcf infinite, so "
      "dc0 + beta * dcf is inf there (beta > 0, no inf - inf) and the minimum is the same; reach.any() holds "
      "either way, f itself being in it (dcf[f] = 0, and optimal_lasso's candidates have dc0 finite)"),
+    ("ltlkit/optimal.py", "reach = np.isfinite(dcf) | np.isfinite(dc0)",
+     "the logical or, as the `+` entry above: the states it adds have dc0 + beta * dcf = inf, so the minimum "
+     "is the same, and f keeps reach non-empty either way"),
     ("ltlkit/optimal.py", "good = product.accepting * _on_cycle(product, comp) & np.isfinite(dc0)",
      "* binds tighter than &, and * on numpy bool arrays (product.accepting and _on_cycle's mask are bool) is "
      "the logical and: (a * b) & c is (a & b) & c"),
