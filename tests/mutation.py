@@ -866,6 +866,24 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "dc0 / beta overflows a float) and dcf >= 0 "
      "elsewhere, so the mutated minimum is 0 <= the true one; the limit of the reverse search only grows, "
      "and the entries it then adds total at least the bound, so they never win (less pruning, same result)"),
+    # full run, lines 1..262
+    ("ltlkit/optimal.py", "tight = np.isfinite(dv[a]) * (dv[a]",
+     "_Metric.sssp: both operands are boolean arrays, and numpy's bool * bool is the bool array of & "
+     "(the same mask for _csr's a[mask])"),
+    ("ltlkit/optimal.py", "all(cyc[i] == cyc[i - k]",
+     "_canonical's period: for i < k, cyc[i - k] is cyc[n + i - k] (negative index), so the test is "
+     "cyc[i] == cyc[(i - k) mod n] for all i, invariance under rotation by k, which for k dividing n "
+     "(the n % k == 0 before it) is cyc[i] == cyc[i % k]"),
+    ("ltlkit/optimal.py", "np.flatnonzero(comp[metric.src] <= comp[metric.dst])",
+     "_Components: strongly_connected numbers SCCs in completion order (its own Tarjan, and scipy's "
+     "Pearce search for large graphs), so every edge between two SCCs goes from a higher label to a "
+     "lower one, and comp[src] <= comp[dst] holds only for edges inside an SCC, as =="),
+    ("ltlkit/optimal.py", "self.node_start = np.searchsorted(comp[self.node_order], np.arange(comp.max() + 3))",
+     "_Components: one more entry at the end of node_start (equal to n); get(c) reads only node_start[c] "
+     "and node_start[c + 1] for a label c <= comp.max(), which are unchanged"),
+    ("ltlkit/optimal.py", "while pred_rev[out[-1]] >= -1:",
+     "_walk_to: pred_rev comes from scipy's dijkstra(return_predecessors=True), whose entries are a node "
+     ">= 0 or -9999 (root, unreached), never -1, so >= -1 is >= 0"),
     # from the seed-25 and seed-26 draws
     ("ltlkit/optimal.py", "pos = [run[i] for i in range(cut + period << 1)]",
      "run is a Lasso, whose __getitem__ is defined at every i >= 0 (the cycle repeats), so no IndexError; "

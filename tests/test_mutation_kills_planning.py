@@ -908,3 +908,79 @@ def test_why_no_run_does_not_depend_on_indexed_returning_the_same_object():
     want = explain_no_run(SystemProduct.build(ts, mission))
     assert explain_no_run(SystemProduct.build(Fresh(), mission)) == want
     assert want == "no run of the system satisfies the mission Fg & G!b from the start"
+
+
+# ---- full run of optimal, lines 1..262 ----
+
+
+def _weights(product, viol):
+    """Per product edge, the weight of its system edge in ``viol`` (0 elsewhere)."""
+    return np.array([viol.get((product.pair(u)[0], product.pair(v)[0]), 0.0)
+                     for u, v in zip(product.src.tolist(), product.dst.tolist())])
+
+
+@pytest.mark.parametrize("base, extra, tight", [(0.0, 1e-10, True), (0.0, 1.5e-9, False), (1e8, 1e-8, True),
+                                                (1.0, 1e-8, False)])
+def test_shortest_paths_take_violations_as_equal_up_to_a_relative_1e9(base, extra, tight):
+    """shortest_paths compares violations up to 1e-9 * (1 + |v|): s -> b directly (cost 10) or through x
+    (cost 2, violation ``extra`` more); the detour is as good when ``extra`` is within that tolerance
+    (1e-9 at 0, so not 1.5e-9; 0.1 at 1e8, where 1e8 + 1e-8 is one ulp above 1e8), not otherwise.
+    (Survivor, full run: the tight-edge tolerance ``1e-9 // (1 + |dv|)`` (none), ``1e-9 % (1 + |dv|)``
+    (absolute only), ``1e-9 * (0 + |dv|)`` (relative only) and ``1e-9 * (2 + |dv|)``.)"""
+    from ltlkit.optimal import shortest_paths
+
+    ts = IndexedSystem.from_edges("sxb", [("s", "b", 10), ("s", "x", 1), ("x", "b", 1)], {}, initial=["s"])
+    pr = SystemProduct.build(ts, translate("G 1"))
+    v, c, _ = shortest_paths(pr, pr.initial, violation=_weights(pr, {("s", "b"): base, ("s", "x"): base,
+                                                                       ("x", "b"): extra}))
+    got = {pr.pair(p)[0]: (float(v[p]), float(c[p])) for p in range(pr.num_states)}
+    assert got["b"] == (base, 2.0 if tight else 10.0)
+
+
+def test_beta_zero_takes_entry_violations_as_equal_up_to_a_relative_1e9():
+    """beta = 0: two accepting loops p and q, entered with violations 1e8 (p, cost 10) and one ulp more
+    (q, through y, cost 1); equal up to the relative 1e-9, so the cheaper entry q wins.
+    (Survivor, full run: _lex_argmin's tolerance ``1e-9 * (1.0 ** |vmin|)``, absolute 1e-9.)"""
+    ts = IndexedSystem.from_edges("spyq", [("s", "p", 10), ("s", "y", 0.5), ("y", "q", 0.5), ("p", "p", 1),
+                                           ("q", "q", 1)], {"p": {"g"}, "q": {"g"}}, initial=["s"])
+    pr = SystemProduct.build(ts, translate("G F g"))
+    best = optimal_lasso(pr, beta=0.0, violation=_weights(pr, {("s", "p"): 1e8, ("s", "y"): 1e8, ("y", "q"): 1e-8}))
+    assert best.lasso == Lasso(("s", "y"), ("q",)) and best.prefix_cost == 1.0
+    assert best.violation == best.objective_violation == 1e8 + 1e-8 > 1e8
+
+
+def test_a_candidate_exactly_at_the_violation_tolerance_still_wins_on_cost():
+    """Violations within 1e-9 * (1 + |best|) count as equal, the bound included: loop b, violation exactly
+    1e-9 (the tolerance above 0) and total cost 2, beats loop a, violation 0 and cost 11.
+    (Survivor, full run: _better's ``a[0] < b[0] + tol`` for ``<=``.)"""
+    ts = IndexedSystem.from_edges("sab", [("s", "a", 10), ("s", "b", 1), ("a", "a", 1), ("b", "b", 1)],
+                                  {"a": {"g"}, "b": {"g"}}, initial=["s"])
+    pr = SystemProduct.build(ts, translate("G F g"))
+    best = optimal_lasso(pr, violation=_weights(pr, {("s", "b"): 1e-9}))
+    assert best.lasso == Lasso(("s",), ("b",)) and (best.cost, best.violation) == (2.0, 1e-9)
+
+
+def test_violation_weights_shorter_than_the_edges_are_rejected():
+    """One violation weight per product edge: too few is an error too (all zeros, so nothing else fails).
+    (Survivor, full run: the shape check ``shape > cost.shape`` for ``!=``.)"""
+    product = SystemProduct.build(IndexedSystem.from_edges("sx", [("s", "x", 1), ("x", "x", 1)], {"x": {"a"}},
+                                                          initial=["s"]), translate("G F a"))
+    n = len(product.src)
+    for bad in (np.zeros(n - 1), np.zeros((n, 1))):
+        with pytest.raises(OptionError, match="violation must be one finite weight >= 0 per product edge"):
+            optimal_lasso(product, violation=bad)
+
+
+@pytest.mark.parametrize("unused", [0, 300])
+def test_a_product_cycle_lapping_its_system_cycle_is_reported_once(unused):
+    """The canonical lasso has the shortest period: an automaton that needs two steps per accepting visit,
+    on a one-state loop x, gives a product cycle of two laps, reported as the cycle (x,) of cost 1
+    (objective 2).  With 300 unused states before x its index is above CPython's small-int cache.
+    (Survivor, full run: the period's ``n ^ k == 0`` (only k = n) and ``cyc[i] is cyc[i % k]``.)"""
+    aut = Automaton(aps=["a"], num_states=2, initial=0, num_sets=1,
+                    edges=[(0, 1, Label.true(), {0}), (1, 0, Label.true(), ())])
+    ts = IndexedSystem.from_edges([f"u{i}" for i in range(unused)] + ["x"], [("x", "x", 1.0)], {}, initial=["x"])
+    best = optimal_lasso(SystemProduct.build(ts, aut))
+    assert len(best.product_lasso.cycle) == 2
+    assert best.lasso == Lasso((), ("x",))
+    assert (best.cycle_cost, best.cost, best.objective, best.steps) == (1.0, 1.0, 2.0, (1.0,))
