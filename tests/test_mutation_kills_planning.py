@@ -925,8 +925,9 @@ def test_shortest_paths_take_violations_as_equal_up_to_a_relative_1e9(base, extr
     """shortest_paths compares violations up to 1e-9 * (1 + |v|): s -> b directly (cost 10) or through x
     (cost 2, violation ``extra`` more); the detour is as good when ``extra`` is within that tolerance
     (1e-9 at 0, so not 1.5e-9; 0.1 at 1e8, where 1e8 + 1e-8 is one ulp above 1e8), not otherwise.
-    (Survivor, full run: the tight-edge tolerance ``1e-9 // (1 + |dv|)`` (none), ``1e-9 % (1 + |dv|)``
-    (absolute only), ``1e-9 * (0 + |dv|)`` (relative only) and ``1e-9 * (2 + |dv|)``.)"""
+    (Survivor, full run: the tight-edge tolerance ``1e-9 * (1 + |dv|)`` as ``1e-9 // (1 + |dv|)`` (none),
+    ``1e-9 % (1 + |dv|)`` (absolute only), ``1e-9 ** (1 + |dv|)``, ``1e-9 * (0 + |dv|)`` (relative only)
+    and ``1e-9 * (2 + |dv|)``.)"""
     from ltlkit.optimal import shortest_paths
 
     ts = IndexedSystem.from_edges("sxb", [("s", "b", 10), ("s", "x", 1), ("x", "b", 1)], {}, initial=["s"])
@@ -940,7 +941,8 @@ def test_shortest_paths_take_violations_as_equal_up_to_a_relative_1e9(base, extr
 def test_beta_zero_takes_entry_violations_as_equal_up_to_a_relative_1e9():
     """beta = 0: two accepting loops p and q, entered with violations 1e8 (p, cost 10) and one ulp more
     (q, through y, cost 1); equal up to the relative 1e-9, so the cheaper entry q wins.
-    (Survivor, full run: _lex_argmin's tolerance ``1e-9 * (1.0 ** |vmin|)``, absolute 1e-9.)"""
+    (Survivor, full run: _lex_argmin's tolerance ``1e-9 * (1 + |vmin|)`` as ``1e-9 * (1 ** |vmin|)`` or
+    ``1e-9 % (1 + |vmin|)`` (absolute 1e-9), ``1e-9 / (1 + |vmin|)`` and ``1e-9 ** (1 + |vmin|)``.)"""
     ts = IndexedSystem.from_edges("spyq", [("s", "p", 10), ("s", "y", 0.5), ("y", "q", 0.5), ("p", "p", 1),
                                            ("q", "q", 1)], {"p": {"g"}, "q": {"g"}}, initial=["s"])
     pr = SystemProduct.build(ts, translate("G F g"))
