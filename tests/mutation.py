@@ -878,9 +878,16 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "_Components: strongly_connected numbers SCCs in completion order (its own Tarjan, and scipy's "
      "Pearce search for large graphs), so every edge between two SCCs goes from a higher label to a "
      "lower one, and comp[src] <= comp[dst] holds only for edges inside an SCC, as =="),
-    ("ltlkit/optimal.py", "self.node_start = np.searchsorted(comp[self.node_order], np.arange(comp.max() + 3))",
-     "_Components: one more entry at the end of node_start (equal to n); get(c) reads only node_start[c] "
-     "and node_start[c + 1] for a label c <= comp.max(), which are unchanged"),
+    ("ltlkit/optimal.py", "np.arange(comp.max() + 3))",
+     "_Components: one more entry at the end of node_start or edge_start (equal to the total); get(c) reads "
+     "only [c] and [c + 1] of them for a label c <= comp.max(), which are unchanged"),
+    ("ltlkit/optimal.py", "def sssp(self, sources, /, reverse",
+     "_Metric is private and every call of sssp (optimal_lasso, _best_entry, _zero_beta, shortest_paths) "
+     "passes sources by position and reverse and limit by keyword, which `/` binds the same as `*`"),
+    ("ltlkit/optimal.py", "pos = [run[i] for i in range(cut + period + 2)]",
+     "_canonical: run is a Lasso, defined at every i >= 0, so no IndexError; the one extra entry "
+     "pos[cut + period + 1] is never read (steps reads pos[0 .. cut + period], the lasso "
+     "system_run[:cut + period])"),
     ("ltlkit/optimal.py", "while pred_rev[out[-1]] >= -1:",
      "_walk_to: pred_rev comes from scipy's dijkstra(return_predecessors=True), whose entries are a node "
      ">= 0 or -9999 (root, unreached), never -1, so >= -1 is >= 0"),

@@ -926,7 +926,7 @@ def test_shortest_paths_take_violations_as_equal_up_to_a_relative_1e9(base, extr
     (cost 2, violation ``extra`` more); the detour is as good when ``extra`` is within that tolerance
     (1e-9 at 0, so not 1.5e-9; 0.1 at 1e8, where 1e8 + 1e-8 is one ulp above 1e8), not otherwise.
     (Survivor, full run: the tight-edge tolerance ``1e-9 * (1 + |dv|)`` as ``1e-9 // (1 + |dv|)`` (none),
-    ``1e-9 % (1 + |dv|)`` (absolute only), ``1e-9 ** (1 + |dv|)``, ``1e-9 * (0 + |dv|)`` (relative only)
+    ``1e-9 % (1 + |dv|)`` or ``1e-9 * (1 ** |dv|)`` (absolute only), ``1e-9 ** (1 + |dv|)``, ``1e-9 * (0 + |dv|)`` (relative only)
     and ``1e-9 * (2 + |dv|)``.)"""
     from ltlkit.optimal import shortest_paths
 
@@ -951,20 +951,22 @@ def test_beta_zero_takes_entry_violations_as_equal_up_to_a_relative_1e9():
     assert best.violation == best.objective_violation == 1e8 + 1e-8 > 1e8
 
 
-def test_a_candidate_exactly_at_the_violation_tolerance_still_wins_on_cost():
-    """Violations within 1e-9 * (1 + |best|) count as equal, the bound included: loop b, violation exactly
-    1e-9 (the tolerance above 0) and total cost 2, beats loop a, violation 0 and cost 11.
-    (Survivor, full run: _better's ``a[0] < b[0] + tol`` for ``<=``.)"""
+@pytest.mark.parametrize("beta", [1.0, 0.0])
+def test_a_candidate_exactly_at_the_violation_tolerance_still_wins_on_cost(beta):
+    """Violations within 1e-9 * (1 + |best|) count as equal, the bound included: loop b, entered with
+    violation exactly 1e-9 (the tolerance above 0) for 1, beats loop a, violation 0 for 10.
+    (Survivor, full run: _better's ``a[0] < b[0] + tol`` for ``<=`` (beta 1) and _lex_argmin's
+    ``v < vmin + ...`` for ``<=`` (beta 0).)"""
     ts = IndexedSystem.from_edges("sab", [("s", "a", 10), ("s", "b", 1), ("a", "a", 1), ("b", "b", 1)],
                                   {"a": {"g"}, "b": {"g"}}, initial=["s"])
     pr = SystemProduct.build(ts, translate("G F g"))
-    best = optimal_lasso(pr, violation=_weights(pr, {("s", "b"): 1e-9}))
-    assert best.lasso == Lasso(("s",), ("b",)) and (best.cost, best.violation) == (2.0, 1e-9)
+    best = optimal_lasso(pr, beta=beta, violation=_weights(pr, {("s", "b"): 1e-9}))
+    assert best.lasso == Lasso(("s",), ("b",)) and (best.cost, best.violation) == (1.0 + beta, 1e-9)
 
 
 def test_violation_weights_shorter_than_the_edges_are_rejected():
     """One violation weight per product edge: too few is an error too (all zeros, so nothing else fails).
-    (Survivor, full run: the shape check ``shape > cost.shape`` for ``!=``.)"""
+    (Survivor, full run: the shape check ``shape > cost.shape`` and ``shape is cost.shape`` for ``!=``.)"""
     product = SystemProduct.build(IndexedSystem.from_edges("sx", [("s", "x", 1), ("x", "x", 1)], {"x": {"a"}},
                                                           initial=["s"]), translate("G F a"))
     n = len(product.src)
@@ -978,7 +980,8 @@ def test_a_product_cycle_lapping_its_system_cycle_is_reported_once(unused):
     """The canonical lasso has the shortest period: an automaton that needs two steps per accepting visit,
     on a one-state loop x, gives a product cycle of two laps, reported as the cycle (x,) of cost 1
     (objective 2).  With 300 unused states before x its index is above CPython's small-int cache.
-    (Survivor, full run: the period's ``n ^ k == 0`` (only k = n) and ``cyc[i] is cyc[i % k]``.)"""
+    (Survivor, full run: the period's ``n ^ k == 0`` or ``n - k == 0`` (only k = n), ``n >> k == 0``
+    (k = 2 here) and ``cyc[i] is cyc[i % k]``.)"""
     aut = Automaton(aps=["a"], num_states=2, initial=0, num_sets=1,
                     edges=[(0, 1, Label.true(), {0}), (1, 0, Label.true(), ())])
     ts = IndexedSystem.from_edges([f"u{i}" for i in range(unused)] + ["x"], [("x", "x", 1.0)], {}, initial=["x"])
@@ -986,3 +989,19 @@ def test_a_product_cycle_lapping_its_system_cycle_is_reported_once(unused):
     assert len(best.product_lasso.cycle) == 2
     assert best.lasso == Lasso((), ("x",))
     assert (best.cycle_cost, best.cost, best.objective, best.steps) == (1.0, 1.0, 2.0, (1.0,))
+
+
+@pytest.mark.parametrize("unused", [0, 300])
+def test_a_prefix_that_repeats_the_cycle_is_rolled_back(unused):
+    """The canonical prefix is rolled back while its last state is the cycle's last: the automaton needs
+    one step before its two-step accepting loop, so the product run on the loop x is (x) then (x, x),
+    reported as the lasso ((), (x,)) of cost 1 (objective 3), also with x's index above 256.
+    (Survivor, full run: the roll-back's ``pre[cut - 1] is cyc[...]`` for ``==``.)"""
+    aut = Automaton(aps=["a"], num_states=4, initial=0, num_sets=1,
+                    edges=[(0, 1, Label.true(), ()), (1, 2, Label.true(), ()), (2, 3, Label.true(), {0}),
+                           (3, 2, Label.true(), ())])
+    ts = IndexedSystem.from_edges([f"u{i}" for i in range(unused)] + ["x"], [("x", "x", 1.0)], {}, initial=["x"])
+    best = optimal_lasso(SystemProduct.build(ts, aut))
+    assert (len(best.product_lasso.prefix), len(best.product_lasso.cycle)) == (1, 2)
+    assert best.lasso == Lasso((), ("x",))
+    assert (best.prefix_cost, best.cycle_cost, best.cost, best.objective) == (0.0, 1.0, 1.0, 3.0)
