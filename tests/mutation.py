@@ -881,6 +881,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/optimal.py", "np.arange(comp.max() + 3))",
      "_Components: one more entry at the end of node_start or edge_start (equal to the total); get(c) reads "
      "only [c] and [c + 1] of them for a label c <= comp.max(), which are unchanged"),
+    ("ltlkit/optimal.py", "for k in range(1, n + 2) if n % k == 0",
+     "_canonical's period: k = n always qualifies (n % n == 0 and cyc[i] == cyc[i % n]), so next() stops at "
+     "the same smallest k <= n and never reaches k = n + 1"),
     ("ltlkit/optimal.py", "def sssp(self, sources, /, reverse",
      "_Metric is private and every call of sssp (optimal_lasso, _best_entry, _zero_beta, shortest_paths) "
      "passes sources by position and reverse and limit by keyword, which `/` binds the same as `*`"),

@@ -926,8 +926,9 @@ def test_shortest_paths_take_violations_as_equal_up_to_a_relative_1e9(base, extr
     (cost 2, violation ``extra`` more); the detour is as good when ``extra`` is within that tolerance
     (1e-9 at 0, so not 1.5e-9; 0.1 at 1e8, where 1e8 + 1e-8 is one ulp above 1e8), not otherwise.
     (Survivor, full run: the tight-edge tolerance ``1e-9 * (1 + |dv|)`` as ``1e-9 // (1 + |dv|)`` (none),
-    ``1e-9 % (1 + |dv|)`` or ``1e-9 * (1 ** |dv|)`` (absolute only), ``1e-9 ** (1 + |dv|)``, ``1e-9 * (0 + |dv|)`` (relative only)
-    and ``1e-9 * (2 + |dv|)``.)"""
+    ``1e-9 % (1 + |dv|)`` or ``1e-9 * (1 ** |dv|)`` (absolute only), ``1e-9 ** (1 + |dv|)``,
+    ``1e-9 / (1 + |dv|)``, ``1e-9 * (0 + |dv|)`` or ``1e-9 * (1 * |dv|)`` (relative only) and
+    ``1e-9 * (2 + |dv|)``.)"""
     from ltlkit.optimal import shortest_paths
 
     ts = IndexedSystem.from_edges("sxb", [("s", "b", 10), ("s", "x", 1), ("x", "b", 1)], {}, initial=["s"])
@@ -942,7 +943,8 @@ def test_beta_zero_takes_entry_violations_as_equal_up_to_a_relative_1e9():
     """beta = 0: two accepting loops p and q, entered with violations 1e8 (p, cost 10) and one ulp more
     (q, through y, cost 1); equal up to the relative 1e-9, so the cheaper entry q wins.
     (Survivor, full run: _lex_argmin's tolerance ``1e-9 * (1 + |vmin|)`` as ``1e-9 * (1 ** |vmin|)`` or
-    ``1e-9 % (1 + |vmin|)`` (absolute 1e-9), ``1e-9 / (1 + |vmin|)`` and ``1e-9 ** (1 + |vmin|)``.)"""
+    ``1e-9 % (1 + |vmin|)`` (absolute 1e-9), ``1e-9 / (1 + |vmin|)``, ``1e-9 ** (1 + |vmin|)`` and
+    ``1e-9 // (1 + |vmin|)``.)"""
     ts = IndexedSystem.from_edges("spyq", [("s", "p", 10), ("s", "y", 0.5), ("y", "q", 0.5), ("p", "p", 1),
                                            ("q", "q", 1)], {"p": {"g"}, "q": {"g"}}, initial=["s"])
     pr = SystemProduct.build(ts, translate("G F g"))
@@ -966,7 +968,8 @@ def test_a_candidate_exactly_at_the_violation_tolerance_still_wins_on_cost(beta)
 
 def test_violation_weights_shorter_than_the_edges_are_rejected():
     """One violation weight per product edge: too few is an error too (all zeros, so nothing else fails).
-    (Survivor, full run: the shape check ``shape > cost.shape`` and ``shape is cost.shape`` for ``!=``.)"""
+    (Survivor, full run: the shape check ``shape > cost.shape``, ``shape < cost.shape`` and
+    ``shape is cost.shape`` for ``!=``.)"""
     product = SystemProduct.build(IndexedSystem.from_edges("sx", [("s", "x", 1), ("x", "x", 1)], {"x": {"a"}},
                                                           initial=["s"]), translate("G F a"))
     n = len(product.src)
@@ -1005,3 +1008,16 @@ def test_a_prefix_that_repeats_the_cycle_is_rolled_back(unused):
     assert (len(best.product_lasso.prefix), len(best.product_lasso.cycle)) == (1, 2)
     assert best.lasso == Lasso((), ("x",))
     assert (best.prefix_cost, best.cycle_cost, best.cost, best.objective) == (0.0, 1.0, 1.0, 3.0)
+
+
+def test_the_canonical_period_divides_the_cycle():
+    """The period of the canonical cycle divides the product cycle's length: the cheapest run of
+    ``G F (a & X a) & G F b`` on x (a, with a loop) <-> y (b) is the cycle x, y, x of cost 3, which (x, y)
+    only begins to repeat; the lasso reported must still satisfy the formula.
+    (Survivor, full run: the period's ``n % k >= 0`` for ``== 0``.)"""
+    ts = IndexedSystem.from_edges("xy", [("x", "x", 1), ("x", "y", 1), ("y", "x", 1)], {"x": {"a"}, "y": {"b"}},
+                                  initial=["x"])
+    formula = "G F (a & X a) & G F b"
+    best = optimal_lasso(SystemProduct.build(ts, translate(formula)))
+    assert holds(formula, best.lasso.map(ts.label))
+    assert sorted(best.lasso.cycle) == ["x", "x", "y"] and best.cycle_cost == best.cost == 3.0
