@@ -919,16 +919,17 @@ def _weights(product, viol):
                      for u, v in zip(product.src.tolist(), product.dst.tolist())])
 
 
-@pytest.mark.parametrize("base, extra, tight", [(0.0, 1e-10, True), (0.0, 1.5e-9, False), (1e8, 1e-8, True),
-                                                (1.0, 1e-8, False)])
+@pytest.mark.parametrize("base, extra, tight", [(0.0, 1e-10, True), (0.0, 1e-9, True), (0.0, 1.5e-9, False),
+                                                (1e8, 1e-8, True), (1.0, 1e-8, False)])
 def test_shortest_paths_take_violations_as_equal_up_to_a_relative_1e9(base, extra, tight):
     """shortest_paths compares violations up to 1e-9 * (1 + |v|): s -> b directly (cost 10) or through x
     (cost 2, violation ``extra`` more); the detour is as good when ``extra`` is within that tolerance
-    (1e-9 at 0, so not 1.5e-9; 0.1 at 1e8, where 1e8 + 1e-8 is one ulp above 1e8), not otherwise.
+    (1e-9 at 0, bound included, so not 1.5e-9; 0.1 at 1e8, where 1e8 + 1e-8 is one ulp above 1e8), not
+    otherwise.
     (Survivor, full run: the tight-edge tolerance ``1e-9 * (1 + |dv|)`` as ``1e-9 // (1 + |dv|)`` (none),
     ``1e-9 % (1 + |dv|)`` or ``1e-9 * (1 ** |dv|)`` (absolute only), ``1e-9 ** (1 + |dv|)``,
     ``1e-9 / (1 + |dv|)``, ``1e-9 * (0 + |dv|)`` or ``1e-9 * (1 * |dv|)`` (relative only) and
-    ``1e-9 * (2 + |dv|)``.)"""
+    ``1e-9 * (2 + |dv|)``, and ``<`` for ``<=``.)"""
     from ltlkit.optimal import shortest_paths
 
     ts = IndexedSystem.from_edges("sxb", [("s", "b", 10), ("s", "x", 1), ("x", "b", 1)], {}, initial=["s"])
@@ -954,16 +955,21 @@ def test_beta_zero_takes_entry_violations_as_equal_up_to_a_relative_1e9():
 
 
 @pytest.mark.parametrize("beta", [1.0, 0.0])
-def test_a_candidate_exactly_at_the_violation_tolerance_still_wins_on_cost(beta):
+@pytest.mark.parametrize("extra, wins", [(1e-9, True), (1.5e-9, False)])
+def test_a_candidate_exactly_at_the_violation_tolerance_still_wins_on_cost(beta, extra, wins):
     """Violations within 1e-9 * (1 + |best|) count as equal, the bound included: loop b, entered with
-    violation exactly 1e-9 (the tolerance above 0) for 1, beats loop a, violation 0 for 10.
+    violation ``extra`` for 1, beats loop a, violation 0 for 10, when ``extra`` is exactly 1e-9 (the
+    tolerance above 0), not when it is 1.5e-9.
     (Survivor, full run: _better's ``a[0] < b[0] + tol`` for ``<=`` (beta 1) and _lex_argmin's
-    ``v < vmin + ...`` for ``<=`` (beta 0).)"""
+    ``v < vmin + ...`` for ``<=``, ``1e-9 * (0 + |vmin|)`` or ``(1 * |vmin|)`` and ``(2 + |vmin|)`` (beta 0).)"""
     ts = IndexedSystem.from_edges("sab", [("s", "a", 10), ("s", "b", 1), ("a", "a", 1), ("b", "b", 1)],
                                   {"a": {"g"}, "b": {"g"}}, initial=["s"])
     pr = SystemProduct.build(ts, translate("G F g"))
-    best = optimal_lasso(pr, beta=beta, violation=_weights(pr, {("s", "b"): 1e-9}))
-    assert best.lasso == Lasso(("s",), ("b",)) and (best.cost, best.violation) == (1.0 + beta, 1e-9)
+    best = optimal_lasso(pr, beta=beta, violation=_weights(pr, {("s", "b"): extra}))
+    if wins:
+        assert best.lasso == Lasso(("s",), ("b",)) and (best.cost, best.violation) == (1.0 + beta, extra)
+    else:
+        assert best.lasso == Lasso(("s",), ("a",)) and (best.cost, best.violation) == (10.0 + beta, 0.0)
 
 
 def test_violation_weights_shorter_than_the_edges_are_rejected():
@@ -1021,3 +1027,18 @@ def test_the_canonical_period_divides_the_cycle():
     best = optimal_lasso(SystemProduct.build(ts, translate(formula)))
     assert holds(formula, best.lasso.map(ts.label))
     assert sorted(best.lasso.cycle) == ["x", "x", "y"] and best.cycle_cost == best.cost == 3.0
+
+
+def test_the_roll_back_aligns_the_prefix_with_the_cycle_from_its_end():
+    """The prefix's last state is compared with the cycle's last (the state before cycle[0]): an automaton
+    with one step before its accepting loop gives, on the cycle c -(4)-> a -(1)-> b -(2)-> c started at c,
+    the product run (c) then (a, b, c), rolled back to ((), (c, a, b)) with cost 7 (objective 11).
+    (Survivor, full run: the roll-back's index ``(cut - 1 - len(pre)) % period`` with ``+``, ``^`` or ``|``
+    for ``-``.)"""
+    aut = Automaton(aps=["a"], num_states=3, initial=0, num_sets=1,
+                    edges=[(0, 1, Label.true(), ()), (1, 2, Label.true(), ()), (2, 2, Label.true(), {0})])
+    ts = IndexedSystem.from_edges("abc", [("a", "b", 1.0), ("b", "c", 2.0), ("c", "a", 4.0)], {}, initial=["c"])
+    best = optimal_lasso(SystemProduct.build(ts, aut))
+    assert (len(best.product_lasso.prefix), len(best.product_lasso.cycle)) == (1, 3)
+    assert best.lasso == Lasso((), ("c", "a", "b")) and best.steps == (4.0, 1.0, 2.0)
+    assert (best.prefix_cost, best.cycle_cost, best.cost, best.objective) == (0.0, 7.0, 7.0, 11.0)
