@@ -908,6 +908,36 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "and then it stops (where the original skips on) only at a bound whose violation is >= best's - tol; every "
      "later run has a violation >= its bound's >= that, and a cost >= 0, so none can beat best: the stop loses "
      "nothing"),
+    # full run, lines 1..262
+    ("ltlkit/optimal.py", "tight = np.isfinite(dv[a]) * (dv[a]",
+     "_Metric.sssp: both operands are boolean arrays, and numpy's bool * bool is the bool array of & "
+     "(the same mask for _csr's a[mask])"),
+    ("ltlkit/optimal.py", "all(cyc[i] == cyc[i - k]",
+     "_canonical's period: for i < k, cyc[i - k] is cyc[n + i - k] (negative index), so the test is "
+     "cyc[i] == cyc[(i - k) mod n] for all i, invariance under rotation by k, which for k dividing n "
+     "(the n % k == 0 before it) is cyc[i] == cyc[i % k]"),
+    ("ltlkit/optimal.py", "np.flatnonzero(comp[metric.src] <= comp[metric.dst])",
+     "_Components: strongly_connected numbers SCCs in completion order (its own Tarjan, and scipy's "
+     "Pearce search for large graphs), so every edge between two SCCs goes from a higher label to a "
+     "lower one, and comp[src] <= comp[dst] holds only for edges inside an SCC, as =="),
+    ("ltlkit/optimal.py", "np.arange(comp.max() + 3))",
+     "_Components: one more entry at the end of node_start or edge_start (equal to the total); get(c) reads "
+     "only [c] and [c + 1] of them for a label c <= comp.max(), which are unchanged"),
+    ("ltlkit/optimal.py", "for k in range(1, n + 2) if n % k == 0",
+     "_canonical's period: k = n always qualifies (n % n == 0 and cyc[i] == cyc[i % n]), so next() stops at "
+     "the same smallest k <= n and never reaches k = n + 1"),
+    ("ltlkit/optimal.py", 'or beta >= float("inf")',
+     "_check: no int or float is above inf (a NaN is refused by `not beta >= 0` before), so >= inf is == inf"),
+    ("ltlkit/optimal.py", "def sssp(self, sources, /, reverse",
+     "_Metric is private and every call of sssp (optimal_lasso, _best_entry, _zero_beta, shortest_paths) "
+     "passes sources by position and reverse and limit by keyword, which `/` binds the same as `*`"),
+    ("ltlkit/optimal.py", "pos = [run[i] for i in range(cut + period + 2)]",
+     "_canonical: run is a Lasso, defined at every i >= 0, so no IndexError; the one extra entry "
+     "pos[cut + period + 1] is never read (steps reads pos[0 .. cut + period], the lasso "
+     "system_run[:cut + period])"),
+    ("ltlkit/optimal.py", "while pred_rev[out[-1]] >= -1:",
+     "_walk_to: pred_rev comes from scipy's dijkstra(return_predecessors=True), whose entries are a node "
+     ">= 0 or -9999 (root, unreached), never -1, so >= -1 is >= 0"),
     # from the seed-25 and seed-26 draws
     ("ltlkit/optimal.py", "pos = [run[i] for i in range(cut + period << 1)]",
      "run is a Lasso, whose __getitem__ is defined at every i >= 0 (the cycle repeats), so no IndexError; "

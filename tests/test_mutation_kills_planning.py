@@ -1202,3 +1202,135 @@ def test_beta_zero_ignores_an_accepting_state_that_cannot_come_back(how):
     p, _ = _goal_product("iabd", [("i", "a", 1), ("a", "b", 1), ("b", "a", 1), ("a", "d", 10), ("d", "d", 1)],
                          "bd", how)
     assert _summary(optimal_lasso(p, beta=0.0)) == (Lasso(("i",), ("a", "b")), 1.0, 2.0, 1.0, 1.0, 0.0, 0.0)
+# ---- full run of optimal, lines 1..262 ----
+
+
+def _weights(product, viol):
+    """Per product edge, the weight of its system edge in ``viol`` (0 elsewhere)."""
+    return np.array([viol.get((product.pair(u)[0], product.pair(v)[0]), 0.0)
+                     for u, v in zip(product.src.tolist(), product.dst.tolist())])
+
+
+@pytest.mark.parametrize("base, extra, tight", [(0.0, 1e-10, True), (0.0, 1e-9, True), (0.0, 1.5e-9, False),
+                                                (1e8, 1e-8, True), (1.0, 1e-8, False)])
+def test_shortest_paths_take_violations_as_equal_up_to_a_relative_1e9(base, extra, tight):
+    """shortest_paths compares violations up to 1e-9 * (1 + |v|): s -> b directly (cost 10) or through x
+    (cost 2, violation ``extra`` more); the detour is as good when ``extra`` is within that tolerance
+    (1e-9 at 0, bound included, so not 1.5e-9; 0.1 at 1e8, where 1e8 + 1e-8 is one ulp above 1e8), not
+    otherwise.
+    (Survivor, full run: the tight-edge tolerance ``1e-9 * (1 + |dv|)`` as ``1e-9 // (1 + |dv|)`` (none),
+    ``1e-9 % (1 + |dv|)`` or ``1e-9 * (1 ** |dv|)`` (absolute only), ``1e-9 ** (1 + |dv|)``,
+    ``1e-9 / (1 + |dv|)``, ``1e-9 * (0 + |dv|)`` or ``1e-9 * (1 * |dv|)`` (relative only) and
+    ``1e-9 * (2 + |dv|)``, and ``<`` for ``<=``.)"""
+    from ltlkit.optimal import shortest_paths
+
+    ts = IndexedSystem.from_edges("sxb", [("s", "b", 10), ("s", "x", 1), ("x", "b", 1)], {}, initial=["s"])
+    pr = SystemProduct.build(ts, translate("G 1"))
+    v, c, _ = shortest_paths(pr, pr.initial, violation=_weights(pr, {("s", "b"): base, ("s", "x"): base,
+                                                                       ("x", "b"): extra}))
+    got = {pr.pair(p)[0]: (float(v[p]), float(c[p])) for p in range(pr.num_states)}
+    assert got["b"] == (base, 2.0 if tight else 10.0)
+
+
+def test_beta_zero_takes_entry_violations_as_equal_up_to_a_relative_1e9():
+    """beta = 0: two accepting loops p and q, entered with violations 1e8 (p, cost 10) and one ulp more
+    (q, through y, cost 1); equal up to the relative 1e-9, so the cheaper entry q wins.
+    (Survivor, full run: _lex_argmin's tolerance ``1e-9 * (1 + |vmin|)`` as ``1e-9 * (1 ** |vmin|)`` or
+    ``1e-9 % (1 + |vmin|)`` (absolute 1e-9), ``1e-9 / (1 + |vmin|)``, ``1e-9 ** (1 + |vmin|)`` and
+    ``1e-9 // (1 + |vmin|)``.)"""
+    ts = IndexedSystem.from_edges("spyq", [("s", "p", 10), ("s", "y", 0.5), ("y", "q", 0.5), ("p", "p", 1),
+                                           ("q", "q", 1)], {"p": {"g"}, "q": {"g"}}, initial=["s"])
+    pr = SystemProduct.build(ts, translate("G F g"))
+    best = optimal_lasso(pr, beta=0.0, violation=_weights(pr, {("s", "p"): 1e8, ("s", "y"): 1e8, ("y", "q"): 1e-8}))
+    assert best.lasso == Lasso(("s", "y"), ("q",)) and best.prefix_cost == 1.0
+    assert best.violation == best.objective_violation == 1e8 + 1e-8 > 1e8
+
+
+@pytest.mark.parametrize("beta", [1.0, 0.0])
+@pytest.mark.parametrize("extra, wins", [(1e-9, True), (1.5e-9, False)])
+def test_a_candidate_exactly_at_the_violation_tolerance_still_wins_on_cost(beta, extra, wins):
+    """Violations within 1e-9 * (1 + |best|) count as equal, the bound included: loop b, entered with
+    violation ``extra`` for 1, beats loop a, violation 0 for 10, when ``extra`` is exactly 1e-9 (the
+    tolerance above 0), not when it is 1.5e-9.
+    (Survivor, full run: _better's ``a[0] < b[0] + tol`` for ``<=`` (beta 1) and _lex_argmin's
+    ``v < vmin + ...`` for ``<=``, ``1e-9 * (0 + |vmin|)`` or ``(1 * |vmin|)`` and ``(2 + |vmin|)`` (beta 0).)"""
+    ts = IndexedSystem.from_edges("sab", [("s", "a", 10), ("s", "b", 1), ("a", "a", 1), ("b", "b", 1)],
+                                  {"a": {"g"}, "b": {"g"}}, initial=["s"])
+    pr = SystemProduct.build(ts, translate("G F g"))
+    best = optimal_lasso(pr, beta=beta, violation=_weights(pr, {("s", "b"): extra}))
+    if wins:
+        assert best.lasso == Lasso(("s",), ("b",)) and (best.cost, best.violation) == (1.0 + beta, extra)
+    else:
+        assert best.lasso == Lasso(("s",), ("a",)) and (best.cost, best.violation) == (10.0 + beta, 0.0)
+
+
+def test_violation_weights_shorter_than_the_edges_are_rejected():
+    """One violation weight per product edge: too few is an error too (all zeros, so nothing else fails).
+    (Survivor, full run: the shape check ``shape > cost.shape``, ``shape < cost.shape`` and
+    ``shape is cost.shape`` for ``!=``.)"""
+    product = SystemProduct.build(IndexedSystem.from_edges("sx", [("s", "x", 1), ("x", "x", 1)], {"x": {"a"}},
+                                                          initial=["s"]), translate("G F a"))
+    n = len(product.src)
+    for bad in (np.zeros(n - 1), np.zeros((n, 1))):
+        with pytest.raises(OptionError, match="violation must be one finite weight >= 0 per product edge"):
+            optimal_lasso(product, violation=bad)
+
+
+@pytest.mark.parametrize("unused", [0, 300])
+def test_a_product_cycle_lapping_its_system_cycle_is_reported_once(unused):
+    """The canonical lasso has the shortest period: an automaton that needs two steps per accepting visit,
+    on a one-state loop x, gives a product cycle of two laps, reported as the cycle (x,) of cost 1
+    (objective 2).  With 300 unused states before x its index is above CPython's small-int cache.
+    (Survivor, full run: the period's ``n ^ k == 0`` or ``n - k == 0`` (only k = n), ``n >> k == 0``
+    (k = 2 here) and ``cyc[i] is cyc[i % k]``.)"""
+    aut = Automaton(aps=["a"], num_states=2, initial=0, num_sets=1,
+                    edges=[(0, 1, Label.true(), {0}), (1, 0, Label.true(), ())])
+    ts = IndexedSystem.from_edges([f"u{i}" for i in range(unused)] + ["x"], [("x", "x", 1.0)], {}, initial=["x"])
+    best = optimal_lasso(SystemProduct.build(ts, aut))
+    assert len(best.product_lasso.cycle) == 2
+    assert best.lasso == Lasso((), ("x",))
+    assert (best.cycle_cost, best.cost, best.objective, best.steps) == (1.0, 1.0, 2.0, (1.0,))
+
+
+@pytest.mark.parametrize("unused", [0, 300])
+def test_a_prefix_that_repeats_the_cycle_is_rolled_back(unused):
+    """The canonical prefix is rolled back while its last state is the cycle's last: the automaton needs
+    one step before its two-step accepting loop, so the product run on the loop x is (x) then (x, x),
+    reported as the lasso ((), (x,)) of cost 1 (objective 3), also with x's index above 256.
+    (Survivor, full run: the roll-back's ``pre[cut - 1] is cyc[...]`` for ``==``.)"""
+    aut = Automaton(aps=["a"], num_states=4, initial=0, num_sets=1,
+                    edges=[(0, 1, Label.true(), ()), (1, 2, Label.true(), ()), (2, 3, Label.true(), {0}),
+                           (3, 2, Label.true(), ())])
+    ts = IndexedSystem.from_edges([f"u{i}" for i in range(unused)] + ["x"], [("x", "x", 1.0)], {}, initial=["x"])
+    best = optimal_lasso(SystemProduct.build(ts, aut))
+    assert (len(best.product_lasso.prefix), len(best.product_lasso.cycle)) == (1, 2)
+    assert best.lasso == Lasso((), ("x",))
+    assert (best.prefix_cost, best.cycle_cost, best.cost, best.objective) == (0.0, 1.0, 1.0, 3.0)
+
+
+def test_the_canonical_period_divides_the_cycle():
+    """The period of the canonical cycle divides the product cycle's length: the cheapest run of
+    ``G F (a & X a) & G F b`` on x (a, with a loop) <-> y (b) is the cycle x, y, x of cost 3, which (x, y)
+    only begins to repeat; the lasso reported must still satisfy the formula.
+    (Survivor, full run: the period's ``n % k >= 0`` for ``== 0``.)"""
+    ts = IndexedSystem.from_edges("xy", [("x", "x", 1), ("x", "y", 1), ("y", "x", 1)], {"x": {"a"}, "y": {"b"}},
+                                  initial=["x"])
+    formula = "G F (a & X a) & G F b"
+    best = optimal_lasso(SystemProduct.build(ts, translate(formula)))
+    assert holds(formula, best.lasso.map(ts.label))
+    assert sorted(best.lasso.cycle) == ["x", "x", "y"] and best.cycle_cost == best.cost == 3.0
+
+
+def test_the_roll_back_aligns_the_prefix_with_the_cycle_from_its_end():
+    """The prefix's last state is compared with the cycle's last (the state before cycle[0]): an automaton
+    with one step before its accepting loop gives, on the cycle c -(4)-> a -(1)-> b -(2)-> c started at c,
+    the product run (c) then (a, b, c), rolled back to ((), (c, a, b)) with cost 7 (objective 11).
+    (Survivor, full run: the roll-back's index ``(cut - 1 - len(pre)) % period`` with ``+``, ``^`` or ``|``
+    for ``-``.)"""
+    aut = Automaton(aps=["a"], num_states=3, initial=0, num_sets=1,
+                    edges=[(0, 1, Label.true(), ()), (1, 2, Label.true(), ()), (2, 2, Label.true(), {0})])
+    ts = IndexedSystem.from_edges("abc", [("a", "b", 1.0), ("b", "c", 2.0), ("c", "a", 4.0)], {}, initial=["c"])
+    best = optimal_lasso(SystemProduct.build(ts, aut))
+    assert (len(best.product_lasso.prefix), len(best.product_lasso.cycle)) == (1, 3)
+    assert best.lasso == Lasso((), ("c", "a", "b")) and best.steps == (4.0, 1.0, 2.0)
+    assert (best.prefix_cost, best.cycle_cost, best.cost, best.objective) == (0.0, 7.0, 7.0, 11.0)
