@@ -848,6 +848,18 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "of sims[q] changed, before the first addition): the same relation, more work"),
     ("ltlkit/simulation.py", ".view(np.uint8).reshape(- 2, rows.shape[1])",
      "numpy (2.4 here) reads any negative size in reshape as the one unknown dimension, so -2 is -1"),
+    # from the seed-303 and seed-304 draws (simulation and HOA, on 1a055f8)
+    ("ltlkit/simulation.py", "size = max(1, (1 << num_aps) // 7)",
+     "(1 << num_aps) // 7 >= (1 << num_aps) // 8 for every num_aps: the tables only get more zero high bytes, "
+     "and the slice [:, :1 << num_aps] keeps the same bits (as the `+ 8` entry)"),
+    ("ltlkit/simulation.py", "trimmed=aut != start)",
+     "Automaton defines no __eq__ (nor __ne__), so != between automata is identity, as `is not`"),
+    ("ltlkit/hoa.py", 'if isinstance(p, Tree) and p.data >= "accsig":',
+     "hoa.lark's edge is `label? INT (AND INT)* accsig?` and the label tree has been taken off parts "
+     "(`parts = parts[1:]`) before this loop: the only tree left is 'accsig', so >= is =="),
+    ("ltlkit/hoa.py", "-    return 0\n+    return -1",
+     "as the `return 1` entry: _line's 0 (no token) is read only by `_line(body) or 1` in the unreachable "
+     "handler (pragma: no cover); every other caller passes a node holding a token with its line"),
     # from the seed-201 and seed-202 training draws
     ("ltlkit/hoa.py", "+    if len(starts) != 1:",
      "a few lines above, `if not starts:` raises HOAError (no initial state) and nothing removes a start "

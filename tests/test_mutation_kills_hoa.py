@@ -347,3 +347,32 @@ def test_a_state_number_above_the_limit_is_a_limit_error(text):
     for number in (MAX_HOA_STATES, MAX_HOA_STATES + 1, 10 * MAX_HOA_STATES):
         with pytest.raises(HOALimitError, match="beyond the limit"):
             hoa.loads(text.format(number))
+
+
+@pytest.mark.parametrize("key", ["A", "AB", "AO", "APS", "Aa"])
+def test_an_unknown_upper_case_header_near_ap_is_refused_with_its_line(key):
+    # the spec makes an unknown header starting with an upper-case letter an error; one that sorts before
+    # "AP" must not be read as AP (Survivor, seed 303: `key <= "AP"`.)
+    text = f'HOA: v1\nStates: 1\nStart: 0\n{key}: 1 "x"\nAcceptance: 0 t\n--BODY--\nState: 0\n[t] 0\n--END--\n'
+    with pytest.raises(HOAError, match=f"unsupported header {key}:") as info:
+        hoa.loads(text)
+    assert info.value.line == 4
+
+
+@pytest.mark.parametrize("body, line", [
+    ("State: 0\n[t] 5\nState: 5\n[t] 0\n", 7),  # first as an edge target (line 7), then defined (line 8)
+    ("State: 5\n[t] 0\nState: 0\n[t] 5\n", 6),  # first defined (line 6), then a target (line 9)
+])
+def test_an_out_of_range_state_is_reported_where_it_first_appears(body, line):
+    # (Survivor, seed 304: `s >= max_state` moved the line to the state's definition.)
+    text = f"HOA: v1\nStates: 2\nStart: 0\nAcceptance: 0 t\n--BODY--\n{body}--END--\n"
+    with pytest.raises(HOAError, match="state 5 is out of range: States: is 2") as info:
+        hoa.loads(text)
+    assert info.value.line == line
+
+
+def test_an_out_of_range_initial_state_is_reported_on_its_start_line():
+    text = "HOA: v1\nStates: 2\nStart: 5\nAcceptance: 0 t\n--BODY--\nState: 0\n[t] 0\nState: 5\n[t] 5\n--END--\n"
+    with pytest.raises(HOAError, match="state 5 is out of range") as info:
+        hoa.loads(text)
+    assert info.value.line == 3
