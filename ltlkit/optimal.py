@@ -26,6 +26,7 @@ Examples
 
 from __future__ import annotations
 
+import numbers
 from typing import Literal, NamedTuple
 
 import numpy as np
@@ -91,9 +92,13 @@ class OptimalLasso(NamedTuple):
 
 
 def _check(beta: float) -> float:
-    if isinstance(beta, bool) or not isinstance(beta, (int, float)) or not beta >= 0 or beta == float("inf"):
+    try:  # any real number (numpy's too), not a bool
+        value = float(beta) if isinstance(beta, numbers.Real) and not isinstance(beta, bool) else None
+    except OverflowError:  # an int beyond every float
+        value = None
+    if value is None or not 0 <= value < float("inf"):
         raise OptionError(f"beta must be a finite number >= 0, not {beta!r}")
-    return float(beta)
+    return value
 
 
 def _sources(product: SystemProduct, start) -> np.ndarray:

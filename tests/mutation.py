@@ -938,8 +938,6 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/optimal.py", "for k in range(1, n + 2) if n % k == 0",
      "_canonical's period: k = n always qualifies (n % n == 0 and cyc[i] == cyc[i % n]), so next() stops at "
      "the same smallest k <= n and never reaches k = n + 1"),
-    ("ltlkit/optimal.py", 'or beta >= float("inf")',
-     "_check: no int or float is above inf (a NaN is refused by `not beta >= 0` before), so >= inf is == inf"),
     ("ltlkit/optimal.py", "def sssp(self, sources, /, reverse",
      "_Metric is private and every call of sssp (optimal_lasso, _best_entry, _zero_beta, shortest_paths) "
      "passes sources by position and reverse and limit by keyword, which `/` binds the same as `*`"),

@@ -527,6 +527,24 @@ def test_beta_must_be_a_finite_number_at_least_zero(search, beta):
         brute_force_lasso(ts, "G F g", beta=beta)
 
 
+@pytest.mark.parametrize("beta", [10 ** 400, -(10 ** 400), np.bool_(True), np.nan, None, [1.0]])
+def test_beta_beyond_the_floats_or_not_a_real_number_is_an_option_error(beta):
+    """An int too large for a float was an OverflowError from float(beta), not ltlkit's OptionError."""
+    ts = IndexedSystem.from_edges(["a"], [("a", "a", 1)], {"a": {"g"}}, initial=["a"])
+    product = SystemProduct.build(ts, translate("G F g"))
+    for search in (optimal_lasso, naive_optimal_lasso):
+        with pytest.raises(OptionError, match="beta must be a finite number >= 0"):
+            search(product, beta=beta)
+
+
+@pytest.mark.parametrize("beta", [np.int64(2), np.float32(0.5), np.float64(0.0), 3])
+def test_beta_takes_any_real_number_numpys_too(beta):
+    ts = IndexedSystem.from_edges("ab", [("a", "b", 1), ("b", "b", 2)], {"b": {"g"}}, initial=["a"])
+    best = optimal_lasso(SystemProduct.build(ts, translate("G F g")), beta=beta)
+    assert best.objective == 1.0 + float(beta) * 2.0 and best.lasso == Lasso(("a",), ("b",))
+    assert brute_force_lasso(ts, "G F g", beta=beta)[0] == best.objective
+
+
 def test_the_search_from_a_later_candidate_reaches_only_distances_that_can_still_beat_the_best(monkeypatch):
     """The module Notes: "the two Dijkstras of a candidate are limited to the distances that could still
     beat it".  beta = 4: f1 (entered for 0.1, loop 0.5) gives 2.1 first; every run through f (entered for
