@@ -866,6 +866,13 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "dc0 / beta overflows a float) and dcf >= 0 "
      "elsewhere, so the mutated minimum is 0 <= the true one; the limit of the reverse search only grows, "
      "and the entries it then adds total at least the bound, so they never win (less pruning, same result)"),
+    # full run, lines 467..9999
+    ("ltlkit/optimal.py", "{'it' if len(missing) <= 1 else 'them'}",
+     "explain_no_run's grammar: that line runs only under `if missing and ...`, so len(missing) >= 1 there "
+     "and <= 1 is == 1"),
+    ("ltlkit/optimal.py", "if not (product.accepting * _on_cycle(product)).any():",
+     "explain_no_run's last test: both are boolean arrays (SystemProduct.accepting and _on_cycle's mask), "
+     "and on them numpy's * is the logical and"),
     # from the seed-25 and seed-26 draws
     ("ltlkit/optimal.py", "pos = [run[i] for i in range(cut + period << 1)]",
      "run is a Lasso, whose __getitem__ is defined at every i >= 0 (the cycle repeats), so no IndexError; "

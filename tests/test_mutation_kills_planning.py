@@ -908,3 +908,59 @@ def test_why_no_run_does_not_depend_on_indexed_returning_the_same_object():
     want = explain_no_run(SystemProduct.build(ts, mission))
     assert explain_no_run(SystemProduct.build(Fresh(), mission)) == want
     assert want == "no run of the system satisfies the mission Fg & G!b from the start"
+
+
+# ---- full run of optimal, lines 467..9999 ----
+
+def test_naive_optimal_lasso_keeps_the_cheapest_accepting_start_with_its_prefix_and_warns_nothing():
+    """``naive_optimal_lasso`` minimises ``d(init, f) + beta * c(f)`` over the accepting ``f`` it reaches and
+    returns the run through the winner, prefix included, with no violation; a product state it cannot reach
+    (over u) warns nothing.  By hand, beta = 2: from s (goal, loop 5) the accepting starts are s (0 + 2 * 5)
+    and a (3 + 2 * its loop 3 = 9), tried in that order (the product numbers s's states before a's).
+    (Survivor, full run: ``d0[f] ** beta * cyc`` and ``beta ** cyc`` in the comparison, which keep s (a's
+    27 and 11 are not below 10); ``[:-0]``, ``[:not 1]`` and ``[:~1]`` for the prefix's ``[:-1]``, which
+    drop s; the objective violation -1.0 for 0.0; ``accepting // isfinite(d0)``, the same states with a
+    divide-by-zero warning.)"""
+    ts = IndexedSystem.from_edges("usa", [("u", "s", 1), ("s", "s", 5), ("s", "a", 3), ("a", "a", 3)],
+                                  {"s": {"goal"}, "a": {"goal"}}, initial=["s"])
+    product = SystemProduct.build(ts, translate("G F goal"))
+    assert not np.isfinite(_distances(product)[product.initial[0]]).all()  # the states over u are out of reach
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        naive = naive_optimal_lasso(product, beta=2.0)
+    assert (naive.objective, naive.cost, naive.prefix_cost, naive.cycle_cost) == (9.0, 9.0, 3.0, 3.0)
+    assert naive.violation == naive.objective_violation == 0.0
+    assert naive.lasso == Lasso(("s",), ("a",))
+    assert [product.pair(p)[0] for p in naive.product_lasso.prefix] == ["s"]
+    assert brute_force_lasso(ts, "G F goal", beta=2.0) == (9.0, Lasso(("s",), ("a",)))
+
+
+def test_naive_optimal_lasso_finds_no_run_when_the_only_accepting_cycle_is_out_of_reach():
+    """An accepting state the start cannot reach is no candidate of ``naive_optimal_lasso``, even on a
+    cycle: g (goal, loop) is unreachable from s, so there is no accepting run.  (Survivor, full run:
+    ``accepting << isfinite(d0)``, which is 1, so a candidate, for an accepting state out of reach.)"""
+    ts = IndexedSystem.from_edges("sg", [("s", "s", 1), ("g", "g", 1)], {"g": {"goal"}}, initial=["s"])
+    with pytest.raises(NoAcceptingRun):
+        naive_optimal_lasso(SystemProduct.build(ts, translate("G F goal")))
+
+
+def test_brute_force_lasso_prunes_only_paths_whose_cost_already_reaches_the_best():
+    """``brute_force_lasso`` prunes a path when ``min(1, beta)`` times its cost reaches the best lasso so far:
+    the loop at i (5) is found first, then i -(4.5)-> w with w's loop (0.25) totals 4.75, which wins although
+    4.5 + 1 exceeds 5.  (Survivor, full run: ``s + cum[-1]`` for ``s * cum[-1]`` in the pruning bound.)"""
+    ts = IndexedSystem.from_edges("iw", [("i", "i", 5), ("i", "w", 4.5), ("w", "w", 0.25)], {}, initial=["i"])
+    assert brute_force_lasso(ts, "true") == (4.75, Lasso(("i",), ("w",)))
+
+
+def test_a_missing_proposition_third_in_the_automatons_list_is_blamed_by_its_own_bit():
+    """The missing proposition is forced false by its own bit (``1 << index``): c is the automaton's third
+    proposition and never holds.  ``G F c & F a & F b`` needs it (blamed); ``F a & (F c | G b)`` does not
+    (``F a & G b`` would do), so it is not blamed though a and b cannot both be false.
+    (Survivor, full run: ``1 + i``, ``1 - i``, ``1 >> i`` and ``1 ^ i`` for ``1 << i`` in the mask.)"""
+    ts = IndexedSystem.from_edges("xy", [("x", "y", 1), ("y", "y", 1)], {"x": {"a"}, "y": {"b"}}, initial=["x"])
+    needs, spares = translate("G F c & F a & F b"), translate("F a & (F c | G b)")
+    assert needs.aps == spares.aps == ("a", "b", "c")
+    with pytest.raises(NoAcceptingRun, match=r"^c never holds in a state reachable .* needs it$"):
+        optimal_lasso(SystemProduct.build(ts, needs))
+    with pytest.raises(NoAcceptingRun, match=r"^no run of the system satisfies the mission .* from the start$"):
+        optimal_lasso(SystemProduct.build(ts, spares))
