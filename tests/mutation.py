@@ -873,6 +873,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/optimal.py", "if not (product.accepting * _on_cycle(product)).any():",
      "explain_no_run's last test: both are boolean arrays (SystemProduct.accepting and _on_cycle's mask), "
      "and on them numpy's * is the logical and"),
+    ("ltlkit/optimal.py", "np.flatnonzero(product.accepting * np.isfinite(d0))",
+     "naive_optimal_lasso's candidates: both are boolean arrays (SystemProduct.accepting and np.isfinite's "
+     "result), and on them numpy's * is the logical and"),
     # from the seed-25 and seed-26 draws
     ("ltlkit/optimal.py", "pos = [run[i] for i in range(cut + period << 1)]",
      "run is a Lasso, whose __getitem__ is defined at every i >= 0 (the cycle repeats), so no IndexError; "

@@ -912,27 +912,29 @@ def test_why_no_run_does_not_depend_on_indexed_returning_the_same_object():
 
 # ---- full run of optimal, lines 467..9999 ----
 
-def test_naive_optimal_lasso_keeps_the_cheapest_accepting_start_with_its_prefix_and_warns_nothing():
+@pytest.mark.parametrize("s_loop", [4, 5])
+def test_naive_optimal_lasso_keeps_the_cheapest_accepting_start_with_its_prefix_and_warns_nothing(s_loop):
     """``naive_optimal_lasso`` minimises ``d(init, f) + beta * c(f)`` over the accepting ``f`` it reaches and
     returns the run through the winner, prefix included, with no violation; a product state it cannot reach
-    (over u) warns nothing.  By hand, beta = 2: from s (goal, loop 5) the accepting starts are s (0 + 2 * 5)
-    and a (3 + 2 * its loop 3 = 9), tried in that order (the product numbers s's states before a's).
-    (Survivor, full run: ``d0[f] ** beta * cyc`` and ``beta ** cyc`` in the comparison, which keep s (a's
-    27 and 11 are not below 10); ``[:-0]``, ``[:not 1]`` and ``[:~1]`` for the prefix's ``[:-1]``, which
-    drop s; the objective violation -1.0 for 0.0; ``accepting // isfinite(d0)``, the same states with a
-    divide-by-zero warning.)"""
-    ts = IndexedSystem.from_edges("usa", [("u", "s", 1), ("s", "s", 5), ("s", "a", 3), ("a", "a", 3)],
+    (over u) warns nothing.  By hand, beta = 2: from s (goal, loop 4 or 5) the accepting starts are s
+    (0 + 2 * 4 = 8 or 0 + 2 * 5 = 10) and a (3 + 2 * its loop 3 = 9), tried in that order (the product
+    numbers s's states before a's).  (Survivor, full run: in the comparison ``d0[f] ** beta * cyc`` and
+    ``beta ** cyc``, which keep s (a's 27 and 11 are not below 10), and ``d0[f] // beta * cyc``, which takes
+    a (3 < 8); ``[:-0]``, ``[:not 1]`` and ``[:~1]`` for the prefix's ``[:-1]``, which drop s; the objective
+    violation -1.0 or 1.0 for 0.0; ``accepting // isfinite(d0)``, the same states with a divide-by-zero
+    warning.)"""
+    ts = IndexedSystem.from_edges("usa", [("u", "s", 1), ("s", "s", s_loop), ("s", "a", 3), ("a", "a", 3)],
                                   {"s": {"goal"}, "a": {"goal"}}, initial=["s"])
     product = SystemProduct.build(ts, translate("G F goal"))
     assert not np.isfinite(_distances(product)[product.initial[0]]).all()  # the states over u are out of reach
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         naive = naive_optimal_lasso(product, beta=2.0)
-    assert (naive.objective, naive.cost, naive.prefix_cost, naive.cycle_cost) == (9.0, 9.0, 3.0, 3.0)
-    assert naive.violation == naive.objective_violation == 0.0
-    assert naive.lasso == Lasso(("s",), ("a",))
-    assert [product.pair(p)[0] for p in naive.product_lasso.prefix] == ["s"]
-    assert brute_force_lasso(ts, "G F goal", beta=2.0) == (9.0, Lasso(("s",), ("a",)))
+    want = (8.0, 0.0, 4.0, Lasso((), ("s",))) if s_loop == 4 else (9.0, 3.0, 3.0, Lasso(("s",), ("a",)))
+    assert (naive.objective, naive.prefix_cost, naive.cycle_cost, naive.lasso) == want
+    assert naive.cost == want[0] and naive.violation == naive.objective_violation == 0.0
+    assert [product.pair(p)[0] for p in naive.product_lasso.prefix] == list(want[3].prefix)
+    assert brute_force_lasso(ts, "G F goal", beta=2.0) == (want[0], want[3])
 
 
 def test_naive_optimal_lasso_finds_no_run_when_the_only_accepting_cycle_is_out_of_reach():
@@ -945,11 +947,16 @@ def test_naive_optimal_lasso_finds_no_run_when_the_only_accepting_cycle_is_out_o
 
 
 def test_brute_force_lasso_prunes_only_paths_whose_cost_already_reaches_the_best():
-    """``brute_force_lasso`` prunes a path when ``min(1, beta)`` times its cost reaches the best lasso so far:
-    the loop at i (5) is found first, then i -(4.5)-> w with w's loop (0.25) totals 4.75, which wins although
-    4.5 + 1 exceeds 5.  (Survivor, full run: ``s + cum[-1]`` for ``s * cum[-1]`` in the pruning bound.)"""
+    """``brute_force_lasso`` prunes a path when ``min(1, beta)`` times its cost reaches the best lasso so far
+    (the path may become the prefix, paid once).  The loop at i is found first: for beta = 1 it costs 5, and
+    then i -(4.5)-> w with w's loop (0.25) totals 4.75, which wins although 4.5 + 1 exceeds 5; for beta = 2
+    it costs 2 * 5 = 10, and i -(6)-> w with w's loop (0.5) totals 7, which wins although 2 * 6 exceeds 10.
+    (Survivor, full run: ``s + cum[-1]`` for ``s * cum[-1]`` in the pruning bound; ``min(2.0, beta)`` for
+    ``min(1.0, beta)``.)"""
     ts = IndexedSystem.from_edges("iw", [("i", "i", 5), ("i", "w", 4.5), ("w", "w", 0.25)], {}, initial=["i"])
     assert brute_force_lasso(ts, "true") == (4.75, Lasso(("i",), ("w",)))
+    ts = IndexedSystem.from_edges("iw", [("i", "i", 5), ("i", "w", 6), ("w", "w", 0.5)], {}, initial=["i"])
+    assert brute_force_lasso(ts, "true", beta=2.0) == (7.0, Lasso(("i",), ("w",)))
 
 
 def test_a_missing_proposition_third_in_the_automatons_list_is_blamed_by_its_own_bit():
