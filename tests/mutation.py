@@ -870,6 +870,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/optimal.py", "{'it' if len(missing) <= 1 else 'them'}",
      "explain_no_run's grammar: that line runs only under `if missing and ...`, so len(missing) >= 1 there "
      "and <= 1 is == 1"),
+    ("ltlkit/optimal.py", 'verb = "holds" if len(missing) <= 1 else "hold"',
+     "explain_no_run's verb: that line runs only under `if missing and ...`, so len(missing) >= 1 there "
+     "and <= 1 is == 1"),
     ("ltlkit/optimal.py", "if not (product.accepting * _on_cycle(product)).any():",
      "explain_no_run's last test: both are boolean arrays (SystemProduct.accepting and _on_cycle's mask), "
      "and on them numpy's * is the logical and"),

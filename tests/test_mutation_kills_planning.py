@@ -971,3 +971,13 @@ def test_a_missing_proposition_third_in_the_automatons_list_is_blamed_by_its_own
         optimal_lasso(SystemProduct.build(ts, needs))
     with pytest.raises(NoAcceptingRun, match=r"^no run of the system satisfies the mission .* from the start$"):
         optimal_lasso(SystemProduct.build(ts, spares))
+
+
+def test_brute_force_lasso_takes_its_options_by_keyword_only_and_its_arguments_by_name_too():
+    """``beta`` and ``max_len`` are keyword-only (a third positional argument is a TypeError, not a beta),
+    and ``system`` and ``formula``, its documented parameters, may be passed by name.
+    (Survivor, full run: ``/`` for ``*`` in the signature.)"""
+    ts = IndexedSystem.from_edges("ab", [("a", "b", 1), ("b", "a", 2)], {"b": {"g"}}, initial=["a"])
+    with pytest.raises(TypeError):
+        brute_force_lasso(ts, "G F g", 2.0)
+    assert brute_force_lasso(system=ts, formula="G F g", beta=2.0) == (6.0, Lasso((), ("a", "b")))
