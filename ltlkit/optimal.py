@@ -469,8 +469,9 @@ def naive_optimal_lasso(product: SystemProduct, *, beta: float = 1.0, start=None
 
     Minimises ``d(init, f) + beta * c(f)`` over accepting ``f``, with
     ``c(f)`` the cheapest cycle through ``f``, by a full Dijkstra from every
-    accepting state (slow; a reference for tests and benchmarks).  Its
-    ``objective`` is that value; the lasso is canonicalised as in
+    accepting state (slow; a reference for tests and benchmarks).  Of
+    several ``f`` with the least value, the first in product state order
+    wins.  Its ``objective`` is that value; the lasso is canonicalised as in
     :func:`optimal_lasso`, whose objective is never larger.
 
     Examples
@@ -557,7 +558,7 @@ def brute_force_lasso(system, formula, *, beta: float = 1.0, max_len: int = 8):
     beta : float, default 1.0
         Weight of the cycle cost.
     max_len : int, default 8
-        Largest ``len(prefix) + len(cycle)`` tried.
+        Largest ``len(prefix) + len(cycle)`` tried (below 1, no lasso is).
 
     Returns
     -------
@@ -607,8 +608,9 @@ def brute_force_lasso(system, formula, *, beta: float = 1.0, max_len: int = 8):
             for w, c in succ.get(path[-1], ()):
                 dfs(path + [w], cum + [cum[-1] + c])
 
-    for x in ts.initial:
-        dfs([x], [0.0])
+    if max_len >= 1:  # a lasso has at least one state (dfs closes the one-state path before its length test)
+        for x in ts.initial:
+            dfs([x], [0.0])
     if best[1] is None:
         return np.inf, None
     pre, cyc = best[1]

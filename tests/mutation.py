@@ -879,6 +879,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/optimal.py", "np.flatnonzero(product.accepting * np.isfinite(d0))",
      "naive_optimal_lasso's candidates: both are boolean arrays (SystemProduct.accepting and np.isfinite's "
      "result), and on them numpy's * is the logical and"),
+    ("ltlkit/optimal.py", "+        if len(path) != max_len:",
+     "brute_force_lasso's length test: dfs starts only when max_len >= 1, at a path of one state, and "
+     "extends a path by one state only below max_len, so len(path) <= max_len there and != is <"),
     # from the seed-25 and seed-26 draws
     ("ltlkit/optimal.py", "pos = [run[i] for i in range(cut + period << 1)]",
      "run is a Lasso, whose __getitem__ is defined at every i >= 0 (the cycle repeats), so no IndexError; "

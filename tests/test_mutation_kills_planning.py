@@ -921,8 +921,8 @@ def test_naive_optimal_lasso_keeps_the_cheapest_accepting_start_with_its_prefix_
     numbers s's states before a's).  (Survivor, full run: in the comparison ``d0[f] ** beta * cyc`` and
     ``beta ** cyc``, which keep s (a's 27 and 11 are not below 10), and ``d0[f] // beta * cyc``, which takes
     a (3 < 8); ``[:-0]``, ``[:not 1]`` and ``[:~1]`` for the prefix's ``[:-1]``, which drop s; the objective
-    violation -1.0 or 1.0 for 0.0; ``accepting // isfinite(d0)``, the same states with a divide-by-zero
-    warning.)"""
+    violation -1.0 or 1.0 for 0.0; ``accepting // isfinite(d0)`` and ``accepting / isfinite(d0)``, the same
+    candidates here with divide warnings.)"""
     ts = IndexedSystem.from_edges("usa", [("u", "s", 1), ("s", "s", s_loop), ("s", "a", 3), ("a", "a", 3)],
                                   {"s": {"goal"}, "a": {"goal"}}, initial=["s"])
     product = SystemProduct.build(ts, translate("G F goal"))
@@ -981,3 +981,40 @@ def test_brute_force_lasso_takes_its_options_by_keyword_only_and_its_arguments_b
     with pytest.raises(TypeError):
         brute_force_lasso(ts, "G F g", 2.0)
     assert brute_force_lasso(system=ts, formula="G F g", beta=2.0) == (6.0, Lasso((), ("a", "b")))
+
+
+def test_brute_force_lasso_tries_no_lasso_longer_than_max_len_even_below_one():
+    """``max_len`` bounds ``len(prefix) + len(cycle)``, also below 1: no lasso has fewer than one state, so
+    ``max_len`` 0 or -1 finds none (before the fix, the one-state loop at a), where 1 and 2 find that loop.
+    (Survivor, full run: ``len(path) != max_len`` for ``<``, which showed the bug; with the fix it is
+    equivalent, see EQUIVALENT.)"""
+    ts = IndexedSystem.from_edges("ab", [("a", "a", 1), ("a", "b", 1), ("b", "b", 1)], {}, initial=["a"])
+    for enough in (1, 2):
+        assert brute_force_lasso(ts, "true", max_len=enough) == (1.0, Lasso((), ("a",)))
+    for short in (0, -1):
+        assert brute_force_lasso(ts, "true", max_len=short) == brute_force_lasso(ts, "true", beta=0.0,
+                                                                                 max_len=short) == (math.inf, None)
+
+
+def test_naive_optimal_lasso_breaks_ties_by_the_first_accepting_state():
+    """Of accepting starts with the same least ``d(init, f) + beta * c(f)``, ``naive_optimal_lasso`` keeps
+    the first in product state order (documented): a and b both total 1 + 2, and a's states come first.
+    (Survivor, full run: ``<=`` for ``<`` in the comparison, which keeps the last.)"""
+    ts = IndexedSystem.from_edges("sab", [("s", "a", 1), ("s", "b", 1), ("a", "a", 2), ("b", "b", 2)],
+                                  {"a": {"goal"}, "b": {"goal"}}, initial=["s"])
+    product = SystemProduct.build(ts, translate("G F goal"))
+    firsts = [product.pair(p)[0] for p in np.flatnonzero(product.accepting)]
+    assert firsts.index("a") < firsts.index("b")
+    naive = naive_optimal_lasso(product)
+    assert (naive.objective, naive.lasso) == (3.0, Lasso(("s",), ("a",)))
+
+
+def test_naive_optimal_lasso_takes_its_options_by_keyword_only_and_its_product_by_name_too():
+    """``beta`` and ``start`` are keyword-only (a second positional argument is a TypeError, not a beta),
+    and ``product``, the documented first parameter, may be passed by name.
+    (Survivor, full run: ``/`` for ``*`` in the signature.)"""
+    ts = IndexedSystem.from_edges("ab", [("a", "b", 1), ("b", "a", 2)], {"b": {"g"}}, initial=["a"])
+    p = SystemProduct.build(ts, translate("G F g"))
+    with pytest.raises(TypeError):
+        naive_optimal_lasso(p, 2.0)
+    assert naive_optimal_lasso(product=p, beta=2.0).objective == 1.0 + 2.0 * 3.0
