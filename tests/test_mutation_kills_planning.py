@@ -960,10 +960,18 @@ def test_brute_force_lasso_prunes_only_paths_whose_cost_already_reaches_the_best
 
 
 def test_a_missing_proposition_third_in_the_automatons_list_is_blamed_by_its_own_bit():
-    """The missing proposition is forced false by its own bit (``1 << index``): c is the automaton's third
-    proposition and never holds.  ``G F c & F a & F b`` needs it (blamed); ``F a & (F c | G b)`` does not
-    (``F a & G b`` would do), so it is not blamed though a and b cannot both be false.
-    (Survivor, full run: ``1 + i``, ``1 - i``, ``1 >> i`` and ``1 ^ i`` for ``1 << i`` in the mask.)"""
+    """Each missing proposition is forced false by its own bit (``1 << index``).  Where a and b (bits 0 and 1)
+    never hold, ``F a | F b`` needs them both false to be empty.  Where c, the automaton's third proposition,
+    never holds, ``G F c & F a & F b`` needs it (blamed), and ``F a & (F c | G b)`` does not (``F a & G b``
+    would do), so it is not blamed, though a and b cannot both be false.  The first case comes first: with
+    ``1 - i`` the third bit's mask is -1, and formatting a label with it never ends.
+    (Survivor, full run: ``1 + i``, ``1 - i``, ``1 >> i``, ``1 ^ i``, ``1 ** i`` and ``1 | i`` for ``1 << i``
+    in the mask.)"""
+    only_c = IndexedSystem.from_edges("x", [("x", "x", 1)], {"x": {"c"}}, initial=["x"])
+    either = translate("F a | F b")
+    assert either.aps == ("a", "b")
+    with pytest.raises(NoAcceptingRun, match=r"^a, b never hold in a state reachable .* needs them$"):
+        optimal_lasso(SystemProduct.build(only_c, either))
     ts = IndexedSystem.from_edges("xy", [("x", "y", 1), ("y", "y", 1)], {"x": {"a"}, "y": {"b"}}, initial=["x"])
     needs, spares = translate("G F c & F a & F b"), translate("F a & (F c | G b)")
     assert needs.aps == spares.aps == ("a", "b", "c")
