@@ -477,8 +477,9 @@ def naive_optimal_lasso(product: SystemProduct, *, beta: float = 1.0, start=None
 
     Minimises ``d(init, f) + beta * c(f)`` over accepting ``f``, with
     ``c(f)`` the cheapest cycle through ``f``, by a full Dijkstra from every
-    accepting state (slow; a reference for tests and benchmarks).  Its
-    ``objective`` is that value; the lasso is canonicalised as in
+    accepting state (slow; a reference for tests and benchmarks).  Of
+    several ``f`` with the least value, the first in product state order
+    wins.  Its ``objective`` is that value; the lasso is canonicalised as in
     :func:`optimal_lasso`, whose objective is never larger.
 
     Examples
@@ -565,7 +566,7 @@ def brute_force_lasso(system, formula, *, beta: float = 1.0, max_len: int = 8):
     beta : float, default 1.0
         Weight of the cycle cost.
     max_len : int, default 8
-        Largest ``len(prefix) + len(cycle)`` tried.
+        Largest ``len(prefix) + len(cycle)`` tried, ``>= 1``.
 
     Returns
     -------
@@ -584,6 +585,8 @@ def brute_force_lasso(system, formula, *, beta: float = 1.0, max_len: int = 8):
     from .semantics import holds
 
     beta = _check(beta)
+    if isinstance(max_len, bool) or not isinstance(max_len, numbers.Integral) or max_len < 1:
+        raise OptionError(f"max_len must be an integer >= 1 (a lasso has a state at least), not {max_len!r}")
     f = parse(formula)
     ts = system.indexed()
     cost: dict = {}

@@ -948,6 +948,22 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/optimal.py", "while pred_rev[out[-1]] >= -1:",
      "_walk_to: pred_rev comes from scipy's dijkstra(return_predecessors=True), whose entries are a node "
      ">= 0 or -9999 (root, unreached), never -1, so >= -1 is >= 0"),
+    # full run, lines 467..9999
+    ("ltlkit/optimal.py", "{'it' if len(missing) <= 1 else 'them'}",
+     "explain_no_run's grammar: that line runs only under `if missing and ...`, so len(missing) >= 1 there "
+     "and <= 1 is == 1"),
+    ("ltlkit/optimal.py", 'verb = "holds" if len(missing) <= 1 else "hold"',
+     "explain_no_run's verb: that line runs only under `if missing and ...`, so len(missing) >= 1 there "
+     "and <= 1 is == 1"),
+    ("ltlkit/optimal.py", "if not (product.accepting * _on_cycle(product)).any():",
+     "explain_no_run's last test: both are boolean arrays (SystemProduct.accepting and _on_cycle's mask), "
+     "and on them numpy's * is the logical and"),
+    ("ltlkit/optimal.py", "np.flatnonzero(product.accepting * np.isfinite(d0))",
+     "naive_optimal_lasso's candidates: both are boolean arrays (SystemProduct.accepting and np.isfinite's "
+     "result), and on them numpy's * is the logical and"),
+    ("ltlkit/optimal.py", "+        if len(path) != max_len:",
+     "brute_force_lasso's length test: max_len is checked to be an integer >= 1, dfs starts at a path of one state, and "
+     "extends a path by one state only below max_len, so len(path) <= max_len there and != is <"),
     # from the seed-25 and seed-26 draws
     ("ltlkit/optimal.py", "pos = [run[i] for i in range(cut + period << 1)]",
      "run is a Lasso, whose __getitem__ is defined at every i >= 0 (the cycle repeats), so no IndexError; "

@@ -1352,3 +1352,119 @@ def test_the_roll_back_aligns_the_prefix_with_the_cycle_from_its_end():
     assert (len(best.product_lasso.prefix), len(best.product_lasso.cycle)) == (1, 3)
     assert best.lasso == Lasso((), ("c", "a", "b")) and best.steps == (4.0, 1.0, 2.0)
     assert (best.prefix_cost, best.cycle_cost, best.cost, best.objective) == (0.0, 7.0, 7.0, 11.0)
+# ---- full run of optimal, lines 467..9999 ----
+
+@pytest.mark.parametrize("s_loop", [4, 5])
+def test_naive_optimal_lasso_keeps_the_cheapest_accepting_start_with_its_prefix_and_warns_nothing(s_loop):
+    """``naive_optimal_lasso`` minimises ``d(init, f) + beta * c(f)`` over the accepting ``f`` it reaches and
+    returns the run through the winner, prefix included, with no violation; a product state it cannot reach
+    (over u) warns nothing.  By hand, beta = 2: from s (goal, loop 4 or 5) the accepting starts are s
+    (0 + 2 * 4 = 8 or 0 + 2 * 5 = 10) and a (3 + 2 * its loop 3 = 9), tried in that order (the product
+    numbers s's states before a's).  (Survivor, full run: in the comparison ``d0[f] ** beta * cyc`` and
+    ``beta ** cyc``, which keep s (a's 27 and 11 are not below 10), and ``d0[f] // beta * cyc``, which takes
+    a (3 < 8); ``[:-0]``, ``[:not 1]`` and ``[:~1]`` for the prefix's ``[:-1]``, which drop s; the objective
+    violation -1.0 or 1.0 for 0.0; ``accepting // isfinite(d0)`` and ``accepting / isfinite(d0)``, the same
+    candidates here with divide warnings.)"""
+    ts = IndexedSystem.from_edges("usa", [("u", "s", 1), ("s", "s", s_loop), ("s", "a", 3), ("a", "a", 3)],
+                                  {"s": {"goal"}, "a": {"goal"}}, initial=["s"])
+    product = SystemProduct.build(ts, translate("G F goal"))
+    assert not np.isfinite(_distances(product)[product.initial[0]]).all()  # the states over u are out of reach
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        naive = naive_optimal_lasso(product, beta=2.0)
+    want = (8.0, 0.0, 4.0, Lasso((), ("s",))) if s_loop == 4 else (9.0, 3.0, 3.0, Lasso(("s",), ("a",)))
+    assert (naive.objective, naive.prefix_cost, naive.cycle_cost, naive.lasso) == want
+    assert naive.cost == want[0] and naive.violation == naive.objective_violation == 0.0
+    assert [product.pair(p)[0] for p in naive.product_lasso.prefix] == list(want[3].prefix)
+    assert brute_force_lasso(ts, "G F goal", beta=2.0) == (want[0], want[3])
+
+
+def test_naive_optimal_lasso_finds_no_run_when_the_only_accepting_cycle_is_out_of_reach():
+    """An accepting state the start cannot reach is no candidate of ``naive_optimal_lasso``, even on a
+    cycle: g (goal, loop) is unreachable from s, so there is no accepting run.  (Survivor, full run:
+    ``accepting << isfinite(d0)``, which is 1, so a candidate, for an accepting state out of reach.)"""
+    ts = IndexedSystem.from_edges("sg", [("s", "s", 1), ("g", "g", 1)], {"g": {"goal"}}, initial=["s"])
+    with pytest.raises(NoAcceptingRun):
+        naive_optimal_lasso(SystemProduct.build(ts, translate("G F goal")))
+
+
+def test_brute_force_lasso_prunes_only_paths_whose_cost_already_reaches_the_best():
+    """``brute_force_lasso`` prunes a path when ``min(1, beta)`` times its cost reaches the best lasso so far
+    (the path may become the prefix, paid once).  The loop at i is found first: for beta = 1 it costs 5, and
+    then i -(4.5)-> w with w's loop (0.25) totals 4.75, which wins although 4.5 + 1 exceeds 5; for beta = 2
+    it costs 2 * 5 = 10, and i -(6)-> w with w's loop (0.5) totals 7, which wins although 2 * 6 exceeds 10.
+    (Survivor, full run: ``s + cum[-1]`` for ``s * cum[-1]`` in the pruning bound; ``min(2.0, beta)`` for
+    ``min(1.0, beta)``.)"""
+    ts = IndexedSystem.from_edges("iw", [("i", "i", 5), ("i", "w", 4.5), ("w", "w", 0.25)], {}, initial=["i"])
+    assert brute_force_lasso(ts, "true") == (4.75, Lasso(("i",), ("w",)))
+    ts = IndexedSystem.from_edges("iw", [("i", "i", 5), ("i", "w", 6), ("w", "w", 0.5)], {}, initial=["i"])
+    assert brute_force_lasso(ts, "true", beta=2.0) == (7.0, Lasso(("i",), ("w",)))
+
+
+def test_a_missing_proposition_third_in_the_automatons_list_is_blamed_by_its_own_bit():
+    """Each missing proposition is forced false by its own bit (``1 << index``).  Where a and b (bits 0 and 1)
+    never hold, ``F a | F b`` needs them both false to be empty.  Where c, the automaton's third proposition,
+    never holds, ``G F c & F a & F b`` needs it (blamed), and ``F a & (F c | G b)`` does not (``F a & G b``
+    would do), so it is not blamed, though a and b cannot both be false.  The first case comes first: with
+    ``1 - i`` the third bit's mask is -1, and formatting a label with it never ends.
+    (Survivor, full run: ``1 + i``, ``1 - i``, ``1 >> i``, ``1 ^ i``, ``1 ** i`` and ``1 | i`` for ``1 << i``
+    in the mask.)"""
+    only_c = IndexedSystem.from_edges("x", [("x", "x", 1)], {"x": {"c"}}, initial=["x"])
+    either = translate("F a | F b")
+    assert either.aps == ("a", "b")
+    with pytest.raises(NoAcceptingRun, match=r"^a, b never hold in a state reachable .* needs them$"):
+        optimal_lasso(SystemProduct.build(only_c, either))
+    ts = IndexedSystem.from_edges("xy", [("x", "y", 1), ("y", "y", 1)], {"x": {"a"}, "y": {"b"}}, initial=["x"])
+    needs, spares = translate("G F c & F a & F b"), translate("F a & (F c | G b)")
+    assert needs.aps == spares.aps == ("a", "b", "c")
+    with pytest.raises(NoAcceptingRun, match=r"^c never holds in a state reachable .* needs it$"):
+        optimal_lasso(SystemProduct.build(ts, needs))
+    with pytest.raises(NoAcceptingRun, match=r"^no run of the system satisfies the mission .* from the start$"):
+        optimal_lasso(SystemProduct.build(ts, spares))
+
+
+def test_brute_force_lasso_takes_its_options_by_keyword_only_and_its_arguments_by_name_too():
+    """``beta`` and ``max_len`` are keyword-only (a third positional argument is a TypeError, not a beta),
+    and ``system`` and ``formula``, its documented parameters, may be passed by name.
+    (Survivor, full run: ``/`` for ``*`` in the signature.)"""
+    ts = IndexedSystem.from_edges("ab", [("a", "b", 1), ("b", "a", 2)], {"b": {"g"}}, initial=["a"])
+    with pytest.raises(TypeError):
+        brute_force_lasso(ts, "G F g", 2.0)
+    assert brute_force_lasso(system=ts, formula="G F g", beta=2.0) == (6.0, Lasso((), ("a", "b")))
+
+
+def test_brute_force_lasso_refuses_a_max_len_below_one_state():
+    """``max_len`` bounds ``len(prefix) + len(cycle)``, and no lasso has fewer than one state: 1 and 2 find
+    the one-state loop at a, and 0, -1 or a non-integer are an OptionError (before, 0 and -1 returned that
+    loop, longer than max_len).  (Survivor, full run: ``len(path) != max_len`` for ``<``, which showed the
+    bug; with the check it is equivalent, see EQUIVALENT.)"""
+    ts = IndexedSystem.from_edges("ab", [("a", "a", 1), ("a", "b", 1), ("b", "b", 1)], {}, initial=["a"])
+    for enough in (1, 2, np.int64(2)):
+        assert brute_force_lasso(ts, "true", max_len=enough) == (1.0, Lasso((), ("a",)))
+    for bad in (0, -1, 2.0, True, None):
+        with pytest.raises(OptionError, match="max_len must be an integer >= 1"):
+            brute_force_lasso(ts, "true", max_len=bad)
+
+
+def test_naive_optimal_lasso_breaks_ties_by_the_first_accepting_state():
+    """Of accepting starts with the same least ``d(init, f) + beta * c(f)``, ``naive_optimal_lasso`` keeps
+    the first in product state order (documented): a and b both total 1 + 2, and a's states come first.
+    (Survivor, full run: ``<=`` for ``<`` in the comparison, which keeps the last.)"""
+    ts = IndexedSystem.from_edges("sab", [("s", "a", 1), ("s", "b", 1), ("a", "a", 2), ("b", "b", 2)],
+                                  {"a": {"goal"}, "b": {"goal"}}, initial=["s"])
+    product = SystemProduct.build(ts, translate("G F goal"))
+    firsts = [product.pair(p)[0] for p in np.flatnonzero(product.accepting)]
+    assert firsts.index("a") < firsts.index("b")
+    naive = naive_optimal_lasso(product)
+    assert (naive.objective, naive.lasso) == (3.0, Lasso(("s",), ("a",)))
+
+
+def test_naive_optimal_lasso_takes_its_options_by_keyword_only_and_its_product_by_name_too():
+    """``beta`` and ``start`` are keyword-only (a second positional argument is a TypeError, not a beta),
+    and ``product``, the documented first parameter, may be passed by name.
+    (Survivor, full run: ``/`` for ``*`` in the signature.)"""
+    ts = IndexedSystem.from_edges("ab", [("a", "b", 1), ("b", "a", 2)], {"b": {"g"}}, initial=["a"])
+    p = SystemProduct.build(ts, translate("G F g"))
+    with pytest.raises(TypeError):
+        naive_optimal_lasso(p, 2.0)
+    assert naive_optimal_lasso(product=p, beta=2.0).objective == 1.0 + 2.0 * 3.0
