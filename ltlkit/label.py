@@ -32,8 +32,18 @@ def _popcount(c: Cube) -> int:
     return (c[0] | c[1]).bit_count()
 
 
+def _check_masks(cubes) -> None:
+    # a negative mask has infinitely many bits set: no set of letters, and the bit loops never end
+    bits = 0
+    for p, n in cubes:
+        bits |= p | n
+    if bits < 0:
+        raise OptionError(f"a label's bit masks must be >= 0, not {min(cubes, key=lambda c: min(c))}")
+
+
 def _normalize(cubes: Iterable[Cube]) -> frozenset:
     work = set(cubes)
+    _check_masks(work)
     while True:
         merged = False
         for cube in list(work):  # x&c | !x&c  ->  c
@@ -124,6 +134,8 @@ class Label:
         support = 0
         for p, n in cubes:
             support |= p | n
+        if support < 0:
+            _check_masks(cubes)
         object.__setattr__(self, "cubes", cubes)
         object.__setattr__(self, "_hash", hash(cubes))
         object.__setattr__(self, "_support", support)

@@ -83,6 +83,17 @@ def test_labels_over_a_thousand_propositions():
     assert cube.evaluate((1 << n) - 1) and not cube.evaluate((1 << n) - 2)
 
 
+@pytest.mark.parametrize("cubes", [[(0, -1)], [(-2, 0)], [(1, 0), (0, -4)], [(-8, 3)]])
+def test_a_negative_bit_mask_is_refused_at_once(cubes):
+    # a negative int has infinitely many bits set: the label's bit loops (normalising, printing) never ended
+    from ltlkit.errors import OptionError
+    with pytest.raises(OptionError, match="bit masks must be >= 0"):
+        Label(cubes)
+    if len(cubes) == 1:
+        with pytest.raises(OptionError, match="bit masks must be >= 0"):
+            Label.cube(*cubes[0])
+
+
 @pytest.mark.parametrize("text, limit", [
     ("X" * (limits.MAX_FORMULA_DEPTH + 5) + " a", "MAX_FORMULA_DEPTH"),
     ("XF" * (limits.MAX_FORMULA_DEPTH // 2 + 5) + " a", "MAX_FORMULA_DEPTH"),
