@@ -920,6 +920,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "and then it stops (where the original skips on) only at a bound whose violation is >= best's - tol; every "
      "later run has a violation >= its bound's >= that, and a cost >= 0, so none can beat best: the stop loses "
      "nothing"),
+    # the functions changed after the full run (--functions _check,_best_entry,_zero_beta,brute_force_lasso)
+    ("ltlkit/optimal.py", 'not 0 <= value != float("inf")',
+     "_check: value is a float, and 0 <= value has already refused a NaN; for a float >= 0, != inf is < inf"),
     # full run, lines 1..262
     ("ltlkit/optimal.py", "tight = np.isfinite(dv[a]) * (dv[a]",
      "_Metric.sssp: both operands are boolean arrays, and numpy's bool * bool is the bool array of & "
