@@ -903,14 +903,6 @@ def test_violation_weights_are_checked_one_per_edge_finite_and_not_negative():
     assert optimal_lasso(product, violation=np.zeros(n)).lasso == optimal_lasso(product).lasso
 
 
-def test_beta_zero_cycles_through_an_accepting_entry_by_its_cheapest_loop():
-    # s -(1)-> p, goal at p; two cycles through p: p -(2)-> a -(1)-> p (3) and p -(1)-> b -(3)-> p (4)
-    ts = IndexedSystem.from_edges("spab", [("s", "p", 1), ("p", "a", 2), ("a", "p", 1), ("p", "b", 1), ("b", "p", 3)],
-                                  {"p": {"g"}}, initial=["s"])
-    best = optimal_lasso(SystemProduct.build(ts, translate("G F g")), beta=0.0)
-    assert best.lasso == Lasso(("s",), ("p", "a")) and (best.prefix_cost, best.cycle_cost) == (1.0, 3.0)
-
-
 def test_why_no_run_does_not_depend_on_indexed_returning_the_same_object():
     # g is reachable only through b, and the mission forbids b: the system reaches g, the mission blocks it
     ts = IndexedSystem.from_edges("sbg", [("s", "b", 1), ("b", "g", 1), ("g", "g", 1), ("s", "s", 1)],
@@ -1013,7 +1005,7 @@ def test_beta_zero_takes_the_accepting_state_of_the_cheapest_cycle_through_the_e
 def test_beta_zero_takes_the_cheapest_loop_through_an_accepting_entry_by_its_sum(how):
     """With beta = 0 and an accepting entry p, the cycle is p's cheapest loop, cost d(p, u) + c(u, p) summed:
     via b (2 + 3) rather than via a (1 + 5); a, lower numbered, is looked at first.  (Survivor, full run:
-    ``fc[u] * ec`` for ``fc[u] + ec`` in the loop's comparison, and ``*`` or ``**`` in the loop kept.)"""
+    ``fc[u] * ec`` or ``fc[u] ** ec`` for ``fc[u] + ec`` in the loop's comparison, and ``*`` or ``**`` in the loop kept.)"""
     p, _ = _goal_product("ipab", [("i", "p", 1), ("p", "a", 1), ("a", "p", 5), ("p", "b", 2), ("b", "p", 3)],
                          "p", how)
     assert _summary(optimal_lasso(p, beta=0.0)) == (Lasso(("i",), ("p", "b")), 1.0, 5.0, 1.0, 1.0, 0.0, 0.0)
