@@ -965,7 +965,8 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "naive_optimal_lasso's candidates: both are boolean arrays (SystemProduct.accepting and np.isfinite's "
      "result), and on them numpy's * is the logical and"),
     ("ltlkit/optimal.py", "+        if len(path) != max_len:",
-     "brute_force_lasso's length test: max_len is checked to be an integer >= 1, dfs starts at a path of one state, and "
+     "brute_force_lasso's length test: max_len is checked to be an integer >= 1, dfs starts at a path of "
+     "one state, and "
      "extends a path by one state only below max_len, so len(path) <= max_len there and != is <"),
     # from the seed-25 and seed-26 draws
     ("ltlkit/optimal.py", "pos = [run[i] for i in range(cut + period << 1)]",

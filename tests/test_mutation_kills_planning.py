@@ -1005,7 +1005,8 @@ def test_beta_zero_takes_the_accepting_state_of_the_cheapest_cycle_through_the_e
 def test_beta_zero_takes_the_cheapest_loop_through_an_accepting_entry_by_its_sum(how):
     """With beta = 0 and an accepting entry p, the cycle is p's cheapest loop, cost d(p, u) + c(u, p) summed:
     via b (2 + 3) rather than via a (1 + 5); a, lower numbered, is looked at first.  (Survivor, full run:
-    ``fc[u] * ec`` or ``fc[u] ** ec`` for ``fc[u] + ec`` in the loop's comparison, and ``*`` or ``**`` in the loop kept.)"""
+    ``fc[u] * ec`` or ``fc[u] ** ec`` for ``fc[u] + ec`` in the loop's comparison, and ``*`` or ``**`` in the
+    loop kept.)"""
     p, _ = _goal_product("ipab", [("i", "p", 1), ("p", "a", 1), ("a", "p", 5), ("p", "b", 2), ("b", "p", 3)],
                          "p", how)
     assert _summary(optimal_lasso(p, beta=0.0)) == (Lasso(("i",), ("p", "b")), 1.0, 5.0, 1.0, 1.0, 0.0, 0.0)
