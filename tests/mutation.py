@@ -973,8 +973,33 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "run is a Lasso, whose __getitem__ is defined at every i >= 0 (the cycle repeats), so no IndexError; "
      "period >= 1 makes 2 * (cut + period) >= cut + period + 1 entries, and only pos[0 .. cut + period] are "
      "read (steps, and system_run[:cut + period] for the lasso): the extra entries are never used"),
+    # from the full run of semantics.py (d867c4b)
+    ("ltlkit/semantics.py", "+        return [not x for x in c[ -1]]", "! has one child: c[-1] is c[0]"),
+    ("ltlkit/semantics.py", "+            v = until([True] * n, c[ -1])", "F has one child: c[-1] is c[0]"),
+    ("ltlkit/semantics.py", "+            v = nexts(c[0], k >= fm.STRONG_NEXT)",
+     "k is 'X' or 'X[!]' on that branch, and only 'X[!]' >= 'X[!]'"),
+    ("ltlkit/semantics.py", "+    if k <= fm.NOT:", "'!' (0x21) sorts before every other kind: <= is =="),
+    ("ltlkit/semantics.py", "+    if k >= fm.OR:", "'|' (0x7c) sorts after every other kind: >= is =="),
+    ("ltlkit/semantics.py", "+        elif k <= fm.ALWAYS:",
+     "_propositional has handled every connective and the branches before it X, X[!] and F, so the kinds "
+     "left are G, U, R, W, M, and only 'G' <= 'G'"),
+    ("ltlkit/semantics.py", "+        elif k >= fm.WEAK_UNTIL:",
+     "the kinds left at that test are W and M (G, U, R are handled before), and 'M' < 'W'"),
+    ("ltlkit/semantics.py", "+        elif k <= fm.STRONG_RELEASE:",
+     "M is the only kind left at that test (the else after it is unreachable): <= is =="),
+    ("ltlkit/semantics.py", "+        elif k >= fm.STRONG_RELEASE:",
+     "M is the only kind left at that test (the else after it is unreachable): >= is =="),
+    ("ltlkit/semantics.py", "+        return [x is not y for x, y in zip(*c)]",
+     "every column holds bool objects (made by not, all, any, in, [True] * n, and and/or of bools), and on "
+     "the two bool singletons is not is !="),
+    ("ltlkit/semantics.py", "+        return [x is y for x, y in zip(*c)]",
+     "every column holds bool objects (made by not, all, any, in, [True] * n, and and/or of bools), and on "
+     "the two bool singletons is is =="),
+    ("ltlkit/semantics.py", "+        for _ in range( 3):  # second pass closes the cycle's fixpoint",
+     "two passes reach the least fixpoint on the cycle (a witness lies at most one turn ahead, and the "
+     "second pass starts from the first's r[start]); a third pass recomputes every r[i] from a fixpoint "
+     "and changes nothing"),
 ]
-
 
 
 PYTEST = ["-m", "pytest", "-x", "-q", "-p", "no:cacheprovider", "-p", "no:randomly"]

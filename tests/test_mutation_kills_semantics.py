@@ -227,3 +227,36 @@ def test_a_pickled_formula_with_an_unknown_kind_is_refused():
 
     with pytest.raises(ArgumentTypeError, match="not a formula kind in a pickled formula: 'nand'"):
         pickle.loads(pickle.dumps(Forged()))
+
+
+# Survivors of the full run of semantics.py (d867c4b, Spot absent).
+
+def test_a_position_outside_the_lasso_is_a_position_error_on_either_side():
+    """``-1 <= position`` read position -1 as the last one; ``position != length`` (and ``is not``)
+    let positions past the end through as an IndexError."""
+    from ltlkit.errors import PositionError
+
+    word = Lasso([{"a"}], [set()])
+    for position in (-1, -2, 3, 10):
+        with pytest.raises(PositionError, match=f"position {position} is outside the lasso's 2 positions"):
+            holds("a", word, position)
+
+
+def test_a_letter_that_is_not_iterable_is_refused_naming_its_type():
+    from ltlkit.errors import ArgumentTypeError
+    from ltlkit.semantics import letter
+
+    for value, name in [(5, "int"), (None, "NoneType"), (2.5, "float")]:
+        with pytest.raises(ArgumentTypeError) as info:
+            letter(value)
+        assert str(info.value) == f"a letter is a set of proposition names, not {name}"
+
+
+def test_an_until_at_the_last_position_of_a_finite_trace_does_not_wrap_to_the_first():
+    """LTLf's ``a U b`` at the last position is ``b`` there: nothing follows.  (Survivor: the backward
+    loop ran one index too far, to -1, and recomputed the last position from the first one.)"""
+    trace = [{"a", "b"}, {"a"}]
+    assert holds_finite("a U b", trace, position=0) is True
+    assert holds_finite("a U b", trace, position=1) is False
+    assert holds_finite("X(a U b)", trace) is False
+    assert holds_finite("F b", [{"b"}, set()], position=1) is False
