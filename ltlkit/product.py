@@ -363,7 +363,9 @@ class SystemProduct:
 
         Only the edges that enter a changed state are recomputed (the guard
         reads the label of the state entered), plus the initial states if an
-        initial system state changed.
+        initial system state changed.  A state given the label it already
+        has is no change; with no change at all, the product itself is
+        returned.
         """
         if self.labels is None:
             raise OptionError("this product does not record its system's labels")

@@ -999,6 +999,16 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "two passes reach the least fixpoint on the cycle (a witness lies at most one turn ahead, and the "
      "second pass starts from the first's r[start]); a third pass recomputes every r[i] from a fixpoint "
      "and changes nothing"),
+    # from the full run of product.py (3568c9e)
+    ("ltlkit/product.py", "+        out |= ((masks & p) >= p) & ((masks & n) == 0)",
+     "masks & p has no bit outside p, so it is at most p (letter masks and a Label's cube masks are "
+     "non-negative: a negative mask is an OptionError), and >= p is == p"),
+    ("ltlkit/product.py", "+        out |= ((masks & p) == p) & ((masks & n) <= 0)",
+     "masks & n of non-negative masks is at least 0, so <= 0 is == 0"),
+    ("ltlkit/product.py", "+            keep[1:] = (src[1:] > src[:-1]) | (dst[1:] != dst[:-1])",
+     "the edges are sorted by src first (np.lexsort's last key), so src[1:] >= src[:-1] and != is >"),
+    ("ltlkit/product.py", "+            keep[1:] = (src[1:] != src[:-1]) + (dst[1:] != dst[:-1])",
+     "both are boolean arrays, and on them numpy's + is the logical or"),
 ]
 
 

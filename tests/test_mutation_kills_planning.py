@@ -1461,3 +1461,73 @@ def test_naive_optimal_lasso_takes_its_options_by_keyword_only_and_its_product_b
     with pytest.raises(TypeError):
         naive_optimal_lasso(p, 2.0)
     assert naive_optimal_lasso(product=p, beta=2.0).objective == 1.0 + 2.0 * 3.0
+
+
+# -- survivors of the full run of product.py (3568c9e) -----------------------------------------------------
+
+def _initial_pairs(ts, aut, labels):
+    """The initial product states from the definition: (x, q) for an initial system state x and an edge
+    of the automaton's initial state to q whose guard the label of x satisfies."""
+    from ltlkit.automaton import letter_mask
+
+    return sorted((ts.states[x], e.dst) for x in ts.initial for e in aut.out(aut.initial)
+                  if e.label.evaluate(letter_mask(aut.aps, labels[x])))
+
+
+@pytest.mark.parametrize("how", ["build", "explore", "relabel"])
+def test_the_initial_states_pair_every_initial_system_state_with_the_automatons_first_steps(how):
+    # initial system states y and z (numbered 1 and 2) and the three states of X a: a product state is
+    # 3 * system state + automaton state, which `|` and `%` get wrong there.  (Survivors: x * m | e.dst in
+    # the full product, x % m + e.dst in a relabelled one.)
+    ts = IndexedSystem.from_edges("xyz", [("x", "y", 1), ("y", "z", 1), ("z", "x", 1)],
+                                  {"x": {"a"}, "z": {"a"}}, initial=["y", "z"])
+    aut = translate("X a")
+    assert aut.num_states == 3
+    labels = list(ts.labels)
+    if how == "relabel":
+        p = SystemProduct.build(ts, aut).relabel({"y": frozenset({"a"})})
+        labels[1] = frozenset({"a"})
+    else:
+        p = getattr(SystemProduct, how)(ts, aut)
+    want = _initial_pairs(ts, aut, labels)
+    assert len({x for x, _ in want}) == 2
+    assert sorted(map(p.pair, p.initial.tolist())) == want
+
+
+def test_an_initial_automaton_state_beyond_the_small_integer_cache_starts_the_product():
+    # Start: 299 and the edges of state 299 are read as separate int objects, so `is` would find no
+    # initial edge.  (Survivor: e.src is aut.initial.)
+    from ltlkit.hoa import loads
+
+    body = "".join(f"State: {q} {{0}}\n[0] {q}\n" for q in range(300))
+    aut = loads(f'HOA: v1\nStates: 300\nStart: 299\nAP: 1 "a"\nAcceptance: 1 Inf(0)\n--BODY--\n{body}--END--')
+    ts = IndexedSystem.from_edges("x", [("x", "x", 1)], {"x": {"a"}}, initial=["x"])
+    p = SystemProduct.build(ts, aut)
+    assert [p.pair(q) for q in p.initial.tolist()] == [("x", 299)]
+    assert optimal_lasso(p).lasso == Lasso([], ["x"])
+
+
+def test_an_explored_product_with_no_initial_state_has_no_accepting_state_either():
+    # (Survivor: np.zeros(1, bool) for the empty product's accepting array.)
+    ts = IndexedSystem.from_edges("xy", [("x", "y", 1), ("y", "x", 1)], {"y": {"a"}}, initial=["x"])
+    p = SystemProduct.explore(ts, translate("a"))
+    assert p.num_states == 0 and p.accepting.shape == (0,) and p.initial.shape == (0,)
+
+
+def test_relabelling_a_state_with_the_label_it_has_is_no_change():
+    # (Survivor: frozenset(lab) is not labels[i], which took an equal label for a change.)
+    ts = IndexedSystem.from_edges("xy", [("x", "y", 1), ("y", "x", 1)], {"y": {"a"}}, initial=["x"])
+    p = SystemProduct.build(ts, translate("G F a"))
+    assert p.relabel({"y": {"a"}, "x": set()}) is p
+    assert p.relabel({"y": set()}) is not p
+
+
+def test_product_fields_are_keyword_only():
+    # (Survivor: the constructor's `*` turned into `/`.)
+    ts = IndexedSystem.from_edges("xy", [("x", "y", 1), ("y", "x", 1)], {"y": {"a"}}, initial=["x"])
+    p = SystemProduct.build(ts, translate("G F a"))
+    fields = (p.automaton, p.system_states, p.system_index, p.automaton_state, p.src, p.dst, p.cost, p.initial)
+    with pytest.raises(TypeError):
+        SystemProduct(*fields)
+    names = ("automaton", "system_states", "system_index", "automaton_state", "src", "dst", "cost", "initial")
+    assert SystemProduct(**dict(zip(names, fields))).num_states == p.num_states
