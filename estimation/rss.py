@@ -109,7 +109,12 @@ class RSSModel:
         return float(np.floor(m + self.sigma * rng.standard_normal()))
 
     def plausible(self, reading: float) -> bool:
-        """Whether a reading is finite and within what the model can produce (± 10 sigma)."""
+        """Whether a reading is a finite integer within what the model can produce, ± 10 sigma.
+
+        The range runs from the reading at 1 µm with full gain to the
+        reading at 10⁶ m with the beam's weakest gain (zero, read as 1e-300,
+        where the beam holds a null).
+        """
         if not np.isfinite(reading):
             return False
         hi = 10 * (np.log10(self.c) - self.alpha * np.log10(1e-6)) + 10 * self.sigma

@@ -1009,6 +1009,15 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "the edges are sorted by src first (np.lexsort's last key), so src[1:] >= src[:-1] and != is >"),
     ("ltlkit/product.py", "+            keep[1:] = (src[1:] != src[:-1]) + (dst[1:] != dst[:-1])",
      "both are boolean arrays, and on them numpy's + is the logical or"),
+    # from the full run of estimation/rss.py (3568c9e)
+    ("estimation/rss.py", "if not self.in_range(pose, src)[ -1]:", "src holds one source: [-1] is [0]"),
+    ("estimation/rss.py", "bearing = (np.arctan2(dy, dx) - theta - np.pi) % (2 * np.pi) - np.pi",
+     "x + pi and x - pi differ by 2 pi, so they are equal modulo 2 pi; in floats the two bearings differ "
+     "by a rounding of a few ulps (1e-15 rad), far below anything the model's readings (quantised to 1 dB, "
+     "noise of 5 dB²) or a test with a tolerance can tell"),
+    ("estimation/rss.py", "+        g = np.where(np.abs(bearing) < beam, np.cos(self.lam * bearing) ** 2,",
+     "at |bearing| == beam both branches are cos(lam * beam) ** 2 (cos is even, and lam * -beam is "
+     "-(lam * beam) exactly), so the gain is the same on the edge"),
 ]
 
 

@@ -291,3 +291,36 @@ def test_the_highest_plausible_reading_is_plausible():
     model = RSSModel(c=1.0, alpha=1.0, noise_variance=1.0)
     assert float(model.expected((0.0, 0.0, 0.0), np.array([[1e-6, 0.0]]))[0]) + 10 * model.sigma == 70.0
     assert model.plausible(70.0) and not model.plausible(71.0)
+
+
+# -- survivors of the full run of estimation/rss.py (3568c9e) ----------------------------------------------
+
+def test_a_source_exactly_at_max_range_is_heard_and_one_beyond_is_not():
+    # "beyond this distance no reading arrives": at the distance itself one does (3-4-5 is exact in floats).
+    # (Survivor: hypot(...) < max_range.)
+    model = RSSModel(max_range=5.0)
+    pose = (0.0, 0.0, 0.0)
+    assert model.in_range(pose, np.array([[3.0, 4.0], [3.0, 4.000001]])).tolist() == [True, False]
+    assert np.isfinite(model.sample(pose, (3.0, 4.0), np.random.default_rng(1)))
+    assert math.isnan(model.sample(pose, (3.0, 4.000001), np.random.default_rng(1)))
+
+
+def test_the_model_is_a_frozen_hashable_value():
+    # (Survivor: @dataclass(frozen=False).)
+    import dataclasses
+
+    model = RSSModel()
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        model.alpha = 3.0
+    assert hash(model) == hash(RSSModel()) and {model: 1}[RSSModel()] == 1
+
+
+def test_the_plausible_readings_start_exactly_at_the_reading_a_million_metres_away():
+    # plausible's floor is 10 (log10 c - alpha log10 1e6 + log10 1e-300) - 10 sigma with a null inside the
+    # beam (lam phi = 120 degrees); with c = 1 and R = 1 that is -60 alpha - 3010: exactly -3040 for
+    # alpha = 1/2, and 2e-6 above it for alpha a little under.  (Survivors: lo < reading, and the floor
+    # taken at 1,000,001 m, 4e-7 decades farther.)
+    exact = RSSModel(c=1.0, alpha=0.5, beam=60.0, noise_variance=1.0)
+    assert exact.plausible(-3040.0) and not exact.plausible(-3041.0)
+    above = RSSModel(c=1.0, alpha=(30 - 2e-6) / 60, beam=60.0, noise_variance=1.0)
+    assert not above.plausible(-3040.0) and above.plausible(-3039.0)
