@@ -1018,6 +1018,13 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("estimation/rss.py", "+        g = np.where(np.abs(bearing) < beam, np.cos(self.lam * bearing) ** 2,",
      "at |bearing| == beam both branches are cos(lam * beam) ** 2 (cos is even, and lam * -beam is "
      "-(lam * beam) exactly), so the gain is the same on the edge"),
+    # from the full run of estimation/particle_filter.py (3568c9e)
+    ("estimation/particle_filter.py", '+        if self.likelihood <= "gaussian":',
+     "__init__ has checked that likelihood is 'quantized' or 'gaussian', and 'quantized' sorts after "
+     "'gaussian': <= is =="),
+    ("estimation/particle_filter.py", "+        cdf[-1] = 2.0",
+     "the positions (u + i) / n with u < 1 are at most 1.0 (after rounding), so searchsorted finds the same "
+     "index with any last value >= 1: 2.0 works as 1.0 does"),
 ]
 
 

@@ -108,9 +108,12 @@ def test_silence_rules_out_the_particles_in_range():
     assert np.allclose(w[~heard], 1.0 / (~heard).sum()) or pf.resamples == 1
 
 
-@pytest.mark.parametrize("rejuvenation", ["liu-west", "roughening", None])
-def test_resampling_is_systematic_with_the_documented_rejuvenation(rejuvenation):
-    pf = ParticleFilter([[0, 4], [-1, 1]], n=50, rejuvenation=rejuvenation, shrinkage=0.9, roughening=0.3,
+@pytest.mark.parametrize("rejuvenation, a", [("liu-west", 0.9), ("liu-west", 0.3), ("roughening", 0.9), (None, 0.9)])
+def test_resampling_is_systematic_with_the_documented_rejuvenation(rejuvenation, a):
+    # a = 0.3, where 1 % a is not 1 - a (they agree for a > 1/2), and the option spelled by a string built
+    # at run time, not the literal.  (Survivors of the full run: 1 % a, `rejuvenation is "roughening"`.)
+    spelled = None if rejuvenation is None else "".join(list(rejuvenation))
+    pf = ParticleFilter([[0, 4], [-1, 1]], n=50, rejuvenation=spelled, shrinkage=a, roughening=0.3,
                         rng=np.random.default_rng(7))
     w = np.random.default_rng(3).random(50) ** 4
     pf.log_w = np.log(w / w.sum())
@@ -120,7 +123,6 @@ def test_resampling_is_systematic_with_the_documented_rejuvenation(rejuvenation)
     cdf[-1] = 1.0
     pts = pf.particles[np.searchsorted(cdf, positions)]
     if rejuvenation == "liu-west":
-        a = 0.9
         cov = np.cov(pts.T) + 1e-12 * np.eye(2)
         pts = a * pts + (1 - a) * pts.mean(axis=0) + twin.multivariate_normal(np.zeros(2), (1 - a * a) * cov, 50)
     elif rejuvenation == "roughening":
@@ -148,7 +150,7 @@ def test_the_documented_rss_model_defaults():
     assert m.sigma == math.sqrt(5.0)
 
 
-@pytest.mark.parametrize("shrinkage", [0.0, -0.5, 1.0])
+@pytest.mark.parametrize("shrinkage", [0.0, -0.5, 1.0, 1.5])
 def test_shrinkage_outside_zero_one_is_refused(shrinkage):
     with pytest.raises(OptionError):
         ParticleFilter([[0, 1], [0, 1]], shrinkage=shrinkage, rng=np.random.default_rng(0))
@@ -324,3 +326,29 @@ def test_the_plausible_readings_start_exactly_at_the_reading_a_million_metres_aw
     assert exact.plausible(-3040.0) and not exact.plausible(-3041.0)
     above = RSSModel(c=1.0, alpha=(30 - 2e-6) / 60, beam=60.0, noise_variance=1.0)
     assert not above.plausible(-3040.0) and above.plausible(-3039.0)
+
+
+# -- survivors of the full run of estimation/particle_filter.py (3568c9e) ----------------------------------
+
+def test_an_ess_exactly_at_the_threshold_does_not_resample():
+    # "resample when the ESS falls below ess_threshold * n": silence rules out the two particles in range,
+    # leaving weights 1/2, 1/2, so the ESS is 2.0 exactly, half of n = 4.  (Survivor: ess() <= ....)
+    pf = ParticleFilter([[0, 10], [0, 10]], n=4, model=RSSModel(max_range=1.0), rng=np.random.default_rng(1))
+    pf.particles = np.array([[0.5, 0.0], [0.5, 0.1], [5.0, 5.0], [6.0, 6.0]])
+    assert pf.update((0.0, 0.0, 0.0), float("nan"))
+    assert pf.ess() == 2.0 and pf.resamples == 0 and pf.weights.tolist() == [0.0, 0.0, 0.5, 0.5]
+
+
+def test_systematic_resampling_survives_a_cdf_that_rounds_short_of_one():
+    # ten weights exp(-log 10) sum to 0.9999999999999998, while a uniform draw just under 1 puts the last
+    # position at 1.0: without cdf[-1] = 1 it would index past the last particle.  (Survivor: cdf[not 1].)
+    class LastDraw(np.random.Generator):
+        def random(self, *args, **kwargs):
+            return 1 - 2.0 ** -53 if not args and not kwargs else super().random(*args, **kwargs)
+
+    pf = ParticleFilter([[0, 1], [0, 1]], n=10, rejuvenation=None, rng=LastDraw(np.random.PCG64(1)))
+    assert np.cumsum(pf.weights)[-1] < 1.0
+    before = pf.particles.copy()
+    pf._resample()
+    assert pf.resamples == 1 and (pf.particles == before).all(axis=1).any()
+    assert np.array_equal(pf.particles[-1], before[-1])
