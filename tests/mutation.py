@@ -1025,6 +1025,8 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("estimation/particle_filter.py", "+        cdf[-1] = 2.0",
      "the positions (u + i) / n with u < 1 are at most 1.0 (after rounding), so searchsorted finds the same "
      "index with any last value >= 1: 2.0 works as 1.0 does"),
+    ("estimation/particle_filter.py", "if np.isfinite(top) else +np.inf",
+     "as the `else np.inf` entry: total is only read by np.isfinite(total) on that branch"),
 ]
 
 

@@ -352,3 +352,31 @@ def test_systematic_resampling_survives_a_cdf_that_rounds_short_of_one():
     pf._resample()
     assert pf.resamples == 1 and (pf.particles == before).all(axis=1).any()
     assert np.array_equal(pf.particles[-1], before[-1])
+
+
+def test_systematic_resampling_of_equal_weights_keeps_every_particle_once():
+    # one position falls in each particle's slot of the CDF.  (Survivor: cdf[-0] = 1.0, which sent the
+    # positions of the second slot to the first particle.)
+    pf = ParticleFilter([[0, 1], [0, 1]], n=4, rejuvenation=None, rng=np.random.default_rng(3))
+    before = pf.particles.copy()
+    pf._resample()
+    assert np.array_equal(pf.particles, before)
+
+
+def test_the_prior_is_uniform_over_the_bounds_drawn_from_rng():
+    # (Survivor: lo + (hi - lo) ** u, which is no uniform draw.)
+    pf = ParticleFilter([[0, 4], [-1, 1]], n=500, rng=np.random.default_rng(5))
+    u = np.random.default_rng(5).random((500, 2))
+    assert np.array_equal(pf.particles, np.array([0.0, -1.0]) + np.array([4.0, 2.0]) * u)
+
+
+def test_the_gaussian_likelihood_is_chosen_by_an_equal_string_too():
+    # (Survivor: `self.likelihood is "gaussian"`, which took a string built at run time for "quantized".)
+    pose, reading = (0.0, 0.0, 0.0), -40.0
+    literal = ParticleFilter([[1, 5], [1, 5]], n=20, likelihood="gaussian", rng=np.random.default_rng(4))
+    spelled = ParticleFilter([[1, 5], [1, 5]], n=20, likelihood="".join(list("gaussian")),
+                             rng=np.random.default_rng(4))
+    m = literal.model.expected(pose, literal.particles)
+    want = -0.5 * ((reading - np.floor(m)) / literal.model.sigma) ** 2
+    assert np.allclose(literal.log_likelihood(pose, reading), want)
+    assert np.array_equal(spelled.log_likelihood(pose, reading), literal.log_likelihood(pose, reading))
