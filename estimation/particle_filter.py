@@ -67,7 +67,8 @@ class ParticleFilter:
     rejuvenation : {"liu-west", "roughening", None}
         Keeps the cloud from collapsing after resampling: Liu–West shrinkage
         toward the mean with kernel noise (``shrinkage`` ``a``, kernel
-        variance ``(1 - a²) Σ``), or roughening (Gaussian jitter scaled to the
+        variance ``(1 - a²) Σ``, where ``Σ`` is the cloud's covariance plus
+        ``1e-12 I``, so a cloud collapsed to a point spreads again), or roughening (Gaussian jitter scaled to the
         cloud's extent, ``roughening`` factor ``K``).
     shrinkage : float
         Liu–West's ``a`` in (0, 1) (0.98).

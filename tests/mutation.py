@@ -1027,6 +1027,11 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "index with any last value >= 1: 2.0 works as 1.0 does"),
     ("estimation/particle_filter.py", "if np.isfinite(top) else +np.inf",
      "as the `else np.inf` entry: total is only read by np.isfinite(total) on that branch"),
+    ("estimation/particle_filter.py", "+            cov = np.cov(pts.T) - 1e-12 * np.eye(2)",
+     "numpy's multivariate_normal draws through the SVD, whose singular values are the eigenvalues' "
+     "magnitudes, and checks semi-definiteness with a tolerance of 1e-8: on a collapsed direction -1e-12 "
+     "gives noise of the same variance as +1e-12, and elsewhere it moves a covariance many orders larger "
+     "by 2e-12 (the draws agree to about 1e-12, as the systematic-resampling test's tolerance shows)"),
 ]
 
 

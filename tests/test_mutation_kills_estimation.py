@@ -7,6 +7,7 @@ relative to the heading, wrapped into [-pi, pi).
 
 import copy
 import math
+import warnings
 
 import numpy as np
 import pytest
@@ -380,3 +381,19 @@ def test_the_gaussian_likelihood_is_chosen_by_an_equal_string_too():
     want = -0.5 * ((reading - np.floor(m)) / literal.model.sigma) ** 2
     assert np.allclose(literal.log_likelihood(pose, reading), want)
     assert np.array_equal(spelled.log_likelihood(pose, reading), literal.log_likelihood(pose, reading))
+
+
+def test_liu_west_spreads_a_collapsed_cloud_by_the_regularised_kernel():
+    # every weight on one particle: the resampled cloud is that point, whose covariance 0 is regularised to
+    # 1e-12 I, so the kernel noise is isotropic with variance (1 - a²) 1e-12 in each coordinate, and no
+    # warning.  (Survivor: np.eye(1), which broadcast 1e-12 into the off-diagonal too and drew the same
+    # noise in x and y.)
+    pf = ParticleFilter([[0, 10], [0, 10]], n=2000, shrinkage=0.6, rng=np.random.default_rng(8))
+    pf.particles[0] = (5.0, 5.0)
+    pf.log_w = np.where(np.arange(2000) == 0, 0.0, -np.inf)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        pf._resample()
+    d = (pf.particles - 5.0) / math.sqrt((1 - 0.36) * 1e-12)
+    assert np.allclose(d.var(axis=0), 1.0, atol=0.1)
+    assert abs(np.corrcoef(d.T)[0, 1]) < 0.1
