@@ -150,10 +150,10 @@ def loads(text: str) -> Automaton:
     >>> loads(dumps(translate("G F a"))).num_states
     2
     """
-    auts = loads_all(text)
-    if len(auts) != 1:
-        raise HOAError(f"expected one automaton, found {len(auts)}", 1)
-    return auts[0]
+    trees = _parse(text).children
+    if len(trees) != 1:  # the grammar reads at least one
+        raise HOAError(f"expected one automaton, found {len(trees)}; the second begins here", _line(trees[1]))
+    return _automaton(trees[0])
 
 
 def _read_stream(stream: IO[str]) -> str:
@@ -228,6 +228,11 @@ def loads_all(text: str) -> list[Automaton]:
     >>> [a.name for a in loads_all(dumps(translate("a")) + dumps(translate("G b")))]
     ['a', 'Gb']
     """
+    return [_automaton(t) for t in _parse(text).children]
+
+
+def _parse(text: str) -> Tree:
+    """The parse tree of a HOA text: its children are the automata, one at least."""
     if not isinstance(text, str):
         raise ArgumentTypeError(f"HOA text must be a str, not {type(text).__name__}"
                                 + ("; decode it first (data.decode('utf-8'))" if isinstance(text, bytes) else ""))
@@ -243,7 +248,7 @@ def loads_all(text: str) -> list[Automaton]:
         raise HOAError(f"unexpected {str(e.token)!r} at column {e.token.column}", e.token.line) from None
     except UnexpectedInput as e:  # pragma: no cover
         raise HOAError(str(e).splitlines()[0], getattr(e, "line", 1)) from None
-    return [_automaton(t) for t in tree.children]
+    return tree
 
 
 def _line(node) -> int:

@@ -1032,6 +1032,25 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "magnitudes, and checks semi-definiteness with a tolerance of 1e-8: on a collapsed direction -1e-12 "
      "gives noise of the same variance as +1e-12, and elsewhere it moves a covariance many orders larger "
      "by 2e-12 (the draws agree to about 1e-12, as the systematic-resampling test's tolerance shows)"),
+    # from the full run of ltlkit/hoa.py (3568c9e)
+    ("ltlkit/hoa.py", '+        elif isinstance(node, Tree) and node.data <= "a_or":',
+     "the nodes left at that test are a_or and hoa.lark's parenthesised aatom, and 'aatom' sorts after "
+     "'a_or' ('a' is 0x61, '_' 0x5f): <= is =="),
+    ("ltlkit/hoa.py", '+        if item.data <= "alias":',
+     "a header item is an acceptance (handled the line before), an alias or an item, and 'item' sorts "
+     "after 'alias': <= is =="),
+    ("ltlkit/hoa.py", '+        elif d <= "l_alias":',
+     "the nodes left at that test are l_alias, l_or, l_and, l_not, lneg and label, and all but 'l_alias' "
+     "sort after it ('l_and' by 'n' > 'l'; 'lneg' and 'label' by 'n', 'a' > '_'): <= is =="),
+    ("ltlkit/hoa.py", "+    while i != len(body):",
+     "i grows by one, or by two past a backslash, and hoa.lark's STRING never ends in a lone backslash, "
+     "so i never steps over len(body): != is <"),
+    ("ltlkit/hoa.py", "+    except CosmicRayTestingException as e:  # pragma: no cover",
+     "the safety net never runs: every condition Automaton refuses (duplicate propositions, no state or "
+     "no initial state, an initial state, edge, label or mark out of range, differing state marks) is "
+     "refused above with an HOAError"),
+    ("ltlkit/hoa.py", '+            if len(values) != 1 or values[ -1].type != "INT":',
+     "values[-1] is read only when len(values) == 1 (the `or` stops before it otherwise): it is values[0]"),
 ]
 
 

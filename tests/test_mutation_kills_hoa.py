@@ -4,7 +4,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from ltlkit import Automaton, Label, hoa
+from ltlkit import Automaton, Label, hoa, translate
 from ltlkit.errors import HOAError, HOALimitError
 from ltlkit.limits import MAX_HOA_APS, MAX_HOA_STATES
 from ltlkit.strategies import automata
@@ -376,3 +376,15 @@ def test_an_out_of_range_initial_state_is_reported_on_its_start_line():
     with pytest.raises(HOAError, match="state 5 is out of range") as info:
         hoa.loads(text)
     assert info.value.line == 3
+
+
+# -- survivors of the full run of ltlkit/hoa.py (3568c9e) --------------------------------------------------
+
+def test_several_automata_where_one_is_expected_are_reported_where_the_second_begins():
+    # (Survivor: the error's line 1 turned into 0; the line is now the second automaton's first.)
+    one = hoa.dumps(translate("G F a"))
+    text = one + "\n/* and another */\n" + hoa.dumps(translate("F b"))
+    with pytest.raises(HOAError, match="expected one automaton, found 2; the second begins here") as info:
+        hoa.loads(text)
+    assert info.value.line == one.count("\n") + 3
+    assert [a.name for a in hoa.loads_all(text)] == ["GFa", "Fb"]
