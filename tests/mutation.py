@@ -1051,6 +1051,44 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "refused above with an HOAError"),
     ("ltlkit/hoa.py", '+            if len(values) != 1 or values[ -1].type != "INT":',
      "values[-1] is read only when len(values) == 1 (the `or` stops before it otherwise): it is values[0]"),
+    ("ltlkit/hoa.py", "+                raise HOALimitError(f\"States: {_shown(values[ -1])}",
+     "the line before has refused len(values) != 1: values[-1] is values[0]"),
+    ("ltlkit/hoa.py", '+            starts.append(_state_number(values[ -1], "initial state"))',
+     "the line before has refused len(values) != 1: values[-1] is values[0]"),
+    ("ltlkit/hoa.py", '+            if str(node.children[ -1]) != "t":',
+     "an a_bool node has one child, its BOOL: children[-1] is children[0]"),
+    ("ltlkit/hoa.py", '+        raise HOAError(str(e).splitlines()[ -1], getattr(e, "line", 1)) from None',
+     "the branch never runs: the LALR parser raises only UnexpectedCharacters and UnexpectedToken (with "
+     "$END at the end of the input), both handled before (pragma: no cover)"),
+    ("ltlkit/hoa.py", "+            if len(c[0]) > 10 or int(c[0]) >= num_aps:",
+     "the length test only spares int() a long digit string: a number of 10 digits is at least 10**9, "
+     "above any declared count (MAX_HOA_APS is 10,000), so int(c[0]) >= num_aps refuses it with the same "
+     "message"),
+    ("ltlkit/hoa.py", "+            if len(c[0]) > 8 or int(c[0]) >= num_aps:",
+     "as the `len(c[0]) > 10` entry: a number of 9 digits is at least 10**8, above any declared count, and "
+     "int(c[0]) >= num_aps refuses it with the same message"),
+    ("ltlkit/hoa.py", "+            values.append(Label.literal(int(c[ -1])))",
+     "an l_var node has one child, its INT: c[-1] is c[0]"),
+    ("ltlkit/hoa.py", "+            if len(values[0]) > 9 or int(values[ -1]) > MAX_HOA_STATES:",
+     "the line before has refused len(values) != 1: values[-1] is values[0]"),
+    ("ltlkit/hoa.py", "+            if len(values[0]) > 10 or int(values[0]) > MAX_HOA_STATES:",
+     "the length test only spares int() a long digit string: 10 digits are at least 10**9, above "
+     "MAX_HOA_STATES (1,000,000), so the comparison refuses them with the same HOALimitError"),
+    ("ltlkit/hoa.py", '+            name = _unquote(str(values[0])) if values and values[0].type >= "STRING" else None',
+     "a header value's token type is INT, STRING, IDENT, BOOL, ANAME, LPAR, RPAR, AND, OR or NOT (hoa.lark's "
+     "value), and only STRING sorts at or after 'STRING': >= is =="),
+    ("ltlkit/hoa.py", "+            if len(targets) > 1:",
+     "hoa.lark's edge has at least one INT target, so len(targets) >= 1 and != 1 is > 1"),
+    ("ltlkit/hoa.py", '+                if isinstance(p, Tree) and p.data <= "accsig":',
+     "after the label is taken off, an edge's only tree is its accsig (edge: label? INT (AND INT)* accsig?): "
+     "<= is =="),
+    ("ltlkit/hoa.py", "+        for k in kids[ 0:]:",
+     "kids[0] is the state's number, a Token, which both loops skip (they read only accsig or edge trees)"),
+    ("ltlkit/hoa.py", '+        if item.data <= "acceptance":',
+     "a header item is an acceptance, an alias or an item, and 'alias' and 'item' sort after 'acceptance': "
+     "<= is =="),
+    ("ltlkit/hoa.py", '+            if str(node.children[0]) < "t":',
+     "an a_bool's BOOL is 't' or 'f', and 'f' < 't': < is !="),
 ]
 
 

@@ -388,3 +388,70 @@ def test_several_automata_where_one_is_expected_are_reported_where_the_second_be
         hoa.loads(text)
     assert info.value.line == one.count("\n") + 3
     assert [a.name for a in hoa.loads_all(text)] == ["GFa", "Fb"]
+
+
+def test_the_deterministic_property_is_written_exactly_for_deterministic_automata():
+    # (Survivor: `if not aut.is_deterministic()`.)
+    nondet = Automaton(aps=["a"], num_states=2, initial=0, num_sets=1, state_based=True,
+                       edges=[(0, 0, Label.true(), ()), (0, 1, Label.literal(0), ()), (1, 1, Label.true(), (0,))])
+    for aut in (translate("G F a"), nondet):
+        props = next(line for line in hoa.dumps(aut).splitlines() if line.startswith("properties:")).split()
+        assert ("deterministic" in props) == aut.is_deterministic()
+    assert not nondet.is_deterministic()
+
+
+def test_bytes_are_refused_with_the_advice_to_decode_them_and_nothing_else_is():
+    # (Survivor: the advice given to every type but bytes.)
+    from ltlkit.errors import ArgumentTypeError
+
+    with pytest.raises(ArgumentTypeError) as info:
+        hoa.loads(b"HOA: v1")
+    assert str(info.value) == "HOA text must be a str, not bytes; decode it first (data.decode('utf-8'))"
+    with pytest.raises(ArgumentTypeError) as info:
+        hoa.loads(5)
+    assert str(info.value) == "HOA text must be a str, not int"
+
+
+_HEAD = 'HOA: v1\nStates: 1\nStart: 0\nAP: 1 "a"\n'
+
+
+def test_an_unknown_lower_case_header_is_optional_and_read_past():
+    # by the spec, headers that begin with a lower-case letter may be ignored.  (Survivor: `or` for `and`,
+    # which refused every header but acc-name, tool and properties.)
+    aut = hoa.loads(_HEAD + "controllable-AP: 0\nspot-state-player: 0\nAcceptance: 1 Inf(0)\n--BODY--\n"
+                    "State: 0 {0}\n[0] 0\n--END--")
+    assert aut.num_states == 1 and aut.aps == ("a",)
+    with pytest.raises(HOAError, match="unsupported header Controllable-AP:"):
+        hoa.loads(_HEAD + "Controllable-AP: 0\nAcceptance: 1 Inf(0)\n--BODY--\nState: 0 {0}\n[0] 0\n--END--")
+
+
+def test_three_hundred_distinct_acceptance_sets_are_distinct():
+    # two counts of 300 are equal ints but not the same object.  (Survivor: len(set(sets)) is not len(sets).)
+    cond = "&".join(f"Inf({i})" for i in range(300))
+    marks = " ".join(map(str, range(300)))
+    aut = hoa.loads(_HEAD + f"Acceptance: 300 {cond}\n--BODY--\nState: 0 {{{marks}}}\n[0] 0\n--END--")
+    assert aut.num_sets == 300
+    with pytest.raises(HOAError, match="acceptance sets must be distinct"):
+        hoa.loads(_HEAD + f"Acceptance: 300 {cond}&Inf(0)\n--BODY--\nState: 0\n[0] 0\n--END--")
+
+
+def test_an_ap_count_of_thousands_of_digits_is_a_limit_error_not_a_value_error():
+    # int() refuses strings of more than 4,300 digits with a ValueError; the length test comes first.
+    # (Survivor: len(values[0]) == 9 for > 9.)
+    with pytest.raises(HOALimitError, match="MAX_HOA_APS"):
+        hoa.loads(f"HOA: v1\nStates: 1\nStart: 0\nAP: {'9' * 5000}\nAcceptance: 0 t\n--BODY--\n--END--")
+
+
+def test_a_label_may_not_name_the_proposition_one_past_the_last():
+    # (Survivor: int(c[0]) > num_aps, which let [1] through with one proposition declared.)
+    with pytest.raises(HOAError, match="label uses proposition 1 but only 1 are declared") as info:
+        hoa.loads(_HEAD + "Acceptance: 0 t\n--BODY--\nState: 0\n[1] 0\n--END--")
+    assert info.value.line == 8
+
+
+def test_the_largest_start_state_is_checked_against_states_whatever_the_order():
+    # (Survivor: the range check took the last Start: line, not the largest state.)
+    text = "HOA: v1\nStates: 2\nStart: 5\nStart: 0\nAcceptance: 0 t\n--BODY--\nState: 0\n[t] 0\n--END--\n"
+    with pytest.raises(HOAError, match="state 5 is out of range: States: is 2") as info:
+        hoa.loads(text)
+    assert info.value.line == 3
