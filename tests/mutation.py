@@ -1089,6 +1089,11 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "<= is =="),
     ("ltlkit/hoa.py", '+            if str(node.children[0]) < "t":',
      "an a_bool's BOOL is 't' or 'f', and 'f' < 't': < is !="),
+    ("ltlkit/hoa.py", "+                raise HOAError(f\"label uses proposition {str(c[ -1])[:12]}",
+     "an l_var node has one child, its INT: c[-1] is c[0]"),
+    ("ltlkit/hoa.py", "+            if len(edges) == MAX_HOA_EDGES:",
+     "edges starts empty and grows by one append at a time, each after this test, so its length meets the "
+     "(non-negative) limit exactly before it could pass it: >= is =="),
 ]
 
 

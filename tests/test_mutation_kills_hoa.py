@@ -455,3 +455,11 @@ def test_the_largest_start_state_is_checked_against_states_whatever_the_order():
     with pytest.raises(HOAError, match="state 5 is out of range: States: is 2") as info:
         hoa.loads(text)
     assert info.value.line == 3
+
+
+def test_an_ap_header_of_9999_names_is_within_the_limit():
+    # (Survivor: len(values) ^ 1 for len(values) - 1, which counted 10,001 names for the 9,999 given.)
+    names = " ".join(f'"p{i}"' for i in range(9999))
+    aut = hoa.loads(f"HOA: v1\nStates: 1\nStart: 0\nAP: 9999 {names}\nAcceptance: 0 t\n--BODY--\n"
+                    "State: 0\n[t] 0\n--END--")
+    assert len(aut.aps) == 9999 and aut.aps[-1] == "p9998"
