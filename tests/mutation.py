@@ -1094,6 +1094,44 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/hoa.py", "+            if len(edges) == MAX_HOA_EDGES:",
      "edges starts empty and grows by one append at a time, each after this test, so its length meets the "
      "(non-negative) limit exactly before it could pass it: >= is =="),
+    ("ltlkit/hoa.py", '+        if e.token.type <= "$END":',
+     "lark's terminal names are upper-case letters, digits and underscores, which all sort after '$' "
+     "(0x24): only $END is <= '$END'"),
+    ("ltlkit/hoa.py", '+    if str(end) <= "--ABORT--":',
+     "END_MARK is '--END--' or '--ABORT--', and '--END--' sorts after '--ABORT--' ('E' > 'A'): <= is =="),
+    ("ltlkit/hoa.py", '+            values.append(Label.true() if str(c[0]) >= "t" else Label.false())',
+     "an l_bool's BOOL is 't' or 'f', and 'f' < 't': >= is =="),
+    ("ltlkit/hoa.py", '+            if not (isinstance(k, Tree) and k.data >= "edge"):',
+     "the trees after a state's number are its accsig and its edges, and 'accsig' < 'edge': >= is =="),
+    ("ltlkit/hoa.py", '+                if isinstance(p, Tree) and p.data is not "accsig":',
+     "lark's Tree.data is a Token (a str subclass), never the literal's object, so `is not` is always true "
+     "and the test is isinstance(p, Tree) alone; after the label is taken off, the only tree among an "
+     "edge's parts is its accsig"),
+    ("ltlkit/hoa.py", "+    if len(trees) > 1:  # the grammar reads at least one",
+     "hoa.lark's automata is automaton+, so len(trees) >= 1 and != 1 is > 1"),
+    ("ltlkit/hoa.py", "+    if len(tok) > 8 or int(tok) >= MAX_HOA_STATES:",
+     "the length test only spares int() a long digit string: 9 digits are at least 10**8, above "
+     "MAX_HOA_STATES (1,000,000), so the comparison refuses them with the same HOALimitError"),
+    ("ltlkit/hoa.py", "+            name = str(c[ -1])", "an l_alias node has one child, its ANAME: c[-1] is c[0]"),
+    ("ltlkit/hoa.py", '+                raise HOAError(f"undefined alias {name}", c[ -1].line)',
+     "an l_alias node has one child, its ANAME: c[-1] is c[0]"),
+    ("ltlkit/hoa.py", "+                values.append(~args[ -1])",
+     "an l_not node has one tree child, so args holds one label: args[-1] is args[0]"),
+    ("ltlkit/hoa.py", "+            num_states = int(values[ -1])",
+     "the lines before have refused len(values) != 1: values[-1] is values[0]"),
+    ("ltlkit/hoa.py", "+                parts = parts[ 0:]",
+     "keeping the label tree in parts changes nothing after: the targets are INT tokens and the marks come "
+     "from trees whose data is 'accsig', and the label's is 'label'"),
+    ("ltlkit/hoa.py", "+    initial = starts[ -1]",
+     "with one Start: starts[-1] is starts[0]; with several, the next lines replace initial by a fresh state"),
+    ("ltlkit/hoa.py", "+    elif k <= 1:",
+     "k is num_sets, at least 0 (Automaton refuses fewer), and k == 0 is handled before: <= 1 is == 1"),
+    ("ltlkit/hoa.py", '+            targets = [p for p in parts if isinstance(p, Token) and p.type <= "INT"]',
+     "an edge's tokens after its label are INT targets and the AND between them; counting the ANDs as well "
+     "leaves one target alone and several (with ANDs) as several, refused with the same message, and "
+     "(target,) is read only when there is one"),
+    ("ltlkit/hoa.py", "+        raise HOAError(str(e), _line(body) and 1) from None",
+     "as the `except CosmicRayTestingException` entry: the safety net never runs"),
 ]
 
 

@@ -463,3 +463,40 @@ def test_an_ap_header_of_9999_names_is_within_the_limit():
     aut = hoa.loads(f"HOA: v1\nStates: 1\nStart: 0\nAP: 9999 {names}\nAcceptance: 0 t\n--BODY--\n"
                     "State: 0\n[t] 0\n--END--")
     assert len(aut.aps) == 9999 and aut.aps[-1] == "p9998"
+
+
+def test_an_ap_header_naming_more_propositions_than_it_declares_is_refused():
+    # (Survivor: len(names) < int(values[0]), which let more names than the count through.)
+    with pytest.raises(HOAError, match="AP: declares 1 propositions but names 2") as info:
+        hoa.loads('HOA: v1\nStates: 1\nStart: 0\nAP: 1 "a" "b"\nAcceptance: 0 t\n--BODY--\nState: 0\n[t] 0\n--END--')
+    assert info.value.line == 4
+
+
+def test_a_proposition_name_of_300_characters_round_trips():
+    # the unquoting loop's index passes 256, where equal ints are other objects.  (Survivor: while i is not
+    # len(body).)
+    name = "p" * 150 + '\\"' + "q" * 150
+    aut = hoa.loads(f'HOA: v1\nStates: 1\nStart: 0\nAP: 1 "{name}"\nAcceptance: 0 t\n--BODY--\nState: 0\n[0] 0\n'
+                    "--END--")
+    assert aut.aps == ("p" * 150 + '"' + "q" * 150,)
+    assert hoa.loads(hoa.dumps(aut)).aps == aut.aps
+
+
+def test_a_label_with_operators_nested_on_the_right_reads_its_own_operands():
+    # the operands of each operator are the last values on the stack; a second conjunction and negations
+    # under a disjunction sit above earlier values.  (Survivor: values[len(values) >> len(kids):].)
+    aut = hoa.loads('HOA: v1\nStates: 1\nStart: 0\nAP: 2 "a" "b"\nAcceptance: 0 t\n--BODY--\nState: 0\n'
+                    "[0&1 | !0&!1] 0\n--END--")
+    (edge,) = aut.edges
+    assert [edge.label.evaluate(m) for m in range(4)] == [True, False, False, True]
+
+
+def test_the_edge_limit_holds_above_the_small_integer_cache(monkeypatch):
+    # (Survivor: len(edges) is MAX_HOA_EDGES, which the existing limit of 3 (a cached int) let pass.)
+    monkeypatch.setattr(hoa, "MAX_HOA_EDGES", int("300"))
+    head = 'HOA: v1\nStart: 0\nAP: 1 "a"\nAcceptance: 0 t\n--BODY--\nState: 0\n'
+    edges = "".join(f"[t] {q}\n" for q in range(301))
+    assert len(hoa.loads(head + edges[:edges.index("[t] 300")] + "--END--").edges) == 300
+    with pytest.raises(HOALimitError, match="MAX_HOA_EDGES") as info:
+        hoa.loads(head + edges + "--END--")
+    assert info.value.line == 7 + 300
