@@ -1132,6 +1132,11 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "(target,) is read only when there is one"),
     ("ltlkit/hoa.py", "+        raise HOAError(str(e), _line(body) and 1) from None",
      "as the `except CosmicRayTestingException` entry: the safety net never runs"),
+    ("ltlkit/hoa.py", "+            if len(c[0]) > 9 or int(c[ -1]) >= num_aps:",
+     "an l_var node has one child, its INT: c[-1] is c[0]"),
+    ("ltlkit/hoa.py", "+                values.append(args[ -1])",
+     "brackets and parentheses (label, and lneg's LPAR lexpr RPAR) hold one tree, so args holds one label: "
+     "args[-1] is args[0]"),
 ]
 
 
