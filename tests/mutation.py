@@ -1137,6 +1137,23 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/hoa.py", "+                values.append(args[ -1])",
      "brackets and parentheses (label, and lneg's LPAR lexpr RPAR) hold one tree, so args holds one label: "
      "args[-1] is args[0]"),
+    ("ltlkit/hoa.py", '+        elif isinstance(node, Tree) and node.data <= "a_and":',
+     "the nodes left at that test are a_and, a_set, a_or and aatom, and only 'a_and' sorts at or before "
+     "'a_and' ('a_o', 'a_s' after 'a_a'; 'aatom' by 'a' > '_'): <= is =="),
+    ("ltlkit/hoa.py", '+            elif d <= "l_and":',
+     "the operators left at that test are l_and, l_not, lneg and label (l_or is handled before), and only "
+     "'l_and' sorts at or before 'l_and': <= is =="),
+    ("ltlkit/hoa.py", '+            elif d <= "l_not":',
+     "the operators left at that test are l_not, lneg and label, which sort after 'l_not' by 'n', 'a' > "
+     "'_': <= is =="),
+    ("ltlkit/hoa.py", "+            if len(c[ -1]) > 9 or int(c[0]) >= num_aps:",
+     "an l_var node has one child, its INT: c[-1] is c[0]"),
+    ("ltlkit/hoa.py", "+            if len(values[ -1]) > 9 or int(values[0]) > MAX_HOA_STATES:",
+     "the line before has refused len(values) != 1: values[-1] is values[0]"),
+    ("ltlkit/hoa.py", "+            if len(values[0]) > 10 or int(values[0]) > MAX_HOA_APS or len(values) - 1 > MAX_HOA_APS:",
+     "the length test only spares int() a long digit string: 10 digits are at least 10**9, above "
+     "MAX_HOA_APS (10,000), so the comparison refuses them with the same HOALimitError"),
+    ("ltlkit/hoa.py", "+    return _automaton(trees[ -1])", "the line before has refused len(trees) != 1: trees[-1] is trees[0]"),
 ]
 
 

@@ -500,3 +500,34 @@ def test_the_edge_limit_holds_above_the_small_integer_cache(monkeypatch):
     with pytest.raises(HOALimitError, match="MAX_HOA_EDGES") as info:
         hoa.loads(head + edges + "--END--")
     assert info.value.line == 7 + 300
+
+
+def test_an_acceptance_other_than_inf_is_refused_whatever_its_name_sorts_as():
+    # (Survivor: str(name) < "Inf", which refused Fin but read Zap(0) as Inf(0).)
+    for name in ("Fin", "Zap", "inf"):
+        with pytest.raises(HOAError, match=f"{name} acceptance is not supported") as info:
+            hoa.loads(_HEAD + f"Acceptance: 1 {name}(0)\n--BODY--\nState: 0\n[0] 0\n--END--")
+        assert info.value.line == 5
+
+
+def test_an_edge_carries_its_states_marks_and_its_own():
+    # (Survivor: marks ^ edge marks for marks | edge marks, which dropped a set given twice.)
+    aut = hoa.loads(_HEAD + "Acceptance: 2 Inf(0)&Inf(1)\n--BODY--\nState: 0 {0}\n[0] 0 {0 1}\n[!0] 0 {1}\n"
+                    "--END--")
+    # both edges carry {0, 1}, so the automaton merges them into one edge labelled t
+    assert [(e.label, e.marks) for e in aut.edges] == [(Label.true(), frozenset({0, 1}))]
+
+
+def test_an_ap_header_naming_a_proposition_twice_is_refused_on_its_line():
+    # (Survivor: len(set(names)) > len(names), which never holds; the automaton's own check then spoke.)
+    with pytest.raises(HOAError, match="AP: names a proposition twice") as info:
+        hoa.loads('HOA: v1\nStates: 1\nStart: 0\nAP: 2 "a" "a"\nAcceptance: 0 t\n--BODY--\nState: 0\n[t] 0\n--END--')
+    assert info.value.line == 4
+
+
+def test_a_state_number_of_thousands_of_digits_is_a_limit_error_not_a_value_error():
+    # (Survivor: len(tok) == 9 for > 9: int() refuses more than 4,300 digits with a ValueError.)
+    big = "9" * 5000
+    with pytest.raises(HOALimitError, match="MAX_HOA_STATES") as info:
+        hoa.loads(_HEAD + f"Acceptance: 0 t\n--BODY--\nState: 0\n[t] {big}\n--END--")
+    assert info.value.line == 8
