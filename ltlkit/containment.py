@@ -276,7 +276,7 @@ def _rule(f: Formula, c: list[Formula], check) -> Formula:
             return b
         if check(b, a, not_b=True):  # b ⊆ !a
             return fm.G(b) if k == fm.RELEASE else fm.FALSE
-    return fm.rebuild(k, tuple(c)) if c else f
+    return fm.rebuild(k, tuple(c))  # _rewritten passes only nodes with children
 
 
 def simplify_by_containment(f: Formula, *, max_temporal: int = 12) -> Formula:

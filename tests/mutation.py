@@ -1154,6 +1154,15 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "the length test only spares int() a long digit string: 10 digits are at least 10**9, above "
      "MAX_HOA_APS (10,000), so the comparison refuses them with the same HOALimitError"),
     ("ltlkit/hoa.py", "+    return _automaton(trees[ -1])", "the line before has refused len(trees) != 1: trees[-1] is trees[0]"),
+    # from the full run of ltlkit/containment.py (3568c9e)
+    ("ltlkit/containment.py", "+            return fm.F(b) if k <= fm.UNTIL else fm.TRUE",
+     "k is 'U' or 'W' on that branch, and 'U' < 'W': <= is =="),
+    ("ltlkit/containment.py", "+    conj = kind <= fm.AND",
+     "kind is '&' or '|' (_rule calls _junction for these two only), and '&' < '|': <= is =="),
+    ("ltlkit/containment.py", "+    if len(table) < 200_000:",
+     "only empties the memo of signatures of that alphabet on every call: the same results, computed afresh"),
+    ("ltlkit/containment.py", "+    if len(table) <= 200_000:",
+     "only empties the memo of signatures of that alphabet on every call: the same results, computed afresh"),
 ]
 
 

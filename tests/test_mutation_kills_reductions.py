@@ -979,3 +979,17 @@ def test_the_signature_memo_keeps_each_alphabets_table_up_to_its_bound(monkeypat
     full = {("filler", i): {} for i in range(1_001)}
     monkeypatch.setattr(containment, "_signatures", full)
     assert containment._signature(f, ab) == first and list(full) == [ab]
+
+
+# -- survivors of the full run of ltlkit/containment.py (3568c9e) ------------------------------------------
+
+def test_simplify_by_containment_simplifies_under_every_operator():
+    # an operand made redundant by containment below X, G, F, ! and friends is dropped there too.
+    # (Survivor: `rebuild(...) if not c else f`, which kept every such node as written; the dead `else f`
+    # is gone since.)
+    # X(p1 M p0) implies X p0 U p1 (its docstring example) though no syntactic rule of simplify sees it.
+    inner, kept = "(X p0 U p1) | X(p1 M p0)", "X p0 U p1"
+    for op in ("X", "G", "X[!]"):
+        assert simplify_by_containment(parse(f"{op}({inner})")) == parse(f"{op}({kept})"), op
+    assert simplify_by_containment(parse(f"F({inner})")) == parse("F p1")  # F(a U b) = F b after it
+    assert simplify_by_containment(parse(f"({inner}) U q")) == parse(f"({kept}) U q")
