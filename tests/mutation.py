@@ -1163,6 +1163,12 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "only empties the memo of signatures of that alphabet on every call: the same results, computed afresh"),
     ("ltlkit/containment.py", "+    if len(table) <= 200_000:",
      "only empties the memo of signatures of that alphabet on every call: the same results, computed afresh"),
+    ("ltlkit/containment.py", "+    if not len(_words) > 1_000:",
+     "only empties the memo of sample words on every call: the words are made again from a fresh "
+     "random.Random(1729) and the alphabet alone, the same ones"),
+    ("ltlkit/containment.py", "+                continue\n     return n",
+     "_temporal_count's early stop only saves time: its callers (contained, and a test) compare the count "
+     "with the same limit, and any count above limit + 1 compares as limit + 1 does"),
 ]
 
 
