@@ -1169,6 +1169,17 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/containment.py", "+                continue\n     return n",
      "_temporal_count's early stop only saves time: its callers (contained, and a test) compare the count "
      "with the same limit, and any count above limit + 1 compares as limit + 1 does"),
+    ("ltlkit/containment.py", "+    if both == fm.FALSE:",
+     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+    ("ltlkit/containment.py", "+        words.append(Lasso([letter() for _ in range(rng.randint( -1, 3))],",
+     "the sample words only filter (see the `rng.randint( 2, 3)` entry above): other random prefixes (a "
+     "draw of -1 is an empty prefix, and the seeded stream shifted) change only the time"),
+    ("ltlkit/containment.py", "+        elif k <= fm.AND:",
+     "tt, ff, ap and '!' are handled the lines before, and of the other kinds only '&' (0x26) sorts at or "
+     "before '&' ('-', '<', capitals, 'x' and '|' after): <= is =="),
+    ("ltlkit/containment.py", "+        if len(_samples) > 1001:",
+     "only empties the memo of samples one alphabet later: a sample is rebuilt the same way from its "
+     "alphabet, so the same results, computed afresh"),
 ]
 
 

@@ -993,3 +993,29 @@ def test_simplify_by_containment_simplifies_under_every_operator():
         assert simplify_by_containment(parse(f"{op}({inner})")) == parse(f"{op}({kept})"), op
     assert simplify_by_containment(parse(f"F({inner})")) == parse("F p1")  # F(a U b) = F b after it
     assert simplify_by_containment(parse(f"({inner}) U q")) == parse(f"({kept}) U q")
+
+
+def test_a_junction_tries_both_orders_of_each_pair_for_a_complement():
+    # contained is incomplete past its bound (the syntactic test alone), so `o ⊆ !k` may be shown where
+    # `k ⊆ !o` is not: the junction asks in both orders.  (Survivor: i > j for i != j, which asked once.)
+    from ltlkit.containment import _junction
+
+    p, q = parse("p"), parse("q")
+
+    def check(a, b, *, not_a=False, not_b=False):  # knows only q ⊆ !p (and, for |, !q ⊆ p)
+        return (a, b) == (q, p) and (not_a or not_b)
+
+    assert _junction(fm.AND, [p, q], check) == fm.FALSE
+    assert _junction(fm.OR, [q, p], check) == fm.TRUE
+    assert _junction(fm.AND, [p, q], lambda a, b, **kw: False) == parse("p & q")
+
+
+def test_a_containment_that_simplification_alone_decides_is_true():
+    # simplify(f & !g) is false for these, though the syntactic implies() does not see f ⊆ g; contained
+    # needs no translation then.  (Survivor: verdict = False when `both is fm.FALSE`.)
+    from ltlkit.simplify import implies, simplify
+
+    for f, g in [("!b U X a", "F a"), ("F(b U !a)", "F !a"), ("X a W !b", "G(!b W b)")]:
+        f, g = parse(f), parse(g)
+        assert not implies(f, g) and simplify(fm.And(f, nnf(fm.Not(g)))) is fm.FALSE
+        assert contained(f, g) is True
