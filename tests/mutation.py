@@ -1180,6 +1180,24 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/containment.py", "+        if len(_samples) > 1001:",
      "only empties the memo of samples one alphabet later: a sample is rebuilt the same way from its "
      "alphabet, so the same results, computed afresh"),
+    ("ltlkit/containment.py", "+        elif k <= fm.NOT:",
+     "tt, ff and ap are handled the lines before, and '!' (0x21) sorts before every other kind: <= is =="),
+    ("ltlkit/containment.py", "+            return frozenset(a for a in aps if rng.random() > 0.5)",
+     "the sample words only filter (see the `rng.randint( 2, 3)` entry above): other random letters change "
+     "only the time"),
+    ("ltlkit/containment.py", "+    rng = random.Random( 1728)",
+     "the sample words only filter (see the `rng.randint( 2, 3)` entry above): other seeded words change "
+     "only the time"),
+    ("ltlkit/containment.py", "+    if len(_verdicts) >= 100_000:",
+     "only empties the memo of verdicts one entry earlier: the same results, computed afresh"),
+    ("ltlkit/containment.py", "+            v = sample.until(every, c[ -1])", "F has one child: c[-1] is c[0]"),
+    ("ltlkit/containment.py", "+            return fm.G(b) if k >= fm.RELEASE else fm.FALSE",
+     "k is 'R' or 'M' on that branch, and 'M' < 'R': >= is =="),
+    ("ltlkit/containment.py", "+    if len(table) == 200_000:",
+     "only decides when the memo of signatures of that alphabet is emptied: the same results"),
+    ("ltlkit/containment.py", "+    if len(table) >= 200_000:",
+     "only empties the memo of signatures of that alphabet one entry earlier: the same results, computed "
+     "afresh"),
 ]
 
 

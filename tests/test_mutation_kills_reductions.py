@@ -997,16 +997,18 @@ def test_simplify_by_containment_simplifies_under_every_operator():
 
 def test_a_junction_tries_both_orders_of_each_pair_for_a_complement():
     # contained is incomplete past its bound (the syntactic test alone), so `o ⊆ !k` may be shown where
-    # `k ⊆ !o` is not: the junction asks in both orders.  (Survivor: i > j for i != j, which asked once.)
+    # `k ⊆ !o` is not: the junction asks in both orders.  (Survivors: i > j and i < j for i != j, which
+    # asked once.)
     from ltlkit.containment import _junction
 
     p, q = parse("p"), parse("q")
 
-    def check(a, b, *, not_a=False, not_b=False):  # knows only q ⊆ !p (and, for |, !q ⊆ p)
-        return (a, b) == (q, p) and (not_a or not_b)
+    for known in ((q, p), (p, q)):  # a check that knows only known[0] ⊆ !known[1] (for |, !known[0] ⊆ known[1])
+        def check(a, b, *, not_a=False, not_b=False):
+            return (a, b) == known and (not_a or not_b)
 
-    assert _junction(fm.AND, [p, q], check) == fm.FALSE
-    assert _junction(fm.OR, [q, p], check) == fm.TRUE
+        assert _junction(fm.AND, [p, q], check) == fm.FALSE, known
+        assert _junction(fm.OR, [p, q], check) == fm.TRUE, known
     assert _junction(fm.AND, [p, q], lambda a, b, **kw: False) == parse("p & q")
 
 
@@ -1019,3 +1021,14 @@ def test_a_containment_that_simplification_alone_decides_is_true():
         f, g = parse(f), parse(g)
         assert not implies(f, g) and simplify(fm.And(f, nnf(fm.Not(g)))) is fm.FALSE
         assert contained(f, g) is True
+
+
+def test_the_sample_words_set_exactly_one_bit_per_position():
+    # the complement of a signature is taken within `all`, the bits of the sample's positions; a
+    # complement with bits beyond them refutes every check with a negated operand, and these two
+    # formulas, whose disjuncts cover every word, stay as written.  (Survivors: all = (1 // i) - 1 and
+    # (0 << i) - 1, both -1: every bit set.)
+    sample = containment._Sample(("a", "b"))
+    assert sample.all == (1 << sum(w.length for w in sample.words)) - 1
+    assert simplify_by_containment(parse("(F b W (a R b)) | X F !b")) == fm.TRUE
+    assert simplify_by_containment(parse("((!b M b) | X !b) W F b")) == fm.TRUE
