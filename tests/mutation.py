@@ -1198,6 +1198,52 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/containment.py", "+    if len(table) >= 200_000:",
      "only empties the memo of signatures of that alphabet one entry earlier: the same results, computed "
      "afresh"),
+    ("ltlkit/containment.py", "+    if len(_words) == 1_000:",
+     "only decides when the memo of sample words is emptied; _sample rebuilds them the same way, from a "
+     "fresh random.Random(1729) and the alphabet alone"),
+    ("ltlkit/containment.py", "+    if len(_words) < 1_000:",
+     "only decides when the memo of sample words is emptied; _sample rebuilds them the same way, from a "
+     "fresh random.Random(1729) and the alphabet alone"),
+    ("ltlkit/containment.py", "+    if len(_words) <= 1_000:",
+     "only decides when the memo of sample words is emptied; _sample rebuilds them the same way, from a "
+     "fresh random.Random(1729) and the alphabet alone"),
+    ("ltlkit/containment.py", "+    if len(_words) > 1001:",
+     "only decides when the memo of sample words is emptied; _sample rebuilds them the same way, from a "
+     "fresh random.Random(1729) and the alphabet alone"),
+    ("ltlkit/containment.py", "+        if len(_samples) == 1_000:",
+     "only decides when the memo of samples is emptied; a sample is rebuilt the same way from its alphabet"),
+    ("ltlkit/containment.py", "+    if not len(table) > 200_000:",
+     "only decides when the memo of signatures of that alphabet is emptied: the same results, computed "
+     "afresh"),
+    ("ltlkit/containment.py", "+    if len(table) > 199999:",
+     "only decides when the memo of signatures of that alphabet is emptied: the same results, computed "
+     "afresh"),
+    ("ltlkit/containment.py", "+    if len(table) != 200_000:",
+     "only decides when the memo of signatures of that alphabet is emptied: the same results, computed "
+     "afresh"),
+    ("ltlkit/containment.py", "+    if len(_verdicts) > 99999:",
+     "only empties the memo of verdicts one entry earlier: the same results, computed afresh"),
+    ("ltlkit/containment.py", "[letter() for _ in range(rng.randint(1, 2))]))",
+     "the sample words only filter (see the `rng.randint( 2, 3)` entry above): other random lengths change "
+     "only the time"),
+    ("ltlkit/containment.py", "+        words.append(Lasso([letter() for _ in range(rng.randint( 1, 3))],",
+     "the sample words only filter (see the `rng.randint( 2, 3)` entry above): other random lengths change "
+     "only the time"),
+    ("ltlkit/containment.py", "+        words.append(Lasso([letter() for _ in range(rng.randint(0, 4))],",
+     "the sample words only filter (see the `rng.randint( 2, 3)` entry above): other random lengths change "
+     "only the time"),
+    ("ltlkit/containment.py", "+            v = every & ~c[ -1]", "! has one child: c[-1] is c[0]"),
+    ("ltlkit/containment.py", "+            v = sample.next(c[ -1])", "X and X[!] have one child: c[-1] is c[0]"),
+    ("ltlkit/containment.py", "+        elif k >= fm.XOR:",
+     "the kinds left at that test are 'xor', '<->', '->' and the temporal ones (capitals), and only 'xor' "
+     "sorts at or after 'xor' ('|' is handled before): >= is =="),
+    ("ltlkit/containment.py", "+    elif both == fm.TRUE:",
+     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+    ("ltlkit/containment.py", "+            v = sample.truth.get(g.name, 1)",
+     "the default is read only for a proposition outside the alphabet, which contained documents as a "
+     "superset of the formulas' and _checker makes so; any bits are valid words (here the proposition "
+     "always true in the first word, whose cycle is one position), so the filter stays sound and only "
+     "the time changes"),
 ]
 
 
