@@ -39,6 +39,7 @@ True
 
 from __future__ import annotations
 
+import itertools
 import random
 
 from . import formula as fm
@@ -226,10 +227,9 @@ def contained(f: Formula, g: Formula, *, max_temporal: int = 12, aps: tuple | No
         _verdicts[key] = verdict
         return verdict
     both = simplify(fm.And(f, nnf(fm.Not(g))))
+    # both is never fm.TRUE here: every sample word would satisfy it, and the signatures have refuted that
     if both is fm.FALSE:
         verdict = True
-    elif both is fm.TRUE:
-        verdict = False
     elif _temporal_count(both, max_temporal) > max_temporal:
         return False  # not decided: not cached, a larger bound may decide it
     else:
@@ -253,10 +253,9 @@ def _junction(kind: str, kids: list[Formula], check) -> Formula:
         if any(check(o, k) if conj else check(k, o) for o in kept):
             continue
         kept = [o for o in kept if not (check(k, o) if conj else check(o, k))] + [k]
-    for i, k in enumerate(kept):
-        for j, o in enumerate(kept):
-            if i != j and (check(o, k, not_b=True) if conj else check(k, o, not_a=True)):
-                return fm.FALSE if conj else fm.TRUE  # o ⊆ !k: o & k = 0;  !k ⊆ o: o | k = 1
+    for k, o in itertools.permutations(kept, 2):  # both orders: check may decide one and not the other
+        if check(o, k, not_b=True) if conj else check(k, o, not_a=True):
+            return fm.FALSE if conj else fm.TRUE  # o ⊆ !k: o & k = 0;  !k ⊆ o: o | k = 1
     return fm.And(*kept) if conj else fm.Or(*kept)
 
 

@@ -1237,13 +1237,36 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/containment.py", "+        elif k >= fm.XOR:",
      "the kinds left at that test are 'xor', '<->', '->' and the temporal ones (capitals), and only 'xor' "
      "sorts at or after 'xor' ('|' is handled before): >= is =="),
-    ("ltlkit/containment.py", "+    elif both == fm.TRUE:",
-     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
     ("ltlkit/containment.py", "+            v = sample.truth.get(g.name, 1)",
      "the default is read only for a proposition outside the alphabet, which contained documents as a "
      "superset of the formulas' and _checker makes so; any bits are valid words (here the proposition "
      "always true in the first word, whose cycle is one position), so the filter stays sound and only "
      "the time changes"),
+    ("ltlkit/containment.py", "+            if nxt <= r:",
+     "r only grows (nxt = b | (a & X r) contains r's bits, by induction from r = b), so nxt >= r as "
+     "integers and <= is =="),
+    ("ltlkit/containment.py", "+    for _ in range( 23):", "the sample words only filter (see the `rng.randint( 2, 3)` entry above): other random words change "
+     "only the time"),
+    ("ltlkit/containment.py", "+    rng = random.Random( 1730)", "the sample words only filter (see the `rng.randint( 2, 3)` entry above): other random words change "
+     "only the time"),
+    ("ltlkit/containment.py", "[letter() for _ in range(rng.randint(1, 4))]))", "the sample words only filter (see the `rng.randint( 2, 3)` entry above): other random words change "
+     "only the time"),
+    ("ltlkit/containment.py", "+    if len(_words) > 999:",
+     "only empties the memo of sample words one alphabet earlier; _sample rebuilds them the same way"),
+    ("ltlkit/containment.py", "+    if len(_rewrites) > 9999:",
+     "only empties the memo of rewrites one entry earlier: the same results, computed afresh"),
+    ("ltlkit/containment.py", "+            v = sample.truth.get(g.name, -1)",
+     "the default is read only for a proposition outside the alphabet, which contained documents as a "
+     "superset of the formulas' and _checker makes so; there, bits beyond the sample can only refute a "
+     "pair, and contained's False promises nothing (True only when the containment holds)"),
+    ("ltlkit/containment.py", "+            v = every & ~sample.until(every, every & ~c[ -1])",
+     "G has one child: c[-1] is c[0]"),
+    ("ltlkit/containment.py", "+        if (every & ~sa if not_a else sa) & ~(every | ~sb if not_b else sb):",
+     "every | ~sb is -1 (sb has no bit outside every), so the test is 0 and a negated right operand is never "
+     "refuted by the sample: the filter only, whose absence changes only the time (contained decides)"),
+    ("ltlkit/containment.py", "+        elif k <= fm.IMPLIES:",
+     "the kinds left at that test are '->' and the temporal ones, which are capitals and sort after '-': "
+     "<= is =="),
 ]
 
 

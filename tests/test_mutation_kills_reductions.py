@@ -1032,3 +1032,23 @@ def test_the_sample_words_set_exactly_one_bit_per_position():
     assert sample.all == (1 << sum(w.length for w in sample.words)) - 1
     assert simplify_by_containment(parse("(F b W (a R b)) | X F !b")) == fm.TRUE
     assert simplify_by_containment(parse("((!b M b) | X !b) W F b")) == fm.TRUE
+
+
+def test_contained_puts_its_operands_in_negation_normal_form_before_the_syntactic_test():
+    # implies() reads negation normal form: !F !p is G p to it only once rewritten.  With max_temporal=0
+    # nothing is translated, so the syntactic test alone decides.  (Survivor: `f if not in_nnf(f) else
+    # nnf(f)`, which passed a formula not in nnf as it was.)
+    from ltlkit.simplify import implies
+
+    # (simplify(f & !g) does not decide these either.)
+    for f, g in [("b & !F a", "!a R b"), ("b | !F a", "((a U b) R !a) | (F a U b)")]:
+        f, g = parse(f), parse(g)
+        assert not implies(f, g) and implies(nnf(f), g)
+        assert contained(f, g, max_temporal=0) is True
+
+
+def test_the_signature_of_a_negated_operand_is_the_complement_within_the_sample():
+    # `a R b` is `G b` when b ⊆ !a (here b is !a itself), and `G b M !b` is false (!b ⊆ !G b).
+    # (Survivor: every & -sb for every & ~sb, a wrong complement that refuted these checks.)
+    assert simplify_by_containment(parse("a | (a R !a)")) == parse("a | G !a")
+    assert simplify_by_containment(parse("G b M !b")) == fm.FALSE
