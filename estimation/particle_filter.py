@@ -68,8 +68,9 @@ class ParticleFilter:
         Keeps the cloud from collapsing after resampling: Liu–West shrinkage
         toward the mean with kernel noise (``shrinkage`` ``a``, kernel
         variance ``(1 - a²) Σ``, where ``Σ`` is the cloud's covariance plus
-        ``1e-12 I``, so a cloud collapsed to a point spreads again), or roughening (Gaussian jitter scaled to the
-        cloud's extent, ``roughening`` factor ``K``).
+        ``1e-12 I``, so a cloud collapsed to a point spreads again), or
+        roughening (Gaussian jitter scaled to the cloud's extent,
+        ``roughening`` factor ``K``).
     shrinkage : float
         Liu–West's ``a`` in (0, 1) (0.98).
     roughening : float
