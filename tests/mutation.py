@@ -1150,10 +1150,11 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "an l_var node has one child, its INT: c[-1] is c[0]"),
     ("ltlkit/hoa.py", "+            if len(values[ -1]) > 9 or int(values[0]) > MAX_HOA_STATES:",
      "the line before has refused len(values) != 1: values[-1] is values[0]"),
-    ("ltlkit/hoa.py", "+            if len(values[0]) > 10 or int(values[0]) > MAX_HOA_APS or len(values) - 1 > MAX_HOA_APS:",
+    ("ltlkit/hoa.py", "+            if len(values[0]) > 10 or int(values[0]) > MAX_HOA_APS or len(values) - 1 >",
      "the length test only spares int() a long digit string: 10 digits are at least 10**9, above "
      "MAX_HOA_APS (10,000), so the comparison refuses them with the same HOALimitError"),
-    ("ltlkit/hoa.py", "+    return _automaton(trees[ -1])", "the line before has refused len(trees) != 1: trees[-1] is trees[0]"),
+    ("ltlkit/hoa.py", "+    return _automaton(trees[ -1])",
+     "the line before has refused len(trees) != 1: trees[-1] is trees[0]"),
     # from the full run of ltlkit/containment.py (3568c9e)
     ("ltlkit/containment.py", "+            return fm.F(b) if k <= fm.UNTIL else fm.TRUE",
      "k is 'U' or 'W' on that branch, and 'U' < 'W': <= is =="),
@@ -1245,11 +1246,14 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/containment.py", "+            if nxt <= r:",
      "r only grows (nxt = b | (a & X r) contains r's bits, by induction from r = b), so nxt >= r as "
      "integers and <= is =="),
-    ("ltlkit/containment.py", "+    for _ in range( 23):", "the sample words only filter (see the `rng.randint( 2, 3)` entry above): other random words change "
+    ("ltlkit/containment.py", "+    for _ in range( 23):",
+     "the sample words only filter (see the `rng.randint( 2, 3)` entry above): other random words change "
      "only the time"),
-    ("ltlkit/containment.py", "+    rng = random.Random( 1730)", "the sample words only filter (see the `rng.randint( 2, 3)` entry above): other random words change "
+    ("ltlkit/containment.py", "+    rng = random.Random( 1730)",
+     "the sample words only filter (see the `rng.randint( 2, 3)` entry above): other random words change "
      "only the time"),
-    ("ltlkit/containment.py", "[letter() for _ in range(rng.randint(1, 4))]))", "the sample words only filter (see the `rng.randint( 2, 3)` entry above): other random words change "
+    ("ltlkit/containment.py", "[letter() for _ in range(rng.randint(1, 4))]))",
+     "the sample words only filter (see the `rng.randint( 2, 3)` entry above): other random words change "
      "only the time"),
     ("ltlkit/containment.py", "+    if len(_words) > 999:",
      "only empties the memo of sample words one alphabet earlier; _sample rebuilds them the same way"),
