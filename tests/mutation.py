@@ -1267,6 +1267,37 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/containment.py", "+        elif k <= fm.IMPLIES:",
      "the kinds left at that test are '->' and the temporal ones, which are capitals and sort after '-': "
      "<= is =="),
+    # full run of simulation, lines 1..223
+    ("ltlkit/simulation.py", "size = max(1, (1 << num_aps) * 8)",
+     "8 * 2 ** num_aps >= 2 ** num_aps // 8 bytes: the tables only get more zero high bytes, and the slice "
+     "[:, :1 << num_aps] keeps the same bits (as the `+ 8` entry); only the memory grows"),
+    ("ltlkit/simulation.py", "+            if not sims[q] >> p // 1:",
+     "// binds tighter than >>, so the test is `not sims[q] >> p`: it skips only pairs whose bit p (and every "
+     "higher bit) is clear, a subset of those the original skips. A pair processed with bit p clear can only "
+     "clear it again and add pairs to `again` (each added with its bit set, so the extra rounds end); the "
+     "covering rule never drops a pair of the greatest simulation, and every pair the original re-queues is "
+     "re-queued: the same greatest simulation within the initial relation, more work"),
+    ("ltlkit/simulation.py", "+            if not sims[q] >> p ** 1:",
+     "** binds tighter than >>: p ** 1 is p, the same test as the `sims[q] >> p // 1` entry (the same "
+     "relation, more work)"),
+    ("ltlkit/simulation.py", "+            if not sims[q] >> p % 1:",
+     "p % 1 is 0, so the test is `not sims[q]`, never true (bit q of sims[q] is set: the diagonal never dies, "
+     "each move of q covering itself): every pair is processed, as in the `sims[q] >> p // 1` entry (the "
+     "same relation, more work)"),
+    ("ltlkit/simulation.py", "for p in range(n) if q is not p]",
+     "q and p come from two range iterators, so for q == p > 256 they are distinct int objects and the "
+     "mutant also puts (q, q) in the first round: a diagonal pair is never dropped (each move of q covers "
+     "itself, bit t of sims[t] being set), so it changes nothing but the work"),
+    ("ltlkit/simulation.py", "above = by_edge[node_dst[nodes]] * marks_ok[nodes]",
+     "by_edge (columns of rel, a copy of _allowed's boolean array) and marks_ok (rows of the boolean "
+     "`included`) are boolean arrays, and on them numpy's * is the logical and"),
+    ("ltlkit/simulation.py", "if q0 != p0 or row >> p0 & 1)",
+     "only adds pairs to the next round's dirty list: pairs (q0, p0) whose bit is clear, which the loop "
+     "skips, and diagonal pairs (q0, q0), never dropped (each move covers itself): only the work changes "
+     "(as the `row | p0 & 1` entry)"),
+    ("ltlkit/simulation.py", "if q0 != p0 and row >> p0 // 1)",
+     "// binds tighter than >>: p0 // 1 is p0, so the test is row >> p0, as in the `row >> p0 ** 1` entry "
+     "(more pairs re-queued, the same relation)"),
 ]
 
 

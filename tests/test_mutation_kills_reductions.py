@@ -1052,3 +1052,34 @@ def test_the_signature_of_a_negated_operand_is_the_complement_within_the_sample(
     # (Survivor: every & -sb for every & ~sb, a wrong complement that refuted these checks.)
     assert simplify_by_containment(parse("a | (a R !a)")) == parse("a | G !a")
     assert simplify_by_containment(parse("G b M !b")) == fm.FALSE
+
+
+# ---- full run of simulation, lines 1..223 ----
+
+
+def test_the_default_budget_allows_50_edges_of_cubes_beyond_max_table_aps():
+    """reduce_by_simulation's default ``budget`` (250,000) beyond MAX_TABLE_APS propositions is
+    ``budget // LABEL_COST`` = 2,500 edge pairs, LABEL_COST being 100: a ring of 50 equivalent states
+    (2,500 pairs) over MAX_TABLE_APS + 1 propositions merges into one state, a ring of 51 (2,601) is
+    left alone.  (Survivor, full run: LABEL_COST = 101.)"""
+    import inspect
+
+    from ltlkit.label import MAX_TABLE_APS
+    from ltlkit.simulation import LABEL_COST
+    assert inspect.signature(reduce_by_simulation).parameters["budget"].default == 250_000
+    assert LABEL_COST == 100
+    aps = tuple(f"p{i}" for i in range(MAX_TABLE_APS + 1))
+    assert reduce_by_simulation(_ring(50, aps)).num_states == 1
+    assert reduce_by_simulation(_ring(51, aps)).num_states == 51
+
+
+def test_a_zero_matrix_budget_declines_every_input_with_a_move():
+    """_preorder_matrix's work, nodes x moves x words summed over its rounds, counts at least one word
+    per round, so a budget of 0 returns None for any input with a move: labels without a letter (no
+    atom at all) included.  (Survivor, full run: `max(0, ...)` for `max(1, ...)` in _atom_bits' word
+    count, which made such rounds free.)"""
+    allowed = np.ones((2, 2), dtype=bool)
+    for labels in ([Label.false()], [Label.false(), Label.false()], [Label.true(), Label.false()]):
+        moves = [[(lab, frozenset(), 1) for lab in labels], []]
+        assert _preorder_matrix(2, moves, allowed, 2, 0) is None
+        assert _preorder_matrix(2, moves, allowed, 2, 1 << 20) is not None
