@@ -1298,6 +1298,37 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/simulation.py", "if q0 != p0 and row >> p0 // 1)",
      "// binds tighter than >>: p0 // 1 is p0, so the test is row >> p0, as in the `row >> p0 ** 1` entry "
      "(more pairs re-queued, the same relation)"),
+    ("ltlkit/simulation.py", "size = max(1, (1 << num_aps) ^ 8)",
+     "2 ** num_aps ^ 8 is 9, 10, 12 for 0..2 propositions, max(1, 0) = 1 byte for 3 (8 letters) and "
+     "2 ** num_aps + 8 from 4 on: never fewer bytes than 2 ** num_aps // 8, so only zero high bytes are "
+     "added, which the slice [:, :1 << num_aps] drops (as the `+ 8` entry)"),
+    ("ltlkit/simulation.py", "size = max(1, ( 2 << num_aps) // 8)",
+     "twice the bytes (or max(1, ...) = 1 for up to 2 propositions): only zero high bytes are added, which "
+     "the slice [:, :1 << num_aps] drops (as the `+ 8` entry)"),
+    ("ltlkit/simulation.py", "+            if not sims[q] | p & 1:",
+     "& binds tighter than |: sims[q] | (p & 1) is nonzero (bit q of sims[q] is set: the diagonal never "
+     "dies), so no pair is skipped, as in the `sims[q] >> p % 1` entry (the same relation, more work)"),
+    ("ltlkit/simulation.py", "if q0 != p0 and row ^ p0 & 1)",
+     "& binds tighter than ^: row ^ (p0 & 1) is 0 only when row == p0 & 1, that is row = 1 (bit 0 alone) "
+     "and p0 odd, where bit p0 is clear: every pair the original re-queues is re-queued, and more, which "
+     "the loop skips or re-checks by the same rule (as the `row >> p0 ** 1` entry): the same relation"),
+    ("ltlkit/simulation.py", "if q0 != p0 and row >> p0 % 1)",
+     "p0 % 1 is 0: row >> 0 is row, nonzero (its diagonal bit), so every pair (q0, p0 != q0) is re-queued, "
+     "a superset of the original's (as the `row >> p0 ** 1` entry): the same relation, more work"),
+    ("ltlkit/simulation.py", "if q0 != p0 and row >> p0 | 1)",
+     "| binds loosest: (row >> p0) | 1 is never 0, so every pair (q0, p0 != q0) is re-queued, a superset "
+     "of the original's (as the `row >> p0 ** 1` entry): the same relation, more work"),
+    ("ltlkit/simulation.py", ".view(np.uint8).reshape(~1, rows.shape[1])",
+     "~1 is -2, and numpy (2.4 here) reads any negative size in reshape as the one unknown dimension (as "
+     "the `- 2` entry)"),
+    ("ltlkit/simulation.py", "+    if num_aps == MAX_TABLE_APS:",
+     "_letter_sets is only _preorder's: below MAX_TABLE_APS its letter sets become cubes, whose inclusion "
+     "(label._covered, a complete Shannon case split) decides the same inclusions as truth tables, so "
+     "_preorder returns the same relation (tests/test_fast_paths.py compares the two); only time changes"),
+    ("ltlkit/simulation.py", "+    if num_aps < MAX_TABLE_APS:",
+     "at MAX_TABLE_APS exactly _preorder's letter sets become cubes: the same relation, as in the "
+     "`num_aps == MAX_TABLE_APS` entry (the budget's division by LABEL_COST is decided in _relation, by "
+     "len(aut.aps), not here)"),
 ]
 
 
