@@ -1329,6 +1329,33 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "at MAX_TABLE_APS exactly _preorder's letter sets become cubes: the same relation, as in the "
      "`num_aps == MAX_TABLE_APS` entry (the budget's division by LABEL_COST is decided in _relation, by "
      "len(aut.aps), not here)"),
+    ("ltlkit/simulation.py", "size = max(1, (1 << num_aps) | 8)",
+     "2 ** num_aps | 8 >= max(8, 2 ** num_aps) bytes, never fewer than 2 ** num_aps // 8: only zero high "
+     "bytes are added, which the slice [:, :1 << num_aps] drops (as the `+ 8` entry)"),
+    ("ltlkit/simulation.py", "size = max( 2, (1 << num_aps) // 8)",
+     "2 bytes instead of 1 for up to 3 propositions (at most 8 letters), the same size from 4 on: only zero "
+     "high bytes are added, which the slice [:, :1 << num_aps] drops (as the `+ 8` entry)"),
+    ("ltlkit/simulation.py", "+            if not sims[q] >> p << 1:",
+     "(sims[q] >> p) << 1 is 0 exactly when sims[q] >> p is: the same test as the `sims[q] >> p // 1` entry "
+     "(the same relation, more work)"),
+    ("ltlkit/simulation.py", "+            if not sims[q] >> p | 1:",
+     "| binds loosest: (sims[q] >> p) | 1 is never 0, so no pair is skipped, as in the `sims[q] >> p % 1` "
+     "entry (the same relation, more work)"),
+    ("ltlkit/simulation.py", "+            if not sims[q] ^ p & 1:",
+     "& binds tighter than ^: sims[q] ^ (p & 1) is 0 only when sims[q] == p & 1, that is sims[q] = 1 (q = 0 "
+     "alone) and p odd, where bit p is clear: only pairs the original skips are skipped, as in the "
+     "`sims[q] >> p // 1` entry (the same relation, more work)"),
+    ("ltlkit/simulation.py", "if q0 != p0 and row >> p0 * 1)",
+     "p0 * 1 is p0: the test is row >> p0, as in the `row >> p0 ** 1` entry (the same relation, more work)"),
+    ("ltlkit/simulation.py", "if q0 != p0 and row >> p0 << 1)",
+     "(row >> p0) << 1 is nonzero exactly when row >> p0 is: as the `row >> p0 ** 1` entry (the same "
+     "relation, more work)"),
+    ("ltlkit/simulation.py", "& ~cover[w][node_of[moved]]) > zero",
+     "bits and cover are uint64 arrays (astype(np.uint64), np.zeros(..., dtype=np.uint64)) and zero is "
+     "np.uint64(0): an unsigned value is > 0 exactly when it is != 0"),
+    ("ltlkit/simulation.py", "changed = states[(kept < rel[states]).any(axis=1)]",
+     "kept is rel[states] & ~(...), boolean, so kept <= rel[states] elementwise: kept differs from it only "
+     "where kept is False and rel True, which is kept < rel[states]"),
 ]
 
 

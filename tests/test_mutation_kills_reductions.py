@@ -1061,7 +1061,8 @@ def test_the_default_budget_allows_50_edges_of_cubes_beyond_max_table_aps():
     """reduce_by_simulation's default ``budget`` (250,000) beyond MAX_TABLE_APS propositions is
     ``budget // LABEL_COST`` = 2,500 edge pairs, LABEL_COST being 100: a ring of 50 equivalent states
     (2,500 pairs) over MAX_TABLE_APS + 1 propositions merges into one state, a ring of 51 (2,601) is
-    left alone.  (Survivor, full run: LABEL_COST = 101.)"""
+    left alone; with an explicit budget, the ring of 51 needs 2,601 * 100.  (Survivors, full run:
+    LABEL_COST = 101 and 99.)"""
     import inspect
 
     from ltlkit.label import MAX_TABLE_APS
@@ -1071,6 +1072,8 @@ def test_the_default_budget_allows_50_edges_of_cubes_beyond_max_table_aps():
     aps = tuple(f"p{i}" for i in range(MAX_TABLE_APS + 1))
     assert reduce_by_simulation(_ring(50, aps)).num_states == 1
     assert reduce_by_simulation(_ring(51, aps)).num_states == 51
+    assert reduce_by_simulation(_ring(51, aps), budget=2601 * 100).num_states == 1
+    assert reduce_by_simulation(_ring(51, aps), budget=2601 * 100 - 1).num_states == 51
 
 
 def test_a_zero_matrix_budget_declines_every_input_with_a_move():
@@ -1083,3 +1086,14 @@ def test_a_zero_matrix_budget_declines_every_input_with_a_move():
         moves = [[(lab, frozenset(), 1) for lab in labels], []]
         assert _preorder_matrix(2, moves, allowed, 2, 0) is None
         assert _preorder_matrix(2, moves, allowed, 2, 1 << 20) is not None
+
+
+def test_the_first_vectorised_round_is_bounded_by_whole_quarters_of_the_budget():
+    """_preorder_matrix allows its first round ``budget // (4 x nodes x moves)`` whole words of atoms, so
+    a budget below 4 x nodes x moves declines even one atom: one state with one true loop (one node,
+    one move, one atom) needs a budget of 4.  (Survivor, full run: `/` for `//` in that bound, which
+    allowed a fraction of a word, 48 atoms at a budget of 3.)"""
+    moves = [[(Label.true(), frozenset(), 0)]]
+    allowed = np.ones((1, 1), dtype=bool)
+    assert _preorder_matrix(1, moves, allowed, 1, 4).tolist() == [[True]]
+    assert _preorder_matrix(1, moves, allowed, 1, 3) is None
