@@ -1356,6 +1356,21 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/simulation.py", "changed = states[(kept < rel[states]).any(axis=1)]",
      "kept is rel[states] & ~(...), boolean, so kept <= rel[states] elementwise: kept differs from it only "
      "where kept is False and rel True, which is kept < rel[states]"),
+    ("ltlkit/simulation.py", "size = max(1, (1 << num_aps) << 8)",
+     "256 * 2 ** num_aps bytes, never fewer than 2 ** num_aps // 8: only zero high bytes are added, which "
+     "the slice [:, :1 << num_aps] drops (as the `+ 8` entry); only the memory grows"),
+    ("ltlkit/simulation.py", "+    if num_aps is MAX_TABLE_APS:",
+     "num_aps is len(aut.aps) (or a test's small literal) and MAX_TABLE_APS is 14: CPython keeps one object "
+     "for each int up to 256, so `is` is ==, as in the `num_aps == MAX_TABLE_APS` entry (cubes below it: the "
+     "same relation)"),
+    ("ltlkit/simulation.py", "+            out = -1\n             for x in sets:",
+     "join (on truth tables) only makes `enabled`, which only filters _preorder's initial relation: with "
+     "every bit set, within(enabled[q], enabled[p]) always holds and the filter keeps every allowed pair. "
+     "The rounds reach the greatest simulation within the initial relation, which holds no pair the filter "
+     "drops: the same relation, as the `out = 1` entry"),
+    ("ltlkit/simulation.py", "+            if not sims[q] >> p * 1:",
+     "p * 1 is p: the test is `not sims[q] >> p`, as in the `sims[q] >> p // 1` entry (the same relation, "
+     "more work)"),
 ]
 
 

@@ -1097,3 +1097,29 @@ def test_the_first_vectorised_round_is_bounded_by_whole_quarters_of_the_budget()
     allowed = np.ones((1, 1), dtype=bool)
     assert _preorder_matrix(1, moves, allowed, 1, 4).tolist() == [[True]]
     assert _preorder_matrix(1, moves, allowed, 1, 3) is None
+
+
+def test_both_preorders_relate_every_state_to_itself_whatever_allowed_says():
+    """_preorder and _preorder_matrix compute a preorder: every state simulates itself, even where
+    ``allowed`` is False on the diagonal (_preorder_matrix fills it), states numbered above 256 included.
+    300 states with one true loop each and nothing else allowed: the relation is the diagonal.
+    (Survivor, full run: `q is p` for `q == p` in _preorder's initial relation, False for equal ints
+    above 256 taken from two range iterators.)"""
+    from ltlkit.simulation import _preorder
+    n = 300
+    moves = [[(Label.true(), frozenset(), q)] for q in range(n)]
+    diagonal = {(q, q) for q in range(n)}
+    assert _preorder(n, moves, lambda q, p: False, 1) == diagonal
+    matrix = _preorder_matrix(n, moves, np.zeros((n, n), dtype=bool), 1, 1 << 30)
+    assert {(int(q), int(p)) for q, p in np.argwhere(matrix)} == diagonal
+
+
+def test_the_first_vectorised_round_allows_64_atoms_per_word_of_its_quarter_budget():
+    """The quarter-budget bound of _preorder_matrix's first round is on words of 64 atoms: one state
+    with 65 loops, each on one letter of 7 propositions (65 atoms, two words, one node), needs
+    4 x 65 moves x 2 words = 520; at 519 the quarter allows one word, 64 atoms, and it declines.
+    (Survivor, full run: 65 atoms to a word in that bound.)"""
+    moves = [[(Label([(i, 127 & ~i)]), frozenset(), 0) for i in range(65)]]
+    allowed = np.ones((1, 1), dtype=bool)
+    assert _preorder_matrix(1, moves, allowed, 7, 520).tolist() == [[True]]
+    assert _preorder_matrix(1, moves, allowed, 7, 519) is None
