@@ -1271,6 +1271,110 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/containment.py", "+        elif k <= fm.IMPLIES:",
      "the kinds left at that test are '->' and the temporal ones, which are capitals and sort after '-': "
      "<= is =="),
+    # full run of simulation, lines 1..223
+    ("ltlkit/simulation.py", "size = max(1, (1 << num_aps) * 8)",
+     "8 * 2 ** num_aps >= 2 ** num_aps // 8 bytes: the tables only get more zero high bytes, and the slice "
+     "[:, :1 << num_aps] keeps the same bits (as the `+ 8` entry); only the memory grows"),
+    ("ltlkit/simulation.py", "+            if not sims[q] >> p // 1:",
+     "// binds tighter than >>, so the test is `not sims[q] >> p`: it skips only pairs whose bit p (and every "
+     "higher bit) is clear, a subset of those the original skips. A pair processed with bit p clear can only "
+     "clear it again and add pairs to `again` (each added with its bit set, so the extra rounds end); the "
+     "covering rule never drops a pair of the greatest simulation, and every pair the original re-queues is "
+     "re-queued: the same greatest simulation within the initial relation, more work"),
+    ("ltlkit/simulation.py", "+            if not sims[q] >> p ** 1:",
+     "** binds tighter than >>: p ** 1 is p, the same test as the `sims[q] >> p // 1` entry (the same "
+     "relation, more work)"),
+    ("ltlkit/simulation.py", "+            if not sims[q] >> p % 1:",
+     "p % 1 is 0, so the test is `not sims[q]`, never true (bit q of sims[q] is set: the diagonal never dies, "
+     "each move of q covering itself): every pair is processed, as in the `sims[q] >> p // 1` entry (the "
+     "same relation, more work)"),
+    ("ltlkit/simulation.py", "for p in range(n) if q is not p]",
+     "q and p come from two range iterators, so for q == p > 256 they are distinct int objects and the "
+     "mutant also puts (q, q) in the first round: a diagonal pair is never dropped (each move of q covers "
+     "itself, bit t of sims[t] being set), so it changes nothing but the work"),
+    ("ltlkit/simulation.py", "above = by_edge[node_dst[nodes]] * marks_ok[nodes]",
+     "by_edge (columns of rel, a copy of _allowed's boolean array) and marks_ok (rows of the boolean "
+     "`included`) are boolean arrays, and on them numpy's * is the logical and"),
+    ("ltlkit/simulation.py", "if q0 != p0 or row >> p0 & 1)",
+     "only adds pairs to the next round's dirty list: pairs (q0, p0) whose bit is clear, which the loop "
+     "skips, and diagonal pairs (q0, q0), never dropped (each move covers itself): only the work changes "
+     "(as the `row | p0 & 1` entry)"),
+    ("ltlkit/simulation.py", "if q0 != p0 and row >> p0 // 1)",
+     "// binds tighter than >>: p0 // 1 is p0, so the test is row >> p0, as in the `row >> p0 ** 1` entry "
+     "(more pairs re-queued, the same relation)"),
+    ("ltlkit/simulation.py", "size = max(1, (1 << num_aps) ^ 8)",
+     "2 ** num_aps ^ 8 is 9, 10, 12 for 0..2 propositions, max(1, 0) = 1 byte for 3 (8 letters) and "
+     "2 ** num_aps + 8 from 4 on: never fewer bytes than 2 ** num_aps // 8, so only zero high bytes are "
+     "added, which the slice [:, :1 << num_aps] drops (as the `+ 8` entry)"),
+    ("ltlkit/simulation.py", "size = max(1, ( 2 << num_aps) // 8)",
+     "twice the bytes (or max(1, ...) = 1 for up to 2 propositions): only zero high bytes are added, which "
+     "the slice [:, :1 << num_aps] drops (as the `+ 8` entry)"),
+    ("ltlkit/simulation.py", "+            if not sims[q] | p & 1:",
+     "& binds tighter than |: sims[q] | (p & 1) is nonzero (bit q of sims[q] is set: the diagonal never "
+     "dies), so no pair is skipped, as in the `sims[q] >> p % 1` entry (the same relation, more work)"),
+    ("ltlkit/simulation.py", "if q0 != p0 and row ^ p0 & 1)",
+     "& binds tighter than ^: row ^ (p0 & 1) is 0 only when row == p0 & 1, that is row = 1 (bit 0 alone) "
+     "and p0 odd, where bit p0 is clear: every pair the original re-queues is re-queued, and more, which "
+     "the loop skips or re-checks by the same rule (as the `row >> p0 ** 1` entry): the same relation"),
+    ("ltlkit/simulation.py", "if q0 != p0 and row >> p0 % 1)",
+     "p0 % 1 is 0: row >> 0 is row, nonzero (its diagonal bit), so every pair (q0, p0 != q0) is re-queued, "
+     "a superset of the original's (as the `row >> p0 ** 1` entry): the same relation, more work"),
+    ("ltlkit/simulation.py", "if q0 != p0 and row >> p0 | 1)",
+     "| binds loosest: (row >> p0) | 1 is never 0, so every pair (q0, p0 != q0) is re-queued, a superset "
+     "of the original's (as the `row >> p0 ** 1` entry): the same relation, more work"),
+    ("ltlkit/simulation.py", ".view(np.uint8).reshape(~1, rows.shape[1])",
+     "~1 is -2, and numpy (2.4 here) reads any negative size in reshape as the one unknown dimension (as "
+     "the `- 2` entry)"),
+    ("ltlkit/simulation.py", "+    if num_aps == MAX_TABLE_APS:",
+     "_letter_sets is only _preorder's: below MAX_TABLE_APS its letter sets become cubes, whose inclusion "
+     "(label._covered, a complete Shannon case split) decides the same inclusions as truth tables, so "
+     "_preorder returns the same relation (tests/test_fast_paths.py compares the two); only time changes"),
+    ("ltlkit/simulation.py", "+    if num_aps < MAX_TABLE_APS:",
+     "at MAX_TABLE_APS exactly _preorder's letter sets become cubes: the same relation, as in the "
+     "`num_aps == MAX_TABLE_APS` entry (the budget's division by LABEL_COST is decided in _relation, by "
+     "len(aut.aps), not here)"),
+    ("ltlkit/simulation.py", "size = max(1, (1 << num_aps) | 8)",
+     "2 ** num_aps | 8 >= max(8, 2 ** num_aps) bytes, never fewer than 2 ** num_aps // 8: only zero high "
+     "bytes are added, which the slice [:, :1 << num_aps] drops (as the `+ 8` entry)"),
+    ("ltlkit/simulation.py", "size = max( 2, (1 << num_aps) // 8)",
+     "2 bytes instead of 1 for up to 3 propositions (at most 8 letters), the same size from 4 on: only zero "
+     "high bytes are added, which the slice [:, :1 << num_aps] drops (as the `+ 8` entry)"),
+    ("ltlkit/simulation.py", "+            if not sims[q] >> p << 1:",
+     "(sims[q] >> p) << 1 is 0 exactly when sims[q] >> p is: the same test as the `sims[q] >> p // 1` entry "
+     "(the same relation, more work)"),
+    ("ltlkit/simulation.py", "+            if not sims[q] >> p | 1:",
+     "| binds loosest: (sims[q] >> p) | 1 is never 0, so no pair is skipped, as in the `sims[q] >> p % 1` "
+     "entry (the same relation, more work)"),
+    ("ltlkit/simulation.py", "+            if not sims[q] ^ p & 1:",
+     "& binds tighter than ^: sims[q] ^ (p & 1) is 0 only when sims[q] == p & 1, that is sims[q] = 1 (q = 0 "
+     "alone) and p odd, where bit p is clear: only pairs the original skips are skipped, as in the "
+     "`sims[q] >> p // 1` entry (the same relation, more work)"),
+    ("ltlkit/simulation.py", "if q0 != p0 and row >> p0 * 1)",
+     "p0 * 1 is p0: the test is row >> p0, as in the `row >> p0 ** 1` entry (the same relation, more work)"),
+    ("ltlkit/simulation.py", "if q0 != p0 and row >> p0 << 1)",
+     "(row >> p0) << 1 is nonzero exactly when row >> p0 is: as the `row >> p0 ** 1` entry (the same "
+     "relation, more work)"),
+    ("ltlkit/simulation.py", "& ~cover[w][node_of[moved]]) > zero",
+     "bits and cover are uint64 arrays (astype(np.uint64), np.zeros(..., dtype=np.uint64)) and zero is "
+     "np.uint64(0): an unsigned value is > 0 exactly when it is != 0"),
+    ("ltlkit/simulation.py", "changed = states[(kept < rel[states]).any(axis=1)]",
+     "kept is rel[states] & ~(...), boolean, so kept <= rel[states] elementwise: kept differs from it only "
+     "where kept is False and rel True, which is kept < rel[states]"),
+    ("ltlkit/simulation.py", "size = max(1, (1 << num_aps) << 8)",
+     "256 * 2 ** num_aps bytes, never fewer than 2 ** num_aps // 8: only zero high bytes are added, which "
+     "the slice [:, :1 << num_aps] drops (as the `+ 8` entry); only the memory grows"),
+    ("ltlkit/simulation.py", "+    if num_aps is MAX_TABLE_APS:",
+     "num_aps is len(aut.aps) (or a test's small literal) and MAX_TABLE_APS is 14: CPython keeps one object "
+     "for each int up to 256, so `is` is ==, as in the `num_aps == MAX_TABLE_APS` entry (cubes below it: the "
+     "same relation)"),
+    ("ltlkit/simulation.py", "+            out = -1\n             for x in sets:",
+     "join (on truth tables) only makes `enabled`, which only filters _preorder's initial relation: with "
+     "every bit set, within(enabled[q], enabled[p]) always holds and the filter keeps every allowed pair. "
+     "The rounds reach the greatest simulation within the initial relation, which holds no pair the filter "
+     "drops: the same relation, as the `out = 1` entry"),
+    ("ltlkit/simulation.py", "+            if not sims[q] >> p * 1:",
+     "p * 1 is p: the test is `not sims[q] >> p`, as in the `sims[q] >> p // 1` entry (the same relation, "
+     "more work)"),
 ]
 
 

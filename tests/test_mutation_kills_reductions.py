@@ -1052,3 +1052,74 @@ def test_the_signature_of_a_negated_operand_is_the_complement_within_the_sample(
     # (Survivor: every & -sb for every & ~sb, a wrong complement that refuted these checks.)
     assert simplify_by_containment(parse("a | (a R !a)")) == parse("a | G !a")
     assert simplify_by_containment(parse("G b M !b")) == fm.FALSE
+
+
+# ---- full run of simulation, lines 1..223 ----
+
+
+def test_the_default_budget_allows_50_edges_of_cubes_beyond_max_table_aps():
+    """reduce_by_simulation's default ``budget`` (250,000) beyond MAX_TABLE_APS propositions is
+    ``budget // LABEL_COST`` = 2,500 edge pairs, LABEL_COST being 100: a ring of 50 equivalent states
+    (2,500 pairs) over MAX_TABLE_APS + 1 propositions merges into one state, a ring of 51 (2,601) is
+    left alone; with an explicit budget, the ring of 51 needs 2,601 * 100.  (Survivors, full run:
+    LABEL_COST = 101 and 99.)"""
+    import inspect
+
+    from ltlkit.label import MAX_TABLE_APS
+    from ltlkit.simulation import LABEL_COST
+    assert inspect.signature(reduce_by_simulation).parameters["budget"].default == 250_000
+    assert LABEL_COST == 100
+    aps = tuple(f"p{i}" for i in range(MAX_TABLE_APS + 1))
+    assert reduce_by_simulation(_ring(50, aps)).num_states == 1
+    assert reduce_by_simulation(_ring(51, aps)).num_states == 51
+    assert reduce_by_simulation(_ring(51, aps), budget=2601 * 100).num_states == 1
+    assert reduce_by_simulation(_ring(51, aps), budget=2601 * 100 - 1).num_states == 51
+
+
+def test_a_zero_matrix_budget_declines_every_input_with_a_move():
+    """_preorder_matrix's work, nodes x moves x words summed over its rounds, counts at least one word
+    per round, so a budget of 0 returns None for any input with a move: labels without a letter (no
+    atom at all) included.  (Survivor, full run: `max(0, ...)` for `max(1, ...)` in _atom_bits' word
+    count, which made such rounds free.)"""
+    allowed = np.ones((2, 2), dtype=bool)
+    for labels in ([Label.false()], [Label.false(), Label.false()], [Label.true(), Label.false()]):
+        moves = [[(lab, frozenset(), 1) for lab in labels], []]
+        assert _preorder_matrix(2, moves, allowed, 2, 0) is None
+        assert _preorder_matrix(2, moves, allowed, 2, 1 << 20) is not None
+
+
+def test_the_first_vectorised_round_is_bounded_by_whole_quarters_of_the_budget():
+    """_preorder_matrix allows its first round ``budget // (4 x nodes x moves)`` whole words of atoms, so
+    a budget below 4 x nodes x moves declines even one atom: one state with one true loop (one node,
+    one move, one atom) needs a budget of 4.  (Survivor, full run: `/` for `//` in that bound, which
+    allowed a fraction of a word, 48 atoms at a budget of 3.)"""
+    moves = [[(Label.true(), frozenset(), 0)]]
+    allowed = np.ones((1, 1), dtype=bool)
+    assert _preorder_matrix(1, moves, allowed, 1, 4).tolist() == [[True]]
+    assert _preorder_matrix(1, moves, allowed, 1, 3) is None
+
+
+def test_both_preorders_relate_every_state_to_itself_whatever_allowed_says():
+    """_preorder and _preorder_matrix compute a preorder: every state simulates itself, even where
+    ``allowed`` is False on the diagonal (_preorder_matrix fills it), states numbered above 256 included.
+    300 states with one true loop each and nothing else allowed: the relation is the diagonal.
+    (Survivor, full run: `q is p` for `q == p` in _preorder's initial relation, False for equal ints
+    above 256 taken from two range iterators.)"""
+    from ltlkit.simulation import _preorder
+    n = 300
+    moves = [[(Label.true(), frozenset(), q)] for q in range(n)]
+    diagonal = {(q, q) for q in range(n)}
+    assert _preorder(n, moves, lambda q, p: False, 1) == diagonal
+    matrix = _preorder_matrix(n, moves, np.zeros((n, n), dtype=bool), 1, 1 << 30)
+    assert {(int(q), int(p)) for q, p in np.argwhere(matrix)} == diagonal
+
+
+def test_the_first_vectorised_round_allows_64_atoms_per_word_of_its_quarter_budget():
+    """The quarter-budget bound of _preorder_matrix's first round is on words of 64 atoms: one state
+    with 65 loops, each on one letter of 7 propositions (65 atoms, two words, one node), needs
+    4 x 65 moves x 2 words = 520; at 519 the quarter allows one word, 64 atoms, and it declines.
+    (Survivor, full run: 65 atoms to a word in that bound.)"""
+    moves = [[(Label([(i, 127 & ~i)]), frozenset(), 0) for i in range(65)]]
+    allowed = np.ones((1, 1), dtype=bool)
+    assert _preorder_matrix(1, moves, allowed, 7, 520).tolist() == [[True]]
+    assert _preorder_matrix(1, moves, allowed, 7, 519) is None
