@@ -364,7 +364,7 @@ def _little_brothers_tables(lst: list[list], rel, n: int) -> None:
             e1[2] = from_truth_table(t1, n) if t1 else Label.false()
 
 
-def _direct_step(aut: Automaton, care, budget: int, matrix_budget: int, trimmed: bool = False
+def _direct_step(aut: Automaton, care, budget: int, matrix_budget: int, trimmed: bool
                  ) -> Automaton | None:
     """One direct-simulation step: merge equivalent states, prune little brothers, trim (None over budget).
 

@@ -1267,6 +1267,37 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/containment.py", "+        elif k <= fm.IMPLIES:",
      "the kinds left at that test are '->' and the temporal ones, which are capitals and sort after '-': "
      "<= is =="),
+    # full run of simulation, lines 224..469
+    ("ltlkit/simulation.py", "def _relation(aut: Automaton, /, reverse: bool",
+     "_relation is private and every call (direct_simulation, reverse_simulation, _direct_step, "
+     "_reverse_step) passes aut by position and reverse, budget, matrix_budget by keyword, which `/` binds "
+     "as `*` does"),
+    ("ltlkit/simulation.py", "def _allowed(aut: Automaton, /, reverse: bool)",
+     "_allowed is private and every call (_relation, tests/test_simulation.py, "
+     "tests/test_mutation_kills_reductions.py) passes aut by position and reverse by keyword, which `/` "
+     "binds as `*` does"),
+    ("ltlkit/simulation.py", "+        if rep[e.src] <= e.src:",
+     "it adds the edges of the states q with rep[q] < q (the only representative above a state is the "
+     "initial one, excluded by both tests): they represent no class (a class's representative is a fixed "
+     "point of rep), every edge's destination is mapped to its representative and the initial state "
+     "represents itself, so they are unreachable and _build's trim drops them with their edges; `pruned` "
+     "only counts when rep is the identity, where there is no such state"),
+    ("ltlkit/simulation.py", "+        if new >= size:",
+     "sizes never grow: a direct step keeps one edge per (source, destination's representative, marks) of "
+     "the representatives' edges and drops edges, a reverse step maps edges one to one (the constructor "
+     "merges duplicates), trim only removes; so new <= size componentwise, and new >= size "
+     "(lexicographic) only when new == size"),
+    ("ltlkit/simulation.py", "                 if not t1:\n-                    break\n+                    continue",
+     "once t1 is 0, `t1 & tables[i]` is 0 for every later i, so the rest of the loop changes nothing "
+     "(the `and` stops before first.setdefault): only the time"),
+    ("ltlkit/simulation.py", "+_UNBOUNDED = 1 << 61",
+     "both are budgets no automaton reaches: states squared, 8 x states x edges or the rounds' work (nodes "
+     "x moves x words, summed) above 2**61, or an atom limit 64 * (2**61 // (4 x nodes x moves)) below the "
+     "2**MAX_TABLE_APS = 16,384 letters (above 2**51 nodes x moves), would not fit in memory or time"),
+    ("ltlkit/simulation.py", "(p1 ^ p2) & (n1 | n2)",
+     "a Label's cubes are consistent (p & n == 0: the constructor drops the others, literal, cube and "
+     "_complement build only consistent ones), so a proposition in p1 & p2 is in neither n1 nor n2: "
+     "(p1 ^ p2) & (n1 | n2) == (p1 | p2) & (n1 | n2)"),
 ]
 
 

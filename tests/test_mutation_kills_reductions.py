@@ -1052,3 +1052,60 @@ def test_the_signature_of_a_negated_operand_is_the_complement_within_the_sample(
     # (Survivor: every & -sb for every & ~sb, a wrong complement that refuted these checks.)
     assert simplify_by_containment(parse("a | (a R !a)")) == parse("a | G !a")
     assert simplify_by_containment(parse("G b M !b")) == fm.FALSE
+
+
+# ---- full run of simulation, lines 224..469 ----
+
+def test_reverse_simulation_relates_two_states_with_the_same_own_marks():
+    """In a state-based automaton a state p reverse-simulates q only if p carries at least q's marks:
+    equal marks qualify.  States 1 and 2 (both accepting, a true loop each, entered from 0 on a) are
+    reverse-simulation-equivalent, and reduce_by_simulation merges them.  (Survivor, full run:
+    `a < b` for `a <= b` between the states' own mark sets.)"""
+    a, t = Label.literal(0), Label.true()
+    aut = Automaton(aps=("a",), num_states=3, initial=0, num_sets=1, state_based=True,
+                    edges=[(0, 1, a, ()), (0, 2, a, ()), (1, 1, t, (0,)), (2, 2, t, (0,))])
+    assert {(1, 2), (2, 1)} <= reverse_simulation(aut)
+    assert reverse_simulation(aut) == {(0, 0), (1, 1), (2, 2), (1, 2), (2, 1)}
+
+
+def test_a_little_brother_loses_the_letters_of_every_big_brother_in_one_step():
+    """_little_brothers_tables removes from an edge the letters of each of its big brothers, not only
+    the first one's: the unmarked true loop is covered by the a loop (mark 0) and the !a loop (mark 1)
+    together and disappears, so one step leaves two edges.  (Survivor, full run: `if t1: break` and
+    `if not not t1: break` for `if not t1: break`, which stopped after the first big brother.)"""
+    a, t = Label.literal(0), Label.true()
+    aut = Automaton(aps=("a",), num_states=1, initial=0, num_sets=2,
+                    edges=[(0, 0, t, ()), (0, 0, a, (0,)), (0, 0, ~a, (1,))])
+    for max_rounds in (1, 6):
+        red = reduce_by_simulation(aut, reverse=False, max_rounds=max_rounds)
+        assert sorted((e.label == a, e.marks) for e in red.edges) == [(False, frozenset({1})),
+                                                                     (True, frozenset({0}))]
+
+
+def test_an_untrimmed_automaton_that_simulation_does_not_reduce_comes_back_trimmed():
+    """reduce_by_simulation returns as it is only a *trimmed* automaton that nothing reduces; an
+    untrimmed input is trimmed even when no state merges and no edge loses letters (state 1, with a !a
+    loop, is unreachable and neither simulates nor is simulated by state 0).  (Survivor, full run:
+    `trimmed=aut is start`, which took the input for trimmed in the first round.)"""
+    a = Label.literal(0)
+    aut = Automaton(aps=("a",), num_states=2, initial=0, num_sets=1,
+                    edges=[(0, 0, a, (0,)), (1, 1, ~a, (0,))])
+    for reverse in (False, True):
+        red = reduce_by_simulation(aut, reverse=reverse)
+        assert (red.num_states, red.num_edges) == (1, 1)
+        assert reduce_by_simulation(red, reverse=reverse) is red
+
+
+def test_the_default_budget_is_a_quarter_million():
+    """reduce_by_simulation's documented default ``budget=250_000``: beyond MAX_TABLE_APS propositions
+    a step needs num_edges ** 2 within 250_000 // LABEL_COST = 2_500, so a ring of 50 equivalent
+    states (2,500) merges and a ring of 51 is declined.  250_001 has the same quotient, so the
+    signature is checked too.  (Survivor, full run: a default of 249,999 or 250,001.)"""
+    import inspect
+
+    from ltlkit.label import MAX_TABLE_APS
+    aps = tuple(f"p{i}" for i in range(MAX_TABLE_APS + 1))
+    assert inspect.signature(reduce_by_simulation).parameters["budget"].default == 250_000
+    assert reduce_by_simulation(_ring(50, aps), reverse=False).num_states == 1
+    ring = _ring(51, aps)
+    assert reduce_by_simulation(ring, reverse=False) is ring
