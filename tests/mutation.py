@@ -1298,6 +1298,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "a Label's cubes are consistent (p & n == 0: the constructor drops the others, literal, cube and "
      "_complement build only consistent ones), so a proposition in p1 & p2 is in neither n1 nor n2: "
      "(p1 ^ p2) & (n1 | n2) == (p1 | p2) & (n1 | n2)"),
+    ("ltlkit/simulation.py", "+    if root is not initial:",
+     "when root == initial but is another int object (above 256), the rebuilt rep maps each r == root to "
+     "initial, an equal int: the same list of values"),
 ]
 
 
