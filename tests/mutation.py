@@ -1301,6 +1301,38 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/simulation.py", "+    if root is not initial:",
      "when root == initial but is another int object (above 256), the rebuilt rep maps each r == root to "
      "initial, an equal int: the same list of values"),
+    ("ltlkit/simulation.py", "and (e1[1], e2[1]) in rel and t1 + tables[i]:", "_little_brothers_tables leaves on edge j the letters of its own table outside every big brother's original table, whatever the test before a prune: a big brother's table is only ever its original or a pruned one, so every prune removes letters of an original table; and a letter x shared with a big brother is on the highest big brother m holding it (m's own big brothers are j's, by the transitivity of marks and of the simulation), whose table keeps x, so `t1 & tables[m]` holds and x goes. The mutant's test holds whenever `t1 & tables[i]` does"),
+    ("ltlkit/simulation.py", "and (e1[1], e2[1]) in rel and t1 * tables[i]:", "_little_brothers_tables leaves on edge j the letters of its own table outside every big brother's original table, whatever the test before a prune: a big brother's table is only ever its original or a pruned one, so every prune removes letters of an original table; and a letter x shared with a big brother is on the highest big brother m holding it (m's own big brothers are j's, by the transitivity of marks and of the simulation), whose table keeps x, so `t1 & tables[m]` holds and x goes. The mutant's test holds whenever `t1 & tables[i]` does"),
+    ("ltlkit/simulation.py", "and (e1[1], e2[1]) in rel and t1 | tables[i]:", "_little_brothers_tables leaves on edge j the letters of its own table outside every big brother's original table, whatever the test before a prune: a big brother's table is only ever its original or a pruned one, so every prune removes letters of an original table; and a letter x shared with a big brother is on the highest big brother m holding it (m's own big brothers are j's, by the transitivity of marks and of the simulation), whose table keeps x, so `t1 & tables[m]` holds and x goes. The mutant's test holds whenever `t1 & tables[i]` does"),
+    ("ltlkit/simulation.py", "+    if root <= initial:",
+     "root = rep[initial] <= initial (a representative is the least state of its class), and when root == "
+     "initial the rebuilt rep maps each r == root to initial, an equal value"),
+    ("ltlkit/simulation.py", "+        if p <= q and (p, q) in rel:",
+     "it adds q itself, last, to earlier[q]; _classes reaches it only when no earlier p qualifies, and then "
+     "sets rep[q] = q, which it already is"),
+    ("ltlkit/simulation.py", "                 rep[q] = p\n-                break\n+                continue",
+     "within a class only its least state m has rep[m] == m (by induction on q, each other member finds m "
+     "first in its sorted earlier list and takes it), so no later p passes the test"),
+    ("ltlkit/simulation.py", "         if new == size:\n-            break\n+            continue",
+     "the same as never breaking (see the `if new is size:` entry): the rounds after a round that keeps "
+     "both counts return the same automaton; size is not updated, but it equals new"),
+    ("ltlkit/simulation.py", "+_UNBOUNDED = 2 << 62", "a larger budget than 1 << 62, which no automaton reaches (see `1 << 61`)"),
+    ("ltlkit/simulation.py", "+_UNBOUNDED = 1 << 63", "a larger budget than 1 << 62, which no automaton reaches (see `1 << 61`)"),
+    ("ltlkit/simulation.py", "(p1 | p2) & (n1 ^ n2)",
+     "a Label's cubes are consistent (see `p1 ^ p2`), so a proposition in n1 & n2 is in neither p1 nor p2: "
+     "(p1 | p2) & (n1 ^ n2) == (p1 | p2) & (n1 | n2)"),
+    ("ltlkit/simulation.py", "+        allowed[aut.initial, aut.initial] = False",
+     "both relations relate every state to itself whatever _allowed says (_preorder's `q == p or`, "
+     "_preorder_matrix's fill_diagonal), and every other use of allowed reads it through them"),
+    ("ltlkit/simulation.py", "+            if rep[p] <= p:",
+     "rep[p] <= p always holds there (a state's representative is the least of its class), and the first p "
+     "of sorted(earlier[q]) is that least state m, with rep[m] == m: both take m"),
+    ("ltlkit/simulation.py", "+            if e1 != e2 and e1[3] <= e2[3]",
+     "the edges of lst have distinct (destination, marks), the keys of merged, so two of them are never "
+     "equal lists, and a list is equal to itself"),
+    ("ltlkit/simulation.py", "else budget / LABEL_COST",
+     "for integers k = m * m and b: k > b / 100 iff 100 k > b iff k > b // 100 (a float rounds only "
+     "beyond 2**53, far above any m * m)"),
 ]
 
 

@@ -1109,3 +1109,62 @@ def test_the_default_budget_is_a_quarter_million():
     assert reduce_by_simulation(_ring(50, aps), reverse=False).num_states == 1
     ring = _ring(51, aps)
     assert reduce_by_simulation(ring, reverse=False) is ring
+
+
+def test_up_to_max_table_aps_a_pruned_label_is_rebuilt_from_its_truth_table():
+    """Up to MAX_TABLE_APS propositions little brothers are pruned on truth tables, and a pruned
+    label is from_truth_table's irredundant sum of products: (p1 | p2) & !(!p0&p1 | !p1&!p2) is
+    p0&p1 | !p1&p2 at 13 and 14 propositions; the cubes beyond write it with a redundant p0&p2.
+    (Survivor, full run: `n < MAX_TABLE_APS`, the cubes at exactly MAX_TABLE_APS.)"""
+    from ltlkit.label import MAX_TABLE_APS
+    p = [Label.literal(i) for i in range(3)]
+    little, big = p[1] | p[2], (~p[0] & p[1]) | (~p[1] & ~p[2])
+    for num_aps in (MAX_TABLE_APS - 1, MAX_TABLE_APS, MAX_TABLE_APS + 1):
+        red = reduce_by_simulation(_little_brother(num_aps, little, big))
+        (pruned,) = [e.label for e in red.out(0) if not e.marks]
+        assert truth_table(pruned, 3) == truth_table(little & ~big, 3)
+        assert (pruned.to_hoa() == "0&1 | !1&2") == (num_aps <= MAX_TABLE_APS), num_aps
+
+
+def test_an_edge_is_not_its_own_big_brother_beyond_256_edges():
+    """A state with 300 true loops, each with its own mark: no loop has another's marks, so none is
+    a little brother and nothing changes (the 258th loop on is not compared with itself either).
+    (Survivor, full run: `i is not j` for `i != j`, False only for indices up to 256.)"""
+    t = Label.true()
+    aut = Automaton(aps=("a",), num_states=1, initial=0, num_sets=300,
+                    edges=[(0, 0, t, (k,)) for k in range(300)])
+    assert reduce_by_simulation(aut, reverse=False) is aut
+
+
+def _chain(n, extra=()):
+    """n states in a chain, each with an accepting loop on its own letter (a minterm over 9
+    propositions) and an unmarked true edge to the next: no two states simulate each other either
+    way.  ``extra`` edges may add states."""
+    t = Label.true()
+    edges = [(i, i, Label([(i, 511 & ~i)]), (0,)) for i in range(n)] + [(i, i + 1, t, ()) for i in range(n - 1)]
+    edges += list(extra)
+    return Automaton(aps=tuple(f"p{i}" for i in range(9)), num_states=max([n - 1, *(e[1] for e in extra)]) + 1,
+                     initial=0, num_sets=1, edges=edges)
+
+
+def test_a_trimmed_automaton_of_300_states_that_nothing_reduces_comes_back_as_it_is():
+    """A chain of 300 states that simulation cannot reduce: reduce_by_simulation returns the automaton
+    itself.  (Survivor, full run: `r is q` for `r == q` in _identity, False for the states numbered
+    above 256.)"""
+    chain = _chain(300)
+    assert reduce_by_simulation(chain, matrix_budget=10 ** 8) is chain
+
+
+def test_merging_two_states_keeps_the_edges_of_representatives_numbered_above_256():
+    """The chain of 300 with state 300, a copy of state 299 (its loop) entered from 298 on true:
+    300 merges into 299 and every other state keeps its edges, 599 of the 601.  (Survivor, full run:
+    `rep[e.src] is e.src` for `==`, which dropped the edges of the states above 256.)"""
+    chain = _chain(300, [(300, 300, Label([(299, 511 & ~299)]), (0,)), (298, 300, Label.true(), ())])
+    red = reduce_by_simulation(chain, reverse=False, matrix_budget=10 ** 8)
+    assert (red.num_states, red.num_edges) == (300, 599)
+
+
+def test_the_default_max_rounds_is_six():
+    """reduce_by_simulation's documented default ``max_rounds=6``.  (Survivor, full run: a default of 7.)"""
+    import inspect
+    assert inspect.signature(reduce_by_simulation).parameters["max_rounds"].default == 6
