@@ -427,7 +427,7 @@ def reduce_by_simulation(aut: Automaton, *, reverse: bool = True, max_rounds: in
         Also merge reverse-simulation-equivalent states, alternating with
         direct simulation until the automaton stops shrinking.
     max_rounds : int
-        Bound on the alternations.
+        Bound on the alternations, which also end at the first step over budget.
     budget : int
         For small automata, and for automata whose labels have more than
         :data:`~ltlkit.label.MAX_TABLE_APS` propositions: skip a step when

@@ -1333,6 +1333,10 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/simulation.py", "else budget / LABEL_COST",
      "for integers k = m * m and b: k > b / 100 iff 100 k > b iff k > b // 100 (a float rounds only "
      "beyond 2**53, far above any m * m)"),
+    ("ltlkit/simulation.py", "+        if rep[e.src] >= e.src:",
+     "it adds the edges of the states q with rep[q] > q, those of the initial state's class below it when "
+     "the initial state is not its least one: they represent no class, so, as for `rep[e.src] <= e.src`, "
+     "they are unreachable and trimmed"),
 ]
 
 

@@ -1168,3 +1168,38 @@ def test_the_default_max_rounds_is_six():
     """reduce_by_simulation's documented default ``max_rounds=6``.  (Survivor, full run: a default of 7.)"""
     import inspect
     assert inspect.signature(reduce_by_simulation).parameters["max_rounds"].default == 6
+
+
+def _core_and_grid(k=8):
+    """An automaton whose first direct step trims a dead state (1, entered from 4) and so leaves
+    state 2 (then 1) with a little brother only a second direct step prunes, next to a grid of k
+    states, edge i -> j on its own letter (a minterm over p0..p6) with marks by j % 4: the reverse
+    relation has four nodes (marks, source) per state where the direct one has one (marks,
+    destination), so its first round needs about four times the matrix budget."""
+    p = [Label.literal(i) for i in range(8)]
+    t = Label.true()
+    core = [(1, 3, ~p[0], (0, 1)), (1, 3, t, (1,)), (1, 4, ~p[1] & p[2], ()), (1, 4, ~p[0] & p[1], (0, 1)),
+            (3, 1, (p[0] & ~p[1] & ~p[2]) | (~p[0] & p[2]), (1,)), (3, 3, (p[0] & ~p[1]) | (p[0] & ~p[2]), ()),
+            (3, 4, p[0] | ~p[2], ()), (4, 2, p[0] & ~p[1], (0,)), (4, 3, ~p[0] & p[1] & p[2], (0, 1))]
+    marks = [(), (0,), (1,), (0, 1)]
+    grid = [(5 + i, 5 + j, Label([(i * k + j, 127 & ~(i * k + j))]), marks[j % 4]) for i in range(k) for j in range(k)]
+    return Automaton(aps=tuple(f"p{i}" for i in range(8)), num_states=5 + k, initial=0, num_sets=2,
+                     edges=core + grid + [(0, 1, ~p[7], ()), (0, 5, p[7], ())])
+
+
+def test_the_alternation_ends_at_the_first_step_over_budget():
+    """reduce_by_simulation stops at the first step declined for its budget: with a matrix budget
+    of 20,000 the direct steps of _core_and_grid run and its reverse step does not, so the result
+    is that of one direct step, though a second direct step would prune more.  (Survivor, full run:
+    `continue` for the `break` after a declined reverse step, which went on with direct steps.)"""
+    from ltlkit.simulation import _relation
+
+    def key(a):
+        return a.num_states, sorted((e.src, e.dst, e.label.to_hoa(), e.marks) for e in a.edges)
+
+    aut, budget = _core_and_grid(), 20_000
+    one = reduce_by_simulation(aut, reverse=False, max_rounds=1, matrix_budget=budget)
+    assert _relation(one, reverse=True, budget=0, matrix_budget=budget) is None
+    assert _relation(one, reverse=False, budget=0, matrix_budget=budget) is not None
+    assert key(reduce_by_simulation(aut, reverse=False, max_rounds=2, matrix_budget=budget)) != key(one)
+    assert key(reduce_by_simulation(aut, matrix_budget=budget)) == key(one)
