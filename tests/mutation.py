@@ -1337,6 +1337,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "it adds the edges of the states q with rep[q] > q, those of the initial state's class below it when "
      "the initial state is not its least one: they represent no class, so, as for `rep[e.src] <= e.src`, "
      "they are unreachable and trimmed"),
+    ("ltlkit/simulation.py", "         if step is None:\n-            break\n+            continue\n         aut = step\n         if reverse:",
+     "the direct step declined aut, and every later round asks it again for the same automaton with the same "
+     "budgets (its checks depend on nothing else), so it declines again and aut is returned as with break"),
 ]
 
 
