@@ -139,7 +139,7 @@ def test_the_little_brother_examples_lose_letters_without_a_merge():
     for aut in (_BROTHERS, _MARKS):
         rel = simulation.direct_simulation(aut)
         assert not any(q != p and (p, q) in rel for q, p in rel)  # no two states merge
-        step = simulation._direct_step(aut, None, 1 << 40, 1 << 40)
+        step = simulation._direct_step(aut, None, 1 << 40, 1 << 40, trimmed=False)
         assert _structure(step) != _structure(aut)  # but an edge lost letters
 
 
