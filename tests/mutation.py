@@ -1340,6 +1340,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/simulation.py", "         if step is None:\n-            break\n+            continue\n         aut = step\n         if reverse:",
      "the direct step declined aut, and every later round asks it again for the same automaton with the same "
      "budgets (its checks depend on nothing else), so it declines again and aut is returned as with break"),
+    ("ltlkit/simulation.py", "+        if new > size:",
+     "sizes never grow (see `if new >= size:`), so new > size never holds: the same as never breaking (see "
+     "the `if new is size:` entry)"),
 ]
 
 

@@ -1203,3 +1203,28 @@ def test_the_alternation_ends_at_the_first_step_over_budget():
     assert _relation(one, reverse=False, budget=0, matrix_budget=budget) is not None
     assert key(reduce_by_simulation(aut, reverse=False, max_rounds=2, matrix_budget=budget)) != key(one)
     assert key(reduce_by_simulation(aut, matrix_budget=budget)) == key(one)
+
+
+def test_the_documented_defaults_and_keyword_only_options_of_reduce_by_simulation():
+    """reduce_by_simulation(aut, *, ...): the automaton may be passed by keyword, the options only by
+    keyword, and matrix_budget defaults to exactly 2,000,000 (the rings of
+    test_the_default_matrix_budget_is_two_million cannot tell 2,000,001 from it: 8 x states x edges
+    is even).  (Survivors, full run: `aut, /, reverse` for
+    `aut, *, reverse`; a default matrix_budget of 2,000,001.)"""
+    import inspect
+    aut = _ring(2)
+    assert reduce_by_simulation(aut=aut).num_states == 1
+    with pytest.raises(TypeError):
+        reduce_by_simulation(aut, False)
+    assert inspect.signature(reduce_by_simulation).parameters["matrix_budget"].default == 2_000_000
+
+
+def test_at_max_table_aps_matrix_budget_governs_automata_above_64_edges():
+    """The vectorised relation runs on truth tables, so up to MAX_TABLE_APS propositions (included)
+    it, within ``matrix_budget``, decides automata above 64 edges: at MAX_TABLE_APS a ring of 65 is
+    declined with matrix_budget=0 and reduced with budget=0.  (Survivor, full run:
+    `len(aut.aps) < MAX_TABLE_APS` for `<=` in _relation's choice.)"""
+    from ltlkit.label import MAX_TABLE_APS
+    ring = _ring(65, tuple(f"p{i}" for i in range(MAX_TABLE_APS)))
+    assert reduce_by_simulation(ring, matrix_budget=0) is ring
+    assert reduce_by_simulation(ring, budget=0).num_states == 1
