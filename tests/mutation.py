@@ -244,10 +244,6 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/simulation.py", "kept = rel[states] * ~np.logical_or.reduceat(",
      "rel (a copy of _allowed's boolean array) and the reduced `missed` are boolean arrays, and on them "
      "numpy's * is the logical and"),
-    ("ltlkit/simulation.py", "+        if n == MAX_TABLE_APS and care is None:",
-     "below MAX_TABLE_APS the mutant prunes little brothers with _little_brothers (cubes) instead of "
-     "_little_brothers_tables: the same rule, and tests/test_fast_paths.py checks that both leave the same "
-     "letters on every edge; only the cubes that write a label may differ"),
     ("ltlkit/simulation.py", "+        if new is size:",
      "never breaks, so up to max_rounds rounds run; a round that keeps the state and edge counts merged no "
      "state (a merged state is trimmed) and dropped no edge, so it only removed letters of little brothers. "
@@ -1375,6 +1371,82 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/simulation.py", "+            if not sims[q] >> p * 1:",
      "p * 1 is p: the test is `not sims[q] >> p`, as in the `sims[q] >> p // 1` entry (the same relation, "
      "more work)"),
+    # full run of simulation, lines 224..469
+    ("ltlkit/simulation.py", "def _relation(aut: Automaton, /, reverse: bool",
+     "_relation is private and every call (direct_simulation, reverse_simulation, _direct_step, "
+     "_reverse_step) passes aut by position and reverse, budget, matrix_budget by keyword, which `/` binds "
+     "as `*` does"),
+    ("ltlkit/simulation.py", "def _allowed(aut: Automaton, /, reverse: bool)",
+     "_allowed is private and every call (_relation, tests/test_simulation.py, "
+     "tests/test_mutation_kills_reductions.py) passes aut by position and reverse by keyword, which `/` "
+     "binds as `*` does"),
+    ("ltlkit/simulation.py", "+        if rep[e.src] <= e.src:",
+     "it adds the edges of the states q with rep[q] < q (the only representative above a state is the "
+     "initial one, excluded by both tests): they represent no class (a class's representative is a fixed "
+     "point of rep), every edge's destination is mapped to its representative and the initial state "
+     "represents itself, so they are unreachable and _build's trim drops them with their edges; `pruned` "
+     "only counts when rep is the identity, where there is no such state"),
+    ("ltlkit/simulation.py", "+        if new >= size:",
+     "sizes never grow: a direct step keeps one edge per (source, destination's representative, marks) of "
+     "the representatives' edges and drops edges, a reverse step maps edges one to one (the constructor "
+     "merges duplicates), trim only removes; so new <= size componentwise, and new >= size "
+     "(lexicographic) only when new == size"),
+    ("ltlkit/simulation.py", "                 if not t1:\n-                    break\n+                    continue",
+     "once t1 is 0, `t1 & tables[i]` is 0 for every later i, so the rest of the loop changes nothing "
+     "(the `and` stops before first.setdefault): only the time"),
+    ("ltlkit/simulation.py", "+_UNBOUNDED = 1 << 61",
+     "both are budgets no automaton reaches: states squared, 8 x states x edges or the rounds' work (nodes "
+     "x moves x words, summed) above 2**61, or an atom limit 64 * (2**61 // (4 x nodes x moves)) below the "
+     "2**MAX_TABLE_APS = 16,384 letters (above 2**51 nodes x moves), would not fit in memory or time"),
+    ("ltlkit/simulation.py", "(p1 ^ p2) & (n1 | n2)",
+     "a Label's cubes are consistent (p & n == 0: the constructor drops the others, literal, cube and "
+     "_complement build only consistent ones), so a proposition in p1 & p2 is in neither n1 nor n2: "
+     "(p1 ^ p2) & (n1 | n2) == (p1 | p2) & (n1 | n2)"),
+    ("ltlkit/simulation.py", "+    if root is not initial:",
+     "when root == initial but is another int object (above 256), the rebuilt rep maps each r == root to "
+     "initial, an equal int: the same list of values"),
+    ("ltlkit/simulation.py", "and (e1[1], e2[1]) in rel and t1 + tables[i]:", "_little_brothers_tables leaves on edge j the letters of its own table outside every big brother's original table, whatever the test before a prune: a big brother's table is only ever its original or a pruned one, so every prune removes letters of an original table; and a letter x shared with a big brother is on the highest big brother m holding it (m's own big brothers are j's, by the transitivity of marks and of the simulation), whose table keeps x, so `t1 & tables[m]` holds and x goes. The mutant's test holds whenever `t1 & tables[i]` does"),
+    ("ltlkit/simulation.py", "and (e1[1], e2[1]) in rel and t1 * tables[i]:", "_little_brothers_tables leaves on edge j the letters of its own table outside every big brother's original table, whatever the test before a prune: a big brother's table is only ever its original or a pruned one, so every prune removes letters of an original table; and a letter x shared with a big brother is on the highest big brother m holding it (m's own big brothers are j's, by the transitivity of marks and of the simulation), whose table keeps x, so `t1 & tables[m]` holds and x goes. The mutant's test holds whenever `t1 & tables[i]` does"),
+    ("ltlkit/simulation.py", "and (e1[1], e2[1]) in rel and t1 | tables[i]:", "_little_brothers_tables leaves on edge j the letters of its own table outside every big brother's original table, whatever the test before a prune: a big brother's table is only ever its original or a pruned one, so every prune removes letters of an original table; and a letter x shared with a big brother is on the highest big brother m holding it (m's own big brothers are j's, by the transitivity of marks and of the simulation), whose table keeps x, so `t1 & tables[m]` holds and x goes. The mutant's test holds whenever `t1 & tables[i]` does"),
+    ("ltlkit/simulation.py", "+    if root <= initial:",
+     "root = rep[initial] <= initial (a representative is the least state of its class), and when root == "
+     "initial the rebuilt rep maps each r == root to initial, an equal value"),
+    ("ltlkit/simulation.py", "+        if p <= q and (p, q) in rel:",
+     "it adds q itself, last, to earlier[q]; _classes reaches it only when no earlier p qualifies, and then "
+     "sets rep[q] = q, which it already is"),
+    ("ltlkit/simulation.py", "                 rep[q] = p\n-                break\n+                continue",
+     "within a class only its least state m has rep[m] == m (by induction on q, each other member finds m "
+     "first in its sorted earlier list and takes it), so no later p passes the test"),
+    ("ltlkit/simulation.py", "         if new == size:\n-            break\n+            continue",
+     "the same as never breaking (see the `if new is size:` entry): the rounds after a round that keeps "
+     "both counts return the same automaton; size is not updated, but it equals new"),
+    ("ltlkit/simulation.py", "+_UNBOUNDED = 2 << 62", "a larger budget than 1 << 62, which no automaton reaches (see `1 << 61`)"),
+    ("ltlkit/simulation.py", "+_UNBOUNDED = 1 << 63", "a larger budget than 1 << 62, which no automaton reaches (see `1 << 61`)"),
+    ("ltlkit/simulation.py", "(p1 | p2) & (n1 ^ n2)",
+     "a Label's cubes are consistent (see `p1 ^ p2`), so a proposition in n1 & n2 is in neither p1 nor p2: "
+     "(p1 | p2) & (n1 ^ n2) == (p1 | p2) & (n1 | n2)"),
+    ("ltlkit/simulation.py", "+        allowed[aut.initial, aut.initial] = False",
+     "both relations relate every state to itself whatever _allowed says (_preorder's `q == p or`, "
+     "_preorder_matrix's fill_diagonal), and every other use of allowed reads it through them"),
+    ("ltlkit/simulation.py", "+            if rep[p] <= p:",
+     "rep[p] <= p always holds there (a state's representative is the least of its class), and the first p "
+     "of sorted(earlier[q]) is that least state m, with rep[m] == m: both take m"),
+    ("ltlkit/simulation.py", "+            if e1 != e2 and e1[3] <= e2[3]",
+     "the edges of lst have distinct (destination, marks), the keys of merged, so two of them are never "
+     "equal lists, and a list is equal to itself"),
+    ("ltlkit/simulation.py", "else budget / LABEL_COST",
+     "for integers k = m * m and b: k > b / 100 iff 100 k > b iff k > b // 100 (a float rounds only "
+     "beyond 2**53, far above any m * m)"),
+    ("ltlkit/simulation.py", "+        if rep[e.src] >= e.src:",
+     "it adds the edges of the states q with rep[q] > q, those of the initial state's class below it when "
+     "the initial state is not its least one: they represent no class, so, as for `rep[e.src] <= e.src`, "
+     "they are unreachable and trimmed"),
+    ("ltlkit/simulation.py", "         if step is None:\n-            break\n+            continue\n         aut = step\n         if reverse:",
+     "the direct step declined aut, and every later round asks it again for the same automaton with the same "
+     "budgets (its checks depend on nothing else), so it declines again and aut is returned as with break"),
+    ("ltlkit/simulation.py", "+        if new > size:",
+     "sizes never grow (see `if new >= size:`), so new > size never holds: the same as never breaking (see "
+     "the `if new is size:` entry)"),
 ]
 
 

@@ -1082,8 +1082,8 @@ def test_a_zero_matrix_budget_declines_every_input_with_a_move():
     atom at all) included.  (Survivor, full run: `max(0, ...)` for `max(1, ...)` in _atom_bits' word
     count, which made such rounds free.)"""
     allowed = np.ones((2, 2), dtype=bool)
-    for labels in ([Label.false()], [Label.false(), Label.false()], [Label.true(), Label.false()]):
-        moves = [[(lab, frozenset(), 1) for lab in labels], []]
+    for guards in ([Label.false()], [Label.false(), Label.false()], [Label.true(), Label.false()]):
+        moves = [[(lab, frozenset(), 1) for lab in guards], []]
         assert _preorder_matrix(2, moves, allowed, 2, 0) is None
         assert _preorder_matrix(2, moves, allowed, 2, 1 << 20) is not None
 
@@ -1123,3 +1123,177 @@ def test_the_first_vectorised_round_allows_64_atoms_per_word_of_its_quarter_budg
     allowed = np.ones((1, 1), dtype=bool)
     assert _preorder_matrix(1, moves, allowed, 7, 520).tolist() == [[True]]
     assert _preorder_matrix(1, moves, allowed, 7, 519) is None
+# ---- full run of simulation, lines 224..469 ----
+
+def test_reverse_simulation_relates_two_states_with_the_same_own_marks():
+    """In a state-based automaton a state p reverse-simulates q only if p carries at least q's marks:
+    equal marks qualify.  States 1 and 2 (both accepting, a true loop each, entered from 0 on a) are
+    reverse-simulation-equivalent, and reduce_by_simulation merges them.  (Survivor, full run:
+    `a < b` for `a <= b` between the states' own mark sets.)"""
+    a, t = Label.literal(0), Label.true()
+    aut = Automaton(aps=("a",), num_states=3, initial=0, num_sets=1, state_based=True,
+                    edges=[(0, 1, a, ()), (0, 2, a, ()), (1, 1, t, (0,)), (2, 2, t, (0,))])
+    assert {(1, 2), (2, 1)} <= reverse_simulation(aut)
+    assert reverse_simulation(aut) == {(0, 0), (1, 1), (2, 2), (1, 2), (2, 1)}
+
+
+def test_a_little_brother_loses_the_letters_of_every_big_brother_in_one_step():
+    """_little_brothers_tables removes from an edge the letters of each of its big brothers, not only
+    the first one's: the unmarked true loop is covered by the a loop (mark 0) and the !a loop (mark 1)
+    together and disappears, so one step leaves two edges.  (Survivor, full run: `if t1: break` and
+    `if not not t1: break` for `if not t1: break`, which stopped after the first big brother.)"""
+    a, t = Label.literal(0), Label.true()
+    aut = Automaton(aps=("a",), num_states=1, initial=0, num_sets=2,
+                    edges=[(0, 0, t, ()), (0, 0, a, (0,)), (0, 0, ~a, (1,))])
+    for max_rounds in (1, 6):
+        red = reduce_by_simulation(aut, reverse=False, max_rounds=max_rounds)
+        assert sorted((e.label == a, e.marks) for e in red.edges) == [(False, frozenset({1})),
+                                                                     (True, frozenset({0}))]
+
+
+def test_an_untrimmed_automaton_that_simulation_does_not_reduce_comes_back_trimmed():
+    """reduce_by_simulation returns as it is only a *trimmed* automaton that nothing reduces; an
+    untrimmed input is trimmed even when no state merges and no edge loses letters (state 1, with a !a
+    loop, is unreachable and neither simulates nor is simulated by state 0).  (Survivor, full run:
+    `trimmed=aut is start`, which took the input for trimmed in the first round.)"""
+    a = Label.literal(0)
+    aut = Automaton(aps=("a",), num_states=2, initial=0, num_sets=1,
+                    edges=[(0, 0, a, (0,)), (1, 1, ~a, (0,))])
+    for reverse in (False, True):
+        red = reduce_by_simulation(aut, reverse=reverse)
+        assert (red.num_states, red.num_edges) == (1, 1)
+        assert reduce_by_simulation(red, reverse=reverse) is red
+
+
+def test_the_default_budget_is_a_quarter_million():
+    """reduce_by_simulation's documented default ``budget=250_000``: beyond MAX_TABLE_APS propositions
+    a step needs num_edges ** 2 within 250_000 // LABEL_COST = 2_500, so a ring of 50 equivalent
+    states (2,500) merges and a ring of 51 is declined.  250_001 has the same quotient, so the
+    signature is checked too.  (Survivor, full run: a default of 249,999 or 250,001.)"""
+    import inspect
+
+    from ltlkit.label import MAX_TABLE_APS
+    aps = tuple(f"p{i}" for i in range(MAX_TABLE_APS + 1))
+    assert inspect.signature(reduce_by_simulation).parameters["budget"].default == 250_000
+    assert reduce_by_simulation(_ring(50, aps), reverse=False).num_states == 1
+    ring = _ring(51, aps)
+    assert reduce_by_simulation(ring, reverse=False) is ring
+
+
+def test_up_to_max_table_aps_a_pruned_label_is_rebuilt_from_its_truth_table():
+    """Up to MAX_TABLE_APS propositions little brothers are pruned on truth tables, and a pruned
+    label is from_truth_table's irredundant sum of products: (p1 | p2) & !(!p0&p1 | !p1&!p2) is
+    p0&p1 | !p1&p2 at 13 and 14 propositions; the cubes beyond write it with a redundant p0&p2.
+    (Survivor, full run: `n < MAX_TABLE_APS`, the cubes at exactly MAX_TABLE_APS.)"""
+    from ltlkit.label import MAX_TABLE_APS
+    p = [Label.literal(i) for i in range(3)]
+    little, big = p[1] | p[2], (~p[0] & p[1]) | (~p[1] & ~p[2])
+    for num_aps in (MAX_TABLE_APS - 1, MAX_TABLE_APS, MAX_TABLE_APS + 1):
+        red = reduce_by_simulation(_little_brother(num_aps, little, big))
+        (pruned,) = [e.label for e in red.out(0) if not e.marks]
+        assert truth_table(pruned, 3) == truth_table(little & ~big, 3)
+        assert (pruned.to_hoa() == "0&1 | !1&2") == (num_aps <= MAX_TABLE_APS), num_aps
+
+
+def test_an_edge_is_not_its_own_big_brother_beyond_256_edges():
+    """A state with 300 true loops, each with its own mark: no loop has another's marks, so none is
+    a little brother and nothing changes (the 258th loop on is not compared with itself either).
+    (Survivor, full run: `i is not j` for `i != j`, False only for indices up to 256.)"""
+    t = Label.true()
+    aut = Automaton(aps=("a",), num_states=1, initial=0, num_sets=300,
+                    edges=[(0, 0, t, (k,)) for k in range(300)])
+    assert reduce_by_simulation(aut, reverse=False) is aut
+
+
+def _chain(n, extra=()):
+    """n states in a chain, each with an accepting loop on its own letter (a minterm over 9
+    propositions) and an unmarked true edge to the next: no two states simulate each other either
+    way.  ``extra`` edges may add states."""
+    t = Label.true()
+    edges = [(i, i, Label([(i, 511 & ~i)]), (0,)) for i in range(n)] + [(i, i + 1, t, ()) for i in range(n - 1)]
+    edges += list(extra)
+    return Automaton(aps=tuple(f"p{i}" for i in range(9)), num_states=max([n - 1, *(e[1] for e in extra)]) + 1,
+                     initial=0, num_sets=1, edges=edges)
+
+
+def test_a_trimmed_automaton_of_300_states_that_nothing_reduces_comes_back_as_it_is():
+    """A chain of 300 states that simulation cannot reduce: reduce_by_simulation returns the automaton
+    itself.  (Survivor, full run: `r is q` for `r == q` in _identity, False for the states numbered
+    above 256.)"""
+    chain = _chain(300)
+    assert reduce_by_simulation(chain, matrix_budget=10 ** 8) is chain
+
+
+def test_merging_two_states_keeps_the_edges_of_representatives_numbered_above_256():
+    """The chain of 300 with state 300, a copy of state 299 (its loop) entered from 298 on true:
+    300 merges into 299 and every other state keeps its edges, 599 of the 601.  (Survivor, full run:
+    `rep[e.src] is e.src` for `==`, which dropped the edges of the states above 256.)"""
+    chain = _chain(300, [(300, 300, Label([(299, 511 & ~299)]), (0,)), (298, 300, Label.true(), ())])
+    red = reduce_by_simulation(chain, reverse=False, matrix_budget=10 ** 8)
+    assert (red.num_states, red.num_edges) == (300, 599)
+
+
+def test_the_default_max_rounds_is_six():
+    """reduce_by_simulation's documented default ``max_rounds=6``.  (Survivor, full run: a default of 7.)"""
+    import inspect
+    assert inspect.signature(reduce_by_simulation).parameters["max_rounds"].default == 6
+
+
+def _core_and_grid(k=8):
+    """An automaton whose first direct step trims a dead state (1, entered from 4) and so leaves
+    state 2 (then 1) with a little brother only a second direct step prunes, next to a grid of k
+    states, edge i -> j on its own letter (a minterm over p0..p6) with marks by j % 4: the reverse
+    relation has four nodes (marks, source) per state where the direct one has one (marks,
+    destination), so its first round needs about four times the matrix budget."""
+    p = [Label.literal(i) for i in range(8)]
+    t = Label.true()
+    core = [(1, 3, ~p[0], (0, 1)), (1, 3, t, (1,)), (1, 4, ~p[1] & p[2], ()), (1, 4, ~p[0] & p[1], (0, 1)),
+            (3, 1, (p[0] & ~p[1] & ~p[2]) | (~p[0] & p[2]), (1,)), (3, 3, (p[0] & ~p[1]) | (p[0] & ~p[2]), ()),
+            (3, 4, p[0] | ~p[2], ()), (4, 2, p[0] & ~p[1], (0,)), (4, 3, ~p[0] & p[1] & p[2], (0, 1))]
+    marks = [(), (0,), (1,), (0, 1)]
+    grid = [(5 + i, 5 + j, Label([(i * k + j, 127 & ~(i * k + j))]), marks[j % 4]) for i in range(k) for j in range(k)]
+    return Automaton(aps=tuple(f"p{i}" for i in range(8)), num_states=5 + k, initial=0, num_sets=2,
+                     edges=core + grid + [(0, 1, ~p[7], ()), (0, 5, p[7], ())])
+
+
+def test_the_alternation_ends_at_the_first_step_over_budget():
+    """reduce_by_simulation stops at the first step declined for its budget: with a matrix budget
+    of 20,000 the direct steps of _core_and_grid run and its reverse step does not, so the result
+    is that of one direct step, though a second direct step would prune more.  (Survivor, full run:
+    `continue` for the `break` after a declined reverse step, which went on with direct steps.)"""
+    from ltlkit.simulation import _relation
+
+    def key(a):
+        return a.num_states, sorted((e.src, e.dst, e.label.to_hoa(), e.marks) for e in a.edges)
+
+    aut, budget = _core_and_grid(), 20_000
+    one = reduce_by_simulation(aut, reverse=False, max_rounds=1, matrix_budget=budget)
+    assert _relation(one, reverse=True, budget=0, matrix_budget=budget) is None
+    assert _relation(one, reverse=False, budget=0, matrix_budget=budget) is not None
+    assert key(reduce_by_simulation(aut, reverse=False, max_rounds=2, matrix_budget=budget)) != key(one)
+    assert key(reduce_by_simulation(aut, matrix_budget=budget)) == key(one)
+
+
+def test_the_documented_defaults_and_keyword_only_options_of_reduce_by_simulation():
+    """reduce_by_simulation(aut, *, ...): the automaton may be passed by keyword, the options only by
+    keyword, and matrix_budget defaults to exactly 2,000,000 (the rings of
+    test_the_default_matrix_budget_is_two_million cannot tell 2,000,001 from it: 8 x states x edges
+    is even).  (Survivors, full run: `aut, /, reverse` for
+    `aut, *, reverse`; a default matrix_budget of 2,000,001.)"""
+    import inspect
+    aut = _ring(2)
+    assert reduce_by_simulation(aut=aut).num_states == 1
+    with pytest.raises(TypeError):
+        reduce_by_simulation(aut, False)
+    assert inspect.signature(reduce_by_simulation).parameters["matrix_budget"].default == 2_000_000
+
+
+def test_at_max_table_aps_matrix_budget_governs_automata_above_64_edges():
+    """The vectorised relation runs on truth tables, so up to MAX_TABLE_APS propositions (included)
+    it, within ``matrix_budget``, decides automata above 64 edges: at MAX_TABLE_APS a ring of 65 is
+    declined with matrix_budget=0 and reduced with budget=0.  (Survivor, full run:
+    `len(aut.aps) < MAX_TABLE_APS` for `<=` in _relation's choice.)"""
+    from ltlkit.label import MAX_TABLE_APS
+    ring = _ring(65, tuple(f"p{i}" for i in range(MAX_TABLE_APS)))
+    assert reduce_by_simulation(ring, matrix_budget=0) is ring
+    assert reduce_by_simulation(ring, budget=0).num_states == 1
