@@ -1375,6 +1375,36 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/simulation.py", "+            if not sims[q] >> p * 1:",
      "p * 1 is p: the test is `not sims[q] >> p`, as in the `sims[q] >> p // 1` entry (the same relation, "
      "more work)"),
+    # full run of wdba, lines 307..547
+    ("ltlkit/wdba.py", "_as_automaton(aut.aps, n << 1, full_edges, full_acc",
+     "n << 1 is n + 1 for n = 1 and adds edgeless states n + 1 .. 2n - 1 otherwise; as the `n + 2` entry, "
+     "no edge (all within 0..n) reaches them and _meet explores from the initial pair only"),
+    ("ltlkit/wdba.py", "+    cls = [~1] * n",
+     "the initial class of a state is never read, as the `cls = [- ` entry: every entry is overwritten "
+     "(closed states before refinement, the others by Kahn's pass, successors first)"),
+    ("ltlkit/wdba.py", "+    cls = [1] * n",
+     "the initial class of a state is never read, as the `cls = [- ` entry: every entry is overwritten "
+     "(closed states before refinement, the others by Kahn's pass, successors first)"),
+    ("ltlkit/wdba.py", "+        same = mapping < list(range(len(mapping)))",
+     "aps puts left.aps first, so the left's mapping is the identity, and a mapping lists distinct "
+     "positions: where it first differs from the identity, at i, the values below i are taken, so it is "
+     "greater, never less; same is then always False, and remap with the identity gives the same Boolean "
+     "function, which moves uses only through truth_table or `(l1 & l2).is_false`"),
+    ("ltlkit/wdba.py", "+            if status.setdefault(c, accepting[e.src]) is not accepting[e.src]:",
+     "accepting holds bool() values and status stores them, and True and False are singletons: `is not` "
+     "is !="),
+    ("ltlkit/wdba.py", "+    tables = n == MAX_TABLE_APS",
+     "tables only chooses how _meet tests that two labels meet: truth tables (`l1 & l2`) or labels "
+     "(`not (l1 & l2).is_false`), the same answer for the same Boolean functions; the marks do not "
+     "depend on it (more work below MAX_TABLE_APS, the same product)"),
+    ("ltlkit/wdba.py", "+                    yield (d1, d2), m1 ^ m2, None",
+     "m1 holds bits below left.num_sets and m2 bits shifted past them (moves(right, left.num_sets)), so "
+     "m1 & m2 == 0 and m1 ^ m2 is m1 | m2"),
+    ("ltlkit/wdba.py", "+    cls = [+1] * n",
+     "the initial class of a state is never read, as the `cls = [- ` entry: every entry is overwritten "
+     "(closed states before refinement, the others by Kahn's pass, successors first)"),
+    ("ltlkit/wdba.py", "+        same = mapping <= list(range(len(mapping)))",
+     "a mapping is never less than the identity (see the `mapping <` entry), so <= is =="),
 ]
 
 

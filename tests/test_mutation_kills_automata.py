@@ -810,3 +810,116 @@ def test_the_powerset_label_work_budget_binds_only_beyond_max_table_aps():
     built = wdba.powerset(chain(13), max_states=1000)
     assert built is not None and len(built[0]) == 201
     assert wdba.powerset(chain(15), max_states=1000) is None  # the same splits on labels exceed LABEL_WORK
+
+
+# ---- full run of wdba, lines 307..547 ----
+
+
+def test_minimize_wdba_default_powerset_bound_is_max_64_or_8_per_state(monkeypatch):
+    """minimize_wdba's documented default ``max_states``: the powerset is bounded by
+    ``max(64, 8 * aut.num_states)`` subsets, 64 for a 1-state automaton and 80 for a 10-state one.
+    (Survivor, full run: ``max(63, ...)``, ``max(65, ...)``, ``7 * aut.num_states`` and
+    ``8 + aut.num_states`` as the default bound.)"""
+    from ltlkit import wdba
+    seen = []
+
+    def record(aut, *, max_states, care=None):
+        seen.append(max_states)
+        return None
+
+    monkeypatch.setattr(wdba, "powerset", record)
+    t = Label.true()
+    for n in (1, 10):
+        aut = Automaton(aps=("a",), num_states=n, initial=0, num_sets=1, state_based=True,
+                        edges=[(i, (i + 1) % n, t, {0}) for i in range(n)])
+        assert wdba.minimize_wdba(aut, negation=None, obligation=True) is None
+    assert seen == [64, 80]
+    assert wdba.minimize_wdba(aut, negation=None, obligation=True, max_states=5) is None
+    assert seen[-1] == 5
+
+
+def test_minimize_wdba_options_are_keyword_only():
+    """minimize_wdba(aut, *, negation, ...): ``aut`` may be passed by name and the options only by
+    name.  (Survivor, full run: ``/`` for ``*`` in the signature.)"""
+    import inspect
+    from ltlkit.wdba import minimize_wdba
+    params = inspect.signature(minimize_wdba).parameters
+    assert params["aut"].kind is inspect.Parameter.POSITIONAL_OR_KEYWORD
+    assert all(params[p].kind is inspect.Parameter.KEYWORD_ONLY
+               for p in ("negation", "max_states", "partition", "obligation"))
+    t = Label.true()
+    aut = Automaton(aps=("a",), num_states=1, initial=0, num_sets=1, state_based=True, edges=[(0, 0, t, {0})])
+    assert minimize_wdba(aut=aut, negation=None, obligation=True).num_states == 1
+    with pytest.raises(TypeError):
+        minimize_wdba(aut, None, obligation=True)
+
+
+def test_minimize_wdba_reads_a_negation_over_permuted_propositions():
+    """The exactness check maps the negation's propositions onto the candidate's by name:
+    ``G(a & !b)`` over ("a", "b") with the negation ``F(!a | b)`` built over ("b", "a") is exact, so the
+    WDBA is returned; read without the renaming, the negation would be ``F(!b | a)``, which meets the
+    candidate.  (Survivor, full run: ``mapping > list(range(...))`` and ``>=`` for ``==`` and ``not same`` for
+    ``same`` in _meet's renaming.)"""
+    from ltlkit.wdba import minimize_wdba
+    a, b = Label.literal(0), Label.literal(1)
+    aut = Automaton(aps=("a", "b"), num_states=1, initial=0, num_sets=1, state_based=True,
+                    edges=[(0, 0, a & ~b, {0})])
+    ok = b & ~a  # a & !b over ("b", "a")
+    neg = Automaton(aps=("b", "a"), num_states=2, initial=0, num_sets=1, state_based=True,
+                    edges=[(0, 0, ok, ()), (0, 1, ~ok, ()), (1, 1, Label.true(), {0})])
+    wdba = minimize_wdba(aut, negation=neg)
+    assert wdba is not None and wdba.aps == ("a", "b")
+    assert accepts(wdba, Lasso([], [{"a"}])) and not accepts(wdba, Lasso([], [{"b"}]))
+
+
+def test_minimize_weak_deterministic_refuses_two_acceptance_sets():
+    """Only one acceptance set is the Büchi condition it reads as "marked": a self-loop marked only
+    with set 0 of two sets is rejecting, so the automaton is not taken for a weak one.  (Survivor,
+    full run: ``num_sets >= 1`` for ``num_sets == 1``.)"""
+    aut = Automaton(aps=("a",), num_states=1, initial=0, num_sets=2, state_based=True,
+                    edges=[(0, 0, Label.true(), {0})])
+    assert minimize_weak_deterministic(aut) is None
+
+
+def test_moore_closes_the_states_reached_from_cycles():
+    """Two rejecting a-loops 0 and 3 leave on !a through the acyclic states 1 and 4 to the accepting
+    sink 2 and the rejecting sink 5: 1 and 4 lie on no cycle but are reached from one, so they are
+    refined with the cycles, and 0 and 3 stay apart.  (Survivor, full run: an empty loop over
+    ``out[u]`` and ``closed[d] = False`` in _moore's closure, which left 1 and 4 in class -1 during
+    refinement, merged 0 with 3 and made the quotient nondeterministic.)"""
+    a, t = Label.literal(0), Label.true()
+    aut = Automaton(aps=("a",), num_states=7, initial=6, num_sets=1, state_based=True,
+                    edges=[(6, 0, a, ()), (6, 3, ~a, ()), (0, 0, a, ()), (0, 1, ~a, ()), (3, 3, a, ()),
+                           (3, 4, ~a, ()), (1, 2, t, ()), (4, 5, t, ()), (2, 2, t, {0}), (5, 5, t, ())])
+    wdba = minimize_weak_deterministic(aut)
+    assert wdba is not None and wdba.is_deterministic()
+    for word in [Lasso([{"a"}, set()], [set()]), Lasso([set(), set()], [set()]),
+                 Lasso([set(), {"a"}, set()], [set()]), Lasso([{"a"}], [{"a"}])]:
+        assert accepts(wdba, word) == accepts(aut, word), word
+    assert wdba.num_states == 4  # {6}, {0}, {1, 2}, {3, 4, 5}
+
+
+def test_meet_shifts_the_right_operands_sets_past_the_left_ones():
+    """_meet numbers the right automaton's set k as ``left.num_sets + k``: a Büchi loop against a loop
+    marked with both of two sets meets.  (Survivor, full run: ``k ^ shift`` and ``k | shift`` for
+    ``k + shift``, which fold the right's set 1 onto bit 1 or 0 and leave a set unvisited.)"""
+    from ltlkit.wdba import _meet
+    t = Label.true()
+    left = Automaton(aps=("a",), num_states=1, initial=0, num_sets=1, edges=[(0, 0, t, {0})])
+    right = Automaton(aps=("a",), num_states=1, initial=0, num_sets=2, edges=[(0, 0, t, {0, 1})])
+    assert _meet(left, right)
+
+
+def test_minimize_weak_deterministic_sees_a_mixed_cycle_beyond_256_sccs():
+    """A cycle 0 -a-> 1 -a-> 0 with 0 accepting and 1 not is not weak, so the answer is None, also
+    when the cycle's SCC label is above 256 (its two states' labels are then equal ints but different
+    objects): here the !a edges lead from 0 through a chain of 300 states to a sink.  (Survivor, full
+    run: ``comp[e.src] is comp[e.dst]`` in minimize_weak_deterministic, which missed the cycle.)"""
+    from ltlkit.graph import strongly_connected
+    a, t = Label.literal(0), Label.true()
+    edges = ([(0, 1, a, {0}), (0, 2, ~a, {0}), (1, 0, a, ()), (1, 2, ~a, ())]
+             + [(i, i + 1, t, ()) for i in range(2, 302)] + [(302, 302, t, {0})])
+    aut = Automaton(aps=("a",), num_states=303, initial=0, num_sets=1, state_based=True, edges=edges)
+    comp = strongly_connected(303, [e.src for e in aut.edges], [e.dst for e in aut.edges]).tolist()
+    assert comp[0] == comp[1] > 256 and comp[0] is not comp[1]
+    assert minimize_weak_deterministic(aut) is None
