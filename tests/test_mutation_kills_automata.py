@@ -923,3 +923,32 @@ def test_minimize_weak_deterministic_sees_a_mixed_cycle_beyond_256_sccs():
     comp = strongly_connected(303, [e.src for e in aut.edges], [e.dst for e in aut.edges]).tolist()
     assert comp[0] == comp[1] > 256 and comp[0] is not comp[1]
     assert minimize_weak_deterministic(aut) is None
+
+
+def test_moore_on_cube_labels_refines_until_the_partition_is_stable():
+    """Beyond MAX_TABLE_APS propositions _moore's signatures compare labels by their cubes, which
+    depend on the order of the edges they join: s and t below go to x, y, z (one class at first) on
+    ``a&b``, ``a&!b``, ``!a&b`` in two orders, so their first signatures differ ({a, !a&b} against
+    {b, a&!b}) and round 1 parts them, round 2 joins them again (x, y, z parted) and parts their
+    predecessors u and v, and round 3 joins u and v.  Round 2 has fewer classes than round 1 but is not
+    stable; the classes must be those of the truth tables (6 propositions): 8.  (Survivor, full run:
+    ``len(table) <= ...`` for ``==`` in _moore's stability test, which stopped after round 2 with u and
+    v apart, 9 classes.)"""
+    from ltlkit.wdba import _moore
+    a, b, c, d, e, f = (Label.literal(i) for i in range(6))
+    t_ = Label.true()
+    init, u, v, j, s, t, s2, t2, x, y, z, acc, rej = range(13)
+    edges = [(init, init, e & f), (init, u, e & ~f), (init, v, ~e & f), (init, s2, ~e & ~f & c),
+             (init, t2, ~e & ~f & ~c & d), (init, acc, ~e & ~f & ~c & ~d),
+             (u, s, a), (u, acc, ~a), (v, t, a), (v, acc, ~a), (j, rej, t_),  # j: unreachable, outside the cycles' closure
+             (s, x, a & b), (s, y, a & ~b), (s, z, ~a & b), (s, acc, ~a & ~b),
+             (t, x, a & b), (t, z, ~a & b), (t, y, a & ~b), (t, acc, ~a & ~b),
+             (s2, x, c & d), (s2, y, c & ~d), (s2, z, ~c & d), (s2, acc, ~c & ~d),
+             (t2, x, c & d), (t2, z, ~c & d), (t2, y, c & ~d), (t2, acc, ~c & ~d),
+             (x, acc, t_), (y, rej, t_), (z, acc, a), (z, rej, ~a), (acc, acc, t_), (rej, rej, t_)]
+    accepting = [q == acc for q in range(13)]
+    tables = _moore(13, edges, accepting, 6)
+    assert len(set(tables)) == 8
+    assert tables[s] == tables[t] and tables[u] == tables[v] and tables[j] == tables[y] == tables[rej]
+    cubes = _moore(13, edges, accepting, MAX_TABLE_APS + 1)
+    assert len(set(cubes)) == 8 and cubes[u] == cubes[v]
