@@ -1405,6 +1405,16 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "(closed states before refinement, the others by Kahn's pass, successors first)"),
     ("ltlkit/wdba.py", "+        same = mapping <= list(range(len(mapping)))",
      "a mapping is never less than the identity (see the `mapping <` entry), so <= is =="),
+    ("ltlkit/wdba.py", "+    tables = n < MAX_TABLE_APS",
+     "as the `n == MAX_TABLE_APS` entry: tables only chooses truth tables or labels for the same meet test"),
+    ("ltlkit/wdba.py", "+                    yield (d1, d2), m1 + m2, None",
+     "m1 and m2 have no bit in common (the `m1 ^ m2` entry), so m1 + m2 is m1 | m2"),
+    ("ltlkit/wdba.py", "+    acc = [True] * k",
+     "the initial value is never read: _moore's class ids are 0..k-1 with a member each (the last round's "
+     "table ids, then fresh ones counted on), and the loop sets acc[classes[s]] for every state s"),
+    ("ltlkit/wdba.py", "+    for s in []:\n         closed[s] = True",
+     "every queued state is the source of an edge inside its SCC, so it lies on a cycle whose previous "
+     "state is queued too: popping that one closes it; the closed set ends the same (more work)"),
 ]
 
 
