@@ -952,3 +952,23 @@ def test_moore_on_cube_labels_refines_until_the_partition_is_stable():
     assert tables[s] == tables[t] and tables[u] == tables[v] and tables[j] == tables[y] == tables[rej]
     cubes = _moore(13, edges, accepting, MAX_TABLE_APS + 1)
     assert len(set(cubes)) == 8 and cubes[u] == cubes[v]
+
+
+def test_moore_on_cube_labels_starts_from_the_acceptance_partition():
+    """_moore's refinement starts from the classes accepting / rejecting.  Beyond MAX_TABLE_APS the
+    signatures compare cubes, which depend on the order of the edges they join, so the starting
+    partition matters: on this automaton (found by a random search, 2 of 15 propositions used) the
+    classes are those of the truth tables, 6 (states 0 and 6 merged); started from one class, the
+    first round compares the join of every edge of a state and ends with 7.  (Survivor, full run:
+    an empty loop for the initial ``cls[s] = int(accepting[s])``.)"""
+    from ltlkit.wdba import _moore
+    rows = [(4, 1, ((0, 3),)), (1, 6, ((0, 3),)), (0, 1, ((2, 1),)), (6, 2, ((1, 2),)),
+            (6, 6, ((3, 0), (0, 3))), (0, 2, ((1, 2),)), (4, 0, ((1, 2),)), (5, 6, ((3, 0),)),
+            (3, 5, ((0, 3),)), (1, 4, ((1, 2), (2, 0))), (4, 4, ((3, 0),)), (0, 0, ((3, 0),)),
+            (3, 1, ((1, 0),)), (4, 2, ((2, 1),)), (0, 6, ((0, 3),)), (6, 1, ((2, 1),)),
+            (3, 0, ((2, 1),)), (5, 0, ((1, 2),)), (2, 0, ((2, 1),))]
+    edges = [(s, d, Label(cubes)) for s, d, cubes in rows]  # cubes as (positive, negative) bit masks
+    accepting = [q == 4 for q in range(7)]
+    tables = _moore(7, edges, accepting, 6)
+    assert len(set(tables)) == 6 and tables[0] == tables[6]
+    assert _moore(7, edges, accepting, MAX_TABLE_APS + 1) == tables
