@@ -1415,6 +1415,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/wdba.py", "+    for s in []:\n         closed[s] = True",
      "every queued state is the source of an edge inside its SCC, so it lies on a cycle whose previous "
      "state is queued too: popping that one closes it; the closed set ends the same (more work)"),
+    ("ltlkit/wdba.py", "+                if pending[p] <= 0:\n                     ready.append(p)",
+     "pending[p] counts p's edges to unclosed states and preds[t] lists p once per edge p -> t; each "
+     "unclosed t is popped once (queued when its count reaches 0), so pending[p] never goes below 0"),
 ]
 
 

@@ -872,12 +872,17 @@ def test_minimize_wdba_reads_a_negation_over_permuted_propositions():
     assert accepts(wdba, Lasso([], [{"a"}])) and not accepts(wdba, Lasso([], [{"b"}]))
 
 
-def test_minimize_weak_deterministic_refuses_two_acceptance_sets():
+def test_minimize_weak_deterministic_refuses_zero_or_two_acceptance_sets():
     """Only one acceptance set is the Büchi condition it reads as "marked": a self-loop marked only
-    with set 0 of two sets is rejecting, so the automaton is not taken for a weak one.  (Survivor,
-    full run: ``num_sets >= 1`` for ``num_sets == 1``.)"""
+    with set 0 of two sets is rejecting, and with no set at all every run accepts though no state is
+    marked, so neither automaton is taken for a weak one.  (Survivor, full run: ``num_sets >= 1`` and
+    ``num_sets <= 1`` for ``num_sets == 1``.)"""
     aut = Automaton(aps=("a",), num_states=1, initial=0, num_sets=2, state_based=True,
                     edges=[(0, 0, Label.true(), {0})])
+    assert minimize_weak_deterministic(aut) is None
+    aut = Automaton(aps=("a",), num_states=1, initial=0, num_sets=0, state_based=True,
+                    edges=[(0, 0, Label.true(), ())])
+    assert accepts(aut, Lasso([], [set()]))
     assert minimize_weak_deterministic(aut) is None
 
 
