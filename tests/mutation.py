@@ -1405,6 +1405,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "(closed states before refinement, the others by Kahn's pass, successors first)"),
     ("ltlkit/wdba.py", "+        same = mapping <= list(range(len(mapping)))",
      "a mapping is never less than the identity (see the `mapping <` entry), so <= is =="),
+    ("ltlkit/wdba.py", "+        same = mapping is list(range(len(mapping)))",
+     "a fresh list is never the same object as mapping, so same is always False: as the `mapping <` "
+     "entry, remap with the identity gives the same Boolean function"),
     ("ltlkit/wdba.py", "+    tables = n < MAX_TABLE_APS",
      "as the `n == MAX_TABLE_APS` entry: tables only chooses truth tables or labels for the same meet test"),
     ("ltlkit/wdba.py", "+                    yield (d1, d2), m1 + m2, None",

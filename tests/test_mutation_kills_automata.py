@@ -858,7 +858,7 @@ def test_minimize_wdba_reads_a_negation_over_permuted_propositions():
     """The exactness check maps the negation's propositions onto the candidate's by name:
     ``G(a & !b)`` over ("a", "b") with the negation ``F(!a | b)`` built over ("b", "a") is exact, so the
     WDBA is returned; read without the renaming, the negation would be ``F(!b | a)``, which meets the
-    candidate.  (Survivor, full run: ``mapping > list(range(...))`` and ``>=`` for ``==`` and ``not same`` for
+    candidate.  (Survivor, full run: ``mapping > list(range(...))``, ``>=``, ``!=`` and ``is not`` for ``==`` and ``not same`` for
     ``same`` in _meet's renaming.)"""
     from ltlkit.wdba import minimize_wdba
     a, b = Label.literal(0), Label.literal(1)
