@@ -858,8 +858,8 @@ def test_minimize_wdba_reads_a_negation_over_permuted_propositions():
     """The exactness check maps the negation's propositions onto the candidate's by name:
     ``G(a & !b)`` over ("a", "b") with the negation ``F(!a | b)`` built over ("b", "a") is exact, so the
     WDBA is returned; read without the renaming, the negation would be ``F(!b | a)``, which meets the
-    candidate.  (Survivor, full run: ``mapping > list(range(...))``, ``>=``, ``!=`` and ``is not`` for ``==`` and ``not same`` for
-    ``same`` in _meet's renaming.)"""
+    candidate.  (Survivor, full run: ``mapping > list(range(...))``, ``>=``, ``!=`` and ``is not``
+    for ``==``, and ``not same`` for ``same`` in _meet's renaming.)"""
     from ltlkit.wdba import minimize_wdba
     a, b = Label.literal(0), Label.literal(1)
     aut = Automaton(aps=("a", "b"), num_states=1, initial=0, num_sets=1, state_based=True,
@@ -945,7 +945,7 @@ def test_moore_on_cube_labels_refines_until_the_partition_is_stable():
     init, u, v, j, s, t, s2, t2, x, y, z, acc, rej = range(13)
     edges = [(init, init, e & f), (init, u, e & ~f), (init, v, ~e & f), (init, s2, ~e & ~f & c),
              (init, t2, ~e & ~f & ~c & d), (init, acc, ~e & ~f & ~c & ~d),
-             (u, s, a), (u, acc, ~a), (v, t, a), (v, acc, ~a), (j, rej, t_),  # j: unreachable, outside the cycles' closure
+             (u, s, a), (u, acc, ~a), (v, t, a), (v, acc, ~a), (j, rej, t_),  # j: unreachable, not closed
              (s, x, a & b), (s, y, a & ~b), (s, z, ~a & b), (s, acc, ~a & ~b),
              (t, x, a & b), (t, z, ~a & b), (t, y, a & ~b), (t, acc, ~a & ~b),
              (s2, x, c & d), (s2, y, c & ~d), (s2, z, ~c & d), (s2, acc, ~c & ~d),
