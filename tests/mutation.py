@@ -1400,6 +1400,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/wdba.py", "+                    yield (d1, d2), m1 ^ m2, None",
      "m1 holds bits below left.num_sets and m2 bits shifted past them (moves(right, left.num_sets)), so "
      "m1 & m2 == 0 and m1 ^ m2 is m1 | m2"),
+    ("ltlkit/wdba.py", "+    cls = [not 1] * n",
+     "the initial class of a state is never read, as the `cls = [- ` entry: every entry is overwritten "
+     "(closed states before refinement, the others by Kahn's pass, successors first)"),
     ("ltlkit/wdba.py", "+    cls = [+1] * n",
      "the initial class of a state is never read, as the `cls = [- ` entry: every entry is overwritten "
      "(closed states before refinement, the others by Kahn's pass, successors first)"),
