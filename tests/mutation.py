@@ -1411,6 +1411,16 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/wdba.py", "+        same = mapping is list(range(len(mapping)))",
      "a fresh list is never the same object as mapping, so same is always False: as the `mapping <` "
      "entry, remap with the identity gives the same Boolean function"),
+    ("ltlkit/wdba.py", "+    tables = n is MAX_TABLE_APS",
+     "n counts propositions, so CPython's small-int cache makes `is` == up to 256 (and both are False "
+     "beyond): as the `n == MAX_TABLE_APS` entry, tables only chooses how the same meet test is made"),
+    ("ltlkit/wdba.py", "+        closed[s] = False",
+     "as the `for s in []:` entry of the same loop: a queued state lies on a cycle whose previous state "
+     "is queued too, and popping that one closes it; the closed set ends the same (more work)"),
+    ("ltlkit/wdba.py", "+    queue = deque(s for s, d, _ in edges if comp[s] <= comp[d])",
+     "strongly_connected labels components in reverse topological order (tests/test_mutation_kills_automata.py checks it), so an edge between components goes from a higher label to a lower one: <= holds only when the labels are equal"),
+    ("ltlkit/wdba.py", "+        if comp[e.src] <= comp[e.dst]:\n             c = comp[e.src]",
+     "strongly_connected labels components in reverse topological order (tests/test_mutation_kills_automata.py checks it), so an edge between components goes from a higher label to a lower one: <= holds only when the labels are equal"),
     ("ltlkit/wdba.py", "+    tables = n < MAX_TABLE_APS",
      "as the `n == MAX_TABLE_APS` entry: tables only chooses truth tables or labels for the same meet test"),
     ("ltlkit/wdba.py", "+                    yield (d1, d2), m1 + m2, None",
