@@ -1418,9 +1418,13 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "as the `for s in []:` entry of the same loop: a queued state lies on a cycle whose previous state "
      "is queued too, and popping that one closes it; the closed set ends the same (more work)"),
     ("ltlkit/wdba.py", "+    queue = deque(s for s, d, _ in edges if comp[s] <= comp[d])",
-     "strongly_connected labels components in reverse topological order (tests/test_mutation_kills_automata.py checks it), so an edge between components goes from a higher label to a lower one: <= holds only when the labels are equal"),
+     "strongly_connected labels components in reverse topological order (tests/test_mutation_kills_automata.py "
+     "checks it), so an edge between components goes from a higher label to a lower one: <= holds only when "
+     "the labels are equal"),
     ("ltlkit/wdba.py", "+        if comp[e.src] <= comp[e.dst]:\n             c = comp[e.src]",
-     "strongly_connected labels components in reverse topological order (tests/test_mutation_kills_automata.py checks it), so an edge between components goes from a higher label to a lower one: <= holds only when the labels are equal"),
+     "strongly_connected labels components in reverse topological order (tests/test_mutation_kills_automata.py "
+     "checks it), so an edge between components goes from a higher label to a lower one: <= holds only when "
+     "the labels are equal"),
     ("ltlkit/wdba.py", "+    tables = n < MAX_TABLE_APS",
      "as the `n == MAX_TABLE_APS` entry: tables only chooses truth tables or labels for the same meet test"),
     ("ltlkit/wdba.py", "+                    yield (d1, d2), m1 + m2, None",
