@@ -818,9 +818,8 @@ def test_the_powerset_label_work_budget_binds_only_beyond_max_table_aps():
 def test_minimize_wdba_default_powerset_bound_is_max_64_or_8_per_state(monkeypatch):
     """minimize_wdba's documented default ``max_states``: the powerset is bounded by
     ``max(64, 8 * aut.num_states)`` subsets, 64 for a 1-state automaton and 80 for a 10-state one.
-    (Survivor, full run: ``max(63, ...)``, ``max(65, ...)``, ``7 * aut.num_states`` and
-    ``8 + aut.num_states``
-    and ``8 | aut.num_states`` as the default bound.)"""
+    (Survivor, full run: ``max(63, ...)``, ``max(65, ...)``, ``7 * aut.num_states``,
+    ``8 + aut.num_states`` and ``8 | aut.num_states`` as the default bound.)"""
     from ltlkit import wdba
     seen = []
 
