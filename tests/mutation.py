@@ -1447,6 +1447,69 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/simulation.py", "+        if new > size:",
      "sizes never grow (see `if new >= size:`), so new > size never holds: the same as never breaking (see "
      "the `if new is size:` entry)"),
+    # full run of wdba, lines 307..547
+    ("ltlkit/wdba.py", "_as_automaton(aut.aps, n << 1, full_edges, full_acc",
+     "n << 1 is n + 1 for n = 1 and adds edgeless states n + 1 .. 2n - 1 otherwise; as the `n + 2` entry, "
+     "no edge (all within 0..n) reaches them and _meet explores from the initial pair only"),
+    ("ltlkit/wdba.py", "+    cls = [~1] * n",
+     "the initial class of a state is never read, as the `cls = [- ` entry: every entry is overwritten "
+     "(closed states before refinement, the others by Kahn's pass, successors first)"),
+    ("ltlkit/wdba.py", "+    cls = [1] * n",
+     "the initial class of a state is never read, as the `cls = [- ` entry: every entry is overwritten "
+     "(closed states before refinement, the others by Kahn's pass, successors first)"),
+    ("ltlkit/wdba.py", "+        same = mapping < list(range(len(mapping)))",
+     "aps puts left.aps first, so the left's mapping is the identity, and a mapping lists distinct "
+     "positions: where it first differs from the identity, at i, the values below i are taken, so it is "
+     "greater, never less; same is then always False, and remap with the identity gives the same Boolean "
+     "function, which moves uses only through truth_table or `(l1 & l2).is_false`"),
+    ("ltlkit/wdba.py", "+            if status.setdefault(c, accepting[e.src]) is not accepting[e.src]:",
+     "accepting holds bool() values and status stores them, and True and False are singletons: `is not` "
+     "is !="),
+    ("ltlkit/wdba.py", "+    tables = n == MAX_TABLE_APS",
+     "tables only chooses how _meet tests that two labels meet: truth tables (`l1 & l2`) or labels "
+     "(`not (l1 & l2).is_false`), the same answer for the same Boolean functions; the marks do not "
+     "depend on it (more work below MAX_TABLE_APS, the same product)"),
+    ("ltlkit/wdba.py", "+                    yield (d1, d2), m1 ^ m2, None",
+     "m1 holds bits below left.num_sets and m2 bits shifted past them (moves(right, left.num_sets)), so "
+     "m1 & m2 == 0 and m1 ^ m2 is m1 | m2"),
+    ("ltlkit/wdba.py", "+    cls = [not 1] * n",
+     "the initial class of a state is never read, as the `cls = [- ` entry: every entry is overwritten "
+     "(closed states before refinement, the others by Kahn's pass, successors first)"),
+    ("ltlkit/wdba.py", "+    cls = [+1] * n",
+     "the initial class of a state is never read, as the `cls = [- ` entry: every entry is overwritten "
+     "(closed states before refinement, the others by Kahn's pass, successors first)"),
+    ("ltlkit/wdba.py", "+        same = mapping <= list(range(len(mapping)))",
+     "a mapping is never less than the identity (see the `mapping <` entry), so <= is =="),
+    ("ltlkit/wdba.py", "+        same = mapping is list(range(len(mapping)))",
+     "a fresh list is never the same object as mapping, so same is always False: as the `mapping <` "
+     "entry, remap with the identity gives the same Boolean function"),
+    ("ltlkit/wdba.py", "+    tables = n is MAX_TABLE_APS",
+     "n counts propositions, so CPython's small-int cache makes `is` == up to 256 (and both are False "
+     "beyond): as the `n == MAX_TABLE_APS` entry, tables only chooses how the same meet test is made"),
+    ("ltlkit/wdba.py", "+        closed[s] = False",
+     "as the `for s in []:` entry of the same loop: a queued state lies on a cycle whose previous state "
+     "is queued too, and popping that one closes it; the closed set ends the same (more work)"),
+    ("ltlkit/wdba.py", "+    queue = deque(s for s, d, _ in edges if comp[s] <= comp[d])",
+     "strongly_connected labels components in reverse topological order (tests/test_mutation_kills_automata.py "
+     "checks it), so an edge between components goes from a higher label to a lower one: <= holds only when "
+     "the labels are equal"),
+    ("ltlkit/wdba.py", "+        if comp[e.src] <= comp[e.dst]:\n             c = comp[e.src]",
+     "strongly_connected labels components in reverse topological order (tests/test_mutation_kills_automata.py "
+     "checks it), so an edge between components goes from a higher label to a lower one: <= holds only when "
+     "the labels are equal"),
+    ("ltlkit/wdba.py", "+    tables = n < MAX_TABLE_APS",
+     "as the `n == MAX_TABLE_APS` entry: tables only chooses truth tables or labels for the same meet test"),
+    ("ltlkit/wdba.py", "+                    yield (d1, d2), m1 + m2, None",
+     "m1 and m2 have no bit in common (the `m1 ^ m2` entry), so m1 + m2 is m1 | m2"),
+    ("ltlkit/wdba.py", "+    acc = [True] * k",
+     "the initial value is never read: _moore's class ids are 0..k-1 with a member each (the last round's "
+     "table ids, then fresh ones counted on), and the loop sets acc[classes[s]] for every state s"),
+    ("ltlkit/wdba.py", "+    for s in []:\n         closed[s] = True",
+     "every queued state is the source of an edge inside its SCC, so it lies on a cycle whose previous "
+     "state is queued too: popping that one closes it; the closed set ends the same (more work)"),
+    ("ltlkit/wdba.py", "+                if pending[p] <= 0:\n                     ready.append(p)",
+     "pending[p] counts p's edges to unclosed states and preds[t] lists p once per edge p -> t; each "
+     "unclosed t is popped once (queued when its count reaches 0), so pending[p] never goes below 0"),
 ]
 
 
