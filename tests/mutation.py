@@ -1375,6 +1375,18 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/simulation.py", "+            if not sims[q] >> p * 1:",
      "p * 1 is p: the test is `not sims[q] >> p`, as in the `sims[q] >> p // 1` entry (the same relation, "
      "more work)"),
+    # full run of wdba, lines 1..306
+    ("ltlkit/wdba.py", "if cyclic[c] and (m % 2 <= 0) != verdict[c]:",
+     "m is an int and Python's m % 2 is 0 or 1 for every int m, negative colours too, so <= 0 is == 0"),
+    ("ltlkit/wdba.py", "return [colour[comp[s]] % 2 <= 0 for s in range(n)]",
+     "colours are ints and Python's c % 2 is 0 or 1 for every int c, negative ones too, so <= 0 is == 0"),
+    ("ltlkit/wdba.py", "count = max(comp) + 2",
+     "strongly_connected labels the SCCs 0 .. k-1, so the extra index k holds no state and no edge: "
+     "succ[k] is empty, no SCC lists it as a successor, cyclic[k] stays False, and its colour is made "
+     "but never read (the result reads colour[comp[s]] only)"),
+    ("ltlkit/wdba.py", "verdict = [True] * count",
+     "every SCC index 0 .. max(comp) holds a state (strongly_connected labels 0 .. k-1), and the loop "
+     "over the states sets verdict[comp[s]] = accepting[s] for each before any verdict is read"),
 ]
 
 

@@ -810,3 +810,66 @@ def test_the_powerset_label_work_budget_binds_only_beyond_max_table_aps():
     built = wdba.powerset(chain(13), max_states=1000)
     assert built is not None and len(built[0]) == 201
     assert wdba.powerset(chain(15), max_states=1000) is None  # the same splits on labels exceed LABEL_WORK
+
+
+# ---- full run of wdba, lines 1..306 ----
+
+
+def _rotated_pairs(offset: int) -> Label:
+    """(a0 & a1) | (a2 & a3) | ... over 14 propositions, shifted by ``offset``: 7 cubes, 128 in its
+    complement."""
+    lab = Label.false()
+    for i in range(0, 14, 2):
+        lab = lab | (Label.literal((i + offset) % 14) & Label.literal((i + 1 + offset) % 14))
+    return lab
+
+
+def _three_way(num_aps: int) -> Automaton:
+    """State 0 leads to three sinks on labels with many cubes (over 14 of ``num_aps`` propositions)."""
+    labs = [_rotated_pairs(0), _rotated_pairs(1)]
+    labs.append(labs[0] & labs[1])
+    edges = [(0, 1 + k, lab, ()) for k, lab in enumerate(labs)]
+    edges += [(1 + k, 1 + k, Label.true(), ()) for k in range(3)]
+    return Automaton(aps=tuple(f"a{i}" for i in range(num_aps)), num_states=4, initial=0, num_sets=1,
+                     state_based=True, edges=edges)
+
+
+def test_powerset_spends_label_work_only_beyond_max_table_aps():
+    """powerset documents LABEL_WORK for labels over more than MAX_TABLE_APS propositions: at exactly
+    14 the letters are split on truth tables, for free, so three many-cube labels that exhaust the
+    budget at 15 propositions (over 25,000 cube pairs) still give the four subsets.
+    (Survivor, full run: _split's tables = num_aps < MAX_TABLE_APS.)"""
+    from ltlkit.wdba import powerset
+    assert MAX_TABLE_APS == 14
+    built = powerset(_three_way(MAX_TABLE_APS), max_states=10)
+    assert built is not None and len(built[0]) == 4
+    assert powerset(_three_way(MAX_TABLE_APS + 1), max_states=10) is None
+
+
+def test_powerset_max_states_above_256():
+    """powerset gives up beyond max_states subsets, also above CPython's small-int cache: a chain of
+    301 states has 301 singleton subsets, too many for max_states=300 and enough for 301.
+    (Survivor, full run: len(subsets) is max_states for >=.)"""
+    from ltlkit.wdba import powerset
+    n = 301
+    t = Label.true()
+    chain = Automaton(aps=(), num_states=n, initial=0, num_sets=1, state_based=True,
+                      edges=[(s, min(s + 1, n - 1), t, ()) for s in range(n)])
+    assert powerset(chain, max_states=int("300")) is None
+    built = powerset(chain, max_states=int("301"))
+    assert built is not None and len(built[0]) == n
+
+
+def test_completion_up_to_max_table_aps_takes_the_truth_table_cover():
+    """Up to MAX_TABLE_APS propositions _missing finds a state's missing letters on truth tables, so
+    _complete's sink edge is labelled by from_truth_table's irredundant cover of them; here that is
+    ``0&2 | 1&2``, where the cube route, care & ~out, gives the equal ``0&2 | !0&1&2``.
+    (Survivor, full run: _missing's num_aps == MAX_TABLE_APS for <=.)"""
+    from ltlkit.label import truth_table
+    x0, x1, x2 = (Label.literal(i) for i in range(3))
+    care = (x0 & ~x1) | (x0 & x2) | (~x0 & x1) | (~x0 & ~x2)
+    out = ~x2
+    full, _ = _complete(1, [(0, 0, out)], [True], care, 3)
+    expected = from_truth_table(truth_table(care, 3) & ~truth_table(out, 3), 3)
+    assert expected == (x0 & x2) | (x1 & x2)
+    assert full[1] == (0, 1, expected)
