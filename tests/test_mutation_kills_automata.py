@@ -864,7 +864,7 @@ def test_completion_up_to_max_table_aps_takes_the_truth_table_cover():
     """Up to MAX_TABLE_APS propositions _missing finds a state's missing letters on truth tables, so
     _complete's sink edge is labelled by from_truth_table's irredundant cover of them; here that is
     ``0&2 | 1&2``, where the cube route, care & ~out, gives the equal ``0&2 | !0&1&2``.
-    (Survivor, full run: _missing's num_aps == MAX_TABLE_APS for <=.)"""
+    (Survivor, full run: _missing's num_aps == MAX_TABLE_APS for <=, and `is` for <=.)"""
     from ltlkit.label import truth_table
     x0, x1, x2 = (Label.literal(i) for i in range(3))
     care = (x0 & ~x1) | (x0 & x2) | (~x0 & x1) | (~x0 & ~x2)
@@ -873,3 +873,15 @@ def test_completion_up_to_max_table_aps_takes_the_truth_table_cover():
     expected = from_truth_table(truth_table(care, 3) & ~truth_table(out, 3), 3)
     assert expected == (x0 & x2) | (x1 & x2)
     assert full[1] == (0, 1, expected)
+
+
+def test_powerset_takes_its_options_by_keyword_only():
+    """powerset(aut, *, max_states, care): the automaton may be passed by name, and max_states and care
+    only by name.  (Survivor, full run: `/` for `*` in powerset's signature, positional-only aut.)"""
+    from ltlkit.wdba import powerset
+    a = Label.literal(0)
+    aut = Automaton(aps=("a",), num_states=2, initial=0, num_sets=1, state_based=True,
+                    edges=[(0, 1, a, ()), (0, 0, ~a, ()), (1, 1, Label.true(), ())])
+    assert powerset(aut=aut, max_states=10) == powerset(aut, max_states=10)
+    with pytest.raises(TypeError):
+        powerset(aut, 10)
