@@ -1387,6 +1387,11 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/wdba.py", "verdict = [True] * count",
      "every SCC index 0 .. max(comp) holds a state (strongly_connected labels 0 .. k-1), and the loop "
      "over the states sets verdict[comp[s]] = accepting[s] for each before any verdict is read"),
+    ("ltlkit/wdba.py", "+            work[ -1] -= sum(len(r.cubes)",
+     "work is the one-element list [LABEL_WORK] that _powerset makes (the only caller passing one), so "
+     "work[-1] is work[0], as in the `work[ -1] < 0` entry"),
+    ("ltlkit/wdba.py", "ready = deque(c for c in range(count) if pending[c] <= 0)",
+     "pending[c] is len(succ[c]), never negative when ready is made, so <= 0 is == 0"),
 ]
 
 
