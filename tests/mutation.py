@@ -1392,6 +1392,15 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "work[-1] is work[0], as in the `work[ -1] < 0` entry"),
     ("ltlkit/wdba.py", "ready = deque(c for c in range(count) if pending[c] <= 0)",
      "pending[c] is len(succ[c]), never negative when ready is made, so <= 0 is == 0"),
+    ("ltlkit/wdba.py", "ready = deque(c for c in range(count) if pending[c] >= 0)",
+     "every SCC starts ready, in label order, which is strongly_connected's reverse topological order "
+     "(successors first, as in the `comp[e.src] >= comp[e.dst]` entry), so each SCC's successors are "
+     "coloured before it; an SCC whose pending count later reaches 0 is coloured once more from the same "
+     "least, cyclic, verdict and successor colours, hence the same colour (pending only decreases, so "
+     "that happens once): the same colours, more work"),
+    ("ltlkit/wdba.py", "+                if comp[v] < c:",
+     "the BFS stays in s's SCC c, and an edge out of c leads to a successor SCC, which strongly_connected "
+     "labels lower (reverse topological order): for these edges comp[v] != c is comp[v] < c"),
 ]
 
 

@@ -863,16 +863,18 @@ def test_powerset_max_states_above_256():
 def test_completion_up_to_max_table_aps_takes_the_truth_table_cover():
     """Up to MAX_TABLE_APS propositions _missing finds a state's missing letters on truth tables, so
     _complete's sink edge is labelled by from_truth_table's irredundant cover of them; here that is
-    ``0&2 | 1&2``, where the cube route, care & ~out, gives the equal ``0&2 | !0&1&2``.
-    (Survivor, full run: _missing's num_aps == MAX_TABLE_APS for <=, and `is` for <=.)"""
+    ``0&2 | 1&2`` (over 3 and exactly 14 propositions), where the cube route, care & ~out, gives the
+    equal ``0&2 | !0&1&2``.  (Survivor, full run: _missing's num_aps == MAX_TABLE_APS, `is` and `<`
+    for <=.)"""
     from ltlkit.label import truth_table
     x0, x1, x2 = (Label.literal(i) for i in range(3))
     care = (x0 & ~x1) | (x0 & x2) | (~x0 & x1) | (~x0 & ~x2)
     out = ~x2
-    full, _ = _complete(1, [(0, 0, out)], [True], care, 3)
-    expected = from_truth_table(truth_table(care, 3) & ~truth_table(out, 3), 3)
-    assert expected == (x0 & x2) | (x1 & x2)
-    assert full[1] == (0, 1, expected)
+    for num_aps in (3, MAX_TABLE_APS):
+        full, _ = _complete(1, [(0, 0, out)], [True], care, num_aps)
+        expected = from_truth_table(truth_table(care, num_aps) & ~truth_table(out, num_aps), num_aps)
+        assert expected == (x0 & x2) | (x1 & x2)
+        assert full[1] == (0, 1, expected), num_aps
 
 
 def test_powerset_takes_its_options_by_keyword_only():
@@ -885,3 +887,16 @@ def test_powerset_takes_its_options_by_keyword_only():
     assert powerset(aut=aut, max_states=10) == powerset(aut, max_states=10)
     with pytest.raises(TypeError):
         powerset(aut, 10)
+
+
+def test_powerset_max_states_below_one():
+    """powerset returns None beyond max_states subsets, also for a bound below 1: the powerset of
+    this two-state automaton has 2 subsets, too many for max_states 0 or -1 (and 1), enough for 2.
+    (Survivor, full run: len(subsets) == max_states for >=.)"""
+    from ltlkit.wdba import powerset
+    a = Label.literal(0)
+    aut = Automaton(aps=("a",), num_states=2, initial=0, num_sets=1, state_based=True,
+                    edges=[(0, 1, a, ()), (0, 0, ~a, ()), (1, 1, Label.true(), ())])
+    for bound in (-1, 0, 1):
+        assert powerset(aut, max_states=bound) is None, bound
+    assert len(powerset(aut, max_states=2)[0]) == 2
