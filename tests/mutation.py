@@ -1401,6 +1401,15 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/wdba.py", "+                if comp[v] < c:",
      "the BFS stays in s's SCC c, and an edge out of c leads to a successor SCC, which strongly_connected "
      "labels lower (reverse topological order): for these edges comp[v] != c is comp[v] < c"),
+    ("ltlkit/wdba.py", "(m % 2 == 0) is not verdict[c]:",
+     "m % 2 == 0 is a bool, and verdict[c] is an entry of accepting, bools in both callers "
+     "(minimize_wdba: _scc_acceptance's accepts() results and default False; "
+     "minimize_weak_deterministic: bool(aut.state_marks(s)) and default False): for two bools, which are "
+     "singletons, `is not` is `!=`"),
+    ("ltlkit/wdba.py", "num_sets=1, state_based=False, name=name,",
+     "_as_automaton's automata go only to _meet, which reads aps, initial, num_sets, num_states, edges and "
+     "out() but never state_based; the flag only adds Automaton's check that a state's edges share their "
+     "marks, which holds here (every edge of s gets {0} or () from accepting[s] alone)"),
 ]
 
 

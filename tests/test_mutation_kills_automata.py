@@ -900,3 +900,35 @@ def test_powerset_max_states_below_one():
     for bound in (-1, 0, 1):
         assert powerset(aut, max_states=bound) is None, bound
     assert len(powerset(aut, max_states=2)[0]) == 2
+
+
+def test_the_wdba_keeps_a_two_state_accepting_cycle_numbered_above_256():
+    """An accepting cycle 0 -a-> 1 -true-> 0 with an exit 0 -!a-> into a rejecting chain of 300
+    states: the cycle's SCC closes last, so its label is above 256 (not a cached small int), and its
+    sample cycle is found by comparing SCC labels by value: the WDBA accepts (a x)^ω.
+    (Survivor, full run: `comp[v] is not c` for `!=` in _lassos.)"""
+    from ltlkit.wdba import minimize_wdba
+    a, t = Label.literal(0), Label.true()
+    n = 302
+    edges = [(0, 1, a, (0,)), (1, 0, t, (0,)), (0, 2, ~a, (0,))]
+    edges += [(s, min(s + 1, n - 1), t, ()) for s in range(2, n)]
+    aut = Automaton(aps=("a",), num_states=n, initial=0, num_sets=1, state_based=True, edges=edges)
+    wdba = minimize_wdba(aut, negation=None, obligation=True)
+    assert wdba is not None
+    assert accepts(wdba, Lasso([], [frozenset({"a"}), frozenset()]))
+    assert not accepts(wdba, Lasso([frozenset()], [frozenset({"a"})]))
+
+
+def test_the_wdba_finds_a_self_loop_listed_after_an_exit():
+    """The powerset lists a subset's edges by destination, so the initial subset {1} of
+    1 -a-> 0, 1 -!a/{0}-> 1 (0 a rejecting sink) has its exit to {0} before its self-loop: the search
+    for its sample cycle skips the exit and goes on to the loop, and the WDBA accepts (!a)^ω.
+    (Survivor, full run: `break` for `continue` in _lassos.)"""
+    from ltlkit.wdba import minimize_wdba
+    a, t = Label.literal(0), Label.true()
+    aut = Automaton(aps=("a",), num_states=2, initial=1, num_sets=1, state_based=True,
+                    edges=[(1, 0, a, (0,)), (1, 1, ~a, (0,)), (0, 0, t, ())])
+    wdba = minimize_wdba(aut, negation=None, obligation=True)
+    assert wdba is not None
+    assert accepts(wdba, Lasso([], [frozenset()]))
+    assert not accepts(wdba, Lasso([frozenset()], [frozenset({"a"})]))
