@@ -1510,6 +1510,41 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/wdba.py", "+                if pending[p] <= 0:\n                     ready.append(p)",
      "pending[p] counts p's edges to unclosed states and preds[t] lists p once per edge p -> t; each "
      "unclosed t is popped once (queued when its count reaches 0), so pending[p] never goes below 0"),
+    # full run of wdba, lines 1..306
+    ("ltlkit/wdba.py", "if cyclic[c] and (m % 2 <= 0) != verdict[c]:",
+     "m is an int and Python's m % 2 is 0 or 1 for every int m, negative colours too, so <= 0 is == 0"),
+    ("ltlkit/wdba.py", "return [colour[comp[s]] % 2 <= 0 for s in range(n)]",
+     "colours are ints and Python's c % 2 is 0 or 1 for every int c, negative ones too, so <= 0 is == 0"),
+    ("ltlkit/wdba.py", "count = max(comp) + 2",
+     "strongly_connected labels the SCCs 0 .. k-1, so the extra index k holds no state and no edge: "
+     "succ[k] is empty, no SCC lists it as a successor, cyclic[k] stays False, and its colour is made "
+     "but never read (the result reads colour[comp[s]] only)"),
+    ("ltlkit/wdba.py", "verdict = [True] * count",
+     "every SCC index 0 .. max(comp) holds a state (strongly_connected labels 0 .. k-1), and the loop "
+     "over the states sets verdict[comp[s]] = accepting[s] for each before any verdict is read"),
+    ("ltlkit/wdba.py", "+            work[ -1] -= sum(len(r.cubes)",
+     "work is the one-element list [LABEL_WORK] that _powerset makes (the only caller passing one), so "
+     "work[-1] is work[0], as in the `work[ -1] < 0` entry"),
+    ("ltlkit/wdba.py", "ready = deque(c for c in range(count) if pending[c] <= 0)",
+     "pending[c] is len(succ[c]), never negative when ready is made, so <= 0 is == 0"),
+    ("ltlkit/wdba.py", "ready = deque(c for c in range(count) if pending[c] >= 0)",
+     "every SCC starts ready, in label order, which is strongly_connected's reverse topological order "
+     "(successors first, as in the `comp[e.src] >= comp[e.dst]` entry), so each SCC's successors are "
+     "coloured before it; an SCC whose pending count later reaches 0 is coloured once more from the same "
+     "least, cyclic, verdict and successor colours, hence the same colour (pending only decreases, so "
+     "that happens once): the same colours, more work"),
+    ("ltlkit/wdba.py", "+                if comp[v] < c:",
+     "the BFS stays in s's SCC c, and an edge out of c leads to a successor SCC, which strongly_connected "
+     "labels lower (reverse topological order): for these edges comp[v] != c is comp[v] < c"),
+    ("ltlkit/wdba.py", "(m % 2 == 0) is not verdict[c]:",
+     "m % 2 == 0 is a bool, and verdict[c] is an entry of accepting, bools in both callers "
+     "(minimize_wdba: _scc_acceptance's accepts() results and default False; "
+     "minimize_weak_deterministic: bool(aut.state_marks(s)) and default False): for two bools, which are "
+     "singletons, `is not` is `!=`"),
+    ("ltlkit/wdba.py", "num_sets=1, state_based=False, name=name,",
+     "_as_automaton's automata go only to _meet, which reads aps, initial, num_sets, num_states, edges and "
+     "out() but never state_based; the flag only adds Automaton's check that a state's edges share their "
+     "marks, which holds here (every edge of s gets {0} or () from accepting[s] alone)"),
 ]
 
 

@@ -977,3 +977,123 @@ def test_moore_on_cube_labels_starts_from_the_acceptance_partition():
     tables = _moore(7, edges, accepting, 6)
     assert len(set(tables)) == 6 and tables[0] == tables[6]
     assert _moore(7, edges, accepting, MAX_TABLE_APS + 1) == tables
+# ---- full run of wdba, lines 1..306 ----
+
+
+def _rotated_pairs(offset: int) -> Label:
+    """(a0 & a1) | (a2 & a3) | ... over 14 propositions, shifted by ``offset``: 7 cubes, 128 in its
+    complement."""
+    lab = Label.false()
+    for i in range(0, 14, 2):
+        lab = lab | (Label.literal((i + offset) % 14) & Label.literal((i + 1 + offset) % 14))
+    return lab
+
+
+def _three_way(num_aps: int) -> Automaton:
+    """State 0 leads to three sinks on labels with many cubes (over 14 of ``num_aps`` propositions)."""
+    labs = [_rotated_pairs(0), _rotated_pairs(1)]
+    labs.append(labs[0] & labs[1])
+    edges = [(0, 1 + k, lab, ()) for k, lab in enumerate(labs)]
+    edges += [(1 + k, 1 + k, Label.true(), ()) for k in range(3)]
+    return Automaton(aps=tuple(f"a{i}" for i in range(num_aps)), num_states=4, initial=0, num_sets=1,
+                     state_based=True, edges=edges)
+
+
+def test_powerset_spends_label_work_only_beyond_max_table_aps():
+    """powerset documents LABEL_WORK for labels over more than MAX_TABLE_APS propositions: at exactly
+    14 the letters are split on truth tables, for free, so three many-cube labels that exhaust the
+    budget at 15 propositions (over 25,000 cube pairs) still give the four subsets.
+    (Survivor, full run: _split's tables = num_aps < MAX_TABLE_APS.)"""
+    from ltlkit.wdba import powerset
+    assert MAX_TABLE_APS == 14
+    built = powerset(_three_way(MAX_TABLE_APS), max_states=10)
+    assert built is not None and len(built[0]) == 4
+    assert powerset(_three_way(MAX_TABLE_APS + 1), max_states=10) is None
+
+
+def test_powerset_max_states_above_256():
+    """powerset gives up beyond max_states subsets, also above CPython's small-int cache: a chain of
+    301 states has 301 singleton subsets, too many for max_states=300 and enough for 301.
+    (Survivor, full run: len(subsets) is max_states for >=.)"""
+    from ltlkit.wdba import powerset
+    n = 301
+    t = Label.true()
+    chain = Automaton(aps=(), num_states=n, initial=0, num_sets=1, state_based=True,
+                      edges=[(s, min(s + 1, n - 1), t, ()) for s in range(n)])
+    assert powerset(chain, max_states=int("300")) is None
+    built = powerset(chain, max_states=int("301"))
+    assert built is not None and len(built[0]) == n
+
+
+def test_completion_up_to_max_table_aps_takes_the_truth_table_cover():
+    """Up to MAX_TABLE_APS propositions _missing finds a state's missing letters on truth tables, so
+    _complete's sink edge is labelled by from_truth_table's irredundant cover of them; here that is
+    ``0&2 | 1&2`` (over 3 and exactly 14 propositions), where the cube route, care & ~out, gives the
+    equal ``0&2 | !0&1&2``.  (Survivor, full run: _missing's num_aps == MAX_TABLE_APS, `is` and `<`
+    for <=.)"""
+    from ltlkit.label import truth_table
+    x0, x1, x2 = (Label.literal(i) for i in range(3))
+    care = (x0 & ~x1) | (x0 & x2) | (~x0 & x1) | (~x0 & ~x2)
+    out = ~x2
+    for num_aps in (3, MAX_TABLE_APS):
+        full, _ = _complete(1, [(0, 0, out)], [True], care, num_aps)
+        expected = from_truth_table(truth_table(care, num_aps) & ~truth_table(out, num_aps), num_aps)
+        assert expected == (x0 & x2) | (x1 & x2)
+        assert full[1] == (0, 1, expected), num_aps
+
+
+def test_powerset_takes_its_options_by_keyword_only():
+    """powerset(aut, *, max_states, care): the automaton may be passed by name, and max_states and care
+    only by name.  (Survivor, full run: `/` for `*` in powerset's signature, positional-only aut.)"""
+    from ltlkit.wdba import powerset
+    a = Label.literal(0)
+    aut = Automaton(aps=("a",), num_states=2, initial=0, num_sets=1, state_based=True,
+                    edges=[(0, 1, a, ()), (0, 0, ~a, ()), (1, 1, Label.true(), ())])
+    assert powerset(aut=aut, max_states=10) == powerset(aut, max_states=10)
+    with pytest.raises(TypeError):
+        powerset(aut, 10)
+
+
+def test_powerset_max_states_below_one():
+    """powerset returns None beyond max_states subsets, also for a bound below 1: the powerset of
+    this two-state automaton has 2 subsets, too many for max_states 0 or -1 (and 1), enough for 2.
+    (Survivor, full run: len(subsets) == max_states for >=.)"""
+    from ltlkit.wdba import powerset
+    a = Label.literal(0)
+    aut = Automaton(aps=("a",), num_states=2, initial=0, num_sets=1, state_based=True,
+                    edges=[(0, 1, a, ()), (0, 0, ~a, ()), (1, 1, Label.true(), ())])
+    for bound in (-1, 0, 1):
+        assert powerset(aut, max_states=bound) is None, bound
+    assert len(powerset(aut, max_states=2)[0]) == 2
+
+
+def test_the_wdba_keeps_a_two_state_accepting_cycle_numbered_above_256():
+    """An accepting cycle 0 -a-> 1 -true-> 0 with an exit 0 -!a-> into a rejecting chain of 300
+    states: the cycle's SCC closes last, so its label is above 256 (not a cached small int), and its
+    sample cycle is found by comparing SCC labels by value: the WDBA accepts (a x)^ω.
+    (Survivor, full run: `comp[v] is not c` for `!=` in _lassos.)"""
+    from ltlkit.wdba import minimize_wdba
+    a, t = Label.literal(0), Label.true()
+    n = 302
+    edges = [(0, 1, a, (0,)), (1, 0, t, (0,)), (0, 2, ~a, (0,))]
+    edges += [(s, min(s + 1, n - 1), t, ()) for s in range(2, n)]
+    aut = Automaton(aps=("a",), num_states=n, initial=0, num_sets=1, state_based=True, edges=edges)
+    wdba = minimize_wdba(aut, negation=None, obligation=True)
+    assert wdba is not None
+    assert accepts(wdba, Lasso([], [frozenset({"a"}), frozenset()]))
+    assert not accepts(wdba, Lasso([frozenset()], [frozenset({"a"})]))
+
+
+def test_the_wdba_finds_a_self_loop_listed_after_an_exit():
+    """The powerset lists a subset's edges by destination, so the initial subset {1} of
+    1 -a-> 0, 1 -!a/{0}-> 1 (0 a rejecting sink) has its exit to {0} before its self-loop: the search
+    for its sample cycle skips the exit and goes on to the loop, and the WDBA accepts (!a)^ω.
+    (Survivor, full run: `break` for `continue` in _lassos.)"""
+    from ltlkit.wdba import minimize_wdba
+    a, t = Label.literal(0), Label.true()
+    aut = Automaton(aps=("a",), num_states=2, initial=1, num_sets=1, state_based=True,
+                    edges=[(1, 0, a, (0,)), (1, 1, ~a, (0,)), (0, 0, t, ())])
+    wdba = minimize_wdba(aut, negation=None, obligation=True)
+    assert wdba is not None
+    assert accepts(wdba, Lasso([], [frozenset()]))
+    assert not accepts(wdba, Lasso([frozenset()], [frozenset({"a"})]))
