@@ -320,8 +320,10 @@ def _moore(n: int, edges, accepting: list[bool], num_aps: int) -> list[int]:
     finite trees over already-final classes, so a chain of ``n`` such states
     costs ``n`` signatures rather than ``n`` refinement rounds.  Up to
     :data:`~ltlkit.label.MAX_TABLE_APS` propositions the letters of a
-    signature are truth tables, so that equal letter sets always compare equal
-    (labels are compared by their cubes).
+    signature are truth tables, so that equal letter sets always compare equal;
+    beyond it labels are compared by their cubes, which may keep apart two
+    states with the same future (never join two with different ones), so the
+    classes are stable but may be more than the minimum.
     """
     out: list[list[tuple]] = [[] for _ in range(n)]
     preds: list[list[int]] = [[] for _ in range(n)]
@@ -347,7 +349,10 @@ def _moore(n: int, edges, accepting: list[bool], num_aps: int) -> list[int]:
     table: dict = {}
     while inside:
         table = {}
-        new = {s: table.setdefault(_signature(out[s], cls, accepting[s]), len(table)) for s in inside}
+        # the class so far is part of the key, so each round refines the last: with labels compared by
+        # their cubes (beyond MAX_TABLE_APS) a union's cubes depend on the order of its edges, and without
+        # it a round could split one class and merge two others, keeping the count of an unstable partition
+        new = {s: table.setdefault((cls[s], _signature(out[s], cls, accepting[s])), len(table)) for s in inside}
         stable = len(table) == len({cls[s] for s in inside})
         for s, c in new.items():
             cls[s] = c
@@ -376,6 +381,10 @@ def minimize_wdba(aut: Automaton, *, negation: Automaton | Callable[[], Automato
                   max_states: int | None = None, partition=None,
                   obligation: bool = False) -> Automaton | None:
     """An equivalent minimal weak deterministic Büchi automaton, or None.
+
+    Beyond :data:`~ltlkit.label.MAX_TABLE_APS` propositions its states may
+    be more than the minimum (letters are compared by their cubes), never
+    fewer.
 
     Parameters
     ----------
@@ -508,7 +517,9 @@ def minimize_weak_deterministic(aut: Automaton) -> Automaton | None:
     is its own powerset automaton with the acceptance the powerset
     construction would give each SCC, so merging the states that no finite
     word tells apart yields the minimal weak deterministic automaton of
-    :func:`minimize_wdba` without the complement that proves it exact.
+    :func:`minimize_wdba` without the complement that proves it exact
+    (beyond :data:`~ltlkit.label.MAX_TABLE_APS` propositions, an equivalent
+    deterministic one that may have more states: see ``_moore``).
 
     Parameters
     ----------

@@ -1545,6 +1545,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "_as_automaton's automata go only to _meet, which reads aps, initial, num_sets, num_states, edges and "
      "out() but never state_based; the flag only adds Automaton's check that a state's edges share their "
      "marks, which holds here (every edge of s gets {0} or () from accepting[s] alone)"),
+    ("ltlkit/wdba.py", "+        stable = len(table) <= len({cls[s] for s in inside})",
+     "the class so far is part of each key, so each round refines the last and len(table) is at least the "
+     "number of classes before: <= is =="),
 ]
 
 

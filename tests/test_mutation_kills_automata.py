@@ -7,6 +7,8 @@ truth-table signatures at exactly :data:`~ltlkit.label.MAX_TABLE_APS` propositio
 are worked out by hand in each docstring.
 """
 
+import itertools
+
 import pytest
 from hypothesis import example, given
 from hypothesis import strategies as st
@@ -934,11 +936,10 @@ def test_moore_on_cube_labels_refines_until_the_partition_is_stable():
     """Beyond MAX_TABLE_APS propositions _moore's signatures compare labels by their cubes, which
     depend on the order of the edges they join: s and t below go to x, y, z (one class at first) on
     ``a&b``, ``a&!b``, ``!a&b`` in two orders, so their first signatures differ ({a, !a&b} against
-    {b, a&!b}) and round 1 parts them, round 2 joins them again (x, y, z parted) and parts their
-    predecessors u and v, and round 3 joins u and v.  Round 2 has fewer classes than round 1 but is not
-    stable; the classes must be those of the truth tables (6 propositions): 8.  (Survivor, full run:
-    ``len(table) <= ...`` for ``==`` in _moore's stability test, which stopped after round 2 with u and
-    v apart, 9 classes.)"""
+    {b, a&!b}).  Without the class so far in the key, round 1 parted them and round 2 joined them
+    again with fewer classes, not stable.  The classes of the truth tables (6 propositions) are 8.
+    (Survivor, full run: ``len(table) <= ...`` for ``==`` in the stability test, which stopped after
+    round 2; now that each round refines the last, ``<=`` is ``==``, listed equivalent.)"""
     from ltlkit.wdba import _moore
     a, b, c, d, e, f = (Label.literal(i) for i in range(6))
     t_ = Label.true()
@@ -956,7 +957,15 @@ def test_moore_on_cube_labels_refines_until_the_partition_is_stable():
     assert len(set(tables)) == 8
     assert tables[s] == tables[t] and tables[u] == tables[v] and tables[j] == tables[y] == tables[rej]
     cubes = _moore(13, edges, accepting, MAX_TABLE_APS + 1)
-    assert len(set(cubes)) == 8 and cubes[u] == cubes[v]
+    # beyond the table limit each round refines the last (so the refinement ends on a stable partition,
+    # see test_minimizing_beyond_max_table_aps_stops_only_on_a_stable_partition); classes may then be
+    # finer than the tables' but never coarser, and each class moves to one class on every letter
+    assert all(tables[p] == tables[q] for p in range(13) for q in range(13) if cubes[p] == cubes[q])
+    succ: dict = {}
+    for src, dst, lab in edges:
+        for letter in range(64):
+            if lab.evaluate(letter):
+                assert succ.setdefault((cubes[src], letter), cubes[dst]) == cubes[dst], (src, letter)
 
 
 def test_moore_on_cube_labels_starts_from_the_acceptance_partition():
@@ -1097,3 +1106,41 @@ def test_the_wdba_finds_a_self_loop_listed_after_an_exit():
     assert wdba is not None
     assert accepts(wdba, Lasso([], [frozenset()]))
     assert not accepts(wdba, Lasso([frozenset()], [frozenset({"a"})]))
+
+
+def test_minimizing_beyond_max_table_aps_stops_only_on_a_stable_partition():
+    # beyond MAX_TABLE_APS the refinement compares labels by their cubes, whose form depends on the order
+    # edges are joined in; a round that split one class and merged two others kept the class count, the
+    # refinement stopped on an unstable partition, and the quotient of this 7-state weak deterministic
+    # automaton over 15 propositions came out nondeterministic with 6 states (helper h4, WDBA's full run).
+    edges = [(2, 5, "!0&1"), (6, 2, "0&1"), (4, 4, "0&!1 | !0&1"), (2, 2, "0&1"), (3, 2, "0&1"), (1, 1, "!0"),
+             (1, 6, "0&1"), (3, 5, "0&!1"), (0, 3, "!0&!1"), (4, 5, "!0&!1"), (5, 2, "0"), (5, 1, "!0&1"),
+             (2, 0, "0&!1"), (4, 3, "0&1"), (5, 6, "!0&!1"), (0, 2, "!0&1"), (0, 1, "0"), (3, 0, "!0&1"),
+             (6, 3, "!0&1")]
+    accepting = {4}
+
+    def cubes(text):
+        out = []
+        for cube in text.split(" | "):
+            pos = neg = 0
+            for lit in cube.split("&"):
+                if lit.startswith("!"):
+                    neg |= 1 << int(lit[1:])
+                else:
+                    pos |= 1 << int(lit)
+            out.append((pos, neg))
+        return out
+
+    letters = [set(), {"p0"}, {"p1"}, {"p0", "p1"}]
+    words = [Lasso(list(p), list(c)) for n in range(3) for p in itertools.product(letters, repeat=n)
+             for m in (1, 2) for c in itertools.product(letters, repeat=m)]
+    sizes = []
+    for k in (15, 2):  # beyond MAX_TABLE_APS (cubes) and within it (truth tables)
+        aut = Automaton(aps=tuple(f"p{i}" for i in range(k)), num_states=7, initial=0, num_sets=1,
+                        state_based=True,
+                        edges=[(s, d, Label(cubes(t)), (0,) if s in accepting else ()) for s, d, t in edges])
+        small = minimize_weak_deterministic(aut)
+        assert small.is_deterministic(), k
+        assert all(accepts(small, w) == accepts(aut, w) for w in words), k
+        sizes.append(small.num_states)
+    assert sizes == [7, 7]
