@@ -371,9 +371,14 @@ def test_an_out_of_range_state_is_reported_where_it_first_appears(body, line):
     assert info.value.line == line
 
 
-def test_an_out_of_range_initial_state_is_reported_on_its_start_line():
-    text = "HOA: v1\nStates: 2\nStart: 5\nAcceptance: 0 t\n--BODY--\nState: 0\n[t] 0\nState: 5\n[t] 5\n--END--\n"
-    with pytest.raises(HOAError, match="state 5 is out of range") as info:
+@pytest.mark.parametrize("text", [
+    "HOA: v1\nStates: 2\nStart: 5\nAcceptance: 0 t\n--BODY--\nState: 0\n[t] 0\nState: 5\n[t] 5\n--END--\n",
+    # the largest Start: first, whatever the order.  (Survivor, full run: the range check took the last
+    # Start: line, not the largest state.)
+    "HOA: v1\nStates: 2\nStart: 5\nStart: 0\nAcceptance: 0 t\n--BODY--\nState: 0\n[t] 0\n--END--\n",
+])
+def test_an_out_of_range_initial_state_is_reported_on_its_start_line(text):
+    with pytest.raises(HOAError, match="state 5 is out of range: States: is 2") as info:
         hoa.loads(text)
     assert info.value.line == 3
 
@@ -447,14 +452,6 @@ def test_a_label_may_not_name_the_proposition_one_past_the_last():
     with pytest.raises(HOAError, match="label uses proposition 1 but only 1 are declared") as info:
         hoa.loads(_HEAD + "Acceptance: 0 t\n--BODY--\nState: 0\n[1] 0\n--END--")
     assert info.value.line == 8
-
-
-def test_the_largest_start_state_is_checked_against_states_whatever_the_order():
-    # (Survivor: the range check took the last Start: line, not the largest state.)
-    text = "HOA: v1\nStates: 2\nStart: 5\nStart: 0\nAcceptance: 0 t\n--BODY--\nState: 0\n[t] 0\n--END--\n"
-    with pytest.raises(HOAError, match="state 5 is out of range: States: is 2") as info:
-        hoa.loads(text)
-    assert info.value.line == 3
 
 
 def test_an_ap_header_of_9999_names_is_within_the_limit():
