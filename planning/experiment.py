@@ -210,6 +210,10 @@ def executor(*, workers: int | None = None, address: str | None = None,
         pool.shutdown(wait=False, cancel_futures=True)
         for proc in multiprocessing.active_children():  # the pool's workers: stop the runs in progress
             proc.terminate()
+        # join the pool's manager thread now that its workers are gone (moments): left running, it could
+        # close its wake-up pipe while the interpreter's exit hook writes to it (a "Bad file descriptor"
+        # traceback after Ctrl-C, seen once in CI on Python 3.11)
+        pool.shutdown(wait=True)
         raise
     pool.shutdown()
 
