@@ -104,6 +104,21 @@ _TWO_ORDERS = ("for k <= 2 the orders [identity, reverse] are the permutations o
 _SKIPPED_RETURN = ("a generalized translation at level low or medium that skips this return goes on to the Büchi "
                    "steps and returns the same tgba, as in the `level < \"high\"` entry below")
 
+_WORDS_MEMO = ("only decides when the memo of sample words is emptied; _sample rebuilds them the same way, from a "
+               "fresh random.Random(1729) and the alphabet alone")
+_SIGNATURES_MEMO = ("only decides when the memo of signatures of that alphabet is emptied: the same results, computed "
+                    "afresh")
+_FILTER_ONLY = ("the sample words only filter (see the `rng.randint( 2, 3)` entry): other random words change only "
+                "the time")
+_INITIAL_CLASS_UNREAD = ("the initial class of a state is never read, as the `cls = [- ` entry: every entry is "
+                         "overwritten (closed states before refinement, the others by Kahn's pass, successors first)")
+_PRUNED_TABLES = ("_little_brothers_tables leaves on edge j the letters of its own table outside every big brother's "
+                  "original table, whatever the test before a prune: a big brother's table is only ever its "
+                  "original or a pruned one, so every prune removes letters of an original table; and a letter x "
+                  "shared with a big brother is on the highest big brother m holding it (m's own big brothers are "
+                  "j's, by the transitivity of marks and of the simulation), whose table keeps x, so "
+                  "`t1 & tables[m]` holds and x goes. The mutant's test holds whenever `t1 & tables[i]` does")
+
 # Survivors that are equivalent to the original (no test can kill them), by a substring of their diff
 # and the module, with the reason.  Keep each reason checkable by reading the code.
 EQUIVALENT: list[tuple[str, str, str]] = [
@@ -354,8 +369,7 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "the filter, so other words (here a letter that differs only when random() returns exactly 0.5) "
      "change only the time"),
     ("ltlkit/containment.py", "if len(_words) != 1_000:",
-     "only decides when the memo of sample words is emptied; _sample rebuilds them the same way, from a "
-     "fresh random.Random(1729) and the alphabet alone"),
+     _WORDS_MEMO),
     ("ltlkit/translate.py", "max_states=max(0, NEGATION_STATES + 3 * tgba.num_states)",
      "the bound only chooses which automaton of !f the WDBA exactness check gets (the plain tableau, or "
      "the medium translation when the tableau outgrows it); minimize_wdba uses it only in _meet, an exact "
@@ -1180,8 +1194,7 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/containment.py", "+        elif k <= fm.NOT:",
      "tt, ff and ap are handled the lines before, and '!' (0x21) sorts before every other kind: <= is =="),
     ("ltlkit/containment.py", "+            return frozenset(a for a in aps if rng.random() > 0.5)",
-     "the sample words only filter (see the `rng.randint( 2, 3)` entry above): other random letters change "
-     "only the time"),
+     _FILTER_ONLY),
     ("ltlkit/containment.py", "+    rng = random.Random( 1728)",
      "the sample words only filter (see the `rng.randint( 2, 3)` entry above): other seeded words change "
      "only the time"),
@@ -1191,44 +1204,34 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/containment.py", "+            return fm.G(b) if k >= fm.RELEASE else fm.FALSE",
      "k is 'R' or 'M' on that branch, and 'M' < 'R': >= is =="),
     ("ltlkit/containment.py", "+    if len(table) == 200_000:",
-     "only decides when the memo of signatures of that alphabet is emptied: the same results"),
+     _SIGNATURES_MEMO),
     ("ltlkit/containment.py", "+    if len(table) >= 200_000:",
      "only empties the memo of signatures of that alphabet one entry earlier: the same results, computed "
      "afresh"),
     ("ltlkit/containment.py", "+    if len(_words) == 1_000:",
-     "only decides when the memo of sample words is emptied; _sample rebuilds them the same way, from a "
-     "fresh random.Random(1729) and the alphabet alone"),
+     _WORDS_MEMO),
     ("ltlkit/containment.py", "+    if len(_words) < 1_000:",
-     "only decides when the memo of sample words is emptied; _sample rebuilds them the same way, from a "
-     "fresh random.Random(1729) and the alphabet alone"),
+     _WORDS_MEMO),
     ("ltlkit/containment.py", "+    if len(_words) <= 1_000:",
-     "only decides when the memo of sample words is emptied; _sample rebuilds them the same way, from a "
-     "fresh random.Random(1729) and the alphabet alone"),
+     _WORDS_MEMO),
     ("ltlkit/containment.py", "+    if len(_words) > 1001:",
-     "only decides when the memo of sample words is emptied; _sample rebuilds them the same way, from a "
-     "fresh random.Random(1729) and the alphabet alone"),
+     _WORDS_MEMO),
     ("ltlkit/containment.py", "+        if len(_samples) == 1_000:",
      "only decides when the memo of samples is emptied; a sample is rebuilt the same way from its alphabet"),
     ("ltlkit/containment.py", "+    if not len(table) > 200_000:",
-     "only decides when the memo of signatures of that alphabet is emptied: the same results, computed "
-     "afresh"),
+     _SIGNATURES_MEMO),
     ("ltlkit/containment.py", "+    if len(table) > 199999:",
-     "only decides when the memo of signatures of that alphabet is emptied: the same results, computed "
-     "afresh"),
+     _SIGNATURES_MEMO),
     ("ltlkit/containment.py", "+    if len(table) != 200_000:",
-     "only decides when the memo of signatures of that alphabet is emptied: the same results, computed "
-     "afresh"),
+     _SIGNATURES_MEMO),
     ("ltlkit/containment.py", "+    if len(_verdicts) > 99999:",
      "only empties the memo of verdicts one entry earlier: the same results, computed afresh"),
     ("ltlkit/containment.py", "[letter() for _ in range(rng.randint(1, 2))]))",
-     "the sample words only filter (see the `rng.randint( 2, 3)` entry above): other random lengths change "
-     "only the time"),
+     _FILTER_ONLY),
     ("ltlkit/containment.py", "+        words.append(Lasso([letter() for _ in range(rng.randint( 1, 3))],",
-     "the sample words only filter (see the `rng.randint( 2, 3)` entry above): other random lengths change "
-     "only the time"),
+     _FILTER_ONLY),
     ("ltlkit/containment.py", "+        words.append(Lasso([letter() for _ in range(rng.randint(0, 4))],",
-     "the sample words only filter (see the `rng.randint( 2, 3)` entry above): other random lengths change "
-     "only the time"),
+     _FILTER_ONLY),
     ("ltlkit/containment.py", "+            v = every & ~c[ -1]", "! has one child: c[-1] is c[0]"),
     ("ltlkit/containment.py", "+            v = sample.next(c[ -1])", "X and X[!] have one child: c[-1] is c[0]"),
     ("ltlkit/containment.py", "+        elif k >= fm.XOR:",
@@ -1243,14 +1246,11 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "r only grows (nxt = b | (a & X r) contains r's bits, by induction from r = b), so nxt >= r as "
      "integers and <= is =="),
     ("ltlkit/containment.py", "+    for _ in range( 23):",
-     "the sample words only filter (see the `rng.randint( 2, 3)` entry above): other random words change "
-     "only the time"),
+     _FILTER_ONLY),
     ("ltlkit/containment.py", "+    rng = random.Random( 1730)",
-     "the sample words only filter (see the `rng.randint( 2, 3)` entry above): other random words change "
-     "only the time"),
+     _FILTER_ONLY),
     ("ltlkit/containment.py", "[letter() for _ in range(rng.randint(1, 4))]))",
-     "the sample words only filter (see the `rng.randint( 2, 3)` entry above): other random words change "
-     "only the time"),
+     _FILTER_ONLY),
     ("ltlkit/containment.py", "+    if len(_words) > 999:",
      "only empties the memo of sample words one alphabet earlier; _sample rebuilds them the same way"),
     ("ltlkit/containment.py", "+    if len(_rewrites) > 9999:",
@@ -1405,9 +1405,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/simulation.py", "+    if root is not initial:",
      "when root == initial but is another int object (above 256), the rebuilt rep maps each r == root to "
      "initial, an equal int: the same list of values"),
-    ("ltlkit/simulation.py", "and (e1[1], e2[1]) in rel and t1 + tables[i]:", "_little_brothers_tables leaves on edge j the letters of its own table outside every big brother's original table, whatever the test before a prune: a big brother's table is only ever its original or a pruned one, so every prune removes letters of an original table; and a letter x shared with a big brother is on the highest big brother m holding it (m's own big brothers are j's, by the transitivity of marks and of the simulation), whose table keeps x, so `t1 & tables[m]` holds and x goes. The mutant's test holds whenever `t1 & tables[i]` does"),
-    ("ltlkit/simulation.py", "and (e1[1], e2[1]) in rel and t1 * tables[i]:", "_little_brothers_tables leaves on edge j the letters of its own table outside every big brother's original table, whatever the test before a prune: a big brother's table is only ever its original or a pruned one, so every prune removes letters of an original table; and a letter x shared with a big brother is on the highest big brother m holding it (m's own big brothers are j's, by the transitivity of marks and of the simulation), whose table keeps x, so `t1 & tables[m]` holds and x goes. The mutant's test holds whenever `t1 & tables[i]` does"),
-    ("ltlkit/simulation.py", "and (e1[1], e2[1]) in rel and t1 | tables[i]:", "_little_brothers_tables leaves on edge j the letters of its own table outside every big brother's original table, whatever the test before a prune: a big brother's table is only ever its original or a pruned one, so every prune removes letters of an original table; and a letter x shared with a big brother is on the highest big brother m holding it (m's own big brothers are j's, by the transitivity of marks and of the simulation), whose table keeps x, so `t1 & tables[m]` holds and x goes. The mutant's test holds whenever `t1 & tables[i]` does"),
+    ("ltlkit/simulation.py", "and (e1[1], e2[1]) in rel and t1 + tables[i]:", _PRUNED_TABLES),
+    ("ltlkit/simulation.py", "and (e1[1], e2[1]) in rel and t1 * tables[i]:", _PRUNED_TABLES),
+    ("ltlkit/simulation.py", "and (e1[1], e2[1]) in rel and t1 | tables[i]:", _PRUNED_TABLES),
     ("ltlkit/simulation.py", "+    if root <= initial:",
      "root = rep[initial] <= initial (a representative is the least state of its class), and when root == "
      "initial the rebuilt rep maps each r == root to initial, an equal value"),
@@ -1420,8 +1420,10 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/simulation.py", "         if new == size:\n-            break\n+            continue",
      "the same as never breaking (see the `if new is size:` entry): the rounds after a round that keeps "
      "both counts return the same automaton; size is not updated, but it equals new"),
-    ("ltlkit/simulation.py", "+_UNBOUNDED = 2 << 62", "a larger budget than 1 << 62, which no automaton reaches (see `1 << 61`)"),
-    ("ltlkit/simulation.py", "+_UNBOUNDED = 1 << 63", "a larger budget than 1 << 62, which no automaton reaches (see `1 << 61`)"),
+    ("ltlkit/simulation.py", "+_UNBOUNDED = 2 << 62",
+     "a larger budget than 1 << 62, which no automaton reaches (see `1 << 61`)"),
+    ("ltlkit/simulation.py", "+_UNBOUNDED = 1 << 63",
+     "a larger budget than 1 << 62, which no automaton reaches (see `1 << 61`)"),
     ("ltlkit/simulation.py", "(p1 | p2) & (n1 ^ n2)",
      "a Label's cubes are consistent (see `p1 ^ p2`), so a proposition in n1 & n2 is in neither p1 nor p2: "
      "(p1 | p2) & (n1 ^ n2) == (p1 | p2) & (n1 | n2)"),
@@ -1441,7 +1443,8 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "it adds the edges of the states q with rep[q] > q, those of the initial state's class below it when "
      "the initial state is not its least one: they represent no class, so, as for `rep[e.src] <= e.src`, "
      "they are unreachable and trimmed"),
-    ("ltlkit/simulation.py", "         if step is None:\n-            break\n+            continue\n         aut = step\n         if reverse:",
+    ("ltlkit/simulation.py",
+     "         if step is None:\n-            break\n+            continue\n         aut = step\n         if reverse:",
      "the direct step declined aut, and every later round asks it again for the same automaton with the same "
      "budgets (its checks depend on nothing else), so it declines again and aut is returned as with break"),
     ("ltlkit/simulation.py", "+        if new > size:",
@@ -1452,11 +1455,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "n << 1 is n + 1 for n = 1 and adds edgeless states n + 1 .. 2n - 1 otherwise; as the `n + 2` entry, "
      "no edge (all within 0..n) reaches them and _meet explores from the initial pair only"),
     ("ltlkit/wdba.py", "+    cls = [~1] * n",
-     "the initial class of a state is never read, as the `cls = [- ` entry: every entry is overwritten "
-     "(closed states before refinement, the others by Kahn's pass, successors first)"),
+     _INITIAL_CLASS_UNREAD),
     ("ltlkit/wdba.py", "+    cls = [1] * n",
-     "the initial class of a state is never read, as the `cls = [- ` entry: every entry is overwritten "
-     "(closed states before refinement, the others by Kahn's pass, successors first)"),
+     _INITIAL_CLASS_UNREAD),
     ("ltlkit/wdba.py", "+        same = mapping < list(range(len(mapping)))",
      "aps puts left.aps first, so the left's mapping is the identity, and a mapping lists distinct "
      "positions: where it first differs from the identity, at i, the values below i are taken, so it is "
@@ -1473,11 +1474,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "m1 holds bits below left.num_sets and m2 bits shifted past them (moves(right, left.num_sets)), so "
      "m1 & m2 == 0 and m1 ^ m2 is m1 | m2"),
     ("ltlkit/wdba.py", "+    cls = [not 1] * n",
-     "the initial class of a state is never read, as the `cls = [- ` entry: every entry is overwritten "
-     "(closed states before refinement, the others by Kahn's pass, successors first)"),
+     _INITIAL_CLASS_UNREAD),
     ("ltlkit/wdba.py", "+    cls = [+1] * n",
-     "the initial class of a state is never read, as the `cls = [- ` entry: every entry is overwritten "
-     "(closed states before refinement, the others by Kahn's pass, successors first)"),
+     _INITIAL_CLASS_UNREAD),
     ("ltlkit/wdba.py", "+        same = mapping <= list(range(len(mapping)))",
      "a mapping is never less than the identity (see the `mapping <` entry), so <= is =="),
     ("ltlkit/wdba.py", "+        same = mapping is list(range(len(mapping)))",
