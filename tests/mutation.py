@@ -1547,6 +1547,74 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/wdba.py", "+        stable = len(table) <= len({cls[s] for s in inside})",
      "the class so far is part of each key, so each round refines the last and len(table) is at least the "
      "number of classes before: <= is =="),
+    # full run of simplify, lines 1..290
+    ("ltlkit/simplify.py", "+        if len(cache) >= 500_000:",
+     "the same as the `len(cache) > 500001` entry: only decides when a classifier's memo is emptied, after "
+     "cache[f] is read, and the rules are pure bottom-up functions of the formula"),
+    ("ltlkit/simplify.py", "+        if len(cache) > 499999:",
+     "the same as the `len(cache) > 500001` entry: only decides when a classifier's memo is emptied, after "
+     "cache[f] is read, and the rules are pure bottom-up functions of the formula"),
+    ("ltlkit/simplify.py", "+        return implies(cf[0], cg[ -1])\n",
+     "cg is the children of an X or X[!] formula, which has one child: cg[-1] is cg[0]"),
+    ("ltlkit/simplify.py", "target = cf[0] if kf < fm.EVENTUALLY else",
+     "kf is F, U or M on that line (the `kf in` test above), none sorts below 'F', so F takes the else branch: "
+     "not U, so fm.And(*cf) = fm.And(cf[0]), which is cf[0] itself (_nary returns a lone operand, and an "
+     "AND operand is flattened and interned again as the same sorted tuple): the same target"),
+    ("ltlkit/simplify.py", "(cf[1] if kf >= fm.UNTIL else fm.And(*cf))",
+     "kf is U or M in that else branch (F, U or M by the `kf in` test above, not F), and of 'U', 'M' only 'U' "
+     ">= 'U'"),
+    ("ltlkit/simplify.py", "(kf == fm.UNTIL and kg <= fm.WEAK_UNTIL)",
+     "kg is U or W there (the `kg in` test above); 'U' <= 'W' adds only kf == kg == U, which kf == kg "
+     "already takes"),
+    ("ltlkit/simplify.py", "(kf == fm.UNTIL and kg >= fm.WEAK_UNTIL)",
+     "kg is U or W there (the `kg in` test above), and of the two only 'W' >= 'W'"),
+    ("ltlkit/simplify.py", "if kg >= fm.RELEASE and implies(f, fm.G(cg[1]))",
+     "kg is R or M there (the `kg in` test above), and of the two only 'R' >= 'R' ('M' sorts before it)"),
+    ("ltlkit/simplify.py", "if implies(cf[ -1], g):",
+     "kf is G there (the `if kf == fm.ALWAYS` above), which has one child: cf[-1] is cf[0]"),
+    ("ltlkit/simplify.py", "return f.children[ -1].kind == fm.AP",
+     "f is a negation there (k == fm.NOT), which has one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "if kf == fm.AND and kg > fm.OR:",
+     "no kind sorts after '|' (formula.py's kinds; '|' is above every letter), so the mutant never returns "
+     "there; for kf '&' and kg '|' none of the later rules applies (each needs kf or kg of another kind), "
+     "so both reach the final return False"),
+    ("ltlkit/simplify.py", "        if implies(f, cg[ -1]):\n",
+     "g is an F formula there (kg == fm.EVENTUALLY), which has one child: cg[-1] is cg[0]"),
+    ("ltlkit/simplify.py", "+        if len(cache) == 500_000:",
+     "the same as the `len(cache) > 500001` entry: only decides when a classifier's memo is emptied, after "
+     "cache[f] is read, and the rules are pure bottom-up functions of the formula"),
+    ("ltlkit/simplify.py", "        return implies(f, cg[ -1])\n",
+     "g is an X or X[!] formula there (the `kg in` test), which has one child: cg[-1] is cg[0]"),
+    ("ltlkit/simplify.py", "+    if kf >= fm.OR:",
+     "'|' sorts after every other kind (formula.py's kinds; '|' is above every letter), so >= '|' is == '|'"),
+    ("ltlkit/simplify.py", "if _nesting[0] is _MAX_NESTING:",
+     "_nesting[0] starts at 0 and is raised by one only below _MAX_NESTING (80), so it never exceeds it: "
+     ">= is ==, and on ints up to 80 (cached by CPython) `is` is =="),
+    ("ltlkit/simplify.py", "return value(c[1]) or c[0] == fm.FALSE",
+     "Formula defines no __eq__ (formulas are interned), so == is identity, as `is`"),
+    ("ltlkit/simplify.py", "return implies(target, cg[ -1])",
+     "g is an F formula there (kg == fm.EVENTUALLY), which has one child: cg[-1] is cg[0]"),
+    ("ltlkit/simplify.py", "+        return implies(cf[ -1], cg[0])\n",
+     "f is an X or X[!] formula there (the `kf in` test), which has one child: cf[-1] is cf[0]"),
+    ("ltlkit/simplify.py", "(kf >= fm.STRONG_RELEASE and kg == fm.RELEASE)",
+     "kf is R or M there (the `kf in` test above); 'R' >= 'M' adds only kf == kg == R, which kg == kf "
+     "already takes"),
+    ("ltlkit/simplify.py", "if _nesting[0] == _MAX_NESTING:",
+     "_nesting[0] starts at 0 and is raised by one only below _MAX_NESTING, so it never exceeds it: >= is =="),
+    ("ltlkit/simplify.py", "if kg >= fm.WEAK_UNTIL and kf == fm.ALWAYS:",
+     "kg is U or W there (the `kg in` test above), and of the two only 'W' >= 'W'"),
+    ("ltlkit/simplify.py", "if f is g or g is fm.TRUE or f == fm.FALSE:",
+     "Formula defines no __eq__ (formulas are interned), so == is identity, as `is`"),
+    ("ltlkit/simplify.py", "if f is g or g == fm.TRUE or f is fm.FALSE:",
+     "Formula defines no __eq__ (formulas are interned), so == is identity, as `is`"),
+    ("ltlkit/simplify.py", "if kf <= fm.AND and kg == fm.OR:",
+     "the kinds sorting at or below '&' are '!' and '&'; for kf '!' and kg '|' none of the later rules "
+     "applies (each needs kf G, X, X[!], U, W, R or M, or kg F, G, X, X[!], U, W, R or M), so the final "
+     "return False is reached either way"),
+    ("ltlkit/simplify.py", "if kg >= fm.OR and any(implies(f, x) for x in cg):",
+     "'|' sorts after every other kind (formula.py's kinds; '|' is above every letter), so >= '|' is == '|'"),
+    ("ltlkit/simplify.py", "if kg is kf or (kf == fm.STRONG_RELEASE",
+     "kinds are formula.py's constant objects themselves (see KIND_IDENTITY), so for two kinds `is` is =="),
 ]
 
 

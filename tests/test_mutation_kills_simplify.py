@@ -350,3 +350,122 @@ def test_an_until_or_globally_of_its_left_operand_is_one_weak_until(left, right)
     kids = fm.Or(fm.U(a, b), fm.G(a)).children
     assert set(kids) == {fm.U(a, b), fm.G(a)}
     assert _or(kids) is fm.W(a, b)
+
+
+# ---- full run of simplify, lines 1..290 ----
+
+def test_a_classifier_memo_answers_a_repeated_query_without_recomputing():
+    """_classifier's predicates are cached: once ``f`` is classified, asking again about ``f`` or any of its
+    subformulas reads the memo and evaluates the rule on nothing.  (Survivor, full run: ``len(cache) !=
+    500_000``, which emptied the memo after almost every query.)"""
+    from ltlkit.simplify import _classifier
+    calls = []
+
+    def rule(f, value):
+        calls.append(f)
+        return f.kind != fm.EVENTUALLY and all(value(c) for c in f.children)
+
+    classify = _classifier(rule)
+    f = parse("a U (b & X F c)")
+    assert classify(f) is False and len(calls) == len(set(calls)) == 7
+    calls.clear()
+    assert classify(f) is False and classify(parse("b")) is True and classify(parse("F c")) is False
+    assert calls == []
+
+
+@pytest.mark.parametrize("n, expected", [(79, True), (80, False)])
+def test_implies_follows_nested_operands_down_to_the_nesting_bound(n, expected):
+    """implies answers False only *beyond* the bounded nesting of its docstring, 80 nested steps of
+    _implies (simplify.py's _MAX_NESTING): ``X^79 a ⊢ X^79 (a | b)``, whose last step is ``a ⊢ a | b``, takes
+    exactly 80 and is decided; one X more is not.  Fresh propositions per n, as implies is memoized.
+    (Survivor, full run: ``_nesting = [ 1]`` and ``_MAX_NESTING = 79``, which gave up one level early, and
+    ``_nesting = [ -1]``, one level late.)"""
+    a, b = fm.Ap(f"nest{n}a"), fm.Ap(f"nest{n}b")
+    f, g = a, fm.Or(a, b)
+    for _ in range(n):
+        f, g = fm.X(f), fm.X(g)
+    assert implies(f, g) is expected
+
+
+def test_everything_implies_true_and_false_implies_everything():
+    """implies' first test: ``f ⊢ 1`` and ``0 ⊢ f`` for every ``f``, which the decomposition of _implies
+    would not find for a proposition or a temporal formula.  (Survivor, full run: ``g is fm.TRUE and f is
+    fm.FALSE`` for ``or``.)"""
+    for text in ["a", "!a", "X a", "F a", "G a", "a U b", "a R b", "a & b", "a | b"]:
+        f = parse(text)
+        assert implies(f, fm.TRUE) and implies(fm.FALSE, f), text
+
+
+def test_a_globally_implies_a_release_whose_right_operand_it_keeps_globally():
+    """``G f ⊢ a R b`` when ``G f ⊢ G b`` (``a R b`` holds wherever ``G b`` does), also when neither
+    ``f ⊢ b`` nor ``G f ⊢ a``: ``G c ⊢ a R X c``; so ``G c & (a R X c)`` is ``G c``.  (Survivor, full run:
+    that rule's ``return True`` made ``return False``.)"""
+    assert implies(parse("G c"), parse("a R X c"))
+    assert not implies(parse("c"), parse("X c")) and not implies(parse("G c"), parse("a"))
+    _assert_simplifies_to({"G c & (a R X c)": "G c", "(a R X c) & G c & b": "b & G c"})
+
+
+def test_globally_of_a_weak_until_of_a_suspendable_goal_is_the_goal():
+    """``G(a W GF a)`` is ``GF a`` (``a W s = G a | s`` for a suspendable ``s``, and ``G a`` implies
+    ``GF a``): is_universal classes ``a W b`` as universal when both operands are, as Spot does, so
+    ``a W GF a`` is not, and the G rules rewrite ``G(a W GF a)`` rather than keep ``a W GF a``.  (Survivor, full run:
+    is_universal of ``a W b`` from ``value(c[1])`` twice, which took ``a W GF a`` for universal and returned
+    it, equivalent but not reduced.)"""
+    assert not is_universal(parse("a W G F a"))
+    _assert_simplifies_to({"G(a W G F a)": "G F a"})
+
+
+def test_the_globally_to_release_rule_of_implies_is_tried_for_a_globally_on_the_left_only():
+    """implies' rule ``G f ⊢ a R b`` when ``G f ⊢ G b`` (see the test above) is tried with a G formula on
+    the left only (``kf == fm.ALWAYS``): ``X G c`` implies ``G X c``, yet ``X G c ⊢ a R X c``, true, is not
+    derived (implies is incomplete by design).  This pins the rule as written; the rule is sound for any
+    left operand, so if it is generalized, drop this test.  (Survivor, full run: ``kf >= fm.ALWAYS``,
+    which also tried it for X, U, R, W, M and literals on the left.)"""
+    assert implies(parse("X G c"), parse("G X c"))
+    assert not implies(parse("X G c"), parse("a R X c"))
+
+
+def test_a_globally_of_a_disjunction_implies_the_weak_until_of_its_operands():
+    """``G(a | b) ⊢ a W b`` (a W b holds wherever ``a | b`` holds throughout), found by the G rule's target
+    ``a | b`` for a W on the right, though ``a | b`` implies neither operand; so ``G(a | b) & (a W b)`` is
+    ``G(a | b)``.  (Survivor, full run: ``kg >= fm.RELEASE`` there, which took the target ``b`` of an R for
+    the W.)"""
+    assert implies(parse("G(a | b)"), parse("a W b"))
+    _assert_simplifies_to({"G(a | b) & (a W b)": "G(a | b)", "(a W b) | !G(a | b)": "true"})
+
+
+@pytest.mark.parametrize("n, expected", [(79, True), (80, False)])
+def test_a_globally_implies_the_weak_until_of_its_operand_down_to_the_nesting_bound(n, expected):
+    """``G p ⊢ p W q`` by its own rule, which needs no deeper step (``p ⊢ p`` is immediate): under 79 X's,
+    where _implies(G p, p W q) is the 80th nested step and the G rule's ``p ⊢ p | q`` is one step too
+    deep, it is still decided; under 80 it is not.  Fresh propositions per n, as implies is memoized.
+    (Survivor, full run: ``implies(cf[0], cg[ -1])`` there, ``p ⊢ q``.)"""
+    p, q = fm.Ap(f"wnest{n}p"), fm.Ap(f"wnest{n}q")
+    f, g = fm.G(p), fm.W(p, q)
+    for _ in range(n):
+        f, g = fm.X(f), fm.X(g)
+    assert implies(f, g) is expected
+
+
+def test_eventually_of_a_strong_release_of_an_eventuality_is_reduced():
+    """``F(a M F a)`` is ``F a`` and ``F(c M F a)`` is ``F(c & F a)`` (``F(x M y) = F(x & y)``): is_eventual
+    classes ``x M y`` as a pure eventuality when both operands are, as Spot does, so ``a M F a`` is not one
+    and the F rules rewrite ``F(a M F a)`` rather than keep ``a M F a``.  (Survivor, full run: is_eventual
+    of ``a M b`` from ``value(c[1])`` twice, which took ``a M F a`` for eventual and returned it, equivalent
+    but not reduced.)"""
+    assert not is_eventual(parse("a M F a"))
+    _assert_simplifies_to({"F(a M F a)": "F a", "F(c M F a)": "F(c & F a)"})
+
+
+def test_a_strong_release_implies_eventually_both_its_operands():
+    """``a M b ⊢ F(a & b)`` (``a M b = b U (a & b)``): implies' F rule takes ``a & b`` as the goal of an M,
+    not ``b`` alone, so ``(a M b) & F(a & b)`` is ``a M b`` and ``(a M b) | F(a & b)`` is ``F(a & b)``.
+    (Survivor, full run: ``kf <= fm.UNTIL`` there, which took the goal ``b`` of a U for the M.)"""
+    assert implies(parse("a M b"), parse("F(a & b)"))
+    _assert_simplifies_to({"(a M b) & F(a & b)": "a M b", "(a M b) | F(a & b)": "F(a & b)"})
+
+
+def test_the_memo_of_implies_is_bounded():
+    """implies' memo is an LRU cache of 200,000 pairs, so a long session's memory stays bounded.
+    (Survivor, full run: ``maxsize= 200001``.)"""
+    assert implies.cache_info().maxsize == 200_000
