@@ -1615,6 +1615,27 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "'|' sorts after every other kind (formula.py's kinds; '|' is above every letter), so >= '|' is == '|'"),
     ("ltlkit/simplify.py", "if kg is kf or (kf == fm.STRONG_RELEASE",
      "kinds are formula.py's constant objects themselves (see KIND_IDENTITY), so for two kinds `is` is =="),
+    ("ltlkit/simplify.py", "target = cg[0] if kg < fm.ALWAYS else",
+     "kg is G, R or W on that line (the `kg in` test above), none sorts below 'G', so G takes the else "
+     "branch: not R, so fm.Or(*cg) = fm.Or(cg[0]), which is cg[0] itself (_nary returns a lone operand, and "
+     "an OR operand is flattened and interned again as the same sorted tuple): the same target"),
+    ("ltlkit/simplify.py", "if f == g or g is fm.TRUE or f is fm.FALSE:",
+     "Formula defines no __eq__ (formulas are interned), so == is identity, as `is`"),
+    ("ltlkit/simplify.py", "_nesting[ -1] += 1",
+     "_nesting is the one-element list [0] (see the `_nesting[ -1] >= _MAX_NESTING` entry): [-1] is [0]"),
+    ("ltlkit/simplify.py", "is_universal(f) and implies(f, cg[ -1])",
+     "g is a G formula there (kg == fm.ALWAYS), which has one child: cg[-1] is cg[0]"),
+    ("ltlkit/simplify.py", "if kf < fm.AND and kg == fm.OR:",
+     "the one kind sorting below '&' is '!'; for kf '!' or '&' and kg '|' none of the later rules applies "
+     "(as in the `kf <= fm.AND` entry), so the final return False is reached either way"),
+    ("ltlkit/simplify.py", "return value(c[1]) or c[0] == fm.TRUE",
+     "Formula defines no __eq__ (formulas are interned), so == is identity, as `is`"),
+    ("ltlkit/simplify.py", "_nesting[ -1] -= 1",
+     "_nesting is the one-element list [0] (see the `_nesting[ -1] >= _MAX_NESTING` entry): [-1] is [0]"),
+    ("ltlkit/simplify.py", "target = cg[ -1] if kg == fm.ALWAYS else",
+     "g is a G formula in that case (kg == fm.ALWAYS), which has one child: cg[-1] is cg[0]"),
+    ("ltlkit/simplify.py", "            return implies(cf[ -1], cg[0])\n",
+     "f is a G formula there (kf == fm.ALWAYS), which has one child: cf[-1] is cf[0]"),
 ]
 
 

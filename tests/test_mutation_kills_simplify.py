@@ -417,12 +417,14 @@ def test_globally_of_a_weak_until_of_a_suspendable_goal_is_the_goal():
 
 def test_the_globally_to_release_rule_of_implies_is_tried_for_a_globally_on_the_left_only():
     """implies' rule ``G f ⊢ a R b`` when ``G f ⊢ G b`` (see the test above) is tried with a G formula on
-    the left only (``kf == fm.ALWAYS``): ``X G c`` implies ``G X c``, yet ``X G c ⊢ a R X c``, true, is not
-    derived (implies is incomplete by design).  This pins the rule as written; the rule is sound for any
-    left operand, so if it is generalized, drop this test.  (Survivor, full run: ``kf >= fm.ALWAYS``,
-    which also tried it for X, U, R, W, M and literals on the left.)"""
-    assert implies(parse("X G c"), parse("G X c"))
+    the left only (``kf == fm.ALWAYS``): ``X G c`` implies ``G X c`` and ``F G c`` implies ``G F c``, yet
+    ``X G c ⊢ a R X c`` and ``F G c ⊢ a R F c``, true, are not derived (implies is incomplete by design).
+    This pins the rule as written; the rule is sound for any left operand, so if it is generalized, drop
+    this test.  (Survivor, full run: ``kf >= fm.ALWAYS``, which also tried it for X, U, R, W, M and
+    literals on the left, and ``kf <= fm.ALWAYS``, for F, & and negations.)"""
+    assert implies(parse("X G c"), parse("G X c")) and implies(parse("F G c"), parse("G F c"))
     assert not implies(parse("X G c"), parse("a R X c"))
+    assert not implies(parse("F G c"), parse("a R F c"))
 
 
 def test_a_globally_of_a_disjunction_implies_the_weak_until_of_its_operands():
