@@ -57,8 +57,6 @@ Examples
 
 from __future__ import annotations
 
-from functools import lru_cache
-
 from . import formula as fm
 from .formula import Formula, nnf
 
@@ -193,12 +191,17 @@ def is_suspendable(f: Formula) -> bool:
 # so that no input can exhaust Python's stack.
 _MAX_NESTING = 80
 _nesting = [0]
+# How often the bound was met.  An answer computed while this grew depends on
+# the depth it was asked at, so the memos below do not keep it: a later
+# question asked nearer the top must get the full answer.
+_truncations = [0]
 
 
 def _bounded(fallback):
     def wrap(fn):
         def run(*args):
             if _nesting[0] >= _MAX_NESTING:
+                _truncations[0] += 1
                 return fallback(*args)
             _nesting[0] += 1
             try:
@@ -210,16 +213,34 @@ def _bounded(fallback):
     return wrap
 
 
-@lru_cache(maxsize=200_000)
+_implications: dict[tuple[Formula, Formula], bool] = {}
+
+
 def implies(f: Formula, g: Formula) -> bool:
     """Sound syntactic test of ``f → g`` (formulas in negation normal form).
 
-    Incomplete by design; beyond a bounded nesting of the two formulas it
-    answers False.
+    Incomplete by design: where the proof nests deeper than 80 steps it may
+    answer False.  The answer to a question whose proof stays within that
+    bound does not depend on what was asked before.
+
+    Examples
+    --------
+    >>> from ltlkit import parse
+    >>> implies(parse("G a"), parse("a W b")), implies(parse("a W b"), parse("a U b"))
+    (True, False)
     """
     if f is g or g is fm.TRUE or f is fm.FALSE:
         return True
-    return _implies(f, g)
+    hit = _implications.get((f, g))
+    if hit is not None:
+        return hit
+    met = _truncations[0]
+    answer = _implies(f, g)
+    if _truncations[0] == met:
+        if len(_implications) >= 200_000:
+            _implications.clear()
+        _implications[f, g] = answer
+    return answer
 
 
 @_bounded(lambda f, g: False)
@@ -602,8 +623,9 @@ def _rule(f: Formula, c: list, memo: dict) -> Formula:
 
 
 _cache: dict[Formula, Formula] = {}
-# One rewrite memo for every call: _rewrite(f) depends on f alone, and the
-# translator simplifies thousands of state formulas that share subformulas.
+# One rewrite memo for every call: _rewrite(f) depends on f alone where no rule
+# met the nesting bound (simplify drops the memo otherwise), and the translator
+# simplifies thousands of state formulas that share subformulas.
 _memo: dict[Formula, Formula] = {}
 
 
@@ -625,12 +647,15 @@ def simplify(f: Formula) -> Formula:
     g = f if in_nnf(f) else nnf(f)
     if len(_memo) > 200_000:
         _memo.clear()
-    memo = _memo
+    memo, met = _memo, _truncations[0]
     for _ in range(4):  # rules enable one another; a few rounds reach a fixpoint in practice
         h = _rewrite(g, memo)
         if h is g:
             break
         g = h
+    if _truncations[0] != met:  # some rewrites were cut at the nesting bound (see _truncations)
+        _memo.clear()
+        return g
     if len(_cache) > 100_000:
         _cache.clear()
     _cache[f] = g

@@ -138,9 +138,9 @@ def test_the_memos_emptied_before_each_mutation_test_are_every_memo_of_the_mutat
 
 def test_under_the_mutation_profile_a_test_finds_the_memos_empty(tmp_path):
     target = tmp_path / "test_memo.py"
-    target.write_text("from ltlkit import parse\nfrom ltlkit.simplify import _cache, implies, simplify\n\n"
+    target.write_text("from ltlkit import parse\nfrom ltlkit.simplify import _cache, _implications, simplify\n\n"
                       "def test_fill():\n    simplify(parse('F F a'))\n    assert _cache\n\n"
-                      "def test_empty():\n    assert not _cache and implies.cache_info().currsize == 0\n")
+                      "def test_empty():\n    assert not _cache and not _implications\n")
     order = [f"{target.name}::test_fill", f"{target.name}::test_empty"]
     assert _pytest_selected(target, order, profile="mutation").returncode == 0
     assert _pytest_selected(target, order, profile="ci").returncode == 1  # elsewhere the memos are kept

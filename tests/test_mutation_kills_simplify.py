@@ -468,6 +468,38 @@ def test_a_strong_release_implies_eventually_both_its_operands():
 
 
 def test_the_memo_of_implies_is_bounded():
-    """implies' memo is an LRU cache of 200,000 pairs, so a long session's memory stays bounded.
-    (Survivor, full run: ``maxsize= 200001``.)"""
-    assert implies.cache_info().maxsize == 200_000
+    """implies' memo holds at most 200,000 pairs (it is emptied when full), so a long session's memory stays
+    bounded.  (Survivor, full run: the LRU cache it replaced with ``maxsize= 200001``.)"""
+    from ltlkit import simplify as module
+    module._implications.clear()
+    pairs = [(fm.Ap(f"memo{i}"), fm.Ap(f"memo{i}x")) for i in range(200_001)]
+    for f, g in pairs:
+        implies(f, g)
+    assert len(module._implications) == 1 and (pairs[-1] in module._implications)
+
+
+def test_an_answer_of_implies_does_not_depend_on_what_was_asked_before():
+    """A question deeper than implies' nesting bound meets the bound on a smaller pair of its subformulas and
+    answers False there; that False belongs to the depth it was asked at, and is not kept for the pair
+    itself, which asked directly stays within the bound: ``X^5 c ⊢ X^5(c | d)`` is True after
+    ``X^85 c ⊢ X^85(c | d)`` was answered False.  The simplifier's memo is not kept after a rewrite was cut
+    at the bound either.  (A defect the full run of simplify led to: the LRU cache kept the False.)"""
+    from ltlkit import simplify as module
+    c, d = fm.Ap("hist_c"), fm.Ap("hist_d")
+
+    def nexts(n, f):
+        for _ in range(n):
+            f = fm.X(f)
+        return f
+
+    module._implications.clear()
+    assert not implies(nexts(85, c), nexts(85, fm.Or(c, d)))
+    assert (nexts(85, c), nexts(85, fm.Or(c, d))) not in module._implications
+    assert implies(nexts(5, c), nexts(5, fm.Or(c, d)))
+    assert (nexts(5, c), nexts(5, fm.Or(c, d))) in module._implications
+    shallow = fm.And(nexts(5, c), nexts(5, fm.Or(c, d)))
+    assert simplify(shallow) is nexts(5, c) and module._memo and shallow in module._cache
+    deep = fm.And(nexts(85, c), nexts(85, fm.Or(c, d)))  # X a & X b = X(a & b), 85 levels down
+    simplify(deep)
+    assert not module._memo and deep not in module._cache
+    assert simplify(shallow) is nexts(5, c)
