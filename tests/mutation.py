@@ -1547,6 +1547,39 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/wdba.py", "+        stable = len(table) <= len({cls[s] for s in inside})",
      "the class so far is part of each key, so each round refines the last and len(table) is at least the "
      "number of classes before: <= is =="),
+    # full run of simplify, lines 291..470
+    ("ltlkit/simplify.py", "+    if len(_negations) > 199999:",
+     "only empties the memo of negations one entry earlier: the same results, computed afresh"),
+    ("ltlkit/simplify.py", "+    if len(_negations) != 200_000:",
+     "a memo-clearing threshold (as the `len(_negations) < 200_000` entry): clearing _negations before the "
+     "postorder only drops cached negations, which the loop recomputes, so the results are the same"),
+    ("ltlkit/simplify.py", "the literal pairs: k and !k\n-        return True\n+        return False",
+     "kids are the operands of an fm.And / fm.Or (which is 0 / 1 for f and !f) or, at the second call, "
+     "those kept from them plus merged operands, and a merge giving a literal (e.g. 0 U b = b) goes on to "
+     "fm.And(*kept) / fm.Or(*kept), which is 0 / 1 for that pair, as the `return fm.FALSE` / `fm.TRUE` "
+     "after the check"),
+    ("ltlkit/simplify.py", "+    fgs = [k for k in kids if k.kind <= fm.EVENTUALLY and",
+     "_and's operands are in negation normal form (simplify works on nnf(f), and the rules keep it): the "
+     "kinds that sort at or before 'F' are then '!' (of a proposition, whose child is no G), '&' (never an "
+     "operand of a flattened And) and 'F': <= is =="),
+    ("ltlkit/simplify.py", "fm.F(_or([x.children[ -1] if x.kind == fm.EVENTUALLY",
+     "F has one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "+    parts = list(f.children) if f.kind is kind else [f]",
+     "kind is fm.AND, fm.OR or another formula's kind (_rule's x.kind), and every formula's kind is the "
+     "formula.py constant itself (see KIND_IDENTITY below): `is` agrees with `==`"),
+    ("ltlkit/simplify.py", "(not is_suspendable(k) or k.children[ -1].kind == fm.EVENTUALLY)]",
+     "G has one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "+            merged = fm.rebuild(kind, (side, other) if shared <= 0 else",
+     "shared is 0 or 1 (_and and _or pass the constants 0 and 1): <= 0 is == 0"),
+    ("ltlkit/simplify.py", "+    if f.kind < fm.OR:",
+     "'|' sorts after every other kind (the largest, 'xor', starts with 'x' < '|'): < '|' is != '|'"),
+    ("ltlkit/simplify.py", "fm.EVENTUALLY and k.children[0].kind == fm.ALWAYS]\n-    if len(gs) > 1:\n+    if len(gs) >= 1:",
+     "with one G operand the filter has no j != i, so strong is gs and kids are unchanged (the merge below "
+     "still needs two)"),
+    ("ltlkit/simplify.py", "+        if len(members) != 1:",
+     "a group is made by setdefault(...).append(k), so it has at least one member: != 1 is > 1"),
+    ("ltlkit/simplify.py", "and not (implies(o, k) and j >= i) for j, o in others(k)",
+     "the test starts with j != i, so j >= i is j > i there"),
 ]
 
 

@@ -350,3 +350,43 @@ def test_an_until_or_globally_of_its_left_operand_is_one_weak_until(left, right)
     kids = fm.Or(fm.U(a, b), fm.G(a)).children
     assert set(kids) == {fm.U(a, b), fm.G(a)}
     assert _or(kids) is fm.W(a, b)
+
+
+# ---- full run of simplify, lines 291..470 ----
+
+def test_every_release_operand_with_its_left_sides_eventually_becomes_a_strong_release():
+    """_and's rule ``(a R b) & F a = a M b`` for every R operand: ``!c R Fa`` takes ``F!c`` and leaves ``Fa``
+    an operand, so ``Fa R b`` then takes ``Fa`` too; no R is left, and the meaning is kept.  (Survivor, full
+    run: ``x is not fm.F(k.children[1])``, which removed ``F Fa = Fa`` with the first R, so ``Fa R b`` stayed.)"""
+    f = parse("(!c R F a) & F !c & (F a R b) & F a")
+    assert [str(k) for k in f.children] == ["!c R Fa", "F!c", "Fa", "Fa R b"]
+    g = simplify(f)
+    assert not any(h.kind == fm.RELEASE for h in fm.subformulas(g)), str(g)
+    assert fm.M(parse("!c"), parse("F a")) in g.children and _same_meaning(g, f)
+
+
+def test_of_two_g_operands_that_imply_each_other_the_first_is_kept():
+    """The module docstring's tie-break among G operands of ``&``: ``G(a & Xa)`` and ``G a`` imply each other,
+    so the first in the operands' order stays (one of them, never neither).  (Survivor, full run: ``j is i``
+    for ``j > i`` in the G operands' filter, which dropped both: ``true``.)"""
+    assert [str(k) for k in parse("G a & G(a & X a)").children] == ["G(a & Xa)", "Ga"]
+    _assert_simplifies_to({"G a & G(a & X a)": "G(a & X a)", "c & G a & G(a & X X a)": "c & G(a & X X a)"})
+
+
+def test_a_lone_gf_operand_of_or_keeps_its_place_in_the_tie_break():
+    """The tie-break for ``|``: of ``GF a`` and ``b R GF a`` (in this order), which imply each other, ``_or``
+    keeps ``GF a``; the GF merging (``GF a | GF b = GF(a | b)``) applies to two or more GF operands only, and a
+    lone one stays where it is.  (Survivor, full run: ``len(gfs) >= 1``, which rebuilt a lone ``GF a`` at the
+    end of the operands, so ``b R GF a`` was kept.)"""
+    from ltlkit.simplify import _or
+    gfa = parse("G F a")
+    kids = fm.Or(gfa, fm.R(parse("b"), gfa)).children
+    assert kids == (gfa, fm.R(parse("b"), gfa)) and implies(kids[0], kids[1]) and implies(kids[1], kids[0])
+    assert _or(kids) is gfa
+
+
+def test_gf_of_a_conjunction_pulls_out_an_eventually_of_a_compound_formula_whole():
+    """``GF(f & F g) = GF f & GF g`` with ``g`` a disjunction: the pulled ``F(b | c)`` gives ``GF(b | c)``
+    (joined with ``GF a`` as ``G(F(b | c) & F a)``).  (Survivor, full run: ``p.kind != fm.EVENTUALLY`` in
+    _gf's pulled parts, which took ``F g``'s grandchild: ``GF b``.)"""
+    _assert_simplifies_to({"G F(a & F(b | c))": "G(F(b | c) & F a)", "G F(a & X F(b & c))": "G(F(b & c) & F a)"})
