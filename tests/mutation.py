@@ -1573,13 +1573,43 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "shared is 0 or 1 (_and and _or pass the constants 0 and 1): <= 0 is == 0"),
     ("ltlkit/simplify.py", "+    if f.kind < fm.OR:",
      "'|' sorts after every other kind (the largest, 'xor', starts with 'x' < '|'): < '|' is != '|'"),
-    ("ltlkit/simplify.py", "fm.EVENTUALLY and k.children[0].kind == fm.ALWAYS]\n-    if len(gs) > 1:\n+    if len(gs) >= 1:",
+    ("ltlkit/simplify.py",
+     "fm.EVENTUALLY and k.children[0].kind == fm.ALWAYS]\n-    if len(gs) > 1:\n+    if len(gs) >= 1:",
      "with one G operand the filter has no j != i, so strong is gs and kids are unchanged (the merge below "
      "still needs two)"),
     ("ltlkit/simplify.py", "+        if len(members) != 1:",
      "a group is made by setdefault(...).append(k), so it has at least one member: != 1 is > 1"),
     ("ltlkit/simplify.py", "and not (implies(o, k) and j >= i) for j, o in others(k)",
      "the test starts with j != i, so j >= i is j > i there"),
+    ("ltlkit/simplify.py", "+            kids = [x for x in kids if x != k and x is not fm.G(k.children[0])]",
+     "formulas are hash-consed and define no __eq__, so != is the identity test `is not`"),
+    ("ltlkit/simplify.py", "other = join([m.children[1 >> shared] for m in members])",
+     "shared is 0 or 1 (the callers' constants), and 1 >> 0 == 1 - 0, 1 >> 1 == 1 - 1"),
+    ("ltlkit/simplify.py", "_gf(p.children[0] if p.kind >= fm.EVENTUALLY",
+     "a pulled p that is not suspendable is F g, X F g or X[!] F g (the _split filter); for the X ones the "
+     "mutant calls _gf(F g), whose loop strips the F: _gf(g), as the original (and a bounded _gf's "
+     "fallback G(F(F g)) is G(F g), fm.F folding F F)"),
+    ("ltlkit/simplify.py", "_gf(p.children[ -1] if p.kind == fm.EVENTUALLY",
+     "F has one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "+    if len(fs) != 1:",
+     "with no F operand it appends fm.F(_or([])) = F(0) = 0, which the implication pass drops (0 implies "
+     "every other operand, and the tie-break keeps the earlier); 0 is no partner that drops another "
+     "operand k, as implies(k, 0) needs k = 0 (the constructors fold 0 under G, F, U, R, W, M, &)"),
+    ("ltlkit/simplify.py", "+    if len(_negations) == 200_000:",
+     "only empties the memo of negations at one size and not above: the same results, computed afresh"),
+    ("ltlkit/simplify.py", "(o == k or implies(o, k)) and not (implies(k, o) and j > i)",
+     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+    ("ltlkit/simplify.py", "+    if  in_nnf(f):",
+     "_neg's callers (_complementary on _and's / _or's operands) pass formulas in NNF only, for which the "
+     "mutant returns nnf(fm.Not(f)): formula._nnf_node builds the same dual with the same constructors "
+     "(!p -> p, tt/ff/p -> Not, X/X[!] kept, F/G, &/|, U/R, W/M swapped), so only the memo goes unused"),
+    ("ltlkit/simplify.py", "+            kids = [x for x in kids if x != k and x is not fm.F(k.children[0])]",
+     "formulas are hash-consed and define no __eq__, so != is the identity test `is not`"),
+    ("ltlkit/simplify.py", "fm.G(fm.F(_or([x.children[ -1].children[0] for x in gfs])))",
+     "G has one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "+    if len(_negations) <= 200_000:",
+     "a memo-clearing threshold (as the `len(_negations) < 200_000` entry): clearing _negations before the "
+     "postorder only drops cached negations, which the loop recomputes, so the results are the same"),
 ]
 
 

@@ -390,3 +390,44 @@ def test_gf_of_a_conjunction_pulls_out_an_eventually_of_a_compound_formula_whole
     (joined with ``GF a`` as ``G(F(b | c) & F a)``).  (Survivor, full run: ``p.kind != fm.EVENTUALLY`` in
     _gf's pulled parts, which took ``F g``'s grandchild: ``GF b``.)"""
     _assert_simplifies_to({"G F(a & F(b | c))": "G(F(b | c) & F a)", "G F(a & X F(b & c))": "G(F(b & c) & F a)"})
+
+
+def test_gf_of_a_conjunction_keeps_a_next_of_no_eventually_inside():
+    """_gf pulls out of ``GF(f & ...)`` the conjuncts ``F g`` and ``X F g`` only (and suspendable ones): ``X b``,
+    ``X(b U c)`` and ``X G c`` stay inside the one GF.  (Survivor, full run: ``p.children[0].kind >=
+    fm.EVENTUALLY``, which pulled ``X b`` too and then took its grandchild: IndexError.)"""
+    _assert_simplifies_to({"G F(a & X b)": "G F(a & X b)", "G F(a & X(b U c))": "G F(a & X(b U c))",
+                           "G F(a & X G c)": "G F(a & X G c)"})
+
+
+def test_a_lone_until_operand_keeps_its_place_in_the_tie_break():
+    """The tie-break for ``&`` and ``|``: ``a U b`` and ``b W (a U b)`` (in this order) imply each other, so
+    _and and _or keep ``a U b``; the U merging (``(a U b) & (c U b)``, ``(a U b) | (a U c)``) applies to two
+    or more operands sharing a side only, and a lone one stays where it is.  (Survivor, full run:
+    ``len(members) >= 1`` in _merge_binary, which rebuilt a lone ``a U b`` at the end of the operands, so
+    ``b W (a U b)`` was kept.)"""
+    from ltlkit.simplify import _and, _or
+    u = parse("a U b")
+    w = fm.W(parse("b"), u)
+    assert fm.And(u, w).children == (u, w) == fm.Or(u, w).children and implies(u, w) and implies(w, u)
+    assert _and((u, w)) is u and _or((u, w)) is u
+
+
+def test_a_lone_g_operand_keeps_its_place_in_the_tie_break():
+    """The tie-break for ``&``: ``G a`` and ``a R G a`` (in this order) imply each other, so _and keeps ``G a``;
+    the G merging (``G a & G b = G(a & b)``) applies to two or more G operands only, and a lone one stays
+    where it is.  (Survivor, full run: ``len(gs) > 0`` / ``len(gs) >= 1`` before the G merge, which rebuilt a
+    lone ``G a`` at the end of the operands, so ``a R G a`` was kept.)"""
+    from ltlkit.simplify import _and
+    g = parse("G a")
+    r = fm.R(parse("a"), g)
+    assert fm.And(g, r).children == (g, r) and implies(g, r) and implies(r, g)
+    assert _and((g, r)) is g
+
+
+def test_g_of_a_conjunction_keeps_a_suspendable_disjunction_whole():
+    """``G(f & s)`` with ``s`` a suspendable disjunction of conjunctions (``G s = s``): the G rule's
+    ``_under_g(s)`` is ``s`` itself, and ``G(c & s)`` keeps it whole.  (Survivor, full run: ``s.kind >=
+    fm.ALWAYS`` in _under_g, which took the disjunction's first operand: ``G(c & FGa & Fb)``.)"""
+    _assert_simplifies_to({"G(c & ((G F a & F G b) | (G F b & F G a)))": "G(c & ((F G a & G F b) | (F G b & G F a)))",
+                           "G(c & X((G F a & F G b) | (G F b & F G a)))": "G(c & ((F G a & G F b) | (F G b & G F a)))"})
