@@ -1610,6 +1610,8 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/simplify.py", "+    if len(_negations) <= 200_000:",
      "a memo-clearing threshold (as the `len(_negations) < 200_000` entry): clearing _negations before the "
      "postorder only drops cached negations, which the loop recomputes, so the results are the same"),
+    ("ltlkit/simplify.py", "gfs = [k for k in kids if k.kind == fm.ALWAYS and k.children[ -1]",
+     "G has one child: children[-1] is children[0]"),
 ]
 
 

@@ -394,10 +394,12 @@ def test_gf_of_a_conjunction_pulls_out_an_eventually_of_a_compound_formula_whole
 
 def test_gf_of_a_conjunction_keeps_a_next_of_no_eventually_inside():
     """_gf pulls out of ``GF(f & ...)`` the conjuncts ``F g`` and ``X F g`` only (and suspendable ones): ``X b``,
-    ``X(b U c)`` and ``X G c`` stay inside the one GF.  (Survivor, full run: ``p.children[0].kind >=
-    fm.EVENTUALLY``, which pulled ``X b`` too and then took its grandchild: IndexError.)"""
+    ``X(b U c)``, ``X G c``, ``X !b`` and ``X(b & c)`` stay inside the one GF (kinds on both sides of ``F``).
+    (Survivors, full run: ``p.children[0].kind >= fm.EVENTUALLY``, which pulled ``X b`` too and then took its
+    grandchild: IndexError; ``<= fm.EVENTUALLY``, which pulled ``X !b``: ``G(Fa & Fb)``.)"""
     _assert_simplifies_to({"G F(a & X b)": "G F(a & X b)", "G F(a & X(b U c))": "G F(a & X(b U c))",
-                           "G F(a & X G c)": "G F(a & X G c)"})
+                           "G F(a & X G c)": "G F(a & X G c)", "G F(a & X !b)": "G F(a & X !b)",
+                           "G F(a & X(b & c))": "G F(a & X(b & c))"})
 
 
 def test_a_lone_until_operand_keeps_its_place_in_the_tie_break():
@@ -431,3 +433,24 @@ def test_g_of_a_conjunction_keeps_a_suspendable_disjunction_whole():
     fm.ALWAYS`` in _under_g, which took the disjunction's first operand: ``G(c & FGa & Fb)``.)"""
     _assert_simplifies_to({"G(c & ((G F a & F G b) | (G F b & F G a)))": "G(c & ((F G a & G F b) | (F G b & G F a)))",
                            "G(c & X((G F a & F G b) | (G F b & F G a)))": "G(c & ((F G a & G F b) | (F G b & G F a)))"})
+
+
+def test_gf_of_a_disjunction_stays_one_gf():
+    """_gf splits only a conjunction into conjuncts to pull out; a disjunction is a single conjunct, so
+    ``GF(a | GF b)`` and ``GF(a | X F b)`` stay one GF (each GF b joins the F, not the conjuncts), and the
+    meaning is kept.  (Survivor, full run: ``f.kind >= kind`` in _split, which took the operands of ``|``
+    (and of any kind after ``&``) as conjuncts: ``G(Fa & Fb)``.)"""
+    _assert_simplifies_to({"G(F a | G F b)": "G F(a | G F b)", "G F(a | X F b)": "G F(a | X F b)"})
+
+
+def test_a_suspendable_conjunction_joins_g_conjunct_wise_in_one_pass():
+    """``G(a & X F b) = G(a & F b)`` for a conjunct whose G is a suspendable conjunction: _under_g gives ``F b``
+    for each ``GF b`` conjunct (``_under_g(GFa & FGb) = Fa & FGb``), so one rewriting pass of
+    ``G(c & F(a & FG b))`` already yields the fixpoint ``G(c & Fa & FGb)`` and leaves simplify's later rounds
+    nothing to do.  (Survivor, full run: ``s.kind < fm.AND`` in _under_g, which returned the conjunction whole:
+    ``G(c & FGb & GFa)`` after one pass.)"""
+    from ltlkit.simplify import _rewrite, _under_g
+    assert _under_g(parse("G F a & F G b")) is parse("F a & F G b")
+    expected = parse("G(c & F a & F G b)")
+    for text in ["G(c & F(a & F G b))", "G(c & X F(a & F G b))"]:
+        assert _rewrite(parse(text), {}) is expected and simplify(parse(text)) is expected
