@@ -1612,6 +1612,16 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "postorder only drops cached negations, which the loop recomputes, so the results are the same"),
     ("ltlkit/simplify.py", "gfs = [k for k in kids if k.kind == fm.ALWAYS and k.children[ -1]",
      "G has one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "and not (implies(k, o) and j >= i) for j, o in others(k)",
+     "the test starts with j != i, so j >= i is j > i there"),
+    ("ltlkit/simplify.py", "+        return s.children[ -1]",
+     "G has one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "+    if len(_negations) > 200001:",
+     "only empties the memo of negations one entry later: the same results, computed afresh"),
+    ("ltlkit/simplify.py", "+    if not not in_nnf(f):",
+     "the same as the `if  in_nnf(f):` entry above: for NNF f, nnf(fm.Not(f)) is the dual the loop builds"),
+    ("ltlkit/simplify.py", "+        body = body.children[ -1]",
+     "X, X[!] and F have one child: children[-1] is children[0]"),
 ]
 
 

@@ -454,3 +454,16 @@ def test_a_suspendable_conjunction_joins_g_conjunct_wise_in_one_pass():
     expected = parse("G(c & F a & F G b)")
     for text in ["G(c & F(a & F G b))", "G(c & X F(a & F G b))"]:
         assert _rewrite(parse(text), {}) is expected and simplify(parse(text)) is expected
+
+
+@pytest.mark.parametrize("text", ["G X F a", "G X[!] F a", "G(b U F a)"])
+def test_a_suspendable_g_operand_other_than_gf_stays_out_of_the_g_merge(text):
+    """_and merges into one G the G operands that are not suspendable, and ``GF b`` (as ``G(F b)``); any other
+    suspendable G operand (here one that the G rules have not rewritten to ``GF a`` yet) stays an operand of
+    its own: ``G b & G X F a`` is kept.  (Survivor, full run: ``k.children[0].kind >= fm.EVENTUALLY``,
+    which merged it too: ``G(b & XFa)``.)"""
+    from ltlkit.simplify import _and
+    s = parse(text)
+    assert is_suspendable(s) and s.children[0].kind > fm.EVENTUALLY
+    kids = fm.And(parse("G b"), s).children
+    assert _and(kids) is fm.And(*kids)
