@@ -1622,6 +1622,20 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "the same as the `if  in_nnf(f):` entry above: for NNF f, nnf(fm.Not(f)) is the dual the loop builds"),
     ("ltlkit/simplify.py", "+        body = body.children[ -1]",
      "X, X[!] and F have one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "fm.F(_or([x.children[0] if x.kind <= fm.EVENTUALLY else x",
+     "fs holds F operands and G F ones, and 'G' > 'F': <= 'F' is == 'F' there"),
+    ("ltlkit/simplify.py", "+    if s.kind <= fm.AND:",
+     "the kinds at or before '&' are '!' and '&', and _under_g gets suspendable formulas only (the G rule's "
+     "suspendable g, and the conjuncts of a suspendable &, each eventual and universal as is_eventual / "
+     "is_universal require of every conjunct): never a literal"),
+    ("ltlkit/simplify.py", "fm.G(_and([g.children[ -1] for g in gs]))",
+     "G has one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "fm.F(fm.G(_and([x.children[0].children[ -1] for x in fgs])))",
+     "G has one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "or (k.kind == fm.ALWAYS and k.children[ -1].kind == fm.EVENTUALLY)]",
+     "G has one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "else p.children[ -1].children[0]) for p in pulled]",
+     "p is X or X[!] here (the _split filter), with one child: children[-1] is children[0]"),
 ]
 
 

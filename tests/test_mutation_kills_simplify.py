@@ -456,14 +456,49 @@ def test_a_suspendable_conjunction_joins_g_conjunct_wise_in_one_pass():
         assert _rewrite(parse(text), {}) is expected and simplify(parse(text)) is expected
 
 
-@pytest.mark.parametrize("text", ["G X F a", "G X[!] F a", "G(b U F a)"])
+@pytest.mark.parametrize("text", ["G X F a", "G X[!] F a", "G(b U F a)", "G(F a & F c)"])
 def test_a_suspendable_g_operand_other_than_gf_stays_out_of_the_g_merge(text):
     """_and merges into one G the G operands that are not suspendable, and ``GF b`` (as ``G(F b)``); any other
-    suspendable G operand (here one that the G rules have not rewritten to ``GF a`` yet) stays an operand of
-    its own: ``G b & G X F a`` is kept.  (Survivor, full run: ``k.children[0].kind >= fm.EVENTUALLY``,
-    which merged it too: ``G(b & XFa)``.)"""
+    suspendable G operand (``G(Fa & Fc)``, or one that the G rules have not rewritten to ``GF a`` yet) stays
+    an operand of its own: ``G b & G X F a`` is kept.  (Survivors, full run: ``k.children[0].kind >=
+    fm.EVENTUALLY`` / ``<= fm.EVENTUALLY``, which merged it too: ``G(b & XFa)``, ``G(b & Fa & Fc)``.)"""
     from ltlkit.simplify import _and
     s = parse(text)
-    assert is_suspendable(s) and s.children[0].kind > fm.EVENTUALLY
+    assert is_suspendable(s) and s.children[0].kind != fm.EVENTUALLY
     kids = fm.And(parse("G b"), s).children
     assert _and(kids) is fm.And(*kids)
+
+
+def test_or_is_true_when_an_operands_negation_implies_a_later_one():
+    """``f | g = 1`` when ``!f ⊢ g``, whichever of the two comes first in the operands' order: ``F!a | Xa`` is
+    true because ``!F!a = Ga ⊢ Xa`` (while ``!Xa = X!a ⊢ F!a`` is beyond ``implies``).  (Survivor, full run:
+    ``j < i`` in _complementary, which only tested the operands before each one: ``F!a | Xa`` was kept.)"""
+    assert [str(k) for k in parse("F !a | X a").children] == ["F!a", "Xa"]
+    assert not implies(parse("X !a"), parse("F !a"))
+    _assert_simplifies_to({"F !a | X a": "true", "F a | X !a": "true", "F a | X G !a": "true"})
+
+
+def test_or_of_deep_untils_sharing_their_left_sides_does_not_exhaust_the_stack():
+    """The module's nesting bound covers _or: merging ``(a0 U (a1 U ... b)) | (a0 U (a1 U ... c))`` operand by
+    operand (``(a U b) | (a U c) = a U (b | c)``) nests one _or call per level, and past the bound the rest is
+    kept as it is, so a depth far beyond Python's stack is simplified without RecursionError, to an
+    equivalent U chain ending in a disjunction.  (Survivor, full run: _or without its @_bounded decorator,
+    which recursed 450 levels deep: RecursionError.)"""
+    p, q = fm.Ap("b"), fm.Ap("c")
+    for i in range(449, -1, -1):
+        p, q = fm.U(fm.Ap(f"a{i}"), p), fm.U(fm.Ap(f"a{i}"), q)
+    g, depth = simplify(fm.Or(p, q)), 0
+    while g.kind == fm.UNTIL:
+        assert g.children[0] is fm.Ap(f"a{depth}")
+        g, depth = g.children[1], depth + 1
+    assert g.kind == fm.OR and 0 < depth < 450
+    a, b = p, q
+    for _ in range(depth):
+        a, b = a.children[1], b.children[1]
+    assert g is fm.Or(a, b)
+
+
+def test_the_strong_release_rule_keeps_the_other_operands():
+    """``(a R b) & F a = a M b`` replaces those two operands only; the others stay.  (Survivors, full run:
+    ``x is F a`` / ``x == F a`` for ``x is not F a``, which kept only ``F a`` and the M: ``a M b``.)"""
+    _assert_simplifies_to({"(a R b) & F a & c": "c & (a M b)", "(a R b) & F a & G c": "G c & (a M b)"})
