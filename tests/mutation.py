@@ -1636,6 +1636,11 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "G has one child: children[-1] is children[0]"),
     ("ltlkit/simplify.py", "else p.children[ -1].children[0]) for p in pulled]",
      "p is X or X[!] here (the _split filter), with one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "+        if k.kind is kind:",
+     "kind is fm.UNTIL or fm.RELEASE (_merge_binary's callers), and every formula's kind is the formula.py "
+     "constant itself (see KIND_IDENTITY below): `is` agrees with `==`"),
+    ("ltlkit/simplify.py", "+    if len(_negations) >= 200_000:",
+     "only empties the memo of negations one entry earlier: the same results, computed afresh"),
 ]
 
 

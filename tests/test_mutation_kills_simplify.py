@@ -500,5 +500,6 @@ def test_or_of_deep_untils_sharing_their_left_sides_does_not_exhaust_the_stack()
 
 def test_the_strong_release_rule_keeps_the_other_operands():
     """``(a R b) & F a = a M b`` replaces those two operands only; the others stay.  (Survivors, full run:
-    ``x is F a`` / ``x == F a`` for ``x is not F a``, which kept only ``F a`` and the M: ``a M b``.)"""
+    ``x is F a`` / ``x == F a`` for ``x is not F a``, and ``x is k`` for ``x is not k``, which kept only
+    ``F a`` or the R, and the M: ``a M b``.)"""
     _assert_simplifies_to({"(a R b) & F a & c": "c & (a M b)", "(a R b) & F a & G c": "G c & (a M b)"})
