@@ -1641,6 +1641,12 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "constant itself (see KIND_IDENTITY below): `is` agrees with `==`"),
     ("ltlkit/simplify.py", "+    if len(_negations) >= 200_000:",
      "only empties the memo of negations one entry earlier: the same results, computed afresh"),
+    ("ltlkit/simplify.py", "fm.G(fm.F(_or([x.children[0].children[ -1] for x in gfs])))",
+     "F has one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "other = join([m.children[1 ^ shared] for m in members])",
+     "shared is 0 or 1 (the callers' constants), and 1 ^ 0 == 1 - 0, 1 ^ 1 == 1 - 1"),
+    ("ltlkit/simplify.py", "+            kids = [x for x in kids if x is not k and x != fm.F(k.children[0])]",
+     "formulas are hash-consed and define no __eq__, so != is the identity test `is not`"),
 ]
 
 

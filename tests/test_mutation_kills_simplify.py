@@ -368,9 +368,11 @@ def test_every_release_operand_with_its_left_sides_eventually_becomes_a_strong_r
 def test_of_two_g_operands_that_imply_each_other_the_first_is_kept():
     """The module docstring's tie-break among G operands of ``&``: ``G(a & Xa)`` and ``G a`` imply each other,
     so the first in the operands' order stays (one of them, never neither).  (Survivor, full run: ``j is i``
-    for ``j > i`` in the G operands' filter, which dropped both: ``true``.)"""
+    for ``j > i`` in the G operands' filter, which dropped both: ``true``; ``j < i``, which kept the last:
+    ``G a``; ``j != i``, which kept both for the merge: ``G(a & X(a & Xa))``.)"""
     assert [str(k) for k in parse("G a & G(a & X a)").children] == ["G(a & Xa)", "Ga"]
-    _assert_simplifies_to({"G a & G(a & X a)": "G(a & X a)", "c & G a & G(a & X X a)": "c & G(a & X X a)"})
+    _assert_simplifies_to({"G a & G(a & X a)": "G(a & X a)", "c & G a & G(a & X X a)": "c & G(a & X X a)",
+                           "G(a & X a) & G(a & X X a)": "G(a & X X a)"})
 
 
 def test_a_lone_gf_operand_of_or_keeps_its_place_in_the_tie_break():
@@ -503,3 +505,48 @@ def test_the_strong_release_rule_keeps_the_other_operands():
     ``x is F a`` / ``x == F a`` for ``x is not F a``, and ``x is k`` for ``x is not k``, which kept only
     ``F a`` or the R, and the M: ``a M b``.)"""
     _assert_simplifies_to({"(a R b) & F a & c": "c & (a M b)", "(a R b) & F a & G c": "G c & (a M b)"})
+
+
+def test_a_lone_x_operand_keeps_its_place_in_the_tie_break():
+    """The tie-break for ``&``: ``X a`` and ``Xa R (X[!]a & Xa)`` (in this order) imply each other, so _and
+    keeps ``X a``; the X merging (``X a & X b = X(a & b)``) applies to two or more X operands only, and a lone
+    one stays where it is.  (Survivor, full run: ``len(xs) >= 1``, which rebuilt a lone ``X a`` at the end of
+    the operands, so the R was kept.)"""
+    from ltlkit.simplify import _and
+    xa = parse("X a")
+    r = fm.R(xa, parse("X[!] a & X a"))
+    assert fm.And(xa, r).children == (xa, r) and implies(xa, r) and implies(r, xa)
+    assert _and((xa, r)) is xa
+
+
+@pytest.mark.parametrize("rule, operands", [("_and", ["a R b", "F a"]), ("_or", ["a U b", "a U c"]),
+                                            ("_gf", ["X a"])])
+def test_the_rules_keep_their_input_as_it_is_at_the_nesting_bound(rule, operands):
+    """The module's nesting bound: a rule called at the bound does not rewrite (so no input can exhaust the
+    stack) and returns its input as it is: ``fm.And`` / ``fm.Or`` of the operands, ``G F body``.
+    (Survivor, full run: _gf without its @_bounded decorator, which rewrote GF X a to GF a there; _and and
+    _or without theirs likewise.)"""
+    from ltlkit import simplify as module
+    args = [parse(t) for t in operands]
+    expected = {"_and": fm.And(*args), "_or": fm.Or(*args)}.get(rule) or fm.G(fm.F(args[0]))
+    module._nesting[0] = module._MAX_NESTING
+    try:
+        got = getattr(module, rule)(args if rule != "_gf" else args[0])
+    finally:
+        module._nesting[0] = 0
+    assert got is expected
+
+
+def test_the_strong_release_rule_replaces_both_operands_without_implication():
+    """``(a R b) & F a = a M b`` removes both operands itself, also where ``implies`` cannot tell that ``a M b``
+    implies them (_and's last level runs at the nesting bound, where ``implies`` answers False): the result
+    is the M alone.  (Survivor, full run: ``x is not k or x is not F a``, which kept both next to the M:
+    ``F a & (a M b) & (a R b)`` there.)"""
+    from ltlkit import simplify as module
+    x, y = fm.Ap("strong_release_x"), fm.Ap("strong_release_y")  # fresh: no cached implication
+    module._nesting[0] = module._MAX_NESTING - 1
+    try:
+        got = module._and([fm.R(x, y), fm.F(x)])
+    finally:
+        module._nesting[0] = 0
+    assert got is fm.M(x, y)
