@@ -1647,6 +1647,10 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "shared is 0 or 1 (the callers' constants), and 1 ^ 0 == 1 - 0, 1 ^ 1 == 1 - 1"),
     ("ltlkit/simplify.py", "+            kids = [x for x in kids if x is not k and x != fm.F(k.children[0])]",
      "formulas are hash-consed and define no __eq__, so != is the identity test `is not`"),
+    ("ltlkit/simplify.py", "k.kind == fm.EVENTUALLY and k.children[ -1].kind == fm.ALWAYS]",
+     "F has one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "fm.X(_and([x.children[ -1] for x in xs]))",
+     "X has one child: children[-1] is children[0]"),
 ]
 
 

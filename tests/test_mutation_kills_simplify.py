@@ -550,3 +550,27 @@ def test_the_strong_release_rule_replaces_both_operands_without_implication():
     finally:
         module._nesting[0] = 0
     assert got is fm.M(x, y)
+
+
+def test_every_one_of_many_g_operands_joins_the_g_merge():
+    """The G operands' filter drops a G operand implied by *another* one, at any index: of 258 independent
+    ``G p`` operands none is implied by another, and all merge into one G.  (Survivor, full run: ``j is not
+    i`` for ``j != i``, true for equal indices beyond CPython's small-int cache (256), so each operand from
+    index 257 on was implied by itself and dropped.)"""
+    ps = [fm.Ap(f"p{i}") for i in range(258)]
+    assert simplify(fm.And(*(fm.G(p) for p in ps))) is fm.G(fm.And(*ps))
+
+
+def test_complementary_operands_are_two_distinct_operands_at_any_index():
+    """_complementary looks for an operand whose negation is implied by (or implies) *another* operand, not
+    itself, at any index: ``X(Xa & X!a)``, which ``implies`` sees implying its own negation, does not make
+    a conjunction of it and 300 propositions 0 there (nor ``X(Xa | X!a)`` a disjunction 1), as it does not
+    at index 1.  (Survivor, full run: ``j is not i`` for ``j != i``, true for equal indices beyond
+    CPython's small-int cache (256).)"""
+    from ltlkit.simplify import _complementary, _neg
+    contradiction, validity = parse("X(X a & X !a)"), parse("X(X a | X !a)")
+    assert implies(contradiction, _neg(contradiction)) and implies(_neg(validity), validity)
+    for many in (1, 300):
+        qs = [fm.Ap(f"q{i}") for i in range(many)]
+        assert not _complementary(qs + [contradiction], implies)
+        assert not _complementary(qs + [validity], lambda o, nk: implies(nk, o))
