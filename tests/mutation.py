@@ -1651,6 +1651,10 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "F has one child: children[-1] is children[0]"),
     ("ltlkit/simplify.py", "fm.X(_and([x.children[ -1] for x in xs]))",
      "X has one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "(o == k or implies(k, o)) and not (implies(o, k) and j > i)",
+     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+    ("ltlkit/simplify.py", "+            kids = [x for x in kids if x is not k and x != fm.G(k.children[0])]",
+     "formulas are hash-consed and define no __eq__, so != is the identity test `is not`"),
 ]
 
 

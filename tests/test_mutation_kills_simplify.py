@@ -510,8 +510,8 @@ def test_the_strong_release_rule_keeps_the_other_operands():
 def test_a_lone_x_operand_keeps_its_place_in_the_tie_break():
     """The tie-break for ``&``: ``X a`` and ``Xa R (X[!]a & Xa)`` (in this order) imply each other, so _and
     keeps ``X a``; the X merging (``X a & X b = X(a & b)``) applies to two or more X operands only, and a lone
-    one stays where it is.  (Survivor, full run: ``len(xs) >= 1``, which rebuilt a lone ``X a`` at the end of
-    the operands, so the R was kept.)"""
+    one stays where it is.  (Survivors, full run: ``len(xs) >= 1`` / ``> 0``, which rebuilt a lone ``X a`` at the
+    end of the operands, so the R was kept.)"""
     from ltlkit.simplify import _and
     xa = parse("X a")
     r = fm.R(xa, parse("X[!] a & X a"))
