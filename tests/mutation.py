@@ -1655,6 +1655,10 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
     ("ltlkit/simplify.py", "+            kids = [x for x in kids if x is not k and x != fm.G(k.children[0])]",
      "formulas are hash-consed and define no __eq__, so != is the identity test `is not`"),
+    ("ltlkit/simplify.py",
+     "fm.EVENTUALLY and k.children[0].kind == fm.ALWAYS]\n-    if len(gs) > 1:\n+    if len(gs) > 0:",
+     "as `len(gs) >= 1` above: with one G operand the filter has no j != i, so strong is gs and kids are "
+     "unchanged"),
 ]
 
 

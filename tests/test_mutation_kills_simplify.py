@@ -369,7 +369,7 @@ def test_of_two_g_operands_that_imply_each_other_the_first_is_kept():
     """The module docstring's tie-break among G operands of ``&``: ``G(a & Xa)`` and ``G a`` imply each other,
     so the first in the operands' order stays (one of them, never neither).  (Survivor, full run: ``j is i``
     for ``j > i`` in the G operands' filter, which dropped both: ``true``; ``j < i``, which kept the last:
-    ``G a``; ``j != i``, which kept both for the merge: ``G(a & X(a & Xa))``.)"""
+    ``G a``; ``j != i`` / ``j is not i``, which kept both for the merge: ``G(a & X(a & Xa))``.)"""
     assert [str(k) for k in parse("G a & G(a & X a)").children] == ["G(a & Xa)", "Ga"]
     _assert_simplifies_to({"G a & G(a & X a)": "G(a & X a)", "c & G a & G(a & X X a)": "c & G(a & X X a)",
                            "G(a & X a) & G(a & X X a)": "G(a & X X a)"})
@@ -408,7 +408,7 @@ def test_a_lone_until_operand_keeps_its_place_in_the_tie_break():
     """The tie-break for ``&`` and ``|``: ``a U b`` and ``b W (a U b)`` (in this order) imply each other, so
     _and and _or keep ``a U b``; the U merging (``(a U b) & (c U b)``, ``(a U b) | (a U c)``) applies to two
     or more operands sharing a side only, and a lone one stays where it is.  (Survivor, full run:
-    ``len(members) >= 1`` in _merge_binary, which rebuilt a lone ``a U b`` at the end of the operands, so
+    ``len(members) >= 1`` / ``> 0`` in _merge_binary, which rebuilt a lone ``a U b`` at the end of the operands, so
     ``b W (a U b)`` was kept.)"""
     from ltlkit.simplify import _and, _or
     u = parse("a U b")
@@ -474,7 +474,8 @@ def test_a_suspendable_g_operand_other_than_gf_stays_out_of_the_g_merge(text):
 def test_or_is_true_when_an_operands_negation_implies_a_later_one():
     """``f | g = 1`` when ``!f ⊢ g``, whichever of the two comes first in the operands' order: ``F!a | Xa`` is
     true because ``!F!a = Ga ⊢ Xa`` (while ``!Xa = X!a ⊢ F!a`` is beyond ``implies``).  (Survivor, full run:
-    ``j < i`` in _complementary, which only tested the operands before each one: ``F!a | Xa`` was kept.)"""
+    ``j < i`` / ``j <= i`` in _complementary, which only tested the operands before each one (and itself):
+    ``F!a | Xa`` was kept.)"""
     assert [str(k) for k in parse("F !a | X a").children] == ["F!a", "Xa"]
     assert not implies(parse("X !a"), parse("F !a"))
     _assert_simplifies_to({"F !a | X a": "true", "F a | X !a": "true", "F a | X G !a": "true"})
