@@ -1659,6 +1659,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "fm.EVENTUALLY and k.children[0].kind == fm.ALWAYS]\n-    if len(gs) > 1:\n+    if len(gs) > 0:",
      "as `len(gs) >= 1` above: with one G operand the filter has no j != i, so strong is gs and kids are "
      "unchanged"),
+    ("ltlkit/simplify.py", "_gf(p.children[0] if p.kind <= fm.EVENTUALLY",
+     "a pulled p that is not suspendable is F g, X F g or X[!] F g (the _split filter), and 'X' and 'X[!]' "
+     "sort after 'F': <= 'F' is == 'F' there"),
 ]
 
 

@@ -433,8 +433,9 @@ def test_g_of_a_conjunction_keeps_a_suspendable_disjunction_whole():
     """``G(f & s)`` with ``s`` a suspendable disjunction of conjunctions (``G s = s``): the G rule's
     ``_under_g(s)`` is ``s`` itself, and ``G(c & s)`` keeps it whole.  (Survivor, full run: ``s.kind >=
     fm.ALWAYS`` in _under_g, which took the disjunction's first operand: ``G(c & FGa & Fb)``.)"""
-    _assert_simplifies_to({"G(c & ((G F a & F G b) | (G F b & F G a)))": "G(c & ((F G a & G F b) | (F G b & G F a)))",
-                           "G(c & X((G F a & F G b) | (G F b & F G a)))": "G(c & ((F G a & G F b) | (F G b & G F a)))"})
+    expected = "G(c & ((F G a & G F b) | (F G b & G F a)))"
+    _assert_simplifies_to({"G(c & ((G F a & F G b) | (G F b & F G a)))": expected,
+                           "G(c & X((G F a & F G b) | (G F b & F G a)))": expected})
 
 
 def test_gf_of_a_disjunction_stays_one_gf():
@@ -575,3 +576,11 @@ def test_complementary_operands_are_two_distinct_operands_at_any_index():
         qs = [fm.Ap(f"q{i}") for i in range(many)]
         assert not _complementary(qs + [contradiction], implies)
         assert not _complementary(qs + [validity], lambda o, nk: implies(nk, o))
+
+
+def test_and_is_false_when_an_operand_implies_a_later_ones_negation():
+    """``f & g = 0`` when ``f ⊢ !g``, whichever of the two comes first in the operands' order: ``G!a & Xa`` is
+    false because the earlier ``G!a ⊢ X!a = !Xa``.  (Survivor, full run: ``j >= i`` in _complementary, which
+    only tested each operand against itself and the later ones: ``G!a & Xa`` was kept.)"""
+    assert [str(k) for k in parse("G !a & X a").children] == ["G!a", "Xa"]
+    _assert_simplifies_to({"G !a & X a": "false", "G !a & X F a": "false", "G F a & X G !a": "false"})
