@@ -1636,6 +1636,121 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "g is a G formula in that case (kg == fm.ALWAYS), which has one child: cg[-1] is cg[0]"),
     ("ltlkit/simplify.py", "            return implies(cf[ -1], cg[0])\n",
      "f is a G formula there (kf == fm.ALWAYS), which has one child: cf[-1] is cf[0]"),
+    # full run of simplify, lines 291..470
+    ("ltlkit/simplify.py", "+    if len(_negations) > 199999:",
+     "only empties the memo of negations one entry earlier: the same results, computed afresh"),
+    ("ltlkit/simplify.py", "+    if len(_negations) != 200_000:",
+     "a memo-clearing threshold (as the `len(_negations) < 200_000` entry): clearing _negations before the "
+     "postorder only drops cached negations, which the loop recomputes, so the results are the same"),
+    ("ltlkit/simplify.py", "the literal pairs: k and !k\n-        return True\n+        return False",
+     "kids are the operands of an fm.And / fm.Or (which is 0 / 1 for f and !f) or, at the second call, "
+     "those kept from them plus merged operands, and a merge giving a literal (e.g. 0 U b = b) goes on to "
+     "fm.And(*kept) / fm.Or(*kept), which is 0 / 1 for that pair, as the `return fm.FALSE` / `fm.TRUE` "
+     "after the check"),
+    ("ltlkit/simplify.py", "+    fgs = [k for k in kids if k.kind <= fm.EVENTUALLY and",
+     "_and's operands are in negation normal form (simplify works on nnf(f), and the rules keep it): the "
+     "kinds that sort at or before 'F' are then '!' (of a proposition, whose child is no G), '&' (never an "
+     "operand of a flattened And) and 'F': <= is =="),
+    ("ltlkit/simplify.py", "fm.F(_or([x.children[ -1] if x.kind == fm.EVENTUALLY",
+     "F has one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "+    parts = list(f.children) if f.kind is kind else [f]",
+     "kind is fm.AND, fm.OR or another formula's kind (_rule's x.kind), and every formula's kind is the "
+     "formula.py constant itself (see KIND_IDENTITY below): `is` agrees with `==`"),
+    ("ltlkit/simplify.py", "(not is_suspendable(k) or k.children[ -1].kind == fm.EVENTUALLY)]",
+     "G has one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "+            merged = fm.rebuild(kind, (side, other) if shared <= 0 else",
+     "shared is 0 or 1 (_and and _or pass the constants 0 and 1): <= 0 is == 0"),
+    ("ltlkit/simplify.py", "+    if f.kind < fm.OR:",
+     "'|' sorts after every other kind (the largest, 'xor', starts with 'x' < '|'): < '|' is != '|'"),
+    ("ltlkit/simplify.py",
+     "fm.EVENTUALLY and k.children[0].kind == fm.ALWAYS]\n-    if len(gs) > 1:\n+    if len(gs) >= 1:",
+     "with one G operand the filter has no j != i, so strong is gs and kids are unchanged (the merge below "
+     "still needs two)"),
+    ("ltlkit/simplify.py", "+        if len(members) != 1:",
+     "a group is made by setdefault(...).append(k), so it has at least one member: != 1 is > 1"),
+    ("ltlkit/simplify.py", "and not (implies(o, k) and j >= i) for j, o in others(k)",
+     "the test starts with j != i, so j >= i is j > i there"),
+    ("ltlkit/simplify.py", "+            kids = [x for x in kids if x != k and x is not fm.G(k.children[0])]",
+     "formulas are hash-consed and define no __eq__, so != is the identity test `is not`"),
+    ("ltlkit/simplify.py", "other = join([m.children[1 >> shared] for m in members])",
+     "shared is 0 or 1 (the callers' constants), and 1 >> 0 == 1 - 0, 1 >> 1 == 1 - 1"),
+    ("ltlkit/simplify.py", "_gf(p.children[0] if p.kind >= fm.EVENTUALLY",
+     "a pulled p that is not suspendable is F g, X F g or X[!] F g (the _split filter); for the X ones the "
+     "mutant calls _gf(F g), whose loop strips the F: _gf(g), as the original (and a bounded _gf's "
+     "fallback G(F(F g)) is G(F g), fm.F folding F F)"),
+    ("ltlkit/simplify.py", "_gf(p.children[ -1] if p.kind == fm.EVENTUALLY",
+     "F has one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "+    if len(fs) != 1:",
+     "with no F operand it appends fm.F(_or([])) = F(0) = 0, which the implication pass drops (0 implies "
+     "every other operand, and the tie-break keeps the earlier); 0 is no partner that drops another "
+     "operand k, as implies(k, 0) needs k = 0 (the constructors fold 0 under G, F, U, R, W, M, &)"),
+    ("ltlkit/simplify.py", "+    if len(_negations) == 200_000:",
+     "only empties the memo of negations at one size and not above: the same results, computed afresh"),
+    ("ltlkit/simplify.py", "(o == k or implies(o, k)) and not (implies(k, o) and j > i)",
+     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+    ("ltlkit/simplify.py", "+    if  in_nnf(f):",
+     "_neg's callers (_complementary on _and's / _or's operands) pass formulas in NNF only, for which the "
+     "mutant returns nnf(fm.Not(f)): formula._nnf_node builds the same dual with the same constructors "
+     "(!p -> p, tt/ff/p -> Not, X/X[!] kept, F/G, &/|, U/R, W/M swapped), so only the memo goes unused"),
+    ("ltlkit/simplify.py", "+            kids = [x for x in kids if x != k and x is not fm.F(k.children[0])]",
+     "formulas are hash-consed and define no __eq__, so != is the identity test `is not`"),
+    ("ltlkit/simplify.py", "fm.G(fm.F(_or([x.children[ -1].children[0] for x in gfs])))",
+     "G has one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "+    if len(_negations) <= 200_000:",
+     "a memo-clearing threshold (as the `len(_negations) < 200_000` entry): clearing _negations before the "
+     "postorder only drops cached negations, which the loop recomputes, so the results are the same"),
+    ("ltlkit/simplify.py", "gfs = [k for k in kids if k.kind == fm.ALWAYS and k.children[ -1]",
+     "G has one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "and not (implies(k, o) and j >= i) for j, o in others(k)",
+     "the test starts with j != i, so j >= i is j > i there"),
+    ("ltlkit/simplify.py", "+        return s.children[ -1]",
+     "G has one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "+    if len(_negations) > 200001:",
+     "only empties the memo of negations one entry later: the same results, computed afresh"),
+    ("ltlkit/simplify.py", "+    if not not in_nnf(f):",
+     "the same as the `if  in_nnf(f):` entry above: for NNF f, nnf(fm.Not(f)) is the dual the loop builds"),
+    ("ltlkit/simplify.py", "+        body = body.children[ -1]",
+     "X, X[!] and F have one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "fm.F(_or([x.children[0] if x.kind <= fm.EVENTUALLY else x",
+     "fs holds F operands and G F ones, and 'G' > 'F': <= 'F' is == 'F' there"),
+    ("ltlkit/simplify.py", "+    if s.kind <= fm.AND:",
+     "the kinds at or before '&' are '!' and '&', and _under_g gets suspendable formulas only (the G rule's "
+     "suspendable g, and the conjuncts of a suspendable &, each eventual and universal as is_eventual / "
+     "is_universal require of every conjunct): never a literal"),
+    ("ltlkit/simplify.py", "fm.G(_and([g.children[ -1] for g in gs]))",
+     "G has one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "fm.F(fm.G(_and([x.children[0].children[ -1] for x in fgs])))",
+     "G has one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "or (k.kind == fm.ALWAYS and k.children[ -1].kind == fm.EVENTUALLY)]",
+     "G has one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "else p.children[ -1].children[0]) for p in pulled]",
+     "p is X or X[!] here (the _split filter), with one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "+        if k.kind is kind:",
+     "kind is fm.UNTIL or fm.RELEASE (_merge_binary's callers), and every formula's kind is the formula.py "
+     "constant itself (see KIND_IDENTITY below): `is` agrees with `==`"),
+    ("ltlkit/simplify.py", "+    if len(_negations) >= 200_000:",
+     "only empties the memo of negations one entry earlier: the same results, computed afresh"),
+    ("ltlkit/simplify.py", "fm.G(fm.F(_or([x.children[0].children[ -1] for x in gfs])))",
+     "F has one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "other = join([m.children[1 ^ shared] for m in members])",
+     "shared is 0 or 1 (the callers' constants), and 1 ^ 0 == 1 - 0, 1 ^ 1 == 1 - 1"),
+    ("ltlkit/simplify.py", "+            kids = [x for x in kids if x is not k and x != fm.F(k.children[0])]",
+     "formulas are hash-consed and define no __eq__, so != is the identity test `is not`"),
+    ("ltlkit/simplify.py", "k.kind == fm.EVENTUALLY and k.children[ -1].kind == fm.ALWAYS]",
+     "F has one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "fm.X(_and([x.children[ -1] for x in xs]))",
+     "X has one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "(o == k or implies(k, o)) and not (implies(o, k) and j > i)",
+     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+    ("ltlkit/simplify.py", "+            kids = [x for x in kids if x is not k and x != fm.G(k.children[0])]",
+     "formulas are hash-consed and define no __eq__, so != is the identity test `is not`"),
+    ("ltlkit/simplify.py",
+     "fm.EVENTUALLY and k.children[0].kind == fm.ALWAYS]\n-    if len(gs) > 1:\n+    if len(gs) > 0:",
+     "as `len(gs) >= 1` above: with one G operand the filter has no j != i, so strong is gs and kids are "
+     "unchanged"),
+    ("ltlkit/simplify.py", "_gf(p.children[0] if p.kind <= fm.EVENTUALLY",
+     "a pulled p that is not suspendable is F g, X F g or X[!] F g (the _split filter), and 'X' and 'X[!]' "
+     "sort after 'F': <= 'F' is == 'F' there"),
 ]
 
 

@@ -503,3 +503,237 @@ def test_an_answer_of_implies_does_not_depend_on_what_was_asked_before():
     simplify(deep)
     assert not module._memo and deep not in module._cache
     assert simplify(shallow) is nexts(5, c)
+
+
+# ---- full run of simplify, lines 291..470 ----
+
+def test_every_release_operand_with_its_left_sides_eventually_becomes_a_strong_release():
+    """_and's rule ``(a R b) & F a = a M b`` for every R operand: ``!c R Fa`` takes ``F!c`` and leaves ``Fa``
+    an operand, so ``Fa R b`` then takes ``Fa`` too; no R is left, and the meaning is kept.  (Survivor, full
+    run: ``x is not fm.F(k.children[1])``, which removed ``F Fa = Fa`` with the first R, so ``Fa R b`` stayed.)"""
+    f = parse("(!c R F a) & F !c & (F a R b) & F a")
+    assert [str(k) for k in f.children] == ["!c R Fa", "F!c", "Fa", "Fa R b"]
+    g = simplify(f)
+    assert not any(h.kind == fm.RELEASE for h in fm.subformulas(g)), str(g)
+    assert fm.M(parse("!c"), parse("F a")) in g.children and _same_meaning(g, f)
+
+
+def test_of_two_g_operands_that_imply_each_other_the_first_is_kept():
+    """The module docstring's tie-break among G operands of ``&``: ``G(a & Xa)`` and ``G a`` imply each other,
+    so the first in the operands' order stays (one of them, never neither).  (Survivor, full run: ``j is i``
+    for ``j > i`` in the G operands' filter, which dropped both: ``true``; ``j < i``, which kept the last:
+    ``G a``; ``j != i`` / ``j is not i``, which kept both for the merge: ``G(a & X(a & Xa))``.)"""
+    assert [str(k) for k in parse("G a & G(a & X a)").children] == ["G(a & Xa)", "Ga"]
+    _assert_simplifies_to({"G a & G(a & X a)": "G(a & X a)", "c & G a & G(a & X X a)": "c & G(a & X X a)",
+                           "G(a & X a) & G(a & X X a)": "G(a & X X a)"})
+
+
+def test_a_lone_gf_operand_of_or_keeps_its_place_in_the_tie_break():
+    """The tie-break for ``|``: of ``GF a`` and ``b R GF a`` (in this order), which imply each other, ``_or``
+    keeps ``GF a``; the GF merging (``GF a | GF b = GF(a | b)``) applies to two or more GF operands only, and a
+    lone one stays where it is.  (Survivor, full run: ``len(gfs) >= 1``, which rebuilt a lone ``GF a`` at the
+    end of the operands, so ``b R GF a`` was kept.)"""
+    from ltlkit.simplify import _or
+    gfa = parse("G F a")
+    kids = fm.Or(gfa, fm.R(parse("b"), gfa)).children
+    assert kids == (gfa, fm.R(parse("b"), gfa)) and implies(kids[0], kids[1]) and implies(kids[1], kids[0])
+    assert _or(kids) is gfa
+
+
+def test_gf_of_a_conjunction_pulls_out_an_eventually_of_a_compound_formula_whole():
+    """``GF(f & F g) = GF f & GF g`` with ``g`` a disjunction: the pulled ``F(b | c)`` gives ``GF(b | c)``
+    (joined with ``GF a`` as ``G(F(b | c) & F a)``).  (Survivor, full run: ``p.kind != fm.EVENTUALLY`` in
+    _gf's pulled parts, which took ``F g``'s grandchild: ``GF b``.)"""
+    _assert_simplifies_to({"G F(a & F(b | c))": "G(F(b | c) & F a)", "G F(a & X F(b & c))": "G(F(b & c) & F a)"})
+
+
+def test_gf_of_a_conjunction_keeps_a_next_of_no_eventually_inside():
+    """_gf pulls out of ``GF(f & ...)`` the conjuncts ``F g`` and ``X F g`` only (and suspendable ones): ``X b``,
+    ``X(b U c)``, ``X G c``, ``X !b`` and ``X(b & c)`` stay inside the one GF (kinds on both sides of ``F``).
+    (Survivors, full run: ``p.children[0].kind >= fm.EVENTUALLY``, which pulled ``X b`` too and then took its
+    grandchild: IndexError; ``<= fm.EVENTUALLY``, which pulled ``X !b``: ``G(Fa & Fb)``.)"""
+    _assert_simplifies_to({"G F(a & X b)": "G F(a & X b)", "G F(a & X(b U c))": "G F(a & X(b U c))",
+                           "G F(a & X G c)": "G F(a & X G c)", "G F(a & X !b)": "G F(a & X !b)",
+                           "G F(a & X(b & c))": "G F(a & X(b & c))"})
+
+
+def test_a_lone_until_operand_keeps_its_place_in_the_tie_break():
+    """The tie-break for ``&`` and ``|``: ``a U b`` and ``b W (a U b)`` (in this order) imply each other, so
+    _and and _or keep ``a U b``; the U merging (``(a U b) & (c U b)``, ``(a U b) | (a U c)``) applies to two
+    or more operands sharing a side only, and a lone one stays where it is.  (Survivor, full run:
+    ``len(members) >= 1`` / ``> 0`` in _merge_binary, which rebuilt a lone ``a U b`` at the end of the operands, so
+    ``b W (a U b)`` was kept.)"""
+    from ltlkit.simplify import _and, _or
+    u = parse("a U b")
+    w = fm.W(parse("b"), u)
+    assert fm.And(u, w).children == (u, w) == fm.Or(u, w).children and implies(u, w) and implies(w, u)
+    assert _and((u, w)) is u and _or((u, w)) is u
+
+
+def test_a_lone_g_operand_keeps_its_place_in_the_tie_break():
+    """The tie-break for ``&``: ``G a`` and ``a R G a`` (in this order) imply each other, so _and keeps ``G a``;
+    the G merging (``G a & G b = G(a & b)``) applies to two or more G operands only, and a lone one stays
+    where it is.  (Survivor, full run: ``len(gs) > 0`` / ``len(gs) >= 1`` before the G merge, which rebuilt a
+    lone ``G a`` at the end of the operands, so ``a R G a`` was kept.)"""
+    from ltlkit.simplify import _and
+    g = parse("G a")
+    r = fm.R(parse("a"), g)
+    assert fm.And(g, r).children == (g, r) and implies(g, r) and implies(r, g)
+    assert _and((g, r)) is g
+
+
+def test_g_of_a_conjunction_keeps_a_suspendable_disjunction_whole():
+    """``G(f & s)`` with ``s`` a suspendable disjunction of conjunctions (``G s = s``): the G rule's
+    ``_under_g(s)`` is ``s`` itself, and ``G(c & s)`` keeps it whole.  (Survivor, full run: ``s.kind >=
+    fm.ALWAYS`` in _under_g, which took the disjunction's first operand: ``G(c & FGa & Fb)``.)"""
+    expected = "G(c & ((F G a & G F b) | (F G b & G F a)))"
+    _assert_simplifies_to({"G(c & ((G F a & F G b) | (G F b & F G a)))": expected,
+                           "G(c & X((G F a & F G b) | (G F b & F G a)))": expected})
+
+
+def test_gf_of_a_disjunction_stays_one_gf():
+    """_gf splits only a conjunction into conjuncts to pull out; a disjunction is a single conjunct, so
+    ``GF(a | GF b)`` and ``GF(a | X F b)`` stay one GF (each GF b joins the F, not the conjuncts), and the
+    meaning is kept.  (Survivor, full run: ``f.kind >= kind`` in _split, which took the operands of ``|``
+    (and of any kind after ``&``) as conjuncts: ``G(Fa & Fb)``.)"""
+    _assert_simplifies_to({"G(F a | G F b)": "G F(a | G F b)", "G F(a | X F b)": "G F(a | X F b)"})
+
+
+def test_a_suspendable_conjunction_joins_g_conjunct_wise_in_one_pass():
+    """``G(a & X F b) = G(a & F b)`` for a conjunct whose G is a suspendable conjunction: _under_g gives ``F b``
+    for each ``GF b`` conjunct (``_under_g(GFa & FGb) = Fa & FGb``), so one rewriting pass of
+    ``G(c & F(a & FG b))`` already yields the fixpoint ``G(c & Fa & FGb)`` and leaves simplify's later rounds
+    nothing to do.  (Survivor, full run: ``s.kind < fm.AND`` in _under_g, which returned the conjunction whole:
+    ``G(c & FGb & GFa)`` after one pass.)"""
+    from ltlkit.simplify import _rewrite, _under_g
+    assert _under_g(parse("G F a & F G b")) is parse("F a & F G b")
+    expected = parse("G(c & F a & F G b)")
+    for text in ["G(c & F(a & F G b))", "G(c & X F(a & F G b))"]:
+        assert _rewrite(parse(text), {}) is expected and simplify(parse(text)) is expected
+
+
+@pytest.mark.parametrize("text", ["G X F a", "G X[!] F a", "G(b U F a)", "G(F a & F c)"])
+def test_a_suspendable_g_operand_other_than_gf_stays_out_of_the_g_merge(text):
+    """_and merges into one G the G operands that are not suspendable, and ``GF b`` (as ``G(F b)``); any other
+    suspendable G operand (``G(Fa & Fc)``, or one that the G rules have not rewritten to ``GF a`` yet) stays
+    an operand of its own: ``G b & G X F a`` is kept.  (Survivors, full run: ``k.children[0].kind >=
+    fm.EVENTUALLY`` / ``<= fm.EVENTUALLY``, which merged it too: ``G(b & XFa)``, ``G(b & Fa & Fc)``.)"""
+    from ltlkit.simplify import _and
+    s = parse(text)
+    assert is_suspendable(s) and s.children[0].kind != fm.EVENTUALLY
+    kids = fm.And(parse("G b"), s).children
+    assert _and(kids) is fm.And(*kids)
+
+
+def test_or_is_true_when_an_operands_negation_implies_a_later_one():
+    """``f | g = 1`` when ``!f ⊢ g``, whichever of the two comes first in the operands' order: ``F!a | Xa`` is
+    true because ``!F!a = Ga ⊢ Xa`` (while ``!Xa = X!a ⊢ F!a`` is beyond ``implies``).  (Survivor, full run:
+    ``j < i`` / ``j <= i`` in _complementary, which only tested the operands before each one (and itself):
+    ``F!a | Xa`` was kept.)"""
+    assert [str(k) for k in parse("F !a | X a").children] == ["F!a", "Xa"]
+    assert not implies(parse("X !a"), parse("F !a"))
+    _assert_simplifies_to({"F !a | X a": "true", "F a | X !a": "true", "F a | X G !a": "true"})
+
+
+def test_or_of_deep_untils_sharing_their_left_sides_does_not_exhaust_the_stack():
+    """The module's nesting bound covers _or: merging ``(a0 U (a1 U ... b)) | (a0 U (a1 U ... c))`` operand by
+    operand (``(a U b) | (a U c) = a U (b | c)``) nests one _or call per level, and past the bound the rest is
+    kept as it is, so a depth far beyond Python's stack is simplified without RecursionError, to an
+    equivalent U chain ending in a disjunction.  (Survivor, full run: _or without its @_bounded decorator,
+    which recursed 450 levels deep: RecursionError.)"""
+    p, q = fm.Ap("b"), fm.Ap("c")
+    for i in range(449, -1, -1):
+        p, q = fm.U(fm.Ap(f"a{i}"), p), fm.U(fm.Ap(f"a{i}"), q)
+    g, depth = simplify(fm.Or(p, q)), 0
+    while g.kind == fm.UNTIL:
+        assert g.children[0] is fm.Ap(f"a{depth}")
+        g, depth = g.children[1], depth + 1
+    assert g.kind == fm.OR and 0 < depth < 450
+    a, b = p, q
+    for _ in range(depth):
+        a, b = a.children[1], b.children[1]
+    assert g is fm.Or(a, b)
+
+
+def test_the_strong_release_rule_keeps_the_other_operands():
+    """``(a R b) & F a = a M b`` replaces those two operands only; the others stay.  (Survivors, full run:
+    ``x is F a`` / ``x == F a`` for ``x is not F a``, and ``x is k`` for ``x is not k``, which kept only
+    ``F a`` or the R, and the M: ``a M b``.)"""
+    _assert_simplifies_to({"(a R b) & F a & c": "c & (a M b)", "(a R b) & F a & G c": "G c & (a M b)"})
+
+
+def test_a_lone_x_operand_keeps_its_place_in_the_tie_break():
+    """The tie-break for ``&``: ``X a`` and ``Xa R (X[!]a & Xa)`` (in this order) imply each other, so _and
+    keeps ``X a``; the X merging (``X a & X b = X(a & b)``) applies to two or more X operands only, and a lone
+    one stays where it is.  (Survivors, full run: ``len(xs) >= 1`` / ``> 0``, which rebuilt a lone ``X a`` at the
+    end of the operands, so the R was kept.)"""
+    from ltlkit.simplify import _and
+    xa = parse("X a")
+    r = fm.R(xa, parse("X[!] a & X a"))
+    assert fm.And(xa, r).children == (xa, r) and implies(xa, r) and implies(r, xa)
+    assert _and((xa, r)) is xa
+
+
+@pytest.mark.parametrize("rule, operands", [("_and", ["a R b", "F a"]), ("_or", ["a U b", "a U c"]),
+                                            ("_gf", ["X a"])])
+def test_the_rules_keep_their_input_as_it_is_at_the_nesting_bound(rule, operands):
+    """The module's nesting bound: a rule called at the bound does not rewrite (so no input can exhaust the
+    stack) and returns its input as it is: ``fm.And`` / ``fm.Or`` of the operands, ``G F body``.
+    (Survivor, full run: _gf without its @_bounded decorator, which rewrote GF X a to GF a there; _and and
+    _or without theirs likewise.)"""
+    from ltlkit import simplify as module
+    args = [parse(t) for t in operands]
+    expected = {"_and": fm.And(*args), "_or": fm.Or(*args)}.get(rule) or fm.G(fm.F(args[0]))
+    module._nesting[0] = module._MAX_NESTING
+    try:
+        got = getattr(module, rule)(args if rule != "_gf" else args[0])
+    finally:
+        module._nesting[0] = 0
+    assert got is expected
+
+
+def test_the_strong_release_rule_replaces_both_operands_without_implication():
+    """``(a R b) & F a = a M b`` removes both operands itself, also where ``implies`` cannot tell that ``a M b``
+    implies them (_and's last level runs at the nesting bound, where ``implies`` answers False): the result
+    is the M alone.  (Survivor, full run: ``x is not k or x is not F a``, which kept both next to the M:
+    ``F a & (a M b) & (a R b)`` there.)"""
+    from ltlkit import simplify as module
+    x, y = fm.Ap("strong_release_x"), fm.Ap("strong_release_y")  # fresh: no cached implication
+    module._nesting[0] = module._MAX_NESTING - 1
+    try:
+        got = module._and([fm.R(x, y), fm.F(x)])
+    finally:
+        module._nesting[0] = 0
+    assert got is fm.M(x, y)
+
+
+def test_every_one_of_many_g_operands_joins_the_g_merge():
+    """The G operands' filter drops a G operand implied by *another* one, at any index: of 258 independent
+    ``G p`` operands none is implied by another, and all merge into one G.  (Survivor, full run: ``j is not
+    i`` for ``j != i``, true for equal indices beyond CPython's small-int cache (256), so each operand from
+    index 257 on was implied by itself and dropped.)"""
+    ps = [fm.Ap(f"p{i}") for i in range(258)]
+    assert simplify(fm.And(*(fm.G(p) for p in ps))) is fm.G(fm.And(*ps))
+
+
+def test_complementary_operands_are_two_distinct_operands_at_any_index():
+    """_complementary looks for an operand whose negation is implied by (or implies) *another* operand, not
+    itself, at any index: ``X(Xa & X!a)``, which ``implies`` sees implying its own negation, does not make
+    a conjunction of it and 300 propositions 0 there (nor ``X(Xa | X!a)`` a disjunction 1), as it does not
+    at index 1.  (Survivor, full run: ``j is not i`` for ``j != i``, true for equal indices beyond
+    CPython's small-int cache (256).)"""
+    from ltlkit.simplify import _complementary, _neg
+    contradiction, validity = parse("X(X a & X !a)"), parse("X(X a | X !a)")
+    assert implies(contradiction, _neg(contradiction)) and implies(_neg(validity), validity)
+    for many in (1, 300):
+        qs = [fm.Ap(f"q{i}") for i in range(many)]
+        assert not _complementary(qs + [contradiction], implies)
+        assert not _complementary(qs + [validity], lambda o, nk: implies(nk, o))
+
+
+def test_and_is_false_when_an_operand_implies_a_later_ones_negation():
+    """``f & g = 0`` when ``f ⊢ !g``, whichever of the two comes first in the operands' order: ``G!a & Xa`` is
+    false because the earlier ``G!a ⊢ X!a = !Xa``.  (Survivor, full run: ``j >= i`` in _complementary, which
+    only tested each operand against itself and the later ones: ``G!a & Xa`` was kept.)"""
+    assert [str(k) for k in parse("G !a & X a").children] == ["G!a", "Xa"]
+    _assert_simplifies_to({"G !a & X a": "false", "G !a & X F a": "false", "G F a & X G !a": "false"})
