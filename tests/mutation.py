@@ -1547,6 +1547,22 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/wdba.py", "+        stable = len(table) <= len({cls[s] for s in inside})",
      "the class so far is part of each key, so each round refines the last and len(table) is at least the "
      "number of classes before: <= is =="),
+    # full run of simplify, lines 471..637
+    ("ltlkit/simplify.py", "+    elif k <= fm.AND:",
+     "'!' (0x21) and '&' (0x26) are the only kinds that sort at or before '&' ('->' and '<->' start with "
+     "0x2d and 0x3c, the rest with letters or '|'), and '!' is handled the line before: <= is =="),
+    ("ltlkit/simplify.py", "+    elif k <= fm.EVENTUALLY:",
+     "the kinds sorting at or before 'F' are '!', '&', '->', '<->' and 'F'; '!' and '&' are handled above, "
+     "and '->' and '<->' never reach _rule: it rewrites simplify's negation normal form and the formulas "
+     "the rules build from its parts (with F, G, X, U, R, W, M, And, Or, and rebuild of X, X[!], U, R, W "
+     "or M): <= is =="),
+    ("ltlkit/simplify.py", "+        elif a == fm.TRUE:",
+     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+    ("ltlkit/simplify.py", "+        elif b == fm.FALSE:",
+     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+    ("ltlkit/simplify.py", "+    if len(_cache) == 100_000:",
+     "only simplify writes _cache, one entry per call after this test, so its length reaches 100,000 "
+     "before it can exceed it: == 100_000 empties it exactly when `> 99999` does (see that entry)"),
 ]
 
 

@@ -350,3 +350,61 @@ def test_an_until_or_globally_of_its_left_operand_is_one_weak_until(left, right)
     kids = fm.Or(fm.U(a, b), fm.G(a)).children
     assert set(kids) == {fm.U(a, b), fm.G(a)}
     assert _or(kids) is fm.W(a, b)
+
+
+# ---- full run of simplify, lines 471..637 ----
+
+def test_eventually_of_a_disjunction_with_an_eventually_drops_the_inner_f_beside_any_disjunct():
+    """F(a | F b) = F(a | b) whatever the other disjuncts are, also a negated atom or a conjunction
+    (kinds '!' and '&', which sort before 'F'): exact results, the meaning kept on the lassos over
+    {a, b, c}.  (Survivor, full run: ``any(p.kind > fm.EVENTUALLY ...)`` for ``==``, which only fired
+    beside a disjunct of a kind sorting after 'F', such as an atom; and ``p.kind <= fm.EVENTUALLY`` in
+    the rewrite, which also took the child of a '!' or '&' disjunct: F(a | b).)"""
+    _assert_simplifies_to({"F(!a | F b)": "F(!a | b)", "F((a & c) | F b)": "F(b | (a & c))"})
+
+
+@pytest.mark.parametrize("text", ["F a", "F X a", "F(a W b)", "F(a | X b)", "G !a", "G(a M b)"])
+def test_a_formula_the_rules_leave_as_it_is_is_rewritten_once_per_node(monkeypatch, text):
+    """The rules rewrite only the new formulas they build (``_nested``): a formula that no rule changes
+    (an F or G of a formula that no F or G rule applies to) comes back as it is after one pass, one
+    ``_rule`` call per node, with empty memos.  (Survivor, full run: ``x.kind >= fm.UNTIL`` in F's
+    rules and ``x.kind <= fm.RELEASE`` in G's, which sent F of an atom, X, W or | formula, and G of a
+    ! or M formula, into a nested rewrite of the same formula, again and again to the nesting bound
+    (80 rewrites of that node instead of one; the same result).)"""
+    import ltlkit.simplify as s
+
+    calls = []
+    rule = s._rule
+    monkeypatch.setattr(s, "_rule", lambda f, c, memo: calls.append(f) or rule(f, c, memo))
+    monkeypatch.setattr(s, "_memo", {})
+    monkeypatch.setattr(s, "_cache", {})
+    f = parse(text)
+    nodes, todo = set(), [f]
+    while todo:
+        g = todo.pop()
+        if g not in nodes:
+            nodes.add(g)
+            todo.extend(g.children)
+    assert simplify(f) is f
+    assert sorted(map(str, calls)) == sorted(map(str, nodes)), text
+
+
+def test_the_rewrite_memo_is_shared_by_every_call_up_to_its_bound(monkeypatch):
+    """simplify's one rewrite memo serves every call (the translator simplifies many formulas that share
+    subformulas): what one call rewrote is still there for the next, until the memo holds more than
+    200,000 formulas; then it is emptied before the next call fills it again.  (Survivor, full run:
+    ``len(_memo) != 200_000``, ``<= 200_000`` and ``not len(_memo) > 200_000``, which emptied it at
+    (nearly) every call.)"""
+    import ltlkit.simplify as s
+
+    monkeypatch.setattr(s, "_memo", {})
+    monkeypatch.setattr(s, "_cache", {})
+    first, second = parse("F a"), parse("G b")
+    assert simplify(first) is first and simplify(second) is second
+    assert s._memo.get(first) is first and s._memo.get(second) is second
+    s._memo.update((i, i) for i in range(200_000 - len(s._memo)))
+    third = parse("F c")
+    simplify(third)  # 200,000 entries, not more: kept
+    assert 0 in s._memo and first in s._memo and third in s._memo
+    simplify(parse("G c"))  # now more than 200,000: emptied first
+    assert 0 not in s._memo and first not in s._memo and parse("G c") in s._memo
