@@ -1563,6 +1563,27 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/simplify.py", "+    if len(_cache) == 100_000:",
      "only simplify writes _cache, one entry per call after this test, so its length reaches 100,000 "
      "before it can exceed it: == 100_000 empties it exactly when `> 99999` does (see that entry)"),
+    ("ltlkit/simplify.py", "+    elif k >= fm.WEAK_UNTIL:",
+     "the kinds left at this test are W and M (_rule sees negation normal forms only, see the "
+     "`k <= fm.EVENTUALLY` entry), and of them only W sorts at or after 'W': >= is =="),
+    ("ltlkit/simplify.py", "+    elif k >= fm.STRONG_RELEASE:",
+     "M is the only kind left at this test (_rule sees negation normal forms only, see the "
+     "`k <= fm.EVENTUALLY` entry; the final else is unreachable), and 'M' >= 'M': >= is =="),
+    ("ltlkit/simplify.py", "if x != a]), a)",
+     "formulas are hash-consed and define no __eq__, so != is the identity test `is not`"),
+    ("ltlkit/simplify.py", "(fm.NEXT, fm.STRONG_NEXT) and x.children[ -1].kind == fm.EVENTUALLY:",
+     "X and X[!] have one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "(c[0].children[0], c[1].children[ -1])), memo))",
+     "c[1] is an X formula (the branch's condition holds for every child), which has exactly one child: "
+     "children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "+        if x.kind >= fm.OR and any(",
+     "'|' (0x7c) sorts after every other kind (the others start with '!', '&', '-', '<', a capital or a "
+     "lower-case letter up to 'x'): >= '|' is == '|'"),
+    ("ltlkit/simplify.py", "+        elif b.kind >= fm.OR and fm.G(a) in b.children:",
+     "'|' (0x7c) sorts after every other kind (the others start with '!', '&', '-', '<', a capital or a "
+     "lower-case letter up to 'x'): >= '|' is == '|'"),
+    ("ltlkit/simplify.py", "and b.children[0] == a:",
+     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
 ]
 
 

@@ -363,14 +363,16 @@ def test_eventually_of_a_disjunction_with_an_eventually_drops_the_inner_f_beside
     _assert_simplifies_to({"F(!a | F b)": "F(!a | b)", "F((a & c) | F b)": "F(b | (a & c))"})
 
 
-@pytest.mark.parametrize("text", ["F a", "F X a", "F(a W b)", "F(a | X b)", "G !a", "G(a M b)"])
+@pytest.mark.parametrize("text", ["F a", "F X a", "F(a W b)", "F(a | X b)", "F !a", "F(a & X b)", "F G a",
+                                  "F(a R b)", "G !a", "G(a M b)"])
 def test_a_formula_the_rules_leave_as_it_is_is_rewritten_once_per_node(monkeypatch, text):
     """The rules rewrite only the new formulas they build (``_nested``): a formula that no rule changes
     (an F or G of a formula that no F or G rule applies to) comes back as it is after one pass, one
-    ``_rule`` call per node, with empty memos.  (Survivor, full run: ``x.kind >= fm.UNTIL`` in F's
-    rules and ``x.kind <= fm.RELEASE`` in G's, which sent F of an atom, X, W or | formula, and G of a
-    ! or M formula, into a nested rewrite of the same formula, again and again to the nesting bound
-    (80 rewrites of that node instead of one; the same result).)"""
+    ``_rule`` call per node, with empty memos.  (Survivor, full run: ``x.kind >= fm.UNTIL`` and
+    ``x.kind <= fm.UNTIL`` in F's rules and ``x.kind <= fm.RELEASE`` in G's, which sent F of an atom, X,
+    W or | formula (of a !, &, G or R formula), and G of a ! or M formula, into a nested rewrite of the
+    same formula, again and again to the nesting bound (80 rewrites of that node instead of one; the
+    same result); and ``if x.kind <= fm.AND`` for the G-of-conjuncts list, which rewrote G a for G !a.)"""
     import ltlkit.simplify as s
 
     calls = []
@@ -408,3 +410,41 @@ def test_the_rewrite_memo_is_shared_by_every_call_up_to_its_bound(monkeypatch):
     assert 0 in s._memo and first in s._memo and third in s._memo
     simplify(parse("G c"))  # now more than 200,000: emptied first
     assert 0 not in s._memo and first not in s._memo and parse("G c") in s._memo
+
+
+def test_eventually_of_a_strong_release_is_eventually_of_both_operands():
+    """F(a M b) = F(a & b) (a M b needs a & b at some point, and F(a & b) gives a M b there): _rule's
+    F branch, the exact result, the meaning kept on the lassos over {a, b, c}.  (Survivor, full run:
+    ``x.kind <= fm.UNTIL`` for ``==``, which took the M formula into the until rule, whose loop does
+    not apply, and left F(a M b) as it was.)"""
+    _assert_simplifies_to({"F(a M b)": "F(a & b)", "F(c M (a M b))": "F(c & (a M b))"})
+
+
+def test_an_until_or_release_is_left_as_it_is_when_no_rule_applies():
+    """a U (b | G a) = a W b and a R (b & F a) = a M b need G a in a disjunction, F a in a conjunction:
+    beside a conjunction, under X, or dually, G a and F a make no W or M, and these formulas stay as
+    they are (their meaning kept on the lassos over {a, b, c}).  (Survivor, full run: ``b.kind <=
+    fm.OR`` and ``b.kind >= fm.AND`` for ``==``, which took a U (c & G a) for a W c, a U X G a for G a,
+    and a R (c | F a) for a M c.)"""
+    _assert_simplifies_to({text: text for text in
+                           ["a U (c & G a)", "a U X G a", "a R (c | F a)", "a R X F a"]})
+
+
+def test_an_until_whose_goal_is_eventual_or_implied_by_its_left_operand_is_its_goal():
+    """a U b = b when b is eventual (a U F b = F b, c U GF b = GF b) or when a implies b ((a & b) U b =
+    b): the rule's two conditions, each alone, exact results and the meaning kept on the lassos over
+    {a, b, c}.  (Survivor, full run: ``is_eventual(b) and implies(a, b)``, which needed both.)"""
+    _assert_simplifies_to({"a U F b": "F b", "c U G F b": "G F b", "(a & b) U b": "b"})
+
+
+def test_simplify_stops_after_four_rewriting_rounds(monkeypatch):
+    """simplify repeats its rewriting pass until a fixpoint, but at most four times, which bounds its
+    cost should rules ever keep enabling one another; the last round's formula is the result.  A stub
+    pass that never reaches a fixpoint (it wraps its input in one more X) shows the bound.  (Survivor,
+    full run: ``range( 5)``, a fifth round.)"""
+    import ltlkit.simplify as s
+
+    monkeypatch.setattr(s, "_cache", {})
+    monkeypatch.setattr(s, "_rewrite", lambda g, memo: fm.X(g))
+    a = fm.Ap("a")
+    assert simplify(a) is fm.X(fm.X(fm.X(fm.X(a))))
