@@ -1584,6 +1584,16 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "lower-case letter up to 'x'): >= '|' is == '|'"),
     ("ltlkit/simplify.py", "and b.children[0] == a:",
      "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+    ("ltlkit/simplify.py", "+    elif k <= fm.ALWAYS:",
+     "the kinds sorting at or before 'G' are '!', '&', '->', '<->', 'F' and 'G'; '!', '&' and 'F' are "
+     "handled above, and '->' and '<->' never reach _rule (see the `k <= fm.EVENTUALLY` entry): <= is =="),
+    ("ltlkit/simplify.py", "x = _or([p.children[ -1] if p.kind == fm.EVENTUALLY else p",
+     "an F formula has one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "+        elif b.kind <= fm.AND and fm.F(a) in b.children:",
+     "'!' and '&' are the only kinds at or before '&' (see the `k <= fm.AND` entry), and a '!' formula, "
+     "in negation normal form, has an atom as its child, never F a: <= is =="),
+    ("ltlkit/simplify.py", "if x != fm.G(a)]), memo)",
+     "formulas are hash-consed and define no __eq__, so != is the identity test `is not`"),
 ]
 
 

@@ -448,3 +448,28 @@ def test_simplify_stops_after_four_rewriting_rounds(monkeypatch):
     monkeypatch.setattr(s, "_rewrite", lambda g, memo: fm.X(g))
     a = fm.Ap("a")
     assert simplify(a) is fm.X(fm.X(fm.X(fm.X(a))))
+
+
+@pytest.mark.parametrize("text", ["F(!a | b)", "F(a | b)", "F(!a | !b | c)"])
+def test_eventually_of_a_disjunction_without_an_eventually_joins_its_disjuncts_once(monkeypatch, text):
+    """The rule F(a | F b) = F(a | b) rebuilds the disjunction only when a disjunct is an F formula:
+    F of a disjunction of literals comes back as it is, its disjuncts joined once (by the disjunction's
+    own rule), with empty memos.  (Survivor, full run: ``any(p.kind <= fm.EVENTUALLY ...)``, ``>=`` and
+    ``!=`` for ``==``, which joined them again beside a '!' disjunct, an atom, any disjunct.)"""
+    import ltlkit.simplify as s
+
+    joins = []
+    join = s._or
+    monkeypatch.setattr(s, "_or", lambda children: joins.append(tuple(children)) or join(children))
+    monkeypatch.setattr(s, "_memo", {})
+    monkeypatch.setattr(s, "_cache", {})
+    f = parse(text)
+    assert simplify(f) is f
+    assert joins == [f.children[0].children], text
+
+
+def test_a_release_of_a_disjunction_with_its_left_operand_is_a_weak_until():
+    """a R (a | b) = b W a (b holds until a, which releases b, or forever; the disjunct a is the
+    release itself): _rule's R branch, exact results, the meaning kept on the lassos over {a, b, c}.
+    (Survivor, full run: ``b.kind > fm.OR``, which no kind passes: a R (a | b) stayed.)"""
+    _assert_simplifies_to({"a R (a | b)": "b W a", "a R (a | b | c)": "(b | c) W a"})
