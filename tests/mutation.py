@@ -1594,6 +1594,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "in negation normal form, has an atom as its child, never F a: <= is =="),
     ("ltlkit/simplify.py", "if x != fm.G(a)]), memo)",
      "formulas are hash-consed and define no __eq__, so != is the identity test `is not`"),
+    ("ltlkit/simplify.py", "+        elif b.kind >= fm.OR and a in b.children:",
+     "'|' (0x7c) sorts after every other kind (the others start with '!', '&', '-', '<', a capital or a "
+     "lower-case letter up to 'x'): >= '|' is == '|'"),
 ]
 
 

@@ -473,3 +473,20 @@ def test_a_release_of_a_disjunction_with_its_left_operand_is_a_weak_until():
     release itself): _rule's R branch, exact results, the meaning kept on the lassos over {a, b, c}.
     (Survivor, full run: ``b.kind > fm.OR``, which no kind passes: a R (a | b) stayed.)"""
     _assert_simplifies_to({"a R (a | b)": "b W a", "a R (a | b | c)": "(b | c) W a"})
+
+
+def test_simplify_remembers_each_result_until_its_memo_is_full(monkeypatch):
+    """simplify memoises its results: a formula simplified once is answered from the memo later, while
+    the memo holds at most 100,000 results (the bound is not pinned here), also after other formulas;
+    a repeated formula does not rewrite again.  (Survivor, full run: ``len(_cache) <= 100_000``, which
+    emptied the memo at every call, so that it kept the last formula only.)"""
+    import ltlkit.simplify as s
+
+    monkeypatch.setattr(s, "_memo", {})
+    monkeypatch.setattr(s, "_cache", {})
+    first, second = parse("F(a U b)"), parse("G(a R b)")
+    assert simplify(first) is parse("F b") and simplify(second) is parse("G b")
+    assert s._cache == {first: parse("F b"), second: parse("G b")}
+    rounds = []
+    monkeypatch.setattr(s, "_rewrite", lambda g, memo: rounds.append(g) or g)
+    assert simplify(first) is parse("F b") and rounds == []
