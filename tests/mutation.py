@@ -1597,6 +1597,8 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/simplify.py", "+        elif b.kind >= fm.OR and a in b.children:",
      "'|' (0x7c) sorts after every other kind (the others start with '!', '&', '-', '<', a capital or a "
      "lower-case letter up to 'x'): >= '|' is == '|'"),
+    ("ltlkit/simplify.py", "+        elif a == fm.FALSE:",
+     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
 ]
 
 

@@ -396,7 +396,8 @@ def test_the_rewrite_memo_is_shared_by_every_call_up_to_its_bound(monkeypatch):
     subformulas): what one call rewrote is still there for the next, until the memo holds more than
     200,000 formulas; then it is emptied before the next call fills it again.  (Survivor, full run:
     ``len(_memo) != 200_000``, ``<= 200_000`` and ``not len(_memo) > 200_000``, which emptied it at
-    (nearly) every call.)"""
+    (nearly) every call; ``== 200_000``, which emptied it at exactly 200,000 only, so a memo that grew
+    past it in one call was never emptied; ``> 199999``, which emptied it at 200,000.)"""
     import ltlkit.simplify as s
 
     monkeypatch.setattr(s, "_memo", {})
@@ -454,8 +455,9 @@ def test_simplify_stops_after_four_rewriting_rounds(monkeypatch):
 def test_eventually_of_a_disjunction_without_an_eventually_joins_its_disjuncts_once(monkeypatch, text):
     """The rule F(a | F b) = F(a | b) rebuilds the disjunction only when a disjunct is an F formula:
     F of a disjunction of literals comes back as it is, its disjuncts joined once (by the disjunction's
-    own rule), with empty memos.  (Survivor, full run: ``any(p.kind <= fm.EVENTUALLY ...)``, ``>=`` and
-    ``!=`` for ``==``, which joined them again beside a '!' disjunct, an atom, any disjunct.)"""
+    own rule), with empty memos.  (Survivor, full run: ``any(p.kind <= fm.EVENTUALLY ...)``, ``>=``,
+    ``!=`` and ``is not`` for ``==``, which joined them again beside a '!' disjunct, an atom, any
+    disjunct.)"""
     import ltlkit.simplify as s
 
     joins = []
@@ -478,8 +480,9 @@ def test_a_release_of_a_disjunction_with_its_left_operand_is_a_weak_until():
 def test_simplify_remembers_each_result_until_its_memo_is_full(monkeypatch):
     """simplify memoises its results: a formula simplified once is answered from the memo later, while
     the memo holds at most 100,000 results (the bound is not pinned here), also after other formulas;
-    a repeated formula does not rewrite again.  (Survivor, full run: ``len(_cache) <= 100_000``, which
-    emptied the memo at every call, so that it kept the last formula only.)"""
+    a repeated formula does not rewrite again.  (Survivor, full run: ``len(_cache) <= 100_000`` and
+    ``not len(_cache) > 100_000``, which emptied the memo at every call, so that it kept the last
+    formula only.)"""
     import ltlkit.simplify as s
 
     monkeypatch.setattr(s, "_memo", {})
