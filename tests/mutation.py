@@ -1599,6 +1599,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "lower-case letter up to 'x'): >= '|' is == '|'"),
     ("ltlkit/simplify.py", "+        elif a == fm.FALSE:",
      "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+    ("ltlkit/simplify.py", "+    elif k >= fm.OR:",
+     "'|' (0x7c) sorts after every other kind (the others start with '!', '&', '-', '<', a capital or a "
+     "lower-case letter up to 'x'): >= '|' is == '|'"),
 ]
 
 
