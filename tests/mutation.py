@@ -1602,6 +1602,21 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/simplify.py", "+    elif k >= fm.OR:",
      "'|' (0x7c) sorts after every other kind (the others start with '!', '&', '-', '<', a capital or a "
      "lower-case letter up to 'x'): >= '|' is == '|'"),
+    ("ltlkit/simplify.py", "+        elif b == fm.TRUE:",
+     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+    ("ltlkit/simplify.py", "+        if h == g:",
+     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+    ("ltlkit/simplify.py", "_or([fm.F(p) for p in x.children]) == fm.TRUE)",
+     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+    ("ltlkit/simplify.py", "if x != fm.F(a)]), memo)",
+     "formulas are hash-consed and define no __eq__, so != is the identity test `is not`"),
+    ("ltlkit/simplify.py", "join = _and if x.kind <= fm.AND else _or",
+     "x.kind is '&' or '|' here (the branch's condition), and '|' sorts after '&': <= is =="),
+    ("ltlkit/simplify.py", "+    if len(_cache) >= 100_000:",
+     "for integers >= 100_000 is > 99999: see that entry"),
+    ("ltlkit/simplify.py", "+    if len(_cache) > 100001:",
+     "empties the memo of simplify's results one entry later: as the `> 99999` entry, one entry the "
+     "other way"),
 ]
 
 

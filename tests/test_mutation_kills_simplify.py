@@ -397,7 +397,8 @@ def test_the_rewrite_memo_is_shared_by_every_call_up_to_its_bound(monkeypatch):
     200,000 formulas; then it is emptied before the next call fills it again.  (Survivor, full run:
     ``len(_memo) != 200_000``, ``<= 200_000`` and ``not len(_memo) > 200_000``, which emptied it at
     (nearly) every call; ``== 200_000``, which emptied it at exactly 200,000 only, so a memo that grew
-    past it in one call was never emptied; ``> 199999``, which emptied it at 200,000.)"""
+    past it in one call was never emptied; ``> 199999`` and ``> 200001``, which emptied it at 200,000
+    and kept it at 200,001.)"""
     import ltlkit.simplify as s
 
     monkeypatch.setattr(s, "_memo", {})
@@ -409,7 +410,9 @@ def test_the_rewrite_memo_is_shared_by_every_call_up_to_its_bound(monkeypatch):
     third = parse("F c")
     simplify(third)  # 200,000 entries, not more: kept
     assert 0 in s._memo and first in s._memo and third in s._memo
-    simplify(parse("G c"))  # now more than 200,000: emptied first
+    s._memo.clear()
+    s._memo.update((i, i) for i in range(200_001))
+    simplify(parse("G c"))  # 200,001 entries, more than 200,000: emptied first
     assert 0 not in s._memo and first not in s._memo and parse("G c") in s._memo
 
 
@@ -481,7 +484,7 @@ def test_simplify_remembers_each_result_until_its_memo_is_full(monkeypatch):
     """simplify memoises its results: a formula simplified once is answered from the memo later, while
     the memo holds at most 100,000 results (the bound is not pinned here), also after other formulas;
     a repeated formula does not rewrite again.  (Survivor, full run: ``len(_cache) <= 100_000``,
-    ``!= 100_000`` and ``not len(_cache) > 100_000``, which emptied the memo at (nearly) every call, so
+    ``< 100_000``, ``!= 100_000`` and ``not len(_cache) > 100_000``, which emptied the memo at (nearly) every call, so
     that it kept the last formula only.)"""
     import ltlkit.simplify as s
 
