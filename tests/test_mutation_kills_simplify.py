@@ -484,8 +484,8 @@ def test_simplify_remembers_each_result_until_its_memo_is_full(monkeypatch):
     """simplify memoises its results: a formula simplified once is answered from the memo later, while
     the memo holds at most 100,000 results (the bound is not pinned here), also after other formulas;
     a repeated formula does not rewrite again.  (Survivor, full run: ``len(_cache) <= 100_000``,
-    ``< 100_000``, ``!= 100_000`` and ``not len(_cache) > 100_000``, which emptied the memo at (nearly) every call, so
-    that it kept the last formula only.)"""
+    ``< 100_000``, ``!= 100_000`` and ``not len(_cache) > 100_000``, which emptied the memo at (nearly)
+    every call, so that it kept the last formula only.)"""
     import ltlkit.simplify as s
 
     monkeypatch.setattr(s, "_memo", {})
