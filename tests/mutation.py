@@ -1617,6 +1617,11 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/simplify.py", "+    if len(_cache) > 100001:",
      "empties the memo of simplify's results one entry later: as the `> 99999` entry, one entry the "
      "other way"),
+    ("ltlkit/simplify.py", "(x.kind >= fm.OR and not all(",
+     "'|' (0x7c) sorts after every other kind (the others start with '!', '&', '-', '<', a capital or a "
+     "lower-case letter up to 'x'): >= '|' is == '|'"),
+    ("ltlkit/simplify.py", "r = _gf(x.children[ -1])",
+     "an F formula has one child: children[-1] is children[0]"),
 ]
 
 

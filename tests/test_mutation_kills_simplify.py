@@ -395,10 +395,10 @@ def test_the_rewrite_memo_is_shared_by_every_call_up_to_its_bound(monkeypatch):
     """simplify's one rewrite memo serves every call (the translator simplifies many formulas that share
     subformulas): what one call rewrote is still there for the next, until the memo holds more than
     200,000 formulas; then it is emptied before the next call fills it again.  (Survivor, full run:
-    ``len(_memo) != 200_000``, ``<= 200_000`` and ``not len(_memo) > 200_000``, which emptied it at
-    (nearly) every call; ``== 200_000``, which emptied it at exactly 200,000 only, so a memo that grew
-    past it in one call was never emptied; ``> 199999`` and ``> 200001``, which emptied it at 200,000
-    and kept it at 200,001.)"""
+    ``len(_memo) != 200_000``, ``<= 200_000``, ``< 200_000`` and ``not len(_memo) > 200_000``, which
+    emptied it at (nearly) every call; ``== 200_000``, which emptied it at exactly 200,000 only, so a
+    memo that grew past it in one call was never emptied; ``> 199999``, ``>= 200_000`` and
+    ``> 200001``, which emptied it at 200,000 and kept it at 200,001.)"""
     import ltlkit.simplify as s
 
     monkeypatch.setattr(s, "_memo", {})
