@@ -1592,7 +1592,7 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/simplify.py", "+        elif b.kind <= fm.AND and fm.F(a) in b.children:",
      "'!' and '&' are the only kinds at or before '&' (see the `k <= fm.AND` entry), and a '!' formula, "
      "in negation normal form, has an atom as its child, never F a: <= is =="),
-    ("ltlkit/simplify.py", "if x != fm.G(a)]), memo)",
+    ("ltlkit/simplify.py", "if x != fm.G(a)])), memo)",
      "formulas are hash-consed and define no __eq__, so != is the identity test `is not`"),
     ("ltlkit/simplify.py", "+        elif b.kind >= fm.OR and a in b.children:",
      "'|' (0x7c) sorts after every other kind (the others start with '!', '&', '-', '<', a capital or a "
@@ -1608,7 +1608,7 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
     ("ltlkit/simplify.py", "_or([fm.F(p) for p in x.children]) == fm.TRUE)",
      "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
-    ("ltlkit/simplify.py", "if x != fm.F(a)]), memo)",
+    ("ltlkit/simplify.py", "if x != fm.F(a)])), memo)",
      "formulas are hash-consed and define no __eq__, so != is the identity test `is not`"),
     ("ltlkit/simplify.py", "join = _and if x.kind <= fm.AND else _or",
      "x.kind is '&' or '|' here (the branch's condition), and '|' sorts after '&': <= is =="),
