@@ -1751,6 +1751,81 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/simplify.py", "_gf(p.children[0] if p.kind <= fm.EVENTUALLY",
      "a pulled p that is not suspendable is F g, X F g or X[!] F g (the _split filter), and 'X' and 'X[!]' "
      "sort after 'F': <= 'F' is == 'F' there"),
+    # full run of simplify, lines 471..637
+    ("ltlkit/simplify.py", "+    elif k <= fm.AND:",
+     "'!' (0x21) and '&' (0x26) are the only kinds that sort at or before '&' ('->' and '<->' start with "
+     "0x2d and 0x3c, the rest with letters or '|'), and '!' is handled the line before: <= is =="),
+    ("ltlkit/simplify.py", "+    elif k <= fm.EVENTUALLY:",
+     "the kinds sorting at or before 'F' are '!', '&', '->', '<->' and 'F'; '!' and '&' are handled above, "
+     "and '->' and '<->' never reach _rule: it rewrites simplify's negation normal form and the formulas "
+     "the rules build from its parts (with F, G, X, U, R, W, M, And, Or, and rebuild of X, X[!], U, R, W "
+     "or M): <= is =="),
+    ("ltlkit/simplify.py", "+        elif a == fm.TRUE:",
+     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+    ("ltlkit/simplify.py", "+        elif b == fm.FALSE:",
+     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+    ("ltlkit/simplify.py", "+    if len(_cache) == 100_000:",
+     "only simplify writes _cache, one entry per call after this test, so its length reaches 100,000 "
+     "before it can exceed it: == 100_000 empties it exactly when `> 99999` does (see that entry)"),
+    ("ltlkit/simplify.py", "+    elif k >= fm.WEAK_UNTIL:",
+     "the kinds left at this test are W and M (_rule sees negation normal forms only, see the "
+     "`k <= fm.EVENTUALLY` entry), and of them only W sorts at or after 'W': >= is =="),
+    ("ltlkit/simplify.py", "+    elif k >= fm.STRONG_RELEASE:",
+     "M is the only kind left at this test (_rule sees negation normal forms only, see the "
+     "`k <= fm.EVENTUALLY` entry; the final else is unreachable), and 'M' >= 'M': >= is =="),
+    ("ltlkit/simplify.py", "if x != a]), a)",
+     "formulas are hash-consed and define no __eq__, so != is the identity test `is not`"),
+    ("ltlkit/simplify.py", "(fm.NEXT, fm.STRONG_NEXT) and x.children[ -1].kind == fm.EVENTUALLY:",
+     "X and X[!] have one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "(c[0].children[0], c[1].children[ -1])), memo))",
+     "c[1] is an X formula (the branch's condition holds for every child), which has exactly one child: "
+     "children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "+        if x.kind >= fm.OR and any(",
+     "'|' (0x7c) sorts after every other kind (the others start with '!', '&', '-', '<', a capital or a "
+     "lower-case letter up to 'x'): >= '|' is == '|'"),
+    ("ltlkit/simplify.py", "+        elif b.kind >= fm.OR and fm.G(a) in b.children:",
+     "'|' (0x7c) sorts after every other kind (the others start with '!', '&', '-', '<', a capital or a "
+     "lower-case letter up to 'x'): >= '|' is == '|'"),
+    ("ltlkit/simplify.py", "and b.children[0] == a:",
+     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+    ("ltlkit/simplify.py", "+    elif k <= fm.ALWAYS:",
+     "the kinds sorting at or before 'G' are '!', '&', '->', '<->', 'F' and 'G'; '!', '&' and 'F' are "
+     "handled above, and '->' and '<->' never reach _rule (see the `k <= fm.EVENTUALLY` entry): <= is =="),
+    ("ltlkit/simplify.py", "x = _or([p.children[ -1] if p.kind == fm.EVENTUALLY else p",
+     "an F formula has one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "+        elif b.kind <= fm.AND and fm.F(a) in b.children:",
+     "'!' and '&' are the only kinds at or before '&' (see the `k <= fm.AND` entry), and a '!' formula, "
+     "in negation normal form, has an atom as its child, never F a: <= is =="),
+    ("ltlkit/simplify.py", "if x != fm.G(a)])), memo)",
+     "formulas are hash-consed and define no __eq__, so != is the identity test `is not`"),
+    ("ltlkit/simplify.py", "+        elif b.kind >= fm.OR and a in b.children:",
+     "'|' (0x7c) sorts after every other kind (the others start with '!', '&', '-', '<', a capital or a "
+     "lower-case letter up to 'x'): >= '|' is == '|'"),
+    ("ltlkit/simplify.py", "+        elif a == fm.FALSE:",
+     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+    ("ltlkit/simplify.py", "+    elif k >= fm.OR:",
+     "'|' (0x7c) sorts after every other kind (the others start with '!', '&', '-', '<', a capital or a "
+     "lower-case letter up to 'x'): >= '|' is == '|'"),
+    ("ltlkit/simplify.py", "+        elif b == fm.TRUE:",
+     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+    ("ltlkit/simplify.py", "+        if h == g:",
+     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+    ("ltlkit/simplify.py", "_or([fm.F(p) for p in x.children]) == fm.TRUE)",
+     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+    ("ltlkit/simplify.py", "if x != fm.F(a)])), memo)",
+     "formulas are hash-consed and define no __eq__, so != is the identity test `is not`"),
+    ("ltlkit/simplify.py", "join = _and if x.kind <= fm.AND else _or",
+     "x.kind is '&' or '|' here (the branch's condition), and '|' sorts after '&': <= is =="),
+    ("ltlkit/simplify.py", "+    if len(_cache) >= 100_000:",
+     "for integers >= 100_000 is > 99999: see that entry"),
+    ("ltlkit/simplify.py", "+    if len(_cache) > 100001:",
+     "empties the memo of simplify's results one entry later: as the `> 99999` entry, one entry the "
+     "other way"),
+    ("ltlkit/simplify.py", "(x.kind >= fm.OR and not all(",
+     "'|' (0x7c) sorts after every other kind (the others start with '!', '&', '-', '<', a capital or a "
+     "lower-case letter up to 'x'): >= '|' is == '|'"),
+    ("ltlkit/simplify.py", "r = _gf(x.children[ -1])",
+     "an F formula has one child: children[-1] is children[0]"),
 ]
 
 

@@ -737,3 +737,149 @@ def test_and_is_false_when_an_operand_implies_a_later_ones_negation():
     only tested each operand against itself and the later ones: ``G!a & Xa`` was kept.)"""
     assert [str(k) for k in parse("G !a & X a").children] == ["G!a", "Xa"]
     _assert_simplifies_to({"G !a & X a": "false", "G !a & X F a": "false", "G F a & X G !a": "false"})
+
+
+# ---- full run of simplify, lines 471..637 ----
+
+def test_eventually_of_a_disjunction_with_an_eventually_drops_the_inner_f_beside_any_disjunct():
+    """F(a | F b) = F(a | b) whatever the other disjuncts are, also a negated atom or a conjunction
+    (kinds '!' and '&', which sort before 'F'): exact results, the meaning kept on the lassos over
+    {a, b, c}.  (Survivor, full run: ``any(p.kind > fm.EVENTUALLY ...)`` for ``==``, which only fired
+    beside a disjunct of a kind sorting after 'F', such as an atom; and ``p.kind <= fm.EVENTUALLY`` in
+    the rewrite, which also took the child of a '!' or '&' disjunct: F(a | b).)"""
+    _assert_simplifies_to({"F(!a | F b)": "F(!a | b)", "F((a & c) | F b)": "F(b | (a & c))"})
+
+
+@pytest.mark.parametrize("text", ["F a", "F X a", "F(a W b)", "F(a | X b)", "F !a", "F(a & X b)", "F G a",
+                                  "F(a R b)", "G !a", "G(a M b)"])
+def test_a_formula_the_rules_leave_as_it_is_is_rewritten_once_per_node(monkeypatch, text):
+    """The rules rewrite only the new formulas they build (``_nested``): a formula that no rule changes
+    (an F or G of a formula that no F or G rule applies to) comes back as it is after one pass, one
+    ``_rule`` call per node, with empty memos.  (Survivor, full run: ``x.kind >= fm.UNTIL`` and
+    ``x.kind <= fm.UNTIL`` in F's rules and ``x.kind <= fm.RELEASE`` in G's, which sent F of an atom, X,
+    W or | formula (of a !, &, G or R formula), and G of a ! or M formula, into a nested rewrite of the
+    same formula, again and again to the nesting bound (80 rewrites of that node instead of one; the
+    same result); and ``if x.kind <= fm.AND`` for the G-of-conjuncts list, which rewrote G a for G !a.)"""
+    import ltlkit.simplify as s
+
+    calls = []
+    rule = s._rule
+    monkeypatch.setattr(s, "_rule", lambda f, c, memo: calls.append(f) or rule(f, c, memo))
+    monkeypatch.setattr(s, "_memo", {})
+    monkeypatch.setattr(s, "_cache", {})
+    f = parse(text)
+    nodes, todo = set(), [f]
+    while todo:
+        g = todo.pop()
+        if g not in nodes:
+            nodes.add(g)
+            todo.extend(g.children)
+    assert simplify(f) is f
+    assert sorted(map(str, calls)) == sorted(map(str, nodes)), text
+
+
+def test_the_rewrite_memo_is_shared_by_every_call_up_to_its_bound(monkeypatch):
+    """simplify's one rewrite memo serves every call (the translator simplifies many formulas that share
+    subformulas): what one call rewrote is still there for the next, until the memo holds more than
+    200,000 formulas; then it is emptied before the next call fills it again.  (Survivor, full run:
+    ``len(_memo) != 200_000``, ``<= 200_000``, ``< 200_000`` and ``not len(_memo) > 200_000``, which
+    emptied it at (nearly) every call; ``== 200_000``, which emptied it at exactly 200,000 only, so a
+    memo that grew past it in one call was never emptied; ``> 199999``, ``>= 200_000`` and
+    ``> 200001``, which emptied it at 200,000 and kept it at 200,001.)"""
+    import ltlkit.simplify as s
+
+    monkeypatch.setattr(s, "_memo", {})
+    monkeypatch.setattr(s, "_cache", {})
+    first, second = parse("F a"), parse("G b")
+    assert simplify(first) is first and simplify(second) is second
+    assert s._memo.get(first) is first and s._memo.get(second) is second
+    s._memo.update((i, i) for i in range(200_000 - len(s._memo)))
+    third = parse("F c")
+    simplify(third)  # 200,000 entries, not more: kept
+    assert 0 in s._memo and first in s._memo and third in s._memo
+    s._memo.clear()
+    s._memo.update((i, i) for i in range(200_001))
+    simplify(parse("G c"))  # 200,001 entries, more than 200,000: emptied first
+    assert 0 not in s._memo and first not in s._memo and parse("G c") in s._memo
+
+
+def test_eventually_of_a_strong_release_is_eventually_of_both_operands():
+    """F(a M b) = F(a & b) (a M b needs a & b at some point, and F(a & b) gives a M b there): _rule's
+    F branch, the exact result, the meaning kept on the lassos over {a, b, c}.  (Survivor, full run:
+    ``x.kind <= fm.UNTIL`` for ``==``, which took the M formula into the until rule, whose loop does
+    not apply, and left F(a M b) as it was.)"""
+    _assert_simplifies_to({"F(a M b)": "F(a & b)", "F(c M (a M b))": "F(c & (a M b))"})
+
+
+def test_an_until_or_release_is_left_as_it_is_when_no_rule_applies():
+    """a U (b | G a) = a W b and a R (b & F a) = a M b need G a in a disjunction, F a in a conjunction:
+    beside a conjunction, under X, or dually, G a and F a make no W or M, and these formulas stay as
+    they are (their meaning kept on the lassos over {a, b, c}).  (Survivor, full run: ``b.kind <=
+    fm.OR`` and ``b.kind >= fm.AND`` for ``==``, which took a U (c & G a) for a W c, a U X G a for G a,
+    and a R (c | F a) for a M c.)"""
+    _assert_simplifies_to({text: text for text in
+                           ["a U (c & G a)", "a U X G a", "a R (c | F a)", "a R X F a"]})
+
+
+def test_an_until_whose_goal_is_eventual_or_implied_by_its_left_operand_is_its_goal():
+    """a U b = b when b is eventual (a U F b = F b, c U GF b = GF b) or when a implies b ((a & b) U b =
+    b): the rule's two conditions, each alone, exact results and the meaning kept on the lassos over
+    {a, b, c}.  (Survivor, full run: ``is_eventual(b) and implies(a, b)``, which needed both.)"""
+    _assert_simplifies_to({"a U F b": "F b", "c U G F b": "G F b", "(a & b) U b": "b"})
+
+
+def test_simplify_stops_after_four_rewriting_rounds(monkeypatch):
+    """simplify repeats its rewriting pass until a fixpoint, but at most four times, which bounds its
+    cost should rules ever keep enabling one another; the last round's formula is the result.  A stub
+    pass that never reaches a fixpoint (it wraps its input in one more X) shows the bound.  (Survivor,
+    full run: ``range( 5)``, a fifth round.)"""
+    import ltlkit.simplify as s
+
+    monkeypatch.setattr(s, "_cache", {})
+    monkeypatch.setattr(s, "_rewrite", lambda g, memo: fm.X(g))
+    a = fm.Ap("a")
+    assert simplify(a) is fm.X(fm.X(fm.X(fm.X(a))))
+
+
+@pytest.mark.parametrize("text", ["F(!a | b)", "F(a | b)", "F(!a | !b | c)"])
+def test_eventually_of_a_disjunction_without_an_eventually_joins_its_disjuncts_once(monkeypatch, text):
+    """The rule F(a | F b) = F(a | b) rebuilds the disjunction only when a disjunct is an F formula:
+    F of a disjunction of literals comes back as it is, its disjuncts joined once (by the disjunction's
+    own rule), with empty memos.  (Survivor, full run: ``any(p.kind <= fm.EVENTUALLY ...)``, ``>=``,
+    ``!=`` and ``is not`` for ``==``, which joined them again beside a '!' disjunct, an atom, any
+    disjunct.)"""
+    import ltlkit.simplify as s
+
+    joins = []
+    join = s._or
+    monkeypatch.setattr(s, "_or", lambda children: joins.append(tuple(children)) or join(children))
+    monkeypatch.setattr(s, "_memo", {})
+    monkeypatch.setattr(s, "_cache", {})
+    f = parse(text)
+    assert simplify(f) is f
+    assert joins == [f.children[0].children], text
+
+
+def test_a_release_of_a_disjunction_with_its_left_operand_is_a_weak_until():
+    """a R (a | b) = b W a (b holds until a, which releases b, or forever; the disjunct a is the
+    release itself): _rule's R branch, exact results, the meaning kept on the lassos over {a, b, c}.
+    (Survivor, full run: ``b.kind > fm.OR``, which no kind passes: a R (a | b) stayed.)"""
+    _assert_simplifies_to({"a R (a | b)": "b W a", "a R (a | b | c)": "(b | c) W a"})
+
+
+def test_simplify_remembers_each_result_until_its_memo_is_full(monkeypatch):
+    """simplify memoises its results: a formula simplified once is answered from the memo later, while
+    the memo holds at most 100,000 results (the bound is not pinned here), also after other formulas;
+    a repeated formula does not rewrite again.  (Survivor, full run: ``len(_cache) <= 100_000``,
+    ``< 100_000``, ``!= 100_000`` and ``not len(_cache) > 100_000``, which emptied the memo at (nearly)
+    every call, so that it kept the last formula only.)"""
+    import ltlkit.simplify as s
+
+    monkeypatch.setattr(s, "_memo", {})
+    monkeypatch.setattr(s, "_cache", {})
+    first, second = parse("F(a U b)"), parse("G(a R b)")
+    assert simplify(first) is parse("F b") and simplify(second) is parse("G b")
+    assert s._cache == {first: parse("F b"), second: parse("G b")}
+    rounds = []
+    monkeypatch.setattr(s, "_rewrite", lambda g, memo: rounds.append(g) or g)
+    assert simplify(first) is parse("F b") and rounds == []
