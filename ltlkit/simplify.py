@@ -214,6 +214,10 @@ def _bounded(fallback):
 
 
 _implications: dict[tuple[Formula, Formula], bool] = {}
+# Answers that met the bound, for the outermost question only (it would take
+# exponential time without them), and how many questions are open.
+_cut_answers: dict[tuple[Formula, Formula], bool] = {}
+_open_questions = [0]
 
 
 def implies(f: Formula, g: Formula) -> bool:
@@ -234,12 +238,24 @@ def implies(f: Formula, g: Formula) -> bool:
     hit = _implications.get((f, g))
     if hit is not None:
         return hit
+    hit = _cut_answers.get((f, g))
+    if hit is not None:
+        _truncations[0] += 1  # what is built on it met the bound too
+        return hit
     met = _truncations[0]
-    answer = _implies(f, g)
-    if _truncations[0] == met:
-        if len(_implications) >= 200_000:
-            _implications.clear()
-        _implications[f, g] = answer
+    _open_questions[0] += 1
+    try:
+        answer = _implies(f, g)
+        if _truncations[0] != met:
+            _cut_answers[f, g] = answer
+        else:
+            if len(_implications) >= 200_000:
+                _implications.clear()
+            _implications[f, g] = answer
+    finally:
+        _open_questions[0] -= 1
+        if not _open_questions[0]:
+            _cut_answers.clear()
     return answer
 
 

@@ -72,7 +72,7 @@ def bench_formulas() -> list[tuple[str, str]]:
 # The module-level memo tables of tests/mutation.py's modules (tests/test_mutation_job.py checks the list
 # against the modules' code): a dict is cleared, an lru_cache function has its cache cleared.
 MEMOS = {"ltlkit.containment": ("_verdicts", "_rewrites", "_words", "_signatures", "_samples"),
-         "ltlkit.simplify": ("_implications", "_negations", "_cache", "_memo")}
+         "ltlkit.simplify": ("_implications", "_cut_answers", "_negations", "_cache", "_memo")}
 
 
 @pytest.fixture(autouse=_profile == "mutation")

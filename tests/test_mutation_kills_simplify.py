@@ -471,11 +471,14 @@ def test_the_memo_of_implies_is_bounded():
     """implies' memo holds at most 200,000 pairs (it is emptied when full), so a long session's memory stays
     bounded.  (Survivor, full run: the LRU cache it replaced with ``maxsize= 200001``.)"""
     from ltlkit import simplify as module
-    module._implications.clear()
-    pairs = [(fm.Ap(f"memo{i}"), fm.Ap(f"memo{i}x")) for i in range(200_001)]
-    for f, g in pairs:
-        implies(f, g)
-    assert len(module._implications) == 1 and (pairs[-1] in module._implications)
+    memo = module._implications
+    memo.clear()
+    memo.update((i, False) for i in range(199_999))  # stand-ins: only their number matters
+    implies(fm.Ap("memo_a"), fm.Ap("memo_b"))
+    assert len(memo) == 200_000
+    implies(fm.Ap("memo_c"), fm.Ap("memo_d"))
+    assert list(memo) == [(fm.Ap("memo_c"), fm.Ap("memo_d"))]
+    memo.clear()
 
 
 def test_an_answer_of_implies_does_not_depend_on_what_was_asked_before():
@@ -495,8 +498,22 @@ def test_an_answer_of_implies_does_not_depend_on_what_was_asked_before():
     module._implications.clear()
     assert not implies(nexts(85, c), nexts(85, fm.Or(c, d)))
     assert (nexts(85, c), nexts(85, fm.Or(c, d))) not in module._implications
+    assert not module._cut_answers  # kept for the outermost question only
     assert implies(nexts(5, c), nexts(5, fm.Or(c, d)))
     assert (nexts(5, c), nexts(5, fm.Or(c, d))) in module._implications
+
+    # Inside one question, an answer built on an answer cut at the bound is cut too, so it is not kept.
+    module._implications.clear()
+    module._open_questions[0] += 1
+    try:
+        module._cut_answers[nexts(2, c), nexts(2, fm.Or(c, d))] = False
+        assert not implies(nexts(3, c), nexts(3, fm.Or(c, d)))
+    finally:
+        module._open_questions[0] -= 1
+        module._cut_answers.clear()
+    assert (nexts(3, c), nexts(3, fm.Or(c, d))) not in module._implications
+    assert implies(nexts(3, c), nexts(3, fm.Or(c, d)))
+
     shallow = fm.And(nexts(5, c), nexts(5, fm.Or(c, d)))
     assert simplify(shallow) is nexts(5, c) and module._memo and shallow in module._cache
     deep = fm.And(nexts(85, c), nexts(85, fm.Or(c, d)))  # X a & X b = X(a & b), 85 levels down
