@@ -345,7 +345,7 @@ def ltl_to_tgba(formula: Formula, *, simplify: Callable[[Formula], Formula] | No
     formula : Formula
     simplify : callable, optional
         Applied to every state formula, so that equivalent obligations merge.
-        It must preserve meaning.
+        It must preserve meaning; its result is put in negation normal form.
     aps : tuple of str, optional
         The automaton's propositions (a superset of the formula's); by
         default the formula's and the partition's, in natural order.
@@ -380,7 +380,13 @@ def ltl_to_tgba(formula: Formula, *, simplify: Callable[[Formula], Formula] | No
             raise OptionError(f"max_states must be a non-negative integer or None, not {max_states!r}")
         if max_states == 0:
             return None  # every automaton has a state
-    simp = simplify or (lambda g: g)
+
+    def simp(g: Formula) -> Formula:
+        if simplify is None:
+            return g
+        g = simplify(g)  # the expander reads NNF only, which a meaning-preserving simplify need not keep
+        return g if in_nnf(g) else nnf(g)
+
     root = simp(formula if in_nnf(formula) else nnf(formula))
     members = {a for g in exclusive for a in g}
     aps = natural_aps(root.aps | formula.aps | members) if aps is None else tuple(aps)

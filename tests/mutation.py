@@ -1547,6 +1547,130 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/wdba.py", "+        stable = len(table) <= len({cls[s] for s in inside})",
      "the class so far is part of each key, so each round refines the last and len(table) is at least the "
      "number of classes before: <= is =="),
+    # full run of ltl2tgba, lines 231..433
+    ("ltlkit/ltl2tgba.py", "+        if max_states <= 0:",
+     "a negative max_states has just raised OptionError, so only 0 reaches the test: <= 0 is == 0"),
+    ("ltlkit/ltl2tgba.py", "if mask | b and mask & m:",
+     "b is a power of two (fbit), so mask | b is always true; when mask lacks b, so does out (a subset of "
+     "mask), and out &= ~b changes nothing: the same bits are dropped"),
+    ("ltlkit/ltl2tgba.py", "if mask + b and mask & m:",
+     "mask >= 0 and b > 0, so mask + b is always true, as in the `mask | b` entry"),
+    ("ltlkit/ltl2tgba.py", "+        if k >= fm.OR:",
+     "the kinds left at this test are those of NNF formulas other than tt, ff, ap, !, X, X[!], & and G, "
+     "i.e. |, U, F, M, R, W, and \"|\" sorts after every kind string (\"xor\" included): >= is =="),
+    ("ltlkit/ltl2tgba.py", "+                union = (union[0] + sup[0], union[1] | sup[1])",
+     "in this branch _independent(sup, union) holds, so union[0] & sup[0] == 0 and + is |"),
+    ("ltlkit/ltl2tgba.py", "if mask - b and mask & m:",
+     "mask - b is 0 only for mask == b, where mask & m is b & m == 0 (m holds bits of b's proper "
+     "subformulas only), and nonzero otherwise, where dropping b from out changes nothing unless mask has "
+     "b: as in the `mask ^ b` entry"),
+    ("ltlkit/ltl2tgba.py", "+        elif k <= fm.EVENTUALLY:",
+     "the kinds left at this test are F, M, R, W (tt, ff, ap, !, X, X[!], &, G, | and U are handled above, "
+     "and ltl_to_tgba puts every state formula in NNF, simplify's results included), and of these only "
+     "\"F\" sorts at or before \"F\": <= is =="),
+    ("ltlkit/ltl2tgba.py", "+            r = [(p1 + p2, n1 | n2, x1 | x2, q1 | q2)",
+     "flat() folds factors whose supports are disjoint (see the `n1 ^ n2` entry above), so p1 & p2 == 0 "
+     "and p1 + p2 == p1 | p2"),
+    ("ltlkit/ltl2tgba.py", "if mask // b and mask & m:",
+     "b is a power of two and mask // b is 0 only when mask < b, i.e. mask lacks b and every higher bit,"
+     " and then out &= ~b changes nothing (out is a subset of mask): the same bits are dropped"),
+    ("ltlkit/ltl2tgba.py", "+        elif k <= fm.RELEASE:",
+     "the kinds left at this test are R and W (every other NNF kind is handled above, and ltl_to_tgba puts "
+     "simplify's results in NNF too: test_a_simplify_that_leaves_negation_normal_form_is_accepted), and "
+     "\"W\" sorts after \"R\": <= is =="),
+    ("ltlkit/ltl2tgba.py", "+        union = ( 1, 0)",
+     "union only routes a factor: one that shares nothing with it is appended as its own group; with "
+     "spurious bits in union, such a factor takes the merging branch instead, finds no group sharing its"
+     " support (the groups' supports are the true ones), and ends as the same (sup, [t]) appended after "
+     "the same groups: the same factors, in the same order"),
+    ("ltlkit/ltl2tgba.py", "if self.ok is None or self.ok(p1 | p2, n1 ^ n2)]",
+     "flat() folds factors whose supports are disjoint (see the `n1 ^ n2` entry above), so n1 & n2 == 0 "
+     "and n1 ^ n2 == n1 | n2"),
+    ("ltlkit/ltl2tgba.py", "+        union = (0, -1)",
+     "the reason of the `union = ( 1, 0)` entry: spurious bits in union only send a factor through the "
+     "merging branch, which appends the same group"),
+    ("ltlkit/ltl2tgba.py", "+        if k <= fm.AND:",
+     "the kinds left at this test are &, G, F, |, U, R, W, M (NNF; tt, ff, ap, !, X, X[!] are handled "
+     "above), and only \"&\" sorts at or before \"&\" (\"!\" is handled above): <= is =="),
+    ("ltlkit/ltl2tgba.py", "for d in (h.children if h.kind >= fm.OR else (h,)):",
+     "\"|\" sorts after every kind string (\"xor\" included), so h.kind >= \"|\" is h.kind == \"|\""),
+    ("ltlkit/ltl2tgba.py", "b = 1 << self.bit[(f if k >= fm.AP else c[0]).name]",
+     "this branch takes k in (ap, !) only, and \"!\" sorts before \"ap\": >= is =="),
+    ("ltlkit/ltl2tgba.py", "+        elif k <= fm.WEAK_UNTIL:",
+     "only W reaches this test (every other NNF kind is handled above, and simplify's results are put in NNF "
+     "too, as in the `k <= fm.RELEASE` entry), so <= is =="),
+    ("ltlkit/ltl2tgba.py", "m |= (1 << i) ^ self.stronger.get(1 << i, 0)",
+     "stronger[1 << i] holds bits of formulas that imply d = G y, proper subformulas of d (its G "
+     "disjuncts and, transitively, theirs), never d itself, so it lacks bit i: ^ is |"),
+    ("ltlkit/ltl2tgba.py", "+                union = (union[0] | sup[0], union[1] ^ sup[1])",
+     "in this branch _independent(sup, union) holds, so union[1] & sup[1] == 0 and ^ is |"),
+    ("ltlkit/ltl2tgba.py", "+            r = [(p1 | p2, n1 | n2, x1 | x2, q1 ^ q2)",
+     "flat() folds factors whose supports are disjoint (see the `n1 ^ n2` entry above), their next bits "
+     "too, and a term's promises are among its next bits, so q1 & q2 == 0 and ^ is |"),
+    ("ltlkit/ltl2tgba.py", "+            r = _prune(x[ -1] + [(0, 0, me, me)])",
+     "F has one operand, so x (one flat term list per operand) has one element: x[-1] is x[0]"),
+    ("ltlkit/ltl2tgba.py", "all_sets ^ prom) for (s, d, prom), cubes in raw.items() if cubes]",
+     "every set of prom is an events value, so in range(len(events)) = all_sets once the loop is over "
+     "(events only grows): prom is a subset of all_sets, and ^ is -"),
+    ("ltlkit/ltl2tgba.py", "return [[] if c[ -1] is fm.FALSE else",
+     "X and X[!] have one operand: c[-1] is c[0]"),
+    ("ltlkit/ltl2tgba.py", "return [[] if c[0] is fm.FALSE else [(0, 0, self.fbit(c[ -1]), 0)]]",
+     "X and X[!] have one operand: c[-1] is c[0]"),
+    ("ltlkit/ltl2tgba.py", "+            r = [(p1 | p2, n1 | n2, x1 + x2, q1 | q2)",
+     "flat() folds factors whose supports are disjoint (see the `n1 ^ n2` entry above), their next bits "
+     "included, so x1 & x2 == 0 and + is |"),
+    ("ltlkit/ltl2tgba.py", "+            r = [(p1 | p2, n1 | n2, x1 ^ x2, q1 | q2)",
+     "flat() folds factors whose supports are disjoint (see the `n1 ^ n2` entry above), their next bits "
+     "included, so x1 & x2 == 0 and ^ is |"),
+    ("ltlkit/ltl2tgba.py", "+            r = [(p1 | p2, n1 | n2, x1 | x2, q1 + q2)",
+     "as in the `q1 ^ q2` entry: q1 & q2 == 0, so + is |"),
+    ("ltlkit/ltl2tgba.py", "+        union = ( -1, 0)",
+     "the reason of the `union = ( 1, 0)` entry: spurious bits in union only send a factor through the "
+     "merging branch, which appends the same group"),
+    ("ltlkit/ltl2tgba.py", "+        union = (0, 1)",
+     "the reason of the `union = ( 1, 0)` entry: spurious bits in union only send a factor through the "
+     "merging branch, which appends the same group"),
+    ("ltlkit/ltl2tgba.py", "m |= (1 << i) + self.stronger.get(1 << i, 0)",
+     "as in the `(1 << i) ^ self.stronger` entry: stronger[1 << i] lacks bit i, so + is |"),
+    ("ltlkit/ltl2tgba.py", "if self.ok is None or self.ok(p1 | p2, n1 + n2)]",
+     "flat() folds factors whose supports are disjoint (see the `n1 ^ n2` entry above), so n1 & n2 == 0 "
+     "and n1 + n2 == n1 | n2"),
+    ("ltlkit/ltl2tgba.py", "+        elif k <= fm.STRONG_RELEASE:",
+     "the kinds left at this test are M, R, W (every other NNF kind is handled above, and simplify's "
+     "results are put in NNF too, as in the `k <= fm.RELEASE` entry), and only \"M\" sorts at or before "
+     "\"M\": <= is =="),
+    ("ltlkit/ltl2tgba.py", "b = 1 << self.bit[(f if k == fm.AP else c[ -1]).name]",
+     "a negation has one operand: c[-1] is c[0]"),
+    ("ltlkit/ltl2tgba.py", "for t in e[c[ -1]]] + [[(0, 0, me, 0)]])",
+     "G has one operand: c[-1] is c[0]"),
+    ("ltlkit/ltl2tgba.py", "+                union = (union[0] ^ sup[0], union[1] | sup[1])",
+     "in this branch _independent(sup, union) holds, so union[0] & sup[0] == 0 and ^ is |"),
+    ("ltlkit/ltl2tgba.py", "if mask / b and mask & m:",
+     "b >= 1, so mask / b is nonzero exactly when mask is; when mask lacks b, out &= ~b changes nothing "
+     "(out is a subset of mask), and mask == 0 fails mask & m as well: the same bits are dropped"),
+    ("ltlkit/ltl2tgba.py", "if mask ** b and mask & m:",
+     "b >= 1, so mask ** b is nonzero exactly when mask is (the reason of the `mask / b` entry); only "
+     "the cost differs, mask ** b having about b * log2(mask) bits, b = 2 ** i: a test would need a "
+     "nested G at a high bit, where the mutant exhausts memory rather than failing an assertion"),
+    ("ltlkit/ltl2tgba.py", "+            if dst == fm.FALSE:",
+     "Formula defines no __eq__ (hash-consed: equal formulas are one object), so == is identity, as is"),
+    ("ltlkit/ltl2tgba.py", "+                union = (union[0] | sup[0], union[1] + sup[1])",
+     "in this branch _independent(sup, union) holds, so union[1] & sup[1] == 0 and + is |"),
+    ("ltlkit/ltl2tgba.py", "p, n = (b, 0) if k >= fm.AP else (0, b)",
+     "this branch takes k in (ap, !) only, and \"!\" sorts before \"ap\": >= is =="),
+    ("ltlkit/ltl2tgba.py", "if self.ok is None or self.ok(p1 ^ p2, n1 | n2)]",
+     "flat() folds factors whose supports are disjoint (see the `n1 ^ n2` entry above), so p1 & p2 == 0 "
+     "and p1 ^ p2 == p1 | p2"),
+    ("ltlkit/ltl2tgba.py", "if mask * b and mask & m:",
+     "b >= 1, so mask * b is nonzero exactly when mask is: the reason of the `mask / b` entry"),
+    ("ltlkit/ltl2tgba.py", "if mask << b and mask & m:",
+     "mask << b is nonzero exactly when mask is: the reason of the `mask / b` entry"),
+    ("ltlkit/ltl2tgba.py", "+                if max_states is not None and len(order) == max_states:",
+     "len(order) starts at 1 and grows by one at each new state, and max_states >= 1 here (0 returned "
+     "None above), so the first time len(order) >= max_states holds it is =="),
+    ("ltlkit/ltl2tgba.py", "return [[] if c[0] == fm.FALSE else",
+     "Formula defines no __eq__ (hash-consed: equal formulas are one object), so == is identity, as is: "
+     "the reason of the `dst == fm.FALSE` entry"),
 ]
 
 

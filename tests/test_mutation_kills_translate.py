@@ -880,3 +880,148 @@ def test_only_globally_releases_and_conjunctions_make_next_obligations_redundant
         f = parse(text)
         aut = ltl_to_tgba(f)
         assert all(accepts(aut, w) == holds(f, w) for w in _SHORT_WORDS), text
+
+
+# ---- full run of ltl2tgba, lines 231..433 ----
+
+def test_max_states_is_compared_by_value_beyond_the_small_int_cache():
+    """``max_states`` bounds the state count whatever its size: ``X^299 a`` needs 301 states (``X^k a``
+    for k = 299..0 and ``true``), so 300 gives up and 301 does not.  (Survivor, full run:
+    ``len(order) is max_states`` for ``>=``, the same only for the ints CPython caches, up to 256.)"""
+    f = parse("X " * 299 + "a")
+    assert ltl_to_tgba(f, max_states=300) is None
+    assert ltl_to_tgba(f, max_states=301).num_states == 301
+
+
+# every lasso over a, b with a prefix of at most two letters and a cycle of one or two
+_WORDS_2 = [Lasso(list(p), list(c)) for k in (0, 1, 2) for p in itertools.product(_LETTERS, repeat=k)
+            for m in (1, 2) for c in itertools.product(_LETTERS, repeat=m)]
+
+
+@pytest.mark.parametrize("text", [
+    "G(G a & b) & X G a", "G(a | F b) & X F b", "G(a | (a U b)) & X(a U b)", "G(a | (b R a)) & X(b R a)",
+    "G(a | (b M a)) & X(b M a)", "G(a | (b W a)) & X(b W a)", "G(a | G(b | G(a | G b)))",
+    "a M X b", "a R X b", "G X b", "a U X b", "a W X b", "F X b", "(a M X b) & X a", "X a & (b R X a)"])
+def test_the_tableau_accepts_exactly_the_formulas_lassos(text):
+    """The tableau's language is the formula's, on every lasso over a, b with a prefix of up to two letters
+    and a cycle of up to two: G formulas that a next obligation does not imply stay (``G a`` does not
+    imply ``G(G a & b)``, ``F b`` not ``G(a | F b)``, ``a U b`` not ``G(a | a U b)``, ...), and the next
+    obligations of an operand stay where the formula does not make them redundant (``X b`` in
+    ``a M X b``).  (Survivor, full run: ``implied.get(f, 1)`` (and ``-1``) for ``implied.get(f, 0)`` in
+    the ``a M b`` and ``a R b`` expansions, which dropped the next obligation of bit 0 (of every bit),
+    ``b`` in ``a M X b``.)"""
+    f = parse(text)
+    aut = ltl_to_tgba(f)
+    assert all(accepts(aut, w) == holds(f, w) for w in _WORDS_2), text
+
+
+@pytest.mark.parametrize("text, exhaustive", [("a & b", False), ("b & a & X a", False), ("!a & !b", True),
+                                              ("!b & X a & !a", True)])
+def test_a_conjunction_the_partition_forbids_has_no_successor(text, exhaustive):
+    """Terms whose letter condition no allowed letter satisfies are dropped (ltl_to_tgba's docstring), also
+    when the condition joins independent conjuncts (``a`` and ``b`` of one exclusive region, or ``!a`` and
+    ``!b`` of an exhaustive one): the root is the one state, without edges, not followed by the state
+    such a term would lead to.  (Survivor, full run: in _Expander.flat's ``ok(p1 | p2, n1 | n2)``, ``p1``
+    with ``>> & * ** <<`` for ``|`` and ``n1`` with ``& * ** <<``, which checked other cubes against the
+    partition and kept the forbidden term.)"""
+    aut = ltl_to_tgba(parse(text), exclusive=[{"a", "b"}], exhaustive=exhaustive)
+    assert (aut.num_states, aut.edges) == (1, ())
+
+
+@pytest.mark.parametrize("text, exhaustive, word", [("a & X b", False, Lasso([{"a"}, {"b"}], [set()])),
+                                                    ("!a & X a", True, Lasso([{"b"}, {"a"}], [{"b"}]))])
+def test_a_conjunction_the_partition_allows_keeps_its_term(text, exhaustive, word):
+    """The other side: a term some allowed letter satisfies stays, so ``a & X b`` (``a`` and ``b`` exclusive)
+    and ``!a & X a`` (``a``, ``b`` exhaustive) have their three states (root, the next obligation, true)
+    and accept their words, the other half of the previous test's contract (with ``ok(p1 - p2, ...)`` or
+    ``ok(..., n1 - n2)`` in _Expander.flat, whose negative masks the partition takes for forbidden
+    letters, that test passes and this one fails).  (Survivor, full run: as in the previous test.)"""
+    aut = ltl_to_tgba(parse(text), exclusive=[{"a", "b"}], exhaustive=exhaustive)
+    assert aut.num_states == 3 and accepts(aut, word)
+
+
+def test_a_partition_is_not_exhaustive_by_default():
+    """ltl_to_tgba's ``exhaustive`` defaults to False: with an exclusive region {a, b} and no ``exhaustive``,
+    the letter in neither region is allowed, so ``G(!a & !b)`` keeps its loop and accepts ``{}^ω``; with
+    ``exhaustive=True`` that letter is forbidden and nothing is accepted.  (Survivor, full run: the default
+    ``exhaustive: bool = True``.)"""
+    import inspect
+    assert inspect.signature(ltl_to_tgba).parameters["exhaustive"].default is False
+    f, word = parse("G(!a & !b)"), Lasso([], [set()])
+    assert accepts(ltl_to_tgba(f, exclusive=[{"a", "b"}]), word)
+    assert not accepts(ltl_to_tgba(f, exclusive=[{"a", "b"}], exhaustive=True), word)
+
+
+@pytest.mark.parametrize("rewrite", ["!(a U b) -> (a U b)", "(a U b) xor a xor a", "(a U b) | (b <-> !b)"])
+def test_a_simplify_that_leaves_negation_normal_form_is_accepted(rewrite):
+    """``simplify`` must preserve meaning (ltl_to_tgba's docstring), not negation normal form: a result with
+    ``->``, ``xor`` or ``<->`` is put in NNF before the expander reads it, and the tableau accepts exactly
+    the formula's lassos.  Before, the expander raised AssertionError ("not in negation normal form"),
+    and its kind tests after the G branch (``k == fm.EVENTUALLY``, ``fm.RELEASE``, ``fm.WEAK_UNTIL``) told
+    ``->`` and ``<->`` from F, R and W only by raising.  (Survivor, full run: ``k <= fm.WEAK_UNTIL`` for
+    ``==``, which took ``->`` for W; equivalent now that simplify's results are normalised.)"""
+    from ltlkit.simplify import in_nnf
+    f, g = parse("a U b"), parse(rewrite)
+    assert not in_nnf(g)
+    aut = ltl_to_tgba(f, simplify=lambda h: g if h is f else h)
+    assert all(accepts(aut, w) == holds(f, w) for w in _WORDS_2)
+
+
+@pytest.mark.parametrize("text, states", [("X G(a | G b)", ["X G(a | G b)", "G(a | G b)", "G b"]),
+                                          ("X G(a | G(b | G c))",
+                                           ["X G(a | G(b | G c))", "G(a | G(b | G c))", "G(b | G c)", "G c"])])
+def test_a_nested_g_reached_through_x_still_drops_the_obligations_it_is_implied_by(text, states):
+    """weakest_dropped drops a G obligation that another obligation implies, whatever the order of their
+    bits: behind ``X``, ``G(a | G b)`` gets its bit (0) before ``G b`` does, so the implied obligation has
+    the lower bit, and ``G(a | G b) & G b`` is still ``G b``: the states are the nested formulas.
+    (Survivor, full run: ``mask % b`` for ``mask & b`` in weakest_dropped, zero when mask has no bit below
+    b's, which kept ``G(a | G b)`` next to ``G b``; ``1 >> i`` for ``1 << i`` in _note_stronger, which
+    lost the bit of a G disjunct above bit 0, ``G b``'s here.)"""
+    aut = ltl_to_tgba(parse(text))
+    assert list(aut.origins) == [parse(s) for s in states]
+
+
+
+@pytest.mark.parametrize("factors", [
+    [[(0, 0, 2, 0)], [(2, 0, 0, 0)], [(4, 0, 2, 0)]],  # an independent factor, then one sharing the first's next bit
+    [[(1, 0, 0, 0)], [(0, 0, 2, 0)], [(1, 0, 4, 0)]],  # ... sharing the first's proposition
+    [[(0, 0, 2, 0)], [(1, 0, 0, 0)], [(1, 0, 0, 0)], [(4, 0, 2, 0)]],  # a merge, then a factor meeting the first
+    [[(1, 0, 0, 0)], [(0, 0, 2, 0)], [(0, 0, 2, 0)], [(1, 0, 4, 0)]],  # ... the same through a proposition
+    [[(3, 0, 0, 0)], [(1, 0, 0, 0)], [(2, 0, 0, 0)]],  # the merged group keeps the absorbed group's propositions
+    [[(0, 0, 6, 0)], [(0, 0, 2, 0)], [(0, 0, 4, 0)]],  # ... and its next bits
+    [[(1, 0, 0, 0)], [(1, 0, 0, 0)], [(1, 0, 0, 0)]],  # ... and the shared ones
+    [[(0, 0, 1, 0)], [(0, 0, 1, 0)], [(0, 0, 1, 0)]]])
+def test_conjoin_keeps_the_running_union_and_the_merged_supports(factors):
+    """_conjoin's groups are the classes of factors linked by sharing a proposition or a next bit: the
+    running union of the supports (which decides whether a factor may skip the merge) and each merged
+    group's support must hold every bit of their factors, or a later factor that shares only a lost bit
+    becomes a group of its own, and flat() multiplies two dependent groups without pruning.  (Survivor,
+    full run: ``union[0] | sup[1]`` for the union's next bits, which lost those of the earlier groups.)"""
+    out = ltl2tgba._Expander({})._conjoin(factors)
+    sups = [ltl2tgba._support(t) for t in out]
+    assert all(ltl2tgba._independent(a, b) for i, a in enumerate(sups) for b in sups[:i])
+    assert len(out) == _sharing_components(factors)
+    assert set(_flat(out)) == set(_flat(factors))
+
+
+def test_ltl_to_tgba_takes_its_options_by_keyword_only():
+    """ltl_to_tgba's signature: the formula, positional or by name, then keyword-only options (``*``), so a
+    stray positional argument is an error, not a ``simplify``.  (Survivor, full run: ``/`` for ``*``,
+    which made the formula positional-only and the options positional.)"""
+    import inspect
+    params = inspect.signature(ltl_to_tgba).parameters
+    assert params["formula"].kind is inspect.Parameter.POSITIONAL_OR_KEYWORD
+    assert all(params[name].kind is inspect.Parameter.KEYWORD_ONLY
+               for name in ("simplify", "aps", "exclusive", "exhaustive", "max_states"))
+    assert ltl_to_tgba(formula=parse("F a")).num_states == 2
+    with pytest.raises(TypeError):
+        ltl_to_tgba(parse("F a"), None)
+
+
+def test_the_default_propositions_keep_a_region_member_that_simplify_drops():
+    """ltl_to_tgba's ``aps`` default is the formula's and the partition's: ``b`` is both (the formula
+    mentions it, and it is a region of the partition), and stays when ``simplify`` drops it (``a & (a | b)``
+    is ``a``).  (Survivor, full run: ``formula.aps ^ members``, which dropped the members the formula
+    mentions unless the simplified formula kept them.)"""
+    aut = ltl_to_tgba(parse("a & (a | b)"), simplify=simplify, exclusive=[{"b", "c"}])
+    assert aut.aps == ("a", "b", "c")
