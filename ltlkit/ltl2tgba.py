@@ -345,7 +345,10 @@ def ltl_to_tgba(formula: Formula, *, simplify: Callable[[Formula], Formula] | No
     formula : Formula
     simplify : callable, optional
         Applied to every state formula, so that equivalent obligations merge.
-        It must preserve meaning; its result is put in negation normal form.
+        It must preserve meaning and must not unfold an eventuality (``a U b``
+        into ``b | (a & X(a U b))``): the tableau tracks the eventualities it
+        unfolds itself, and would accept ``a`` forever for that result.  Its
+        result is put in negation normal form.
     aps : tuple of str, optional
         The automaton's propositions (a superset of the formula's); by
         default the formula's and the partition's, in natural order.
