@@ -880,3 +880,78 @@ def test_only_globally_releases_and_conjunctions_make_next_obligations_redundant
         f = parse(text)
         aut = ltl_to_tgba(f)
         assert all(accepts(aut, w) == holds(f, w) for w in _SHORT_WORDS), text
+
+
+# ---- full run of ltl2tgba, lines 1..230 ----
+
+def test_the_vectorised_pruning_blocks_have_at_most_two_million_pairs(monkeypatch):
+    """_prune_numpy's docstring: the ``n x n`` domination test runs in blocks of ``2_000_000 // n``
+    columns, so no block has more than about two million pairs, whatever ``n``.  Each block's boolean
+    matrix is recorded (numpy's ``zeros`` seen through the module): 1,750 distinct cubes, none
+    dominating another, take blocks of 1,750 rows and at most 1,142 columns that cover every column
+    once.  (Survivor, full run: the width ``2_000_000 % n``, 1,500 columns here and up to ``n - 1``.)"""
+    import numpy
+
+    blocks = []
+
+    class Recording:
+        def __getattr__(self, name):
+            return getattr(numpy, name)
+
+        @staticmethod
+        def zeros(shape, dtype=float):
+            if isinstance(shape, tuple) and len(shape) == 2:
+                blocks.append(shape)
+            return numpy.zeros(shape, dtype=dtype)
+
+    monkeypatch.setattr(ltl2tgba, "np", Recording())
+    terms = [(1 << (i % 50), 1 << (i // 50), 0, 0) for i in range(1750)]
+    assert ltl2tgba._prune_numpy(terms) == terms
+    assert blocks and all(rows == 1750 and cols <= 2_000_000 // 1750 for rows, cols in blocks), blocks
+    assert sum(cols for _, cols in blocks) == 1750
+
+
+def test_a_product_drops_its_contradictory_terms():
+    """A term whose cube has a literal and its negation has no letter: _product drops it, so it adds
+    neither an edge nor a successor.  ``a R !a`` is ``G !a``, one state with one ``!a`` loop, and
+    ``(a & X b) R (!a & X c)`` has its two states only.  (Survivor, full run: ``not p & n or ...`` in
+    _product, which kept the contradictory terms when there is no partition, and with them unlabelled
+    edges to states such as ``1`` and ``b & c``.)"""
+    for text, states, edges in [("a R !a", 1, 1), ("(a & X b) R !a", 1, 1), ("(a & X b) R (!a & X c)", 2, 2),
+                                ("a U !a", 2, 3)]:
+        f = parse(text)
+        aut = ltl_to_tgba(f)
+        assert (aut.num_states, len(aut.edges)) == (states, edges), text
+        assert all(accepts(aut, w) == holds(f, w) for w in _SHORT_WORDS), text
+
+
+def test_a_release_does_not_imply_its_left_operand():
+    """_note_implied: ``a R b`` implies ``b`` (its every term has ``b``'s), not ``a``, so next to
+    ``X(a R b)`` an ``X a`` must stay.  In ``G a R X G a`` the right operand's ``X G a`` is the left
+    operand: dropping it would accept words where ``a`` never holds.  Three states: the formula,
+    ``G a`` and their conjunction.  (Survivor, full run: ``subs = c[0:]`` for R and M, which took the
+    left operand as implied too.)"""
+    f = parse("G a R X G a")
+    aut = ltl_to_tgba(f)
+    assert aut.num_states == 3
+    assert all(accepts(aut, w) == holds(f, w) for w in _SHORT_WORDS)
+
+
+def test_pruning_takes_the_vectorised_test_from_49_terms_on(monkeypatch):
+    """_prune tests domination pairwise in Python on up to 48 distinct terms and tries the vectorised
+    :func:`_prune_numpy` on more (the pairwise test is quadratic in the interpreter): 48 terms never
+    reach it, 49 do, duplicates not counted.  Both give the undominated terms.  (Survivor, full run:
+    ``len(terms) == 48``, which took the pairwise test on every longer list.)"""
+    calls = []
+    vectorised = ltl2tgba._prune_numpy
+
+    def spy(terms):
+        calls.append(len(terms))
+        return vectorised(terms)
+
+    monkeypatch.setattr(ltl2tgba, "_prune_numpy", spy)
+    singles = [(1 << i, 0, 0, 0) for i in range(49)]
+    for k in (46, 47, 48, 49):  # k + 1 distinct terms
+        terms = singles[:k] + singles[:3] + [(1, 0, 1, 0)]  # three duplicates, one dominated term
+        assert sorted(ltl2tgba._prune(terms)) == sorted(singles[:k])
+    assert calls == [49, 50]
