@@ -884,12 +884,13 @@ def test_only_globally_releases_and_conjunctions_make_next_obligations_redundant
 
 # ---- full run of ltl2tgba, lines 1..230 ----
 
-def test_the_vectorised_pruning_blocks_have_at_most_two_million_pairs(monkeypatch):
+def test_the_vectorised_pruning_runs_in_blocks_of_two_million_over_n_columns(monkeypatch):
     """_prune_numpy's docstring: the ``n x n`` domination test runs in blocks of ``2_000_000 // n``
-    columns, so no block has more than about two million pairs, whatever ``n``.  Each block's boolean
-    matrix is recorded (numpy's ``zeros`` seen through the module): 1,750 distinct cubes, none
-    dominating another, take blocks of 1,750 rows and at most 1,142 columns that cover every column
-    once.  (Survivor, full run: the width ``2_000_000 % n``, 1,500 columns here and up to ``n - 1``.)"""
+    columns, about two million pairs each, whatever ``n``.  Each block's boolean matrix is recorded
+    (numpy's ``zeros`` seen through the module): 1,750 distinct cubes, none dominating another, take
+    a block of 1,750 x 1,142 and one of the 608 columns left.  (Survivors, full run: the width
+    ``2_000_000 % n``, 1,500 columns here and up to ``n - 1``; ``2_000_000 >> n``, one column per
+    block, n blocks of n pairs.)"""
     import numpy
 
     blocks = []
@@ -907,8 +908,7 @@ def test_the_vectorised_pruning_blocks_have_at_most_two_million_pairs(monkeypatc
     monkeypatch.setattr(ltl2tgba, "np", Recording())
     terms = [(1 << (i % 50), 1 << (i // 50), 0, 0) for i in range(1750)]
     assert ltl2tgba._prune_numpy(terms) == terms
-    assert blocks and all(rows == 1750 and cols <= 2_000_000 // 1750 for rows, cols in blocks), blocks
-    assert sum(cols for _, cols in blocks) == 1750
+    assert blocks == [(1750, 1142), (1750, 608)], blocks
 
 
 def test_a_product_drops_its_contradictory_terms():
