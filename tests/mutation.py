@@ -1554,6 +1554,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/ltl2tgba.py", "+            bad |= (m[:, None] & ~m[None, lo:hi]) > 0",
      "every column holds 63-bit words (v >> 63w & _WORD), nonnegative int64s, and the & of a nonnegative "
      "int64 with anything is nonnegative: != 0 is > 0"),
+    ("ltlkit/ltl2tgba.py", "+        h = f.children[ -1]",
+     "_note_stronger is called only on G formulas (in _expand's ALWAYS branch), which have one child: "
+     "children[-1] is children[0]"),
 ]
 
 
