@@ -960,12 +960,17 @@ def test_pruning_takes_the_vectorised_test_from_49_terms_on(monkeypatch):
 def test_a_g_of_a_conjunction_implies_the_conjuncts_next_obligations():
     """_note_implied: a conjunction's every term has each conjunct's terms, so ``G(a & G b)`` implies
     ``G b``, and its own ``X G b`` next to ``X G(a & G b)`` is dropped: one state with one ``a & b``
-    loop, not a second state ``G(a & G b) & G b``.  (Survivor, full run: ``k < fm.AND`` for
-    ``k == fm.AND``, which took negations, whose terms have no next bits, instead of conjunctions.)"""
+    loop, not a second state ``G(a & G b) & G b``.  A negation implies nothing: ``!a`` does not imply
+    ``a``, so in ``X a U G(!a & X a)`` (where ``X a`` gives ``a`` a bit first) the ``X a`` of the
+    unsatisfiable ``G(!a & X a)`` stays, and no word satisfies the formula.
+    (Survivors, full run: ``k < fm.AND`` for ``k == fm.AND``, which took negations instead of
+    conjunctions, and ``k <= fm.AND``, which took both.)"""
     f = parse("G(a & G b)")
     aut = ltl_to_tgba(f)
     assert list(aut.origins) == [f] and len(aut.edges) == 1
-    assert all(accepts(aut, w) == holds(f, w) for w in _SHORT_WORDS)
+    for f in [f, parse("X a U G(!a & X a)")]:
+        aut = ltl_to_tgba(f)
+        assert all(accepts(aut, w) == holds(f, w) for w in _SHORT_WORDS), f
 
 
 @given(st.lists(st.tuples(*[st.integers(0, 7)] * 4), max_size=48))
@@ -973,11 +978,14 @@ def test_a_g_of_a_conjunction_implies_the_conjuncts_next_obligations():
 @example([(0, 1, 0, 0), (0, 0, 0, 0)])
 @example([(0, 0, 1, 0), (0, 0, 0, 0)])
 @example([(1, 0, 0, 0), (0, 0, 0, 0)])
+@example([(1, 1, 0, 0), (1, 0, 0, 0)])
+@example([(1, 0, 1, 0), (1, 0, 0, 0)])
 def test_pairwise_pruning_keeps_exactly_the_undominated_terms(terms):
     """_prune's pairwise test (up to 48 distinct terms) keeps exactly the terms no other term dominates,
     whatever the masks (the vectorised test's property, on lists too short for it): _weight must sort
     every dominating term before the terms it dominates, ties included.  (Survivor, full run: the
-    weight ``p + n + x << q``, which ties ``(0, 0, 0, 1)`` with ``(0, 0, 0, 0)`` and kept both.)"""
+    weight ``p + n + x << q``, which ties ``(0, 0, 0, 1)`` with ``(0, 0, 0, 0)`` and kept both; the
+    ``|`` of the bit counts ties ``(1, 1, 0, 0)`` with ``(1, 0, 0, 0)``.)"""
     kept = ltl2tgba._prune(terms)
     assert len(kept) == len(set(kept))
     assert set(kept) == _reference(terms)
