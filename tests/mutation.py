@@ -1557,6 +1557,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/ltl2tgba.py", "+        h = f.children[ -1]",
      "_note_stronger is called only on G formulas (in _expand's ALWAYS branch), which have one child: "
      "children[-1] is children[0]"),
+    ("ltlkit/ltl2tgba.py", "+    if len(terms) < 1:",
+     "a single term then goes through the sort and the pairwise loop, which keep it (keep is empty when it "
+     "is tested): [t] either way, a fresh list in both (terms is dict.fromkeys' copy)"),
 ]
 
 
