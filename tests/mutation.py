@@ -1560,6 +1560,8 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/ltl2tgba.py", "+    if len(terms) < 1:",
      "a single term then goes through the sort and the pairwise loop, which keep it (keep is empty when it "
      "is tested): [t] either way, a fresh list in both (terms is dict.fromkeys' copy)"),
+    ("ltlkit/ltl2tgba.py", "+        lits |= p + n",
+     "p + n == p | n when p & n == 0, and no term is contradictory (see the `p ^ n` entry above)"),
 ]
 
 

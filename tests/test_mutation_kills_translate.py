@@ -890,7 +890,7 @@ def test_the_vectorised_pruning_runs_in_blocks_of_two_million_over_n_columns(mon
     (numpy's ``zeros`` seen through the module): 1,750 distinct cubes, none dominating another, take
     a block of 1,750 x 1,142 and one of the 608 columns left.  (Survivors, full run: the width
     ``2_000_000 % n``, 1,500 columns here and up to ``n - 1``; ``2_000_000 >> n``, one column per
-    block, n blocks of n pairs.)"""
+    block, n blocks of n pairs; ``2_000_000 & n``, 1,152 columns here and up to ``n``.)"""
     import numpy
 
     blocks = []
