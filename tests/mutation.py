@@ -1549,8 +1549,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "number of classes before: <= is =="),
     # full run of ltl2tgba, lines 1..230
     ("ltlkit/ltl2tgba.py", "+    step = max(1, 2000001 // n)",
-     "the block width only (see the `1999999 // n` entry above): each block sets dominated[lo:hi] from all "
-     "n rows and its own columns, so any width >= 1 gives the same list"),
+     "the block width only, and by one column only when n divides 2,000,001 (see the `1999999 // n` entry "
+     "above): each block sets dominated[lo:hi] from all n rows and its own columns, so any width >= 1 "
+     "gives the same list"),
     ("ltlkit/ltl2tgba.py", "+            bad |= (m[:, None] & ~m[None, lo:hi]) > 0",
      "every column holds 63-bit words (v >> 63w & _WORD), nonnegative int64s, and the & of a nonnegative "
      "int64 with anything is nonnegative: != 0 is > 0"),
