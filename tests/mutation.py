@@ -1950,6 +1950,22 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/ltl2tgba.py", "return [[] if c[0] == fm.FALSE else",
      "Formula defines no __eq__ (hash-consed: equal formulas are one object), so == is identity, as is: "
      "the reason of the `dst == fm.FALSE` entry"),
+    # full run of ltl2tgba, lines 1..230
+    ("ltlkit/ltl2tgba.py", "+    step = max(1, 2000001 // n)",
+     "the block width only, and by one column only when n divides 2,000,001 (see the `1999999 // n` entry "
+     "above): each block sets dominated[lo:hi] from all n rows and its own columns, so any width >= 1 "
+     "gives the same list"),
+    ("ltlkit/ltl2tgba.py", "+            bad |= (m[:, None] & ~m[None, lo:hi]) > 0",
+     "every column holds 63-bit words (v >> 63w & _WORD), nonnegative int64s, and the & of a nonnegative "
+     "int64 with anything is nonnegative: != 0 is > 0"),
+    ("ltlkit/ltl2tgba.py", "+        h = f.children[ -1]",
+     "_note_stronger is called only on G formulas (in _expand's ALWAYS branch), which have one child: "
+     "children[-1] is children[0]"),
+    ("ltlkit/ltl2tgba.py", "+    if len(terms) < 1:",
+     "a single term then goes through the sort and the pairwise loop, which keep it (keep is empty when it "
+     "is tested): [t] either way, a fresh list in both (terms is dict.fromkeys' copy)"),
+    ("ltlkit/ltl2tgba.py", "+        lits |= p + n",
+     "p + n == p | n when p & n == 0, and no term is contradictory (see the `p ^ n` entry above)"),
 ]
 
 

@@ -1025,3 +1025,112 @@ def test_the_default_propositions_keep_a_region_member_that_simplify_drops():
     mentions unless the simplified formula kept them.)"""
     aut = ltl_to_tgba(parse("a & (a | b)"), simplify=simplify, exclusive=[{"b", "c"}])
     assert aut.aps == ("a", "b", "c")
+
+
+# ---- full run of ltl2tgba, lines 1..230 ----
+
+def test_the_vectorised_pruning_runs_in_blocks_of_two_million_over_n_columns(monkeypatch):
+    """_prune_numpy's docstring: the ``n x n`` domination test runs in blocks of ``2_000_000 // n``
+    columns, about two million pairs each, whatever ``n``.  Each block's boolean matrix is recorded
+    (numpy's ``zeros`` seen through the module): 1,750 distinct cubes, none dominating another, take
+    a block of 1,750 x 1,142 and one of the 608 columns left.  (Survivors, full run: the width
+    ``2_000_000 % n``, 1,500 columns here and up to ``n - 1``; ``2_000_000 >> n``, one column per
+    block, n blocks of n pairs; ``2_000_000 & n``, 1,152 columns here and up to ``n``.)"""
+    import numpy
+
+    blocks = []
+
+    class Recording:
+        def __getattr__(self, name):
+            return getattr(numpy, name)
+
+        @staticmethod
+        def zeros(shape, dtype=float):
+            if isinstance(shape, tuple) and len(shape) == 2:
+                blocks.append(shape)
+            return numpy.zeros(shape, dtype=dtype)
+
+    monkeypatch.setattr(ltl2tgba, "np", Recording())
+    terms = [(1 << (i % 50), 1 << (i // 50), 0, 0) for i in range(1750)]
+    assert ltl2tgba._prune_numpy(terms) == terms
+    assert blocks == [(1750, 1142), (1750, 608)], blocks
+
+
+def test_a_product_drops_its_contradictory_terms():
+    """A term whose cube has a literal and its negation has no letter: _product drops it, so it adds
+    neither an edge nor a successor.  ``a R !a`` is ``G !a``, one state with one ``!a`` loop, and
+    ``(a & X b) R (!a & X c)`` has its two states only.  (Survivor, full run: ``not p & n or ...`` in
+    _product, which kept the contradictory terms when there is no partition, and with them unlabelled
+    edges to states such as ``1`` and ``b & c``.)"""
+    for text, states, edges in [("a R !a", 1, 1), ("(a & X b) R !a", 1, 1), ("(a & X b) R (!a & X c)", 2, 2),
+                                ("a U !a", 2, 3)]:
+        f = parse(text)
+        aut = ltl_to_tgba(f)
+        assert (aut.num_states, len(aut.edges)) == (states, edges), text
+        assert all(accepts(aut, w) == holds(f, w) for w in _SHORT_WORDS), text
+
+
+def test_a_release_does_not_imply_its_left_operand():
+    """_note_implied: ``a R b`` implies ``b`` (its every term has ``b``'s), not ``a``, so next to
+    ``X(a R b)`` an ``X a`` must stay.  In ``G a R X G a`` the right operand's ``X G a`` is the left
+    operand: dropping it would accept words where ``a`` never holds.  Three states: the formula,
+    ``G a`` and their conjunction.  (Survivor, full run: ``subs = c[0:]`` for R and M, which took the
+    left operand as implied too.)"""
+    f = parse("G a R X G a")
+    aut = ltl_to_tgba(f)
+    assert aut.num_states == 3
+    assert all(accepts(aut, w) == holds(f, w) for w in _SHORT_WORDS)
+
+
+def test_pruning_takes_the_vectorised_test_from_49_terms_on(monkeypatch):
+    """_prune tests domination pairwise in Python on up to 48 distinct terms and tries the vectorised
+    :func:`_prune_numpy` on more (the pairwise test is quadratic in the interpreter): 48 terms never
+    reach it, 49 do, duplicates not counted.  Both give the undominated terms.  (Survivor, full run:
+    ``len(terms) == 48``, which took the pairwise test on every longer list.)"""
+    calls = []
+    vectorised = ltl2tgba._prune_numpy
+
+    def spy(terms):
+        calls.append(len(terms))
+        return vectorised(terms)
+
+    monkeypatch.setattr(ltl2tgba, "_prune_numpy", spy)
+    singles = [(1 << i, 0, 0, 0) for i in range(49)]
+    for k in (46, 47, 48, 49):  # k + 1 distinct terms
+        terms = singles[:k] + singles[:3] + [(1, 0, 1, 0)]  # three duplicates, one dominated term
+        assert sorted(ltl2tgba._prune(terms)) == sorted(singles[:k])
+    assert calls == [49, 50]
+
+
+def test_a_g_of_a_conjunction_implies_the_conjuncts_next_obligations():
+    """_note_implied: a conjunction's every term has each conjunct's terms, so ``G(a & G b)`` implies
+    ``G b``, and its own ``X G b`` next to ``X G(a & G b)`` is dropped: one state with one ``a & b``
+    loop, not a second state ``G(a & G b) & G b``.  A negation implies nothing: ``!a`` does not imply
+    ``a``, so in ``X a U G(!a & X a)`` (where ``X a`` gives ``a`` a bit first) the ``X a`` of the
+    unsatisfiable ``G(!a & X a)`` stays, and no word satisfies the formula.
+    (Survivors, full run: ``k < fm.AND`` for ``k == fm.AND``, which took negations instead of
+    conjunctions, and ``k <= fm.AND``, which took both.)"""
+    f = parse("G(a & G b)")
+    aut = ltl_to_tgba(f)
+    assert list(aut.origins) == [f] and len(aut.edges) == 1
+    for f in [f, parse("X a U G(!a & X a)")]:
+        aut = ltl_to_tgba(f)
+        assert all(accepts(aut, w) == holds(f, w) for w in _SHORT_WORDS), f
+
+
+@given(st.lists(st.tuples(*[st.integers(0, 7)] * 4), max_size=48))
+@example([(0, 0, 0, 1), (0, 0, 0, 0)])
+@example([(0, 1, 0, 0), (0, 0, 0, 0)])
+@example([(0, 0, 1, 0), (0, 0, 0, 0)])
+@example([(1, 0, 0, 0), (0, 0, 0, 0)])
+@example([(1, 1, 0, 0), (1, 0, 0, 0)])
+@example([(1, 0, 1, 0), (1, 0, 0, 0)])
+def test_pairwise_pruning_keeps_exactly_the_undominated_terms(terms):
+    """_prune's pairwise test (up to 48 distinct terms) keeps exactly the terms no other term dominates,
+    whatever the masks (the vectorised test's property, on lists too short for it): _weight must sort
+    every dominating term before the terms it dominates, ties included.  (Survivor, full run: the
+    weight ``p + n + x << q``, which ties ``(0, 0, 0, 1)`` with ``(0, 0, 0, 0)`` and kept both; the
+    ``|`` of the bit counts ties ``(1, 1, 0, 0)`` with ``(1, 0, 0, 0)``.)"""
+    kept = ltl2tgba._prune(terms)
+    assert len(kept) == len(set(kept))
+    assert set(kept) == _reference(terms)
