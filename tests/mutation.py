@@ -1966,6 +1966,17 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "is tested): [t] either way, a fresh list in both (terms is dict.fromkeys' copy)"),
     ("ltlkit/ltl2tgba.py", "+        lits |= p + n",
      "p + n == p | n when p & n == 0, and no term is contradictory (see the `p ^ n` entry above)"),
+    # simplify's functions changed after its full run (_bounded, implies, simplify: every mutant judged again)
+    ("ltlkit/simplify.py", "_truncations[0] > met",
+     "_truncations[0] only grows (+= 1), so after met = _truncations[0] it is != met exactly when > met"),
+    ("ltlkit/simplify.py", "_truncations[0] is not met",
+     "met is the very int object read from _truncations[0]; if the counter grew in between it is a larger int, "
+     "so `is not` and `!=` agree"),
+    ("ltlkit/simplify.py", "_truncations[0] += 2", "the counter is only compared with an earlier value of itself"),
+    ("ltlkit/simplify.py", "_truncations[ -1]", "_truncations has one element: [-1] is [0]"),
+    ("ltlkit/simplify.py", "_open_questions[ -1]", "_open_questions has one element: [-1] is [0]"),
+    ("ltlkit/simplify.py", "+            if len(_implications) == 200_000:",
+     "_implications grows by one entry at a time and is emptied on reaching 200,000, so it never holds more"),
 ]
 
 
