@@ -165,7 +165,7 @@ def _cmd_plan(args) -> int:
     print(f"mission: {result.formula}")
     print(f"clearance: {sc.clearance:g} m (safety distance {sc.controller.safety_distance:g} m + "
           f"{sc.clearance - sc.controller.safety_distance:g} m margin, as in simulate)")
-    print(f"labels: cell centres (--centre-labels; simulate does not drive this plan)" if args.centre_labels else
+    print("labels: cell centres (--centre-labels; simulate does not drive this plan)" if args.centre_labels else
           f"labels: sound for a tracking tolerance of {sc.tracking_tolerance:g} m, as in simulate")
     print(f"plan: {len(result.cells.prefix)} prefix cells, {len(result.cells.cycle)} cycle cells; "
           f"cost {result.cost:.3f} = {result.prefix_cost:.3f} + {beta:g} x {result.cycle_cost:.3f}; "

@@ -417,7 +417,6 @@ def _edge_crossings(a, b, length2, edges) -> tuple[np.ndarray, np.ndarray]:
     abx, aby = bx - ax, by - ay
     segs, ts = [], []
     for (px, py), (qx, qy) in edges.tolist():
-        ex, ey = qx - px, qy - py
         apx, apy = px - ax, py - ay
         aqx, aqy = qx - ax, qy - ay
         o_p = _orientation(ax, ay, bx, by, px, py)  # the edge's ends against the segment's line

@@ -5,7 +5,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from ltlkit import Lasso, holds, nnf, parse, to_spin
+from ltlkit import holds, nnf, parse, to_spin
 from ltlkit import formula as fm
 from ltlkit.strategies import formulas, lasso_words
 

@@ -10,7 +10,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import assume, given
+from hypothesis import given
 from hypothesis import strategies as st
 
 import ltlkit
@@ -18,7 +18,6 @@ from ltlkit import formula as fm
 from ltlkit import hoa
 from ltlkit.emptiness import accepting_word, accepts
 from ltlkit.errors import HOAError
-from ltlkit.label import Label
 from ltlkit.lasso import Lasso
 from ltlkit.monitor import Monitor, check_finite
 from ltlkit.product import product

@@ -1,12 +1,10 @@
-import json
-
 import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.sparse.csgraph import floyd_warshall
 
-from ltlkit import Lasso, NoAcceptingRun, ScenarioError, holds, parse, translate
+from ltlkit import NoAcceptingRun, ScenarioError, holds, parse, translate
 from ltlkit.optimal import naive_optimal_lasso, optimal_lasso
 from ltlkit.product import SystemProduct
 from ltlkit.strategies import formulas

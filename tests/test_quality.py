@@ -1,7 +1,7 @@
 """Translator quality machinery: every reduction preserves the language."""
 
 import pytest
-from hypothesis import assume, given
+from hypothesis import given
 from hypothesis import strategies as st
 
 from ltlkit import Automaton, Lasso, accepts, degeneralize, holds, nnf, parse, translate

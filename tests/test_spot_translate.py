@@ -4,7 +4,7 @@ import pytest
 from hypothesis import given, settings
 
 from conftest import bench_formulas
-from ltlkit import Lasso, accepts, holds, parse, translate
+from ltlkit import accepts, holds, translate
 from ltlkit.strategies import formulas
 from spot_oracle import spot, spot_word_to_lasso, to_spot
 

@@ -1,7 +1,7 @@
 import pytest
 from hypothesis import given
 
-from ltlkit import (BackendUnavailable, OptionError, accepts, degeneralize, holds, parse, translate)
+from ltlkit import (BackendUnavailable, OptionError, accepts, degeneralize, holds, translate)
 from ltlkit.ltl2tgba import ltl_to_tgba
 from ltlkit.strategies import formulas, lasso_words
 
