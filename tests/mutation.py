@@ -1977,6 +1977,13 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/simplify.py", "_open_questions[ -1]", "_open_questions has one element: [-1] is [0]"),
     ("ltlkit/simplify.py", "+            if len(_implications) == 200_000:",
      "_implications grows by one entry at a time and is emptied on reaching 200,000, so it never holds more"),
+    # full run of rhc, lines 331..496
+    ("control/rhc.py", '+            if s.obstacle_cost <= "halfplane":',
+     "RHCSettings.__post_init__ admits only 'halfplane' and 'paper', and 'paper' > 'halfplane' ('p' > 'h'): "
+     "<= is true exactly for 'halfplane'"),
+    ("control/rhc.py", "+        ok = info.status is px.QPSolverOutput.PROXQP_SOLVED",
+     "proxsuite (0.8) exposes QPSolverOutput as a Python enum.Enum: its members are singletons and Enum "
+     "equality is identity, so 'is' and '==' agree for every status"),
 ]
 
 

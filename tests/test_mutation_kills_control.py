@@ -615,3 +615,150 @@ def test_a_step_reports_the_seconds_its_qp_took():
         res = rhc.step(np.zeros(3), target=np.array(target))
         elapsed = time.perf_counter() - t0
         assert 0.0 <= res.solve_seconds <= elapsed and res.status == "solved"
+
+
+# ---- full run of rhc, lines 331..496 ----
+
+def test_the_slack_of_obstacle_j_is_column_2n_plus_j_with_an_odd_horizon():
+    """Horizon 3, three discs: obstacle j's half-plane rows use slack column ``2N + j`` (6, 7, 8), as in the
+    reference QP.  (Survivor, full run: ``C[row, 2 * N ^ j]``, which for N = 3, j = 2 writes column 4, an
+    input.)"""
+    model = Unicycle(dt=0.5, max_speed=0.3)
+    opts = _fixed_opts(horizon=3, max_obstacles=3, heading_weight=0.3)
+    shapes = [("circle", ((0.8, 0.3), 0.2)), ("circle", ((0.5, -0.6), 0.2)), ("circle", ((-0.7, 0.2), 0.3))]
+    state, targets = np.array([0.0, 0.0, 0.3]), np.tile([1.5, 0.0], (3, 1))
+    rhc = controller(model, opts, shapes, None, np.zeros(2))
+    assert len(rhc._active_obstacles(state)) == 3
+    got = rhc._build(state, targets, None)
+    _assert_same_qp(got, reference_qp(model, opts, shapes, state, targets, None, np.zeros(2), None))
+    C = got[4]
+    for j in range(3):
+        assert np.array_equal(C[j:9:3, 6 + j], np.ones(3))
+
+
+def test_the_papers_velocity_term_of_step_k_uses_the_nominal_heading_and_speed_of_step_k_minus_1():
+    """The paper's cost (11): the velocity ``v_{k-1} = μ_{k-1} (cos θ_{k-1}, sin θ_{k-1})`` of each step, at a
+    nominal whose speeds and headings change from step to step (a previous plan that speeds up and turns),
+    gives the reference QP.  (Survivors, full run: ``xbar[k % 1, 2]`` -- always the current heading --,
+    ``ubar[k % 1, 0]`` -- always the first speed -- and ``ubar[k - 2, 0]``.)"""
+    model = Unicycle(dt=0.5, max_speed=0.3)
+    opts = _fixed_opts(horizon=3, max_obstacles=1, heading_weight=0.3, obstacle_cost="paper")
+    shapes = [("circle", ((0.6, 0.4), 0.2))]
+    prev = np.array([[0.05, 0.9], [0.1, 0.9], [0.2, -0.6]])  # nominal: speeds 0.1, 0.2, 0.2; turning
+    state, targets = np.array([0.0, 0.0, 0.2]), np.tile([1.5, 0.5], (3, 1))
+    rhc = controller(model, opts, shapes, prev, np.zeros(2))
+    got = rhc._build(state, targets, None)
+    _assert_same_qp(got, reference_qp(model, opts, shapes, state, targets, prev, np.zeros(2), None))
+
+
+def test_the_qp_solver_prints_nothing(capfd):
+    """A controller step is silent: proxsuite's verbose output is off.  (Survivor, full run:
+    ``qp.settings.verbose = True``.)"""
+    rhc = RecedingHorizonController(Unicycle(), obstacles=[Circle(1.0, 0.0, 0.3)])
+    assert rhc.step(np.zeros(3), target=np.array([2.0, 0.0])).status == "solved"
+    out, err = capfd.readouterr()
+    assert out == "" and err == ""
+
+
+def test_the_solve_seconds_are_the_difference_of_the_clock_readings(monkeypatch):
+    """``solve_seconds`` is the wall time from before the solve to after it, ``t1 - t0`` of
+    ``time.perf_counter``; with a clock reading 5 s then 12 s, 7 s.  (Survivor, full run:
+    ``perf_counter() % t0``, equal to the difference only while t1 < 2 t0.)"""
+    import types
+
+    import ltlkit.control.rhc as rhc_module
+    readings = iter([5.0, 12.0])
+    monkeypatch.setattr(rhc_module, "time", types.SimpleNamespace(perf_counter=lambda: next(readings)))
+    res = RecedingHorizonController(Unicycle()).step(np.zeros(3), target=np.array([1.0, 0.5]))
+    assert res.status == "solved" and res.solve_seconds == 7.0
+
+
+@pytest.mark.parametrize("error", [RuntimeError, ValueError])
+def test_a_solver_that_raises_falls_back_and_counts_no_iterations(error):
+    """proxsuite raises (RuntimeError or ValueError) on numerically broken problems: the step falls back
+    to the shifted previous plan, reports ``"error: ..."`` with 0 iterations, and counts the fallback; it
+    never crashes.  (Survivors, full run: ``except (CosmicRayTestingException, ValueError)``, ``ok = True``
+    on the error -- which then crashes on the missing solution --, and 1 iteration on the error.)"""
+    rhc = RecedingHorizonController(Unicycle())
+    first = rhc.step(np.zeros(3), target=np.array([2.0, 1.0]))
+
+    def broken(*args):
+        raise error("numerically broken")
+    rhc._solve = broken
+    res = rhc.step(np.array([0.05, 0.0, 0.1]), target=np.array([2.0, 1.0]))
+    assert res.status == "error: numerically broken" and res.iterations == 0 and res.fallback
+    assert rhc.fallbacks == 1
+    assert np.array_equal(res.inputs, np.vstack([first.inputs[1:], [0.0, 0.0]]))
+
+
+def test_a_robot_spinning_in_place_is_stalled_once_a_full_turn_of_poses_lies_together():
+    """Spinning in place (0.5 rad a step, never "still") is a stall once the last ``spin + 1`` poses --
+    ``spin = stall_steps + ceil(2π / (max_turn_rate dt))`` = 1 + 13 -- share one position: the pose the
+    robot came from must have left that window, and then the stall is seen at once.  (Survivors, full
+    run: the window ``[not (spin + 1):]`` -- every pose ever, so the old pose never leaves -- and
+    ``[-(spin + 2):]``, one pose too many.)"""
+    model = Unicycle()
+    rhc = RecedingHorizonController(model, stall_steps=1)
+    spin = 1 + math.ceil(2 * math.pi / (model.max_turn_rate * model.dt))
+    states = [np.array([0.0, 0.0, 0.0])] + [np.array([1.0, 0.0, 0.5 * k]) for k in range(spin + 1)]
+    statuses = [rhc.step(x, target=np.array([4.0, 2.0])).status for x in states]
+    assert "stalled" not in statuses[:-1] and statuses[-1] == "stalled" and rhc.stalls == 1
+
+
+def test_a_target_exactly_stall_distance_away_is_reached():
+    """"A robot within this distance of every target has arrived: it is never stalled": a robot standing
+    still exactly ``stall_distance`` (0.1 m) from its target never recovers.  (Survivor, full run:
+    ``>= s.stall_distance``, which counted that target as far.)"""
+    rhc = RecedingHorizonController(Unicycle(), stall_steps=1)
+    statuses = [rhc.step(np.zeros(3), target=np.array([0.1, 0.0])).status for _ in range(4)]
+    assert statuses == ["solved"] * 4 and rhc.stalls == 0
+
+
+def test_a_robot_that_arrived_is_not_recovering_when_a_new_far_target_comes():
+    """Arriving ends a recovery and begins none: after steps with every target near, a new far target is
+    planned by the QP (the robot has not stood still for stall_steps + 1 poses since).  (Survivor, full
+    run: ``self._recovering = True`` on arrival, which sent the next far target into a recovery.)"""
+    rhc = RecedingHorizonController(Unicycle(), stall_steps=4)
+    assert rhc.step(np.zeros(3), target=np.array([0.05, 0.0])).status == "solved"
+    res = rhc.step(np.array([0.02, 0.0, 0.0]), target=np.array([2.0, 1.0]))
+    assert res.status == "solved" and rhc.stalls == 0 and rhc.fallbacks == 0
+
+
+@pytest.mark.parametrize("other", [(0.01, 0.0, 0.0), (0.0, 0.0, 0.05)])
+def test_still_means_moved_less_than_one_cm_and_turned_less_than_005_rad(other):
+    """The stall test's bounds are strict: poses exactly 1 cm apart, or exactly 0.05 rad apart, are not
+    "still" (the code's ``< 0.01`` and ``< 0.05``).  The robot alternates between two such poses.
+    (Survivors, full run: ``moved[recent].max() <= 0.01`` and ``... .max() <= 0.05``.)"""
+    rhc = RecedingHorizonController(Unicycle(), stall_steps=1)
+    poses = [np.zeros(3), np.array(other)] * 3
+    statuses = [rhc.step(x, target=np.array([4.0, 2.0])).status for x in poses]
+    assert "stalled" not in statuses and rhc.stalls == 0
+
+
+def test_the_recovery_step_is_halved_not_cut_to_a_third():
+    """The straight recovery step is "the longest of length, its halves down to 1 cm, or 0": a disc whose
+    edge lies 0.4 m ahead blocks the full 0.15 m step (0.25 m < 0.3 m safety) but not its half, 0.075 m.
+    (Survivors, full run: ``length /= 3``, which gave 0.05 m, and ``linspace( 1, length, 9)``, which checked
+    points from 1 m ahead back to the step's end, inside the disc.)"""
+    rhc = RecedingHorizonController(Unicycle(), obstacles=[Circle(0.5, 0.0, 0.1)], safety_distance=0.3)
+    assert rhc._safe_advance(np.zeros(3), 1.0) == 0.075
+
+
+def test_the_recovery_step_is_checked_at_every_eighth_of_its_length():
+    """The straight step is checked at the eight points ``length · i / 8``, i = 1..8: a thin wall whose
+    edge comes within the safety distance only right beside the first eighth (0.15 / 8 m ahead) blocks
+    the step, and every halving of it, down to none.  (Survivors, full run: ``linspace(0, length, 10)``,
+    whose ninths miss the wall, ``[2:]``, which skips the first eighth, and ``return 1.0`` when every
+    halving is blocked.)"""
+    c, half, edge = 0.15 / 8, 1e-4, 0.299995  # neighbours at 0.15 / 9 and 0.15 / 4 are 0.3 m or more away
+    rhc = RecedingHorizonController(Unicycle(), obstacles=[Box(c - half, c + half, edge, edge + 1.0)],
+                                    safety_distance=0.3)
+    assert rhc._safe_advance(np.zeros(3), 1.0) == 0.0
+
+
+def test_an_obstacle_behind_the_robot_does_not_shorten_the_recovery_step():
+    """Only the straight step ahead is checked: a disc 0.5 m behind the robot leaves the full 0.15 m step
+    (0.3 m/s for 0.5 s) safe.  (Survivor, full run: ``linspace( -1, length, 9)``, which checked points from
+    1 m behind, inside the disc, and so refused every step.)"""
+    rhc = RecedingHorizonController(Unicycle(), obstacles=[Circle(-0.6, 0.0, 0.1)], safety_distance=0.3)
+    assert rhc._safe_advance(np.zeros(3), 1.0) == 0.15
