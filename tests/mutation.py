@@ -1984,6 +1984,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("control/rhc.py", "+        ok = info.status is px.QPSolverOutput.PROXQP_SOLVED",
      "proxsuite (0.8) exposes QPSolverOutput as a Python enum.Enum: its members are singletons and Enum "
      "equality is identity, so 'is' and '==' agree for every status"),
+    ("control/rhc.py", '+        self._prev = None if status >= "stalled" else inputs',
+     "the other statuses are 'solved', 'error: ...' and proxsuite's lower-cased QPSolverOutput names, all "
+     "'proxqp_...': each sorts below 'stalled', so >= is true exactly for 'stalled'"),
 ]
 
 

@@ -640,7 +640,8 @@ def test_the_papers_velocity_term_of_step_k_uses_the_nominal_heading_and_speed_o
     """The paper's cost (11): the velocity ``v_{k-1} = μ_{k-1} (cos θ_{k-1}, sin θ_{k-1})`` of each step, at a
     nominal whose speeds and headings change from step to step (a previous plan that speeds up and turns),
     gives the reference QP.  (Survivors, full run: ``xbar[k % 1, 2]`` -- always the current heading --,
-    ``ubar[k % 1, 0]`` -- always the first speed -- and ``ubar[k - 2, 0]``.)"""
+    ``ubar[k % 1, 0]`` -- always the first speed --, ``ubar[k - 2, 0]`` and ``xbar[k >> 1, 2]``, which is
+    right for k = 1, 2 only.)"""
     model = Unicycle(dt=0.5, max_speed=0.3)
     opts = _fixed_opts(horizon=3, max_obstacles=1, heading_weight=0.3, obstacle_cost="paper")
     shapes = [("circle", ((0.6, 0.4), 0.2))]
@@ -762,3 +763,39 @@ def test_an_obstacle_behind_the_robot_does_not_shorten_the_recovery_step():
     1 m behind, inside the disc, and so refused every step.)"""
     rhc = RecedingHorizonController(Unicycle(), obstacles=[Circle(-0.6, 0.0, 0.1)], safety_distance=0.3)
     assert rhc._safe_advance(np.zeros(3), 1.0) == 0.15
+
+
+@pytest.mark.parametrize("dt, turn_rate", [(0.3, 1.0), (0.5, 0.6)])
+def test_the_spinning_window_is_a_full_turn_at_the_models_turn_rate(dt, turn_rate):
+    """The spinning test's window is ``stall_steps + ceil(2π / (max_turn_rate dt))`` steps (a full turn), for
+    any model, not only the default one (where 1 - 0.5 = 1 · 0.5): the stall is seen exactly when that
+    many poses plus one share a position.  (Survivor, full run: ``max_turn_rate - m.dt``.)"""
+    model = Unicycle(dt=dt, max_turn_rate=turn_rate)
+    rhc = RecedingHorizonController(model, stall_steps=1)
+    spin = 1 + math.ceil(2 * math.pi / (turn_rate * dt))
+    states = [np.array([0.0, 0.0, 0.0])] + [np.array([1.0, 0.0, 0.5 * k]) for k in range(spin + 1)]
+    statuses = [rhc.step(x, target=np.array([4.0, 2.0])).status for x in states]
+    assert "stalled" not in statuses[:-1] and statuses[-1] == "stalled" and rhc.stalls == 1
+
+
+@pytest.mark.parametrize("pose, centre", [((0.0, 0.0, 0.0), (0.5, 0.0)), ((0.0, 0.0, math.pi / 2), (0.0, 0.5)),
+                                          ((0.3, -1.0, math.pi), (-0.2, -1.0))])
+def test_the_recovery_step_is_checked_along_the_robots_heading(pose, centre):
+    """The straight step goes along the heading θ, ``(cos θ, sin θ)``: a disc whose edge lies 0.4 m ahead
+    in any direction halves the 0.15 m step.  (Survivor, full run: ``sin(state[ 1])``, which at y = 0
+    checked no step at all when facing up.)"""
+    rhc = RecedingHorizonController(Unicycle(), obstacles=[Circle(*centre, 0.1)], safety_distance=0.3)
+    assert rhc._safe_advance(np.array(pose), 1.0) == 0.075
+
+
+def test_a_robot_nearer_than_the_safety_distance_can_step_away():
+    """Only the points ahead are checked, against ``min(safety, the current distance)``, never the robot's
+    own position: there ``Region.distance`` (numpy) can lie an ulp below ``point_distance`` (math), here
+    0.271811117379115 against ...506, and checking it would refuse every step away from the box.
+    (Survivor, full run: ``linspace(...)[ 0:]``, which also checked the start.)"""
+    box = Box(0.12503865592510444, 0.5913894589135458, -0.15233599259280983, 0.06781173601138057)
+    p = np.array([0.7308997499433398, 0.30108874351033066])
+    assert float(box.distance(p[None])[0]) < box.point_distance(*p) < 0.3  # the rounding this case needs
+    away = math.atan2(p[1] - 0.06781173601138057, p[0] - 0.5913894589135458)  # from the box's nearest corner
+    rhc = RecedingHorizonController(Unicycle(), obstacles=[box], safety_distance=0.3)
+    assert rhc._safe_advance(np.array([*p, away]), 1.0) == 0.15
