@@ -1987,6 +1987,10 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("control/rhc.py", '+        self._prev = None if status >= "stalled" else inputs',
      "the other statuses are 'solved', 'error: ...' and proxsuite's lower-cased QPSolverOutput names, all "
      "'proxqp_...': each sorts below 'stalled', so >= is true exactly for 'stalled'"),
+    ("control/rhc.py", "+        if (target is None) is (targets is None):",
+     "both sides are bools, and True and False are singletons: 'is' and '==' agree"),
+    ("control/rhc.py", '+        status = "solved" if ok else str(info.status).split(".")[+1].lower()',
+     "str of an enum member is 'QPSolverOutput.NAME', with exactly one dot: [1] is [-1]"),
 ]
 
 

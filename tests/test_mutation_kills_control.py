@@ -636,17 +636,21 @@ def test_the_slack_of_obstacle_j_is_column_2n_plus_j_with_an_odd_horizon():
         assert np.array_equal(C[j:9:3, 6 + j], np.ones(3))
 
 
-def test_the_papers_velocity_term_of_step_k_uses_the_nominal_heading_and_speed_of_step_k_minus_1():
+@pytest.mark.parametrize("prev", [[[0.05, 0.9], [0.1, 0.9], [0.2, -0.6]],
+                                  [[0.05, 0.9], [0.1, 0.9], [0.2, -0.6], [0.25, 0.4]]])
+def test_the_papers_velocity_term_of_step_k_uses_the_nominal_heading_and_speed_of_step_k_minus_1(prev):
     """The paper's cost (11): the velocity ``v_{k-1} = μ_{k-1} (cos θ_{k-1}, sin θ_{k-1})`` of each step, at a
     nominal whose speeds and headings change from step to step (a previous plan that speeds up and turns),
     gives the reference QP.  (Survivors, full run: ``xbar[k % 1, 2]`` -- always the current heading --,
-    ``ubar[k % 1, 0]`` -- always the first speed --, ``ubar[k - 2, 0]`` and ``xbar[k >> 1, 2]``, which is
-    right for k = 1, 2 only.)"""
+    ``ubar[k % 1, 0]`` -- always the first speed --, ``ubar[k - 2, 0]``, and ``xbar[k >> 1, 2]`` and
+    ``ubar[k >> 1, 0]``, right for k = 1, 2 only; horizon 4 for the speeds, as with 3 the nominal's last
+    two inputs are equal.)"""
     model = Unicycle(dt=0.5, max_speed=0.3)
-    opts = _fixed_opts(horizon=3, max_obstacles=1, heading_weight=0.3, obstacle_cost="paper")
+    N = len(prev)
+    opts = _fixed_opts(horizon=N, max_obstacles=1, heading_weight=0.3, obstacle_cost="paper")
     shapes = [("circle", ((0.6, 0.4), 0.2))]
-    prev = np.array([[0.05, 0.9], [0.1, 0.9], [0.2, -0.6]])  # nominal: speeds 0.1, 0.2, 0.2; turning
-    state, targets = np.array([0.0, 0.0, 0.2]), np.tile([1.5, 0.5], (3, 1))
+    prev = np.array(prev)  # the nominal (prev shifted) changes speed and turns
+    state, targets = np.array([0.0, 0.0, 0.2]), np.tile([1.5, 0.5], (N, 1))
     rhc = controller(model, opts, shapes, prev, np.zeros(2))
     got = rhc._build(state, targets, None)
     _assert_same_qp(got, reference_qp(model, opts, shapes, state, targets, prev, np.zeros(2), None))
@@ -782,8 +786,9 @@ def test_the_spinning_window_is_a_full_turn_at_the_models_turn_rate(dt, turn_rat
                                           ((0.3, -1.0, math.pi), (-0.2, -1.0))])
 def test_the_recovery_step_is_checked_along_the_robots_heading(pose, centre):
     """The straight step goes along the heading θ, ``(cos θ, sin θ)``: a disc whose edge lies 0.4 m ahead
-    in any direction halves the 0.15 m step.  (Survivor, full run: ``sin(state[ 1])``, which at y = 0
-    checked no step at all when facing up.)"""
+    in any direction halves the 0.15 m step.  (Survivors, full run: ``sin(state[ 1])``, which at y = 0
+    checked no step at all when facing up, and ``state[: 1] + ...``, which started the checked points at
+    (x, x).)"""
     rhc = RecedingHorizonController(Unicycle(), obstacles=[Circle(*centre, 0.1)], safety_distance=0.3)
     assert rhc._safe_advance(np.array(pose), 1.0) == 0.075
 
@@ -799,3 +804,11 @@ def test_a_robot_nearer_than_the_safety_distance_can_step_away():
     away = math.atan2(p[1] - 0.06781173601138057, p[0] - 0.5913894589135458)  # from the box's nearest corner
     rhc = RecedingHorizonController(Unicycle(), obstacles=[box], safety_distance=0.3)
     assert rhc._safe_advance(np.array([*p, away]), 1.0) == 0.15
+
+
+def test_the_recovery_step_may_run_along_an_obstacle_at_exactly_the_safety_distance():
+    """"No closer than the safety distance": a robot 0.3 m above a wall, driving along it, stays exactly
+    0.3 m away and takes the full 0.15 m step.  (Survivor, full run: ``> d`` for ``>= d``, which refused
+    every step along the wall.)"""
+    rhc = RecedingHorizonController(Unicycle(), obstacles=[Box(-1.0, 1.0, -1.0, 0.0)], safety_distance=0.3)
+    assert rhc._safe_advance(np.array([0.0, 0.3, 0.0]), 1.0) == 0.15
