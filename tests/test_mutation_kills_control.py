@@ -701,7 +701,7 @@ def test_a_robot_spinning_in_place_is_stalled_once_a_full_turn_of_poses_lies_tog
     ``spin = stall_steps + ceil(2π / (max_turn_rate dt))`` = 1 + 13 -- share one position: the pose the
     robot came from must have left that window, and then the stall is seen at once.  (Survivors, full
     run: the window ``[not (spin + 1):]`` -- every pose ever, so the old pose never leaves -- and
-    ``[-(spin + 2):]``, one pose too many.)"""
+    ``[-(spin + 2):]`` and ``[-(spin << 1):]``, too many poses.)"""
     model = Unicycle()
     rhc = RecedingHorizonController(model, stall_steps=1)
     spin = 1 + math.ceil(2 * math.pi / (model.max_turn_rate * model.dt))
