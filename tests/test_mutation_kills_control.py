@@ -701,7 +701,8 @@ def test_a_robot_spinning_in_place_is_stalled_once_a_full_turn_of_poses_lies_tog
     ``spin = stall_steps + ceil(2π / (max_turn_rate dt))`` = 1 + 13 -- share one position: the pose the
     robot came from must have left that window, and then the stall is seen at once.  (Survivors, full
     run: the window ``[not (spin + 1):]`` -- every pose ever, so the old pose never leaves -- and
-    ``[-(spin + 2):]`` and ``[-(spin << 1):]``, too many poses.)"""
+    ``[-(spin + 2):]`` and ``[-(spin << 1):]``, too many poses, and ``moved.max() < 1.01``, which took the
+    pose 1 m away for the same position.)"""
     model = Unicycle()
     rhc = RecedingHorizonController(model, stall_steps=1)
     spin = 1 + math.ceil(2 * math.pi / (model.max_turn_rate * model.dt))
@@ -753,7 +754,7 @@ def test_the_recovery_step_is_checked_at_every_eighth_of_its_length():
     """The straight step is checked at the eight points ``length · i / 8``, i = 1..8: a thin wall whose
     edge comes within the safety distance only right beside the first eighth (0.15 / 8 m ahead) blocks
     the step, and every halving of it, down to none.  (Survivors, full run: ``linspace(0, length, 10)``,
-    whose ninths miss the wall, ``[2:]``, which skips the first eighth, and ``return 1.0`` when every
+    whose ninths miss the wall, and ``linspace(0, length, 8)``, whose sevenths do, ``[2:]``, which skips the first eighth, and ``return 1.0`` when every
     halving is blocked.)"""
     c, half, edge = 0.15 / 8, 1e-4, 0.299995  # neighbours at 0.15 / 9 and 0.15 / 4 are 0.3 m or more away
     rhc = RecedingHorizonController(Unicycle(), obstacles=[Box(c - half, c + half, edge, edge + 1.0)],
