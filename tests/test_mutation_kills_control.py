@@ -754,8 +754,8 @@ def test_the_recovery_step_is_checked_at_every_eighth_of_its_length():
     """The straight step is checked at the eight points ``length · i / 8``, i = 1..8: a thin wall whose
     edge comes within the safety distance only right beside the first eighth (0.15 / 8 m ahead) blocks
     the step, and every halving of it, down to none.  (Survivors, full run: ``linspace(0, length, 10)``,
-    whose ninths miss the wall, and ``linspace(0, length, 8)``, whose sevenths do, ``[2:]``, which skips the first eighth, and ``return 1.0`` when every
-    halving is blocked.)"""
+    whose ninths miss the wall, ``linspace(0, length, 8)``, whose sevenths do too, ``[2:]``, which skips
+    the first eighth, and ``return 1.0`` when every halving is blocked.)"""
     c, half, edge = 0.15 / 8, 1e-4, 0.299995  # neighbours at 0.15 / 9 and 0.15 / 4 are 0.3 m or more away
     rhc = RecedingHorizonController(Unicycle(), obstacles=[Box(c - half, c + half, edge, edge + 1.0)],
                                     safety_distance=0.3)
