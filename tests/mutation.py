@@ -1991,6 +1991,8 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "both sides are bools, and True and False are singletons: 'is' and '==' agree"),
     ("control/rhc.py", '+        status = "solved" if ok else str(info.status).split(".")[+1].lower()',
      "str of an enum member is 'QPSolverOutput.NAME', with exactly one dot: [1] is [-1]"),
+    ("control/rhc.py", '+        status = "solved" if ok else str(info.status).split(".")[1].lower()',
+     "str of an enum member is 'QPSolverOutput.NAME', with exactly one dot: [1] is [-1]"),
 ]
 
 
