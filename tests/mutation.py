@@ -1977,6 +1977,16 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/simplify.py", "_open_questions[ -1]", "_open_questions has one element: [-1] is [0]"),
     ("ltlkit/simplify.py", "+            if len(_implications) == 200_000:",
      "_implications grows by one entry at a time and is emptied on reaching 200,000, so it never holds more"),
+    # full run of rhc, lines 1..330
+    ("control/rhc.py", "+        for k in range( 0, N + 1):\n             w = s.terminal_weight",
+     "_tracking_cost's extra step k = 0 adds nothing: S[0] (dx_0 / dU) is zero, never written by _nominal, so "
+     "P = S[0, :2] and T = S[0, 2] are zero and its H and g terms are 0 (err and the heading error are "
+     "finite: step() refuses non-finite targets)"),
+    ("control/rhc.py", "+_INF =  1e+20",
+     "1e20 + 1 and 1e20 - 1 round to the float 1e20 (its spacing there is 16384): the same value"),
+    ("control/rhc.py", "+        self._last_u = np.zeros( 1)",
+     "_last_u is read only in _tracking_cost's base[:2] -= self._last_u, where a zero of shape (1,) "
+     "broadcasts to subtracting 0 as zeros(2) does; _result then overwrites it with inputs[0]"),
 ]
 
 

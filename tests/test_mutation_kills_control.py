@@ -615,3 +615,181 @@ def test_a_step_reports_the_seconds_its_qp_took():
         res = rhc.step(np.zeros(3), target=np.array(target))
         elapsed = time.perf_counter() - t0
         assert 0.0 <= res.solve_seconds <= elapsed and res.status == "solved"
+
+
+# ---- full run of rhc, lines 1..330 ----
+
+def test_a_robot_away_from_the_origin_judges_passed_targets_from_its_own_position():
+    """"Passed" is judged with the target seen from the robot's current position ``xbar[0, :2]``, as the
+    reference's heading_error does; the robot stands at (2, -1), its nominal turns left at 1 rad/s.  Step 1's
+    target lies 5 cm behind its prediction (not passed as seen from the robot: the error within π of the
+    turn), step 2's 0.5 m behind-left of its prediction (passed as seen from the robot: wrapped).  Seen from
+    the last prediction, or with the target's offset taken as ``target // here``, a branch flips and the
+    error moves by 2π.  (Survivors, full run: ``here = xbar[-1, :2]``; ``targets[k - 1] // here`` and ``/ here``.)"""
+    model = Unicycle(dt=0.5, max_speed=0.3)
+    opts = _fixed_opts(horizon=2, max_obstacles=0, heading_weight=1.0)
+    state, prev = np.array([2.0, -1.0, 0.0]), np.tile([0.3, 1.0], (2, 1))
+    nominal = rollout(model, state, prev)
+    targets = np.array([nominal[1, :2] + 0.05 * np.array([math.cos(-3.1), math.sin(-3.1)]),
+                        nominal[2, :2] + 0.5 * np.array([math.cos(-2.8), math.sin(-2.8)])])
+    here = state[:2]
+    h = RecedingHorizonController._heading_error
+    def errors(seen):
+        with np.errstate(all="ignore"):
+            return np.array([h(nominal[k, 2], nominal[k, :2] - targets[k - 1], seen(targets[k - 1]), 0.0)
+                             for k in (1, 2)])
+    right = errors(lambda t: t - here)
+    assert np.allclose(right, [heading_error(nominal[k, 2], nominal[k, :2], targets[k - 1], here, 0.0)
+                               for k in (1, 2)])
+    for wrong in (lambda t: t - nominal[-1, :2], lambda t: t // here):  # each flips a branch
+        assert np.abs(errors(wrong) - right).max() == pytest.approx(2 * math.pi)
+    rhc = controller(model, opts, [], prev, np.zeros(2))
+    got = rhc._build(state, targets, None)
+    want = reference_qp(model, opts, [], state, targets, prev, np.zeros(2), None)
+    _assert_same_qp(got, want)
+
+
+def test_the_controller_takes_the_model_by_name_or_position_and_the_obstacles_by_name_only():
+    """The signature ``(model, *, obstacles=(), **settings)``: ``obstacles`` is keyword-only (a positional
+    second argument is an error, not silently the obstacle list), ``model`` may be passed by name.
+    (Survivor, full run: ``*`` changed to ``/``, making the model positional-only and the obstacles
+    positional.)"""
+    import inspect
+    params = inspect.signature(RecedingHorizonController).parameters
+    assert params["model"].kind is inspect.Parameter.POSITIONAL_OR_KEYWORD
+    assert params["obstacles"].kind is inspect.Parameter.KEYWORD_ONLY
+    disc = Circle(1.0, 0.0, 0.2)
+    assert RecedingHorizonController(model=Unicycle(), obstacles=[disc]).obstacles == [disc]
+    with pytest.raises(TypeError):
+        RecedingHorizonController(Unicycle(), [disc])
+
+
+def test_a_prediction_within_a_nanometre_of_an_obstacles_centre_gets_the_clamped_normal():
+    """A prediction inside an obstacle is pushed out from its centre with the normal
+    ``diff / max(|diff|, 1e-9)`` (as in the reference): within 1e-9 m of the centre the normal is scaled
+    down, not blown up to a unit vector of a direction that rounding decides.  Step 1's prediction lies
+    1e-10 m from the centre of a disc (half-plane rows and the paper's cost alike).  (Survivor, full run:
+    the clamp 1e-9 changed to -0.999999999, no clamp at all.)"""
+    model = Unicycle(dt=0.5, max_speed=0.3)
+    state, prev = np.array([0.0, 0.0, 0.2]), np.tile([0.2, 0.4], (2, 1))
+    p1 = rollout(model, state, prev)[1, :2]
+    shapes = [("circle", ((p1[0] + 1e-10, p1[1]), 0.3))]
+    for cost in ("halfplane", "paper"):
+        opts = _fixed_opts(horizon=2, max_obstacles=1, heading_weight=0.3, obstacle_cost=cost)
+        rhc = controller(model, opts, shapes, prev, np.zeros(2))
+        got = rhc._build(state, np.array([[1.5, 0.0], [1.5, 0.0]]), None)
+        assert 0 < np.hypot(*(got[1][1, :2] - centre(shapes[0]))) < 1e-9
+        want = reference_qp(model, opts, shapes, state, np.array([[1.5, 0.0], [1.5, 0.0]]), prev, np.zeros(2),
+                            None)
+        _assert_same_qp(got, want)
+
+
+def test_the_terminal_weight_applies_at_step_n_for_a_long_horizon():
+    """The last step N pays ``terminal_weight``, the others ``track_weight``, whatever the horizon: with
+    N = 257 (beyond CPython's cache of small ints) and every other weight 0, the input block of the cost's
+    Hessian is exactly the terminal term ``2 terminal_weight PᵀP``, P the last position's sensitivity.
+    (Survivor, full run: ``k is N`` for ``k == N``.)"""
+    N = 257
+    rhc = RecedingHorizonController(Unicycle(), horizon=N, max_obstacles=0, track_weight=0.0, terminal_weight=5.0,
+                                    speed_weight=0.0, turn_weight=0.0, rate_weight=0.0, heading_weight=0.0)
+    H = rhc._build(np.zeros(3), np.tile([1.0, 0.5], (N, 1)), None)[2]
+    P = rhc._nominal(np.zeros(3))[2][N, :2]
+    assert np.abs(P.T @ P).max() > 0.1
+    np.testing.assert_allclose(H[:2 * N, :2 * N], 2 * 5.0 * P.T @ P, rtol=1e-12, atol=1e-12)
+
+
+def test_the_heading_term_is_left_out_at_exactly_a_millimetre_from_the_target():
+    """"Left out within 1 mm": at a distance of exactly 1e-3 m the heading term is not in the cost.  A cold
+    controller at rest with linearization_speed 0 predicts the robot stays at the origin; every target is at
+    (1e-3, 0), so each step's distance is exactly 1e-3 and the QP is that without the heading term.
+    (Survivor, full run: ``dist >= 1e-3`` for ``dist > 1e-3``.)"""
+    targets = np.tile([1e-3, 0.0], (3, 1))
+    qps = []
+    for weight in (0.0, 1.7):
+        rhc = RecedingHorizonController(Unicycle(), horizon=3, heading_weight=weight, linearization_speed=0.0)
+        qps.append(rhc._build(np.zeros(3), targets, None))
+    assert np.array_equal(qps[0][1], np.zeros((4, 3))) and float(np.hypot(*(qps[0][1][1, :2] - targets[0]))) == 1e-3
+    for a, b in zip(*qps):
+        assert np.array_equal(a, b)
+    rhc = RecedingHorizonController(Unicycle(), horizon=3, heading_weight=1.7, linearization_speed=0.0)
+    nearer = rhc._build(np.zeros(3), np.tile([1.001e-3, 0.0], (3, 1)), None)
+    assert not np.array_equal(nearer[2], qps[0][2])  # just beyond the millimetre the term is in
+
+
+@pytest.mark.parametrize("bad", [dict(horizon=0), dict(horizon=-2), dict(horizon=2.0), dict(max_obstacles=-1),
+                                 dict(safety_distance=-0.1), dict(max_iter=0), dict(stall_steps=-1),
+                                 dict(stall_steps=1.0), dict(stall_distance=-0.1)])
+def test_the_settings_refuse_each_out_of_range_value_alone(bad):
+    """Each out-of-range setting alone is an OptionError: a horizon that is not an integer >= 1, a negative
+    max_obstacles or safety_distance, max_iter < 1, a stall_steps that is not an integer >= 0, a negative
+    stall_distance.  (Survivors, full run: ``isinstance(horizon, int) or horizon >= 1``;
+    ``max_obstacles < 0 and safety_distance < 0``; ``safety_distance < -1``; ``max_iter < 0``.)"""
+    from ltlkit.errors import OptionError
+    with pytest.raises(OptionError):
+        RecedingHorizonController(Unicycle(), **bad)
+
+
+def test_the_settings_accept_the_edges_of_their_ranges():
+    """The smallest allowed values are allowed: horizon 1, no obstacles, safety distance 0, one iteration,
+    stall recovery off, stall distance 0 -- and the controller then steps."""
+    rhc = RecedingHorizonController(Unicycle(), horizon=1, max_obstacles=0, safety_distance=0.0, max_iter=1,
+                                    stall_steps=0, stall_distance=0.0)
+    assert rhc.step(np.zeros(3), target=np.array([1.0, 0.0])).inputs.shape == (1, 2)
+
+
+def test_a_prediction_a_nanometre_outside_an_obstacle_keeps_the_normal_from_its_nearest_point():
+    """Only a prediction *inside* (``dist < 1e-9``) is pushed out from the obstacle's centre; one exactly
+    1e-9 m outside keeps the normal from its virtual robot (here +x, off the wall) and its distance, as in the
+    reference.  A cold controller at rest with linearization_speed 0 predicts the robot stays at
+    (1e-9, 0.5), 1e-9 m right of the box [-1, 0] x [-1, 1], whose centre lies down-left of it.  (Survivor,
+    full run: ``dist <= 1e-9``.)"""
+    model = Unicycle(dt=0.5, max_speed=0.3)
+    state, shapes = np.array([1e-9, 0.5, 0.3]), [("rect", ((-1.0, 0.0), (-1.0, 1.0)))]
+    targets = np.array([[1.0, 0.5], [1.0, 0.5]])
+    for cost in ("halfplane", "paper"):
+        opts = dict(_fixed_opts(horizon=2, max_obstacles=1, heading_weight=0.3, obstacle_cost=cost),
+                    linearization_speed=0.0)
+        rhc = controller(model, opts, shapes, None, np.zeros(2))
+        got = rhc._build(state, targets, None)
+        assert np.array_equal(got[1][:, :2], np.tile(state[:2], (3, 1)))
+        assert rhc.obstacles[0].point_distance(1e-9, 0.5) == 1e-9
+        _assert_same_qp(got, reference_qp(model, opts, shapes, state, targets, None, np.zeros(2), None))
+
+
+def test_reset_makes_the_controller_start_cold_like_a_fresh_one():
+    """``reset()`` forgets the previous solution, the applied input, the recent poses and a recovery under
+    way: the steps after it are a fresh controller's.  First a controller with a plan (and a nonzero applied
+    input) from another state; then one in the middle of a stall recovery (turning in place toward a target
+    behind it), whose next step would otherwise go on turning.  (Not a survivor yet: ``reset`` had no test.)"""
+    model = Unicycle()
+    rhc = RecedingHorizonController(model)
+    assert rhc.step(np.zeros(3), target=np.array([2.0, 1.0])).u[0] > 0
+    rhc.reset()
+    fresh = RecedingHorizonController(model)
+    state = np.array([0.3, -0.2, 0.4])
+    np.testing.assert_allclose(rhc.step(state, target=np.array([0.45, -0.15])).inputs,  # the QP object is
+                               fresh.step(state, target=np.array([0.45, -0.15])).inputs, atol=1e-9)  # kept: rounding
+    rhc = RecedingHorizonController(model, stall_steps=1)
+    here, behind = np.array([1.0, 0.0, 0.0]), np.array([-3.0, 0.0])
+    assert [rhc.step(here, target=behind).status for _ in range(2)] == ["solved", "stalled"]
+    assert rhc._recovering  # mid-turn
+    rhc.reset()
+    fresh = RecedingHorizonController(model, stall_steps=1)
+    for _ in range(3):
+        a, b = rhc.step(here, target=behind), fresh.step(here, target=behind)
+        assert a.status == b.status and np.allclose(a.inputs, b.inputs, atol=1e-9)
+    assert [a.status, rhc.stalls, fresh.stalls] == ["stalled", 2, 1]
+
+
+def test_a_step_result_and_the_settings_are_frozen():
+    """``StepResult`` and ``RHCSettings`` are frozen dataclasses: a result handed to the caller, or the
+    settings a controller was built with, cannot be changed behind its back.  (Survivor, full run:
+    ``@dataclass(frozen=False)`` on StepResult.)"""
+    import dataclasses
+    rhc = RecedingHorizonController(Unicycle())
+    res = rhc.step(np.zeros(3), target=np.array([1.0, 0.0]))
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        res.status = "edited"
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        rhc.settings.horizon = 3
+    assert res.status == "solved" and rhc.settings.horizon == 6
