@@ -793,3 +793,22 @@ def test_a_step_result_and_the_settings_are_frozen():
     with pytest.raises(dataclasses.FrozenInstanceError):
         rhc.settings.horizon = 3
     assert res.status == "solved" and rhc.settings.horizon == 6
+
+
+def test_a_target_at_the_robots_own_position_is_not_passed():
+    """"Passed" is ``(p - target) · (target - here) > 0``, strictly: a target at the robot's own position
+    (``ahead`` = 0, as for a robot standing on its goal while its nominal drives off) or square to the
+    prediction is not passed, so its error is taken within π of the turn so far, as in the reference.  The
+    robot at the origin, its nominal turning left at 1 rad/s, every target at the origin: each step's error
+    is about 0.25 k + π, not wrapped.  (Survivor, full run: ``>= 0`` for ``> 0``.)"""
+    h = RecedingHorizonController._heading_error
+    err = -np.array([math.cos(-2.5), math.sin(-2.5)])  # the target seen from p at bearing -2.5
+    assert h(2.0, err, np.zeros(2), 0.0) == pytest.approx(4.5)
+    square = np.array([0.6, 0.8]), np.array([0.8, -0.6])  # err · ahead = 0.48 - 0.48, exactly 0
+    assert h(2.0, *square, 0.0) == pytest.approx(2.0 - math.atan2(-0.8, -0.6))
+    model = Unicycle(dt=0.5, max_speed=0.3)
+    opts = _fixed_opts(horizon=3, max_obstacles=0, heading_weight=1.0)
+    state, prev, targets = np.zeros(3), np.tile([0.3, 1.0], (3, 1)), np.zeros((3, 2))
+    rhc = controller(model, opts, [], prev, np.zeros(2))
+    got = rhc._build(state, targets, None)
+    _assert_same_qp(got, reference_qp(model, opts, [], state, targets, prev, np.zeros(2), None))
