@@ -731,7 +731,8 @@ def test_the_settings_refuse_each_out_of_range_value_alone(bad):
 
 def test_the_settings_accept_the_edges_of_their_ranges():
     """The smallest allowed values are allowed: horizon 1, no obstacles, safety distance 0, one iteration,
-    stall recovery off, stall distance 0 -- and the controller then steps."""
+    stall recovery off, stall distance 0 -- and the controller then steps.  (Survivor, full run:
+    ``stall_distance > 0`` for ``>= 0``.)"""
     rhc = RecedingHorizonController(Unicycle(), horizon=1, max_obstacles=0, safety_distance=0.0, max_iter=1,
                                     stall_steps=0, stall_distance=0.0)
     assert rhc.step(np.zeros(3), target=np.array([1.0, 0.0])).inputs.shape == (1, 2)
@@ -760,7 +761,7 @@ def test_reset_makes_the_controller_start_cold_like_a_fresh_one():
     """``reset()`` forgets the previous solution, the applied input, the recent poses and a recovery under
     way: the steps after it are a fresh controller's.  First a controller with a plan (and a nonzero applied
     input) from another state; then one in the middle of a stall recovery (turning in place toward a target
-    behind it), whose next step would otherwise go on turning.  (Not a survivor yet: ``reset`` had no test.)"""
+    behind it), whose next step would otherwise go on turning.  (Survivor, full run: ``self._recovering = True`` in reset.)"""
     model = Unicycle()
     rhc = RecedingHorizonController(model)
     assert rhc.step(np.zeros(3), target=np.array([2.0, 1.0])).u[0] > 0
@@ -812,3 +813,25 @@ def test_a_target_at_the_robots_own_position_is_not_passed():
     rhc = controller(model, opts, [], prev, np.zeros(2))
     got = rhc._build(state, targets, None)
     _assert_same_qp(got, reference_qp(model, opts, [], state, targets, prev, np.zeros(2), None))
+
+
+def test_the_controller_without_proxsuite_says_what_to_install(monkeypatch):
+    """Without proxsuite the controller raises BackendUnavailable naming the extra to install, not a bare
+    ImportError.  (Survivor, full run: ``except ImportError`` replaced by another exception.)"""
+    import sys
+    from ltlkit.errors import BackendUnavailable
+    monkeypatch.setitem(sys.modules, "proxsuite", None)  # import proxsuite now raises ImportError
+    with pytest.raises(BackendUnavailable, match=r"ltlkit\[control\]"):
+        RecedingHorizonController(Unicycle())
+
+
+def test_wrapping_just_below_pi_stays_in_the_documented_half_open_range():
+    """``_wrap`` maps into [-π, π): the float just below π (which wraps to itself in exact arithmetic, less than
+    π) must not come out as π.  (Survivor, full run: ``(angle - π) % 2π - π`` for ``(angle + π) % 2π - π``,
+    which gives π there: -1 ulp % 2π rounds up to 2π.)"""
+    from ltlkit.control.rhc import _wrap
+    for a in (math.nextafter(math.pi, 0.0), math.pi, -math.pi, 0.0, 5.0, -5.0, 3 * math.pi):
+        w = _wrap(a)
+        assert -math.pi <= w < math.pi
+        assert math.isclose(math.cos(w), math.cos(a), abs_tol=1e-12) and \
+            math.isclose(math.sin(w), math.sin(a), abs_tol=1e-12)
