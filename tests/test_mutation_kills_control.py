@@ -625,7 +625,8 @@ def test_a_robot_away_from_the_origin_judges_passed_targets_from_its_own_positio
     target lies 5 cm behind its prediction (not passed as seen from the robot: the error within π of the
     turn), step 2's 0.5 m behind-left of its prediction (passed as seen from the robot: wrapped).  Seen from
     the last prediction, or with the target's offset taken as ``target // here``, a branch flips and the
-    error moves by 2π.  (Survivors, full run: ``here = xbar[-1, :2]``; ``targets[k - 1] // here`` and ``/ here``.)"""
+    error moves by 2π.  (Survivors, full run: ``here = xbar[-1, :2]`` and ``xbar[1, :2]``; ``targets[k - 1] // here`` and
+    ``/ here``.)"""
     model = Unicycle(dt=0.5, max_speed=0.3)
     opts = _fixed_opts(horizon=2, max_obstacles=0, heading_weight=1.0)
     state, prev = np.array([2.0, -1.0, 0.0]), np.tile([0.3, 1.0], (2, 1))
