@@ -94,6 +94,16 @@ MODULES = {
 }
 
 # Reasons that several entries below share.
+_FORMULA_IDENTITY = ("formulas are hash-consed and define no __eq__, so == and != are the identity tests `is` and "
+                      "`is not`")
+_OR_SORTS_LAST = ("'|' (0x7c) sorts after every other kind (the others start with '!', '&', '-', '<', a capital or a "
+                  "lower-case letter up to 'x'): >= '|' is == '|'")
+
+
+def _one_child(what: str) -> str:
+    return f"{what} has one child: children[-1] is children[0]"
+
+
 _LEVEL_AT_MOST_HIGH = ("check_choice has made level 'low', 'medium' or 'high', and 'low' and 'medium' sort after "
                        "'high': <= 'high' is == 'high'")
 _NEGATION_BOUND = "the same bound as in the `NEGATION_STATES ** 4` entry, with the same reason"
@@ -209,11 +219,11 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("control/rhc.py", "w = s.terminal_weight if k >= N else s.track_weight",
      "k runs over range(1, N + 1), so k >= N only at k == N"),
     ("ltlkit/simplify.py", "+    if k <= fm.NOT:", "'!' sorts before every other kind, so <= '!' is == '!'"),
-    ("ltlkit/simplify.py", "+            r = g.children[ -1]", "a negation has one child: children[-1] is children[0]"),
+    ("ltlkit/simplify.py", "+            r = g.children[ -1]", _one_child("a negation")),
     ("ltlkit/simplify.py", "+    if not len(_negations) > 200_000:",
      "only empties the memo of negations before filling it again: the same results, computed afresh"),
     ("ltlkit/simplify.py", "x.kind == fm.ALWAYS and x.children[ -1].kind == fm.EVENTUALLY",
-     "G has one child: children[-1] is children[0]"),
+     _one_child("G")),
     ("ltlkit/ltl2tgba.py", "+        elif k >= fm.WEAK_UNTIL:",
      "the kinds that sort at or after 'W' are W, X, X[!], xor, |, ap, tt, ff: earlier branches take all but "
      "W and xor, and the input is in negation normal form (no xor)"),
@@ -293,7 +303,7 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "pending holds counts of successors, >= 0 when the queue is made"),
     # from the unseen seed-2 sample (10 a module) drawn after the seed-1 tests were written
     ("ltlkit/simplify.py", "b.children[1] == a:",
-     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+     _FORMULA_IDENTITY),
     ("ltlkit/containment.py", "if len(_signatures) > 999:",
      "only empties the memo of signatures one alphabet earlier: the same results, computed afresh"),
     ("ltlkit/hoa.py", "if len(tok) > 10 or int(tok) >= MAX_HOA_STATES:",
@@ -307,7 +317,7 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "the annotation of a local variable is never evaluated (PEP 526; and the module has `from __future__ "
      "import annotations`)"),
     ("ltlkit/simplify.py", "for p in x.children]) == fm.TRUE:",
-     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+     _FORMULA_IDENTITY),
     ("ltlkit/wdba.py", "return [status.get(comp[s], True) for s in range(n)]",
      "only SCCs without a sample cycle take the default (lasso(s) is None only on no cycle), and their "
      "verdict is never read: _normal_acceptance reads the verdicts of cyclic SCCs only, _refuted skips "
@@ -1181,7 +1191,7 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "_temporal_count's early stop only saves time: its callers (contained, and a test) compare the count "
      "with the same limit, and any count above limit + 1 compares as limit + 1 does"),
     ("ltlkit/containment.py", "+    if both == fm.FALSE:",
-     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+     _FORMULA_IDENTITY),
     ("ltlkit/containment.py", "+        words.append(Lasso([letter() for _ in range(rng.randint( -1, 3))],",
      "the sample words only filter (see the `rng.randint( 2, 3)` entry above): other random prefixes (a "
      "draw of -1 is an empty prefix, and the seeded stream shifted) change only the time"),
@@ -1591,7 +1601,7 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "_nesting[0] starts at 0 and is raised by one only below _MAX_NESTING (80), so it never exceeds it: "
      ">= is ==, and on ints up to 80 (cached by CPython) `is` is =="),
     ("ltlkit/simplify.py", "return value(c[1]) or c[0] == fm.FALSE",
-     "Formula defines no __eq__ (formulas are interned), so == is identity, as `is`"),
+     _FORMULA_IDENTITY),
     ("ltlkit/simplify.py", "return implies(target, cg[ -1])",
      "g is an F formula there (kg == fm.EVENTUALLY), which has one child: cg[-1] is cg[0]"),
     ("ltlkit/simplify.py", "+        return implies(cf[ -1], cg[0])\n",
@@ -1604,9 +1614,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/simplify.py", "if kg >= fm.WEAK_UNTIL and kf == fm.ALWAYS:",
      "kg is U or W there (the `kg in` test above), and of the two only 'W' >= 'W'"),
     ("ltlkit/simplify.py", "if f is g or g is fm.TRUE or f == fm.FALSE:",
-     "Formula defines no __eq__ (formulas are interned), so == is identity, as `is`"),
+     _FORMULA_IDENTITY),
     ("ltlkit/simplify.py", "if f is g or g == fm.TRUE or f is fm.FALSE:",
-     "Formula defines no __eq__ (formulas are interned), so == is identity, as `is`"),
+     _FORMULA_IDENTITY),
     ("ltlkit/simplify.py", "if kf <= fm.AND and kg == fm.OR:",
      "the kinds sorting at or below '&' are '!' and '&'; for kf '!' and kg '|' none of the later rules "
      "applies (each needs kf G, X, X[!], U, W, R or M, or kg F, G, X, X[!], U, W, R or M), so the final "
@@ -1620,7 +1630,7 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "branch: not R, so fm.Or(*cg) = fm.Or(cg[0]), which is cg[0] itself (_nary returns a lone operand, and "
      "an OR operand is flattened and interned again as the same sorted tuple): the same target"),
     ("ltlkit/simplify.py", "if f == g or g is fm.TRUE or f is fm.FALSE:",
-     "Formula defines no __eq__ (formulas are interned), so == is identity, as `is`"),
+     _FORMULA_IDENTITY),
     ("ltlkit/simplify.py", "_nesting[ -1] += 1",
      "_nesting is the one-element list [0] (see the `_nesting[ -1] >= _MAX_NESTING` entry): [-1] is [0]"),
     ("ltlkit/simplify.py", "is_universal(f) and implies(f, cg[ -1])",
@@ -1629,7 +1639,7 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "the one kind sorting below '&' is '!'; for kf '!' or '&' and kg '|' none of the later rules applies "
      "(as in the `kf <= fm.AND` entry), so the final return False is reached either way"),
     ("ltlkit/simplify.py", "return value(c[1]) or c[0] == fm.TRUE",
-     "Formula defines no __eq__ (formulas are interned), so == is identity, as `is`"),
+     _FORMULA_IDENTITY),
     ("ltlkit/simplify.py", "_nesting[ -1] -= 1",
      "_nesting is the one-element list [0] (see the `_nesting[ -1] >= _MAX_NESTING` entry): [-1] is [0]"),
     ("ltlkit/simplify.py", "target = cg[ -1] if kg == fm.ALWAYS else",
@@ -1652,12 +1662,12 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "kinds that sort at or before 'F' are then '!' (of a proposition, whose child is no G), '&' (never an "
      "operand of a flattened And) and 'F': <= is =="),
     ("ltlkit/simplify.py", "fm.F(_or([x.children[ -1] if x.kind == fm.EVENTUALLY",
-     "F has one child: children[-1] is children[0]"),
+     _one_child("F")),
     ("ltlkit/simplify.py", "+    parts = list(f.children) if f.kind is kind else [f]",
      "kind is fm.AND, fm.OR or another formula's kind (_rule's x.kind), and every formula's kind is the "
      "formula.py constant itself (see KIND_IDENTITY below): `is` agrees with `==`"),
     ("ltlkit/simplify.py", "(not is_suspendable(k) or k.children[ -1].kind == fm.EVENTUALLY)]",
-     "G has one child: children[-1] is children[0]"),
+     _one_child("G")),
     ("ltlkit/simplify.py", "+            merged = fm.rebuild(kind, (side, other) if shared <= 0 else",
      "shared is 0 or 1 (_and and _or pass the constants 0 and 1): <= 0 is == 0"),
     ("ltlkit/simplify.py", "+    if f.kind < fm.OR:",
@@ -1671,7 +1681,7 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/simplify.py", "and not (implies(o, k) and j >= i) for j, o in others(k)",
      "the test starts with j != i, so j >= i is j > i there"),
     ("ltlkit/simplify.py", "+            kids = [x for x in kids if x != k and x is not fm.G(k.children[0])]",
-     "formulas are hash-consed and define no __eq__, so != is the identity test `is not`"),
+     _FORMULA_IDENTITY),
     ("ltlkit/simplify.py", "other = join([m.children[1 >> shared] for m in members])",
      "shared is 0 or 1 (the callers' constants), and 1 >> 0 == 1 - 0, 1 >> 1 == 1 - 1"),
     ("ltlkit/simplify.py", "_gf(p.children[0] if p.kind >= fm.EVENTUALLY",
@@ -1679,7 +1689,7 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "mutant calls _gf(F g), whose loop strips the F: _gf(g), as the original (and a bounded _gf's "
      "fallback G(F(F g)) is G(F g), fm.F folding F F)"),
     ("ltlkit/simplify.py", "_gf(p.children[ -1] if p.kind == fm.EVENTUALLY",
-     "F has one child: children[-1] is children[0]"),
+     _one_child("F")),
     ("ltlkit/simplify.py", "+    if len(fs) != 1:",
      "with no F operand it appends fm.F(_or([])) = F(0) = 0, which the implication pass drops (0 implies "
      "every other operand, and the tie-break keeps the earlier); 0 is no partner that drops another "
@@ -1687,24 +1697,24 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/simplify.py", "+    if len(_negations) == 200_000:",
      "only empties the memo of negations at one size and not above: the same results, computed afresh"),
     ("ltlkit/simplify.py", "(o == k or implies(o, k)) and not (implies(k, o) and j > i)",
-     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+     _FORMULA_IDENTITY),
     ("ltlkit/simplify.py", "+    if  in_nnf(f):",
      "_neg's callers (_complementary on _and's / _or's operands) pass formulas in NNF only, for which the "
      "mutant returns nnf(fm.Not(f)): formula._nnf_node builds the same dual with the same constructors "
      "(!p -> p, tt/ff/p -> Not, X/X[!] kept, F/G, &/|, U/R, W/M swapped), so only the memo goes unused"),
     ("ltlkit/simplify.py", "+            kids = [x for x in kids if x != k and x is not fm.F(k.children[0])]",
-     "formulas are hash-consed and define no __eq__, so != is the identity test `is not`"),
+     _FORMULA_IDENTITY),
     ("ltlkit/simplify.py", "fm.G(fm.F(_or([x.children[ -1].children[0] for x in gfs])))",
-     "G has one child: children[-1] is children[0]"),
+     _one_child("G")),
     ("ltlkit/simplify.py", "+    if len(_negations) <= 200_000:",
      "a memo-clearing threshold (as the `len(_negations) < 200_000` entry): clearing _negations before the "
      "postorder only drops cached negations, which the loop recomputes, so the results are the same"),
     ("ltlkit/simplify.py", "gfs = [k for k in kids if k.kind == fm.ALWAYS and k.children[ -1]",
-     "G has one child: children[-1] is children[0]"),
+     _one_child("G")),
     ("ltlkit/simplify.py", "and not (implies(k, o) and j >= i) for j, o in others(k)",
      "the test starts with j != i, so j >= i is j > i there"),
     ("ltlkit/simplify.py", "+        return s.children[ -1]",
-     "G has one child: children[-1] is children[0]"),
+     _one_child("G")),
     ("ltlkit/simplify.py", "+    if len(_negations) > 200001:",
      "only empties the memo of negations one entry later: the same results, computed afresh"),
     ("ltlkit/simplify.py", "+    if not not in_nnf(f):",
@@ -1718,11 +1728,11 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "suspendable g, and the conjuncts of a suspendable &, each eventual and universal as is_eventual / "
      "is_universal require of every conjunct): never a literal"),
     ("ltlkit/simplify.py", "fm.G(_and([g.children[ -1] for g in gs]))",
-     "G has one child: children[-1] is children[0]"),
+     _one_child("G")),
     ("ltlkit/simplify.py", "fm.F(fm.G(_and([x.children[0].children[ -1] for x in fgs])))",
-     "G has one child: children[-1] is children[0]"),
+     _one_child("G")),
     ("ltlkit/simplify.py", "or (k.kind == fm.ALWAYS and k.children[ -1].kind == fm.EVENTUALLY)]",
-     "G has one child: children[-1] is children[0]"),
+     _one_child("G")),
     ("ltlkit/simplify.py", "else p.children[ -1].children[0]) for p in pulled]",
      "p is X or X[!] here (the _split filter), with one child: children[-1] is children[0]"),
     ("ltlkit/simplify.py", "+        if k.kind is kind:",
@@ -1731,19 +1741,19 @@ EQUIVALENT: list[tuple[str, str, str]] = [
     ("ltlkit/simplify.py", "+    if len(_negations) >= 200_000:",
      "only empties the memo of negations one entry earlier: the same results, computed afresh"),
     ("ltlkit/simplify.py", "fm.G(fm.F(_or([x.children[0].children[ -1] for x in gfs])))",
-     "F has one child: children[-1] is children[0]"),
+     _one_child("F")),
     ("ltlkit/simplify.py", "other = join([m.children[1 ^ shared] for m in members])",
      "shared is 0 or 1 (the callers' constants), and 1 ^ 0 == 1 - 0, 1 ^ 1 == 1 - 1"),
     ("ltlkit/simplify.py", "+            kids = [x for x in kids if x is not k and x != fm.F(k.children[0])]",
-     "formulas are hash-consed and define no __eq__, so != is the identity test `is not`"),
+     _FORMULA_IDENTITY),
     ("ltlkit/simplify.py", "k.kind == fm.EVENTUALLY and k.children[ -1].kind == fm.ALWAYS]",
-     "F has one child: children[-1] is children[0]"),
+     _one_child("F")),
     ("ltlkit/simplify.py", "fm.X(_and([x.children[ -1] for x in xs]))",
-     "X has one child: children[-1] is children[0]"),
+     _one_child("X")),
     ("ltlkit/simplify.py", "(o == k or implies(k, o)) and not (implies(o, k) and j > i)",
-     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+     _FORMULA_IDENTITY),
     ("ltlkit/simplify.py", "+            kids = [x for x in kids if x is not k and x != fm.G(k.children[0])]",
-     "formulas are hash-consed and define no __eq__, so != is the identity test `is not`"),
+     _FORMULA_IDENTITY),
     ("ltlkit/simplify.py",
      "fm.EVENTUALLY and k.children[0].kind == fm.ALWAYS]\n-    if len(gs) > 1:\n+    if len(gs) > 0:",
      "as `len(gs) >= 1` above: with one G operand the filter has no j != i, so strong is gs and kids are "
@@ -1761,9 +1771,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "the rules build from its parts (with F, G, X, U, R, W, M, And, Or, and rebuild of X, X[!], U, R, W "
      "or M): <= is =="),
     ("ltlkit/simplify.py", "+        elif a == fm.TRUE:",
-     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+     _FORMULA_IDENTITY),
     ("ltlkit/simplify.py", "+        elif b == fm.FALSE:",
-     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+     _FORMULA_IDENTITY),
     ("ltlkit/simplify.py", "+    if len(_cache) == 100_000:",
      "only simplify writes _cache, one entry per call after this test, so its length reaches 100,000 "
      "before it can exceed it: == 100_000 empties it exactly when `> 99999` does (see that entry)"),
@@ -1774,46 +1784,42 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "M is the only kind left at this test (_rule sees negation normal forms only, see the "
      "`k <= fm.EVENTUALLY` entry; the final else is unreachable), and 'M' >= 'M': >= is =="),
     ("ltlkit/simplify.py", "if x != a]), a)",
-     "formulas are hash-consed and define no __eq__, so != is the identity test `is not`"),
+     _FORMULA_IDENTITY),
     ("ltlkit/simplify.py", "(fm.NEXT, fm.STRONG_NEXT) and x.children[ -1].kind == fm.EVENTUALLY:",
      "X and X[!] have one child: children[-1] is children[0]"),
     ("ltlkit/simplify.py", "(c[0].children[0], c[1].children[ -1])), memo))",
      "c[1] is an X formula (the branch's condition holds for every child), which has exactly one child: "
      "children[-1] is children[0]"),
     ("ltlkit/simplify.py", "+        if x.kind >= fm.OR and any(",
-     "'|' (0x7c) sorts after every other kind (the others start with '!', '&', '-', '<', a capital or a "
-     "lower-case letter up to 'x'): >= '|' is == '|'"),
+     _OR_SORTS_LAST),
     ("ltlkit/simplify.py", "+        elif b.kind >= fm.OR and fm.G(a) in b.children:",
-     "'|' (0x7c) sorts after every other kind (the others start with '!', '&', '-', '<', a capital or a "
-     "lower-case letter up to 'x'): >= '|' is == '|'"),
+     _OR_SORTS_LAST),
     ("ltlkit/simplify.py", "and b.children[0] == a:",
-     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+     _FORMULA_IDENTITY),
     ("ltlkit/simplify.py", "+    elif k <= fm.ALWAYS:",
      "the kinds sorting at or before 'G' are '!', '&', '->', '<->', 'F' and 'G'; '!', '&' and 'F' are "
      "handled above, and '->' and '<->' never reach _rule (see the `k <= fm.EVENTUALLY` entry): <= is =="),
     ("ltlkit/simplify.py", "x = _or([p.children[ -1] if p.kind == fm.EVENTUALLY else p",
-     "an F formula has one child: children[-1] is children[0]"),
+     _one_child("an F formula")),
     ("ltlkit/simplify.py", "+        elif b.kind <= fm.AND and fm.F(a) in b.children:",
      "'!' and '&' are the only kinds at or before '&' (see the `k <= fm.AND` entry), and a '!' formula, "
      "in negation normal form, has an atom as its child, never F a: <= is =="),
     ("ltlkit/simplify.py", "if x != fm.G(a)])), memo)",
-     "formulas are hash-consed and define no __eq__, so != is the identity test `is not`"),
+     _FORMULA_IDENTITY),
     ("ltlkit/simplify.py", "+        elif b.kind >= fm.OR and a in b.children:",
-     "'|' (0x7c) sorts after every other kind (the others start with '!', '&', '-', '<', a capital or a "
-     "lower-case letter up to 'x'): >= '|' is == '|'"),
+     _OR_SORTS_LAST),
     ("ltlkit/simplify.py", "+        elif a == fm.FALSE:",
-     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+     _FORMULA_IDENTITY),
     ("ltlkit/simplify.py", "+    elif k >= fm.OR:",
-     "'|' (0x7c) sorts after every other kind (the others start with '!', '&', '-', '<', a capital or a "
-     "lower-case letter up to 'x'): >= '|' is == '|'"),
+     _OR_SORTS_LAST),
     ("ltlkit/simplify.py", "+        elif b == fm.TRUE:",
-     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+     _FORMULA_IDENTITY),
     ("ltlkit/simplify.py", "+        if h == g:",
-     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+     _FORMULA_IDENTITY),
     ("ltlkit/simplify.py", "_or([fm.F(p) for p in x.children]) == fm.TRUE)",
-     "formulas are hash-consed and define no __eq__, so == is the identity test `is`"),
+     _FORMULA_IDENTITY),
     ("ltlkit/simplify.py", "if x != fm.F(a)])), memo)",
-     "formulas are hash-consed and define no __eq__, so != is the identity test `is not`"),
+     _FORMULA_IDENTITY),
     ("ltlkit/simplify.py", "join = _and if x.kind <= fm.AND else _or",
      "x.kind is '&' or '|' here (the branch's condition), and '|' sorts after '&': <= is =="),
     ("ltlkit/simplify.py", "+    if len(_cache) >= 100_000:",
@@ -1822,10 +1828,9 @@ EQUIVALENT: list[tuple[str, str, str]] = [
      "empties the memo of simplify's results one entry later: as the `> 99999` entry, one entry the "
      "other way"),
     ("ltlkit/simplify.py", "(x.kind >= fm.OR and not all(",
-     "'|' (0x7c) sorts after every other kind (the others start with '!', '&', '-', '<', a capital or a "
-     "lower-case letter up to 'x'): >= '|' is == '|'"),
+     _OR_SORTS_LAST),
     ("ltlkit/simplify.py", "r = _gf(x.children[ -1])",
-     "an F formula has one child: children[-1] is children[0]"),
+     _one_child("an F formula")),
     # full run of ltl2tgba, lines 231..433
     ("ltlkit/ltl2tgba.py", "+        if max_states <= 0:",
      "a negative max_states has just raised OptionError, so only 0 reaches the test: <= 0 is == 0"),
